@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(grainlab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(GRAINLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(GRAINLAB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(GTest REQUIRED)
+
+add_library(grainlab_warnings INTERFACE)
+target_compile_options(grainlab_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${GRAINLAB_WERROR}>:-Werror>)
+if(GRAINLAB_SANITIZE)
+  target_compile_options(grainlab_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(grainlab_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# -O3 without -ffast-math: the results must not depend on reassociation the compiler chooses.
+string(APPEND CMAKE_CXX_FLAGS_RELEASE " -O3")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(src/grainlab)
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,111 @@
+// grainlab-bench: whole-program timings of the engine, never a unit test.
+//
+//   grainlab-bench --packing FILE.xyzr[.gz] --steps N [--warmup 500] [--threads T]
+//       the dense-packing problem of the peer comparison; last line: one JSON object.
+//   grainlab-bench --size-ratio R [--particles N] [--rebuilds K] [--threads T]
+//       cost of one contact-list rebuild per particle for a polydisperse packing.
+
+#include "packings.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <fmt/format.h>
+#include <omp.h>
+#include <sys/resource.h>
+
+using namespace grainlab;
+
+namespace {
+long peak_rss_bytes() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss * 1024L; // Linux reports kilobytes
+}
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup, int threads) {
+    const io::Packing packing = io::read_packing(path);
+    engine::World world;
+    bench::setup_dense_packing(world, packing);
+    world.prepare();
+    fmt::print(stderr,
+               "grainlab-bench: {} spheres, {} candidate pairs, {} contacts, dt {:.3g} s "
+               "(critical {:.3g} s), {} threads\n",
+               world.particles().size(), world.candidate_pair_count(), world.contact_count(),
+               world.timestep(), world.critical_timestep(), threads);
+    world.run(warmup);
+    const auto rebuilds0 = world.rebuild_count();
+    const auto t0 = std::chrono::steady_clock::now();
+    world.run(steps);
+    const double secs = seconds_since(t0);
+    const double n = static_cast<double>(world.particles().size());
+    fmt::print(
+        "{{\"benchmark\": \"dense-packing\", \"packing\": \"{}\", \"particles\": {}, "
+        "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
+        "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
+        "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
+        path, world.particles().size(), steps, secs, n * static_cast<double>(steps) / secs,
+        world.contact_count(), world.wall_contact_count(), world.rebuild_count() - rebuilds0,
+        threads, peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
+    return 0;
+}
+
+int run_size_ratio(double ratio, std::size_t count, int rebuilds, int threads) {
+    const io::Packing packing = bench::polydisperse_packing(count, ratio, 12345);
+    engine::World world;
+    auto& s = world.settings();
+    s.skin = 0.2; // a tenth of the smallest diameter
+    world.contact_models().add_material("grain", 2650.0);
+    world.contact_models().assign("grain", "grain",
+                                  engine::LinearParams::from_stiffness(1e5, 6e4, 0.5));
+    for (const auto& sp : packing.spheres) world.add_sphere(sp.centre, sp.radius, 0);
+    world.prepare();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < rebuilds; ++k) world.rebuild_contacts(false);
+    const double secs = seconds_since(t0) / rebuilds;
+    const double n = static_cast<double>(world.particles().size());
+    fmt::print("{{\"benchmark\": \"detection\", \"size_ratio\": {}, \"particles\": {}, "
+               "\"levels\": {}, \"cells\": {}, \"candidate_pairs_per_particle\": {:.2f}, "
+               "\"seconds_per_rebuild\": {:.6f}, \"ns_per_particle\": {:.1f}, \"threads\": {}, "
+               "\"peak_rss_bytes\": {}}}\n",
+               ratio, world.particles().size(), world.grid().level_count(),
+               world.grid().cell_count(), static_cast<double>(world.candidate_pair_count()) / n,
+               secs, secs / n * 1e9, threads, peak_rss_bytes());
+    return 0;
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"grainlab-bench: timings of the grainlab engine"};
+    std::string packing;
+    std::uint64_t steps = 3000, warmup = 500;
+    int threads = 1, rebuilds = 5;
+    double ratio = 0.0;
+    std::size_t particles = 50000;
+    app.add_option("--packing", packing, "sphere packing (x y z r per line, .gz allowed)")
+        ->check(CLI::ExistingFile);
+    app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
+    app.add_option("--warmup", warmup, "untimed steps before timing");
+    app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    app.add_option("--size-ratio", ratio, "measure detection for radii from r to ratio·r")
+        ->check(CLI::Range(1.0, 1000.0));
+    app.add_option("--particles", particles, "spheres for --size-ratio")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--rebuilds", rebuilds, "timed rebuilds for --size-ratio")
+        ->check(CLI::PositiveNumber);
+    CLI11_PARSE(app, argc, argv);
+    omp_set_num_threads(threads);
+    try {
+        if (ratio > 0.0) return run_size_ratio(ratio, particles, rebuilds, threads);
+        if (packing.empty()) {
+            fmt::print(stderr, "grainlab-bench: give --packing FILE or --size-ratio R\n");
+            return 2;
+        }
+        return run_dense(packing, steps, warmup, threads);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "grainlab-bench: error: {}\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,109 @@
+#include "packings.hpp"
+
+#include "grainlab/math/random.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+namespace grainlab::bench {
+
+using engine::LinearParams;
+using engine::PlaneWall;
+using engine::Wall;
+using math::Vec3;
+
+void setup_dense_packing(engine::World& world, const io::Packing& packing) {
+    auto& s = world.settings();
+    s.gravity = {0.0, 0.0, -9.81};
+    s.skin = 0.002;
+    s.local_damping = 0.0;
+    s.timestep.mode = engine::TimestepMode::fixed;
+    s.timestep.fixed = 6e-6;
+
+    auto& table = world.contact_models();
+    const auto grain = table.add_material("grain", 2650.0);
+    const auto steel = table.add_material("wall", 2650.0);
+    LinearParams lin = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.5);
+    lin.visc_normal = 1.268;
+    lin.slip_limit = engine::SlipLimit::elastic_plus_viscous; // as LIGGGHTS and LAMMPS
+    table.assign("grain", "grain", lin);
+    table.assign("grain", "wall", lin);
+
+    for (const auto& sp : packing.spheres) world.add_sphere(sp.centre, sp.radius, grain);
+    Vec3 hi{0.2, 0.2, 0.2};
+    if (packing.box) hi = packing.box->second;
+    world.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, steel));
+    world.add_wall(Wall("x0", PlaneWall{{0, 0, 0}, {1, 0, 0}}, steel));
+    world.add_wall(Wall("x1", PlaneWall{{hi.x, 0, 0}, {-1, 0, 0}}, steel));
+    world.add_wall(Wall("y0", PlaneWall{{0, 0, 0}, {0, 1, 0}}, steel));
+    world.add_wall(Wall("y1", PlaneWall{{0, hi.y, 0}, {0, -1, 0}}, steel));
+}
+
+io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t seed) {
+    math::Random rng(seed);
+    const double rmin = 1.0;
+    // Equal volume per octave: number density n(r) ∝ r⁻⁴; sample by inverting its CDF.
+    std::vector<double> radii(count);
+    for (double& r : radii) {
+        if (ratio <= 1.0) {
+            r = rmin;
+            continue;
+        }
+        const double u = rng.uniform();
+        const double a = std::pow(rmin, -3.0), b = std::pow(ratio * rmin, -3.0);
+        r = std::pow(a - u * (a - b), -1.0 / 3.0);
+    }
+    std::sort(radii.begin(), radii.end(), std::greater<>());
+    double volume = 0.0;
+    for (double r : radii) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double side = std::max(std::cbrt(volume / 0.35), 4.0 * radii.front());
+
+    // Random sequential addition with a hashed grid of cell 2·rmin; a sphere is registered in
+    // every cell its bounding box covers, so one look-up of the new sphere's cells finds all.
+    const double cell = 2.0 * rmin;
+    auto key = [&](int x, int y, int z) {
+        return (static_cast<std::int64_t>(x) * 1000003 + y) * 1000003 + z;
+    };
+    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
+    io::Packing out;
+    for (double r : radii) {
+        for (int attempt = 0; attempt < 200; ++attempt) {
+            const Vec3 c{rng.uniform(r, side - r), rng.uniform(r, side - r),
+                         rng.uniform(r, side - r)};
+            const int x0 = static_cast<int>((c.x - r) / cell),
+                      x1 = static_cast<int>((c.x + r) / cell);
+            const int y0 = static_cast<int>((c.y - r) / cell),
+                      y1 = static_cast<int>((c.y + r) / cell);
+            const int z0 = static_cast<int>((c.z - r) / cell),
+                      z1 = static_cast<int>((c.z + r) / cell);
+            bool free = true;
+            for (int x = x0; x <= x1 && free; ++x)
+                for (int y = y0; y <= y1 && free; ++y)
+                    for (int z = z0; z <= z1 && free; ++z) {
+                        auto it = grid.find(key(x, y, z));
+                        if (it == grid.end()) continue;
+                        for (auto k : it->second) {
+                            const auto& o = out.spheres[k];
+                            const double reach = o.radius + r;
+                            if (math::norm2(o.centre - c) < reach * reach) {
+                                free = false;
+                                break;
+                            }
+                        }
+                    }
+            if (!free) continue;
+            const auto idx = static_cast<std::uint32_t>(out.spheres.size());
+            out.spheres.push_back({c, r});
+            for (int x = x0; x <= x1; ++x)
+                for (int y = y0; y <= y1; ++y)
+                    for (int z = z0; z <= z1; ++z) grid[key(x, y, z)].push_back(idx);
+            break;
+        }
+    }
+    out.box = std::pair{Vec3{0, 0, 0}, Vec3{side, side, side}};
+    return out;
+}
+
+} // namespace grainlab::bench

@@ -1,0 +1,20 @@
+#pragma once
+// Set-ups measured by grainlab-bench.
+
+#include "grainlab/engine/world.hpp"
+#include "grainlab/io/packing.hpp"
+
+#include <cstdint>
+
+namespace grainlab::bench {
+
+/// The dense-packing problem of the peer comparison (docs/performance.md): five plane walls,
+/// linear spring with absolute normal dashpot, friction 0.5, gravity, fixed Δt = 6e-6 s.
+void setup_dense_packing(engine::World& world, const io::Packing& packing);
+
+/// A random, non-overlapping packing of `count` spheres with radii from r_min to ratio·r_min,
+/// equal solid volume per octave of size, at a solid fraction of about 0.35 (random sequential
+/// addition, largest first). For measuring the cost of contact detection against size ratio.
+io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t seed);
+
+} // namespace grainlab::bench

@@ -1,0 +1,17 @@
+#pragma once
+// `grainlab demo`: spheres settle into a cylinder under gravity; prints a summary.
+
+#include <cstddef>
+
+namespace grainlab::app {
+
+struct DemoOptions {
+    std::size_t particles = 3000;
+    double settle_time = 0.6; ///< simulated seconds
+    int threads = 1;
+    unsigned seed = 1;
+};
+
+int run_demo(const DemoOptions& options);
+
+} // namespace grainlab::app

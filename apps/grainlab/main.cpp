@@ -1,0 +1,35 @@
+// grainlab: the command line. For now one job, `grainlab demo`; lab tests follow.
+
+#include "demo.hpp"
+#include "grainlab/engine/errors.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <omp.h>
+
+int main(int argc, char** argv) {
+    CLI::App app{"grainlab: discrete element virtual geotechnical laboratory"};
+    app.require_subcommand(1);
+    grainlab::app::DemoOptions demo;
+    auto* demo_cmd = app.add_subcommand("demo", "settle spheres into a cylinder under gravity");
+    demo_cmd->add_option("--particles", demo.particles, "number of spheres")
+        ->check(CLI::Range(1, 2000000));
+    demo_cmd->add_option("--time", demo.settle_time, "simulated seconds")
+        ->check(CLI::PositiveNumber);
+    demo_cmd->add_option("--threads", demo.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    demo_cmd->add_option("--seed", demo.seed, "random seed");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        if (*demo_cmd) {
+            omp_set_num_threads(demo.threads);
+            return grainlab::app::run_demo(demo);
+        }
+    } catch (const grainlab::engine::SetupError& e) {
+        fmt::print(stderr, "grainlab: invalid set-up: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "grainlab: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,8 @@
+file(GLOB GRAINLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+add_library(grainlab_engine STATIC ${GRAINLAB_ENGINE_SOURCES})
+target_include_directories(grainlab_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grainlab_engine PUBLIC OpenMP::OpenMP_CXX fmt::fmt PRIVATE grainlab_warnings)
+
+file(GLOB GRAINLAB_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
+add_library(grainlab_io STATIC ${GRAINLAB_IO_SOURCES})
+target_link_libraries(grainlab_io PUBLIC grainlab_engine PRIVATE ZLIB::ZLIB grainlab_warnings)

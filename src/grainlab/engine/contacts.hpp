@@ -1,0 +1,61 @@
+#pragma once
+// Contact lists with their history, in rows (compressed sparse rows) by owning particle.
+//
+// Particle pairs: every pair whose surfaces lie within the Verlet skin, stored once, in the row
+// of the particle that owns it (HierarchicalGrid decides), sorted by the other particle's index.
+// The per-pair history (the shear spring force) lives beside it and is carried to the new list
+// at every rebuild by looking each pair up in the old rows (either orientation), so it survives
+// rebuilds and re-sorting of the particle arrays. The transposed rows (`in_*`) list, for each
+// particle, the pairs in which it is the second piece: forces are summed through them in a fixed
+// order, which makes results independent of the number of threads.
+//
+// Bonded models will add their state as further per-pair arrays of the same length.
+
+#include "grainlab/math/vec3.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace grainlab::engine {
+
+using math::Vec3;
+
+struct PairContacts {
+    std::vector<std::uint32_t> row_start; ///< size N+1
+    std::vector<std::uint32_t> other;     ///< piece 2 of each pair (piece 1 is the row's particle)
+    std::vector<Vec3> shear;              ///< history: shear spring force on piece 2 [N]
+    std::vector<Vec3> force_on_other;     ///< output: total force on piece 2 [N]
+    std::vector<Vec3> moment_on_other;    ///< output: moment on piece 2 [N m]
+    std::vector<std::uint32_t> in_start;  ///< size N+1
+    std::vector<std::uint32_t> in_pair;   ///< pairs whose piece 2 is the row's particle
+
+    std::size_t size() const { return other.size(); }
+};
+
+/// Particle–wall contacts within the skin, in rows by particle, sorted by wall index.
+struct WallContacts {
+    std::vector<std::uint32_t> row_start; ///< size N+1
+    std::vector<std::uint16_t> wall;
+    std::vector<Vec3> shear;          ///< history: shear spring force on the particle [N]
+    std::vector<Vec3> normal;         ///< history: contact normal of the last evaluation (0: none)
+    std::vector<Vec3> force_on_wall;  ///< output [N]
+    std::vector<double> normal_force; ///< output: compressive normal force [N]
+
+    std::size_t size() const { return wall.size(); }
+};
+
+/// Index of `key` among keys[lo, hi) (sorted), or `hi` if absent.
+template <class K>
+std::uint32_t find_sorted(const std::vector<K>& keys, std::uint32_t lo, std::uint32_t hi, K key) {
+    std::uint32_t a = lo, b = hi;
+    while (a < b) {
+        const std::uint32_t m = a + (b - a) / 2;
+        if (keys[m] < key)
+            a = m + 1;
+        else
+            b = m;
+    }
+    return (a < hi && keys[a] == key) ? a : hi;
+}
+
+} // namespace grainlab::engine

@@ -1,0 +1,126 @@
+#pragma once
+// PFC's linear contact model (physics.md §3): springs kn, ks (given directly or from an
+// effective modulus by the deformability method, §3.2), Coulomb friction, optional normal and
+// shear dashpots (§2.2), incremental shear force. A plain value type: the force law below is
+// inlined into the contact loops, never called through a pointer.
+
+#include "grainlab/math/vec3.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace grainlab::engine {
+
+using math::Vec3;
+
+enum class StiffnessMethod {
+    direct,       ///< kn, ks in N/m
+    deformability ///< kn = A E*/L, ks = kn/kratio (PFC `contact method deformability`)
+};
+
+/// PFC dp_mode 0 and 1: whether the normal dashpot may pull the pieces together.
+enum class DashpotMode { full, no_tension };
+
+/// Which normal force bounds the shear force. PFC applies μ to the elastic normal force;
+/// LIGGGHTS and LAMMPS to |elastic + viscous| (used by the peer benchmark).
+enum class SlipLimit { elastic, elastic_plus_viscous };
+
+struct LinearParams {
+    StiffnessMethod stiffness = StiffnessMethod::direct;
+    double kn = 0.0;     ///< normal stiffness [N/m] (direct)
+    double ks = 0.0;     ///< shear stiffness [N/m] (direct)
+    double emod = 0.0;   ///< effective modulus E* [Pa] (deformability)
+    double kratio = 0.0; ///< kn/ks [-] (deformability)
+    double friction = 0.0;
+    double damp_normal = 0.0; ///< normal critical-damping ratio β_n (PFC dp_nratio)
+    double damp_shear = 0.0;  ///< shear critical-damping ratio β_s (PFC dp_sratio)
+    double visc_normal = 0.0; ///< absolute normal dashpot coefficient [N s/m], added to β_n's
+    double visc_shear = 0.0;  ///< absolute shear dashpot coefficient [N s/m], added to β_s's
+    DashpotMode dashpot_mode = DashpotMode::full;
+    SlipLimit slip_limit = SlipLimit::elastic;
+
+    static LinearParams from_stiffness(double kn, double ks, double friction) {
+        LinearParams p;
+        p.kn = kn, p.ks = ks, p.friction = friction;
+        return p;
+    }
+    static LinearParams from_modulus(double emod, double kratio, double friction) {
+        LinearParams p;
+        p.stiffness = StiffnessMethod::deformability;
+        p.emod = emod, p.kratio = kratio, p.friction = friction;
+        return p;
+    }
+
+    /// Throws SetupError naming `where`, the parameter and its accepted range.
+    void validate(const std::string& where) const;
+};
+
+/// The constants of one contact, resolved from the parameters and the pieces' sizes.
+struct LinearConstants {
+    double kn, ks, cn, cs;
+};
+
+/// Radii r1, r2 of the pieces; r2 = 0 stands for a wall (zero curvature). m_c is the contact's
+/// inertial mass, m1 m2/(m1+m2) for two bodies and the body's mass against a wall.
+inline LinearConstants resolve(const LinearParams& p, double r1, double r2, double m_c) {
+    LinearConstants c{p.kn, p.ks, p.visc_normal, p.visc_shear};
+    if (p.stiffness == StiffnessMethod::deformability) {
+        // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
+        const double r = r2 > 0.0 ? std::fmin(r1, r2) : r1;
+        const double len = r1 + r2;
+        c.kn = std::numbers::pi * r * r * p.emod / len;
+        c.ks = c.kn / p.kratio;
+    }
+    if (p.damp_normal > 0.0) c.cn += 2.0 * p.damp_normal * std::sqrt(m_c * c.kn);
+    if (p.damp_shear > 0.0) c.cs += 2.0 * p.damp_shear * std::sqrt(m_c * c.ks);
+    return c;
+}
+
+/// Stiffness that sets the stability limit of a damped spring: k/(√(1+β²) − β)²
+/// (physics.md §1.2, PFC updateEffectiveStiffness).
+inline double effective_stiffness(double k, double c, double m_c) {
+    if (c <= 0.0 || k <= 0.0) return k;
+    const double beta = c / (2.0 * std::sqrt(m_c * k));
+    const double s = std::sqrt(1.0 + beta * beta) - beta;
+    return k / (s * s);
+}
+
+/// Kinematics of one active contact, seen from piece 1 towards piece 2.
+struct ContactKinematics {
+    Vec3 n;         ///< unit normal from piece 1 to piece 2
+    double overlap; ///< δ > 0
+    Vec3 vrel;      ///< velocity of the contact point on 2 relative to 1 [m/s]
+    double dt;      ///< increment duration: Δδ = vrel·dt (0 on the very first evaluation)
+};
+
+struct LinearForce {
+    Vec3 force; ///< on piece 2 (piece 1 receives −force) [N]
+    double fn;  ///< normal component, elastic + viscous, compression positive [N]
+};
+
+/// Force–displacement law, physics.md §3.3. `fs` is the shear spring force on piece 2, already
+/// rotated into the current contact plane; it is updated in place.
+inline LinearForce linear_force(const LinearParams& p, const LinearConstants& c,
+                                const ContactKinematics& k, Vec3& fs) {
+    const double vn = math::dot(k.vrel, k.n);
+    const Vec3 vs = k.vrel - vn * k.n;
+    const double ddn = vn * k.dt;
+    // Only the part of the increment after first touch counts (§3.3 step 1): f = δ/(−Δδ_n).
+    double f = 1.0;
+    if (ddn < 0.0 && k.overlap < -ddn) f = k.overlap / -ddn;
+
+    const double fn_el = c.kn * k.overlap;
+    double fn_visc = -c.cn * vn;
+    if (p.dashpot_mode == DashpotMode::no_tension && fn_el + fn_visc < 0.0) fn_visc = -fn_el;
+    const double fn = fn_el + fn_visc;
+
+    fs -= (f * c.ks * k.dt) * vs;
+    const double limit = p.friction * (p.slip_limit == SlipLimit::elastic ? fn_el : std::fabs(fn));
+    const double fs2 = math::norm2(fs);
+    if (fs2 > limit * limit) fs *= limit / std::sqrt(fs2);
+
+    return {fn * k.n + fs - c.cs * vs, fn};
+}
+
+} // namespace grainlab::engine

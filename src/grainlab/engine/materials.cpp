@@ -1,0 +1,83 @@
+#include "grainlab/engine/materials.hpp"
+
+#include "grainlab/engine/errors.hpp"
+
+#include <fmt/format.h>
+
+namespace grainlab::engine {
+
+namespace {
+void require_range(const std::string& where, const char* key, double v, double lo, bool lo_open,
+                   const char* range) {
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo);
+    if (!ok) throw SetupError(fmt::format("{}: {} = {}; accepted range: {}", where, key, v, range));
+}
+} // namespace
+
+void LinearParams::validate(const std::string& where) const {
+    if (stiffness == StiffnessMethod::direct) {
+        require_range(where, "kn", kn, 0.0, true, "> 0 N/m");
+        require_range(where, "ks", ks, 0.0, false, ">= 0 N/m");
+    } else {
+        require_range(where, "emod", emod, 0.0, true, "> 0 Pa");
+        require_range(where, "kratio", kratio, 0.0, true, "> 0");
+    }
+    require_range(where, "friction", friction, 0.0, false, ">= 0");
+    require_range(where, "damp_normal", damp_normal, 0.0, false, ">= 0 (critical-damping ratio)");
+    require_range(where, "damp_shear", damp_shear, 0.0, false, ">= 0 (critical-damping ratio)");
+    require_range(where, "visc_normal", visc_normal, 0.0, false, ">= 0 N s/m");
+    require_range(where, "visc_shear", visc_shear, 0.0, false, ">= 0 N s/m");
+}
+
+MaterialIndex ContactModelTable::add_material(const std::string& name, double density) {
+    for (const auto& m : materials_)
+        if (m.name == name) throw SetupError(fmt::format("material '{}' defined twice", name));
+    if (materials_.size() >= 65535) throw SetupError("too many materials (at most 65535)");
+    materials_.push_back({name, density});
+    grow();
+    return static_cast<MaterialIndex>(materials_.size() - 1);
+}
+
+MaterialIndex ContactModelTable::material_index(const std::string& name) const {
+    for (std::size_t i = 0; i < materials_.size(); ++i)
+        if (materials_[i].name == name) return static_cast<MaterialIndex>(i);
+    std::string known;
+    for (const auto& m : materials_) known += (known.empty() ? "" : ", ") + m.name;
+    throw SetupError(
+        fmt::format("unknown material '{}'; defined: {}", name, known.empty() ? "(none)" : known));
+}
+
+void ContactModelTable::grow() {
+    const std::size_t n = materials_.size();
+    std::vector<std::int32_t> slot(n * n, -1);
+    for (std::size_t a = 0; a < stride_; ++a)
+        for (std::size_t b = 0; b < stride_; ++b) slot[a * n + b] = slot_[a * stride_ + b];
+    slot_.swap(slot);
+    stride_ = n;
+}
+
+void ContactModelTable::assign(const std::string& a, const std::string& b,
+                               const ContactModel& model) {
+    const MaterialIndex ia = material_index(a), ib = material_index(b);
+    model.validate(fmt::format("contact model {}–{}", a, b));
+    std::int32_t& s = slot_[ia * stride_ + ib];
+    if (s < 0) {
+        s = static_cast<std::int32_t>(models_.size());
+        models_.push_back(model);
+    } else {
+        models_[s] = model;
+    }
+    slot_[ib * stride_ + ia] = s;
+}
+
+bool ContactModelTable::has(MaterialIndex a, MaterialIndex b) const {
+    return a < stride_ && b < stride_ && slot_[a * stride_ + b] >= 0;
+}
+
+void ContactModelTable::require(MaterialIndex a, MaterialIndex b) const {
+    if (!has(a, b))
+        throw SetupError(fmt::format("no contact model assigned between materials '{}' and '{}'",
+                                     materials_.at(a).name, materials_.at(b).name));
+}
+
+} // namespace grainlab::engine

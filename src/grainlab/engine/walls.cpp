@@ -1,0 +1,89 @@
+#include "grainlab/engine/walls.hpp"
+
+#include "grainlab/engine/errors.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <numbers>
+
+namespace grainlab::engine {
+
+namespace {
+WallHit hit_from_point(const Vec3& x, const Vec3& cp, const Vec3& face_normal) {
+    const Vec3 d = x - cp;
+    const double dist = math::norm(d);
+    if (dist > 0.0) return {dist, d * (1.0 / dist), cp};
+    return {0.0, face_normal, cp}; // centre exactly on the surface
+}
+} // namespace
+
+WallHit PlaneWall::hit(const Vec3& x) const {
+    const double s = math::dot(x - point, normal);
+    return {s, normal, x - s * normal};
+}
+
+WallHit DiscWall::hit(const Vec3& x) const {
+    const Vec3 v = x - centre;
+    const double s = math::dot(v, normal);
+    Vec3 u = v - s * normal;
+    const double ru = math::norm(u);
+    if (ru > radius) u *= radius / ru;
+    return hit_from_point(x, centre + u, s >= 0.0 ? normal : -normal);
+}
+
+WallHit RectangleWall::hit(const Vec3& x) const {
+    const Vec3 v = x - centre;
+    const double a = std::clamp(math::dot(v, axis_u), -half_u, half_u);
+    const double b = std::clamp(math::dot(v, axis_v), -half_v, half_v);
+    const Vec3 n = math::cross(axis_u, axis_v);
+    return hit_from_point(x, centre + a * axis_u + b * axis_v, math::dot(v, n) >= 0.0 ? n : -n);
+}
+
+WallHit CylinderWall::hit(const Vec3& x) const {
+    const Vec3 v = x - base;
+    const double h = math::dot(v, axis);
+    const Vec3 r = v - h * axis;
+    const double rho = math::norm(r);
+    if (h < 0.0 || h > height || rho == 0.0) // no contact outside the height or on the axis
+        return {std::numeric_limits<double>::infinity(), axis, x};
+    const Vec3 er = r * (1.0 / rho);
+    return {radius - rho, -er, base + h * axis + radius * er};
+}
+
+void Wall::set_radial_velocity(double vr) {
+    if (!std::holds_alternative<CylinderWall>(shape_))
+        throw SetupError(fmt::format("wall '{}': a radial velocity needs a cylinder", name_));
+    radial_velocity_ = vr;
+}
+
+double Wall::area() const {
+    if (const auto* d = std::get_if<DiscWall>(&shape_))
+        return std::numbers::pi * d->radius * d->radius;
+    if (const auto* r = std::get_if<RectangleWall>(&shape_)) return 4.0 * r->half_u * r->half_v;
+    if (const auto* c = std::get_if<CylinderWall>(&shape_))
+        if (std::isfinite(c->height)) return 2.0 * std::numbers::pi * c->radius * c->height;
+    return reference_area_;
+}
+
+Vec3 Wall::surface_velocity(const Vec3& n) const {
+    // A growing cylinder moves its surface outward, i.e. against the inward normal n.
+    return velocity_ - radial_velocity_ * n;
+}
+
+void Wall::advance(double dt) {
+    std::visit(
+        [&](auto& s) {
+            using S = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<S, PlaneWall>)
+                s.point += dt * velocity_;
+            else if constexpr (std::is_same_v<S, CylinderWall>) {
+                s.base += dt * velocity_;
+                s.radius += dt * radial_velocity_;
+            } else
+                s.centre += dt * velocity_;
+        },
+        shape_);
+    travel_since_build_ += dt * (math::norm(velocity_) + std::fabs(radial_velocity_));
+}
+
+} // namespace grainlab::engine

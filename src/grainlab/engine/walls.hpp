@@ -1,0 +1,108 @@
+#pragma once
+// Rigid walls: kinematic bodies whose velocity is prescribed (by the user or, later, a servo)
+// and which are never accelerated by forces (physics.md §9). Each reports, after every force
+// evaluation, the total force the particles exert on it and the average normal stress.
+
+#include "grainlab/engine/materials.hpp"
+#include "grainlab/math/vec3.hpp"
+
+#include <limits>
+#include <string>
+#include <variant>
+
+namespace grainlab::engine {
+
+using math::Vec3;
+
+/// Closest point of a wall surface to a sphere centre.
+struct WallHit {
+    double distance; ///< from the centre to the surface point (negative: centre behind a plane)
+    Vec3 normal;     ///< unit, from the wall towards the centre
+    Vec3 point;      ///< the surface point (contact point)
+};
+
+/// Infinite plane, active on the side its normal points to (a centre behind it is an overlap
+/// larger than the radius, caught as a blow-up).
+struct PlaneWall {
+    Vec3 point;
+    Vec3 normal; ///< unit, pointing into the domain
+    WallHit hit(const Vec3& x) const;
+};
+
+/// Flat disc (both faces and its rim are active).
+struct DiscWall {
+    Vec3 centre;
+    Vec3 normal; ///< unit
+    double radius;
+    WallHit hit(const Vec3& x) const;
+};
+
+/// Flat rectangle with edges along two orthogonal unit axes (both faces and edges active).
+struct RectangleWall {
+    Vec3 centre;
+    Vec3 axis_u, axis_v; ///< unit, orthogonal
+    double half_u, half_v;
+    WallHit hit(const Vec3& x) const;
+};
+
+/// The inside of a cylinder; contacts exist only between the end planes of its height.
+struct CylinderWall {
+    Vec3 base;     ///< a point on the axis, the bottom of the height
+    Vec3 axis;     ///< unit
+    double radius; ///< current radius; changes with the radial velocity
+    double height = std::numeric_limits<double>::infinity();
+    WallHit hit(const Vec3& x) const;
+};
+
+using WallShape = std::variant<PlaneWall, DiscWall, RectangleWall, CylinderWall>;
+
+class Wall {
+  public:
+    Wall(std::string name, WallShape shape, MaterialIndex material)
+        : name_(std::move(name)), shape_(shape), material_(material) {}
+
+    const std::string& name() const { return name_; }
+    const WallShape& shape() const { return shape_; }
+    MaterialIndex material() const { return material_; }
+
+    const Vec3& velocity() const { return velocity_; }
+    void set_velocity(const Vec3& v) { velocity_ = v; }
+    /// Rate of change of the radius (cylinder only; others throw SetupError).
+    double radial_velocity() const { return radial_velocity_; }
+    void set_radial_velocity(double vr);
+
+    /// Area over which the normal stress is averaged. Discs, rectangles and cylinders of finite
+    /// height know theirs; a plane needs one set (else its stress is NaN).
+    double area() const;
+    void set_reference_area(double a) { reference_area_ = a; }
+
+    WallHit hit(const Vec3& x) const {
+        return std::visit([&](const auto& s) { return s.hit(x); }, shape_);
+    }
+    /// Velocity of the wall's surface at a contact point with outward normal `n` (wall→ball).
+    Vec3 surface_velocity(const Vec3& n) const;
+
+    /// Moves the wall over dt with its velocities.
+    void advance(double dt);
+
+    // --- outputs of the last force evaluation ---
+    const Vec3& force() const { return force_; }          ///< exerted by the particles [N]
+    double normal_force() const { return normal_force_; } ///< Σ compressive normal forces [N]
+    double normal_stress() const { return normal_force_ / area(); } ///< [Pa]
+    int contact_count() const { return contacts_; }
+
+  private:
+    friend class World;
+    std::string name_;
+    WallShape shape_;
+    MaterialIndex material_;
+    Vec3 velocity_{};
+    double radial_velocity_ = 0.0;
+    double reference_area_ = std::numeric_limits<double>::quiet_NaN();
+    double travel_since_build_ = 0.0; ///< bound on surface motion since the contact list build
+    Vec3 force_{};
+    double normal_force_ = 0.0;
+    int contacts_ = 0;
+};
+
+} // namespace grainlab::engine

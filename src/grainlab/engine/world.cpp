@@ -1,0 +1,351 @@
+#include "grainlab/engine/world.hpp"
+
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/math/hash.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <limits>
+#include <numeric>
+
+namespace grainlab::engine {
+
+namespace {
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+std::string fmt_vec(const Vec3& v) {
+    return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z);
+}
+
+double sign(double x) {
+    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
+
+/// PFC local damping, physics.md §2.1, with the on-step velocity estimate v + ½aΔt (YADE's
+/// cundallDamp2nd) deciding the sign, component by component.
+Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
+    const Vec3 v_est = v + (0.5 * dt * inv_m) * f;
+    return {f.x - alpha * std::fabs(f.x) * sign(v_est.x),
+            f.y - alpha * std::fabs(f.y) * sign(v_est.y),
+            f.z - alpha * std::fabs(f.z) * sign(v_est.z)};
+}
+} // namespace
+
+World::World(WorldSettings settings) : settings_(settings) {}
+
+ParticleId World::add_sphere(const Vec3& pos, double radius, MaterialIndex material) {
+    while (p_.contains(next_id_)) ++next_id_;
+    return add_sphere(next_id_, pos, radius, material);
+}
+
+ParticleId World::add_sphere(ParticleId id, const Vec3& pos, double radius,
+                             MaterialIndex material) {
+    if (material >= table_.material_count())
+        throw SetupError(
+            fmt::format("particle {}: material index {} is not defined", id, material));
+    p_.add(id, pos, radius, table_.material(material).density, material);
+    prepared_ = false;
+    return id;
+}
+
+std::size_t World::add_wall(Wall wall) {
+    if (wall.material() >= table_.material_count())
+        throw SetupError(fmt::format("wall '{}': material index {} is not defined", wall.name(),
+                                     wall.material()));
+    for (const Wall& w : walls_)
+        if (w.name() == wall.name())
+            throw SetupError(fmt::format("wall name '{}' is used twice", wall.name()));
+    if (walls_.size() >= 65535) throw SetupError("too many walls (at most 65535)");
+    walls_.push_back(std::move(wall));
+    prepared_ = false;
+    return walls_.size() - 1;
+}
+
+Wall& World::wall(const std::string& name) {
+    for (Wall& w : walls_)
+        if (w.name() == name) return w;
+    throw SetupError(fmt::format("no wall named '{}'", name));
+}
+
+void World::validate() const {
+    const auto& s = settings_;
+    const auto& ts = s.timestep;
+    auto bad = [](const char* key, double v, const char* range) {
+        return SetupError(fmt::format("setting {} = {}; accepted range: {}", key, v, range));
+    };
+    if (!(s.skin > 0.0) || !std::isfinite(s.skin)) throw bad("skin", s.skin, "> 0 m");
+    if (!(s.local_damping >= 0.0 && s.local_damping < 1.0))
+        throw bad("local_damping", s.local_damping, "[0, 1)");
+    if (!math::is_finite(s.gravity)) throw SetupError("setting gravity is not finite");
+    if (!(ts.safety > 0.0 && ts.safety <= 1.0)) throw bad("timestep.safety", ts.safety, "(0, 1]");
+    if (!(ts.max_growth >= 1.0)) throw bad("timestep.max_growth", ts.max_growth, ">= 1");
+    if (ts.interval < 1) throw bad("timestep.interval", ts.interval, ">= 1");
+    if (!(ts.kinematic > 0.0 && ts.kinematic <= 1.0))
+        throw bad("timestep.kinematic", ts.kinematic, "(0, 1]");
+    if (ts.mode != TimestepMode::automatic && !(ts.fixed > 0.0 && std::isfinite(ts.fixed)))
+        throw bad("timestep.fixed", ts.fixed, "> 0 s");
+    if (s.reorder_interval < 0) throw bad("reorder_interval", s.reorder_interval, ">= 0");
+
+    // Every material pair that can meet needs a model.
+    std::vector<char> used(table_.material_count(), 0);
+    for (auto m : p_.material) used[m] = 1;
+    for (std::size_t a = 0; a < used.size(); ++a) {
+        if (!used[a]) continue;
+        for (std::size_t b = a; b < used.size(); ++b)
+            if (used[b])
+                table_.require(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
+        for (const Wall& w : walls_) table_.require(static_cast<MaterialIndex>(a), w.material());
+    }
+    for (const Wall& w : walls_) {
+        if (const auto* c = std::get_if<CylinderWall>(&w.shape()); c && !(c->radius > 0.0))
+            throw SetupError(
+                fmt::format("wall '{}': radius = {}; accepted range: > 0 m", w.name(), c->radius));
+    }
+}
+
+void World::prepare() {
+    validate();
+    if (settings_.domain) {
+        domain_ = *settings_.domain;
+    } else {
+        Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                std::numeric_limits<double>::infinity()};
+        Vec3 hi = -lo;
+        for (std::size_t i = 0; i < p_.size(); ++i) {
+            const Vec3& x = p_.pos[i];
+            const double r = p_.radius[i];
+            lo = {std::min(lo.x, x.x - r), std::min(lo.y, x.y - r), std::min(lo.z, x.z - r)};
+            hi = {std::max(hi.x, x.x + r), std::max(hi.y, x.y + r), std::max(hi.z, x.z + r)};
+        }
+        const Vec3 size = hi - lo;
+        const double grow = std::max({size.x, size.y, size.z, settings_.skin});
+        domain_ = {lo - Vec3{grow, grow, grow}, hi + Vec3{grow, grow, grow}};
+    }
+    for (std::size_t i = 0; i < p_.size(); ++i)
+        if (p_.pos[i].x < domain_.lo.x || p_.pos[i].y < domain_.lo.y ||
+            p_.pos[i].z < domain_.lo.z || p_.pos[i].x > domain_.hi.x ||
+            p_.pos[i].y > domain_.hi.y || p_.pos[i].z > domain_.hi.z)
+            throw SetupError(fmt::format("particle {} at {} lies outside the domain {} – {}",
+                                         p_.id[i], fmt_vec(p_.pos[i]), fmt_vec(domain_.lo),
+                                         fmt_vec(domain_.hi)));
+
+    rebuild(reorder_due());
+    compute_forces(0.0); // no increment: the state is taken as given
+    dt_free_ = free_flight_timestep();
+    update_timestep(true);
+    const auto& ts = settings_.timestep;
+    if (ts.mode == TimestepMode::fixed && ts.fixed > dt_critical_)
+        throw SetupError(fmt::format(
+            "setting timestep.fixed = {:.4g} s is above the critical time step {:.4g} s of this "
+            "set-up (from masses and contact stiffnesses); accepted range: (0, {:.4g}] s",
+            ts.fixed, dt_critical_, dt_critical_));
+    prepared_ = true;
+}
+
+void World::run(std::uint64_t steps) {
+    for (std::uint64_t k = 0; k < steps; ++k) step();
+}
+
+void World::step() {
+    if (!prepared_) prepare();
+    const double dt = dt_;
+    integrate(dt);
+    for (Wall& w : walls_) w.advance(dt);
+    if (needs_rebuild_) rebuild(reorder_due());
+    compute_forces(dt);
+    dt_last_ = dt;
+    time_ += dt;
+    ++step_;
+    if (settings_.timestep.mode != TimestepMode::fixed &&
+        (step_ % static_cast<std::uint64_t>(settings_.timestep.interval) == 0 || needs_rebuild_))
+        update_timestep(false);
+    needs_rebuild_ = false;
+}
+
+void World::integrate(double dt) {
+    const std::size_t n = p_.size();
+    const Vec3 g = settings_.gravity;
+    const double alpha = settings_.local_damping;
+    const bool loads = !p_.ext_force.empty();
+    const Box dom = domain_;
+    double max_disp2 = 0.0, max_v2 = 0.0;
+    std::uint32_t bad = none;
+    Vec3* __restrict pos = p_.pos.data();
+    Vec3* __restrict vel = p_.vel.data();
+    Vec3* __restrict angvel = p_.angvel.data();
+
+#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_v2) reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec3 f = p_.force[i] + p_.mass[i] * g;
+        Vec3 m = p_.torque[i];
+        if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
+        if (alpha > 0.0) {
+            f = local_damping(f, vel[i], p_.inv_mass[i], dt, alpha);
+            m = local_damping(m, angvel[i], p_.inv_inertia[i], dt, alpha);
+        }
+        vel[i] += (dt * p_.inv_mass[i]) * f;
+        angvel[i] += (dt * p_.inv_inertia[i]) * m;
+        pos[i] += dt * vel[i];
+        max_disp2 = std::max(max_disp2, math::norm2(pos[i] - p_.pos_at_build[i]));
+        max_v2 = std::max(max_v2, math::norm2(vel[i]));
+        const Vec3& x = pos[i];
+        // Written so that NaN fails every comparison and is caught too.
+        if (!(x.x >= dom.lo.x && x.y >= dom.lo.y && x.z >= dom.lo.z && x.x <= dom.hi.x &&
+              x.y <= dom.hi.y && x.z <= dom.hi.z && math::is_finite(vel[i]) &&
+              math::is_finite(angvel[i])))
+            bad = std::min(bad, static_cast<std::uint32_t>(i));
+    }
+    if (bad != none) report_bad_particle(bad);
+    max_speed_ = std::sqrt(max_v2);
+
+    double wall_travel = 0.0;
+    for (const Wall& w : walls_) wall_travel = std::max(wall_travel, w.travel_since_build_);
+    const double disp = std::sqrt(max_disp2);
+    needs_rebuild_ = 2.0 * disp > settings_.skin || disp + wall_travel > settings_.skin;
+}
+
+void World::report_bad_particle(std::uint32_t i) const {
+    const Vec3& x = p_.pos[i];
+    const bool finite =
+        math::is_finite(x) && math::is_finite(p_.vel[i]) && math::is_finite(p_.angvel[i]);
+    const std::string what =
+        finite ? fmt::format("left the domain {} – {}", fmt_vec(domain_.lo), fmt_vec(domain_.hi))
+               : std::string("has a non-finite position or velocity");
+    throw SimulationError(fmt::format(
+        "step {}: particle ID {} {} at {} with velocity {} m/s. Likely cause: the time step "
+        "({:.4g} s; critical estimate {:.4g} s) is too large for the contact stiffness, so "
+        "overlaps grew and ejected it, or it escaped through a gap between walls.",
+        step_, p_.id[i], what, fmt_vec(x), fmt_vec(p_.vel[i]), dt_, dt_critical_));
+}
+
+void World::report_overlap(std::uint32_t row, bool wall) const {
+    // Find the offending contact again, serially, to name it.
+    const Vec3& x = p_.pos[row];
+    const double ri = p_.radius[row];
+    if (wall) {
+        for (std::uint32_t k = wall_contacts_.row_start[row]; k < wall_contacts_.row_start[row + 1];
+             ++k) {
+            const Wall& w = walls_[wall_contacts_.wall[k]];
+            const double overlap = ri - w.hit(x).distance;
+            if (overlap > 0.5 * ri)
+                throw SimulationError(fmt::format(
+                    "step {}: particle ID {} at {} overlaps wall '{}' by {:.4g} m ({:.0f} % of its "
+                    "radius; the limit is 50 %). Likely cause: the wall moves too fast (|v| = "
+                    "{:.4g} m/s, {:.3g} radii per step) or the time step ({:.4g} s; critical "
+                    "estimate {:.4g} s) is too large for the contact stiffness.",
+                    step_, p_.id[row], fmt_vec(x), w.name(), overlap, 100.0 * overlap / ri,
+                    math::norm(w.velocity()) + std::fabs(w.radial_velocity()),
+                    (math::norm(w.velocity()) + std::fabs(w.radial_velocity())) * dt_ / ri, dt_,
+                    dt_critical_));
+        }
+    }
+    for (std::uint32_t p = pairs_.row_start[row]; p < pairs_.row_start[row + 1]; ++p) {
+        const std::uint32_t j = pairs_.other[p];
+        const double overlap = ri + p_.radius[j] - math::norm(p_.pos[j] - x);
+        const double rmin = std::min(ri, p_.radius[j]);
+        if (overlap > 0.5 * rmin)
+            throw SimulationError(fmt::format(
+                "step {}: particles ID {} at {} and ID {} at {} overlap by {:.4g} m ({:.0f} % of "
+                "the smaller radius; the limit is 50 %). Likely cause: the time step ({:.4g} s; "
+                "critical estimate {:.4g} s) is too large for the contact stiffness, or a wall "
+                "moving too fast is crushing them.",
+                step_, p_.id[row], fmt_vec(x), p_.id[j], fmt_vec(p_.pos[j]), overlap,
+                100.0 * overlap / rmin, dt_, dt_critical_));
+    }
+    throw SimulationError(
+        fmt::format("step {}: excessive overlap at particle ID {}", step_, p_.id[row]));
+}
+
+double World::kinetic_energy() const {
+    double e = 0.0;
+    const Vec3 g = settings_.gravity;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        // Half-step velocities brought on step with the forces of the last evaluation.
+        const Vec3 v =
+            p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * (p_.force[i] + p_.mass[i] * g);
+        const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * p_.torque[i];
+        e += 0.5 * p_.mass[i] * math::norm2(v) + 0.5 * p_.real_inertia(i) * math::norm2(w);
+    }
+    return e;
+}
+
+double World::gravitational_energy() const {
+    double e = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+        e -= p_.mass[i] * math::dot(settings_.gravity, p_.pos[i]);
+    return e;
+}
+
+double World::strain_energy() const {
+    double e = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
+            const std::uint32_t j = pairs_.other[p];
+            const double overlap = p_.radius[i] + p_.radius[j] - math::norm(p_.pos[j] - p_.pos[i]);
+            if (overlap <= 0.0) continue;
+            const LinearConstants c =
+                resolve(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
+                        1.0 / (p_.inv_mass[i] + p_.inv_mass[j]));
+            e += 0.5 * c.kn * overlap * overlap;
+            if (c.ks > 0.0) e += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
+        }
+        for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
+             ++k) {
+            const Wall& w = walls_[wall_contacts_.wall[k]];
+            const double overlap = p_.radius[i] - w.hit(p_.pos[i]).distance;
+            if (overlap <= 0.0) continue;
+            const LinearConstants c = resolve(table_.model(p_.material[i], w.material()),
+                                              p_.radius[i], 0.0, 1.0 / p_.inv_mass[i]);
+            e += 0.5 * c.kn * overlap * overlap;
+            if (c.ks > 0.0) e += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
+        }
+    }
+    return e;
+}
+
+double World::unbalanced_force_ratio() const {
+    double unbalanced = 0.0, contact = 0.0;
+    std::size_t n_contacts = 0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity;
+        if (!p_.ext_force.empty()) f += p_.ext_force[i];
+        unbalanced += math::norm(f);
+        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
+            const double fc = math::norm(pairs_.force_on_other[p]);
+            if (fc > 0.0) contact += fc, ++n_contacts;
+        }
+    }
+    for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+        const double fc = math::norm(wall_contacts_.force_on_wall[k]);
+        if (fc > 0.0) contact += fc, ++n_contacts;
+    }
+    if (n_contacts == 0 || p_.size() == 0) return std::numeric_limits<double>::infinity();
+    return (unbalanced / static_cast<double>(p_.size())) /
+           (contact / static_cast<double>(n_contacts));
+}
+
+Vec3 World::shear_force(ParticleId a, ParticleId b) const {
+    const auto ia = static_cast<std::uint32_t>(p_.index_of(a));
+    const auto ib = static_cast<std::uint32_t>(p_.index_of(b));
+    const auto& rs = pairs_.row_start;
+    std::uint32_t q = find_sorted(pairs_.other, rs[ia], rs[ia + 1], ib);
+    if (q != rs[ia + 1]) return pairs_.shear[q];
+    q = find_sorted(pairs_.other, rs[ib], rs[ib + 1], ia);
+    if (q != rs[ib + 1]) return -pairs_.shear[q];
+    return {};
+}
+
+std::uint64_t World::state_hash() const {
+    std::vector<std::uint32_t> order(p_.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p_.id[a] < p_.id[b]; });
+    math::Fnv1a h;
+    for (auto i : order) {
+        h.add(p_.id[i]);
+        for (const Vec3* v : {&p_.pos[i], &p_.vel[i], &p_.angvel[i]})
+            h.add(v->x), h.add(v->y), h.add(v->z);
+    }
+    return h.value();
+}
+
+} // namespace grainlab::engine

@@ -1,0 +1,155 @@
+#pragma once
+// The World: particles, walls, materials and contacts, and one time step (physics.md §15).
+//
+// Typical use:
+//   World w(settings);
+//   auto sand = w.contact_models().add_material("sand", 2650);
+//   w.contact_models().assign("sand", "sand", LinearParams::from_stiffness(1e5, 6.7e4, 0.5));
+//   w.add_sphere({0, 0, 0.01}, 0.002, sand);
+//   w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, steel));
+//   w.prepare();            // validates everything, builds contacts, first forces, time step
+//   w.run(1000);
+//
+// One step (leapfrog form of velocity Verlet, physics.md §1.1):
+//   1. velocities and positions from the forces of the last evaluation, gravity, applied loads
+//      and local damping;  2. walls advance with their velocities;  3. the contact list is rebuilt
+//   if some particle moved more than half the skin (or a wall plus a particle used up the skin);
+//   4. contact forces (particle pairs in parallel by row, then summed per particle in a fixed
+//   order, then particle–wall contacts);  5. the time step is re-estimated on its schedule.
+
+#include "grainlab/engine/contacts.hpp"
+#include "grainlab/engine/hierarchical_grid.hpp"
+#include "grainlab/engine/materials.hpp"
+#include "grainlab/engine/particles.hpp"
+#include "grainlab/engine/walls.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grainlab::engine {
+
+enum class TimestepMode {
+    fixed,         ///< the given step; an error at set-up if above the critical estimate
+    automatic,     ///< safety × critical estimate from masses and contact stiffnesses
+    density_scaled ///< the given step; inertial masses enlarged where it would be unstable
+};
+
+struct TimestepSettings {
+    TimestepMode mode = TimestepMode::automatic;
+    double fixed = 0.0;       ///< [s] for fixed and density_scaled
+    double safety = 0.8;      ///< safety factor on the critical step (YADE's default)
+    double max_growth = 1.05; ///< largest step-to-step growth of an automatic step
+    int interval = 10;        ///< steps between re-estimates (also after every rebuild)
+    double kinematic = 0.1;   ///< a particle moves at most this fraction of the skin per step
+};
+
+struct Box {
+    Vec3 lo, hi;
+};
+
+struct WorldSettings {
+    Vec3 gravity{};
+    double local_damping = 0.0; ///< PFC local damping coefficient α, [0, 1)
+    double skin = 0.0;          ///< Verlet skin [m], > 0; half the smallest diameter is typical
+    TimestepSettings timestep;
+    /// A particle outside this box is a blow-up. Default: the bounding box of the particles at
+    /// prepare(), grown by its own size on each side.
+    std::optional<Box> domain;
+    int reorder_interval = 20; ///< contact-list rebuilds between re-sorts for locality (0: never)
+};
+
+class World {
+  public:
+    explicit World(WorldSettings settings = {});
+
+    WorldSettings& settings() { return settings_; }
+    const WorldSettings& settings() const { return settings_; }
+    ContactModelTable& contact_models() { return table_; }
+    const ContactModelTable& contact_models() const { return table_; }
+
+    /// Adds a sphere at rest with the next free ID (or the one given); returns its ID.
+    ParticleId add_sphere(const Vec3& pos, double radius, MaterialIndex material);
+    ParticleId add_sphere(ParticleId id, const Vec3& pos, double radius, MaterialIndex material);
+    std::size_t add_wall(Wall wall);
+
+    ParticleStore& particles() { return p_; }
+    const ParticleStore& particles() const { return p_; }
+    std::vector<Wall>& walls() { return walls_; }
+    const std::vector<Wall>& walls() const { return walls_; }
+    Wall& wall(const std::string& name);
+
+    /// Validates the whole set-up (throws SetupError), builds the contact list, evaluates the
+    /// first forces and the time step. Call again after adding particles or walls.
+    void prepare();
+    void step();
+    void run(std::uint64_t steps);
+
+    double time() const { return time_; }
+    double timestep() const { return dt_; }
+    std::uint64_t step_count() const { return step_; }
+    /// Critical step of the last estimate, without the safety factor [s].
+    double critical_timestep() const { return dt_critical_; }
+
+    std::size_t contact_count() const { return active_pairs_; }      ///< touching pairs
+    std::size_t wall_contact_count() const { return active_walls_; } ///< touching particle–wall
+    std::size_t candidate_pair_count() const { return pairs_.size(); }
+    std::uint64_t rebuild_count() const { return rebuilds_; }
+    const HierarchicalGrid& grid() const { return grid_; }
+
+    /// Rebuilds the contact list now (tests use it to prove that history survives); `reorder`
+    /// re-sorts the particle arrays for locality first.
+    void rebuild_contacts(bool reorder);
+
+    // --- diagnostics (serial sums in ID-independent array order; not on the hot path) ---
+    /// Kinetic energy (translation + rotation, real masses) with on-step velocities.
+    double kinetic_energy() const;
+    /// Elastic energy in the contact springs, ½(Fn²/kn + |Fs|²/ks), particle pairs and walls.
+    double strain_energy() const;
+    /// −Σ m g·x.
+    double gravitational_energy() const;
+    /// Unbalanced-force ratio: mean |resultant force| / mean |contact force| (PFC's ratio).
+    double unbalanced_force_ratio() const;
+    /// Shear spring force stored for the pair of IDs (a→b orientation); zero if not touching.
+    Vec3 shear_force(ParticleId a, ParticleId b) const;
+    /// Total contact force on particle `id` from the last force evaluation.
+    Vec3 contact_force(ParticleId id) const { return p_.force[p_.index_of(id)]; }
+
+    /// Hash of positions and velocities in ID order: equal for equal states, bit for bit.
+    std::uint64_t state_hash() const;
+
+  private:
+    void validate() const;
+    void integrate(double dt);
+    void rebuild(bool reorder);
+    bool reorder_due() const;
+    void reorder_particles();
+    void build_pairs();
+    void build_wall_contacts();
+    void compute_forces(double dt_increment);
+    void update_timestep(bool first);
+    double free_flight_timestep() const;
+    [[noreturn]] void report_overlap(std::uint32_t row, bool wall) const;
+    [[noreturn]] void report_bad_particle(std::uint32_t i) const;
+
+    WorldSettings settings_;
+    ContactModelTable table_;
+    ParticleStore p_;
+    std::vector<Wall> walls_;
+    HierarchicalGrid grid_;
+    PairContacts pairs_, old_pairs_;
+    WallContacts wall_contacts_, old_wall_contacts_;
+    std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
+    std::vector<std::uint32_t> row_len_;
+
+    Box domain_{};
+    bool prepared_ = false;
+    bool needs_rebuild_ = false;
+    double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
+    double max_speed_ = 0.0;
+    std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;
+    std::size_t active_pairs_ = 0, active_walls_ = 0;
+};
+
+} // namespace grainlab::engine

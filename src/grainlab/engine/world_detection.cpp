@@ -1,0 +1,203 @@
+// Contact detection: the Verlet list of particle pairs and particle–wall contacts, rebuilt when
+// the skin is used up, with the contact history carried over (contacts.hpp).
+
+#include "grainlab/engine/world.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <omp.h>
+
+namespace grainlab::engine {
+
+namespace {
+
+/// Re-indexes rows and (optionally) the entries of a CSR list after the particles were permuted:
+/// `inv[old] = new`. Returns, for each new entry, the old entry it comes from.
+std::vector<std::uint32_t> remap_rows(std::vector<std::uint32_t>& start,
+                                      std::vector<std::uint32_t>* other,
+                                      const std::vector<std::uint32_t>& inv) {
+    const std::size_t n = start.size() - 1;
+    std::vector<std::uint32_t> new_start(n + 1, 0);
+    for (std::size_t r = 0; r < n; ++r) new_start[inv[r] + 1] = start[r + 1] - start[r];
+    std::partial_sum(new_start.begin(), new_start.end(), new_start.begin());
+    std::vector<std::uint32_t> from(start.back());
+    for (std::size_t r = 0; r < n; ++r)
+        std::iota(from.begin() + new_start[inv[r]], from.begin() + new_start[inv[r] + 1], start[r]);
+    if (other) {
+        std::vector<std::uint32_t> remapped(other->size());
+        for (std::size_t k = 0; k < from.size(); ++k) remapped[k] = inv[(*other)[from[k]]];
+        for (std::size_t r = 0; r < n; ++r) { // keep rows sorted by the other particle
+            std::vector<std::uint32_t> idx(new_start[r + 1] - new_start[r]);
+            std::iota(idx.begin(), idx.end(), new_start[r]);
+            std::sort(idx.begin(), idx.end(),
+                      [&](auto a, auto b) { return remapped[a] < remapped[b]; });
+            std::vector<std::uint32_t> f(idx.size()), o(idx.size());
+            for (std::size_t k = 0; k < idx.size(); ++k)
+                f[k] = from[idx[k]], o[k] = remapped[idx[k]];
+            std::copy(f.begin(), f.end(), from.begin() + new_start[r]);
+            std::copy(o.begin(), o.end(), remapped.begin() + new_start[r]);
+        }
+        other->swap(remapped);
+    }
+    start.swap(new_start);
+    return from;
+}
+
+template <class T>
+void gather(std::vector<T>& v, const std::vector<std::uint32_t>& from) {
+    std::vector<T> out(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) out[k] = v[from[k]];
+    v.swap(out);
+}
+
+} // namespace
+
+void World::rebuild_contacts(bool reorder) {
+    rebuild(reorder);
+    compute_forces(0.0);
+}
+
+bool World::reorder_due() const {
+    const int every = settings_.reorder_interval;
+    return every > 0 && rebuilds_ % static_cast<std::uint64_t>(every) == 0;
+}
+
+void World::rebuild(bool reorder) {
+    std::swap(pairs_, old_pairs_);
+    std::swap(wall_contacts_, old_wall_contacts_);
+    if (old_pairs_.row_start.size() != p_.size() + 1) { // particles were added: no history
+        old_pairs_ = {};
+        old_pairs_.row_start.assign(p_.size() + 1, 0);
+        old_wall_contacts_ = {};
+        old_wall_contacts_.row_start.assign(p_.size() + 1, 0);
+    }
+    grid_.build(p_.pos, p_.radius, settings_.skin);
+    if (reorder) {
+        reorder_particles();
+        grid_.build(p_.pos, p_.radius, settings_.skin);
+    }
+    build_pairs();
+    build_wall_contacts();
+    p_.pos_at_build = p_.pos;
+    for (Wall& w : walls_) w.travel_since_build_ = 0.0;
+    ++rebuilds_;
+}
+
+void World::reorder_particles() {
+    const std::size_t n = p_.size();
+    std::vector<std::uint64_t> key(n);
+    for (std::size_t i = 0; i < n; ++i) key[i] = grid_.locality_key(p_.pos[i]);
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key[a] < key[b]; });
+    p_.permute(order);
+    std::vector<std::uint32_t> inv(n);
+    for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+
+    const auto from = remap_rows(old_pairs_.row_start, &old_pairs_.other, inv);
+    gather(old_pairs_.shear, from);
+    const auto wfrom = remap_rows(old_wall_contacts_.row_start, nullptr, inv);
+    gather(old_wall_contacts_.wall, wfrom);
+    gather(old_wall_contacts_.shear, wfrom);
+    gather(old_wall_contacts_.normal, wfrom);
+}
+
+void World::build_pairs() {
+    const std::size_t n = p_.size();
+    const double skin = settings_.skin;
+    thread_rows_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    row_len_.resize(n);
+    PairContacts& pc = pairs_;
+    pc.row_start.resize(n + 1);
+
+#pragma omp parallel
+    {
+        std::vector<std::uint32_t>& buf =
+            thread_rows_[static_cast<std::size_t>(omp_get_thread_num())];
+        buf.clear();
+        std::size_t first_row = n;
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (first_row == n) first_row = i;
+            const std::size_t begin = buf.size();
+            const Vec3 xi = p_.pos[i];
+            const double ri = p_.radius[i] + skin;
+            grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, [&](std::uint32_t j) {
+                const double reach = ri + p_.radius[j];
+                if (math::norm2(p_.pos[j] - xi) < reach * reach) buf.push_back(j);
+            });
+            std::sort(buf.begin() + static_cast<std::ptrdiff_t>(begin), buf.end());
+            row_len_[i] = static_cast<std::uint32_t>(buf.size() - begin);
+        }
+#pragma omp single
+        {
+            pc.row_start[0] = 0;
+            for (std::size_t i = 0; i < n; ++i) pc.row_start[i + 1] = pc.row_start[i] + row_len_[i];
+            const std::size_t m = pc.row_start[n];
+            pc.other.resize(m);
+            pc.shear.resize(m);
+            pc.force_on_other.resize(m);
+            pc.moment_on_other.resize(m);
+        }
+        if (first_row < n)
+            std::copy(buf.begin(), buf.end(), pc.other.begin() + pc.row_start[first_row]);
+#pragma omp barrier
+        // Carry the shear history over from the old list, in either orientation.
+        const PairContacts& old = old_pairs_;
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
+                const std::uint32_t j = pc.other[p];
+                const auto ii = static_cast<std::uint32_t>(i);
+                std::uint32_t q = find_sorted(old.other, old.row_start[i], old.row_start[i + 1], j);
+                if (q != old.row_start[i + 1]) {
+                    pc.shear[p] = old.shear[q];
+                    continue;
+                }
+                q = find_sorted(old.other, old.row_start[j], old.row_start[j + 1], ii);
+                pc.shear[p] = q != old.row_start[j + 1] ? -old.shear[q] : Vec3{};
+            }
+        }
+    }
+
+    // Transposed rows: for each particle, the pairs in which it is piece 2 (in pair order).
+    pc.in_start.assign(n + 1, 0);
+    for (std::uint32_t j : pc.other) ++pc.in_start[j + 1];
+    std::partial_sum(pc.in_start.begin(), pc.in_start.end(), pc.in_start.begin());
+    pc.in_pair.resize(pc.other.size());
+    row_len_.assign(n, 0);
+    for (std::uint32_t p = 0; p < pc.other.size(); ++p) {
+        const std::uint32_t j = pc.other[p];
+        pc.in_pair[pc.in_start[j] + row_len_[j]++] = p;
+    }
+}
+
+void World::build_wall_contacts() {
+    const std::size_t n = p_.size();
+    WallContacts& wc = wall_contacts_;
+    const WallContacts& old = old_wall_contacts_;
+    wc.row_start.assign(n + 1, 0);
+    wc.wall.clear();
+    wc.shear.clear();
+    wc.normal.clear();
+    if (!walls_.empty()) {
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t w = 0; w < walls_.size(); ++w) {
+                const double gap = walls_[w].hit(p_.pos[i]).distance - p_.radius[i];
+                if (gap >= settings_.skin) continue;
+                const auto wi = static_cast<std::uint16_t>(w);
+                wc.wall.push_back(wi);
+                Vec3 shear{}, normal{};
+                for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
+                    if (old.wall[q] == wi) shear = old.shear[q], normal = old.normal[q];
+                wc.shear.push_back(shear);
+                wc.normal.push_back(normal);
+            }
+            wc.row_start[i + 1] = static_cast<std::uint32_t>(wc.wall.size());
+        }
+    }
+    wc.force_on_wall.assign(wc.wall.size(), {});
+    wc.normal_force.assign(wc.wall.size(), 0.0);
+}
+
+} // namespace grainlab::engine

@@ -1,0 +1,157 @@
+// Contact forces: particle pairs (in parallel by row), their sum per particle in a fixed order,
+// particle–wall contacts, wall totals. Formulas: physics.md §3 (linear model) and §3.4 (contact
+// point, relative motion, rotation of the shear spring into the current contact plane).
+
+#include "grainlab/engine/world.hpp"
+
+#include <limits>
+
+namespace grainlab::engine {
+
+namespace {
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+/// Carries the stored shear force into the current contact plane: minimal rotation from the
+/// previous normal to the current one, then the pair's twist about the normal by ½Δt(ω1+ω2)·n
+/// (YADE ScGeom::rotate), then removal of the round-off normal component.
+inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& n_prev, const Vec3& n, double twist) {
+    Vec3 r = math::rotate_minimal(fs, n_prev, n);
+    if (twist != 0.0) r = math::rotate_about(r, n, twist);
+    return r - math::dot(r, n) * n;
+}
+} // namespace
+
+void World::compute_forces(double dt) {
+    const std::size_t n = p_.size();
+    const Vec3* __restrict pos = p_.pos.data();
+    const Vec3* __restrict vel = p_.vel.data();
+    const Vec3* __restrict angvel = p_.angvel.data();
+    const double* __restrict radius = p_.radius.data();
+    const double* __restrict inv_mass = p_.inv_mass.data();
+    const MaterialIndex* __restrict mat = p_.material.data();
+    Vec3* __restrict force = p_.force.data();
+    Vec3* __restrict torque = p_.torque.data();
+    PairContacts& pc = pairs_;
+    WallContacts& wc = wall_contacts_;
+    const std::uint32_t* __restrict row_start = pc.row_start.data();
+    const std::uint32_t* __restrict other = pc.other.data();
+    Vec3* __restrict shear = pc.shear.data();
+    Vec3* __restrict out_f = pc.force_on_other.data();
+    Vec3* __restrict out_m = pc.moment_on_other.data();
+
+    std::uint32_t bad_pair = none, bad_wall = none;
+    std::size_t active = 0, active_w = 0;
+
+#pragma omp parallel
+    {
+        // 1. Pairs, by row: piece 1's share is summed here; piece 2's is stored with the pair.
+#pragma omp for schedule(static) reduction(min : bad_pair) reduction(+ : active)
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 xi = pos[i], vi = vel[i], wi = angvel[i];
+            const double ri = radius[i];
+            const MaterialIndex mi = mat[i];
+            Vec3 fi{}, ti{};
+            for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
+                const std::uint32_t j = other[p];
+                const Vec3 d = pos[j] - xi;
+                const double rj = radius[j];
+                const double rsum = ri + rj;
+                const double dist2 = math::norm2(d);
+                if (dist2 >= rsum * rsum) {
+                    shear[p] = {};
+                    out_f[p] = {};
+                    out_m[p] = {};
+                    continue;
+                }
+                ++active;
+                const double dist = std::sqrt(dist2);
+                const Vec3 nrm = d * (1.0 / dist);
+                const double overlap = rsum - dist;
+                if (overlap > 0.5 * std::fmin(ri, rj))
+                    bad_pair = std::min(bad_pair, static_cast<std::uint32_t>(i));
+                const Vec3 vj = vel[j], wj = angvel[j];
+                Vec3 fs = shear[p];
+                if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0) {
+                    // Previous normal, reconstructed exactly from x(t) = x(t+Δt) − v(t+½Δt)Δt.
+                    const Vec3 d_prev = d - dt * (vj - vi);
+                    const Vec3 n_prev = d_prev * (1.0 / math::norm(d_prev));
+                    fs = follow_contact_plane(fs, n_prev, nrm, 0.5 * dt * math::dot(wi + wj, nrm));
+                }
+                const Vec3 arm_i = (ri - 0.5 * overlap) * nrm;
+                const Vec3 arm_j = -(rj - 0.5 * overlap) * nrm;
+                const Vec3 vrel = (vj + math::cross(wj, arm_j)) - (vi + math::cross(wi, arm_i));
+                const LinearParams& prm = table_.model(mi, mat[j]);
+                const LinearConstants c = resolve(prm, ri, rj, 1.0 / (inv_mass[i] + inv_mass[j]));
+                const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
+                shear[p] = fs;
+                fi -= lf.force;
+                ti -= math::cross(arm_i, lf.force);
+                out_f[p] = lf.force;
+                out_m[p] = math::cross(arm_j, lf.force);
+            }
+            force[i] = fi;
+            torque[i] = ti;
+        }
+
+        // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
+        const std::uint32_t* __restrict in_start = pc.in_start.data();
+        const std::uint32_t* __restrict in_pair = pc.in_pair.data();
+#pragma omp for schedule(static) reduction(min : bad_wall) reduction(+ : active_w)
+        for (std::size_t j = 0; j < n; ++j) {
+            Vec3 f = force[j], t = torque[j];
+            for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
+                f += out_f[in_pair[k]];
+                t += out_m[in_pair[k]];
+            }
+            for (std::uint32_t k = wc.row_start[j]; k < wc.row_start[j + 1]; ++k) {
+                const Wall& w = walls_[wc.wall[k]];
+                const WallHit hit = w.hit(pos[j]);
+                const double overlap = radius[j] - hit.distance;
+                if (overlap <= 0.0) {
+                    wc.shear[k] = {};
+                    wc.normal[k] = {};
+                    wc.force_on_wall[k] = {};
+                    wc.normal_force[k] = 0.0;
+                    continue;
+                }
+                ++active_w;
+                if (overlap > 0.5 * radius[j])
+                    bad_wall = std::min(bad_wall, static_cast<std::uint32_t>(j));
+                const Vec3 nrm = hit.normal; // from the wall (piece 1) to the particle (piece 2)
+                Vec3 fs = wc.shear[k];
+                if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0)
+                    fs = follow_contact_plane(fs, wc.normal[k], nrm,
+                                              0.5 * dt * math::dot(angvel[j], nrm));
+                const Vec3 arm = hit.point - pos[j];
+                const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
+                const LinearParams& prm = table_.model(mat[j], w.material());
+                const LinearConstants c = resolve(prm, radius[j], 0.0, 1.0 / inv_mass[j]);
+                const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
+                wc.shear[k] = fs;
+                wc.normal[k] = nrm;
+                wc.force_on_wall[k] = -lf.force;
+                wc.normal_force[k] = lf.fn;
+                f += lf.force;
+                t += math::cross(arm, lf.force);
+            }
+            force[j] = f;
+            torque[j] = t;
+        }
+    }
+    active_pairs_ = active;
+    active_walls_ = active_w;
+    if (bad_pair != none) report_overlap(bad_pair, false);
+    if (bad_wall != none) report_overlap(bad_wall, true);
+
+    // 3. Wall totals, in contact order.
+    for (Wall& w : walls_) w.force_ = {}, w.normal_force_ = 0.0, w.contacts_ = 0;
+    for (std::size_t k = 0; k < wc.size(); ++k) {
+        if (wc.normal_force[k] == 0.0 && wc.force_on_wall[k] == Vec3{}) continue;
+        Wall& w = walls_[wc.wall[k]];
+        w.force_ += wc.force_on_wall[k];
+        w.normal_force_ += wc.normal_force[k];
+        ++w.contacts_;
+    }
+}
+
+} // namespace grainlab::engine

@@ -1,0 +1,122 @@
+// Critical time step from masses and contact stiffnesses (physics.md §1.2) and density scaling
+// (§1.3): per body, the diagonal of the translational and rotational contact stiffness,
+//   K_jj = Σ_c [(kn − ks) n_j² + ks],   K^rot_jj = Σ_c ks R² (1 − n_j²),
+// with dashpots raising kn, ks to their effective values; Δt_cr = √2 · min √(m/K) over bodies
+// and degrees of freedom (YADE GlobalStiffnessTimeStepper).
+
+#include "grainlab/engine/world.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace grainlab::engine {
+
+namespace {
+struct Stiffness {
+    Vec3 trans{}, rot{};
+    void add(const Vec3& n, double kn, double ks, double r) {
+        const Vec3 n2{n.x * n.x, n.y * n.y, n.z * n.z};
+        trans += Vec3{(kn - ks) * n2.x + ks, (kn - ks) * n2.y + ks, (kn - ks) * n2.z + ks};
+        const double kr = ks * r * r;
+        rot += Vec3{kr * (1.0 - n2.x), kr * (1.0 - n2.y), kr * (1.0 - n2.z)};
+    }
+};
+double max3(const Vec3& v) {
+    return std::max({v.x, v.y, v.z});
+}
+} // namespace
+
+double World::free_flight_timestep() const {
+    // A body meeting one contact of the stiffest model it can meet (used when it has none).
+    double dt2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        const MaterialIndex mi = p_.material[i];
+        const double r = p_.radius[i], m = 1.0 / p_.inv_mass[i], inertia = 1.0 / p_.inv_inertia[i];
+        auto consider = [&](MaterialIndex other, double r2) {
+            if (!table_.has(mi, other)) return;
+            const LinearParams& prm = table_.model(mi, other);
+            const double mc = r2 > 0.0 ? 0.5 * m : m;
+            const LinearConstants c = resolve(prm, r, r2, mc);
+            const double kn = effective_stiffness(c.kn, c.cn, mc);
+            const double ks = effective_stiffness(c.ks, c.cs, mc);
+            dt2 = std::min(dt2, m / kn);
+            if (ks > 0.0) dt2 = std::min(dt2, inertia / (ks * r * r));
+        };
+        consider(mi, r);
+        for (const Wall& w : walls_) consider(w.material(), 0.0);
+    }
+    return std::sqrt(2.0 * dt2);
+}
+
+void World::update_timestep(bool first) {
+    const std::size_t n = p_.size();
+    const auto& ts = settings_.timestep;
+    const bool scale = ts.mode == TimestepMode::density_scaled;
+    const double target = ts.fixed;
+    const PairContacts& pc = pairs_;
+    const WallContacts& wc = wall_contacts_;
+    double dt2_min = std::numeric_limits<double>::infinity();
+
+#pragma omp parallel for schedule(static) reduction(min : dt2_min)
+    for (std::size_t b = 0; b < n; ++b) {
+        Stiffness k;
+        const Vec3 xb = p_.pos[b];
+        const double rb = p_.radius[b];
+        auto pair = [&](std::uint32_t i, std::uint32_t j) {
+            const Vec3 d = p_.pos[j] - p_.pos[i];
+            const double rsum = p_.radius[i] + p_.radius[j];
+            const double dist2 = math::norm2(d);
+            if (dist2 >= rsum * rsum) return;
+            const double mc = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+            const LinearConstants c = resolve(table_.model(p_.material[i], p_.material[j]),
+                                              p_.radius[i], p_.radius[j], mc);
+            k.add(d * (1.0 / std::sqrt(dist2)), effective_stiffness(c.kn, c.cn, mc),
+                  effective_stiffness(c.ks, c.cs, mc), rb);
+        };
+        for (std::uint32_t p = pc.row_start[b]; p < pc.row_start[b + 1]; ++p)
+            pair(static_cast<std::uint32_t>(b), pc.other[p]);
+        for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q) {
+            const std::uint32_t p = pc.in_pair[q];
+            const auto owner = static_cast<std::uint32_t>(
+                std::upper_bound(pc.row_start.begin(), pc.row_start.end(), p) -
+                pc.row_start.begin() - 1);
+            pair(owner, static_cast<std::uint32_t>(b));
+        }
+        for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
+            const Wall& w = walls_[wc.wall[q]];
+            const WallHit hit = w.hit(xb);
+            if (hit.distance >= rb) continue;
+            const double mc = 1.0 / p_.inv_mass[b];
+            const LinearConstants c =
+                resolve(table_.model(p_.material[b], w.material()), rb, 0.0, mc);
+            k.add(hit.normal, effective_stiffness(c.kn, c.cn, mc),
+                  effective_stiffness(c.ks, c.cs, mc), rb);
+        }
+        const double kt = max3(k.trans), kr = max3(k.rot);
+        if (scale) {
+            // Inertial mass just large enough for the target step (never below the real mass).
+            const double f = target * target / (2.0 * ts.safety * ts.safety);
+            p_.inv_mass[b] = 1.0 / std::max(p_.mass[b], kt * f);
+            p_.inv_inertia[b] = 1.0 / std::max(p_.real_inertia(b), kr * f);
+        }
+        if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (p_.inv_mass[b] * kt));
+        if (kr > 0.0) dt2_min = std::min(dt2_min, 1.0 / (p_.inv_inertia[b] * kr));
+    }
+    dt_critical_ = std::min(std::sqrt(2.0 * dt2_min), dt_free_);
+
+    switch (ts.mode) {
+    case TimestepMode::fixed:
+    case TimestepMode::density_scaled:
+        dt_ = target;
+        break;
+    case TimestepMode::automatic: {
+        double dt = ts.safety * dt_critical_;
+        if (max_speed_ > 0.0) dt = std::min(dt, ts.kinematic * settings_.skin / max_speed_);
+        if (!first) dt = std::min(dt, dt_ * ts.max_growth);
+        dt_ = dt;
+        break;
+    }
+    }
+}
+
+} // namespace grainlab::engine

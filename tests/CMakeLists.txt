@@ -1,0 +1,9 @@
+# Every tests/*_test.cpp becomes one ctest (no CMake edit needed), with a time limit.
+include(GoogleTest)
+file(GLOB GRAINLAB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(test_source ${GRAINLAB_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE grainlab_engine grainlab_io grainlab_warnings GTest::gtest_main)
+  gtest_discover_tests(${test_name} PROPERTIES TIMEOUT 120)
+endforeach()
