@@ -61,9 +61,10 @@ struct LinearConstants {
     double kn, ks, cn, cs;
 };
 
-/// Radii r1, r2 of the pieces; r2 = 0 stands for a wall (zero curvature). m_c is the contact's
-/// inertial mass, m1 m2/(m1+m2) for two bodies and the body's mass against a wall.
-inline LinearConstants resolve(const LinearParams& p, double r1, double r2, double m_c) {
+/// Radii r1, r2 of the pieces; r2 = 0 stands for a wall (zero curvature). The dashpots use the
+/// contact's inertial mass m_c = 1/(1/m1 + 1/m2), against a wall (1/m2 = 0) the body's mass.
+inline LinearConstants resolve(const LinearParams& p, double r1, double r2, double inv_m1,
+                               double inv_m2) {
     LinearConstants c{p.kn, p.ks, p.visc_normal, p.visc_shear};
     if (p.stiffness == StiffnessMethod::deformability) {
         // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
@@ -72,8 +73,11 @@ inline LinearConstants resolve(const LinearParams& p, double r1, double r2, doub
         c.kn = std::numbers::pi * r * r * p.emod / len;
         c.ks = c.kn / p.kratio;
     }
-    if (p.damp_normal > 0.0) c.cn += 2.0 * p.damp_normal * std::sqrt(m_c * c.kn);
-    if (p.damp_shear > 0.0) c.cs += 2.0 * p.damp_shear * std::sqrt(m_c * c.ks);
+    if (p.damp_normal > 0.0 || p.damp_shear > 0.0) {
+        const double m_c = 1.0 / (inv_m1 + inv_m2);
+        c.cn += 2.0 * p.damp_normal * std::sqrt(m_c * c.kn);
+        c.cs += 2.0 * p.damp_shear * std::sqrt(m_c * c.ks);
+    }
     return c;
 }
 

@@ -285,7 +285,7 @@ double World::strain_energy() const {
             if (overlap <= 0.0) continue;
             const LinearConstants c =
                 resolve(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
-                        1.0 / (p_.inv_mass[i] + p_.inv_mass[j]));
+                        p_.inv_mass[i], p_.inv_mass[j]);
             e += 0.5 * c.kn * overlap * overlap;
             if (c.ks > 0.0) e += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
         }
@@ -295,7 +295,7 @@ double World::strain_energy() const {
             const double overlap = p_.radius[i] - w.hit(p_.pos[i]).distance;
             if (overlap <= 0.0) continue;
             const LinearConstants c = resolve(table_.model(p_.material[i], w.material()),
-                                              p_.radius[i], 0.0, 1.0 / p_.inv_mass[i]);
+                                              p_.radius[i], 0.0, p_.inv_mass[i], 0.0);
             e += 0.5 * c.kn * overlap * overlap;
             if (c.ks > 0.0) e += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
         }

@@ -11,12 +11,12 @@ namespace grainlab::engine {
 namespace {
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
-/// Carries the stored shear force into the current contact plane: minimal rotation from the
-/// previous normal to the current one, then the pair's twist about the normal by ½Δt(ω1+ω2)·n
-/// (YADE ScGeom::rotate), then removal of the round-off normal component.
-inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& n_prev, const Vec3& n, double twist) {
-    Vec3 r = math::rotate_minimal(fs, n_prev, n);
-    if (twist != 0.0) r = math::rotate_about(r, n, twist);
+/// Carries the stored shear force into the current contact plane (physics.md §3.4): rotates it
+/// by the rotation vector `tilt` (n_prev × n, the turn of the normal over the step) plus the
+/// pair's twist about n, ½Δt(ω1+ω2)·n, as YADE's ScGeom::rotate does — but with the orthogonal
+/// Cayley transform, so the magnitude is kept exactly — then drops the round-off normal part.
+inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n, double twist) {
+    const Vec3 r = math::rotate_by(fs, tilt + twist * n);
     return r - math::dot(r, n) * n;
 }
 } // namespace
@@ -58,9 +58,11 @@ void World::compute_forces(double dt) {
                 const double rsum = ri + rj;
                 const double dist2 = math::norm2(d);
                 if (dist2 >= rsum * rsum) {
-                    shear[p] = {};
-                    out_f[p] = {};
-                    out_m[p] = {};
+                    if (!(out_f[p] == Vec3{})) { // just separated (else already cleared)
+                        shear[p] = {};
+                        out_f[p] = {};
+                        out_m[p] = {};
+                    }
                     continue;
                 }
                 ++active;
@@ -72,16 +74,15 @@ void World::compute_forces(double dt) {
                 const Vec3 vj = vel[j], wj = angvel[j];
                 Vec3 fs = shear[p];
                 if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0) {
-                    // Previous normal, reconstructed exactly from x(t) = x(t+Δt) − v(t+½Δt)Δt.
-                    const Vec3 d_prev = d - dt * (vj - vi);
-                    const Vec3 n_prev = d_prev * (1.0 / math::norm(d_prev));
-                    fs = follow_contact_plane(fs, n_prev, nrm, 0.5 * dt * math::dot(wi + wj, nrm));
+                    // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt.
+                    const Vec3 tilt = (dt / dist) * math::cross(nrm, vj - vi);
+                    fs = follow_contact_plane(fs, tilt, nrm, 0.5 * dt * math::dot(wi + wj, nrm));
                 }
                 const Vec3 arm_i = (ri - 0.5 * overlap) * nrm;
                 const Vec3 arm_j = -(rj - 0.5 * overlap) * nrm;
                 const Vec3 vrel = (vj + math::cross(wj, arm_j)) - (vi + math::cross(wi, arm_i));
                 const LinearParams& prm = table_.model(mi, mat[j]);
-                const LinearConstants c = resolve(prm, ri, rj, 1.0 / (inv_mass[i] + inv_mass[j]));
+                const LinearConstants c = resolve(prm, ri, rj, inv_mass[i], inv_mass[j]);
                 const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
                 shear[p] = fs;
                 fi -= lf.force;
@@ -120,12 +121,12 @@ void World::compute_forces(double dt) {
                 const Vec3 nrm = hit.normal; // from the wall (piece 1) to the particle (piece 2)
                 Vec3 fs = wc.shear[k];
                 if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0)
-                    fs = follow_contact_plane(fs, wc.normal[k], nrm,
+                    fs = follow_contact_plane(fs, math::cross(wc.normal[k], nrm), nrm,
                                               0.5 * dt * math::dot(angvel[j], nrm));
                 const Vec3 arm = hit.point - pos[j];
                 const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
                 const LinearParams& prm = table_.model(mat[j], w.material());
-                const LinearConstants c = resolve(prm, radius[j], 0.0, 1.0 / inv_mass[j]);
+                const LinearConstants c = resolve(prm, radius[j], 0.0, inv_mass[j], 0.0);
                 const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
                 wc.shear[k] = fs;
                 wc.normal[k] = nrm;

@@ -36,7 +36,7 @@ double World::free_flight_timestep() const {
             if (!table_.has(mi, other)) return;
             const LinearParams& prm = table_.model(mi, other);
             const double mc = r2 > 0.0 ? 0.5 * m : m;
-            const LinearConstants c = resolve(prm, r, r2, mc);
+            const LinearConstants c = resolve(prm, r, r2, 1.0 / mc, 0.0);
             const double kn = effective_stiffness(c.kn, c.cn, mc);
             const double ks = effective_stiffness(c.ks, c.cs, mc);
             dt2 = std::min(dt2, m / kn);
@@ -68,8 +68,9 @@ void World::update_timestep(bool first) {
             const double dist2 = math::norm2(d);
             if (dist2 >= rsum * rsum) return;
             const double mc = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-            const LinearConstants c = resolve(table_.model(p_.material[i], p_.material[j]),
-                                              p_.radius[i], p_.radius[j], mc);
+            const LinearConstants c =
+                resolve(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
+                        p_.inv_mass[i], p_.inv_mass[j]);
             k.add(d * (1.0 / std::sqrt(dist2)), effective_stiffness(c.kn, c.cn, mc),
                   effective_stiffness(c.ks, c.cs, mc), rb);
         };
@@ -88,7 +89,7 @@ void World::update_timestep(bool first) {
             if (hit.distance >= rb) continue;
             const double mc = 1.0 / p_.inv_mass[b];
             const LinearConstants c =
-                resolve(table_.model(p_.material[b], w.material()), rb, 0.0, mc);
+                resolve(table_.model(p_.material[b], w.material()), rb, 0.0, p_.inv_mass[b], 0.0);
             k.add(hit.normal, effective_stiffness(c.kn, c.cn, mc),
                   effective_stiffness(c.ks, c.cs, mc), rb);
         }

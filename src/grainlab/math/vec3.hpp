@@ -62,21 +62,11 @@ inline bool is_finite(const Vec3& a) {
     return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 
-/// Rotates v by the minimal rotation that takes unit vector `from` onto unit vector `to`
-/// (axis from × to, angle acos(from·to)); exact and magnitude-preserving (Rodrigues' formula
-/// with the sine and cosine taken from the cross and dot products). Used to carry shear
-/// history into the current contact plane (physics.md §3.4, PFC's minimal rotation).
-inline Vec3 rotate_minimal(const Vec3& v, const Vec3& from, const Vec3& to) {
-    const double c = dot(from, to);
-    if (c <= -1.0 + 1e-12) return -v; // antiparallel: the pair swapped sides; reflect
-    const Vec3 k = cross(from, to);
-    return v * c + cross(k, v) + k * (dot(k, v) / (1.0 + c));
-}
-
-/// Rotates v about unit axis a by the small angle theta with the Cayley transform: an exactly
-/// orthogonal rotation by 2·atan(theta/2) = theta − theta³/12 + …, cheaper than sin/cos.
-inline Vec3 rotate_about(const Vec3& v, const Vec3& a, double theta) {
-    const Vec3 t = a * (0.5 * theta);
+/// Rotates v by the small rotation vector theta (axis theta/|theta|, angle |theta|) with the
+/// Cayley transform: exactly orthogonal (magnitude kept to round-off), the angle being
+/// 2·atan(|theta|/2) = |theta| − |theta|³/12 + …; cheaper than sine and cosine.
+inline Vec3 rotate_by(const Vec3& v, const Vec3& theta) {
+    const Vec3 t = 0.5 * theta;
     const Vec3 tv = cross(t, v);
     return v + (2.0 / (1.0 + norm2(t))) * (tv + cross(t, tv));
 }

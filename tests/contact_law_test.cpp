@@ -1,0 +1,96 @@
+// The linear contact law against analytic solutions (physics.md §2.3, §3).
+
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace grainlab::test;
+
+namespace {
+
+struct Impact {
+    double duration, restitution;
+};
+
+/// Two equal spheres meet head-on at relative speed 2 v0 without gravity.
+Impact head_on_impact(double beta, double kn) {
+    const double r = 0.005, rho = 2650.0, v0 = 0.1;
+    LinearParams lin = LinearParams::from_stiffness(kn, kn / 1.5, 0.5);
+    lin.damp_normal = beta;
+    World w = make_world(lin, 0.5 * r, rho);
+    const double m = sphere_mass(r, rho), mc = 0.5 * m;
+    const double tc = std::numbers::pi / (std::sqrt(kn / mc) * std::sqrt(1.0 - beta * beta));
+    use_fixed_step(w, tc / 2000.0);
+    w.add_sphere({-r - 0.0001, 0, 0}, r, 0);
+    w.add_sphere({r + 0.0001, 0, 0}, r, 0);
+    w.particles().vel[0] = {v0, 0, 0};
+    w.particles().vel[1] = {-v0, 0, 0};
+    w.prepare();
+    double t_start = -1.0, t_end = -1.0;
+    for (int k = 0; k < 200000 && t_end < 0.0; ++k) {
+        const double t_before = w.time();
+        w.step();
+        if (t_start < 0.0 && w.contact_count() == 1) t_start = 0.5 * (t_before + w.time());
+        if (t_start >= 0.0 && w.contact_count() == 0) t_end = 0.5 * (t_before + w.time());
+    }
+    const auto& p = w.particles();
+    const double v_after = p.vel[p.index_of(1)].x - p.vel[p.index_of(0)].x;
+    return {t_end - t_start, v_after / (2.0 * v0)};
+}
+
+} // namespace
+
+TEST(LinearContact, ImpactDurationAndRestitutionMatchSpringDashpot) {
+    for (double e : {0.9, 0.5, 0.2}) {
+        const double beta = -std::log(e) / std::sqrt(std::numbers::pi * std::numbers::pi +
+                                                     std::log(e) * std::log(e));
+        const double kn = 1e5, m = sphere_mass(0.005, 2650.0), mc = 0.5 * m;
+        const double tc = std::numbers::pi / (std::sqrt(kn / mc) * std::sqrt(1.0 - beta * beta));
+        const Impact got = head_on_impact(beta, kn);
+        EXPECT_NEAR(got.duration / tc, 1.0, 0.01) << "e = " << e;
+        EXPECT_NEAR(got.restitution / e, 1.0, 0.01) << "e = " << e;
+    }
+}
+
+TEST(LinearContact, UndampedImpactIsElastic) {
+    const Impact got = head_on_impact(0.0, 1e5);
+    EXPECT_NEAR(got.restitution, 1.0, 1e-3);
+}
+
+TEST(LinearContact, DeformabilityMethodGivesStiffnessFromModulus) {
+    // physics.md §3.2: kn = π min(R)² E* / (R1 + R2); against a wall kn = π R E*.
+    LinearParams p = LinearParams::from_modulus(1e8, 2.0, 0.5);
+    const LinearConstants ball = resolve(p, 0.002, 0.003, 1.0, 1.0);
+    EXPECT_DOUBLE_EQ(ball.kn, std::numbers::pi * 0.002 * 0.002 * 1e8 / 0.005);
+    EXPECT_DOUBLE_EQ(ball.ks, ball.kn / 2.0);
+    const LinearConstants wall = resolve(p, 0.002, 0.0, 1.0, 0.0);
+    EXPECT_DOUBLE_EQ(wall.kn, std::numbers::pi * 0.002 * 1e8);
+}
+
+TEST(LinearContact, SlidingSphereStartsRollingAtFiveSevenths) {
+    // A sphere launched sliding on a plane: friction μmg decelerates it and spins it up until
+    // v = ωR at t = 2v0/(7μg), after which it rolls at 5/7 v0 (rigid-body mechanics).
+    const double r = 0.01, rho = 2650.0, mu = 0.3, g = 9.81, v0 = 1.0, kn = 1e7;
+    LinearParams lin = LinearParams::from_stiffness(kn, kn, mu);
+    lin.damp_normal = 0.7; // removes the bounce of the initial placement
+    World w = make_world(lin, 0.2 * r, rho);
+    w.settings().gravity = {0, 0, -g};
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
+    const double m = sphere_mass(r, rho);
+    w.add_sphere({0, 0, r - m * g / kn}, r, 0); // at its static overlap
+    w.particles().vel[0] = {v0, 0, 0};
+    const double dt = 2e-6;
+    use_fixed_step(w, dt);
+    w.prepare();
+    const double t_roll = 2.0 * v0 / (7.0 * mu * g);
+    double t_slip_end = -1.0;
+    while (w.time() < 2.0 * t_roll) {
+        w.step();
+        const auto& p = w.particles();
+        const double slip = p.vel[0].x - p.angvel[0].y * r; // contact-point speed
+        if (t_slip_end < 0.0 && slip < 1e-3 * v0) t_slip_end = w.time();
+    }
+    EXPECT_NEAR(t_slip_end / t_roll, 1.0, 0.01);
+    EXPECT_NEAR(w.particles().vel[0].x / (5.0 / 7.0 * v0), 1.0, 0.01);
+}

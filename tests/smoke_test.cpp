@@ -1,6 +1,0 @@
-#include "grainlab/engine/world.hpp"
-
-#include <gtest/gtest.h>
-TEST(Smoke, Builds) {
-    SUCCEED();
-}
