@@ -246,11 +246,15 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
         if (overlap > 0.5 * rmin)
             throw SimulationError(fmt::format(
                 "step {}: particles ID {} at {} and ID {} at {} overlap by {:.4g} m ({:.0f} % of "
-                "the smaller radius; the limit is 50 %). Likely cause: the time step ({:.4g} s; "
-                "critical estimate {:.4g} s) is too large for the contact stiffness, or a wall "
-                "moving too fast is crushing them.",
+                "the smaller radius; the limit is 50 %). Likely cause: {}",
                 step_, p_.id[row], fmt_vec(x), p_.id[j], fmt_vec(p_.pos[j]), overlap,
-                100.0 * overlap / rmin, dt_, dt_critical_));
+                100.0 * overlap / rmin,
+                step_ == 0 ? std::string("the initial packing overlaps too much; generate it "
+                                         "with smaller radii and let it expand.")
+                           : fmt::format("the time step ({:.4g} s; critical estimate {:.4g} s) is "
+                                         "too large for the contact stiffness, or a wall moving "
+                                         "too fast is crushing them.",
+                                         dt_, dt_critical_)));
     }
     throw SimulationError(
         fmt::format("step {}: excessive overlap at particle ID {}", step_, p_.id[row]));

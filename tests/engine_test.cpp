@@ -1,0 +1,179 @@
+// Engine mechanics: determinism across threads and runs, history across rebuilds and re-sorting,
+// the broad phase against brute force, the critical time step, density scaling, walls.
+
+#include "grainlab/math/random.hpp"
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+using namespace grainlab::test;
+
+namespace {
+/// 600 polydisperse spheres poured into a cylinder: contacts form, break, lists are rebuilt and
+/// re-sorted. Returns the state hash after `steps`.
+std::uint64_t pour(int threads, int steps) {
+    omp_set_num_threads(threads);
+    LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
+    lin.damp_normal = 0.1;
+    World w = make_world(lin, 0.001);
+    w.settings().gravity = {0, 0, -9.81};
+    w.settings().local_damping = 0.2;
+    w.settings().reorder_interval = 2; // re-sort often, to exercise it
+    w.add_wall(Wall("floor", DiscWall{{0, 0, 0}, {0, 0, 1}, 0.03}, 1));
+    w.add_wall(Wall("side", CylinderWall{{0, 0, 0}, {0, 0, 1}, 0.03, 0.3}, 1));
+    grainlab::math::Random rng(11);
+    int placed = 0;
+    for (int k = 0; placed < 600; ++k)
+        for (int i = -5; i <= 5; ++i)
+            for (int j = -5; j <= 5 && placed < 600; ++j) {
+                if (i * i + j * j > 25) continue;
+                w.add_sphere({i * 0.0052 + rng.uniform(-1e-4, 1e-4),
+                              j * 0.0052 + rng.uniform(-1e-4, 1e-4), 0.003 + k * 0.0052},
+                             rng.uniform(0.001, 0.0025), 0);
+                ++placed;
+            }
+    w.prepare();
+    w.run(static_cast<std::uint64_t>(steps));
+    EXPECT_GT(w.rebuild_count(), 5u);
+    EXPECT_GT(w.contact_count(), 20u);
+    return w.state_hash();
+}
+} // namespace
+
+TEST(Determinism, BitwiseIdenticalForOneAndTwoThreadsAndRepeatedRuns) {
+    const std::uint64_t one = pour(1, 6000);
+    EXPECT_EQ(one, pour(2, 6000));
+    EXPECT_EQ(one, pour(1, 6000));
+    omp_set_num_threads(1);
+}
+
+TEST(History, ShearForceSurvivesRebuildAndReSorting) {
+    // Heavy spheres, so that the pair stays in contact while it is sheared.
+    World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 10.0), 0.001, 1e12);
+    use_fixed_step(w, 1e-6);
+    grainlab::math::Random rng(5);
+    for (int i = 0; i < 200; ++i) // bystanders scattered on a lattice, in scrambled ID order
+        w.add_sphere(static_cast<ParticleId>(1000 - i),
+                     {0.005 * (i % 20) + rng.uniform(-1e-3, 1e-3), 0.005 * (i / 20), 0.0}, 0.001,
+                     0);
+    w.add_sphere(7, {0.0, 0.0, 0.5}, 0.001, 0);
+    w.add_sphere(8, {0.0019, 0.0, 0.5}, 0.001, 0);
+    w.prepare();
+    auto& p = w.particles();
+    for (int k = 0; k < 20; ++k) {
+        p.vel[p.index_of(8)] = {0, 0.01, 0};
+        w.step();
+    }
+    const Vec3 before = w.shear_force(7, 8);
+    ASSERT_GT(grainlab::math::norm(before), 0.0);
+    EXPECT_EQ(w.shear_force(8, 7), -before); // seen from the other side
+    const std::size_t index_before = p.index_of(7);
+    for (ParticleId id : {7, 8}) p.pos[p.index_of(id)].z -= 0.8; // rigidly, below the others
+    w.rebuild_contacts(true);                                    // re-sorts the arrays
+    EXPECT_NE(p.index_of(7), index_before);                      // the arrays really moved
+    EXPECT_EQ(w.shear_force(7, 8), before);
+    w.rebuild_contacts(false);
+    EXPECT_EQ(w.shear_force(7, 8), before);
+}
+
+TEST(Detection, HierarchicalGridFindsEveryPairOnceForSizeRatio40) {
+    grainlab::math::Random rng(9);
+    std::vector<Vec3> pos;
+    std::vector<double> rad;
+    for (int i = 0; i < 3000; ++i) {
+        pos.push_back({rng.uniform(0, 0.3), rng.uniform(0, 0.3), rng.uniform(0, 0.3)});
+        rad.push_back(i % 100 == 0 ? 0.02 : (i % 10 == 0 ? 0.004 : 0.0005)); // ratio 40
+    }
+    const double skin = 0.0005;
+    HierarchicalGrid g;
+    g.build(pos, rad, skin);
+    EXPECT_GE(g.level_count(), 5);
+    std::vector<std::vector<int>> found(pos.size());
+    for (std::uint32_t i = 0; i < pos.size(); ++i)
+        g.for_each_candidate(i, pos[i], [&](std::uint32_t j) {
+            const double reach = rad[i] + rad[j] + skin;
+            if (grainlab::math::norm2(pos[j] - pos[i]) < reach * reach)
+                found[std::min(i, j)].push_back(static_cast<int>(std::max(i, j)));
+        });
+    std::size_t brute = 0, got = 0;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        std::sort(found[i].begin(), found[i].end());
+        EXPECT_TRUE(std::adjacent_find(found[i].begin(), found[i].end()) == found[i].end())
+            << "pair found twice";
+        got += found[i].size();
+        for (std::size_t j = i + 1; j < pos.size(); ++j) {
+            const double reach = rad[i] + rad[j] + skin;
+            if (grainlab::math::norm2(pos[j] - pos[i]) < reach * reach) {
+                ++brute;
+                EXPECT_TRUE(
+                    std::binary_search(found[i].begin(), found[i].end(), static_cast<int>(j)));
+            }
+        }
+    }
+    EXPECT_EQ(got, brute);
+    EXPECT_GT(brute, 100u);
+}
+
+TEST(Timestep, AutomaticStepFollowsTheStiffestDegreeOfFreedom) {
+    // One sphere resting on a plane: K_z = kn; rotation about x, y: ks R² against I = 0.4 m R²,
+    // so Δt = 0.8 · √2 · √(min(m/kn, 0.4 m/ks)) (physics.md §1.2).
+    const double r = 0.002, kn = 1e5, ks = 1e5 / 1.5;
+    World w = make_world(LinearParams::from_stiffness(kn, ks, 0.5), 0.001);
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.add_sphere({0, 0, r * 0.999}, r, 0);
+    w.prepare();
+    const double m = sphere_mass(r, 2650.0);
+    const double expected = 0.8 * std::sqrt(2.0) * std::sqrt(std::min(m / kn, 0.4 * m / ks));
+    EXPECT_NEAR(w.timestep() / expected, 1.0, 1e-12);
+}
+
+TEST(Timestep, DensityScalingKeepsTheRealWeight) {
+    // A step ten times the critical one is stable with scaled inertia, and the floor still
+    // carries the real weight.
+    const double r = 0.002, kn = 1e5, g = 9.81;
+    LinearParams lin = LinearParams::from_stiffness(kn, kn, 0.5);
+    lin.damp_normal = 0.5;
+    World w = make_world(lin, 0.001);
+    w.settings().gravity = {0, 0, -g};
+    const double m = sphere_mass(r, 2650.0);
+    w.settings().timestep.mode = TimestepMode::density_scaled;
+    w.settings().timestep.fixed = 10.0 * std::sqrt(m / kn);
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.add_sphere({0, 0, r - m * g / kn}, r, 0);
+    w.prepare();
+    w.run(5000);
+    EXPECT_GT(1.0 / w.particles().inv_mass[0], 10.0 * m); // inertia was scaled
+    EXPECT_NEAR(w.wall("floor").force().z / -(m * g), 1.0, 1e-6);
+}
+
+TEST(Walls, PlatenStressAndCylinderGeometry) {
+    const double r = 0.002, g = 9.81;
+    LinearParams lin = LinearParams::from_stiffness(1e5, 1e5, 0.5);
+    lin.damp_normal = 0.5;
+    World w = make_world(lin, 0.001);
+    w.settings().gravity = {0, 0, -g};
+    w.add_wall(Wall("disc", DiscWall{{0, 0, 0}, {0, 0, 1}, 0.01}, 1));
+    w.add_wall(Wall("rect", RectangleWall{{0.05, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0.01, 0.02}, 1));
+    w.add_sphere({0, 0, r}, r, 0);
+    w.add_sphere({0.05, 0, r}, r, 0);
+    w.prepare();
+    w.run(20000);
+    const double weight = sphere_mass(r, 2650.0) * g;
+    EXPECT_NEAR(w.wall("disc").normal_stress() * std::numbers::pi * 1e-4 / weight, 1.0, 1e-6);
+    EXPECT_NEAR(w.wall("rect").normal_stress() * 8e-4 / weight, 1.0, 1e-6);
+    EXPECT_EQ(w.wall("disc").contact_count(), 1);
+
+    // Inside of a cylinder: distance to the surface and inward normal.
+    CylinderWall c{{0, 0, 0}, {0, 0, 1}, 0.05, 0.1};
+    const WallHit h = c.hit({0.03, 0.0, 0.05});
+    EXPECT_DOUBLE_EQ(h.distance, 0.02);
+    EXPECT_DOUBLE_EQ(h.normal.x, -1.0);
+    EXPECT_TRUE(std::isinf(c.hit({0.03, 0.0, 0.2}).distance)); // above its height
+    // A growing cylinder's surface moves outward, against its inward normal.
+    Wall cyl("c", c, 1);
+    cyl.set_radial_velocity(0.1);
+    EXPECT_DOUBLE_EQ(cyl.surface_velocity(h.normal).x, 0.1);
+    cyl.advance(0.5);
+    EXPECT_DOUBLE_EQ(std::get<CylinderWall>(cyl.shape()).radius, 0.1);
+}
