@@ -20,7 +20,7 @@ int run_demo(const DemoOptions& o) {
     WorldSettings s;
     s.gravity = {0.0, 0.0, -9.81};
     s.skin = rmin;         // half the smallest diameter
-    s.local_damping = 0.7; // PFC's customary value for quasi-static settling
+    s.local_damping = 0.3; // enough to settle; larger values also slow the fall itself
     World world(s);
     auto& table = world.contact_models();
     const auto sand = table.add_material("sand", 2650.0);
@@ -57,7 +57,7 @@ int run_demo(const DemoOptions& o) {
         "under gravity\n",
         world.particles().size(), rmin * 1e3, rmax * 1e3, rc * 1e3);
     fmt::print("  linear model, E* = 100 MPa, kn/ks = 1.5, friction 0.5, normal damping ratio 0.2, "
-               "local damping 0.7; automatic time step {:.3g} s; {} thread(s)\n",
+               "local damping 0.3; automatic time step {:.3g} s; {} thread(s)\n",
                world.timestep(), o.threads);
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -105,7 +105,7 @@ int run_demo(const DemoOptions& o) {
     fmt::print("  porosity               {:.3f}\n", porosity);
     fmt::print("  coordination number    {:.2f}\n", coordination);
     fmt::print("  floor force / weight   {:.4f} (the cylinder's friction carries the rest)\n",
-               world.wall("floor").force().z / -weight * -1.0);
+               -world.wall("floor").force().z / weight);
     fmt::print("  unbalanced force ratio {:.2e}\n", world.unbalanced_force_ratio());
     fmt::print("  steps                  {} ({:.3g} s simulated), {} contact-list rebuilds\n",
                world.step_count(), world.time(), world.rebuild_count());

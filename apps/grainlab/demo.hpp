@@ -7,7 +7,7 @@ namespace grainlab::app {
 
 struct DemoOptions {
     std::size_t particles = 3000;
-    double settle_time = 0.6; ///< simulated seconds
+    double settle_time = 1.0; ///< simulated seconds
     int threads = 1;
     unsigned seed = 1;
 };
