@@ -5,5 +5,7 @@ foreach(test_source ${GRAINLAB_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE grainlab_engine grainlab_io grainlab_warnings GTest::gtest_main)
-  gtest_discover_tests(${test_name} PROPERTIES TIMEOUT 120)
+  # One OpenMP thread per test (ctest runs tests side by side); tests that compare thread counts
+  # set them explicitly.
+  gtest_discover_tests(${test_name} PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()

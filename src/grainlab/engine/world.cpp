@@ -174,7 +174,10 @@ void World::integrate(double dt) {
     Vec3* __restrict vel = p_.vel.data();
     Vec3* __restrict angvel = p_.angvel.data();
 
-#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_v2) reduction(min : bad)
+#pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
+    reduction(max                                                                                  \
+              : max_disp2, max_v2) reduction(min                                                   \
+                                             : bad)
     for (std::size_t i = 0; i < n; ++i) {
         Vec3 f = p_.force[i] + p_.mass[i] * g;
         Vec3 m = p_.torque[i];

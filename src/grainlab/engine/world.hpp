@@ -58,6 +58,9 @@ struct WorldSettings {
     /// prepare(), grown by its own size on each side.
     std::optional<Box> domain;
     int reorder_interval = 20; ///< contact-list rebuilds between re-sorts for locality (0: never)
+    /// Below this many particles the loops run on one thread: starting a parallel region costs
+    /// more than it saves. Results do not depend on it (every sum has a fixed order).
+    std::size_t parallel_min_particles = 2048;
 };
 
 class World {

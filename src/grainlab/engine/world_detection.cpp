@@ -110,7 +110,7 @@ void World::build_pairs() {
     PairContacts& pc = pairs_;
     pc.row_start.resize(n + 1);
 
-#pragma omp parallel
+#pragma omp parallel if (n >= settings_.parallel_min_particles)
     {
         std::vector<std::uint32_t>& buf =
             thread_rows_[static_cast<std::size_t>(omp_get_thread_num())];

@@ -42,7 +42,7 @@ void World::compute_forces(double dt) {
     std::uint32_t bad_pair = none, bad_wall = none;
     std::size_t active = 0, active_w = 0;
 
-#pragma omp parallel
+#pragma omp parallel if (n >= settings_.parallel_min_particles)
     {
         // 1. Pairs, by row: piece 1's share is summed here; piece 2's is stored with the pair.
 #pragma omp for schedule(static) reduction(min : bad_pair) reduction(+ : active)

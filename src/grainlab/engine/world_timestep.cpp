@@ -57,7 +57,9 @@ void World::update_timestep(bool first) {
     const WallContacts& wc = wall_contacts_;
     double dt2_min = std::numeric_limits<double>::infinity();
 
-#pragma omp parallel for schedule(static) reduction(min : dt2_min)
+#pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
+    reduction(min                                                                                  \
+              : dt2_min)
     for (std::size_t b = 0; b < n; ++b) {
         Stiffness k;
         const Vec3 xb = p_.pos[b];
