@@ -17,8 +17,7 @@ TEST(Conservation, UndampedCollisionsKeepEnergy) {
                         {Vec3{0, side, 0}, Vec3{0, -1, 0}},
                         {Vec3{0, 0, 0}, Vec3{0, 0, 1}},
                         {Vec3{0, 0, side}, Vec3{0, 0, -1}}}) {
-        static int k = 0;
-        w.add_wall(Wall("wall" + std::to_string(k++), PlaneWall{p, n}, 1));
+        w.add_wall(Wall("wall" + std::to_string(w.walls().size()), PlaneWall{p, n}, 1));
     }
     grainlab::math::Random rng(7);
     for (int i = 0; i < 3; ++i)

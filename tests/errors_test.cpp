@@ -88,3 +88,17 @@ TEST(BlowUp, LeavingTheDomainIsReported) {
     const std::string m = message_of<SimulationError>([&] { w.run(100000); });
     EXPECT_NE(m.find("particle ID 3 left the domain"), std::string::npos) << m;
 }
+
+TEST(SetupErrors, BadWallGeometryIsRefused) {
+    World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 0.5), 0.001);
+    w.add_sphere({0, 0, 0.01}, 0.001, 0);
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 2}}, 1));
+    std::string m = message_of<SetupError>([&] { w.prepare(); });
+    EXPECT_NE(m.find("wall 'floor': normal"), std::string::npos) << m;
+    EXPECT_NE(m.find("unit vector"), std::string::npos) << m;
+    w.walls().clear();
+    w.add_wall(Wall("platen", DiscWall{{0, 0, 0}, {0, 0, 1}, -0.01}, 1));
+    m = message_of<SetupError>([&] { w.prepare(); });
+    EXPECT_NE(m.find("wall 'platen': radius = -0.01; accepted range: > 0 m"), std::string::npos)
+        << m;
+}

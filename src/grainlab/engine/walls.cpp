@@ -50,6 +50,46 @@ WallHit CylinderWall::hit(const Vec3& x) const {
     return {radius - rho, -er, base + h * axis + radius * er};
 }
 
+namespace {
+void require_unit(const std::string& wall, const char* key, const Vec3& v) {
+    if (!math::is_finite(v) || std::fabs(math::norm2(v) - 1.0) > 1e-9)
+        throw SetupError(fmt::format("wall '{}': {} = ({}, {}, {}) must be a unit vector", wall,
+                                     key, v.x, v.y, v.z));
+}
+void require_positive(const std::string& wall, const char* key, double v) {
+    if (!(v > 0.0))
+        throw SetupError(fmt::format("wall '{}': {} = {}; accepted range: > 0 m", wall, key, v));
+}
+} // namespace
+
+void Wall::validate() const {
+    if (!math::is_finite(velocity_) || !std::isfinite(radial_velocity_))
+        throw SetupError(fmt::format("wall '{}': velocity is not finite", name_));
+    std::visit(
+        [&](const auto& s) {
+            using S = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<S, PlaneWall>) {
+                require_unit(name_, "normal", s.normal);
+            } else if constexpr (std::is_same_v<S, DiscWall>) {
+                require_unit(name_, "normal", s.normal);
+                require_positive(name_, "radius", s.radius);
+            } else if constexpr (std::is_same_v<S, RectangleWall>) {
+                require_unit(name_, "axis_u", s.axis_u);
+                require_unit(name_, "axis_v", s.axis_v);
+                if (std::fabs(math::dot(s.axis_u, s.axis_v)) > 1e-9)
+                    throw SetupError(
+                        fmt::format("wall '{}': axis_u and axis_v must be orthogonal", name_));
+                require_positive(name_, "half_u", s.half_u);
+                require_positive(name_, "half_v", s.half_v);
+            } else {
+                require_unit(name_, "axis", s.axis);
+                require_positive(name_, "radius", s.radius);
+                require_positive(name_, "height", s.height);
+            }
+        },
+        shape_);
+}
+
 void Wall::set_radial_velocity(double vr) {
     if (!std::holds_alternative<CylinderWall>(shape_))
         throw SetupError(fmt::format("wall '{}': a radial velocity needs a cylinder", name_));

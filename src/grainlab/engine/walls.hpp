@@ -76,6 +76,9 @@ class Wall {
     double area() const;
     void set_reference_area(double a) { reference_area_ = a; }
 
+    /// Throws SetupError naming the wall and the offending dimension or direction.
+    void validate() const;
+
     WallHit hit(const Vec3& x) const {
         return std::visit([&](const auto& s) { return s.hit(x); }, shape_);
     }

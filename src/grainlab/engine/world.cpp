@@ -96,11 +96,7 @@ void World::validate() const {
                 table_.require(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
         for (const Wall& w : walls_) table_.require(static_cast<MaterialIndex>(a), w.material());
     }
-    for (const Wall& w : walls_) {
-        if (const auto* c = std::get_if<CylinderWall>(&w.shape()); c && !(c->radius > 0.0))
-            throw SetupError(
-                fmt::format("wall '{}': radius = {}; accepted range: > 0 m", w.name(), c->radius));
-    }
+    for (const Wall& w : walls_) w.validate();
 }
 
 void World::prepare() {
