@@ -24,8 +24,9 @@ struct PairContacts {
     std::vector<std::uint32_t> row_start; ///< size N+1
     std::vector<std::uint32_t> other;     ///< piece 2 of each pair (piece 1 is the row's particle)
     std::vector<Vec3> shear;              ///< history: shear spring force on piece 2 [N]
-    std::vector<Vec3> force_on_other;     ///< output: total force on piece 2 [N]
-    std::vector<Vec3> moment_on_other;    ///< output: moment on piece 2 [N m]
+    std::vector<std::uint8_t> touching;   ///< 1 if touching at the last evaluation (outputs valid)
+    std::vector<Vec3> force_on_other;     ///< output: total force on piece 2 [N], if touching
+    std::vector<Vec3> moment_on_other;    ///< output: moment on piece 2 [N m], if touching
     std::vector<std::uint32_t> in_start;  ///< size N+1
     std::vector<std::uint32_t> in_pair;   ///< pairs whose piece 2 is the row's particle
 

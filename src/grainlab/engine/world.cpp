@@ -125,6 +125,9 @@ void World::prepare() {
                                          p_.id[i], fmt_vec(p_.pos[i]), fmt_vec(domain_.lo),
                                          fmt_vec(domain_.hi)));
 
+    single_material_ = !p_.material.empty() &&
+                       std::all_of(p_.material.begin(), p_.material.end(),
+                                   [&](MaterialIndex m) { return m == p_.material.front(); });
     rebuild(reorder_due());
     compute_forces(0.0); // no increment: the state is taken as given
     dt_free_ = free_flight_timestep();
@@ -314,8 +317,9 @@ double World::unbalanced_force_ratio() const {
         if (!p_.ext_force.empty()) f += p_.ext_force[i];
         unbalanced += math::norm(f);
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-            const double fc = math::norm(pairs_.force_on_other[p]);
-            if (fc > 0.0) contact += fc, ++n_contacts;
+            if (!pairs_.touching[p]) continue;
+            contact += math::norm(pairs_.force_on_other[p]);
+            ++n_contacts;
         }
     }
     for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {

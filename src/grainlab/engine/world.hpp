@@ -148,6 +148,7 @@ class World {
 
     Box domain_{};
     bool prepared_ = false;
+    bool single_material_ = false; ///< all particles share one material (set by prepare)
     bool needs_rebuild_ = false;
     double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
     double max_speed_ = 0.0;

@@ -136,6 +136,7 @@ void World::build_pairs() {
             const std::size_t m = pc.row_start[n];
             pc.other.resize(m);
             pc.shear.resize(m);
+            pc.touching.resize(m);
             pc.force_on_other.resize(m);
             pc.moment_on_other.resize(m);
         }
@@ -152,10 +153,12 @@ void World::build_pairs() {
                 std::uint32_t q = find_sorted(old.other, old.row_start[i], old.row_start[i + 1], j);
                 if (q != old.row_start[i + 1]) {
                     pc.shear[p] = old.shear[q];
-                    continue;
+                } else {
+                    q = find_sorted(old.other, old.row_start[j], old.row_start[j + 1], ii);
+                    pc.shear[p] = q != old.row_start[j + 1] ? -old.shear[q] : Vec3{};
                 }
-                q = find_sorted(old.other, old.row_start[j], old.row_start[j + 1], ii);
-                pc.shear[p] = q != old.row_start[j + 1] ? -old.shear[q] : Vec3{};
+                // A carried spring is reset by the next evaluation if the pair no longer touches.
+                pc.touching[p] = pc.shear[p] == Vec3{} ? 0 : 1;
             }
         }
     }

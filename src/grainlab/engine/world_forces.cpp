@@ -38,6 +38,10 @@ void World::compute_forces(double dt) {
     Vec3* __restrict shear = pc.shear.data();
     Vec3* __restrict out_f = pc.force_on_other.data();
     Vec3* __restrict out_m = pc.moment_on_other.data();
+    std::uint8_t* __restrict touching = pc.touching.data();
+    // With one particle material (the common case) the model is fixed: skip the per-pair look-up.
+    const LinearParams* uniform =
+        single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
 
     std::uint32_t bad_pair = none, bad_wall = none;
     std::size_t active = 0, active_w = 0;
@@ -58,14 +62,14 @@ void World::compute_forces(double dt) {
                 const double rsum = ri + rj;
                 const double dist2 = math::norm2(d);
                 if (dist2 >= rsum * rsum) {
-                    if (!(out_f[p] == Vec3{})) { // just separated (else already cleared)
+                    if (touching[p]) { // just separated: the spring is gone
                         shear[p] = {};
-                        out_f[p] = {};
-                        out_m[p] = {};
+                        touching[p] = 0;
                     }
                     continue;
                 }
                 ++active;
+                touching[p] = 1;
                 const double dist = std::sqrt(dist2);
                 const Vec3 nrm = d * (1.0 / dist);
                 const double overlap = rsum - dist;
@@ -81,7 +85,7 @@ void World::compute_forces(double dt) {
                 const Vec3 arm_i = (ri - 0.5 * overlap) * nrm;
                 const Vec3 arm_j = -(rj - 0.5 * overlap) * nrm;
                 const Vec3 vrel = (vj + math::cross(wj, arm_j)) - (vi + math::cross(wi, arm_i));
-                const LinearParams& prm = table_.model(mi, mat[j]);
+                const LinearParams& prm = uniform ? *uniform : table_.model(mi, mat[j]);
                 const LinearConstants c = resolve(prm, ri, rj, inv_mass[i], inv_mass[j]);
                 const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
                 shear[p] = fs;
@@ -101,8 +105,10 @@ void World::compute_forces(double dt) {
         for (std::size_t j = 0; j < n; ++j) {
             Vec3 f = force[j], t = torque[j];
             for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
-                f += out_f[in_pair[k]];
-                t += out_m[in_pair[k]];
+                const std::uint32_t p = in_pair[k];
+                if (!touching[p]) continue;
+                f += out_f[p];
+                t += out_m[p];
             }
             for (std::uint32_t k = wc.row_start[j]; k < wc.row_start[j + 1]; ++k) {
                 const Wall& w = walls_[wc.wall[k]];
