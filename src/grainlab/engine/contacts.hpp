@@ -20,15 +20,23 @@ namespace grainlab::engine {
 
 using math::Vec3;
 
+/// What a pair exerts on its second piece; read together when the piece sums its forces.
+struct PairLoad {
+    Vec3 force;  ///< [N]
+    Vec3 moment; ///< [N m]
+};
+
 struct PairContacts {
     std::vector<std::uint32_t> row_start; ///< size N+1
     std::vector<std::uint32_t> other;     ///< piece 2 of each pair (piece 1 is the row's particle)
     std::vector<Vec3> shear;              ///< history: shear spring force on piece 2 [N]
     std::vector<std::uint8_t> touching;   ///< 1 if touching at the last evaluation (outputs valid)
-    std::vector<Vec3> force_on_other;     ///< output: total force on piece 2 [N], if touching
-    std::vector<Vec3> moment_on_other;    ///< output: moment on piece 2 [N m], if touching
     std::vector<std::uint32_t> in_start;  ///< size N+1
     std::vector<std::uint32_t> in_pair;   ///< pairs whose piece 2 is the row's particle
+    std::vector<std::uint32_t> in_slot;   ///< per pair: its position in the transposed rows
+    /// Output, in transposed order (slot in_slot[p]): the load of pair p on its piece 2, zero if
+    /// the pair does not touch. Written scattered by the pair loop, summed sequentially per piece.
+    std::vector<PairLoad> on_other;
 
     std::size_t size() const { return other.size(); }
 };

@@ -318,7 +318,7 @@ double World::unbalanced_force_ratio() const {
         unbalanced += math::norm(f);
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             if (!pairs_.touching[p]) continue;
-            contact += math::norm(pairs_.force_on_other[p]);
+            contact += math::norm(pairs_.on_other[pairs_.in_slot[p]].force);
             ++n_contacts;
         }
     }

@@ -137,8 +137,6 @@ void World::build_pairs() {
             pc.other.resize(m);
             pc.shear.resize(m);
             pc.touching.resize(m);
-            pc.force_on_other.resize(m);
-            pc.moment_on_other.resize(m);
         }
         if (first_row < n)
             std::copy(buf.begin(), buf.end(), pc.other.begin() + pc.row_start[first_row]);
@@ -168,11 +166,15 @@ void World::build_pairs() {
     for (std::uint32_t j : pc.other) ++pc.in_start[j + 1];
     std::partial_sum(pc.in_start.begin(), pc.in_start.end(), pc.in_start.begin());
     pc.in_pair.resize(pc.other.size());
+    pc.in_slot.resize(pc.other.size());
     row_len_.assign(n, 0);
     for (std::uint32_t p = 0; p < pc.other.size(); ++p) {
         const std::uint32_t j = pc.other[p];
-        pc.in_pair[pc.in_start[j] + row_len_[j]++] = p;
+        const std::uint32_t slot = pc.in_start[j] + row_len_[j]++;
+        pc.in_pair[slot] = p;
+        pc.in_slot[p] = slot;
     }
+    pc.on_other.assign(pc.other.size(), PairLoad{});
 }
 
 void World::build_wall_contacts() {

@@ -36,8 +36,8 @@ void World::compute_forces(double dt) {
     const std::uint32_t* __restrict row_start = pc.row_start.data();
     const std::uint32_t* __restrict other = pc.other.data();
     Vec3* __restrict shear = pc.shear.data();
-    Vec3* __restrict out_f = pc.force_on_other.data();
-    Vec3* __restrict out_m = pc.moment_on_other.data();
+    PairLoad* __restrict out = pc.on_other.data();
+    const std::uint32_t* __restrict slot = pc.in_slot.data();
     std::uint8_t* __restrict touching = pc.touching.data();
     // With one particle material (the common case) the model is fixed: skip the per-pair look-up.
     const LinearParams* uniform =
@@ -65,6 +65,7 @@ void World::compute_forces(double dt) {
                     if (touching[p]) { // just separated: the spring is gone
                         shear[p] = {};
                         touching[p] = 0;
+                        out[slot[p]] = {};
                     }
                     continue;
                 }
@@ -91,8 +92,7 @@ void World::compute_forces(double dt) {
                 shear[p] = fs;
                 fi -= lf.force;
                 ti -= math::cross(arm_i, lf.force);
-                out_f[p] = lf.force;
-                out_m[p] = math::cross(arm_j, lf.force);
+                out[slot[p]] = {lf.force, math::cross(arm_j, lf.force)};
             }
             force[i] = fi;
             torque[i] = ti;
@@ -100,15 +100,12 @@ void World::compute_forces(double dt) {
 
         // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
         const std::uint32_t* __restrict in_start = pc.in_start.data();
-        const std::uint32_t* __restrict in_pair = pc.in_pair.data();
 #pragma omp for schedule(static) reduction(min : bad_wall) reduction(+ : active_w)
         for (std::size_t j = 0; j < n; ++j) {
             Vec3 f = force[j], t = torque[j];
             for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
-                const std::uint32_t p = in_pair[k];
-                if (!touching[p]) continue;
-                f += out_f[p];
-                t += out_m[p];
+                f += out[k].force;
+                t += out[k].moment;
             }
             for (std::uint32_t k = wc.row_start[j]; k < wc.row_start[j + 1]; ++k) {
                 const Wall& w = walls_[wc.wall[k]];
