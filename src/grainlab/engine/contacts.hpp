@@ -6,7 +6,7 @@
 // The per-pair history (the shear spring force) lives beside it and is carried to the new list
 // at every rebuild by looking each pair up in the old rows (either orientation), so it survives
 // rebuilds and re-sorting of the particle arrays. The transposed rows (`in_*`) list, for each
-// particle, the pairs in which it is the second piece: forces are summed through them in a fixed
+// particle, the pairs in which it is the second piece: forces are summed along them in a fixed
 // order, which makes results independent of the number of threads.
 //
 // Bonded models will add their state as further per-pair arrays of the same length.
@@ -32,7 +32,7 @@ struct PairContacts {
     std::vector<Vec3> shear;              ///< history: shear spring force on piece 2 [N]
     std::vector<std::uint8_t> touching;   ///< 1 if touching at the last evaluation (outputs valid)
     std::vector<std::uint32_t> in_start;  ///< size N+1
-    std::vector<std::uint32_t> in_pair;   ///< pairs whose piece 2 is the row's particle
+    std::vector<std::uint32_t> in_owner;  ///< piece 1 of each pair whose piece 2 is the row's
     std::vector<std::uint32_t> in_slot;   ///< per pair: its position in the transposed rows
     /// Output, in transposed order (slot in_slot[p]): the load of pair p on its piece 2, zero if
     /// the pair does not touch. Written scattered by the pair loop, summed sequentially per piece.

@@ -165,15 +165,16 @@ void World::build_pairs() {
     pc.in_start.assign(n + 1, 0);
     for (std::uint32_t j : pc.other) ++pc.in_start[j + 1];
     std::partial_sum(pc.in_start.begin(), pc.in_start.end(), pc.in_start.begin());
-    pc.in_pair.resize(pc.other.size());
+    pc.in_owner.resize(pc.other.size());
     pc.in_slot.resize(pc.other.size());
     row_len_.assign(n, 0);
-    for (std::uint32_t p = 0; p < pc.other.size(); ++p) {
-        const std::uint32_t j = pc.other[p];
-        const std::uint32_t slot = pc.in_start[j] + row_len_[j]++;
-        pc.in_pair[slot] = p;
-        pc.in_slot[p] = slot;
-    }
+    for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
+            const std::uint32_t j = pc.other[p];
+            const std::uint32_t slot = pc.in_start[j] + row_len_[j]++;
+            pc.in_owner[slot] = i;
+            pc.in_slot[p] = slot;
+        }
     pc.on_other.assign(pc.other.size(), PairLoad{});
 }
 

@@ -78,13 +78,8 @@ void World::update_timestep(bool first) {
         };
         for (std::uint32_t p = pc.row_start[b]; p < pc.row_start[b + 1]; ++p)
             pair(static_cast<std::uint32_t>(b), pc.other[p]);
-        for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q) {
-            const std::uint32_t p = pc.in_pair[q];
-            const auto owner = static_cast<std::uint32_t>(
-                std::upper_bound(pc.row_start.begin(), pc.row_start.end(), p) -
-                pc.row_start.begin() - 1);
-            pair(owner, static_cast<std::uint32_t>(b));
-        }
+        for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q)
+            pair(pc.in_owner[q], static_cast<std::uint32_t>(b));
         for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
             const Wall& w = walls_[wc.wall[q]];
             const WallHit hit = w.hit(xb);
