@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(GRAINLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(GRAINLAB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(GRAINLAB_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -22,8 +23,14 @@ if(GRAINLAB_SANITIZE)
   target_link_options(grainlab_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# -O3 without -ffast-math: the results must not depend on reassociation the compiler chooses.
+# -O3 without -ffast-math, and no fused multiply-add contraction: the results must not depend on
+# reassociation or on the instruction set, so a -march=native build gives the same bits as a
+# generic one (checked with grainlab-bench's state_hash).
 string(APPEND CMAKE_CXX_FLAGS_RELEASE " -O3")
+add_compile_options(-ffp-contract=off)
+if(GRAINLAB_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
