@@ -41,14 +41,17 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
     world.run(steps);
     const double secs = seconds_since(t0);
     const double n = static_cast<double>(world.particles().size());
+    const engine::KineticEnergy ke = world.kinetic_energy_parts();
     fmt::print(
         "{{\"benchmark\": \"dense-packing\", \"packing\": \"{}\", \"particles\": {}, "
         "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
         "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
+        "\"kinetic_energy_J\": {:.6e}, \"rotational_energy_J\": {:.6e}, "
         "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
         path, world.particles().size(), steps, secs, n * static_cast<double>(steps) / secs,
         world.contact_count(), world.wall_contact_count(), world.rebuild_count() - rebuilds0,
-        threads, peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
+        threads, ke.translational, ke.rotational, peak_rss_bytes(),
+        static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
     return 0;
 }
 

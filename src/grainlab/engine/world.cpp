@@ -262,15 +262,18 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
         fmt::format("step {}: excessive overlap at particle ID {}", step_, p_.id[row]));
 }
 
-double World::kinetic_energy() const {
-    double e = 0.0;
+KineticEnergy World::kinetic_energy_parts() const {
+    KineticEnergy e;
     const Vec3 g = settings_.gravity;
+    const bool loads = !p_.ext_force.empty();
     for (std::size_t i = 0; i < p_.size(); ++i) {
         // Half-step velocities brought on step with the forces of the last evaluation.
-        const Vec3 v =
-            p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * (p_.force[i] + p_.mass[i] * g);
-        const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * p_.torque[i];
-        e += 0.5 * p_.mass[i] * math::norm2(v) + 0.5 * p_.real_inertia(i) * math::norm2(w);
+        Vec3 f = p_.force[i] + p_.mass[i] * g, m = p_.torque[i];
+        if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
+        const Vec3 v = p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * f;
+        const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m;
+        e.translational += 0.5 * p_.mass[i] * math::norm2(v);
+        e.rotational += 0.5 * p_.real_inertia(i) * math::norm2(w);
     }
     return e;
 }

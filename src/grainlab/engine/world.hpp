@@ -63,6 +63,11 @@ struct WorldSettings {
     std::size_t parallel_min_particles = 2048;
 };
 
+struct KineticEnergy {
+    double translational = 0.0, rotational = 0.0; ///< [J]
+    double total() const { return translational + rotational; }
+};
+
 class World {
   public:
     explicit World(WorldSettings settings = {});
@@ -106,8 +111,9 @@ class World {
     void rebuild_contacts(bool reorder);
 
     // --- diagnostics (serial sums in ID-independent array order; not on the hot path) ---
-    /// Kinetic energy (translation + rotation, real masses) with on-step velocities.
-    double kinetic_energy() const;
+    /// Kinetic energy (real masses, on-step velocities) of translation and of rotation.
+    KineticEnergy kinetic_energy_parts() const;
+    double kinetic_energy() const { return kinetic_energy_parts().total(); }
     /// Elastic energy in the contact springs, ½(Fn²/kn + |Fs|²/ks), particle pairs and walls.
     double strain_energy() const;
     /// −Σ m g·x.
