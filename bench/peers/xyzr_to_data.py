@@ -2,8 +2,8 @@
 """Writes a LAMMPS/LIGGGHTS data file (atom_style sphere/granular) from an x y z r packing.
 
 usage: xyzr_to_data.py PACKING.xyzr[.gz] OUT.data
-The box of the packing's '# ... box x0 x1 y0 y1 z0 z1' comment is kept; the top is raised to
-twice the packing height so that no sphere starts outside.
+The box of the packing's '# ... box x0 x1 y0 y1 z0 z1' comment is kept (its top raised, if needed,
+to 1 % above the highest sphere), so that the codes' domain decomposition splits the packing itself.
 """
 import gzip
 import re
@@ -22,7 +22,7 @@ with opener(src, "rt") as f:
         if line.strip():
             spheres.append([float(v) for v in line.split()[:4]])
 zmax = max(s[2] + s[3] for s in spheres)
-box[5] = max(box[5], 2.0 * zmax)
+box[5] = max(box[5], 1.01 * zmax)
 with open(dst, "w") as out:
     out.write(f"grainlab dense packing, {len(spheres)} spheres\n\n{len(spheres)} atoms\n1 atom types\n\n")
     out.write(f"{box[0]} {box[1]} xlo xhi\n{box[2]} {box[3]} ylo yhi\n{box[4]} {box[5]} zlo zhi\n\nAtoms\n\n")
