@@ -48,7 +48,8 @@ void World::compute_forces(double dt) {
 
 #pragma omp parallel if (n >= settings_.parallel_min_particles)
     {
-        // 1. Pairs, by row: piece 1's share is summed here; piece 2's is stored with the pair.
+        // 1. Pairs, by row: piece 1's share is summed here; piece 2's goes to its slot in the
+        //    transposed rows.
 #pragma omp for schedule(static) reduction(min : bad_pair) reduction(+ : active)
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3 xi = pos[i], vi = vel[i], wi = angvel[i];
