@@ -94,3 +94,33 @@ TEST(LinearContact, SlidingSphereStartsRollingAtFiveSevenths) {
     EXPECT_NEAR(t_slip_end / t_roll, 1.0, 0.01);
     EXPECT_NEAR(w.particles().vel[0].x / (5.0 / 7.0 * v0), 1.0, 0.01);
 }
+
+namespace {
+/// Smallest normal force on the right-hand sphere during a damped head-on impact.
+double least_normal_force(DashpotMode mode) {
+    const double r = 0.005, kn = 1e5;
+    LinearParams lin = LinearParams::from_stiffness(kn, kn, 0.5);
+    lin.damp_normal = 0.5;
+    lin.dashpot_mode = mode;
+    World w = make_world(lin, 0.5 * r);
+    use_fixed_step(w, 1e-6);
+    w.add_sphere({-r - 1e-5, 0, 0}, r, 0);
+    w.add_sphere({r + 1e-5, 0, 0}, r, 0);
+    w.particles().vel[0] = {0.1, 0, 0};
+    w.particles().vel[1] = {-0.1, 0, 0};
+    w.prepare();
+    double least = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+        w.step();
+        least = std::min(least, w.contact_force(1).x); // + x pushes sphere 1 away: compression
+    }
+    return least;
+}
+} // namespace
+
+TEST(LinearContact, NoTensionDashpotNeverPullsThePiecesTogether) {
+    // PFC dp_mode 1 limits the dashpot so that the total normal force stays compressive; in
+    // mode 0 the dashpot pulls as the spheres separate (physics.md §2.2).
+    EXPECT_LT(least_normal_force(DashpotMode::full), -1e-3);
+    EXPECT_GE(least_normal_force(DashpotMode::no_tension), 0.0);
+}
