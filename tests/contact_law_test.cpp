@@ -122,5 +122,5 @@ TEST(LinearContact, NoTensionDashpotNeverPullsThePiecesTogether) {
     // PFC dp_mode 1 limits the dashpot so that the total normal force stays compressive; in
     // mode 0 the dashpot pulls as the spheres separate (physics.md §2.2).
     EXPECT_LT(least_normal_force(DashpotMode::full), -1e-3);
-    EXPECT_GE(least_normal_force(DashpotMode::no_tension), 0.0);
+    EXPECT_GE(least_normal_force(DashpotMode::no_tension), -1e-12); // zero up to round-off
 }
