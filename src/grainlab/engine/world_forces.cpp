@@ -73,7 +73,8 @@ void World::compute_forces(double dt) {
                 ++active;
                 touching[p] = 1;
                 const double dist = std::sqrt(dist2);
-                const Vec3 nrm = d * (1.0 / dist);
+                const double inv_dist = 1.0 / dist;
+                const Vec3 nrm = d * inv_dist;
                 const double overlap = rsum - dist;
                 if (overlap > 0.5 * std::fmin(ri, rj))
                     bad_pair = std::min(bad_pair, static_cast<std::uint32_t>(i));
@@ -81,19 +82,21 @@ void World::compute_forces(double dt) {
                 Vec3 fs = shear[p];
                 if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0) {
                     // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt.
-                    const Vec3 tilt = (dt / dist) * math::cross(nrm, vj - vi);
+                    const Vec3 tilt = (dt * inv_dist) * math::cross(nrm, vj - vi);
                     fs = follow_contact_plane(fs, tilt, nrm, 0.5 * dt * math::dot(wi + wj, nrm));
                 }
-                const Vec3 arm_i = (ri - 0.5 * overlap) * nrm;
-                const Vec3 arm_j = -(rj - 0.5 * overlap) * nrm;
-                const Vec3 vrel = (vj + math::cross(wj, arm_j)) - (vi + math::cross(wi, arm_i));
+                // Contact point in the middle of the overlap: arms (ri − δ/2)n from i, −(rj − δ/2)n
+                // from j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n).
+                const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
+                const Vec3 vrel = (vj - vi) - math::cross(arm_i * wi + arm_j * wj, nrm);
                 const LinearParams& prm = uniform ? *uniform : table_.model(mi, mat[j]);
                 const LinearConstants c = resolve(prm, ri, rj, inv_mass[i], inv_mass[j]);
                 const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
                 shear[p] = fs;
+                const Vec3 n_x_f = math::cross(nrm, lf.force);
                 fi -= lf.force;
-                ti -= math::cross(arm_i, lf.force);
-                out[slot[p]] = {lf.force, math::cross(arm_j, lf.force)};
+                ti -= arm_i * n_x_f;
+                out[slot[p]] = {lf.force, -arm_j * n_x_f};
             }
             force[i] = fi;
             torque[i] = ti;

@@ -68,7 +68,11 @@ inline bool is_finite(const Vec3& a) {
 inline Vec3 rotate_by(const Vec3& v, const Vec3& theta) {
     const Vec3 t = 0.5 * theta;
     const Vec3 tv = cross(t, v);
-    return v + (2.0 / (1.0 + norm2(t))) * (tv + cross(t, tv));
+    // 2/(1 + e); for the tiny turns of a time step the series 2(1 − e + e²) equals it to
+    // round-off (the error 2e³ is below 2e-18) and saves a division.
+    const double e = norm2(t);
+    const double s = e < 1e-6 ? 2.0 * (1.0 - e + e * e) : 2.0 / (1.0 + e);
+    return v + s * (tv + cross(t, tv));
 }
 
 } // namespace grainlab::math
