@@ -27,7 +27,9 @@ endif()
 # reassociation or on the instruction set, so a -march=native build gives the same bits as a
 # generic one (checked with grainlab-bench's state_hash).
 string(APPEND CMAKE_CXX_FLAGS_RELEASE " -O3")
-add_compile_options(-ffp-contract=off)
+# -fno-math-errno: sqrt need not set errno, so loops calling it can be vectorised (no result
+# changes).
+add_compile_options(-ffp-contract=off -fno-math-errno)
 if(GRAINLAB_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -57,15 +57,26 @@ struct LinearParams {
 };
 
 /// The constants of one contact, resolved from the parameters and the pieces' sizes.
+/// The constants of one contact, resolved from the parameters and the pieces' sizes; the modes
+/// are numbers so that a batch of contacts can be evaluated in SIMD lanes.
 struct LinearConstants {
     double kn, ks, cn, cs;
+    double friction;
+    double no_tension;  ///< 1: DashpotMode::no_tension, 0: full
+    double limit_total; ///< 1: SlipLimit::elastic_plus_viscous, 0: elastic
 };
 
 /// Radii r1, r2 of the pieces; r2 = 0 stands for a wall (zero curvature). The dashpots use the
 /// contact's inertial mass m_c = 1/(1/m1 + 1/m2), against a wall (1/m2 = 0) the body's mass.
 inline LinearConstants resolve(const LinearParams& p, double r1, double r2, double inv_m1,
                                double inv_m2) {
-    LinearConstants c{p.kn, p.ks, p.visc_normal, p.visc_shear};
+    LinearConstants c{p.kn,
+                      p.ks,
+                      p.visc_normal,
+                      p.visc_shear,
+                      p.friction,
+                      p.dashpot_mode == DashpotMode::no_tension ? 1.0 : 0.0,
+                      p.slip_limit == SlipLimit::elastic_plus_viscous ? 1.0 : 0.0};
     if (p.stiffness == StiffnessMethod::deformability) {
         // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
         const double r = r2 > 0.0 ? std::fmin(r1, r2) : r1;
@@ -104,25 +115,27 @@ struct LinearForce {
 };
 
 /// Force–displacement law, physics.md §3.3. `fs` is the shear spring force on piece 2, already
-/// rotated into the current contact plane; it is updated in place.
-inline LinearForce linear_force(const LinearParams& p, const LinearConstants& c,
-                                const ContactKinematics& k, Vec3& fs) {
+/// rotated into the current contact plane; it is updated in place. Branch-free (selects only), so
+/// that a loop over a batch of contacts vectorises.
+inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs) {
     const double vn = math::dot(k.vrel, k.n);
     const Vec3 vs = k.vrel - vn * k.n;
-    const double ddn = vn * k.dt;
-    // Only the part of the increment after first touch counts (§3.3 step 1): f = δ/(−Δδ_n).
-    double f = 1.0;
-    if (ddn < 0.0 && k.overlap < -ddn) f = k.overlap / -ddn;
+    // Only the part of the increment after first touch counts (§3.3 step 1): f = δ/(−Δδ_n)
+    // when the pieces approached by more than they now overlap.
+    const double approach = -vn * k.dt;
+    const bool new_contact = approach > k.overlap;
+    const double f = new_contact ? k.overlap / (new_contact ? approach : 1.0) : 1.0;
 
     const double fn_el = c.kn * k.overlap;
-    double fn_visc = -c.cn * vn;
-    if (p.dashpot_mode == DashpotMode::no_tension && fn_el + fn_visc < 0.0) fn_visc = -fn_el;
+    const double fn_visc0 = -c.cn * vn;
+    const double fn_visc = (c.no_tension != 0.0 && fn_el + fn_visc0 < 0.0) ? -fn_el : fn_visc0;
     const double fn = fn_el + fn_visc;
 
     fs -= (f * c.ks * k.dt) * vs;
-    const double limit = p.friction * (p.slip_limit == SlipLimit::elastic ? fn_el : std::fabs(fn));
+    const double limit = c.friction * (c.limit_total != 0.0 ? std::fabs(fn) : fn_el);
     const double fs2 = math::norm2(fs);
-    if (fs2 > limit * limit) fs *= limit / std::sqrt(fs2);
+    const bool slip = fs2 > limit * limit;
+    fs *= slip ? limit / std::sqrt(slip ? fs2 : 1.0) : 1.0;
 
     return {fn * k.n + fs - c.cs * vs, fn};
 }

@@ -20,6 +20,7 @@
 #include "grainlab/engine/contacts.hpp"
 #include "grainlab/engine/hierarchical_grid.hpp"
 #include "grainlab/engine/materials.hpp"
+#include "grainlab/engine/pair_batch.hpp"
 #include "grainlab/engine/particles.hpp"
 #include "grainlab/engine/walls.hpp"
 
@@ -137,6 +138,7 @@ class World {
     void build_pairs();
     void build_wall_contacts();
     void compute_forces(double dt_increment);
+    void evaluate_batch(PairBatch& batch, double dt_increment);
     void update_timestep(bool first);
     double free_flight_timestep() const;
     [[noreturn]] void report_overlap(std::uint32_t row, bool wall) const;
@@ -151,6 +153,7 @@ class World {
     WallContacts wall_contacts_, old_wall_contacts_;
     std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
     std::vector<std::uint32_t> row_len_;
+    std::vector<PairBatch> batches_; ///< one per thread
 
     Box domain_{};
     bool prepared_ = false;

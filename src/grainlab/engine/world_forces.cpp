@@ -5,6 +5,7 @@
 #include "grainlab/engine/world.hpp"
 
 #include <limits>
+#include <omp.h>
 
 namespace grainlab::engine {
 
@@ -20,6 +21,51 @@ inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n
     return r - math::dot(r, n) * n;
 }
 } // namespace
+
+void World::evaluate_batch(PairBatch& b, double dt) {
+    PairBatch* __restrict bp = &b;
+    const std::size_t count = b.count;
+#pragma GCC ivdep // lanes are independent: lets the loop vectorise
+    for (std::size_t k = 0; k < count; ++k) {
+        const Vec3 d{bp->dx[k], bp->dy[k], bp->dz[k]};
+        const double dist = std::sqrt(bp->dist2[k]);
+        const double inv_dist = 1.0 / dist;
+        const Vec3 nrm = d * inv_dist;
+        const double overlap = bp->ri[k] + bp->rj[k] - dist;
+        const Vec3 dv{bp->vx[k], bp->vy[k], bp->vz[k]};
+        const Vec3 wi{bp->wix[k], bp->wiy[k], bp->wiz[k]}, wj{bp->wjx[k], bp->wjy[k], bp->wjz[k]};
+        // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt (a zero
+        // spring stays zero).
+        const Vec3 tilt = (dt * inv_dist) * math::cross(nrm, dv);
+        Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm,
+                                       0.5 * dt * math::dot(wi + wj, nrm));
+        // Contact point in the middle of the overlap: arms (ri − δ/2)n from i, −(rj − δ/2)n
+        // from j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n).
+        const double arm_i = bp->ri[k] - 0.5 * overlap, arm_j = bp->rj[k] - 0.5 * overlap;
+        const Vec3 vrel = dv - math::cross(arm_i * wi + arm_j * wj, nrm);
+        const LinearConstants c{bp->kn[k],       bp->ks[k],         bp->cn[k],         bp->cs[k],
+                                bp->friction[k], bp->no_tension[k], bp->limit_total[k]};
+        const LinearForce lf = linear_force(c, {nrm, overlap, vrel, dt}, fs);
+        const Vec3 n_x_f = math::cross(nrm, lf.force);
+        bp->fsx[k] = fs.x, bp->fsy[k] = fs.y, bp->fsz[k] = fs.z;
+        bp->fx[k] = lf.force.x, bp->fy[k] = lf.force.y, bp->fz[k] = lf.force.z;
+        bp->m1x[k] = -arm_i * n_x_f.x, bp->m1y[k] = -arm_i * n_x_f.y, bp->m1z[k] = -arm_i * n_x_f.z;
+        bp->m2x[k] = -arm_j * n_x_f.x, bp->m2y[k] = -arm_j * n_x_f.y, bp->m2z[k] = -arm_j * n_x_f.z;
+    }
+    // Scatter in batch order = pair order.
+    Vec3* __restrict force = p_.force.data();
+    Vec3* __restrict torque = p_.torque.data();
+    PairContacts& pc = pairs_;
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t p = b.pair[k], i = b.owner[k];
+        const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
+        pc.shear[p] = {b.fsx[k], b.fsy[k], b.fsz[k]};
+        force[i] -= f;
+        torque[i] += Vec3{b.m1x[k], b.m1y[k], b.m1z[k]};
+        pc.on_other[pc.in_slot[p]] = {f, {b.m2x[k], b.m2y[k], b.m2z[k]}};
+    }
+    b.count = 0;
+}
 
 void World::compute_forces(double dt) {
     const std::size_t n = p_.size();
@@ -43,19 +89,24 @@ void World::compute_forces(double dt) {
     const LinearParams* uniform =
         single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
 
+    batches_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::uint32_t bad_pair = none, bad_wall = none;
     std::size_t active = 0, active_w = 0;
 
 #pragma omp parallel if (n >= settings_.parallel_min_particles)
     {
-        // 1. Pairs, by row: piece 1's share is summed here; piece 2's goes to its slot in the
+        PairBatch& batch = batches_[static_cast<std::size_t>(omp_get_thread_num())];
+        batch.count = 0;
+        // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
+        //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
         //    transposed rows.
-#pragma omp for schedule(static) reduction(min : bad_pair) reduction(+ : active)
+#pragma omp for schedule(static) nowait reduction(min : bad_pair) reduction(+ : active)
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3 xi = pos[i], vi = vel[i], wi = angvel[i];
-            const double ri = radius[i];
+            const double ri = radius[i], inv_mi = inv_mass[i];
             const MaterialIndex mi = mat[i];
-            Vec3 fi{}, ti{};
+            force[i] = {};
+            torque[i] = {};
             for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
                 const std::uint32_t j = other[p];
                 const Vec3 d = pos[j] - xi;
@@ -72,35 +123,29 @@ void World::compute_forces(double dt) {
                 }
                 ++active;
                 touching[p] = 1;
-                const double dist = std::sqrt(dist2);
-                const double inv_dist = 1.0 / dist;
-                const Vec3 nrm = d * inv_dist;
-                const double overlap = rsum - dist;
-                if (overlap > 0.5 * std::fmin(ri, rj))
+                // Overlap above half the smaller radius: |d| < rsum − rmin/2.
+                const double limit = rsum - 0.5 * std::fmin(ri, rj);
+                if (dist2 < limit * limit)
                     bad_pair = std::min(bad_pair, static_cast<std::uint32_t>(i));
-                const Vec3 vj = vel[j], wj = angvel[j];
-                Vec3 fs = shear[p];
-                if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0) {
-                    // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt.
-                    const Vec3 tilt = (dt * inv_dist) * math::cross(nrm, vj - vi);
-                    fs = follow_contact_plane(fs, tilt, nrm, 0.5 * dt * math::dot(wi + wj, nrm));
-                }
-                // Contact point in the middle of the overlap: arms (ri − δ/2)n from i, −(rj − δ/2)n
-                // from j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n).
-                const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
-                const Vec3 vrel = (vj - vi) - math::cross(arm_i * wi + arm_j * wj, nrm);
-                const LinearParams& prm = uniform ? *uniform : table_.model(mi, mat[j]);
-                const LinearConstants c = resolve(prm, ri, rj, inv_mass[i], inv_mass[j]);
-                const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
-                shear[p] = fs;
-                const Vec3 n_x_f = math::cross(nrm, lf.force);
-                fi -= lf.force;
-                ti -= arm_i * n_x_f;
-                out[slot[p]] = {lf.force, -arm_j * n_x_f};
+                const LinearConstants c = resolve(uniform ? *uniform : table_.model(mi, mat[j]), ri,
+                                                  rj, inv_mi, inv_mass[j]);
+                const std::size_t k = batch.count++;
+                const Vec3 dv = vel[j] - vi, wj = angvel[j], fs = shear[p];
+                batch.pair[k] = p, batch.owner[k] = static_cast<std::uint32_t>(i);
+                batch.dx[k] = d.x, batch.dy[k] = d.y, batch.dz[k] = d.z, batch.dist2[k] = dist2;
+                batch.ri[k] = ri, batch.rj[k] = rj;
+                batch.vx[k] = dv.x, batch.vy[k] = dv.y, batch.vz[k] = dv.z;
+                batch.wix[k] = wi.x, batch.wiy[k] = wi.y, batch.wiz[k] = wi.z;
+                batch.wjx[k] = wj.x, batch.wjy[k] = wj.y, batch.wjz[k] = wj.z;
+                batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
+                batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
+                batch.limit_total[k] = c.limit_total;
+                batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
+                if (batch.count == PairBatch::capacity) evaluate_batch(batch, dt);
             }
-            force[i] = fi;
-            torque[i] = ti;
         }
+        evaluate_batch(batch, dt);
+#pragma omp barrier
 
         // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
         const std::uint32_t* __restrict in_start = pc.in_start.data();
@@ -132,9 +177,9 @@ void World::compute_forces(double dt) {
                                               0.5 * dt * math::dot(angvel[j], nrm));
                 const Vec3 arm = hit.point - pos[j];
                 const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
-                const LinearParams& prm = table_.model(mat[j], w.material());
-                const LinearConstants c = resolve(prm, radius[j], 0.0, inv_mass[j], 0.0);
-                const LinearForce lf = linear_force(prm, c, {nrm, overlap, vrel, dt}, fs);
+                const LinearConstants c =
+                    resolve(table_.model(mat[j], w.material()), radius[j], 0.0, inv_mass[j], 0.0);
+                const LinearForce lf = linear_force(c, {nrm, overlap, vrel, dt}, fs);
                 wc.shear[k] = fs;
                 wc.normal[k] = nrm;
                 wc.force_on_wall[k] = -lf.force;

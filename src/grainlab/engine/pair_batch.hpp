@@ -1,0 +1,34 @@
+#pragma once
+// A batch of touching particle pairs in structure-of-arrays form: the pair loop gathers each
+// touching pair's geometry, velocities, shear spring and resolved constants here, evaluates the
+// whole batch in one SIMD loop, then scatters the results in batch order (which is pair order,
+// so every sum keeps its fixed order and the bits do not depend on the batching).
+
+#include <cstddef>
+#include <cstdint>
+
+namespace grainlab::engine {
+
+struct PairBatch {
+    static constexpr std::size_t capacity = 128;
+    std::size_t count = 0;
+
+    // which pair
+    std::uint32_t pair[capacity], owner[capacity];
+    // inputs
+    alignas(64) double dx[capacity], dy[capacity], dz[capacity], dist2[capacity];
+    alignas(64) double ri[capacity], rj[capacity];
+    alignas(64) double vx[capacity], vy[capacity], vz[capacity]; ///< vj − vi
+    alignas(64) double wix[capacity], wiy[capacity], wiz[capacity];
+    alignas(64) double wjx[capacity], wjy[capacity], wjz[capacity];
+    alignas(64) double kn[capacity], ks[capacity], cn[capacity], cs[capacity];
+    alignas(64) double friction[capacity], no_tension[capacity], limit_total[capacity];
+    // shear spring: input, then output
+    alignas(64) double fsx[capacity], fsy[capacity], fsz[capacity];
+    // outputs: force on piece 2, moment on piece 1, moment on piece 2
+    alignas(64) double fx[capacity], fy[capacity], fz[capacity];
+    alignas(64) double m1x[capacity], m1y[capacity], m1z[capacity];
+    alignas(64) double m2x[capacity], m2y[capacity], m2z[capacity];
+};
+
+} // namespace grainlab::engine
