@@ -92,7 +92,7 @@ TEST(Detection, HierarchicalGridFindsEveryPairOnceForSizeRatio40) {
     EXPECT_GE(g.level_count(), 5);
     std::vector<std::vector<int>> found(pos.size());
     for (std::uint32_t i = 0; i < pos.size(); ++i)
-        g.for_each_candidate(i, pos[i], [&](std::uint32_t j) {
+        g.for_each_candidate(i, pos[i], rad[i], [&](std::uint32_t j) {
             const double reach = rad[i] + rad[j] + skin;
             if (grainlab::math::norm2(pos[j] - pos[i]) < reach * reach)
                 found[std::min(i, j)].push_back(static_cast<int>(std::max(i, j)));

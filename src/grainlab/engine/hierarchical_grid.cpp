@@ -21,6 +21,7 @@ void HierarchicalGrid::build(std::span<const Vec3> pos, std::span<const double> 
     }
     if (n == 0) rmin = rmax = 1.0, lo = hi = {};
     lo_ = lo;
+    skin_ = skin;
 
     // Levels from the coarsest (largest extent) down by halving while the cells still hold the
     // smallest particles' extent.

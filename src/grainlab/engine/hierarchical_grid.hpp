@@ -2,8 +2,9 @@
 // Broad phase for polydisperse packings: a hierarchical grid (Ogarko & Luding 2012, MercuryDPM's
 // HGrid). Level cell sizes double from the smallest particles' extent (diameter + skin) up to the
 // largest's; a particle is binned once, in the finest level whose cells contain its extent. A
-// particle searches the 27 cells around it on its own level and every coarser one, so each pair
-// is found exactly once — by the particle of the finer level, or by the lower array index on a
+// particle searches, on its own level and every coarser one, the cells its reach overlaps (its
+// radius + skin + the largest radius of that level: at most 27 cells, 8 on coarse levels), so each
+// pair is found exactly once — by the particle of the finer level, or by the lower array index on a
 // shared level — and the cost per particle stays bounded by 27 × levels, whatever the size ratio.
 
 #include "grainlab/math/vec3.hpp"
@@ -22,10 +23,10 @@ class HierarchicalGrid {
     /// particles' bounding box. Reuses its buffers (no allocation once sizes have settled).
     void build(std::span<const Vec3> pos, std::span<const double> radius, double skin);
 
-    /// Calls f(j) for every particle j that may lie within skin of particle i and whose pair
-    /// with i is owned by i. Order is deterministic (level, cell, index).
+    /// Calls f(j) for every particle j that may lie within skin of particle i (centre x, radius
+    /// r) and whose pair with i is owned by i. Order is deterministic (level, cell, index).
     template <class F>
-    void for_each_candidate(std::uint32_t i, const Vec3& x, F&& f) const;
+    void for_each_candidate(std::uint32_t i, const Vec3& x, double r, F&& f) const;
 
     int level_count() const { return static_cast<int>(levels_.size()); }
     double cell_size(int level) const { return levels_[level].cell; }
@@ -45,25 +46,31 @@ class HierarchicalGrid {
         return c < 0 ? 0 : (c >= n ? n - 1 : c);
     }
     Vec3 lo_{};
+    double skin_ = 0.0;
     std::vector<Level> levels_;
     std::vector<std::uint8_t> level_of_;
     std::vector<std::uint32_t> cell_of_; ///< scratch: cell index within the particle's level
 };
 
 template <class F>
-void HierarchicalGrid::for_each_candidate(std::uint32_t i, const Vec3& x, F&& f) const {
+void HierarchicalGrid::for_each_candidate(std::uint32_t i, const Vec3& x, double r, F&& f) const {
     const int own = level_of_[i];
     for (int l = own; l < static_cast<int>(levels_.size()); ++l) {
         const Level& g = levels_[l];
-        const int cx = cell_coord(x.x, lo_.x, g.cell, g.nx);
-        const int cy = cell_coord(x.y, lo_.y, g.cell, g.ny);
-        const int cz = cell_coord(x.z, lo_.z, g.cell, g.nz);
-        for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, g.nz - 1); ++z)
-            for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, g.ny - 1); ++y) {
+        if (g.members.empty()) continue; // a size octave no particle falls in
+        // Particles of this level have radius ≤ (cell − skin)/2.
+        const double reach = r + 0.5 * (g.cell + skin_);
+        const int x0 = cell_coord(x.x - reach, lo_.x, g.cell, g.nx);
+        const int x1 = cell_coord(x.x + reach, lo_.x, g.cell, g.nx);
+        const int y0 = cell_coord(x.y - reach, lo_.y, g.cell, g.ny);
+        const int y1 = cell_coord(x.y + reach, lo_.y, g.cell, g.ny);
+        const int z0 = cell_coord(x.z - reach, lo_.z, g.cell, g.nz);
+        const int z1 = cell_coord(x.z + reach, lo_.z, g.cell, g.nz);
+        for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y) {
                 const std::size_t row = (static_cast<std::size_t>(z) * g.ny + y) * g.nx;
-                const std::size_t c0 = row + std::max(cx - 1, 0);
-                const std::size_t c1 = row + std::min(cx + 1, g.nx - 1);
-                for (std::uint32_t k = g.cell_start[c0]; k < g.cell_start[c1 + 1]; ++k) {
+                for (std::uint32_t k = g.cell_start[row + x0]; k < g.cell_start[row + x1 + 1];
+                     ++k) {
                     const std::uint32_t j = g.members[k];
                     if (l == own && j <= i) continue;
                     f(j);

@@ -122,10 +122,12 @@ void World::build_pairs() {
             const std::size_t begin = buf.size();
             const Vec3 xi = p_.pos[i];
             const double ri = p_.radius[i] + skin;
-            grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, [&](std::uint32_t j) {
-                const double reach = ri + p_.radius[j];
-                if (math::norm2(p_.pos[j] - xi) < reach * reach) buf.push_back(j);
-            });
+            grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, p_.radius[i],
+                                     [&](std::uint32_t j) {
+                                         const double reach = ri + p_.radius[j];
+                                         if (math::norm2(p_.pos[j] - xi) < reach * reach)
+                                             buf.push_back(j);
+                                     });
             std::sort(buf.begin() + static_cast<std::ptrdiff_t>(begin), buf.end());
             row_len_[i] = static_cast<std::uint32_t>(buf.size() - begin);
         }
