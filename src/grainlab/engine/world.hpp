@@ -139,6 +139,7 @@ class World {
     void build_wall_contacts();
     void compute_forces(double dt_increment);
     void evaluate_batch(PairBatch& batch, double dt_increment);
+    void balance_rows(int threads);
     void update_timestep(bool first);
     double free_flight_timestep() const;
     [[noreturn]] void report_overlap(std::uint32_t row, bool wall) const;
@@ -153,7 +154,8 @@ class World {
     WallContacts wall_contacts_, old_wall_contacts_;
     std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
     std::vector<std::uint32_t> row_len_;
-    std::vector<PairBatch> batches_; ///< one per thread
+    std::vector<PairBatch> batches_;     ///< one per thread
+    std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds
 
     Box domain_{};
     bool prepared_ = false;

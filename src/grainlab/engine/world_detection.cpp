@@ -78,6 +78,7 @@ void World::rebuild(bool reorder) {
     }
     build_pairs();
     build_wall_contacts();
+    row_split_.clear(); // rebalanced by the next force evaluation
     p_.pos_at_build = p_.pos;
     for (Wall& w : walls_) w.travel_since_build_ = 0.0;
     ++rebuilds_;

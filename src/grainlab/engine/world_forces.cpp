@@ -4,6 +4,7 @@
 
 #include "grainlab/engine/world.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <omp.h>
 
@@ -67,6 +68,25 @@ void World::evaluate_batch(PairBatch& b, double dt) {
     b.count = 0;
 }
 
+void World::balance_rows(int threads) {
+    // Work of a particle's rows: its pairs as piece 1 and as piece 2, its wall contacts, and a
+    // fixed share for the particle itself.
+    const std::size_t n = p_.size();
+    std::vector<std::size_t> work(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        work[i + 1] = work[i] + 4 + (pairs_.row_start[i + 1] - pairs_.row_start[i]) +
+                      (pairs_.in_start[i + 1] - pairs_.in_start[i]) +
+                      2 * (wall_contacts_.row_start[i + 1] - wall_contacts_.row_start[i]);
+    row_split_.assign(static_cast<std::size_t>(threads) + 1, n);
+    row_split_[0] = 0;
+    for (int t = 1; t < threads; ++t) {
+        const std::size_t target =
+            work[n] * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+        row_split_[static_cast<std::size_t>(t)] = static_cast<std::size_t>(
+            std::lower_bound(work.begin(), work.end(), target) - work.begin());
+    }
+}
+
 void World::compute_forces(double dt) {
     const std::size_t n = p_.size();
     const Vec3* __restrict pos = p_.pos.data();
@@ -89,19 +109,27 @@ void World::compute_forces(double dt) {
     const LinearParams* uniform =
         single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
 
-    batches_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    const int threads = n >= settings_.parallel_min_particles ? omp_get_max_threads() : 1;
+    if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
+    batches_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = none, bad_wall = none;
     std::size_t active = 0, active_w = 0;
 
-#pragma omp parallel if (n >= settings_.parallel_min_particles)
+#pragma omp parallel num_threads(threads) reduction(min : bad_pair, bad_wall) \
+    reduction(+ : active, active_w)
     {
-        PairBatch& batch = batches_[static_cast<std::size_t>(omp_get_thread_num())];
+        // Each thread takes the rows of its share of the work (balance_rows); a thread count
+        // other than the one asked for falls back to thread 0 taking every row.
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const bool as_planned = omp_get_num_threads() == threads;
+        const std::size_t first = as_planned ? row_split_[t] : (t == 0 ? 0 : n);
+        const std::size_t last = as_planned ? row_split_[t + 1] : n;
+        PairBatch& batch = batches_[t];
         batch.count = 0;
         // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
         //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
         //    transposed rows.
-#pragma omp for schedule(static) nowait reduction(min : bad_pair) reduction(+ : active)
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t i = first; i < last; ++i) {
             const Vec3 xi = pos[i], vi = vel[i], wi = angvel[i];
             const double ri = radius[i], inv_mi = inv_mass[i];
             const MaterialIndex mi = mat[i];
@@ -124,7 +152,7 @@ void World::compute_forces(double dt) {
                 ++active;
                 touching[p] = 1;
                 // Overlap above half the smaller radius: |d| < rsum − rmin/2.
-                const double limit = rsum - 0.5 * std::fmin(ri, rj);
+                const double limit = rsum - 0.5 * (ri < rj ? ri : rj);
                 if (dist2 < limit * limit)
                     bad_pair = std::min(bad_pair, static_cast<std::uint32_t>(i));
                 const LinearConstants c = resolve(uniform ? *uniform : table_.model(mi, mat[j]), ri,
@@ -149,8 +177,7 @@ void World::compute_forces(double dt) {
 
         // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
         const std::uint32_t* __restrict in_start = pc.in_start.data();
-#pragma omp for schedule(static) reduction(min : bad_wall) reduction(+ : active_w)
-        for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t j = first; j < last; ++j) {
             Vec3 f = force[j], t = torque[j];
             for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
                 f += out[k].force;
