@@ -178,3 +178,22 @@ TEST(Walls, PlatenStressAndCylinderGeometry) {
     cyl.advance(0.5);
     EXPECT_DOUBLE_EQ(std::get<CylinderWall>(cyl.shape()).radius, 0.1);
 }
+
+TEST(Loads, AppliedForceAndMomentAccelerateAFreeSphere) {
+    // Newton's second law for a free sphere: a = F/m, α = M/I with I = (2/5) m R².
+    const double r = 0.002, rho = 2650.0, dt = 1e-5;
+    World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 0.5), 0.001, rho);
+    w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
+    use_fixed_step(w, dt);
+    w.add_sphere({0, 0, 0}, r, 0);
+    const Vec3 f{1e-4, -2e-4, 3e-4}, m{1e-7, 0, -2e-7};
+    w.particles().set_external_load(0, f, m);
+    w.prepare();
+    w.run(1000);
+    const double mass = sphere_mass(r, rho), inertia = 0.4 * mass * r * r, t = 1000 * dt;
+    const auto& p = w.particles();
+    EXPECT_NEAR(p.vel[0].y / (f.y / mass * t), 1.0, 1e-12);
+    EXPECT_NEAR(p.angvel[0].z / (m.z / inertia * t), 1.0, 1e-12);
+    // Leapfrog positions: x = a Δt² (1 + 2 + … + N) = a Δt² N(N+1)/2.
+    EXPECT_NEAR(p.pos[0].x / (f.x / mass * dt * dt * 1000.0 * 1001.0 / 2.0), 1.0, 1e-12);
+}
