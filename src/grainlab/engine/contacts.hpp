@@ -49,6 +49,7 @@ struct WallContacts {
     std::vector<Vec3> normal;         ///< history: contact normal of the last evaluation (0: none)
     std::vector<Vec3> force_on_wall;  ///< output [N]
     std::vector<double> normal_force; ///< output: compressive normal force [N]
+    std::vector<double> stiffness;    ///< output: normal stiffness kn while touching, else 0 [N/m]
 
     std::size_t size() const { return wall.size(); }
 };

@@ -93,6 +93,8 @@ class Wall {
     double normal_force() const { return normal_force_; } ///< Σ compressive normal forces [N]
     double normal_stress() const { return normal_force_ / area(); } ///< [Pa]
     int contact_count() const { return contacts_; }
+    /// Σ normal stiffness of the touching contacts [N/m]: the K^c of a servo's gain (§9.2).
+    double stiffness() const { return stiffness_; }
 
   private:
     friend class World;
@@ -105,6 +107,7 @@ class Wall {
     double travel_since_build_ = 0.0; ///< bound on surface motion since the contact list build
     Vec3 force_{};
     double normal_force_ = 0.0;
+    double stiffness_ = 0.0;
     int contacts_ = 0;
 };
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <limits>
+#include <numbers>
 #include <numeric>
 
 namespace grainlab::engine {
@@ -141,6 +142,24 @@ void World::prepare() {
     prepared_ = true;
 }
 
+void World::scale_radii(double factor) {
+    if (!(factor > 0.0) || !std::isfinite(factor))
+        throw SetupError(fmt::format("scale_radii: factor {} is not > 0", factor));
+    double r_max = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        p_.radius[i] *= factor;
+        r_max = std::max(r_max, p_.radius[i]);
+        const double rho = table_.material(p_.material[i]).density;
+        p_.mass[i] = rho * 4.0 / 3.0 * std::numbers::pi * p_.radius[i] * p_.radius[i] * p_.radius[i];
+        p_.inv_mass[i] = 1.0 / p_.mass[i];
+        p_.inv_inertia[i] = 1.0 / p_.real_inertia(i);
+    }
+    if (factor > 1.0) growth_since_build_ += r_max * (1.0 - 1.0 / factor);
+    // Stiffnesses (deformability method) and masses changed: estimate the step again.
+    if (prepared_) dt_free_ = free_flight_timestep();
+    if (prepared_ && settings_.timestep.mode != TimestepMode::fixed) update_timestep(false);
+}
+
 void World::run(std::uint64_t steps) {
     for (std::uint64_t k = 0; k < steps; ++k) step();
 }
@@ -202,7 +221,8 @@ void World::integrate(double dt) {
 
     double wall_travel = 0.0;
     for (const Wall& w : walls_) wall_travel = std::max(wall_travel, w.travel_since_build_);
-    const double disp = std::sqrt(max_disp2);
+    // Radius growth closes gaps like displacement does.
+    const double disp = std::sqrt(max_disp2) + growth_since_build_;
     needs_rebuild_ = 2.0 * disp > settings_.skin || disp + wall_travel > settings_.skin;
 }
 

@@ -92,6 +92,10 @@ class World {
     /// Validates the whole set-up (throws SetupError), builds the contact list, evaluates the
     /// first forces and the time step. Call again after adding particles or walls.
     void prepare();
+    /// Multiplies every radius by `factor` (> 0) and sets masses and moments of inertia from the
+    /// materials' densities again (any density scaling is redone at the next time-step
+    /// estimate). Used by radius-expansion generation; the growth counts against the skin.
+    void scale_radii(double factor);
     void step();
     void run(std::uint64_t steps);
 
@@ -163,6 +167,7 @@ class World {
     bool needs_rebuild_ = false;
     double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
     double max_speed_ = 0.0;
+    double growth_since_build_ = 0.0; ///< largest radius increase since the contact-list build
     std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;
     std::size_t active_pairs_ = 0, active_walls_ = 0;
 };

@@ -81,6 +81,7 @@ void World::rebuild(bool reorder) {
     row_split_.clear(); // rebalanced by the next force evaluation
     p_.pos_at_build = p_.pos;
     for (Wall& w : walls_) w.travel_since_build_ = 0.0;
+    growth_since_build_ = 0.0;
     ++rebuilds_;
 }
 
@@ -207,6 +208,7 @@ void World::build_wall_contacts() {
     }
     wc.force_on_wall.assign(wc.wall.size(), {});
     wc.normal_force.assign(wc.wall.size(), 0.0);
+    wc.stiffness.assign(wc.wall.size(), 0.0);
 }
 
 } // namespace grainlab::engine

@@ -192,6 +192,7 @@ void World::compute_forces(double dt) {
                     wc.normal[k] = {};
                     wc.force_on_wall[k] = {};
                     wc.normal_force[k] = 0.0;
+                    wc.stiffness[k] = 0.0;
                     continue;
                 }
                 ++active_w;
@@ -211,6 +212,7 @@ void World::compute_forces(double dt) {
                 wc.normal[k] = nrm;
                 wc.force_on_wall[k] = -lf.force;
                 wc.normal_force[k] = lf.fn;
+                wc.stiffness[k] = c.kn;
                 f += lf.force;
                 t += math::cross(arm, lf.force);
             }
@@ -224,12 +226,13 @@ void World::compute_forces(double dt) {
     if (bad_wall != none) report_overlap(bad_wall, true);
 
     // 3. Wall totals, in contact order.
-    for (Wall& w : walls_) w.force_ = {}, w.normal_force_ = 0.0, w.contacts_ = 0;
+    for (Wall& w : walls_) w.force_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
     for (std::size_t k = 0; k < wc.size(); ++k) {
         if (wc.normal_force[k] == 0.0 && wc.force_on_wall[k] == Vec3{}) continue;
         Wall& w = walls_[wc.wall[k]];
         w.force_ += wc.force_on_wall[k];
         w.normal_force_ += wc.normal_force[k];
+        w.stiffness_ += wc.stiffness[k];
         ++w.contacts_;
     }
 }
