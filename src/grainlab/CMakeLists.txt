@@ -6,3 +6,11 @@ target_link_libraries(grainlab_engine PUBLIC OpenMP::OpenMP_CXX fmt::fmt PRIVATE
 file(GLOB GRAINLAB_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(grainlab_io STATIC ${GRAINLAB_IO_SOURCES})
 target_link_libraries(grainlab_io PUBLIC grainlab_engine PRIVATE ZLIB::ZLIB grainlab_warnings)
+
+file(GLOB GRAINLAB_MEASURE_SOURCES CONFIGURE_DEPENDS measure/*.cpp)
+add_library(grainlab_measure STATIC ${GRAINLAB_MEASURE_SOURCES})
+target_link_libraries(grainlab_measure PUBLIC grainlab_engine PRIVATE grainlab_warnings)
+
+file(GLOB GRAINLAB_PREP_SOURCES CONFIGURE_DEPENDS prep/*.cpp)
+add_library(grainlab_prep STATIC ${GRAINLAB_PREP_SOURCES})
+target_link_libraries(grainlab_prep PUBLIC grainlab_engine grainlab_measure PRIVATE grainlab_warnings)

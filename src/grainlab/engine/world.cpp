@@ -332,6 +332,14 @@ double World::strain_energy() const {
     return e;
 }
 
+std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() const {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    for (std::uint32_t i = 0; i < p_.size(); ++i)
+        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p)
+            if (pairs_.touching[p]) out.emplace_back(i, pairs_.other[p]);
+    return out;
+}
+
 double World::unbalanced_force_ratio() const {
     double unbalanced = 0.0, contact = 0.0;
     std::size_t n_contacts = 0;

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace grainlab::engine {
@@ -129,6 +130,9 @@ class World {
     Vec3 shear_force(ParticleId a, ParticleId b) const;
     /// Total contact force on particle `id` from the last force evaluation.
     Vec3 contact_force(ParticleId id) const { return p_.force[p_.index_of(id)]; }
+
+    /// Array indices (i, j) of the touching particle pairs of the last force evaluation.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
 
     /// Hash of positions and velocities in ID order: equal for equal states, bit for bit.
     std::uint64_t state_hash() const;
