@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <utility>
 
 namespace grainlab::engine {
 
@@ -63,7 +64,11 @@ std::size_t World::add_wall(Wall wall) {
 }
 
 Wall& World::wall(const std::string& name) {
-    for (Wall& w : walls_)
+    return const_cast<Wall&>(std::as_const(*this).wall(name));
+}
+
+const Wall& World::wall(const std::string& name) const {
+    for (const Wall& w : walls_)
         if (w.name() == name) return w;
     throw SetupError(fmt::format("no wall named '{}'", name));
 }

@@ -89,6 +89,7 @@ class World {
     std::vector<Wall>& walls() { return walls_; }
     const std::vector<Wall>& walls() const { return walls_; }
     Wall& wall(const std::string& name);
+    const Wall& wall(const std::string& name) const;
 
     /// Validates the whole set-up (throws SetupError), builds the contact list, evaluates the
     /// first forces and the time step. Call again after adding particles or walls.

@@ -1,0 +1,358 @@
+#include "grainlab/prep/generator.hpp"
+
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/measure/porosity.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+
+namespace grainlab::prep {
+
+using namespace engine;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+double ball_volume(double d) { return pi / 6.0 * d * d * d; }
+
+/// Random sequential insertion of spheres (radii r) without overlap, largest first, in a
+/// uniform grid of cells no smaller than the largest diameter.
+std::vector<Vec3> insert(const Container& c, const std::vector<double>& r, math::Random& rng) {
+    const double cell = 2.0 * r.front();
+    const Vec3 lo = c.shape == ContainerShape::cylinder
+                        ? Vec3{-0.5 * c.diameter, -0.5 * c.diameter, c.bottom}
+                        : Vec3{-0.5 * c.size.x, -0.5 * c.size.y, c.bottom};
+    const Vec3 ext = c.shape == ContainerShape::cylinder
+                         ? Vec3{c.diameter, c.diameter, c.height}
+                         : Vec3{c.size.x, c.size.y, c.height};
+    const int nx = std::max(1, static_cast<int>(ext.x / cell)),
+              ny = std::max(1, static_cast<int>(ext.y / cell)),
+              nz = std::max(1, static_cast<int>(ext.z / cell));
+    std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(nx) * ny * nz);
+    auto cell_of = [&](double v, double l, double e, int n) {
+        return std::clamp(static_cast<int>((v - l) / e * n), 0, n - 1);
+    };
+    std::vector<Vec3> pos;
+    pos.reserve(r.size());
+    constexpr int attempts = 5000;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        bool placed = false;
+        for (int a = 0; a < attempts && !placed; ++a) {
+            const Vec3 x = c.random_point(rng, r[i]);
+            const int cx = cell_of(x.x, lo.x, ext.x, nx), cy = cell_of(x.y, lo.y, ext.y, ny),
+                      cz = cell_of(x.z, lo.z, ext.z, nz);
+            bool free = true;
+            for (int k = std::max(0, cz - 1); free && k <= std::min(nz - 1, cz + 1); ++k)
+                for (int j = std::max(0, cy - 1); free && j <= std::min(ny - 1, cy + 1); ++j)
+                    for (int h = std::max(0, cx - 1); free && h <= std::min(nx - 1, cx + 1); ++h)
+                        for (std::uint32_t q : cells[(static_cast<std::size_t>(k) * ny + j) * nx + h]) {
+                            const double s = r[i] + r[q];
+                            if (math::norm2(pos[q] - x) < s * s) {
+                                free = false;
+                                break;
+                            }
+                        }
+            if (!free) continue;
+            cells[(static_cast<std::size_t>(cz) * ny + cy) * nx + cx].push_back(
+                static_cast<std::uint32_t>(i));
+            pos.push_back(x);
+            placed = true;
+        }
+        if (!placed)
+            throw SetupError(fmt::format(
+                "preparation.insert_radius_fraction: could not place particle {} of {} (diameter "
+                "{:.4g} mm at insertion) without overlap in {} attempts; the insertion packing is "
+                "too dense, accepted range: lower the fraction (0.2–0.5 is typical)",
+                i + 1, r.size(), 2e3 * r[i], attempts));
+    }
+    return pos;
+}
+
+/// Runs the stages of one preparation on a World, with progress and equilibrium checks.
+class Preparation {
+  public:
+    Preparation(World& w, Container& c, const ParticleMaterial& m, const PrepSpec& s,
+                const Progress& p, double r_min)
+        : w_(w), c_(c), mat_(m), spec_(s), progress_(p), r_min_(r_min) {}
+
+    /// Grows all radii by `total` (may be < 1: shrinks) at the spec's rate, cycling.
+    void grow(double total, const std::string& stage) {
+        const int every = 10;
+        const double step_factor = std::pow(1.0 + spec_.growth_per_step, every);
+        double done = 1.0;
+        std::uint64_t k = 0;
+        while (total > 1.0 ? done < total : done > total) {
+            const double f = total > 1.0 ? std::fmin(step_factor, total / done)
+                                         : std::fmax(1.0 / step_factor, total / done);
+            w_.scale_radii(f);
+            done *= f;
+            for (int i = 0; i < every; ++i) step();
+            k += every;
+            if (tick())
+                say(fmt::format("{}: radii at {:.1f} % of the way, step {}, {} contacts", stage,
+                                100.0 * std::log(done) / std::log(total), w_.step_count(),
+                                w_.contact_count()));
+        }
+    }
+
+    /// Cycles until the unbalanced-force ratio (and, with a servo, every wall's stress error)
+    /// is within the criteria; returns false if max_steps ran out first.
+    template <class Extra>
+    bool settle(const std::string& stage, Extra extra_done, std::uint64_t max_steps = 0) {
+        const auto& eq = spec_.equilibrium;
+        const bool quiet = max_steps > 0; // a bounded relaxation, not an equilibrium stage
+        if (max_steps == 0) max_steps = eq.max_steps;
+        const std::uint64_t start = w_.step_count();
+        while (w_.step_count() - start < max_steps) {
+            for (int i = 0; i < eq.check_interval; ++i) step();
+            const double ufr = unbalanced_ratio();
+            const bool done = ufr <= eq.unbalanced_force_ratio && extra_done();
+            if (tick() || done)
+                say(fmt::format("{}: step {}, unbalanced-force ratio {:.2e} (criterion {:.1e}){}",
+                                stage, w_.step_count(), ufr, eq.unbalanced_force_ratio,
+                                servo_ ? fmt::format(", wall stress error {:.2f} %",
+                                                     100.0 * stress_error_)
+                                       : std::string()));
+            if (done) return true;
+        }
+        if (quiet) return false;
+        report_.warnings.push_back(fmt::format(
+            "{}: no equilibrium within preparation.equilibrium.max_steps = {} (unbalanced-force "
+            "ratio {:.2e}, criterion {:.1e})",
+            stage, eq.max_steps, unbalanced_ratio(), eq.unbalanced_force_ratio));
+        say("warning: " + report_.warnings.back());
+        return false;
+    }
+
+    double porosity() {
+        if (servo_) c_.update_from_walls(w_);
+        return measure::porosity(w_, c_.region()).porosity;
+    }
+
+    double unbalanced_ratio() const {
+        if (w_.contact_count() == 0) return 0.0; // nothing touches: no force to balance
+        return w_.unbalanced_force_ratio();
+    }
+
+    void set_friction(double mu) {
+        LinearParams p = mat_.particle_contact;
+        p.friction = mu;
+        w_.contact_models().assign(mat_.name, mat_.name, p);
+        friction_now_ = mu;
+    }
+
+    /// Enables the isotropic servo on every wall of the container.
+    void start_servo() { servo_ = true; }
+    double stress_error() const { return stress_error_; }
+    double friction_now() const { return friction_now_; }
+    PrepReport& report() { return report_; }
+
+    void say(const std::string& s) const {
+        if (progress_.message) progress_.message(s);
+    }
+
+  private:
+    void step() {
+        if (progress_.stop && progress_.stop->load(std::memory_order_relaxed))
+            throw Interrupted("preparation interrupted");
+        if (servo_) control_walls();
+        w_.step();
+    }
+
+    bool tick() {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_ < std::chrono::seconds(2)) return false;
+        last_ = now;
+        return true;
+    }
+
+    /// One servo update of every wall from the last forces (physics.md §9.2).
+    void control_walls() {
+        c_.update_from_walls(w_);
+        control::ServoSettings s = spec_.servo;
+        const double dt = w_.timestep();
+        if (s.max_speed <= 0.0) s.max_speed = 0.002 * r_min_ / dt;
+        const double target = spec_.stress;
+        double worst = 0.0;
+        auto control = [&](const char* name, double area) {
+            Wall& wall = w_.wall(name);
+            const double stress = wall.normal_force() / area;
+            worst = std::fmax(worst, std::fabs(stress - target) / target);
+            return control::servo_speed(stress, target, area, wall.stiffness(), dt, s);
+        };
+        if (c_.shape == ContainerShape::cylinder) {
+            const double r = 0.5 * c_.diameter, end = pi * r * r;
+            w_.wall("top").set_velocity({0, 0, control("top", end)});
+            w_.wall("bottom").set_velocity({0, 0, -control("bottom", end)});
+            w_.wall("lateral").set_radial_velocity(control("lateral", 2 * pi * r * c_.height));
+        } else {
+            const double axy = c_.size.x * c_.size.y, ax = c_.size.y * c_.height,
+                         ay = c_.size.x * c_.height;
+            w_.wall("top").set_velocity({0, 0, control("top", axy)});
+            w_.wall("bottom").set_velocity({0, 0, -control("bottom", axy)});
+            w_.wall("x+").set_velocity({control("x+", ax), 0, 0});
+            w_.wall("x-").set_velocity({-control("x-", ax), 0, 0});
+            w_.wall("y+").set_velocity({0, control("y+", ay), 0});
+            w_.wall("y-").set_velocity({0, -control("y-", ay), 0});
+        }
+        stress_error_ = worst;
+    }
+
+    World& w_;
+    Container& c_;
+    const ParticleMaterial& mat_;
+    const PrepSpec& spec_;
+    const Progress& progress_;
+    double r_min_;
+    bool servo_ = false;
+    double stress_error_ = 0.0, friction_now_ = 0.0;
+    PrepReport report_;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+} // namespace
+
+std::vector<double> draw_diameters(const Gradation& g, double solid_volume, math::Random& rng) {
+    std::vector<double> d;
+    double total = 0.0;
+    for (std::size_t k = 0; k < g.ranges().size(); ++k) {
+        const double target = g.ranges()[k].fraction * solid_volume;
+        double filled = 0.0;
+        while (filled < target) {
+            const double x = g.draw(k, rng);
+            // Stop short rather than overshoot by more than half a particle.
+            if (filled + 0.5 * ball_volume(x) > target && filled > 0.0) break;
+            d.push_back(x);
+            filled += ball_volume(x);
+        }
+        total += filled;
+    }
+    const double f = std::cbrt(solid_volume / total);
+    for (double& x : d) x *= f;
+    std::sort(d.begin(), d.end(), std::greater<>());
+    return d;
+}
+
+GeneratedSpecimen generate(const Gradation& g, const Container& container,
+                           const ParticleMaterial& material, const PrepSpec& spec,
+                           const Progress& progress) {
+    math::Random rng(spec.seed);
+    const bool servo = spec.method == PrepMethod::servo;
+    const double solid = (1.0 - spec.porosity) * container.volume();
+    const std::vector<double> diameters = draw_diameters(g, solid, rng);
+    // The servo method grows the particles in a larger vessel and compresses it back.
+    Container vessel = servo ? container.scaled(std::cbrt((1.0 - spec.porosity) /
+                                                          (1.0 - spec.initial_porosity)))
+                             : container;
+    std::vector<double> r0(diameters.size());
+    for (std::size_t i = 0; i < r0.size(); ++i)
+        r0[i] = 0.5 * diameters[i] * spec.insert_radius_fraction;
+    const std::vector<Vec3> pos = insert(vessel, r0, rng);
+
+    WorldSettings ws;
+    ws.local_damping = spec.local_damping;
+    ws.skin = 0.5 * 0.5 * diameters.back(); // half the smallest final radius
+    const double reach = 2.0 * vessel.smallest_dimension() + diameters.front();
+    const double half = 0.5 * std::fmax(vessel.diameter, std::fmax(vessel.size.x, vessel.size.y));
+    ws.domain = Box{{-half - reach, -half - reach, vessel.bottom - reach},
+                    {half + reach, half + reach, vessel.bottom + vessel.height + reach}};
+    GeneratedSpecimen out{World(ws), vessel, {}};
+    World& w = out.world;
+    auto& table = w.contact_models();
+    const auto soil = table.add_material(material.name, material.density);
+    const auto steel = table.add_material("wall", 7800.0);
+    table.assign(material.name, material.name, material.particle_contact);
+    table.assign(material.name, "wall", material.wall_contact);
+    for (std::size_t i = 0; i < pos.size(); ++i) w.add_sphere(pos[i], r0[i], soil);
+    vessel.add_walls(w, steel);
+    w.prepare();
+
+    Preparation prep(w, out.container, material, spec, progress, 0.5 * diameters.back());
+    prep.say(fmt::format("{} spheres inserted at {:.0f} % of their radii in a {} of volume "
+                         "{:.4g} m³",
+                         pos.size(), 100 * spec.insert_radius_fraction, to_string(vessel.shape),
+                         vessel.volume()));
+    prep.set_friction(0.0); // frictionless growth (physics.md §14.2)
+    prep.grow(1.0 / spec.insert_radius_fraction, "expansion");
+    // Overlaps relax over a few thousand steps; the porosity is measured after that.
+    const std::uint64_t relax = 20 * static_cast<std::uint64_t>(spec.equilibrium.check_interval);
+    prep.settle("relaxation", [] { return true; }, relax);
+    bool eq = false;
+    if (!servo) {
+        // Correct the radii to the target porosity (overlaps and wall caps count), a few times.
+        for (int it = 0; it < 4; ++it) {
+            const double n = prep.porosity();
+            if (std::fabs(n - spec.porosity) <= 0.001) break;
+            prep.say(fmt::format("porosity {:.4f}, target {:.4f}: radii corrected", n,
+                                 spec.porosity));
+            prep.grow(std::cbrt((1.0 - spec.porosity) / (1.0 - n)), "porosity correction");
+            prep.settle("relaxation", [] { return true; }, relax);
+        }
+        prep.set_friction(material.particle_contact.friction);
+        eq = prep.settle("equilibrium with the test friction", [] { return true; });
+    } else {
+        prep.start_servo();
+        prep.set_friction(spec.friction);
+        const double tol = spec.equilibrium.stress_tolerance;
+        for (;;) {
+            bool reached = false;
+            const bool stable = prep.settle(
+                fmt::format("servo compression to {:.4g} kPa, friction {:.3g}", spec.stress / 1e3,
+                            prep.friction_now()),
+                [&] {
+                    if (spec.porosity_is_target && prep.porosity() <= spec.porosity)
+                        return reached = true;
+                    return prep.stress_error() <= tol;
+                });
+            if (!spec.porosity_is_target || reached) break;
+            const double n = prep.porosity();
+            if (!stable || prep.friction_now() == 0.0) {
+                prep.report().warnings.push_back(fmt::format(
+                    "the target porosity {:.4f} was not reached: {:.4f} at friction {:.3g} under "
+                    "{:.4g} kPa",
+                    spec.porosity, n, prep.friction_now(), spec.stress / 1e3));
+                prep.say("warning: " + prep.report().warnings.back());
+                break;
+            }
+            const double mu = prep.friction_now() * spec.friction_factor;
+            prep.say(fmt::format("porosity {:.4f} > target {:.4f}: friction lowered to {:.3g}", n,
+                                 spec.porosity, mu < spec.friction_min ? 0.0 : mu));
+            prep.set_friction(mu < spec.friction_min ? 0.0 : mu);
+        }
+        prep.report().final_friction_prep = prep.friction_now();
+        prep.set_friction(material.particle_contact.friction);
+        eq = prep.settle("equilibrium with the test friction",
+                         [&] { return prep.stress_error() <= tol; });
+    }
+
+    // The specimen is handed over at rest.
+    auto& p = w.particles();
+    std::fill(p.vel.begin(), p.vel.end(), Vec3{});
+    std::fill(p.angvel.begin(), p.angvel.end(), Vec3{});
+    for (Wall& wall : w.walls()) {
+        wall.set_velocity({});
+        if (std::holds_alternative<CylinderWall>(wall.shape())) wall.set_radial_velocity(0.0);
+    }
+
+    PrepReport& r = prep.report();
+    const double n = prep.porosity();
+    r.method = to_string(spec.method);
+    r.seed = spec.seed;
+    r.particles = p.size();
+    r.porosity = n;
+    r.void_ratio = n / (1 - n);
+    r.coordination = measure::coordination_number(w);
+    r.unbalanced_force_ratio = prep.unbalanced_ratio();
+    r.wall_stress_error = prep.stress_error();
+    r.equilibrium = eq;
+    r.steps = w.step_count();
+    r.simulated_time = w.time();
+    out.report = r;
+    return out;
+}
+
+const char* to_string(PrepMethod m) { return m == PrepMethod::servo ? "servo" : "expansion"; }
+
+} // namespace grainlab::prep
