@@ -13,6 +13,7 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)
 
 add_library(grainlab_warnings INTERFACE)

@@ -9,6 +9,7 @@ packages=(
   libcli11-dev    # command-line parsing of grainlab and grainlab-bench
   libfmt-dev      # formatting of reports, progress and error messages
   zlib1g-dev      # reading gzip-compressed packings (*.xyzr.gz)
+  libtomlplusplus-dev # scenario files (TOML) and saved specimens
 )
 
 missing=()

@@ -1,6 +1,7 @@
-// grainlab: the command line. For now one job, `grainlab demo`; lab tests follow.
+// grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`.
 
 #include "demo.hpp"
+#include "prepare.hpp"
 #include "grainlab/engine/errors.hpp"
 
 #include <CLI/CLI.hpp>
@@ -18,11 +19,25 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     demo_cmd->add_option("--threads", demo.threads, "OpenMP threads")->check(CLI::PositiveNumber);
     demo_cmd->add_option("--seed", demo.seed, "random seed");
+    grainlab::app::PrepareOptions prep;
+    auto* prep_cmd =
+        app.add_subcommand("prepare", "build a specimen from a scenario file and save it");
+    prep_cmd->add_option("scenario", prep.scenario, "scenario file (TOML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    prep_cmd->add_option("--threads", prep.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    prep_cmd->add_flag("--overwrite", prep.overwrite, "replace an existing specimen folder");
+    prep_cmd->add_flag("--dry-run", prep.dry_run,
+                       "check the scenario and print the expected size, generate nothing");
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
             omp_set_num_threads(demo.threads);
             return grainlab::app::run_demo(demo);
+        }
+        if (*prep_cmd) {
+            omp_set_num_threads(prep.threads);
+            return grainlab::app::run_prepare(prep);
         }
     } catch (const grainlab::engine::SetupError& e) {
         fmt::print(stderr, "grainlab: invalid set-up: {}\n", e.what());

@@ -25,7 +25,9 @@ PorosityLimits porosity_limits(const Gradation& g) {
     const double d = out.polydispersity;
     const double phi_rcp = 0.634 + 0.0658 * d + 0.0857 * out.skewness * d * d;
     out.densest = 1.0 - phi_rcp;
-    out.loosest = out.densest + 0.079;
+    // Polydispersity densifies close packings much more than loose ones; the loosest stable
+    // random packing is taken as the monodisperse one, or just above the densest estimate.
+    out.loosest = std::fmax(1.0 - 0.555, out.densest + 0.02);
     return out;
 }
 

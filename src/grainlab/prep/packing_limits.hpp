@@ -3,9 +3,11 @@
 //
 // Densest: random close packing from the size distribution's polydispersity δ and skewness S
 // (number-weighted radii), φ_rcp ≈ 0.634 + 0.0658 δ + 0.0857 S δ² (Desmond & Weeks 2014, an
-// empirical fit). Loosest: random loose packing of frictional spheres, ≈ 0.079 below φ_rcp
-// (monodisperse 0.555 vs 0.634, Onoda & Liniger 1990), shifted with it. Walls only loosen a
-// packing, so a target below the densest bound is unreachable in any container.
+// empirical fit, used beyond its fitted range for wide gradations, where it overestimates the
+// density: the bound then stays on the safe side of an error). Loosest: random loose packing of
+// frictional spheres, φ ≈ 0.555 (Onoda & Liniger 1990). Walls only loosen a packing, so a target
+// below the densest bound is unreachable in any container; one above it may still be out of
+// reach in a small container, which the preparation then reports.
 
 #include "grainlab/prep/gradation.hpp"
 

@@ -1,0 +1,152 @@
+#include "prepare.hpp"
+
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/specimen_file.hpp"
+#include "grainlab/prep/packing_limits.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fmt/format.h>
+
+namespace grainlab::app {
+
+using namespace grainlab::prep;
+
+namespace {
+std::atomic<bool> stop_requested{false};
+extern "C" void on_signal(int) { stop_requested = true; }
+
+/// Memory per particle of the engine with its contact lists, measured on the 80k benchmark
+/// packing (docs/performance.md: 0.90 kB), with a margin for wider gradations.
+constexpr double bytes_per_particle = 1200.0;
+
+void print_stats_table(const GradingStats& in, const GradingStats& sc, const GradingStats* gen) {
+    fmt::print("  {:<10}{:>12}{:>12}{:>12}\n", "", "input", "scaled", gen ? "generated" : "");
+    auto row = [&](const char* name, double a, double b, double c, double unit) {
+        fmt::print("  {:<10}{:>12.4g}{:>12.4g}", name, a * unit, b * unit);
+        if (gen) fmt::print("{:>12.4g}", c * unit);
+        fmt::print("\n");
+    };
+    const GradingStats z{};
+    const GradingStats& g = gen ? *gen : z;
+    row("D10 [mm]", in.d10, sc.d10, g.d10, 1e3);
+    row("D30 [mm]", in.d30, sc.d30, g.d30, 1e3);
+    row("D50 [mm]", in.d50, sc.d50, g.d50, 1e3);
+    row("D60 [mm]", in.d60, sc.d60, g.d60, 1e3);
+    row("Cu", in.cu(), sc.cu(), gen ? g.cu() : 0, 1);
+    row("Cc", in.cc(), sc.cc(), gen ? g.cc() : 0, 1);
+}
+} // namespace
+
+int run_prepare(const PrepareOptions& o) {
+    const io::PrepareScenario s = io::read_prepare_scenario(o.scenario);
+    const Container& c = s.container;
+    fmt::print("grainlab prepare {}\n", o.scenario);
+    fmt::print("  container: {} {}, volume {:.4g} m³\n", to_string(c.shape),
+               c.shape == ContainerShape::cylinder
+                   ? fmt::format("φ{:.4g} × {:.4g} mm", c.diameter * 1e3, c.height * 1e3)
+                   : fmt::format("{:.4g} × {:.4g} × {:.4g} mm", c.size.x * 1e3, c.size.y * 1e3,
+                                 c.size.z * 1e3),
+               c.volume());
+
+    for (const auto& n : s.notes) fmt::print("  note: {}\n", n);
+
+    // 1. Scaling.
+    const double max_size = c.smallest_dimension() / s.max_size_ratio;
+    const ScalingResult sc = scale_gradation(s.gradation, s.scaling, max_size, s.file + ": scaling");
+    for (const auto& n : sc.notes) fmt::print("  {}\n", n);
+    for (const auto& w : sc.warnings) fmt::print("  warning: {}\n", w);
+    const Gradation& g = sc.gradation;
+    fmt::print("  scaled gradation: {:.4g}–{:.4g} mm in {} range(s), within each: {}\n",
+               g.d_min() * 1e3, g.d_max() * 1e3, g.ranges().size(), to_string(g.within()));
+    print_stats_table(s.gradation.stats(), g.stats(), nullptr);
+
+    // 2. Honest targets, before any work.
+    const PorosityLimits lim = porosity_limits(g);
+    const double n_t = s.prep.porosity;
+    fmt::print("  porosity: target {:.3f}; random packings of this scaled gradation reach about "
+               "{:.3f} (densest) to {:.3f} (loosest stable), polydispersity {:.3f}, skewness "
+               "{:.3f}\n",
+               n_t, lim.densest, lim.loosest, lim.polydispersity, lim.skewness);
+    if (s.check_reachable && n_t < lim.densest)
+        throw engine::SetupError(fmt::format(
+            "{}: preparation.porosity = {}: spheres of this scaled gradation cannot pack that "
+            "densely; reachable range about [{:.3f}, {:.3f}] (3-D random packings, "
+            "Desmond & Weeks 2014 for the densest; walls only loosen a packing). A lower "
+            "reported porosity usually is a 2-D (in-plane) porosity, or belongs to the real soil "
+            "whose fines ({:.1f} % of the mass below the cut-off here) fill the voids. Set "
+            "preparation.check_reachable = false to try anyway.",
+            s.file, n_t, lim.densest, lim.loosest, 100 * sc.removed_fraction));
+    if (n_t > lim.loosest)
+        fmt::print("  warning: porosity {:.3f} is above the loosest stable packing ({:.3f}): the "
+                   "particles will not all touch\n",
+                   n_t, lim.loosest);
+
+    // 3. Size of the job.
+    const double count = g.expected_count((1.0 - n_t) * c.volume());
+    const double bytes = count * bytes_per_particle;
+    fmt::print("  expected: {:.0f} particles, about {:.0f} MiB\n", count, bytes / 1048576.0);
+    if (bytes > s.memory_budget)
+        throw engine::SetupError(fmt::format(
+            "{}: specimen.memory_budget = {:.4g} GiB: the specimen needs about {:.0f} particles "
+            "and {:.4g} GiB; raise the budget, the cut-off, or shrink the container",
+            s.file, s.memory_budget / 1073741824.0, count, bytes / 1073741824.0));
+    if (o.dry_run) return 0;
+
+    // 4. Generation.
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    fmt::print("  generating by {} with seed {} on {} thread(s)\n", to_string(s.prep.method),
+               s.prep.seed, o.threads);
+    std::fflush(stdout);
+    const auto t0 = std::chrono::steady_clock::now();
+    Progress progress{[](const std::string& m) { fmt::print("    {}\n", m), std::fflush(stdout); },
+                      &stop_requested};
+    GeneratedSpecimen out;
+    try {
+        out = generate(g, c, s.material, s.prep, progress);
+    } catch (const Interrupted&) {
+        fmt::print(stderr, "grainlab: interrupted; no specimen was written ({} is unchanged)\n",
+                   s.output);
+        return 130;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    std::vector<double> diameters;
+    for (double r : out.world.particles().radius) diameters.push_back(2 * r);
+    const GradingStats gen = stats_of_sizes(diameters);
+    const io::GradingColumns cols{s.gradation.stats(), g.stats(), gen};
+    const auto& r = out.report;
+    fmt::print("\nspecimen\n");
+    fmt::print("  particles            {}\n", r.particles);
+    fmt::print("  porosity             {:.4f} (target {:.4f}), void ratio {:.4f}\n", r.porosity,
+               n_t, r.void_ratio);
+    if (s.e_min)
+        fmt::print("  relative density     {:.3f} (emin {}, emax {})\n",
+                   (*s.e_max - r.void_ratio) / (*s.e_max - *s.e_min), *s.e_min, *s.e_max);
+    fmt::print("  coordination number  {:.3f}\n", r.coordination);
+    fmt::print("  equilibrium          {} (unbalanced-force ratio {:.2e}{})\n",
+               r.equilibrium ? "reached" : "NOT reached", r.unbalanced_force_ratio,
+               s.prep.method == PrepMethod::servo
+                   ? fmt::format(", wall stress error {:.2f} %", 100 * r.wall_stress_error)
+                   : std::string());
+    fmt::print("  final container      {}\n",
+               out.container.shape == ContainerShape::cylinder
+                   ? fmt::format("φ{:.4g} × {:.4g} mm", out.container.diameter * 1e3,
+                                 out.container.height * 1e3)
+                   : fmt::format("{:.4g} × {:.4g} × {:.4g} mm", out.container.size.x * 1e3,
+                                 out.container.size.y * 1e3, out.container.height * 1e3));
+    fmt::print("  steps                {} ({:.4g} s simulated) in {:.1f} s\n", r.steps,
+               r.simulated_time, seconds);
+    print_stats_table(cols.input, cols.scaled, &gen);
+    for (const auto& w : r.warnings) fmt::print("  warning: {}\n", w);
+
+    io::save_specimen(io::specimen_from(out, s.material, cols), s.output, o.overwrite);
+    fmt::print("  written to {}/\n", s.output);
+    return 0;
+}
+
+} // namespace grainlab::app

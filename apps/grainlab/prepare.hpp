@@ -1,0 +1,17 @@
+#pragma once
+#include <string>
+
+namespace grainlab::app {
+
+struct PrepareOptions {
+    std::string scenario;
+    int threads = 1;
+    bool overwrite = false;
+    bool dry_run = false; ///< check and estimate only
+};
+
+/// `grainlab prepare scenario.toml`: checks the scenario, reports the gradation and the expected
+/// size of the specimen, generates it and saves it. Returns the exit code.
+int run_prepare(const PrepareOptions& o);
+
+} // namespace grainlab::app

@@ -1,0 +1,34 @@
+#pragma once
+// The scenario file of `grainlab prepare` (TOML, SI units or unit strings). Everything is read
+// and checked here, before any computation: a bad value names the file, the key and the
+// accepted range. docs/specimens.md lists every key with its default.
+
+#include "grainlab/prep/container.hpp"
+#include "grainlab/prep/generator.hpp"
+#include "grainlab/prep/gradation.hpp"
+#include "grainlab/prep/scaling.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grainlab::io {
+
+struct PrepareScenario {
+    std::string file;
+    std::string output;         ///< folder the specimen is written to
+    double memory_budget = 0.0; ///< [B]
+    prep::Container container;
+    prep::Gradation gradation; ///< as given
+    prep::ScalingSpec scaling;
+    double max_size_ratio = 5.0; ///< largest particle ≤ smallest dimension / this
+    prep::ParticleMaterial material;
+    prep::PrepSpec prep;
+    bool check_reachable = true;
+    std::optional<double> e_min, e_max;
+    std::vector<std::string> notes; ///< adjustments made while reading, for the report
+};
+
+PrepareScenario read_prepare_scenario(const std::string& path);
+
+} // namespace grainlab::io

@@ -1,0 +1,236 @@
+#include "grainlab/io/specimen_file.hpp"
+
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/io/toml_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <numeric>
+#include <unistd.h>
+
+namespace grainlab::io {
+
+namespace fs = std::filesystem;
+using engine::SetupError;
+
+namespace {
+constexpr const char* format_tag = "grainlab-specimen 1";
+
+std::string stats_toml(const char* name, const prep::GradingStats& g) {
+    return fmt::format("{} = {{ d10 = {}, d30 = {}, d50 = {}, d60 = {}, cu = {}, cc = {} }}\n", name,
+                       g.d10, g.d30, g.d50, g.d60, g.cu(), g.cc());
+}
+
+std::string contact_toml(const engine::LinearParams& p) {
+    return fmt::format("emod = {}\nkratio = {}\nfriction = {}\ndamp_normal = {}\n", p.emod,
+                       p.kratio, p.friction, p.damp_normal);
+}
+
+std::string quoted(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+    std::ofstream f(p, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw std::runtime_error(fmt::format("{}: could not write", p.string()));
+}
+} // namespace
+
+SpecimenData specimen_from(const prep::GeneratedSpecimen& g, const prep::ParticleMaterial& m,
+                           const GradingColumns& grading) {
+    SpecimenData s;
+    s.container = g.container;
+    s.material = m;
+    s.report = g.report;
+    s.grading = grading;
+    const auto& p = g.world.particles();
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.id[a] < p.id[b]; });
+    for (std::size_t i : order) {
+        s.id.push_back(p.id[i]);
+        s.pos.push_back(p.pos[i]);
+        s.radius.push_back(p.radius[i]);
+    }
+    return s;
+}
+
+void save_specimen(const SpecimenData& s, const std::string& folder, bool overwrite) {
+    const fs::path dst(folder);
+    if (fs::exists(dst) && !overwrite)
+        throw SetupError(fmt::format("{}: exists; choose another [specimen] output or pass "
+                                     "--overwrite",
+                                     folder));
+    if (!dst.parent_path().empty()) fs::create_directories(dst.parent_path());
+    const fs::path tmp = dst.string() + fmt::format(".writing-{}", ::getpid());
+    fs::remove_all(tmp);
+    fs::create_directory(tmp);
+
+    const auto& c = s.container;
+    const auto& r = s.report;
+    std::string t = fmt::format("format = \"{}\"\nparticles = \"particles.csv\"\n\n", format_tag);
+    t += fmt::format("[container]\nshape = \"{}\"\n", prep::to_string(c.shape));
+    if (c.shape == prep::ContainerShape::cylinder)
+        t += fmt::format("diameter = {}\nheight = {}\n", c.diameter, c.height);
+    else
+        t += fmt::format("size = [{}, {}, {}]\n", c.size.x, c.size.y, c.size.z);
+    t += fmt::format("bottom = {}\n\n", c.bottom);
+    t += fmt::format("[material]\nname = {}\ndensity = {}\n", quoted(s.material.name),
+                     s.material.density);
+    t += contact_toml(s.material.particle_contact);
+    t += "\n[material.wall]\n" + contact_toml(s.material.wall_contact);
+    t += fmt::format("\n[report]\nmethod = \"{}\"\nseed = {}\nparticles = {}\nporosity = {}\n"
+                     "void_ratio = {}\ncoordination_number = {}\nunbalanced_force_ratio = {}\n"
+                     "wall_stress_error = {}\nfriction_at_end_of_compression = {}\n"
+                     "equilibrium = {}\nsteps = {}\nsimulated_time = {}\nwarnings = [",
+                     r.method, r.seed, r.particles, r.porosity, r.void_ratio, r.coordination,
+                     r.unbalanced_force_ratio, r.wall_stress_error, r.final_friction_prep,
+                     r.equilibrium, r.steps, r.simulated_time);
+    for (std::size_t i = 0; i < r.warnings.size(); ++i)
+        t += (i ? ", " : "") + quoted(r.warnings[i]);
+    t += "]\n\n[report.gradation]  # diameters in m\n";
+    t += stats_toml("input", s.grading.input) + stats_toml("scaled", s.grading.scaled) +
+         stats_toml("generated", s.grading.generated);
+    write_file(tmp / "specimen.toml", t);
+
+    std::string csv = "id,x,y,z,radius,material\n";
+    csv.reserve(s.id.size() * 80);
+    for (std::size_t i = 0; i < s.id.size(); ++i)
+        csv += fmt::format("{},{},{},{},{},{}\n", s.id[i], s.pos[i].x, s.pos[i].y, s.pos[i].z,
+                           s.radius[i], s.material.name);
+    write_file(tmp / "particles.csv", csv);
+
+    if (fs::exists(dst)) {
+        const fs::path old = dst.string() + fmt::format(".old-{}", ::getpid());
+        fs::rename(dst, old);
+        fs::rename(tmp, dst);
+        fs::remove_all(old);
+    } else {
+        fs::rename(tmp, dst);
+    }
+}
+
+namespace {
+prep::GradingStats read_stats(const TomlReader& t, const std::string& key) {
+    const toml::table* s = t.has(key) ? t.node(key).as_table() : nullptr;
+    if (!s) t.fail(key, "missing");
+    TomlReader r(t.file(), *s, "report.gradation." + key);
+    auto v = [&](const char* k) { return r.number(k, Dimension::length, {}, 0, 1e9, ">= 0"); };
+    return {v("d10"), v("d30"), v("d50"), v("d60")};
+}
+
+engine::LinearParams read_params(const TomlReader& t) {
+    auto v = [&](const char* k) { return t.number(k, Dimension::none, {}, 0, 1e15, ">= 0"); };
+    engine::LinearParams p = engine::LinearParams::from_modulus(v("emod"), v("kratio"), v("friction"));
+    p.damp_normal = v("damp_normal");
+    return p;
+}
+} // namespace
+
+SpecimenData load_specimen(const std::string& folder) {
+    const fs::path dir(folder);
+    const std::string meta = (dir / "specimen.toml").string();
+    if (!fs::exists(meta)) throw SetupError(fmt::format("{}: no such file (not a specimen folder)", meta));
+    const TomlReader root(meta);
+    if (root.string("format", {}) != format_tag)
+        root.fail("format", fmt::format("is not \"{}\"", format_tag));
+    SpecimenData s;
+    const TomlReader ct = root.table("container");
+    const std::string shape = ct.choice("shape", {"cylinder", "box"}, {});
+    if (shape == "cylinder") {
+        s.container = prep::Container::cylinder(
+            ct.number("diameter", Dimension::length, {}, 0, 1e9, "> 0"),
+            ct.number("height", Dimension::length, {}, 0, 1e9, "> 0"));
+    } else {
+        const auto* a = ct.node("size").as_array();
+        if (!a || a->size() != 3) ct.fail("size", "must be [x, y, z]");
+        s.container = prep::Container::box({ct.quantity(*a->get(0), Dimension::length, "size"),
+                                            ct.quantity(*a->get(1), Dimension::length, "size"),
+                                            ct.quantity(*a->get(2), Dimension::length, "size")});
+    }
+    s.container.bottom = ct.number("bottom", Dimension::length, {}, -1e9, 1e9, "finite");
+    const TomlReader mt = root.table("material");
+    s.material.name = mt.string("name", {});
+    s.material.density = mt.number("density", Dimension::density, {}, 0, 1e9, "> 0");
+    s.material.particle_contact = read_params(mt);
+    s.material.wall_contact = read_params(mt.table("wall"));
+    const TomlReader rt = root.table("report");
+    auto& r = s.report;
+    r.method = rt.string("method", {});
+    r.seed = static_cast<std::uint64_t>(rt.integer("seed", {}, 0, std::numeric_limits<std::int64_t>::max()));
+    r.particles = static_cast<std::size_t>(rt.integer("particles", {}, 0, std::numeric_limits<std::int64_t>::max()));
+    auto num = [&](const char* k) { return rt.number(k, Dimension::none, {}, -1e300, 1e300, "finite"); };
+    r.porosity = num("porosity");
+    r.void_ratio = num("void_ratio");
+    r.coordination = num("coordination_number");
+    r.unbalanced_force_ratio = num("unbalanced_force_ratio");
+    r.wall_stress_error = num("wall_stress_error");
+    r.final_friction_prep = num("friction_at_end_of_compression");
+    r.equilibrium = rt.boolean("equilibrium", false);
+    r.steps = static_cast<std::uint64_t>(rt.integer("steps", {}, 0, std::numeric_limits<std::int64_t>::max()));
+    r.simulated_time = num("simulated_time");
+    if (const auto* w = rt.has("warnings") ? rt.node("warnings").as_array() : nullptr)
+        for (const auto& n : *w)
+            if (auto v = n.value<std::string>()) r.warnings.push_back(*v);
+    const TomlReader gt = rt.table("gradation");
+    s.grading = {read_stats(gt, "input"), read_stats(gt, "scaled"), read_stats(gt, "generated")};
+
+    const std::string csv_path = (dir / root.string("particles", "particles.csv")).string();
+    std::ifstream f(csv_path, std::ios::binary);
+    if (!f) throw SetupError(fmt::format("{}: cannot be read", csv_path));
+    std::string line;
+    std::getline(f, line);
+    if (line != "id,x,y,z,radius,material")
+        throw SetupError(fmt::format("{}:1: header must be id,x,y,z,radius,material", csv_path));
+    std::size_t line_no = 1;
+    while (std::getline(f, line)) {
+        ++line_no;
+        if (line.empty()) continue;
+        const char* p = line.data();
+        const char* end = line.data() + line.size();
+        double v[4];
+        engine::ParticleId id = 0;
+        auto bad = [&] {
+            return SetupError(fmt::format("{}:{}: expected id,x,y,z,radius,material", csv_path, line_no));
+        };
+        auto r1 = std::from_chars(p, end, id);
+        if (r1.ec != std::errc() || r1.ptr == end || *r1.ptr != ',') throw bad();
+        p = r1.ptr + 1;
+        for (double& x : v) {
+            auto rr = std::from_chars(p, end, x);
+            if (rr.ec != std::errc() || rr.ptr == end || *rr.ptr != ',') throw bad();
+            p = rr.ptr + 1;
+        }
+        if (std::string(p, end) != s.material.name)
+            throw SetupError(fmt::format("{}:{}: material '{}' is not the specimen's '{}'", csv_path,
+                                         line_no, std::string(p, end), s.material.name));
+        s.id.push_back(id);
+        s.pos.push_back({v[0], v[1], v[2]});
+        s.radius.push_back(v[3]);
+    }
+    return s;
+}
+
+engine::World make_world(const SpecimenData& s, engine::WorldSettings settings) {
+    engine::World w(settings);
+    auto& table = w.contact_models();
+    const auto soil = table.add_material(s.material.name, s.material.density);
+    const auto wall = table.add_material("wall", 7800.0);
+    table.assign(s.material.name, s.material.name, s.material.particle_contact);
+    table.assign(s.material.name, "wall", s.material.wall_contact);
+    for (std::size_t i = 0; i < s.id.size(); ++i) w.add_sphere(s.id[i], s.pos[i], s.radius[i], soil);
+    s.container.add_walls(w, wall);
+    return w;
+}
+
+} // namespace grainlab::io

@@ -1,0 +1,213 @@
+#include "grainlab/io/toml_reader.hpp"
+
+#include "grainlab/engine/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <vector>
+
+namespace grainlab::io {
+
+using engine::SetupError;
+
+namespace {
+struct Unit {
+    const char* name;
+    double factor;
+};
+
+const std::vector<Unit>& units(Dimension d) {
+    static const std::vector<Unit> none{}, length{{"m", 1}, {"cm", 1e-2}, {"mm", 1e-3},
+                                                  {"um", 1e-6}, {"µm", 1e-6}},
+        stress{{"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}},
+        density{{"kg/m3", 1}, {"kg/m^3", 1}, {"g/cm3", 1e3}},
+        memory{{"B", 1}, {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}};
+    switch (d) {
+    case Dimension::length: return length;
+    case Dimension::stress: return stress;
+    case Dimension::density: return density;
+    case Dimension::memory: return memory;
+    case Dimension::none: return none;
+    }
+    return none;
+}
+
+const char* si_name(Dimension d) {
+    switch (d) {
+    case Dimension::length: return "m";
+    case Dimension::stress: return "Pa";
+    case Dimension::density: return "kg/m3";
+    case Dimension::memory: return "B";
+    case Dimension::none: return "";
+    }
+    return "";
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t prev = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t cur = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] != b[j - 1])});
+            prev = cur;
+        }
+    }
+    return row[b.size()];
+}
+} // namespace
+
+TomlReader::TomlReader(const std::string& path) : file_(path) {
+    try {
+        root_ = std::make_shared<toml::table>(toml::parse_file(path));
+    } catch (const toml::parse_error& e) {
+        const auto& src = e.source();
+        throw SetupError(fmt::format("{}:{}:{}: {}", path, src.begin.line, src.begin.column,
+                                     e.description()));
+    }
+    table_ = root_.get();
+}
+
+TomlReader::TomlReader(const std::string& file, const toml::table& table, std::string prefix)
+    : file_(file), table_(&table), prefix_(std::move(prefix)) {}
+
+std::string TomlReader::where(const std::string& key) const {
+    return fmt::format("{}: {}{}", file_, prefix_.empty() ? "" : prefix_ + ".", key);
+}
+
+void TomlReader::fail(const std::string& key, const std::string& message) const {
+    throw SetupError(fmt::format("{}: {}", where(key), message));
+}
+
+TomlReader TomlReader::table(const std::string& key) const {
+    static const toml::table empty;
+    const std::string path = prefix_.empty() ? key : prefix_ + "." + key;
+    if (!has(key)) {
+        TomlReader r(file_, empty, path);
+        r.root_ = root_;
+        return r;
+    }
+    const toml::table* t = (*table_)[key].as_table();
+    if (!t) fail(key, "must be a table");
+    TomlReader r(file_, *t, path);
+    r.root_ = root_;
+    return r;
+}
+
+double TomlReader::quantity(const toml::node& n, Dimension dim, const std::string& key) const {
+    if (auto v = n.value<double>()) return *v;
+    const auto* s = n.as_string();
+    if (!s) fail(key, "must be a number or a quantity such as \"300 mm\"");
+    const std::string text = s->get();
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        fail(key, fmt::format("\"{}\" does not start with a number", text));
+    }
+    std::string unit = text.substr(used);
+    unit.erase(0, unit.find_first_not_of(' '));
+    if (unit.empty()) return value;
+    for (const Unit& u : units(dim))
+        if (unit == u.name) return value * u.factor;
+    std::string accepted;
+    for (const Unit& u : units(dim)) accepted += (accepted.empty() ? "" : ", ") + std::string(u.name);
+    fail(key, fmt::format("unit \"{}\" is not accepted here; accepted: {}", unit,
+                          accepted.empty() ? "none (a plain number)" : accepted));
+}
+
+double TomlReader::number(const std::string& key, Dimension dim, std::optional<double> fallback,
+                          double lo, double hi, const char* range) const {
+    if (!has(key)) {
+        if (!fallback) fail(key, fmt::format("is required; accepted range: {}", range));
+        return *fallback;
+    }
+    const double v = quantity(*table_->get(key), dim, key);
+    if (!(v >= lo && v <= hi) || !std::isfinite(v))
+        fail(key, fmt::format("= {:.6g} {}; accepted range: {}", v, si_name(dim), range));
+    return v;
+}
+
+std::int64_t TomlReader::integer(const std::string& key, std::optional<std::int64_t> fallback,
+                                 std::int64_t lo, std::int64_t hi) const {
+    if (!has(key)) {
+        if (!fallback) fail(key, fmt::format("is required; accepted range: [{}, {}]", lo, hi));
+        return *fallback;
+    }
+    const auto v = table_->get(key)->value<std::int64_t>();
+    if (!v || !table_->get(key)->is_integer()) fail(key, "must be an integer");
+    if (*v < lo || *v > hi) fail(key, fmt::format("= {}; accepted range: [{}, {}]", *v, lo, hi));
+    return *v;
+}
+
+bool TomlReader::boolean(const std::string& key, bool fallback) const {
+    if (!has(key)) return fallback;
+    const auto v = table_->get(key)->value<bool>();
+    if (!v) fail(key, "must be true or false");
+    return *v;
+}
+
+std::string TomlReader::string(const std::string& key, std::optional<std::string> fallback) const {
+    if (!has(key)) {
+        if (!fallback) fail(key, "is required (a string)");
+        return *fallback;
+    }
+    const auto v = table_->get(key)->value<std::string>();
+    if (!v) fail(key, "must be a string");
+    return *v;
+}
+
+std::string TomlReader::choice(const std::string& key, std::initializer_list<const char*> options,
+                               std::optional<std::string> fallback) const {
+    std::string list;
+    for (const char* o : options) list += (list.empty() ? "" : ", ") + std::string(o);
+    if (!has(key)) {
+        if (!fallback) fail(key, fmt::format("is required; one of: {}", list));
+        return *fallback;
+    }
+    const std::string v = string(key, std::nullopt);
+    for (const char* o : options)
+        if (v == o) return v;
+    fail(key, fmt::format("= \"{}\"; one of: {}", v, list));
+}
+
+std::vector<std::vector<double>> TomlReader::rows(const std::string& key,
+                                                  std::initializer_list<Dimension> columns) const {
+    const toml::array* a = table_->get(key) ? table_->get(key)->as_array() : nullptr;
+    if (!a || a->empty()) fail(key, "must be a non-empty array of rows");
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const std::string k = fmt::format("{}[{}]", key, i);
+        const toml::array* row = (*a)[i].as_array();
+        if (!row || row->size() != columns.size())
+            fail(k, fmt::format("must be a row of {} values", columns.size()));
+        std::vector<double> r;
+        std::size_t j = 0;
+        for (Dimension d : columns) r.push_back(quantity(*row->get(j++), d, k));
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+void TomlReader::only(std::initializer_list<const char*> known) const {
+    for (const auto& [k, v] : *table_) {
+        const std::string key(k.str());
+        bool ok = false;
+        std::string best;
+        std::size_t best_d = 1000;
+        for (const char* o : known) {
+            if (key == o) ok = true;
+            const std::size_t d = edit_distance(key, o);
+            if (d < best_d) best_d = d, best = o;
+        }
+        if (!ok)
+            fail(key, best_d <= 3 ? fmt::format("unknown key; did you mean '{}'?", best)
+                                  : std::string("unknown key"));
+    }
+}
+
+} // namespace grainlab::io

@@ -1,0 +1,58 @@
+#pragma once
+// Reading TOML tables with errors a user can act on: every message names the file, the key (as
+// a dotted path) and the accepted range; unknown keys are errors with the closest known key.
+// Quantities may carry units as strings ("300 mm", "100 kPa", "2 GiB"); a bare number is SI.
+
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <toml++/toml.h>
+
+namespace grainlab::io {
+
+enum class Dimension { none, length, stress, density, memory };
+
+class TomlReader {
+  public:
+    /// Parses the file; a syntax error becomes a SetupError with its line and column.
+    explicit TomlReader(const std::string& path);
+    TomlReader(const std::string& file, const toml::table& table, std::string prefix);
+
+    const std::string& file() const { return file_; }
+    bool has(const std::string& key) const { return table_->contains(key); }
+    /// The node at key (which must exist: check has() first).
+    const toml::node& node(const std::string& key) const { return *table_->get(key); }
+    /// Sub-table (empty if absent, an error if the key holds something else).
+    TomlReader table(const std::string& key) const;
+
+    double number(const std::string& key, Dimension dim, std::optional<double> fallback,
+                  double lo, double hi, const char* range) const;
+    std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback,
+                         std::int64_t lo, std::int64_t hi) const;
+    bool boolean(const std::string& key, bool fallback) const;
+    std::string choice(const std::string& key, std::initializer_list<const char*> options,
+                       std::optional<std::string> fallback) const;
+    std::string string(const std::string& key, std::optional<std::string> fallback) const;
+    /// An array of arrays of quantities (rows), one column per dimension given.
+    std::vector<std::vector<double>> rows(const std::string& key,
+                                          std::initializer_list<Dimension> columns) const;
+
+    /// Throws if the table holds a key not in `known`.
+    void only(std::initializer_list<const char*> known) const;
+
+    /// "file: key" for messages.
+    std::string where(const std::string& key) const;
+    [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+    /// Value in SI of a quantity node (number or "value unit" string).
+    double quantity(const toml::node& n, Dimension dim, const std::string& key) const;
+
+  private:
+    std::string file_;
+    std::shared_ptr<toml::table> root_;
+    const toml::table* table_ = nullptr;
+    std::string prefix_;
+};
+
+} // namespace grainlab::io
