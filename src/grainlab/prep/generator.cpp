@@ -108,6 +108,7 @@ class Preparation {
         const std::uint64_t start = w_.step_count();
         while (w_.step_count() - start < max_steps) {
             for (int i = 0; i < eq.check_interval; ++i) step();
+            close_stress_window();
             const double ufr = unbalanced_ratio();
             const bool done = ufr <= eq.unbalanced_force_ratio && extra_done();
             if (tick() || done)
@@ -176,11 +177,12 @@ class Preparation {
         const double dt = w_.timestep();
         if (s.max_speed <= 0.0) s.max_speed = 0.002 * r_min_ / dt;
         const double target = spec_.stress;
-        double worst = 0.0;
+        std::size_t k = 0;
         auto control = [&](const char* name, double area) {
             Wall& wall = w_.wall(name);
             const double stress = wall.normal_force() / area;
-            worst = std::fmax(worst, std::fabs(stress - target) / target);
+            if (stress_sum_.size() <= k) stress_sum_.resize(k + 1, 0.0);
+            stress_sum_[k++] += stress;
             return control::servo_speed(stress, target, area, wall.stiffness(), dt, s);
         };
         if (c_.shape == ContainerShape::cylinder) {
@@ -198,6 +200,19 @@ class Preparation {
             w_.wall("y+").set_velocity({0, control("y+", ay), 0});
             w_.wall("y-").set_velocity({0, -control("y-", ay), 0});
         }
+        ++stress_samples_;
+    }
+
+    /// Largest error of the walls' mean stresses since the last call (the check interval).
+    void close_stress_window() {
+        if (stress_samples_ == 0) return;
+        double worst = 0.0;
+        for (double& sum : stress_sum_) {
+            const double mean = sum / static_cast<double>(stress_samples_);
+            worst = std::fmax(worst, std::fabs(mean - spec_.stress) / spec_.stress);
+            sum = 0.0;
+        }
+        stress_samples_ = 0;
         stress_error_ = worst;
     }
 
@@ -208,6 +223,8 @@ class Preparation {
     const Progress& progress_;
     double r_min_;
     bool servo_ = false;
+    std::vector<double> stress_sum_; ///< per wall, over the current check interval
+    std::uint64_t stress_samples_ = 0;
     double stress_error_ = 0.0, friction_now_ = 0.0;
     PrepReport report_;
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();

@@ -28,7 +28,8 @@ enum class PrepMethod { expansion, servo };
 
 struct EquilibriumCriteria {
     double unbalanced_force_ratio = 1e-3; ///< mean |resultant| / mean |contact force|
-    double stress_tolerance = 0.01;       ///< servo: |σ − σ_target| / σ_target on every wall
+    /// servo: |σ − σ_target| / σ_target on every wall, σ averaged over the check interval
+    double stress_tolerance = 0.01;
     std::uint64_t max_steps = 500000;     ///< per stage; reaching it is reported, not hidden
     int check_interval = 100;             ///< steps between checks
 };

@@ -9,13 +9,18 @@ namespace grainlab::prep {
 
 using engine::SetupError;
 
+std::vector<double> weighted_numbers(const Gradation& g) {
+    double sum_m = 0.0;
+    for (const SizeRange& r : g.ranges()) sum_m += r.fraction;
+    std::vector<double> w;
+    for (const SizeRange& r : g.ranges()) w.push_back(0.25 * (r.d_lo + r.d_hi) * r.fraction / sum_m);
+    return w;
+}
+
 double weighted_average_radius(const Gradation& g) {
-    double sum_rm = 0.0, sum_m = 0.0;
-    for (const SizeRange& r : g.ranges()) {
-        sum_rm += 0.25 * (r.d_lo + r.d_hi) * r.fraction;
-        sum_m += r.fraction;
-    }
-    return sum_rm / sum_m;
+    double sum = 0.0;
+    for (double w : weighted_numbers(g)) sum += w;
+    return sum;
 }
 
 namespace {

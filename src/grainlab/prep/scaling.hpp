@@ -39,6 +39,8 @@ struct ScalingResult {
 /// Weighted average radius of seed 004's eq. 1 (Table 2): Σ R_i M_i / Σ M_i, R_i the mean radius
 /// of range i (a quarter of the sum of its bounding diameters), M_i its mass fraction.
 double weighted_average_radius(const Gradation& g);
+/// The weighted numbers W_i = R_i M_i / Σ M_i of each range (Table 2 of seed 004), finest first.
+std::vector<double> weighted_numbers(const Gradation& g);
 
 /// Applies the method. `max_size` [m] is the largest size the specimen allows (its smallest
 /// dimension / the max-size ratio): exceeding it is a warning, and it sets the default shift.
