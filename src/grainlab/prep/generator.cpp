@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <numbers>
 
 namespace grainlab::prep {
@@ -17,6 +18,11 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 double ball_volume(double d) { return pi / 6.0 * d * d * d; }
+
+std::vector<double> kpa(std::vector<double> v) {
+    for (double& x : v) x *= 1e-3;
+    return v;
+}
 
 /// Random sequential insertion of spheres (radii r) without overlap, largest first, in a
 /// uniform grid of cells no smaller than the largest diameter.
@@ -114,7 +120,8 @@ class Preparation {
             if (tick() || done)
                 say(fmt::format("{}: step {}, unbalanced-force ratio {:.2e} (criterion {:.1e}){}",
                                 stage, w_.step_count(), ufr, eq.unbalanced_force_ratio,
-                                servo_ ? fmt::format(", wall stress error {:.2f} %",
+                                servo_ ? fmt::format(", wall stresses {:.4g} kPa (error {:.2f} %)",
+                                                     fmt::join(kpa(stress_means_), "/"),
                                                      100.0 * stress_error_)
                                        : std::string()));
             if (done) return true;
@@ -207,8 +214,10 @@ class Preparation {
     void close_stress_window() {
         if (stress_samples_ == 0) return;
         double worst = 0.0;
+        stress_means_.clear();
         for (double& sum : stress_sum_) {
             const double mean = sum / static_cast<double>(stress_samples_);
+            stress_means_.push_back(mean);
             worst = std::fmax(worst, std::fabs(mean - spec_.stress) / spec_.stress);
             sum = 0.0;
         }
@@ -224,6 +233,7 @@ class Preparation {
     double r_min_;
     bool servo_ = false;
     std::vector<double> stress_sum_; ///< per wall, over the current check interval
+    std::vector<double> stress_means_; ///< per wall, over the last check interval [Pa]
     std::uint64_t stress_samples_ = 0;
     double stress_error_ = 0.0, friction_now_ = 0.0;
     PrepReport report_;
