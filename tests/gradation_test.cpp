@@ -56,7 +56,8 @@ TEST(Gradation, StatisticsOfTheInputCurve) {
 }
 
 TEST(Gradation, DrawnSizesReproduceTheCurveWithin2PercentAtEverySieve) {
-    for (WithinRange w : {WithinRange::uniform_diameter, WithinRange::uniform_volume, WithinRange::gaussian}) {
+    for (WithinRange w :
+         {WithinRange::uniform_diameter, WithinRange::uniform_volume, WithinRange::gaussian}) {
         ScalingSpec spec{ScalingMethod::scalp, 5e-3};
         const Gradation g = scale_gradation(sand_pebble(w), spec, 1.0, "scaling").gradation;
         grainlab::math::Random rng(11);
@@ -87,7 +88,8 @@ TEST(Scaling, WeightedAverageRadiusOfSeed004Is2768mm) {
     const Gradation g = embankment_fill();
     // Table 2 rows W_i = R_i M_i as printed (3 decimals) and their sum, 2.768 mm. The exact sum
     // is 2.769 15 mm: the paper printed its first row, 1.2825, as 1.282 and summed the rows.
-    const double printed[] = {0.001, 0.005, 0.010, 0.023, 0.090, 0.371, 0.986, 1.282}; // finest first
+    const double printed[] = {0.001, 0.005, 0.010, 0.023,
+                              0.090, 0.371, 0.986, 1.282}; // finest first
     const auto w = weighted_numbers(g);
     ASSERT_EQ(w.size(), 8u);
     for (std::size_t i = 0; i < 8; ++i)
@@ -112,12 +114,13 @@ TEST(Scaling, ParallelShiftMeetsTheMaximumSizeRule) {
 }
 
 TEST(PackingLimits, MonodisperseAndPolydisperse) {
-    const auto mono = porosity_limits(Gradation({{5e-3, 5e-3, 1.0}}, WithinRange::uniform_diameter));
+    const auto mono =
+        porosity_limits(Gradation({{5e-3, 5e-3, 1.0}}, WithinRange::uniform_diameter));
     EXPECT_NEAR(mono.densest, 0.366, 1e-3);
     EXPECT_NEAR(mono.loosest, 0.445, 1e-3);
-    const auto wide = porosity_limits(
-        scale_gradation(sand_pebble(WithinRange::gaussian), {ScalingMethod::equal_amount, 5e-3}, 1, "s")
-            .gradation);
+    const auto wide = porosity_limits(scale_gradation(sand_pebble(WithinRange::gaussian),
+                                                      {ScalingMethod::equal_amount, 5e-3}, 1, "s")
+                                          .gradation);
     EXPECT_LT(wide.densest, mono.densest);
     EXPECT_GT(wide.densest, 0.12); // seed 000's dense porosity is out of reach for spheres
 }

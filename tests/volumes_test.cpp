@@ -10,11 +10,14 @@ using grainlab::math::Vec3;
 
 namespace {
 constexpr double pi = std::numbers::pi;
-double ball(double r) { return 4.0 / 3.0 * pi * r * r * r; }
+double ball(double r) {
+    return 4.0 / 3.0 * pi * r * r * r;
+}
 
 /// ∫∫ of the unit sphere's chord length 2√(1 − x² − y²) over a plane region, by the midpoint
 /// rule on a fine grid: an independent reference for the slice integration.
-template <class Inside> double reference_volume(Inside inside) {
+template <class Inside>
+double reference_volume(Inside inside) {
     const int n = 2000;
     const double h = 2.0 / n;
     double sum = 0.0;
@@ -39,9 +42,9 @@ TEST(Volumes, LensMatchesPhysicsReference) {
     // physics.md §11.4: R1 = 1, R2 = 0.7, d = 1.2 → 0.28634 (two-cap form = closed form).
     EXPECT_NEAR(lens_volume(1.0, 0.7, 1.2), 0.28634, 5e-6);
     const double r1 = 1.0, r2 = 0.7, d = 1.2;
-    const double closed = pi * std::pow(r1 + r2 - d, 2) *
-                          (d * d + 2 * d * r2 - 3 * r2 * r2 + 2 * d * r1 + 6 * r1 * r2 - 3 * r1 * r1) /
-                          (12 * d);
+    const double closed =
+        pi * std::pow(r1 + r2 - d, 2) *
+        (d * d + 2 * d * r2 - 3 * r2 * r2 + 2 * d * r1 + 6 * r1 * r2 - 3 * r1 * r1) / (12 * d);
     EXPECT_NEAR(lens_volume(r1, r2, d), closed, 1e-14);
     EXPECT_EQ(lens_volume(1.0, 0.5, 1.6), 0.0);
     EXPECT_NEAR(lens_volume(1.0, 0.5, 0.2), ball(0.5), 1e-15);

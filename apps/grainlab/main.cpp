@@ -1,8 +1,8 @@
 // grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`.
 
 #include "demo.hpp"
-#include "prepare.hpp"
 #include "grainlab/engine/errors.hpp"
+#include "prepare.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

@@ -3,7 +3,6 @@
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
-#include "grainlab/prep/packing_limits.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -16,11 +15,9 @@ using namespace grainlab::prep;
 
 namespace {
 std::atomic<bool> stop_requested{false};
-extern "C" void on_signal(int) { stop_requested = true; }
-
-/// Memory per particle of the engine with its contact lists, measured on the 80k benchmark
-/// packing (docs/performance.md: 0.90 kB), with a margin for wider gradations.
-constexpr double bytes_per_particle = 1200.0;
+extern "C" void on_signal(int) {
+    stop_requested = true;
+}
 
 void print_stats_table(const GradingStats& in, const GradingStats& sc, const GradingStats* gen) {
     fmt::print("  {:<10}{:>12}{:>12}{:>12}\n", "", "input", "scaled", gen ? "generated" : "");
@@ -53,46 +50,27 @@ int run_prepare(const PrepareOptions& o) {
 
     for (const auto& n : s.notes) fmt::print("  note: {}\n", n);
 
-    // 1. Scaling.
-    const double max_size = c.smallest_dimension() / s.max_size_ratio;
-    const ScalingResult sc = scale_gradation(s.gradation, s.scaling, max_size, s.file + ": scaling");
+    // 1. Scaling, honest targets and the size of the job, before any work.
+    const io::PreparePlan plan = io::plan_prepare(s);
+    const ScalingResult& sc = plan.scaling;
     for (const auto& n : sc.notes) fmt::print("  {}\n", n);
     for (const auto& w : sc.warnings) fmt::print("  warning: {}\n", w);
     const Gradation& g = sc.gradation;
     fmt::print("  scaled gradation: {:.4g}–{:.4g} mm in {} range(s), within each: {}\n",
                g.d_min() * 1e3, g.d_max() * 1e3, g.ranges().size(), to_string(g.within()));
     print_stats_table(s.gradation.stats(), g.stats(), nullptr);
-
-    // 2. Honest targets, before any work.
-    const PorosityLimits lim = porosity_limits(g);
+    const PorosityLimits& lim = plan.limits;
     const double n_t = s.prep.porosity;
     fmt::print("  porosity: target {:.3f}; random packings of this scaled gradation reach about "
-               "{:.3f} (densest) to {:.3f} (loosest stable), polydispersity {:.3f}, skewness "
+               "{:.3f} (densest) to {:.3f} (loosest stable); polydispersity {:.3f}, skewness "
                "{:.3f}\n",
                n_t, lim.densest, lim.loosest, lim.polydispersity, lim.skewness);
-    if (s.check_reachable && n_t < lim.densest)
-        throw engine::SetupError(fmt::format(
-            "{}: preparation.porosity = {}: spheres of this scaled gradation cannot pack that "
-            "densely; reachable range about [{:.3f}, {:.3f}] (3-D random packings, "
-            "Desmond & Weeks 2014 for the densest; walls only loosen a packing). A lower "
-            "reported porosity usually is a 2-D (in-plane) porosity, or belongs to the real soil "
-            "whose fines ({:.1f} % of the mass below the cut-off here) fill the voids. Set "
-            "preparation.check_reachable = false to try anyway.",
-            s.file, n_t, lim.densest, lim.loosest, 100 * sc.removed_fraction));
     if (n_t > lim.loosest)
         fmt::print("  warning: porosity {:.3f} is above the loosest stable packing ({:.3f}): the "
                    "particles will not all touch\n",
                    n_t, lim.loosest);
-
-    // 3. Size of the job.
-    const double count = g.expected_count((1.0 - n_t) * c.volume());
-    const double bytes = count * bytes_per_particle;
-    fmt::print("  expected: {:.0f} particles, about {:.0f} MiB\n", count, bytes / 1048576.0);
-    if (bytes > s.memory_budget)
-        throw engine::SetupError(fmt::format(
-            "{}: specimen.memory_budget = {:.4g} GiB: the specimen needs about {:.0f} particles "
-            "and {:.4g} GiB; raise the budget, the cut-off, or shrink the container",
-            s.file, s.memory_budget / 1073741824.0, count, bytes / 1073741824.0));
+    fmt::print("  expected: {:.0f} particles, about {:.0f} MiB\n", plan.expected_particles,
+               plan.expected_bytes / 1048576.0);
     if (o.dry_run) return 0;
 
     // 4. Generation.

@@ -155,7 +155,8 @@ void World::scale_radii(double factor) {
         p_.radius[i] *= factor;
         r_max = std::max(r_max, p_.radius[i]);
         const double rho = table_.material(p_.material[i]).density;
-        p_.mass[i] = rho * 4.0 / 3.0 * std::numbers::pi * p_.radius[i] * p_.radius[i] * p_.radius[i];
+        p_.mass[i] =
+            rho * 4.0 / 3.0 * std::numbers::pi * p_.radius[i] * p_.radius[i] * p_.radius[i];
         p_.inv_mass[i] = 1.0 / p_.mass[i];
         p_.inv_inertia[i] = 1.0 / p_.real_inertia(i);
     }

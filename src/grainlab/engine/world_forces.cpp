@@ -226,7 +226,8 @@ void World::compute_forces(double dt) {
     if (bad_wall != none) report_overlap(bad_wall, true);
 
     // 3. Wall totals, in contact order.
-    for (Wall& w : walls_) w.force_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
+    for (Wall& w : walls_)
+        w.force_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
     for (std::size_t k = 0; k < wc.size(); ++k) {
         if (wc.normal_force[k] == 0.0 && wc.force_on_wall[k] == Vec3{}) continue;
         Wall& w = walls_[wc.wall[k]];

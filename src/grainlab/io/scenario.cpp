@@ -18,16 +18,19 @@ Container read_container(const TomlReader& t) {
     t.only({"shape", "diameter", "height", "size"});
     const std::string shape = t.choice("shape", {"cylinder", "box"}, "cylinder");
     if (shape == "cylinder") {
-        if (t.has("size")) t.fail("size", "belongs to shape = \"box\"; a cylinder has diameter and height");
-        return Container::cylinder(t.number("diameter", Dimension::length, {}, 1e-6, 1e3, "(0, 1000] m"),
-                                   t.number("height", Dimension::length, {}, 1e-6, 1e3, "(0, 1000] m"));
+        if (t.has("size"))
+            t.fail("size", "belongs to shape = \"box\"; a cylinder has diameter and height");
+        return Container::cylinder(
+            t.number("diameter", Dimension::length, {}, 1e-6, 1e3, "(0, 1000] m"),
+            t.number("height", Dimension::length, {}, 1e-6, 1e3, "(0, 1000] m"));
     }
     if (t.has("diameter") || t.has("height"))
         t.fail(t.has("diameter") ? "diameter" : "height",
                "belongs to shape = \"cylinder\"; a box has size = [x, y, z]");
     const toml::array* a = nullptr;
     if (!t.has("size") || !(a = t.node("size").as_array()) || a->size() != 3)
-        t.fail("size", "is required for a box: [x, y, z], e.g. [\"200 mm\", \"200 mm\", \"100 mm\"]");
+        t.fail("size",
+               "is required for a box: [x, y, z], e.g. [\"200 mm\", \"200 mm\", \"100 mm\"]");
     double e[3];
     for (std::size_t i = 0; i < 3; ++i) {
         e[i] = t.quantity(*a->get(i), Dimension::length, "size");
@@ -40,8 +43,8 @@ Container read_container(const TomlReader& t) {
 Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
     t.only({"ranges", "curve", "within", "gauss_sigma", "normalise"});
     const bool normalise = t.boolean("normalise", false);
-    const std::string within = t.choice("within", {"uniform_diameter", "uniform_volume", "gaussian"},
-                                        "uniform_diameter");
+    const std::string within =
+        t.choice("within", {"uniform_diameter", "uniform_volume", "gaussian"}, "uniform_diameter");
     const WithinRange w = within == "gaussian"         ? WithinRange::gaussian
                           : within == "uniform_volume" ? WithinRange::uniform_volume
                                                        : WithinRange::uniform_diameter;
@@ -59,7 +62,8 @@ Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
             double coarse = rows[i][0], fine = rows[i][1], pct = rows[i][2];
             if (!(fine > 0.0))
                 t.fail(key, fmt::format("fine size = {} m; accepted range: > 0 (give the finest "
-                                        "range a lower size, e.g. \"0.075 mm\")", fine));
+                                        "range a lower size, e.g. \"0.075 mm\")",
+                                        fine));
             if (!(coarse > fine))
                 t.fail(key, fmt::format("coarse size {:.4g} mm is not above the fine size {:.4g} "
                                         "mm; write each range as [coarse, fine, mass %]",
@@ -100,19 +104,21 @@ Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
         }
         if (rows.front()[1] > 0.0)
             t.fail("curve[0]", fmt::format("{} % passes the finest size; start the curve with a "
-                                           "size at 0 % passing", rows.front()[1]));
+                                           "size at 0 % passing",
+                                           rows.front()[1]));
         if (std::fabs(rows.back()[1] - 100.0) > 0.5)
             t.fail("curve", fmt::format("the last row has {} % passing; accepted: 100 ± 0.5",
                                         rows.back()[1]));
         for (std::size_t i = 1; i < rows.size(); ++i)
             if (rows[i][1] > rows[i - 1][1])
-                ranges.push_back({rows[i - 1][0], rows[i][0],
-                                  (rows[i][1] - rows[i - 1][1]) / rows.back()[1]});
+                ranges.push_back(
+                    {rows[i - 1][0], rows[i][0], (rows[i][1] - rows[i - 1][1]) / rows.back()[1]});
     }
     return Gradation(std::move(ranges), w, sigma);
 }
 
-engine::LinearParams read_contact(const TomlReader& t, double emod, double kratio, double friction) {
+engine::LinearParams read_contact(const TomlReader& t, double emod, double kratio,
+                                  double friction) {
     engine::LinearParams p = engine::LinearParams::from_modulus(
         t.number("emod", Dimension::stress, emod, 1.0, 1e13, "(0, 1e13] Pa"),
         t.number("kratio", Dimension::none, kratio, 1e-3, 1e3, "[0.001, 1000]"),
@@ -132,9 +138,11 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
 
     const TomlReader sp = root.table("specimen");
     sp.only({"seed", "output", "memory_budget"});
-    s.prep.seed = static_cast<std::uint64_t>(sp.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+    s.prep.seed = static_cast<std::uint64_t>(
+        sp.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
     const auto stem = std::filesystem::path(path).stem().string();
-    s.output = sp.string("output", (std::filesystem::path(path).parent_path() / (stem + "-specimen")).string());
+    s.output = sp.string(
+        "output", (std::filesystem::path(path).parent_path() / (stem + "-specimen")).string());
     s.memory_budget = sp.number("memory_budget", Dimension::memory, 8.0 * 1073741824.0, 1e6, 1e15,
                                 "[1 MB, 1 PB] (e.g. \"8 GiB\")");
 
@@ -159,37 +167,44 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
         s.scaling.cutoff = sc.number("cutoff", Dimension::length, {}, 1e-9, inf, "> 0 m");
     else if (sc.has("cutoff"))
         sc.fail("cutoff", fmt::format("is not used by method = \"{}\"", method));
-    s.scaling.replace_up_to = sc.number("replace_up_to", Dimension::length, 0.0, 0.0, inf, ">= 0 m");
-    s.scaling.shift_ratio = sc.number("shift_ratio", Dimension::none, 0.0, 0.0, 1e6, "[0, 1e6] (0: from the maximum-size rule)");
+    s.scaling.replace_up_to =
+        sc.number("replace_up_to", Dimension::length, 0.0, 0.0, inf, ">= 0 m");
+    s.scaling.shift_ratio = sc.number("shift_ratio", Dimension::none, 0.0, 0.0, 1e6,
+                                      "[0, 1e6] (0: from the maximum-size rule)");
     s.max_size_ratio = sc.number("max_size_ratio", Dimension::none, 5.0, 1.0, 1e4, "[1, 1e4]");
 
     const TomlReader mt = root.table("material");
     mt.only({"name", "density", "emod", "kratio", "friction", "damp_normal", "wall"});
     s.material.name = mt.string("name", "soil");
     if (s.material.name == "wall") mt.fail("name", "\"wall\" is reserved for the walls' material");
-    s.material.density = mt.number("density", Dimension::density, 2650.0, 1.0, 1e5, "[1, 1e5] kg/m3");
+    s.material.density =
+        mt.number("density", Dimension::density, 2650.0, 1.0, 1e5, "[1, 1e5] kg/m3");
     s.material.particle_contact = read_contact(mt, 1e8, 1.5, 0.5);
     const TomlReader wt = mt.table("wall");
     wt.only({"emod", "kratio", "friction", "damp_normal"});
-    s.material.wall_contact = read_contact(wt, s.material.particle_contact.emod,
-                                           s.material.particle_contact.kratio, 0.0);
+    s.material.wall_contact =
+        read_contact(wt, s.material.particle_contact.emod, s.material.particle_contact.kratio, 0.0);
 
     const TomlReader pt = root.table("preparation");
     pt.only({"method", "porosity", "insert_radius_fraction", "growth_per_step", "local_damping",
-             "stress", "friction", "friction_factor", "initial_porosity", "check_reachable",
-             "emin", "emax", "equilibrium"});
+             "stress", "friction", "friction_factor", "initial_porosity", "check_reachable", "emin",
+             "emax", "equilibrium"});
     auto& p = s.prep;
     p.method = pt.choice("method", {"expansion", "servo"}, "expansion") == "servo"
                    ? PrepMethod::servo
                    : PrepMethod::expansion;
     p.porosity = pt.number("porosity", Dimension::none, {}, 0.01, 0.99, "(0, 1)");
-    p.insert_radius_fraction = pt.number("insert_radius_fraction", Dimension::none, 0.5, 0.05, 1.0, "[0.05, 1]");
-    p.growth_per_step = pt.number("growth_per_step", Dimension::none, 2e-4, 1e-6, 1e-2, "[1e-6, 1e-2]");
+    p.insert_radius_fraction =
+        pt.number("insert_radius_fraction", Dimension::none, 0.5, 0.05, 1.0, "[0.05, 1]");
+    p.growth_per_step =
+        pt.number("growth_per_step", Dimension::none, 2e-4, 1e-6, 1e-2, "[1e-6, 1e-2]");
     p.local_damping = pt.number("local_damping", Dimension::none, 0.7, 0.0, 0.99, "[0, 0.99]");
     if (p.method == PrepMethod::servo) {
         p.stress = pt.number("stress", Dimension::stress, {}, 1.0, 1e9, "[1 Pa, 1 GPa]");
-        p.friction = pt.number("friction", Dimension::none, s.material.particle_contact.friction, 0.0, 10.0, "[0, 10]");
-        p.friction_factor = pt.number("friction_factor", Dimension::none, 0.8, 0.1, 0.99, "[0.1, 0.99]");
+        p.friction = pt.number("friction", Dimension::none, s.material.particle_contact.friction,
+                               0.0, 10.0, "[0, 10]");
+        p.friction_factor =
+            pt.number("friction_factor", Dimension::none, 0.8, 0.1, 0.99, "[0.1, 0.99]");
         p.initial_porosity = pt.number("initial_porosity", Dimension::none, 0.55, p.porosity, 0.9,
                                        fmt::format("[porosity = {}, 0.9]", p.porosity).c_str());
     } else {
@@ -197,18 +212,57 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
             if (pt.has(k)) pt.fail(k, "is used by method = \"servo\" only");
     }
     s.check_reachable = pt.boolean("check_reachable", true);
-    if (pt.has("emin") != pt.has("emax")) pt.fail(pt.has("emin") ? "emax" : "emin", "emin and emax come together");
+    if (pt.has("emin") != pt.has("emax"))
+        pt.fail(pt.has("emin") ? "emax" : "emin", "emin and emax come together");
     if (pt.has("emin")) {
         s.e_min = pt.number("emin", Dimension::none, {}, 0.0, 10.0, "[0, 10]");
         s.e_max = pt.number("emax", Dimension::none, {}, *s.e_min, 10.0, "(emin, 10]");
     }
     const TomlReader eq = pt.table("equilibrium");
     eq.only({"unbalanced_force_ratio", "stress_tolerance", "max_steps", "check_interval"});
-    p.equilibrium.unbalanced_force_ratio = eq.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
-    p.equilibrium.stress_tolerance = eq.number("stress_tolerance", Dimension::none, 0.01, 1e-6, 0.5, "[1e-6, 0.5]");
-    p.equilibrium.max_steps = static_cast<std::uint64_t>(eq.integer("max_steps", 500000, 100, 1'000'000'000));
+    p.equilibrium.unbalanced_force_ratio =
+        eq.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
+    p.equilibrium.stress_tolerance =
+        eq.number("stress_tolerance", Dimension::none, 0.01, 1e-6, 0.5, "[1e-6, 0.5]");
+    p.equilibrium.max_steps =
+        static_cast<std::uint64_t>(eq.integer("max_steps", 500000, 100, 1'000'000'000));
     p.equilibrium.check_interval = static_cast<int>(eq.integer("check_interval", 100, 1, 100000));
     return s;
+}
+
+PreparePlan plan_prepare(const PrepareScenario& s) {
+    PreparePlan plan;
+    const Container& c = s.container;
+    const double max_size = c.smallest_dimension() / s.max_size_ratio;
+    plan.scaling = scale_gradation(s.gradation, s.scaling, max_size, s.file + ": scaling");
+    const Gradation& g = plan.scaling.gradation;
+    if (g.d_max() >= c.smallest_dimension())
+        throw engine::SetupError(fmt::format(
+            "{}: gradation: the largest particle ({:.4g} mm) does not fit the container (smallest "
+            "dimension {:.4g} mm); accepted: below {:.4g} mm (max_size_ratio {} gives {:.4g} mm)",
+            s.file, g.d_max() * 1e3, c.smallest_dimension() * 1e3, c.smallest_dimension() * 1e3,
+            s.max_size_ratio, max_size * 1e3));
+    plan.limits = porosity_limits(g);
+    const double n_t = s.prep.porosity;
+    if (s.check_reachable && n_t < plan.limits.densest)
+        throw engine::SetupError(fmt::format(
+            "{}: preparation.porosity = {}: spheres of this scaled gradation cannot pack that "
+            "densely; reachable range about [{:.3f}, {:.3f}] (3-D random packings, "
+            "Desmond & Weeks 2014 for the densest; walls only loosen a packing). A lower "
+            "reported porosity usually is a 2-D (in-plane) porosity, or belongs to the real soil "
+            "whose fines ({:.1f} % of the mass below the cut-off here) fill the voids. Set "
+            "preparation.check_reachable = false to try anyway.",
+            s.file, n_t, plan.limits.densest, plan.limits.loosest,
+            100 * plan.scaling.removed_fraction));
+    plan.expected_particles = g.expected_count((1.0 - n_t) * c.volume());
+    plan.expected_bytes = plan.expected_particles * bytes_per_particle;
+    if (plan.expected_bytes > s.memory_budget)
+        throw engine::SetupError(fmt::format(
+            "{}: specimen.memory_budget = {:.4g} GiB: the specimen needs about {:.0f} particles "
+            "and {:.4g} GiB; raise the budget or the cut-off, or shrink the container",
+            s.file, s.memory_budget / 1073741824.0, plan.expected_particles,
+            plan.expected_bytes / 1073741824.0));
+    return plan;
 }
 
 } // namespace grainlab::io

@@ -6,6 +6,7 @@
 #include "grainlab/prep/container.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/prep/gradation.hpp"
+#include "grainlab/prep/packing_limits.hpp"
 #include "grainlab/prep/scaling.hpp"
 
 #include <optional>
@@ -30,5 +31,22 @@ struct PrepareScenario {
 };
 
 PrepareScenario read_prepare_scenario(const std::string& path);
+
+/// What a scenario will make, worked out before any simulation.
+struct PreparePlan {
+    prep::ScalingResult scaling;
+    prep::PorosityLimits limits;
+    double expected_particles = 0.0;
+    double expected_bytes = 0.0;
+};
+
+/// Memory per particle of the engine with its contact lists: 0.90 kB measured on the 80k
+/// benchmark packing (docs/performance.md), with a margin for wider gradations.
+inline constexpr double bytes_per_particle = 1200.0;
+
+/// Scales the gradation and checks the targets; throws SetupError naming the key when the
+/// porosity is out of reach, a particle is larger than the container, or the memory budget is
+/// exceeded.
+PreparePlan plan_prepare(const PrepareScenario& s);
 
 } // namespace grainlab::io

@@ -20,8 +20,8 @@ namespace {
 constexpr const char* format_tag = "grainlab-specimen 1";
 
 std::string stats_toml(const char* name, const prep::GradingStats& g) {
-    return fmt::format("{} = {{ d10 = {}, d30 = {}, d50 = {}, d60 = {}, cu = {}, cc = {} }}\n", name,
-                       g.d10, g.d30, g.d50, g.d60, g.cu(), g.cc());
+    return fmt::format("{} = {{ d10 = {}, d30 = {}, d50 = {}, d60 = {}, cu = {}, cc = {} }}\n",
+                       name, g.d10, g.d30, g.d50, g.d60, g.cu(), g.cc());
 }
 
 std::string contact_toml(const engine::LinearParams& p) {
@@ -131,7 +131,8 @@ prep::GradingStats read_stats(const TomlReader& t, const std::string& key) {
 
 engine::LinearParams read_params(const TomlReader& t) {
     auto v = [&](const char* k) { return t.number(k, Dimension::none, {}, 0, 1e15, ">= 0"); };
-    engine::LinearParams p = engine::LinearParams::from_modulus(v("emod"), v("kratio"), v("friction"));
+    engine::LinearParams p =
+        engine::LinearParams::from_modulus(v("emod"), v("kratio"), v("friction"));
     p.damp_normal = v("damp_normal");
     return p;
 }
@@ -140,7 +141,8 @@ engine::LinearParams read_params(const TomlReader& t) {
 SpecimenData load_specimen(const std::string& folder) {
     const fs::path dir(folder);
     const std::string meta = (dir / "specimen.toml").string();
-    if (!fs::exists(meta)) throw SetupError(fmt::format("{}: no such file (not a specimen folder)", meta));
+    if (!fs::exists(meta))
+        throw SetupError(fmt::format("{}: no such file (not a specimen folder)", meta));
     const TomlReader root(meta);
     if (root.string("format", {}) != format_tag)
         root.fail("format", fmt::format("is not \"{}\"", format_tag));
@@ -148,9 +150,9 @@ SpecimenData load_specimen(const std::string& folder) {
     const TomlReader ct = root.table("container");
     const std::string shape = ct.choice("shape", {"cylinder", "box"}, {});
     if (shape == "cylinder") {
-        s.container = prep::Container::cylinder(
-            ct.number("diameter", Dimension::length, {}, 0, 1e9, "> 0"),
-            ct.number("height", Dimension::length, {}, 0, 1e9, "> 0"));
+        s.container =
+            prep::Container::cylinder(ct.number("diameter", Dimension::length, {}, 0, 1e9, "> 0"),
+                                      ct.number("height", Dimension::length, {}, 0, 1e9, "> 0"));
     } else {
         const auto* a = ct.node("size").as_array();
         if (!a || a->size() != 3) ct.fail("size", "must be [x, y, z]");
@@ -167,9 +169,13 @@ SpecimenData load_specimen(const std::string& folder) {
     const TomlReader rt = root.table("report");
     auto& r = s.report;
     r.method = rt.string("method", {});
-    r.seed = static_cast<std::uint64_t>(rt.integer("seed", {}, 0, std::numeric_limits<std::int64_t>::max()));
-    r.particles = static_cast<std::size_t>(rt.integer("particles", {}, 0, std::numeric_limits<std::int64_t>::max()));
-    auto num = [&](const char* k) { return rt.number(k, Dimension::none, {}, -1e300, 1e300, "finite"); };
+    r.seed = static_cast<std::uint64_t>(
+        rt.integer("seed", {}, 0, std::numeric_limits<std::int64_t>::max()));
+    r.particles = static_cast<std::size_t>(
+        rt.integer("particles", {}, 0, std::numeric_limits<std::int64_t>::max()));
+    auto num = [&](const char* k) {
+        return rt.number(k, Dimension::none, {}, -1e300, 1e300, "finite");
+    };
     r.porosity = num("porosity");
     r.void_ratio = num("void_ratio");
     r.coordination = num("coordination_number");
@@ -177,7 +183,8 @@ SpecimenData load_specimen(const std::string& folder) {
     r.wall_stress_error = num("wall_stress_error");
     r.final_friction_prep = num("friction_at_end_of_compression");
     r.equilibrium = rt.boolean("equilibrium", false);
-    r.steps = static_cast<std::uint64_t>(rt.integer("steps", {}, 0, std::numeric_limits<std::int64_t>::max()));
+    r.steps = static_cast<std::uint64_t>(
+        rt.integer("steps", {}, 0, std::numeric_limits<std::int64_t>::max()));
     r.simulated_time = num("simulated_time");
     if (const auto* w = rt.has("warnings") ? rt.node("warnings").as_array() : nullptr)
         for (const auto& n : *w)
@@ -201,7 +208,8 @@ SpecimenData load_specimen(const std::string& folder) {
         double v[4];
         engine::ParticleId id = 0;
         auto bad = [&] {
-            return SetupError(fmt::format("{}:{}: expected id,x,y,z,radius,material", csv_path, line_no));
+            return SetupError(
+                fmt::format("{}:{}: expected id,x,y,z,radius,material", csv_path, line_no));
         };
         auto r1 = std::from_chars(p, end, id);
         if (r1.ec != std::errc() || r1.ptr == end || *r1.ptr != ',') throw bad();
@@ -212,8 +220,8 @@ SpecimenData load_specimen(const std::string& folder) {
             p = rr.ptr + 1;
         }
         if (std::string(p, end) != s.material.name)
-            throw SetupError(fmt::format("{}:{}: material '{}' is not the specimen's '{}'", csv_path,
-                                         line_no, std::string(p, end), s.material.name));
+            throw SetupError(fmt::format("{}:{}: material '{}' is not the specimen's '{}'",
+                                         csv_path, line_no, std::string(p, end), s.material.name));
         s.id.push_back(id);
         s.pos.push_back({v[0], v[1], v[2]});
         s.radius.push_back(v[3]);
@@ -228,7 +236,8 @@ engine::World make_world(const SpecimenData& s, engine::WorldSettings settings) 
     const auto wall = table.add_material("wall", 7800.0);
     table.assign(s.material.name, s.material.name, s.material.particle_contact);
     table.assign(s.material.name, "wall", s.material.wall_contact);
-    for (std::size_t i = 0; i < s.id.size(); ++i) w.add_sphere(s.id[i], s.pos[i], s.radius[i], soil);
+    for (std::size_t i = 0; i < s.id.size(); ++i)
+        w.add_sphere(s.id[i], s.pos[i], s.radius[i], soil);
     s.container.add_walls(w, wall);
     return w;
 }

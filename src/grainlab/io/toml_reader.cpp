@@ -18,28 +18,38 @@ struct Unit {
 };
 
 const std::vector<Unit>& units(Dimension d) {
-    static const std::vector<Unit> none{}, length{{"m", 1}, {"cm", 1e-2}, {"mm", 1e-3},
-                                                  {"um", 1e-6}, {"µm", 1e-6}},
+    static const std::vector<Unit> none{},
+        length{{"m", 1}, {"cm", 1e-2}, {"mm", 1e-3}, {"um", 1e-6}, {"µm", 1e-6}},
         stress{{"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}},
         density{{"kg/m3", 1}, {"kg/m^3", 1}, {"g/cm3", 1e3}},
         memory{{"B", 1}, {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}};
     switch (d) {
-    case Dimension::length: return length;
-    case Dimension::stress: return stress;
-    case Dimension::density: return density;
-    case Dimension::memory: return memory;
-    case Dimension::none: return none;
+    case Dimension::length:
+        return length;
+    case Dimension::stress:
+        return stress;
+    case Dimension::density:
+        return density;
+    case Dimension::memory:
+        return memory;
+    case Dimension::none:
+        return none;
     }
     return none;
 }
 
 const char* si_name(Dimension d) {
     switch (d) {
-    case Dimension::length: return "m";
-    case Dimension::stress: return "Pa";
-    case Dimension::density: return "kg/m3";
-    case Dimension::memory: return "B";
-    case Dimension::none: return "";
+    case Dimension::length:
+        return "m";
+    case Dimension::stress:
+        return "Pa";
+    case Dimension::density:
+        return "kg/m3";
+    case Dimension::memory:
+        return "B";
+    case Dimension::none:
+        return "";
     }
     return "";
 }
@@ -65,8 +75,8 @@ TomlReader::TomlReader(const std::string& path) : file_(path) {
         root_ = std::make_shared<toml::table>(toml::parse_file(path));
     } catch (const toml::parse_error& e) {
         const auto& src = e.source();
-        throw SetupError(fmt::format("{}:{}:{}: {}", path, src.begin.line, src.begin.column,
-                                     e.description()));
+        throw SetupError(
+            fmt::format("{}:{}:{}: {}", path, src.begin.line, src.begin.column, e.description()));
     }
     table_ = root_.get();
 }
@@ -115,7 +125,8 @@ double TomlReader::quantity(const toml::node& n, Dimension dim, const std::strin
     for (const Unit& u : units(dim))
         if (unit == u.name) return value * u.factor;
     std::string accepted;
-    for (const Unit& u : units(dim)) accepted += (accepted.empty() ? "" : ", ") + std::string(u.name);
+    for (const Unit& u : units(dim))
+        accepted += (accepted.empty() ? "" : ", ") + std::string(u.name);
     fail(key, fmt::format("unit \"{}\" is not accepted here; accepted: {}", unit,
                           accepted.empty() ? "none (a plain number)" : accepted));
 }

@@ -26,8 +26,8 @@ class TomlReader {
     /// Sub-table (empty if absent, an error if the key holds something else).
     TomlReader table(const std::string& key) const;
 
-    double number(const std::string& key, Dimension dim, std::optional<double> fallback,
-                  double lo, double hi, const char* range) const;
+    double number(const std::string& key, Dimension dim, std::optional<double> fallback, double lo,
+                  double hi, const char* range) const;
     std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback,
                          std::int64_t lo, std::int64_t hi) const;
     bool boolean(const std::string& key, bool fallback) const;

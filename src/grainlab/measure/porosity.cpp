@@ -21,7 +21,8 @@ PorosityResult porosity(const engine::World& world, const Region& region,
     }
     out.porosity = 1.0 - out.solid_volume / out.region_volume;
     out.void_ratio = out.porosity / (1.0 - out.porosity);
-    if (limits) out.relative_density = (limits->e_max - out.void_ratio) / (limits->e_max - limits->e_min);
+    if (limits)
+        out.relative_density = (limits->e_max - out.void_ratio) / (limits->e_max - limits->e_min);
     return out;
 }
 

@@ -38,7 +38,8 @@ struct GaussLegendre {
 
 /// ∫_a^b f over pieces split at `breaks`; each piece is mapped by the smoothstep t ↦ 3t² − 2t³
 /// so that the square-root kinks at its ends (an outline touching an edge) become smooth.
-template <class F> double integrate_pieces(double a, double b, std::vector<double> breaks, F f) {
+template <class F>
+double integrate_pieces(double a, double b, std::vector<double> breaks, F f) {
     static const GaussLegendre gl;
     breaks.push_back(a);
     breaks.push_back(b);
@@ -163,8 +164,12 @@ double disc_in_rectangle_area(double r, double x0, double x1, double y0, double 
 
 double region_volume(const Region& r) {
     struct {
-        double operator()(const SphereRegion& s) const { return 4.0 / 3.0 * pi * std::pow(s.radius, 3); }
-        double operator()(const CylinderRegion& c) const { return pi * c.radius * c.radius * c.height; }
+        double operator()(const SphereRegion& s) const {
+            return 4.0 / 3.0 * pi * std::pow(s.radius, 3);
+        }
+        double operator()(const CylinderRegion& c) const {
+            return pi * c.radius * c.radius * c.height;
+        }
         double operator()(const BoxRegion& b) const {
             const Vec3 e = b.hi - b.lo;
             return e.x * e.y * e.z;
@@ -176,7 +181,9 @@ double region_volume(const Region& r) {
 bool region_contains(const Region& r, const Vec3& x) {
     struct {
         const Vec3& x;
-        bool operator()(const SphereRegion& s) const { return math::norm(x - s.centre) <= s.radius; }
+        bool operator()(const SphereRegion& s) const {
+            return math::norm(x - s.centre) <= s.radius;
+        }
         bool operator()(const CylinderRegion& c) const {
             const Vec3 rel = x - c.base;
             const double z = math::dot(rel, c.axis);
@@ -195,7 +202,9 @@ double sphere_volume_inside(const Region& r, const Vec3& c, double radius) {
         const Vec3& c;
         double radius;
         double operator()(const SphereRegion& s) const { return sphere_in_sphere(s, c, radius); }
-        double operator()(const CylinderRegion& s) const { return sphere_in_cylinder(s, c, radius); }
+        double operator()(const CylinderRegion& s) const {
+            return sphere_in_cylinder(s, c, radius);
+        }
         double operator()(const BoxRegion& s) const { return sphere_in_box(s, c, radius); }
     } v{c, radius};
     return std::visit(v, r);

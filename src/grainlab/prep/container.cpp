@@ -68,7 +68,8 @@ void Container::add_walls(World& world, MaterialIndex material) const {
         // The platens overhang the side so that they still cover it if it moves outwards.
         world.add_wall(Wall("bottom", DiscWall{{0, 0, bottom}, {0, 0, 1}, 1.5 * r}, material));
         world.add_wall(Wall("top", DiscWall{{0, 0, top}, {0, 0, -1}, 1.5 * r}, material));
-        world.add_wall(Wall("lateral", CylinderWall{{0, 0, bottom}, {0, 0, 1}, r, height}, material));
+        world.add_wall(
+            Wall("lateral", CylinderWall{{0, 0, bottom}, {0, 0, 1}, r, height}, material));
         return;
     }
     const double hx = 0.5 * size.x, hy = 0.5 * size.y;

@@ -14,10 +14,10 @@ enum class ContainerShape { cylinder, box };
 
 struct Container {
     ContainerShape shape = ContainerShape::cylinder;
-    double diameter = 0.0;  ///< [m] cylinder
-    Vec3 size{};            ///< [m] box edges along x, y, z
-    double height = 0.0;    ///< [m] both (for a box, size.z)
-    double bottom = 0.0;    ///< [m] z of the bottom face (moves during servo compression)
+    double diameter = 0.0; ///< [m] cylinder
+    Vec3 size{};           ///< [m] box edges along x, y, z
+    double height = 0.0;   ///< [m] both (for a box, size.z)
+    double bottom = 0.0;   ///< [m] z of the bottom face (moves during servo compression)
 
     static Container cylinder(double diameter, double height);
     static Container box(const Vec3& size);

@@ -17,7 +17,9 @@ using namespace engine;
 namespace {
 constexpr double pi = std::numbers::pi;
 
-double ball_volume(double d) { return pi / 6.0 * d * d * d; }
+double ball_volume(double d) {
+    return pi / 6.0 * d * d * d;
+}
 
 std::vector<double> kpa(std::vector<double> v) {
     for (double& x : v) x *= 1e-3;
@@ -31,9 +33,8 @@ std::vector<Vec3> insert(const Container& c, const std::vector<double>& r, math:
     const Vec3 lo = c.shape == ContainerShape::cylinder
                         ? Vec3{-0.5 * c.diameter, -0.5 * c.diameter, c.bottom}
                         : Vec3{-0.5 * c.size.x, -0.5 * c.size.y, c.bottom};
-    const Vec3 ext = c.shape == ContainerShape::cylinder
-                         ? Vec3{c.diameter, c.diameter, c.height}
-                         : Vec3{c.size.x, c.size.y, c.height};
+    const Vec3 ext = c.shape == ContainerShape::cylinder ? Vec3{c.diameter, c.diameter, c.height}
+                                                         : Vec3{c.size.x, c.size.y, c.height};
     const int nx = std::max(1, static_cast<int>(ext.x / cell)),
               ny = std::max(1, static_cast<int>(ext.y / cell)),
               nz = std::max(1, static_cast<int>(ext.z / cell));
@@ -54,7 +55,8 @@ std::vector<Vec3> insert(const Container& c, const std::vector<double>& r, math:
             for (int k = std::max(0, cz - 1); free && k <= std::min(nz - 1, cz + 1); ++k)
                 for (int j = std::max(0, cy - 1); free && j <= std::min(ny - 1, cy + 1); ++j)
                     for (int h = std::max(0, cx - 1); free && h <= std::min(nx - 1, cx + 1); ++h)
-                        for (std::uint32_t q : cells[(static_cast<std::size_t>(k) * ny + j) * nx + h]) {
+                        for (std::uint32_t q :
+                             cells[(static_cast<std::size_t>(k) * ny + j) * nx + h]) {
                             const double s = r[i] + r[q];
                             if (math::norm2(pos[q] - x) < s * s) {
                                 free = false;
@@ -232,7 +234,7 @@ class Preparation {
     const Progress& progress_;
     double r_min_;
     bool servo_ = false;
-    std::vector<double> stress_sum_; ///< per wall, over the current check interval
+    std::vector<double> stress_sum_;   ///< per wall, over the current check interval
     std::vector<double> stress_means_; ///< per wall, over the last check interval [Pa]
     std::uint64_t stress_samples_ = 0;
     double stress_error_ = 0.0, friction_now_ = 0.0;
@@ -270,9 +272,9 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     const double solid = (1.0 - spec.porosity) * container.volume();
     const std::vector<double> diameters = draw_diameters(g, solid, rng);
     // The servo method grows the particles in a larger vessel and compresses it back.
-    Container vessel = servo ? container.scaled(std::cbrt((1.0 - spec.porosity) /
-                                                          (1.0 - spec.initial_porosity)))
-                             : container;
+    Container vessel =
+        servo ? container.scaled(std::cbrt((1.0 - spec.porosity) / (1.0 - spec.initial_porosity)))
+              : container;
     std::vector<double> r0(diameters.size());
     for (std::size_t i = 0; i < r0.size(); ++i)
         r0[i] = 0.5 * diameters[i] * spec.insert_radius_fraction;
@@ -305,17 +307,19 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     prep.grow(1.0 / spec.insert_radius_fraction, "expansion");
     // Overlaps relax over a few thousand steps; the porosity is measured after that.
     const std::uint64_t relax = 20 * static_cast<std::uint64_t>(spec.equilibrium.check_interval);
-    prep.settle("relaxation", [] { return true; }, relax);
+    prep.settle(
+        "relaxation", [] { return true; }, relax);
     bool eq = false;
     if (!servo) {
         // Correct the radii to the target porosity (overlaps and wall caps count), a few times.
         for (int it = 0; it < 4; ++it) {
             const double n = prep.porosity();
             if (std::fabs(n - spec.porosity) <= 0.001) break;
-            prep.say(fmt::format("porosity {:.4f}, target {:.4f}: radii corrected", n,
-                                 spec.porosity));
+            prep.say(
+                fmt::format("porosity {:.4f}, target {:.4f}: radii corrected", n, spec.porosity));
             prep.grow(std::cbrt((1.0 - spec.porosity) / (1.0 - n)), "porosity correction");
-            prep.settle("relaxation", [] { return true; }, relax);
+            prep.settle(
+                "relaxation", [] { return true; }, relax);
         }
         prep.set_friction(material.particle_contact.friction);
         eq = prep.settle("equilibrium with the test friction", [] { return true; });
@@ -325,14 +329,14 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
         const double tol = spec.equilibrium.stress_tolerance;
         for (;;) {
             bool reached = false;
-            const bool stable = prep.settle(
-                fmt::format("servo compression to {:.4g} kPa, friction {:.3g}", spec.stress / 1e3,
-                            prep.friction_now()),
-                [&] {
-                    if (spec.porosity_is_target && prep.porosity() <= spec.porosity)
-                        return reached = true;
-                    return prep.stress_error() <= tol;
-                });
+            const bool stable =
+                prep.settle(fmt::format("servo compression to {:.4g} kPa, friction {:.3g}",
+                                        spec.stress / 1e3, prep.friction_now()),
+                            [&] {
+                                if (spec.porosity_is_target && prep.porosity() <= spec.porosity)
+                                    return reached = true;
+                                return prep.stress_error() <= tol;
+                            });
             if (!spec.porosity_is_target || reached) break;
             const double n = prep.porosity();
             if (!stable || prep.friction_now() == 0.0) {
@@ -380,6 +384,8 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     return out;
 }
 
-const char* to_string(PrepMethod m) { return m == PrepMethod::servo ? "servo" : "expansion"; }
+const char* to_string(PrepMethod m) {
+    return m == PrepMethod::servo ? "servo" : "expansion";
+}
 
 } // namespace grainlab::prep

@@ -30,8 +30,8 @@ struct EquilibriumCriteria {
     double unbalanced_force_ratio = 1e-3; ///< mean |resultant| / mean |contact force|
     /// servo: |σ − σ_target| / σ_target on every wall, σ averaged over the check interval
     double stress_tolerance = 0.01;
-    std::uint64_t max_steps = 500000;     ///< per stage; reaching it is reported, not hidden
-    int check_interval = 100;             ///< steps between checks
+    std::uint64_t max_steps = 500000; ///< per stage; reaching it is reported, not hidden
+    int check_interval = 100;         ///< steps between checks
 };
 
 struct PrepSpec {
@@ -43,12 +43,12 @@ struct PrepSpec {
     double growth_per_step = 2e-4;       ///< relative radius growth per step while expanding
     double local_damping = 0.7;          ///< PFC local damping during preparation
     // servo
-    double stress = 0.0;             ///< [Pa] isotropic target stress
-    double friction = 0.0;           ///< inter-particle friction while compressing (start)
-    double friction_factor = 0.8;    ///< friction is multiplied by this while too loose
-    double friction_min = 1e-3;      ///< below this it is set to zero (the last try)
-    double initial_porosity = 0.55;  ///< of the enlarged vessel the particles grow in
-    control::ServoSettings servo{};  ///< max_speed 0: derived from the smallest radius
+    double stress = 0.0;            ///< [Pa] isotropic target stress
+    double friction = 0.0;          ///< inter-particle friction while compressing (start)
+    double friction_factor = 0.8;   ///< friction is multiplied by this while too loose
+    double friction_min = 1e-3;     ///< below this it is set to zero (the last try)
+    double initial_porosity = 0.55; ///< of the enlarged vessel the particles grow in
+    control::ServoSettings servo{}; ///< max_speed 0: derived from the smallest radius
     EquilibriumCriteria equilibrium;
 };
 

@@ -8,7 +8,8 @@ namespace grainlab::prep {
 
 namespace {
 /// Simpson's rule in log(d) over [lo, hi]: smooth for the power laws of the distributions.
-template <class F> double integrate_log(double lo, double hi, F f) {
+template <class F>
+double integrate_log(double lo, double hi, F f) {
     constexpr int n = 256; // even
     const double a = std::log(lo), b = std::log(hi), h = (b - a) / n;
     double s = 0.0;
@@ -21,7 +22,8 @@ template <class F> double integrate_log(double lo, double hi, F f) {
 }
 
 /// Diameter at which a non-decreasing function of diameter reaches `target` (bisection).
-template <class F> double invert(double lo, double hi, double target, F f) {
+template <class F>
+double invert(double lo, double hi, double target, F f) {
     for (int it = 0; it < 100; ++it) {
         const double mid = 0.5 * (lo + hi);
         (f(mid) < target ? lo : hi) = mid;
@@ -39,8 +41,10 @@ Gradation::Gradation(std::vector<SizeRange> ranges, WithinRange within, double g
 double Gradation::number_density(std::size_t k, double d) const {
     const SizeRange& r = ranges_[k];
     switch (within_) {
-    case WithinRange::uniform_diameter: return 1.0;
-    case WithinRange::uniform_volume: return 1.0 / (d * d * d);
+    case WithinRange::uniform_diameter:
+        return 1.0;
+    case WithinRange::uniform_volume:
+        return 1.0 / (d * d * d);
     case WithinRange::gaussian: {
         const double m = 0.5 * (r.d_lo + r.d_hi), s = gauss_sigma_ * (r.d_hi - r.d_lo);
         return std::exp(-0.5 * (d - m) * (d - m) / (s * s));
@@ -95,7 +99,8 @@ double Gradation::draw(std::size_t k, math::Random& rng) const {
     const SizeRange& r = ranges_[k];
     if (r.d_hi <= r.d_lo) return r.d_lo;
     switch (within_) {
-    case WithinRange::uniform_diameter: return rng.uniform(r.d_lo, r.d_hi);
+    case WithinRange::uniform_diameter:
+        return rng.uniform(r.d_lo, r.d_hi);
     case WithinRange::uniform_volume: {
         // Number density ∝ d⁻³: inverse of its cumulative distribution.
         const double a = 1.0 / (r.d_lo * r.d_lo), b = 1.0 / (r.d_hi * r.d_hi);
@@ -131,16 +136,21 @@ GradingStats stats_of_sizes(std::vector<double> diameters) {
     auto at = [&](double f) {
         // Smallest size whose cumulative mass reaches the fraction.
         const auto it = std::lower_bound(cum.begin(), cum.end(), f * total);
-        return diameters.empty() ? 0.0 : diameters[std::min<std::size_t>(it - cum.begin(), diameters.size() - 1)];
+        return diameters.empty()
+                   ? 0.0
+                   : diameters[std::min<std::size_t>(it - cum.begin(), diameters.size() - 1)];
     };
     return {at(0.1), at(0.3), at(0.5), at(0.6)};
 }
 
 const char* to_string(WithinRange w) {
     switch (w) {
-    case WithinRange::uniform_diameter: return "uniform_diameter";
-    case WithinRange::uniform_volume: return "uniform_volume";
-    case WithinRange::gaussian: return "gaussian";
+    case WithinRange::uniform_diameter:
+        return "uniform_diameter";
+    case WithinRange::uniform_volume:
+        return "uniform_volume";
+    case WithinRange::gaussian:
+        return "gaussian";
     }
     return "?";
 }

@@ -16,8 +16,8 @@
 namespace grainlab::prep {
 
 struct PorosityLimits {
-    double densest = 0.0;  ///< lowest reachable porosity (random close packing)
-    double loosest = 0.0;  ///< highest porosity of a stable frictional packing
+    double densest = 0.0;        ///< lowest reachable porosity (random close packing)
+    double loosest = 0.0;        ///< highest porosity of a stable frictional packing
     double polydispersity = 0.0; ///< δ = std(R)/mean(R), by number
     double skewness = 0.0;       ///< S of R, by number
 };

@@ -13,7 +13,8 @@ std::vector<double> weighted_numbers(const Gradation& g) {
     double sum_m = 0.0;
     for (const SizeRange& r : g.ranges()) sum_m += r.fraction;
     std::vector<double> w;
-    for (const SizeRange& r : g.ranges()) w.push_back(0.25 * (r.d_lo + r.d_hi) * r.fraction / sum_m);
+    for (const SizeRange& r : g.ranges())
+        w.push_back(0.25 * (r.d_lo + r.d_hi) * r.fraction / sum_m);
     return w;
 }
 
@@ -33,12 +34,15 @@ std::vector<SizeRange> above_cutoff(const Gradation& g, double cutoff, double& r
         const SizeRange& r = g.ranges()[k];
         const double below = g.range_mass_below(k, cutoff);
         removed += r.fraction * below;
-        if (below < 1.0) kept.push_back({std::fmax(r.d_lo, cutoff), r.d_hi, r.fraction * (1 - below)});
+        if (below < 1.0)
+            kept.push_back({std::fmax(r.d_lo, cutoff), r.d_hi, r.fraction * (1 - below)});
     }
     return kept;
 }
 
-std::string mm(double d) { return fmt::format("{:.4g} mm", d * 1e3); }
+std::string mm(double d) {
+    return fmt::format("{:.4g} mm", d * 1e3);
+}
 } // namespace
 
 ScalingResult scale_gradation(const Gradation& g, const ScalingSpec& spec, double max_size,
@@ -56,7 +60,9 @@ ScalingResult scale_gradation(const Gradation& g, const ScalingSpec& spec, doubl
                 where, mm(spec.cutoff), mm(g.d_max())));
     }
     switch (spec.method) {
-    case ScalingMethod::none: out.notes.push_back("no scaling: the gradation is used as given"); break;
+    case ScalingMethod::none:
+        out.notes.push_back("no scaling: the gradation is used as given");
+        break;
     case ScalingMethod::scalp: {
         ranges = above_cutoff(g, spec.cutoff, out.removed_fraction);
         for (SizeRange& r : ranges) r.fraction /= 1.0 - out.removed_fraction;
@@ -132,11 +138,16 @@ ScalingResult scale_gradation(const Gradation& g, const ScalingSpec& spec, doubl
 
 const char* to_string(ScalingMethod m) {
     switch (m) {
-    case ScalingMethod::none: return "none";
-    case ScalingMethod::scalp: return "scalp";
-    case ScalingMethod::equal_amount: return "equal_amount";
-    case ScalingMethod::weighted_average: return "weighted_average";
-    case ScalingMethod::parallel_shift: return "parallel_shift";
+    case ScalingMethod::none:
+        return "none";
+    case ScalingMethod::scalp:
+        return "scalp";
+    case ScalingMethod::equal_amount:
+        return "equal_amount";
+    case ScalingMethod::weighted_average:
+        return "weighted_average";
+    case ScalingMethod::parallel_shift:
+        return "parallel_shift";
     }
     return "?";
 }

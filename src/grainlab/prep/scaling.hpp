@@ -31,7 +31,7 @@ struct ScalingResult {
     Gradation gradation;
     std::vector<std::string> notes; ///< what was done, in words with numbers (for the report)
     std::vector<std::string> warnings;
-    double removed_fraction = 0.0; ///< mass fraction below the cut-off in the input (0…1)
+    double removed_fraction = 0.0;        ///< mass fraction below the cut-off in the input (0…1)
     double weighted_average_radius = 0.0; ///< [m], weighted_average only
     double radius_ratio = 0.0;            ///< R_max/R_min of weighted_average
 };

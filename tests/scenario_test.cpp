@@ -1,0 +1,94 @@
+// Every scenario error names the file, the key and the accepted range, before any work.
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/io/scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace grainlab;
+
+namespace {
+const char* base = R"(
+[container]
+shape = "cylinder"
+diameter = "100 mm"
+height = "200 mm"
+[gradation]
+ranges = [["20 mm", "10 mm", 50], ["10 mm", "5 mm", 50]]
+[preparation]
+porosity = 0.4
+)";
+
+std::string write(const std::string& text) {
+    const std::string path = ::testing::TempDir() + "grainlab-scenario.toml";
+    std::ofstream(path) << text;
+    return path;
+}
+
+/// The message of the SetupError thrown by reading the scenario.
+std::string error_of(const std::string& text) {
+    try {
+        io::plan_prepare(io::read_prepare_scenario(write(text)));
+    } catch (const engine::SetupError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+    s.replace(s.find(from), from.size(), to);
+    return s;
+}
+} // namespace
+
+TEST(Scenario, ValidFileIsReadWithUnits) {
+    const auto s = io::read_prepare_scenario(write(base));
+    EXPECT_DOUBLE_EQ(s.container.diameter, 0.1);
+    EXPECT_EQ(s.gradation.ranges().size(), 2u);
+    EXPECT_DOUBLE_EQ(s.gradation.d_max(), 0.02);
+    EXPECT_DOUBLE_EQ(s.prep.porosity, 0.4);
+}
+
+TEST(Scenario, PercentagesMustSumTo100) {
+    const auto m = error_of(replace(base, "50]]", "45]]"));
+    EXPECT_NE(m.find("gradation.ranges"), std::string::npos) << m;
+    EXPECT_NE(m.find("sum to 95.00"), std::string::npos) << m;
+    EXPECT_NE(m.find("100 ± 0.5"), std::string::npos) << m;
+}
+
+TEST(Scenario, OverlappingAndInvertedRangesAreErrors) {
+    auto m = error_of(replace(base, "[\"10 mm\", \"5 mm\", 50]", "[\"15 mm\", \"5 mm\", 50]"));
+    EXPECT_NE(m.find("overlap"), std::string::npos) << m;
+    m = error_of(replace(base, "[\"10 mm\", \"5 mm\", 50]", "[\"5 mm\", \"10 mm\", 50]"));
+    EXPECT_NE(m.find("gradation.ranges[1]"), std::string::npos) << m;
+    EXPECT_NE(m.find("[coarse, fine, mass %]"), std::string::npos) << m;
+}
+
+TEST(Scenario, BadValuesNameKeyAndRange) {
+    auto m = error_of(replace(base, "porosity = 0.4", "porosity = 1.4"));
+    EXPECT_NE(m.find("preparation.porosity"), std::string::npos) << m;
+    EXPECT_NE(m.find("accepted range: (0, 1)"), std::string::npos) << m;
+    m = error_of(replace(base, "\"100 mm\"", "\"100 kPa\""));
+    EXPECT_NE(m.find("container.diameter"), std::string::npos) << m;
+    EXPECT_NE(m.find("accepted: m, cm, mm"), std::string::npos) << m;
+    m = error_of(replace(base, "porosity = 0.4", "porosty = 0.4"));
+    EXPECT_NE(m.find("did you mean 'porosity'"), std::string::npos) << m;
+    m = error_of(replace(base, "height = \"200 mm\"", "height = \"200 mm"));
+    EXPECT_NE(m.find("grainlab-scenario.toml:"), std::string::npos) << m; // line:column
+}
+
+TEST(Scenario, UnreachablePorosityIsAnErrorWithTheRangeAndReason) {
+    const auto m = error_of(replace(base, "porosity = 0.4", "porosity = 0.12"));
+    EXPECT_NE(m.find("preparation.porosity = 0.12"), std::string::npos) << m;
+    EXPECT_NE(m.find("reachable range about ["), std::string::npos) << m;
+    EXPECT_NE(m.find("2-D"), std::string::npos) << m;
+}
+
+TEST(Scenario, ParticleLargerThanContainerAndMemoryBudget) {
+    auto m = error_of(replace(base, "diameter = \"100 mm\"", "diameter = \"15 mm\""));
+    EXPECT_NE(m.find("does not fit the container"), std::string::npos) << m;
+    m = error_of(std::string("[specimen]\nmemory_budget = \"2 MiB\"\n") + base);
+    EXPECT_NE(m.find("specimen.memory_budget"), std::string::npos) << m;
+    EXPECT_NE(m.find("particles"), std::string::npos) << m;
+}
