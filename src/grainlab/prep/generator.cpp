@@ -83,13 +83,16 @@ std::vector<Vec3> insert(const Container& c, const std::vector<double>& r, math:
 class Preparation {
   public:
     Preparation(World& w, Container& c, const ParticleMaterial& m, const PrepSpec& s,
-                const Progress& p, double r_min)
-        : w_(w), c_(c), mat_(m), spec_(s), progress_(p), r_min_(r_min) {}
+                const Progress& p, double r_min, double r_max)
+        : w_(w), c_(c), mat_(m), spec_(s), progress_(p), r_min_(r_min), r_max_(r_max) {}
 
     /// Grows all radii by `total` (may be < 1: shrinks) at the spec's rate, cycling.
     void grow(double total, const std::string& stage) {
         const int every = 10;
-        const double step_factor = std::pow(1.0 + spec_.growth_per_step, every);
+        // The largest particle's surface moves at most growth_per_step × the smallest radius per
+        // step: a large sphere growing faster would hit small ones at high speed.
+        const double rate = spec_.growth_per_step * r_min_ / r_max_;
+        const double step_factor = std::pow(1.0 + rate, every);
         double done = 1.0;
         std::uint64_t k = 0;
         while (total > 1.0 ? done < total : done > total) {
@@ -232,7 +235,7 @@ class Preparation {
     const ParticleMaterial& mat_;
     const PrepSpec& spec_;
     const Progress& progress_;
-    double r_min_;
+    double r_min_, r_max_; ///< final radii
     bool servo_ = false;
     std::vector<double> stress_sum_;   ///< per wall, over the current check interval
     std::vector<double> stress_means_; ///< per wall, over the last check interval [Pa]
@@ -298,7 +301,8 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     vessel.add_walls(w, steel);
     w.prepare();
 
-    Preparation prep(w, out.container, material, spec, progress, 0.5 * diameters.back());
+    Preparation prep(w, out.container, material, spec, progress, 0.5 * diameters.back(),
+                     0.5 * diameters.front());
     prep.say(fmt::format("{} spheres inserted at {:.0f} % of their radii in a {} of volume "
                          "{:.4g} m³",
                          pos.size(), 100 * spec.insert_radius_fraction, to_string(vessel.shape),
@@ -329,14 +333,15 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
         const double tol = spec.equilibrium.stress_tolerance;
         for (;;) {
             bool reached = false;
-            const bool stable =
-                prep.settle(fmt::format("servo compression to {:.4g} kPa, friction {:.3g}",
-                                        spec.stress / 1e3, prep.friction_now()),
-                            [&] {
-                                if (spec.porosity_is_target && prep.porosity() <= spec.porosity)
-                                    return reached = true;
-                                return prep.stress_error() <= tol;
-                            });
+            const bool stable = prep.settle(
+                fmt::format("servo compression to {:.4g} kPa, friction {:.3g}", spec.stress / 1e3,
+                            prep.friction_now()),
+                [&] {
+                    // 0.002 early: the final equilibrium still densifies a little.
+                    if (spec.porosity_is_target && prep.porosity() <= spec.porosity + 0.002)
+                        return reached = true;
+                    return prep.stress_error() <= tol;
+                });
             if (!spec.porosity_is_target || reached) break;
             const double n = prep.porosity();
             if (!stable || prep.friction_now() == 0.0) {

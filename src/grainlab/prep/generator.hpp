@@ -40,8 +40,9 @@ struct PrepSpec {
     double porosity = 0.0;               ///< target; servo: also sizes the particle count
     bool porosity_is_target = true;      ///< servo only: false = whatever the friction gives
     double insert_radius_fraction = 0.5; ///< insertion at this fraction of the final radii
-    double growth_per_step = 2e-4;       ///< relative radius growth per step while expanding
-    double local_damping = 0.7;          ///< PFC local damping during preparation
+    /// Radius growth per step while expanding, of the smallest radius, for the largest particle
+    double growth_per_step = 2e-4;
+    double local_damping = 0.7; ///< PFC local damping during preparation
     // servo
     double stress = 0.0;            ///< [Pa] isotropic target stress
     double friction = 0.0;          ///< inter-particle friction while compressing (start)
