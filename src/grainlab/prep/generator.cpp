@@ -94,14 +94,12 @@ class Preparation {
         const double rate = spec_.growth_per_step * r_min_ / r_max_;
         const double step_factor = std::pow(1.0 + rate, every);
         double done = 1.0;
-        std::uint64_t k = 0;
         while (total > 1.0 ? done < total : done > total) {
             const double f = total > 1.0 ? std::fmin(step_factor, total / done)
                                          : std::fmax(1.0 / step_factor, total / done);
             w_.scale_radii(f);
             done *= f;
             for (int i = 0; i < every; ++i) step();
-            k += every;
             if (tick())
                 say(fmt::format("{}: radii at {:.1f} % of the way, step {}, {} contacts", stage,
                                 100.0 * std::log(done) / std::log(total), w_.step_count(),
