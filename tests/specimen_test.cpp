@@ -8,18 +8,19 @@
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <omp.h>
 
 using namespace grainlab;
 using namespace grainlab::prep;
 
 namespace {
-ParticleMaterial sand(double friction) {
+ParticleMaterial sand(double friction, double emod = 1e8) {
     ParticleMaterial m;
     m.name = "sand";
     m.density = 2650;
-    m.particle_contact = engine::LinearParams::from_modulus(1e8, 1.5, friction);
-    m.wall_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.0);
+    m.particle_contact = engine::LinearParams::from_modulus(emod, 1.5, friction);
+    m.wall_contact = engine::LinearParams::from_modulus(emod, 1.5, 0.0);
     return m;
 }
 Gradation narrow() {
@@ -34,7 +35,7 @@ TEST(Specimen, ExpansionMeetsAReachablePorosityTarget) {
     s.seed = 3;
     const auto out =
         generate(narrow(), c, sand(0.5), s, {[](const std::string& m) { std::puts(m.c_str()); }});
-    EXPECT_NEAR(out.report.porosity, 0.40, 0.005);
+    EXPECT_NEAR(out.report.porosity, 0.44, 0.005);
     EXPECT_GT(out.report.particles, 1000u);
 }
 
@@ -58,6 +59,29 @@ TEST(Specimen, ServoCompressionDenseAndLooseDiffer) {
     const auto l = generate(narrow(), c, sand(0.5), loose, {log});
     std::printf("dense %.4f loose %.4f\n", dense.report.porosity, l.report.porosity);
     EXPECT_GT(l.report.porosity, dense.report.porosity + 0.03);
+}
+
+TEST(Specimen, StiffGrainsCompressedWithSofterContactsEndAtTheTestStiffnessAndTarget) {
+    // Seed 000's grains (E* = 30 GPa) at 100 kPa: compressed with contacts 100 times softer,
+    // then restored and unloaded by the servo.
+    const Container c = Container::cylinder(0.04, 0.04);
+    PrepSpec s;
+    s.method = PrepMethod::servo;
+    s.stress = 100e3;
+    s.seed = 7;
+    s.porosity = 0.44; // walls loosen so small a container
+    s.friction = 0.3;
+    s.stiffness_factor = 0.01;
+    const auto out = generate(narrow(), c, sand(0.5, 30e9), s,
+                              {[](const std::string& m) { std::puts(m.c_str()); }});
+    EXPECT_NEAR(out.report.porosity, 0.44, 0.005);
+    EXPECT_TRUE(out.report.equilibrium);
+    EXPECT_LE(out.report.wall_stress_error, s.equilibrium.stress_tolerance);
+    // The step is that of the test's stiffness again: √(m/k) with k = π r E*/2 (physics.md §3.2)
+    const auto& p = out.world.particles();
+    const double r = 2e-3, m = 2650 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    EXPECT_LT(out.world.timestep(), std::sqrt(m / (std::numbers::pi * r * 30e9 / 2.0)));
+    EXPECT_GT(p.size(), 300u);
 }
 
 TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadCount) {

@@ -166,6 +166,12 @@ void World::scale_radii(double factor) {
     if (prepared_ && settings_.timestep.mode != TimestepMode::fixed) update_timestep(false);
 }
 
+void World::contact_models_changed() {
+    if (!prepared_) return; // prepare() estimates it
+    dt_free_ = free_flight_timestep();
+    if (settings_.timestep.mode != TimestepMode::fixed) update_timestep(true);
+}
+
 void World::run(std::uint64_t steps) {
     for (std::uint64_t k = 0; k < steps; ++k) step();
 }

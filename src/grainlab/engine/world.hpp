@@ -98,6 +98,9 @@ class World {
     /// materials' densities again (any density scaling is redone at the next time-step
     /// estimate). Used by radius-expansion generation; the growth counts against the skin.
     void scale_radii(double factor);
+    /// Call after changing the contact-model table of a prepared world (stiffer models need a
+    /// shorter step at once): estimates the time step again.
+    void contact_models_changed();
     void step();
     void run(std::uint64_t steps);
 

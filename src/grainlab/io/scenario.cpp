@@ -187,8 +187,8 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
 
     const TomlReader pt = root.table("preparation");
     pt.only({"method", "porosity", "insert_radius_fraction", "growth_per_step", "local_damping",
-             "stress", "friction", "friction_factor", "initial_porosity", "check_reachable", "emin",
-             "emax", "equilibrium"});
+             "stress", "friction", "friction_factor", "initial_porosity", "stiffness_factor",
+             "check_reachable", "emin", "emax", "equilibrium"});
     auto& p = s.prep;
     p.method = pt.choice("method", {"expansion", "servo"}, "expansion") == "servo"
                    ? PrepMethod::servo
@@ -207,8 +207,14 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
             pt.number("friction_factor", Dimension::none, 0.8, 0.1, 0.99, "[0.1, 0.99]");
         p.initial_porosity = pt.number("initial_porosity", Dimension::none, 0.55, p.porosity, 0.9,
                                        fmt::format("[porosity = {}, 0.9]", p.porosity).c_str());
+        // Default: contacts soft enough that the mean overlap is ~σ/E* = 1/3000 of a diameter
+        // while compressing (stiffer grains are restored afterwards; docs/specimens.md).
+        const double soft = std::fmin(1.0, 3000.0 * p.stress / s.material.particle_contact.emod);
+        p.stiffness_factor =
+            pt.number("stiffness_factor", Dimension::none, soft, 1e-6, 1.0, "[1e-6, 1]");
     } else {
-        for (const char* k : {"stress", "friction", "friction_factor", "initial_porosity"})
+        for (const char* k :
+             {"stress", "friction", "friction_factor", "initial_porosity", "stiffness_factor"})
             if (pt.has(k)) pt.fail(k, "is used by method = \"servo\" only");
     }
     s.check_reachable = pt.boolean("check_reachable", true);
@@ -219,9 +225,16 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
         s.e_max = pt.number("emax", Dimension::none, {}, *s.e_min, 10.0, "(emin, 10]");
     }
     const TomlReader eq = pt.table("equilibrium");
-    eq.only({"unbalanced_force_ratio", "stress_tolerance", "max_steps", "check_interval"});
+    eq.only({"unbalanced_force_ratio", "stage_unbalanced_force_ratio", "stress_tolerance",
+             "max_steps", "check_interval"});
     p.equilibrium.unbalanced_force_ratio =
         eq.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
+    p.equilibrium.stage_unbalanced_force_ratio = eq.number(
+        "stage_unbalanced_force_ratio", Dimension::none,
+        std::fmax(1e-2, p.equilibrium.unbalanced_force_ratio), p.equilibrium.unbalanced_force_ratio,
+        1.0,
+        fmt::format("[unbalanced_force_ratio = {}, 1]", p.equilibrium.unbalanced_force_ratio)
+            .c_str());
     p.equilibrium.stress_tolerance =
         eq.number("stress_tolerance", Dimension::none, 0.01, 1e-6, 0.5, "[1e-6, 0.5]");
     p.equilibrium.max_steps =

@@ -110,8 +110,10 @@ class Preparation {
     /// Cycles until the unbalanced-force ratio (and, with a servo, every wall's stress error)
     /// is within the criteria; returns false if max_steps ran out first.
     template <class Extra>
-    bool settle(const std::string& stage, Extra extra_done, std::uint64_t max_steps = 0) {
+    bool settle(const std::string& stage, Extra extra_done, std::uint64_t max_steps = 0,
+                double ratio = 0.0) {
         const auto& eq = spec_.equilibrium;
+        if (ratio == 0.0) ratio = eq.unbalanced_force_ratio;
         const bool quiet = max_steps > 0; // a bounded relaxation, not an equilibrium stage
         if (max_steps == 0) max_steps = eq.max_steps;
         const std::uint64_t start = w_.step_count();
@@ -119,10 +121,10 @@ class Preparation {
             for (int i = 0; i < eq.check_interval; ++i) step();
             close_stress_window();
             const double ufr = unbalanced_ratio();
-            const bool done = ufr <= eq.unbalanced_force_ratio && extra_done();
+            const bool done = ufr <= ratio && extra_done();
             if (tick() || done)
                 say(fmt::format("{}: step {}, unbalanced-force ratio {:.2e} (criterion {:.1e}){}",
-                                stage, w_.step_count(), ufr, eq.unbalanced_force_ratio,
+                                stage, w_.step_count(), ufr, ratio,
                                 servo_ ? fmt::format(", wall stresses {:.4g} kPa (error {:.2f} %)",
                                                      fmt::join(kpa(stress_means_), "/"),
                                                      100.0 * stress_error_)
@@ -133,7 +135,7 @@ class Preparation {
         report_.warnings.push_back(fmt::format(
             "{}: no equilibrium within preparation.equilibrium.max_steps = {} (unbalanced-force "
             "ratio {:.2e}, criterion {:.1e})",
-            stage, eq.max_steps, unbalanced_ratio(), eq.unbalanced_force_ratio));
+            stage, eq.max_steps, unbalanced_ratio(), ratio));
         say("warning: " + report_.warnings.back());
         return false;
     }
@@ -148,11 +150,35 @@ class Preparation {
         return w_.unbalanced_force_ratio();
     }
 
-    void set_friction(double mu) {
-        LinearParams p = mat_.particle_contact;
-        p.friction = mu;
-        w_.contact_models().assign(mat_.name, mat_.name, p);
+    /// Particle–particle friction and the stiffness factor of every contact model.
+    void set_contacts(double mu, double stiffness_factor) {
+        auto scaled = [&](LinearParams p) {
+            p.kn *= stiffness_factor, p.ks *= stiffness_factor, p.emod *= stiffness_factor;
+            return p;
+        };
+        LinearParams pp = scaled(mat_.particle_contact);
+        pp.friction = mu;
+        w_.contact_models().assign(mat_.name, mat_.name, pp);
+        w_.contact_models().assign(mat_.name, "wall", scaled(mat_.wall_contact));
+        w_.contact_models_changed();
         friction_now_ = mu;
+        stiffness_now_ = stiffness_factor;
+    }
+    void set_friction(double mu) { set_contacts(mu, stiffness_now_); }
+
+    /// Raises the stiffness factor geometrically to 1 over `steps` steps, cycling: forces rise
+    /// by the same factor everywhere, so the particles stay balanced, and the slow rise lets the
+    /// servo unload the walls without overshoot (a jump overloads them a hundredfold).
+    void restore_stiffness(std::uint64_t steps) {
+        const int every = 10;
+        const double per = std::pow(1.0 / stiffness_now_, every / static_cast<double>(steps));
+        while (stiffness_now_ < 1.0) {
+            set_contacts(friction_now_, std::fmin(1.0, stiffness_now_ * per));
+            for (int i = 0; i < every; ++i) step();
+            if (tick())
+                say(fmt::format("restoring the test stiffness: {:.3g} of it, step {}",
+                                stiffness_now_, w_.step_count()));
+        }
     }
 
     /// Enables the isotropic servo on every wall of the container.
@@ -193,7 +219,8 @@ class Preparation {
             const double stress = wall.normal_force() / area;
             if (stress_sum_.size() <= k) stress_sum_.resize(k + 1, 0.0);
             stress_sum_[k++] += stress;
-            return control::servo_speed(stress, target, area, wall.stiffness(), dt, s);
+            if (servos_.size() < k) servos_.resize(k);
+            return servos_[k - 1].speed(stress, target, area, wall.stiffness(), dt, s);
         };
         if (c_.shape == ContainerShape::cylinder) {
             const double r = 0.5 * c_.diameter, end = pi * r * r;
@@ -235,10 +262,11 @@ class Preparation {
     const Progress& progress_;
     double r_min_, r_max_; ///< final radii
     bool servo_ = false;
-    std::vector<double> stress_sum_;   ///< per wall, over the current check interval
-    std::vector<double> stress_means_; ///< per wall, over the last check interval [Pa]
+    std::vector<control::Servo> servos_; ///< per wall
+    std::vector<double> stress_sum_;     ///< per wall, over the current check interval
+    std::vector<double> stress_means_;   ///< per wall, over the last check interval [Pa]
     std::uint64_t stress_samples_ = 0;
-    double stress_error_ = 0.0, friction_now_ = 0.0;
+    double stress_error_ = 0.0, friction_now_ = 0.0, stiffness_now_ = 1.0;
     PrepReport report_;
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
@@ -327,7 +355,7 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
         eq = prep.settle("equilibrium with the test friction", [] { return true; });
     } else {
         prep.start_servo();
-        prep.set_friction(spec.friction);
+        prep.set_contacts(spec.friction, spec.stiffness_factor);
         const double tol = spec.equilibrium.stress_tolerance;
         for (;;) {
             bool reached = false;
@@ -335,11 +363,14 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
                 fmt::format("servo compression to {:.4g} kPa, friction {:.3g}", spec.stress / 1e3,
                             prep.friction_now()),
                 [&] {
-                    // 0.002 early: the final equilibrium still densifies a little.
-                    if (spec.porosity_is_target && prep.porosity() <= spec.porosity + 0.002)
+                    // Stop 0.002 early: the final equilibrium still densifies a little, unless
+                    // softer contacts are used here (the unloading then dilates a little).
+                    const double early = spec.stiffness_factor < 1.0 ? 0.0 : 0.002;
+                    if (spec.porosity_is_target && prep.porosity() <= spec.porosity + early)
                         return reached = true;
                     return prep.stress_error() <= tol;
-                });
+                },
+                0, spec.equilibrium.stage_unbalanced_force_ratio);
             if (!spec.porosity_is_target || reached) break;
             const double n = prep.porosity();
             if (!stable || prep.friction_now() == 0.0) {
@@ -356,6 +387,13 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
             prep.set_friction(mu < spec.friction_min ? 0.0 : mu);
         }
         prep.report().final_friction_prep = prep.friction_now();
+        if (spec.stiffness_factor != 1.0) {
+            prep.restore_stiffness(50 *
+                                   static_cast<std::uint64_t>(spec.equilibrium.check_interval));
+            prep.settle(
+                "unloading with the test stiffness", [&] { return prep.stress_error() <= tol; }, 0,
+                spec.equilibrium.stage_unbalanced_force_ratio);
+        }
         prep.set_friction(material.particle_contact.friction);
         eq = prep.settle("equilibrium with the test friction",
                          [&] { return prep.stress_error() <= tol; });

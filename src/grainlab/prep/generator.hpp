@@ -28,6 +28,9 @@ enum class PrepMethod { expansion, servo };
 
 struct EquilibriumCriteria {
     double unbalanced_force_ratio = 1e-3; ///< mean |resultant| / mean |contact force|
+    /// servo: the looser ratio that ends each intermediate friction stage (only the porosity it
+    /// reached is needed there; the final stage uses unbalanced_force_ratio)
+    double stage_unbalanced_force_ratio = 1e-2;
     /// servo: |σ − σ_target| / σ_target on every wall, σ averaged over the check interval
     double stress_tolerance = 0.01;
     std::uint64_t max_steps = 500000; ///< per stage; reaching it is reported, not hidden
@@ -49,6 +52,11 @@ struct PrepSpec {
     double friction_factor = 0.8;   ///< friction is multiplied by this while too loose
     double friction_min = 1e-3;     ///< below this it is set to zero (the last try)
     double initial_porosity = 0.55; ///< of the enlarged vessel the particles grow in
+    /// servo: contact stiffnesses while compressing, as a fraction of the test's (≤ 1). The
+    /// time to rearrange is physical, the step ∝ 1/√k: softer contacts take far fewer steps.
+    /// The test's stiffness is restored (and the servo unloads the specimen elastically) before
+    /// the final equilibrium.
+    double stiffness_factor = 1.0;
     control::ServoSettings servo{}; ///< max_speed 0: derived from the smallest radius
     EquilibriumCriteria equilibrium;
 };
