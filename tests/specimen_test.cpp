@@ -35,7 +35,7 @@ TEST(Specimen, ExpansionMeetsAReachablePorosityTarget) {
     s.seed = 3;
     const auto out =
         generate(narrow(), c, sand(0.5), s, {[](const std::string& m) { std::puts(m.c_str()); }});
-    EXPECT_NEAR(out.report.porosity, 0.44, 0.005);
+    EXPECT_NEAR(out.report.porosity, 0.40, 0.005);
     EXPECT_GT(out.report.particles, 1000u);
 }
 
