@@ -22,7 +22,8 @@ const std::vector<Unit>& units(Dimension d) {
         length{{"m", 1}, {"cm", 1e-2}, {"mm", 1e-3}, {"um", 1e-6}, {"µm", 1e-6}},
         stress{{"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}},
         density{{"kg/m3", 1}, {"kg/m^3", 1}, {"g/cm3", 1e3}},
-        memory{{"B", 1}, {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}};
+        memory{{"B", 1}, {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}},
+        fraction{{"%", 1e-2}}, rate{{"1/s", 1}, {"/s", 1}, {"%/s", 1e-2}, {"%/min", 1e-2 / 60}};
     switch (d) {
     case Dimension::length:
         return length;
@@ -32,6 +33,10 @@ const std::vector<Unit>& units(Dimension d) {
         return density;
     case Dimension::memory:
         return memory;
+    case Dimension::fraction:
+        return fraction;
+    case Dimension::rate:
+        return rate;
     case Dimension::none:
         return none;
     }
@@ -48,6 +53,10 @@ const char* si_name(Dimension d) {
         return "kg/m3";
     case Dimension::memory:
         return "B";
+    case Dimension::fraction:
+        return "";
+    case Dimension::rate:
+        return "1/s";
     case Dimension::none:
         return "";
     }

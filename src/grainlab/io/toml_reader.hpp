@@ -11,7 +11,9 @@
 
 namespace grainlab::io {
 
-enum class Dimension { none, length, stress, density, memory };
+/// What a quantity measures; `fraction` accepts "%" ("20 %" = 0.2), `rate` is per second
+/// ("1/s", "%/s", "%/min").
+enum class Dimension { none, length, stress, density, memory, fraction, rate };
 
 class TomlReader {
   public:

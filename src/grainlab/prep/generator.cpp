@@ -2,6 +2,7 @@
 
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/measure/porosity.hpp"
+#include "grainlab/prep/cell.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -84,7 +85,8 @@ class Preparation {
   public:
     Preparation(World& w, Container& c, const ParticleMaterial& m, const PrepSpec& s,
                 const Progress& p, double r_min, double r_max)
-        : w_(w), c_(c), mat_(m), spec_(s), progress_(p), r_min_(r_min), r_max_(r_max) {}
+        : w_(w), c_(c), mat_(m), spec_(s), progress_(p), r_min_(r_min), r_max_(r_max),
+          cell_(c, s.servo, 0.002 * r_min) {}
 
     /// Grows all radii by `total` (may be < 1: shrinks) at the spec's rate, cycling.
     void grow(double total, const std::string& stage) {
@@ -208,35 +210,11 @@ class Preparation {
 
     /// One servo update of every wall from the last forces (physics.md §9.2).
     void control_walls() {
-        c_.update_from_walls(w_);
-        control::ServoSettings s = spec_.servo;
-        const double dt = w_.timestep();
-        if (s.max_speed <= 0.0) s.max_speed = 0.002 * r_min_ / dt;
-        const double target = spec_.stress;
-        std::size_t k = 0;
-        auto control = [&](const char* name, double area) {
-            Wall& wall = w_.wall(name);
-            const double stress = wall.normal_force() / area;
-            if (stress_sum_.size() <= k) stress_sum_.resize(k + 1, 0.0);
-            stress_sum_[k++] += stress;
-            if (servos_.size() < k) servos_.resize(k);
-            return servos_[k - 1].speed(stress, target, area, wall.stiffness(), dt, s);
-        };
-        if (c_.shape == ContainerShape::cylinder) {
-            const double r = 0.5 * c_.diameter, end = pi * r * r;
-            w_.wall("top").set_velocity({0, 0, control("top", end)});
-            w_.wall("bottom").set_velocity({0, 0, -control("bottom", end)});
-            w_.wall("lateral").set_radial_velocity(control("lateral", 2 * pi * r * c_.height));
-        } else {
-            const double axy = c_.size.x * c_.size.y, ax = c_.size.y * c_.height,
-                         ay = c_.size.x * c_.height;
-            w_.wall("top").set_velocity({0, 0, control("top", axy)});
-            w_.wall("bottom").set_velocity({0, 0, -control("bottom", axy)});
-            w_.wall("x+").set_velocity({control("x+", ax), 0, 0});
-            w_.wall("x-").set_velocity({-control("x-", ax), 0, 0});
-            w_.wall("y+").set_velocity({0, control("y+", ay), 0});
-            w_.wall("y-").set_velocity({0, -control("y-", ay), 0});
-        }
+        const CellStresses s = cell_.servo_all(w_, spec_.stress);
+        std::vector<double> all{s.top, s.bottom};
+        all.insert(all.end(), s.lateral.begin(), s.lateral.end());
+        stress_sum_.resize(all.size(), 0.0);
+        for (std::size_t k = 0; k < all.size(); ++k) stress_sum_[k] += all[k];
         ++stress_samples_;
     }
 
@@ -262,9 +240,9 @@ class Preparation {
     const Progress& progress_;
     double r_min_, r_max_; ///< final radii
     bool servo_ = false;
-    std::vector<control::Servo> servos_; ///< per wall
-    std::vector<double> stress_sum_;     ///< per wall, over the current check interval
-    std::vector<double> stress_means_;   ///< per wall, over the last check interval [Pa]
+    Cell cell_;
+    std::vector<double> stress_sum_;   ///< per wall, over the current check interval
+    std::vector<double> stress_means_; ///< per wall, over the last check interval [Pa]
     std::uint64_t stress_samples_ = 0;
     double stress_error_ = 0.0, friction_now_ = 0.0, stiffness_now_ = 1.0;
     PrepReport report_;

@@ -1,0 +1,144 @@
+#include "grainlab/prep/cell.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace grainlab::prep {
+
+using namespace engine;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+constexpr const char* box_sides[] = {"x-", "x+", "y-", "y+"};
+} // namespace
+
+double CellStresses::radial() const {
+    double s = 0.0;
+    for (double x : lateral) s += x;
+    return lateral.empty() ? 0.0 : s / static_cast<double>(lateral.size());
+}
+
+Cell::Cell(Container& container, control::ServoSettings servo, double max_step)
+    : c_(container), settings_(servo), max_step_(max_step) {}
+
+std::size_t Cell::lateral_count() const {
+    return c_.shape == ContainerShape::cylinder ? 1 : 4;
+}
+
+std::vector<double> Cell::lateral_areas() const {
+    if (c_.shape == ContainerShape::cylinder) return {pi * c_.diameter * c_.height};
+    const double ax = c_.size.y * c_.height, ay = c_.size.x * c_.height;
+    return {ax, ax, ay, ay};
+}
+
+double Cell::end_area() const {
+    return c_.shape == ContainerShape::cylinder ? 0.25 * pi * c_.diameter * c_.diameter
+                                                : c_.size.x * c_.size.y;
+}
+
+const char* Cell::lateral_name(std::size_t k) const {
+    return c_.shape == ContainerShape::cylinder ? "lateral" : box_sides[k];
+}
+
+control::ServoSettings Cell::settings(const World& w) const {
+    control::ServoSettings s = settings_;
+    if (s.max_speed <= 0.0) s.max_speed = max_step_ / w.timestep();
+    return s;
+}
+
+CellStresses Cell::stresses(const World& w) {
+    c_.update_from_walls(w);
+    const double end = end_area();
+    CellStresses s;
+    s.top = w.wall("top").normal_force() / end;
+    s.bottom = w.wall("bottom").normal_force() / end;
+    const std::vector<double> areas = lateral_areas();
+    for (std::size_t k = 0; k < areas.size(); ++k)
+        s.lateral.push_back(w.wall(lateral_name(k)).normal_force() / areas[k]);
+    return s;
+}
+
+void Cell::set_axial(World& w, double v_top, double v_bottom) {
+    // Positive: outwards (the top up, the bottom down).
+    w.wall("top").set_velocity({0, 0, v_top});
+    w.wall("bottom").set_velocity({0, 0, -v_bottom});
+}
+
+void Cell::set_lateral(World& w, const std::vector<double>& outward) {
+    if (c_.shape == ContainerShape::cylinder) {
+        w.wall("lateral").set_radial_velocity(outward[0]);
+        return;
+    }
+    w.wall("x-").set_velocity({-outward[0], 0, 0});
+    w.wall("x+").set_velocity({outward[1], 0, 0});
+    w.wall("y-").set_velocity({0, -outward[2], 0});
+    w.wall("y+").set_velocity({0, outward[3], 0});
+}
+
+CellStresses Cell::servo_all(World& w, double target) {
+    const CellStresses s = stresses(w);
+    const control::ServoSettings set = settings(w);
+    auto speed = [&](std::size_t k, const char* name, double stress, double area) {
+        return servos_[k].speed(stress, target, area, w.wall(name).stiffness(), w.timestep(), set);
+    };
+    const double end = end_area();
+    set_axial(w, speed(0, "top", s.top, end), speed(1, "bottom", s.bottom, end));
+    const std::vector<double> areas = lateral_areas();
+    std::vector<double> out(areas.size());
+    for (std::size_t k = 0; k < areas.size(); ++k)
+        out[k] = speed(2 + k, lateral_name(k), s.lateral[k], areas[k]);
+    set_lateral(w, out);
+    return s;
+}
+
+CellStresses Cell::shear_drained(World& w, double strain_rate, double h0, double confining) {
+    const CellStresses s = stresses(w);
+    const double v = 0.5 * strain_rate * h0;
+    set_axial(w, -v, -v);
+    const control::ServoSettings set = settings(w);
+    const std::vector<double> areas = lateral_areas();
+    std::vector<double> out(areas.size());
+    for (std::size_t k = 0; k < areas.size(); ++k) {
+        const Wall& wall = w.wall(lateral_name(k));
+        out[k] = servos_[2 + k].speed(s.lateral[k], confining, areas[k], wall.stiffness(),
+                                      w.timestep(), set);
+    }
+    set_lateral(w, out);
+    return s;
+}
+
+CellStresses Cell::shear_undrained(World& w, double strain_rate, double h0, double volume) {
+    const CellStresses s = stresses(w);
+    const double v = 0.5 * strain_rate * h0, dt = w.timestep();
+    set_axial(w, -v, -v);
+    // The lateral size the volume needs at the end of this step, reached in this step: the
+    // volume is held from the positions, so it does not drift (physics.md §12.1).
+    const double h_next = c_.height - 2.0 * v * dt;
+    if (c_.shape == ContainerShape::cylinder) {
+        const double r_next = std::sqrt(volume / (pi * h_next));
+        set_lateral(w, {(r_next - 0.5 * c_.diameter) / dt});
+        return s;
+    }
+    const double f = std::sqrt(volume / (c_.size.x * c_.size.y * h_next)); // ε_x = ε_y
+    const double vx = 0.5 * (f - 1.0) * c_.size.x / dt, vy = 0.5 * (f - 1.0) * c_.size.y / dt;
+    set_lateral(w, {vx, vx, vy, vy});
+    return s;
+}
+
+void Cell::stop(World& w) {
+    set_axial(w, 0.0, 0.0);
+    set_lateral(w, std::vector<double>(lateral_count(), 0.0));
+    for (auto& s : servos_) s.reset();
+}
+
+std::vector<double> Cell::servo_state() const {
+    std::vector<double> v;
+    for (const auto& s : servos_) v.push_back(s.integral());
+    return v;
+}
+
+void Cell::set_servo_state(const std::vector<double>& v) {
+    for (std::size_t k = 0; k < servos_.size() && k < v.size(); ++k) servos_[k].set_integral(v[k]);
+}
+
+} // namespace grainlab::prep

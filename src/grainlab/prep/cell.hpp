@@ -1,0 +1,65 @@
+#pragma once
+// The walls of a container driven as a test cell: boundary stresses (physics.md §9.3) and the
+// wall motions of isotropic compression, axial strain control, a servo-held confining stress
+// (§9.2) and constant volume (§12.1). It lives beside Container because it knows that
+// container's walls ("bottom", "top", "lateral" or "x-" … "y+"); preparation and the lab tests
+// both drive their specimens through it.
+
+#include "grainlab/control/servo.hpp"
+#include "grainlab/engine/world.hpp"
+#include "grainlab/prep/container.hpp"
+
+#include <array>
+#include <vector>
+
+namespace grainlab::prep {
+
+/// Compressive wall stresses [Pa] over the loaded areas of the current geometry.
+struct CellStresses {
+    double top = 0.0, bottom = 0.0;
+    std::vector<double> lateral; ///< cylinder: the lateral wall; box: x-, x+, y-, y+
+    double axial() const { return 0.5 * (top + bottom); }
+    double radial() const; ///< mean of the lateral walls
+};
+
+class Cell {
+  public:
+    /// `container` is kept up to date from the walls by every call below. A servo speed cap of
+    /// 0 in `servo` means `max_step` [m] per time step.
+    Cell(Container& container, control::ServoSettings servo, double max_step);
+
+    Container& container() { return c_; }
+    /// Reads the geometry back from the walls and measures their stresses.
+    CellStresses stresses(const engine::World& w);
+    /// Lateral stresses of a box, by wall: x-, x+, y-, y+ (cylinder: the one wall).
+    std::size_t lateral_count() const;
+
+    /// Every wall servo-controlled to `target` (isotropic compression). Returns the stresses
+    /// the control used.
+    CellStresses servo_all(engine::World& w, double target);
+    /// Platens close at the speed of an engineering axial strain rate of the height h0, half
+    /// each; the lateral walls are servo-controlled to `confining`.
+    CellStresses shear_drained(engine::World& w, double strain_rate, double h0, double confining);
+    /// Platens as above; the lateral walls move so that the volume stays `volume`.
+    CellStresses shear_undrained(engine::World& w, double strain_rate, double h0, double volume);
+    /// All walls at rest; the servos forget their integral terms.
+    void stop(engine::World& w);
+    /// The servos' integral terms (checkpoints restore them).
+    std::vector<double> servo_state() const;
+    void set_servo_state(const std::vector<double>& s);
+
+  private:
+    void set_axial(engine::World& w, double v_top, double v_bottom);
+    void set_lateral(engine::World& w, const std::vector<double>& outward);
+    std::vector<double> lateral_areas() const;
+    double end_area() const;
+    const char* lateral_name(std::size_t k) const;
+    control::ServoSettings settings(const engine::World& w) const;
+
+    Container& c_;
+    control::ServoSettings settings_;
+    double max_step_;
+    std::array<control::Servo, 6> servos_{}; ///< top, bottom, lateral walls
+};
+
+} // namespace grainlab::prep
