@@ -31,4 +31,14 @@ double coordination_number(const engine::World& world) {
     return n > 0 ? 2.0 * static_cast<double>(world.contact_count()) / n : 0.0;
 }
 
+double mechanical_coordination_number(const engine::World& world) {
+    const auto pairs = world.touching_pairs();
+    std::vector<std::uint32_t> count(world.particles().size(), 0);
+    for (const auto& [i, j] : pairs) ++count[i], ++count[j];
+    double n0 = 0, n1 = 0;
+    for (std::uint32_t c : count) n0 += c == 0, n1 += c == 1;
+    const double bodies = static_cast<double>(count.size()) - n0 - n1;
+    return bodies > 0 ? (2.0 * static_cast<double>(pairs.size()) - n1) / bodies : 0.0;
+}
+
 } // namespace grainlab::measure

@@ -29,5 +29,9 @@ PorosityResult porosity(const engine::World& world, const Region& region,
 
 /// Mean number of particle–particle contacts per particle, Z = 2 N_c / N (physics.md §11.5).
 double coordination_number(const engine::World& world);
+/// Mechanical coordination number without rattlers (Thornton 2000; physics.md §11.5):
+/// Z_m = (2 N_c − N_1)/(N_b − N_0 − N_1), N_0 and N_1 the particles with no and one
+/// particle contact (wall contacts not counted).
+double mechanical_coordination_number(const engine::World& world);
 
 } // namespace grainlab::measure

@@ -1,0 +1,129 @@
+#pragma once
+// The triaxial test (physics.md §9.2, §11, §12.1): a specimen between two rigid platens inside
+// a cylindrical wall (or between six rigid walls of a box), stages
+//   consolidation — every wall servo-controlled to σ3 until the stated criteria hold;
+//   shearing       — the platens close at a constant axial strain rate, the lateral walls
+//                    either servo-held at σ3 (drained) or moved to keep the volume (undrained,
+//                    constant-volume method; Δu = σ3,target − σ3,measured).
+// Strains and stresses are compression positive; a dry assembly's stresses are effective.
+
+#include "grainlab/control/servo.hpp"
+#include "grainlab/engine/world.hpp"
+#include "grainlab/prep/cell.hpp"
+#include "grainlab/prep/container.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grainlab::lab {
+
+enum class Drainage { drained, undrained };
+
+struct ConsolidationCriteria {
+    double stress_tolerance = 0.005;      ///< every wall, mean over the check interval
+    double unbalanced_force_ratio = 1e-3; ///< mean |resultant| / mean |contact force|
+    int check_interval = 100;             ///< steps
+    std::uint64_t max_steps = 500000;     ///< reaching it is a warning, not hidden
+};
+
+struct TriaxialSpec {
+    double confining = 100e3; ///< σ3 [Pa]
+    Drainage drainage = Drainage::drained;
+    double strain_rate = 0.5;     ///< axial, engineering [1/s]
+    double final_strain = 0.20;   ///< axial
+    double record_strain = 0.001; ///< one history row per this axial strain while shearing
+    int record_steps = 1000;      ///< one history row per this many steps while consolidating
+    double local_damping = 0.7;   ///< PFC local damping during the test
+    /// Shearing: the confining stress, averaged over each history row, within this fraction
+    /// of its target (seed 001's criterion); drained only.
+    double confining_tolerance = 0.01;
+    double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (§1.4)
+    ConsolidationCriteria consolidation;
+    control::ServoSettings servo; ///< max_speed 0: 0.002 of the smallest radius per step
+};
+
+/// One row of history.csv.
+struct HistoryRow {
+    std::string stage;
+    double time = 0.0;
+    std::uint64_t step = 0;
+    double axial_strain = 0.0, radial_strain = 0.0, volumetric_strain = 0.0;
+    double sigma1 = 0.0, sigma3 = 0.0; ///< effective (measured on the walls) [Pa]
+    double q = 0.0, p = 0.0;           ///< p: total mean stress, p' + Δu [Pa]
+    double p_eff = 0.0, excess_pore_pressure = 0.0;
+    double porosity = 0.0, void_ratio = 0.0;
+    double coordination = 0.0, mechanical_coordination = 0.0;
+    double unbalanced_force_ratio = 0.0, inertial_number = 0.0;
+    double force_top = 0.0, force_bottom = 0.0, force_lateral = 0.0; ///< normal [N]
+    double confining_error = 0.0; ///< |mean σ3 over the row − target| / target (drained shear)
+};
+
+/// Progress lines, recorded rows, and a flag that stops the test between steps.
+struct TriaxialObserver {
+    std::function<void(const std::string&)> message;
+    std::function<void(const HistoryRow&)> row;
+    const std::atomic<bool>* stop = nullptr;
+};
+
+/// Thrown when TriaxialObserver::stop became true (the history so far is kept).
+struct TestInterrupted : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct TriaxialOutcome {
+    bool consolidated = false;
+    double porosity_consolidated = 0.0;
+    double worst_confining_error = 0.0; ///< drained shearing, over all rows
+    double max_inertial_number = 0.0;
+    std::uint64_t steps = 0;
+    std::vector<std::string> warnings;
+};
+
+class TriaxialTest {
+  public:
+    /// `world` holds the specimen and the container's walls (prep::Container::add_walls).
+    TriaxialTest(engine::World& world, prep::Container container, const TriaxialSpec& spec,
+                 TriaxialObserver observer = {});
+
+    void consolidate();
+    void shear();
+    /// Both stages.
+    void run() {
+        consolidate();
+        shear();
+    }
+
+    const TriaxialOutcome& outcome() const { return outcome_; }
+    const std::vector<HistoryRow>& history() const { return history_; }
+    double d50() const { return d50_; }
+    double grain_density() const { return density_; }
+
+    /// Inertial number I = γ̇ d50 √(ρ/p) (physics.md §1.4) of a strain rate at a stress.
+    double inertial_number(double shear_rate, double p) const;
+
+  private:
+    void step();
+    HistoryRow measure(const std::string& stage, const prep::CellStresses& s, double shear_rate);
+    void record(HistoryRow row);
+    void say(const std::string& s) const;
+    bool tick();
+
+    engine::World& w_;
+    prep::Container c_;
+    TriaxialSpec spec_;
+    TriaxialObserver obs_;
+    prep::Cell cell_;
+    double d50_ = 0.0, density_ = 0.0;
+    double h0_ = 0.0, v0_ = 0.0; ///< height and volume at the start of shearing
+    TriaxialOutcome outcome_;
+    std::vector<HistoryRow> history_;
+    std::int64_t last_tick_ = 0;
+};
+
+const char* to_string(Drainage d);
+
+} // namespace grainlab::lab

@@ -1,0 +1,59 @@
+// The laboratory summary on synthetic curves whose answers are known in closed form.
+#include "grainlab/lab/summary.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace grainlab::lab;
+
+namespace {
+constexpr double deg = std::numbers::pi / 180.0;
+
+/// q = E ε up to the peak at 2 %, then constant; σ3 = 100 kPa; ε_v = 0.5 ε_a − 10 ε_a²
+/// (contraction, then dilation: dε_v/dε_a = 0.5 − 20 ε_a).
+std::vector<HistoryRow> curve(double modulus) {
+    std::vector<HistoryRow> h;
+    for (int k = 0; k <= 100; ++k) {
+        HistoryRow r;
+        r.stage = "shear";
+        r.axial_strain = 0.001 * k;
+        r.q = modulus * std::fmin(r.axial_strain, 0.02);
+        r.sigma3 = 100e3;
+        r.sigma1 = r.sigma3 + r.q;
+        r.volumetric_strain = 0.5 * r.axial_strain - 10 * r.axial_strain * r.axial_strain;
+        h.push_back(r);
+    }
+    return h;
+}
+} // namespace
+
+TEST(Summary, PeakModuliFrictionAndDilatancyOfAKnownCurve) {
+    const auto h = curve(10e6); // peak q = 200 kPa at 2 %
+    const TriaxialSummary s = summarise(h, TriaxialSpec{}, TriaxialOutcome{});
+    EXPECT_NEAR(s.peak_q, 200e3, 1e-6);
+    EXPECT_NEAR(s.strain_at_peak, 0.02, 1e-12);
+    EXPECT_NEAR(s.residual_q, 200e3, 1e-6);
+    EXPECT_NEAR(s.e50, 10e6, 1.0);             // linear branch: E50 = E
+    EXPECT_NEAR(s.initial_modulus, 10e6, 1.0); // and so is the tangent
+    EXPECT_NEAR(s.friction_peak_deg, std::asin(200.0 / 400.0) / deg, 1e-9); // 30°
+    // At ε_a = 0.1 − 0.01 (the last full window) dε_v/dε_a = 0.5 − 20·0.09 = −1.3.
+    const double slope = -1.3;
+    EXPECT_NEAR(s.max_dilatancy_deg, std::asin(-slope / (2 - slope)) / deg, 1e-6);
+}
+
+TEST(Summary, MohrCoulombFitRecoversFrictionAndCohesion) {
+    // Peak states on the envelope φ′ = 35°, c′ = 20 kPa: σ1 = σ3 tan²(45 + φ/2) + 2c tan(45 + φ/2)
+    const double phi = 35 * deg, c = 20e3, kp = std::tan(std::numbers::pi / 4 + phi / 2);
+    std::vector<TriaxialSummary> tests;
+    for (double s3 : {100e3, 200e3, 300e3}) {
+        TriaxialSummary t;
+        t.sigma3_peak = s3;
+        t.sigma1_peak = s3 * kp * kp + 2 * c * kp;
+        tests.push_back(t);
+    }
+    const MohrCoulomb mc = fit_mohr_coulomb(tests);
+    EXPECT_NEAR(mc.friction_deg, 35.0, 1e-9);
+    EXPECT_NEAR(mc.cohesion, 20e3, 1e-6);
+    EXPECT_NEAR(mc.r2, 1.0, 1e-12);
+}

@@ -1,0 +1,115 @@
+// The triaxial test on small specimens (~1 000 spheres): the confining stress is held, dense is
+// stronger than loose, dense dilates, loose undrained builds pore pressure, and the friction
+// angles of frictional spheres fall in published ranges.
+#include "grainlab/lab/summary.hpp"
+#include "grainlab/lab/triaxial.hpp"
+#include "grainlab/prep/generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace grainlab;
+using namespace grainlab::lab;
+
+namespace {
+prep::ParticleMaterial sand() {
+    prep::ParticleMaterial m;
+    m.name = "sand";
+    m.density = 2650;
+    m.particle_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
+    m.wall_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.0);
+    return m;
+}
+
+/// A φ50 × 100 mm specimen of 4–6 mm spheres at 100 kPa: dense (friction lowered while
+/// compressing) or loose (compressed with friction 0.8).
+prep::GeneratedSpecimen specimen(bool dense) {
+    const prep::Gradation g({{4e-3, 6e-3, 1.0}}, prep::WithinRange::uniform_diameter);
+    prep::PrepSpec s;
+    s.method = prep::PrepMethod::servo;
+    s.stress = 100e3;
+    s.seed = 11;
+    s.porosity = dense ? 0.40 : 0.44;
+    s.porosity_is_target = dense;
+    s.friction = dense ? 0.3 : 0.8;
+    return prep::generate(g, prep::Container::cylinder(0.05, 0.1), sand(), s);
+}
+
+struct Result {
+    double peak_q = 0, max_contraction = 0, end_ev = 0, end_du = 0;
+    TriaxialSummary summary;
+    TriaxialOutcome outcome;
+};
+
+Result triaxial(bool dense, Drainage drainage, double final_strain) {
+    auto sp = specimen(dense);
+    TriaxialSpec t;
+    t.confining = 100e3;
+    t.drainage = drainage;
+    t.strain_rate = 0.5; // inertial number ~6e-4 (quasi-static below 1e-3)
+    t.final_strain = final_strain;
+    t.record_strain = 0.0025;
+    TriaxialTest test(sp.world, sp.container, t,
+                      {[](const std::string& m) { std::puts(m.c_str()); }, {}, nullptr});
+    test.run();
+    Result r;
+    r.outcome = test.outcome();
+    r.summary = summarise(test.history(), t, test.outcome());
+    for (const auto& h : test.history()) {
+        if (h.stage != "shear") continue;
+        r.peak_q = std::max(r.peak_q, h.q);
+        r.max_contraction = std::max(r.max_contraction, h.volumetric_strain);
+        r.end_ev = h.volumetric_strain;
+        r.end_du = h.excess_pore_pressure;
+    }
+    std::printf("%s %s: n %.4f, peak q %.1f kPa (φ %.1f°), residual φ %.1f°, max contraction "
+                "%.4f, final ε_v %.4f, final Δu %.1f kPa, σ3 error %.3f %%, I max %.1e\n",
+                dense ? "dense" : "loose", to_string(drainage), r.outcome.porosity_consolidated,
+                r.peak_q / 1e3, r.summary.friction_peak_deg, r.summary.friction_residual_deg,
+                r.max_contraction, r.end_ev, r.end_du / 1e3, 100 * r.outcome.worst_confining_error,
+                r.outcome.max_inertial_number);
+    return r;
+}
+} // namespace
+
+// Published ranges for assemblies of frictional spheres (μ = 0.5, no rolling resistance):
+// critical-state friction angles of about 18–25° and peak angles of dense packings of about
+// 25–40° (Thornton 2000, Géotechnique 50(1):43–53; Huang, Hanley, O'Sullivan & Kwok 2014,
+// Int. J. Numer. Anal. Meth. Geomech. 38(12):1276–1297).
+
+TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
+    const Result d = triaxial(true, Drainage::drained, 0.12);
+    EXPECT_TRUE(d.outcome.consolidated);
+    EXPECT_LE(d.outcome.worst_confining_error, 0.01); // 001's criterion
+    EXPECT_GT(d.max_contraction, 1e-4);               // contracts first
+    EXPECT_LT(d.end_ev, -0.02);                       // then dilates
+    EXPECT_GT(d.summary.max_dilatancy_deg, 5.0);
+    EXPECT_GT(d.summary.friction_peak_deg, 25.0);
+    EXPECT_LT(d.summary.friction_peak_deg, 40.0);
+    EXPECT_LT(d.outcome.max_inertial_number, 1e-3);
+}
+
+TEST(Triaxial, DenseIsStrongerThanLoose) {
+    const Result d = triaxial(true, Drainage::drained, 0.06);
+    const Result l = triaxial(false, Drainage::drained, 0.06);
+    EXPECT_GT(l.outcome.porosity_consolidated, d.outcome.porosity_consolidated + 0.03);
+    EXPECT_GT(d.peak_q, 1.2 * l.peak_q);
+}
+
+TEST(Triaxial, LooseDrainedContractsToACriticalStateAngleInThePublishedRange) {
+    const Result l = triaxial(false, Drainage::drained, 0.15);
+    EXPECT_LE(l.outcome.worst_confining_error, 0.01);
+    EXPECT_GT(l.end_ev, 0.01); // contracts
+    EXPECT_GT(l.summary.friction_residual_deg, 18.0);
+    EXPECT_LT(l.summary.friction_residual_deg, 25.0);
+}
+
+TEST(Triaxial, LooseUndrainedBuildsPositiveExcessPorePressureAtConstantVolume) {
+    const Result l = triaxial(false, Drainage::undrained, 0.08);
+    EXPECT_NEAR(l.end_ev, 0.0, 1e-6); // the constant-volume method holds the volume
+    EXPECT_GT(l.end_du, 20e3);
+    EXPECT_GT(l.summary.max_excess_pore_pressure, 20e3);
+}
