@@ -1,8 +1,10 @@
-// grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`.
+// grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`,
+// `grainlab run scenario.toml`.
 
 #include "demo.hpp"
 #include "grainlab/engine/errors.hpp"
 #include "prepare.hpp"
+#include "run.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -29,11 +31,24 @@ int main(int argc, char** argv) {
     prep_cmd->add_flag("--overwrite", prep.overwrite, "replace an existing specimen folder");
     prep_cmd->add_flag("--dry-run", prep.dry_run,
                        "check the scenario and print the expected size, generate nothing");
+    grainlab::app::RunOptions run;
+    auto* run_cmd = app.add_subcommand("run", "run the test of a scenario file (triaxial)");
+    run_cmd->add_option("scenario", run.scenario, "scenario file (TOML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    run_cmd->add_option("--set", run.set, "override a key: --set test.confining=\"200 kPa\"");
+    run_cmd->add_option("--threads", run.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    run_cmd->add_option("--out", run.out, "run folder (default: the scenario's output.folder)");
+    run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing run folder");
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
             omp_set_num_threads(demo.threads);
             return grainlab::app::run_demo(demo);
+        }
+        if (*run_cmd) {
+            omp_set_num_threads(run.threads);
+            return grainlab::app::run_test(run);
         }
         if (*prep_cmd) {
             omp_set_num_threads(prep.threads);

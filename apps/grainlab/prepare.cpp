@@ -3,10 +3,10 @@
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
+#include "interrupt.hpp"
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <fmt/format.h>
 
 namespace grainlab::app {
@@ -14,10 +14,6 @@ namespace grainlab::app {
 using namespace grainlab::prep;
 
 namespace {
-std::atomic<bool> stop_requested{false};
-extern "C" void on_signal(int) {
-    stop_requested = true;
-}
 
 void print_stats_table(const GradingStats& in, const GradingStats& sc, const GradingStats* gen) {
     fmt::print("  {:<10}{:>12}{:>12}{:>12}\n", "", "input", "scaled", gen ? "generated" : "");
@@ -74,8 +70,7 @@ int run_prepare(const PrepareOptions& o) {
     if (o.dry_run) return 0;
 
     // 4. Generation.
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    const std::atomic<bool>& stop_requested = catch_interrupts();
     fmt::print("  generating by {} with seed {} on {} thread(s)\n", to_string(s.prep.method),
                s.prep.seed, o.threads);
     std::fflush(stdout);

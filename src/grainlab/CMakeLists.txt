@@ -5,7 +5,7 @@ target_link_libraries(grainlab_engine PUBLIC OpenMP::OpenMP_CXX fmt::fmt PRIVATE
 
 file(GLOB GRAINLAB_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(grainlab_io STATIC ${GRAINLAB_IO_SOURCES})
-target_link_libraries(grainlab_io PUBLIC grainlab_engine grainlab_prep tomlplusplus::tomlplusplus PRIVATE ZLIB::ZLIB grainlab_warnings)
+target_link_libraries(grainlab_io PUBLIC grainlab_engine grainlab_prep grainlab_lab tomlplusplus::tomlplusplus PRIVATE ZLIB::ZLIB grainlab_warnings)
 
 file(GLOB GRAINLAB_MEASURE_SOURCES CONFIGURE_DEPENDS measure/*.cpp)
 add_library(grainlab_measure STATIC ${GRAINLAB_MEASURE_SOURCES})

@@ -117,16 +117,16 @@ Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
     return Gradation(std::move(ranges), w, sigma);
 }
 
-engine::LinearParams read_contact(const TomlReader& t, double emod, double kratio,
-                                  double friction) {
+} // namespace
+
+engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& d) {
     engine::LinearParams p = engine::LinearParams::from_modulus(
-        t.number("emod", Dimension::stress, emod, 1.0, 1e13, "(0, 1e13] Pa"),
-        t.number("kratio", Dimension::none, kratio, 1e-3, 1e3, "[0.001, 1000]"),
-        t.number("friction", Dimension::none, friction, 0.0, 10.0, "[0, 10]"));
-    p.damp_normal = t.number("damp_normal", Dimension::none, 0.0, 0.0, 1.0, "[0, 1]");
+        t.number("emod", Dimension::stress, d.emod, 1.0, 1e13, "(0, 1e13] Pa"),
+        t.number("kratio", Dimension::none, d.kratio, 1e-3, 1e3, "[0.001, 1000]"),
+        t.number("friction", Dimension::none, d.friction, 0.0, 10.0, "[0, 10]"));
+    p.damp_normal = t.number("damp_normal", Dimension::none, d.damp_normal, 0.0, 1.0, "[0, 1]");
     return p;
 }
-} // namespace
 
 PrepareScenario read_prepare_scenario(const std::string& path) {
     if (!std::filesystem::exists(path))
@@ -179,11 +179,13 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
     if (s.material.name == "wall") mt.fail("name", "\"wall\" is reserved for the walls' material");
     s.material.density =
         mt.number("density", Dimension::density, 2650.0, 1.0, 1e5, "[1, 1e5] kg/m3");
-    s.material.particle_contact = read_contact(mt, 1e8, 1.5, 0.5);
+    s.material.particle_contact =
+        read_contact(mt, engine::LinearParams::from_modulus(1e8, 1.5, 0.5));
     const TomlReader wt = mt.table("wall");
     wt.only({"emod", "kratio", "friction", "damp_normal"});
-    s.material.wall_contact =
-        read_contact(wt, s.material.particle_contact.emod, s.material.particle_contact.kratio, 0.0);
+    engine::LinearParams wall_default = s.material.particle_contact;
+    wall_default.friction = 0.0, wall_default.damp_normal = 0.0;
+    s.material.wall_contact = read_contact(wt, wall_default);
 
     const TomlReader pt = root.table("preparation");
     pt.only({"method", "porosity", "insert_radius_fraction", "growth_per_step", "local_damping",

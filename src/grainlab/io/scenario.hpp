@@ -3,6 +3,7 @@
 // and checked here, before any computation: a bad value names the file, the key and the
 // accepted range. docs/specimens.md lists every key with its default.
 
+#include "grainlab/io/toml_reader.hpp"
 #include "grainlab/prep/container.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/prep/gradation.hpp"
@@ -31,6 +32,10 @@ struct PrepareScenario {
 };
 
 PrepareScenario read_prepare_scenario(const std::string& path);
+
+/// The keys of a linear contact (emod, kratio, friction, damp_normal) of a [material] table,
+/// each defaulting to `defaults`.
+engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& defaults);
 
 /// What a scenario will make, worked out before any simulation.
 struct PreparePlan {

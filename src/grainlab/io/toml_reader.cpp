@@ -90,6 +90,32 @@ TomlReader::TomlReader(const std::string& path) : file_(path) {
     table_ = root_.get();
 }
 
+TomlReader::TomlReader(const std::string& path, const std::vector<std::string>& overrides)
+    : TomlReader(path) {
+    for (const std::string& o : overrides) {
+        const auto eq = o.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw SetupError(fmt::format("--set {}: expected key=value", o));
+        const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
+        toml::table* t = root_.get();
+        std::size_t start = 0;
+        for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+            const std::string part = key.substr(start, dot - start);
+            if (!t->contains(part)) t->insert(part, toml::table{});
+            t = (*t)[part].as_table();
+            if (!t)
+                throw SetupError(fmt::format("--set {}: '{}' is not a table in {}", o, part, path));
+        }
+        const std::string leaf = key.substr(start);
+        try {
+            toml::table parsed = toml::parse("v = " + text);
+            t->insert_or_assign(leaf, *parsed.get("v"));
+        } catch (const toml::parse_error&) {
+            t->insert_or_assign(leaf, text);
+        }
+    }
+}
+
 TomlReader::TomlReader(const std::string& file, const toml::table& table, std::string prefix)
     : file_(file), table_(&table), prefix_(std::move(prefix)) {}
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <toml++/toml.h>
+#include <vector>
 
 namespace grainlab::io {
 
@@ -19,6 +20,9 @@ class TomlReader {
   public:
     /// Parses the file; a syntax error becomes a SetupError with its line and column.
     explicit TomlReader(const std::string& path);
+    /// Parses the file, then applies command-line overrides "dotted.key=value" (a TOML value;
+    /// anything that does not parse as one is taken as a string: --set test.confining=200kPa).
+    TomlReader(const std::string& path, const std::vector<std::string>& overrides);
     TomlReader(const std::string& file, const toml::table& table, std::string prefix);
 
     const std::string& file() const { return file_; }

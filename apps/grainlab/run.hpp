@@ -1,0 +1,19 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace grainlab::app {
+
+struct RunOptions {
+    std::string scenario;
+    std::vector<std::string> set; ///< key=value overrides
+    int threads = 1;
+    std::string out; ///< run folder; empty: the scenario's output.folder
+    bool overwrite = false;
+};
+
+/// `grainlab run scenario.toml`: checks the scenario, prepares the specimen if needed, runs the
+/// triaxial test at each confining pressure and writes the run folder. Returns the exit code.
+int run_test(const RunOptions& o);
+
+} // namespace grainlab::app

@@ -1,0 +1,96 @@
+#include "grainlab/io/run_output.hpp"
+
+#include "grainlab/engine/errors.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <unistd.h>
+
+namespace grainlab::io {
+
+void write_atomic(const std::string& path, const std::string& text) {
+    const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+        f.flush();
+        if (!f) throw std::runtime_error(fmt::format("{}: could not write", tmp));
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
+    std::string out =
+        "stage,time [s],step,axial_strain [-],radial_strain [-],volumetric_strain [-],"
+        "sigma1 [Pa],sigma3 [Pa],q [Pa],p [Pa],p_eff [Pa],excess_pore_pressure [Pa],"
+        "porosity [-],void_ratio [-],coordination [-],mechanical_coordination [-],"
+        "unbalanced_force_ratio [-],inertial_number [-],force_top [N],force_bottom [N],"
+        "force_lateral [N],confining_error [-]\n";
+    out.reserve(rows.size() * 320);
+    for (const auto& r : rows)
+        out += fmt::format("{},{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
+                           "{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},"
+                           "{:.6g}\n",
+                           r.stage, r.time, r.step, r.axial_strain, r.radial_strain,
+                           r.volumetric_strain, r.sigma1, r.sigma3, r.q, r.p, r.p_eff,
+                           r.excess_pore_pressure, r.porosity, r.void_ratio, r.coordination,
+                           r.mechanical_coordination, r.unbalanced_force_ratio, r.inertial_number,
+                           r.force_top, r.force_bottom, r.force_lateral, r.confining_error);
+    return out;
+}
+
+namespace {
+std::string quoted(const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\';
+        o += c;
+    }
+    return o + "\"";
+}
+
+std::string summary_fields(const lab::TriaxialSummary& s, const char* indent) {
+    auto f = [&](const char* k, double v, bool last = false) {
+        return fmt::format("{}\"{}\": {:.9g}{}\n", indent, k, v, last ? "" : ",");
+    };
+    return fmt::format("{}\"drainage\": {},\n{}\"consolidated\": {},\n", indent, quoted(s.drainage),
+                       indent, s.consolidated) +
+           f("confining_Pa", s.confining) +
+           f("porosity_after_consolidation", s.porosity_consolidated) + f("peak_q_Pa", s.peak_q) +
+           f("axial_strain_at_peak", s.strain_at_peak) + f("sigma1_at_peak_Pa", s.sigma1_peak) +
+           f("sigma3_at_peak_Pa", s.sigma3_peak) + f("residual_q_Pa", s.residual_q) +
+           f("E50_Pa", s.e50) + f("initial_tangent_modulus_Pa", s.initial_modulus) +
+           f("peak_friction_angle_deg", s.friction_peak_deg) +
+           f("residual_friction_angle_deg", s.friction_residual_deg) +
+           f("max_dilatancy_angle_deg", s.max_dilatancy_deg) +
+           f("final_volumetric_strain", s.final_volumetric_strain) +
+           f("max_excess_pore_pressure_Pa", s.max_excess_pore_pressure) +
+           f("final_excess_pore_pressure_Pa", s.final_excess_pore_pressure) +
+           f("worst_confining_error", s.worst_confining_error) +
+           f("max_inertial_number", s.max_inertial_number, true);
+}
+} // namespace
+
+std::string summary_json(const lab::TriaxialSummary& s, const std::vector<std::string>& warnings,
+                         bool interrupted) {
+    std::string w;
+    for (const auto& x : warnings) w += (w.empty() ? "" : ", ") + quoted(x);
+    return fmt::format("{{\n  \"test\": \"triaxial\",\n  \"interrupted\": {},\n  \"warnings\": "
+                       "[{}],\n{}}}\n",
+                       interrupted, w, summary_fields(s, "  "));
+}
+
+std::string combined_json(const std::vector<lab::TriaxialSummary>& tests,
+                          const lab::MohrCoulomb& peak) {
+    std::string list;
+    for (std::size_t i = 0; i < tests.size(); ++i)
+        list += fmt::format("    {{\n{}    }}{}\n", summary_fields(tests[i], "      "),
+                            i + 1 < tests.size() ? "," : "");
+    return fmt::format("{{\n  \"test\": \"triaxial\",\n  \"mohr_coulomb_peak\": {{\"friction_angle_"
+                       "deg\": {:.9g}, \"cohesion_Pa\": {:.9g}, \"r2\": {:.9g}}},\n  \"tests\": "
+                       "[\n{}  ]\n}}\n",
+                       peak.friction_deg, peak.cohesion, peak.r2, list);
+}
+
+} // namespace grainlab::io

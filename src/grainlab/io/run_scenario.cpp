@@ -1,0 +1,154 @@
+#include "grainlab/io/run_scenario.hpp"
+
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/toml_reader.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+
+namespace grainlab::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<double> read_confining(const TomlReader& t) {
+    const char* range = "[1 Pa, 1 GPa]";
+    if (!t.has("confining")) t.fail("confining", fmt::format("is required; accepted: {}", range));
+    std::vector<double> out;
+    auto check = [&](double v, const std::string& key) {
+        if (!(v >= 1.0 && v <= 1e9))
+            t.fail(key, fmt::format("= {:.6g} Pa; accepted: {}", v, range));
+        out.push_back(v);
+    };
+    if (const auto* a = t.node("confining").as_array()) {
+        if (a->empty()) t.fail("confining", "is an empty list");
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            const std::string key = fmt::format("confining[{}]", i);
+            check(t.quantity(*a->get(i), Dimension::stress, key), key);
+        }
+    } else {
+        check(t.quantity(t.node("confining"), Dimension::stress, "confining"), "confining");
+    }
+    return out;
+}
+} // namespace
+
+RunScenario read_run_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+    if (!fs::exists(path)) throw engine::SetupError(fmt::format("{}: no such file", path));
+    const TomlReader root(path, overrides);
+    root.only({"specimen", "material", "test", "output"});
+    RunScenario s;
+    s.file = path;
+    s.overrides = overrides;
+
+    // The specimen: a saved folder, or a preparation scenario that makes it.
+    const TomlReader sp = root.table("specimen");
+    sp.only({"folder", "prepare"});
+    if (sp.has("folder") == sp.has("prepare"))
+        sp.fail("folder", "give exactly one of specimen.folder (a saved specimen) and "
+                          "specimen.prepare (a preparation scenario)");
+    if (sp.has("prepare")) {
+        const fs::path prep = fs::path(path).parent_path() / sp.string("prepare", {});
+        if (!fs::exists(prep))
+            sp.fail("prepare", fmt::format("no such file: {} (paths are relative to {})",
+                                           prep.string(), path));
+        s.prepare_file = prep.lexically_normal().string();
+        const PrepareScenario ps = read_prepare_scenario(*s.prepare_file);
+        s.specimen_folder = ps.output;
+        s.material = ps.material;
+    } else {
+        s.specimen_folder = sp.string("folder", {});
+        if (!fs::exists(fs::path(s.specimen_folder) / "specimen.toml"))
+            sp.fail("folder", fmt::format("no specimen in {} (make one with grainlab prepare, or "
+                                          "give specimen.prepare instead)",
+                                          s.specimen_folder));
+    }
+    if (fs::exists(fs::path(s.specimen_folder) / "specimen.toml"))
+        s.material = load_specimen(s.specimen_folder).material;
+
+    // The test's material: the specimen's unless overridden.
+    const TomlReader mt = root.table("material");
+    mt.only({"emod", "kratio", "friction", "damp_normal", "wall"});
+    const TomlReader wt = mt.table("wall");
+    wt.only({"emod", "kratio", "friction", "damp_normal"});
+    const prep::ParticleMaterial before = s.material;
+    s.material.particle_contact = read_contact(mt, before.particle_contact);
+    s.material.wall_contact = read_contact(wt, before.wall_contact);
+    s.material_changed = mt.has("emod") || mt.has("kratio") || mt.has("friction") ||
+                         mt.has("damp_normal") || wt.has("emod") || wt.has("kratio") ||
+                         wt.has("friction") || wt.has("damp_normal");
+
+    const TomlReader tt = root.table("test");
+    tt.only({"type", "drainage", "confining", "strain_rate", "final_strain", "record_every",
+             "record_steps", "local_damping", "confining_tolerance", "inertial_limit",
+             "consolidation", "servo"});
+    tt.choice("type", {"triaxial"}, "triaxial");
+    auto& t = s.test;
+    t.drainage = tt.choice("drainage", {"drained", "undrained"}, "drained") == "undrained"
+                     ? lab::Drainage::undrained
+                     : lab::Drainage::drained;
+    s.confining = read_confining(tt);
+    t.confining = s.confining.front();
+    t.strain_rate = tt.number("strain_rate", Dimension::rate, 0.5, 1e-6, 100.0, "[1e-6, 100] 1/s");
+    t.final_strain =
+        tt.number("final_strain", Dimension::fraction, 0.2, 1e-4, 0.5, "[0.01 %, 50 %]");
+    t.record_strain =
+        tt.number("record_every", Dimension::fraction, 0.001, 1e-6, t.final_strain,
+                  fmt::format("[1e-4 %, final_strain = {:.4g} %]", 100 * t.final_strain).c_str());
+    t.record_steps = static_cast<int>(tt.integer("record_steps", 1000, 1, 100'000'000));
+    t.local_damping = tt.number("local_damping", Dimension::none, 0.7, 0.0, 0.99, "[0, 0.99]");
+    t.confining_tolerance =
+        tt.number("confining_tolerance", Dimension::fraction, 0.01, 1e-6, 0.5, "[1e-4 %, 50 %]");
+    t.inertial_limit = tt.number("inertial_limit", Dimension::none, 1e-3, 1e-8, 1.0, "[1e-8, 1]");
+    const TomlReader ct = tt.table("consolidation");
+    ct.only({"stress_tolerance", "unbalanced_force_ratio", "check_interval", "max_steps"});
+    t.consolidation.stress_tolerance =
+        ct.number("stress_tolerance", Dimension::fraction, 0.005, 1e-6, 0.5, "[1e-4 %, 50 %]");
+    t.consolidation.unbalanced_force_ratio =
+        ct.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
+    t.consolidation.check_interval =
+        static_cast<int>(ct.integer("check_interval", 100, 1, 1'000'000));
+    t.consolidation.max_steps =
+        static_cast<std::uint64_t>(ct.integer("max_steps", 500000, 100, 1'000'000'000));
+    const TomlReader st = tt.table("servo");
+    st.only({"gain", "integral_steps"});
+    t.servo.gain = st.number("gain", Dimension::none, 0.5, 1e-3, 0.99, "[0.001, 0.99]");
+    t.servo.integral_steps =
+        st.number("integral_steps", Dimension::none, 1000, 0.0, 1e9, "0 (off) or [1, 1e9]");
+
+    const TomlReader ot = root.table("output");
+    ot.only({"folder"});
+    s.output = ot.string("folder", (fs::path("runs") / fs::path(path).stem()).string());
+    return s;
+}
+
+std::string resolved_toml(const RunScenario& s) {
+    const auto& t = s.test;
+    std::string conf;
+    for (double c : s.confining) conf += fmt::format("{}{} Pa", conf.empty() ? "" : ", ", c);
+    std::string overrides;
+    for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
+    auto contact = [](const engine::LinearParams& p) {
+        return fmt::format("emod = {}  # Pa\nkratio = {}\nfriction = {}\ndamp_normal = {}\n",
+                           p.emod, p.kratio, p.friction, p.damp_normal);
+    };
+    return fmt::format(
+        "# The resolved scenario of this run: {}{}{}\n\n[specimen]\nfolder = \"{}\"\n\n"
+        "[material]  # {}\n{}\n[material.wall]\n{}\n"
+        "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
+        "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
+        "local_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n\n"
+        "[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
+        "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\nintegral_steps = {}\n\n"
+        "[output]\nfolder = \"{}\"\n",
+        s.file, s.overrides.empty() ? "" : "\n# with", overrides, s.specimen_folder,
+        s.material.name, contact(s.material.particle_contact), contact(s.material.wall_contact),
+        lab::to_string(t.drainage), conf, t.strain_rate, t.final_strain, t.record_strain,
+        t.record_steps, t.local_damping, t.confining_tolerance, t.inertial_limit,
+        t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
+        t.consolidation.check_interval, t.consolidation.max_steps, t.servo.gain,
+        t.servo.integral_steps, s.output);
+}
+
+} // namespace grainlab::io

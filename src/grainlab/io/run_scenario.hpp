@@ -1,0 +1,36 @@
+#pragma once
+// The scenario file of `grainlab run` (docs/triaxial.md lists every key): which specimen, the
+// material of the test, the triaxial test and its stages, the output folder. Everything is read
+// and checked here, before any computation; errors name the file, the key and the range.
+
+#include "grainlab/io/specimen_file.hpp"
+#include "grainlab/lab/triaxial.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grainlab::io {
+
+struct RunScenario {
+    std::string file;
+    /// The specimen folder; with `prepare_file`, made by that scenario first when missing.
+    std::string specimen_folder;
+    std::optional<std::string> prepare_file;
+    prep::ParticleMaterial material; ///< of the test (the specimen's, with overrides)
+    bool material_changed = false;
+    lab::TriaxialSpec test;             ///< confining: the first of `confining`
+    std::vector<double> confining;      ///< [Pa], one test each
+    std::string output;                 ///< run folder
+    std::vector<std::string> overrides; ///< --set, as given
+};
+
+/// Reads and checks the scenario with its --set overrides. The defaults of [material] are the
+/// material the specimen was made with (read from its folder, or from its preparation scenario
+/// when the folder does not exist yet).
+RunScenario read_run_scenario(const std::string& path, const std::vector<std::string>& overrides);
+
+/// The resolved scenario with every default spelled out (written as scenario.toml of a run).
+std::string resolved_toml(const RunScenario& s);
+
+} // namespace grainlab::io
