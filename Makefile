@@ -13,8 +13,9 @@ build: setup
 	cmake --preset $(PRESET)
 	cmake --build $(BUILD) -j $(JOBS)
 
+# A drained triaxial test on a small sand specimen (prepared first when missing), about a minute.
 demo: build
-	$(BUILD)/grainlab demo
+	$(BUILD)/grainlab run examples/quick/triaxial.toml --threads $(JOBS) --overwrite
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
