@@ -1,0 +1,144 @@
+// Every error of a run scenario names the file, the key and the accepted range, before any
+// computation; --set overrides are checked like the file.
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/io/run_scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace grainlab;
+
+namespace {
+const std::string dir = ::testing::TempDir() + "grainlab-run-scenario/";
+
+/// A preparation scenario beside the run scenario (its specimen need not exist).
+const char* prepare = R"(
+[specimen]
+output = "specimens/never-made"
+[container]
+shape = "cylinder"
+diameter = "50 mm"
+height = "100 mm"
+[gradation]
+ranges = [["6 mm", "4 mm", 100]]
+[material]
+friction = 0.5
+[preparation]
+porosity = 0.42
+)";
+
+const char* base = R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+confining = "100 kPa"
+strain_rate = "50 %/s"
+final_strain = "15 %"
+)";
+
+std::string write(const std::string& text) {
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "prep.toml") << prepare;
+    std::ofstream(dir + "run.toml") << text;
+    return dir + "run.toml";
+}
+
+std::string error_of(const std::string& text, const std::vector<std::string>& set = {}) {
+    try {
+        io::read_run_scenario(write(text), set);
+    } catch (const engine::SetupError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+} // namespace
+
+TEST(RunScenario, ValidFileIsReadWithUnitsAndTheSpecimensMaterial) {
+    const io::RunScenario s = io::read_run_scenario(write(base), {});
+    EXPECT_DOUBLE_EQ(s.test.confining, 100e3);
+    EXPECT_DOUBLE_EQ(s.test.strain_rate, 0.5);
+    EXPECT_DOUBLE_EQ(s.test.final_strain, 0.15);
+    EXPECT_EQ(s.specimen_folder, "specimens/never-made");
+    EXPECT_DOUBLE_EQ(s.material.particle_contact.friction, 0.5);
+    EXPECT_FALSE(s.material_changed);
+    EXPECT_EQ(s.output, "runs/run");
+}
+
+TEST(RunScenario, SetOverridesAreAppliedAndChecked) {
+    const io::RunScenario s = io::read_run_scenario(
+        write(base), {"test.confining=[\"100 kPa\", \"200 kPa\"]", "material.friction=0.3",
+                      "test.drainage=undrained", "test.strain_rate=0.5 %/min"});
+    ASSERT_EQ(s.confining.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.confining[1], 200e3);
+    EXPECT_DOUBLE_EQ(s.material.particle_contact.friction, 0.3);
+    EXPECT_TRUE(s.material_changed);
+    EXPECT_EQ(s.test.drainage, lab::Drainage::undrained);
+    EXPECT_NEAR(s.test.strain_rate, 0.005 / 60, 1e-15);
+    EXPECT_NE(error_of(base, {"test.final_strain=80 %"}).find("test.final_strain"),
+              std::string::npos);
+    EXPECT_NE(error_of(base, {"confining"}).find("expected key=value"), std::string::npos);
+}
+
+TEST(RunScenario, ErrorsNameTheKeyAndTheRange) {
+    auto has = [](const std::string& msg, const std::string& part) {
+        EXPECT_NE(msg.find(part), std::string::npos) << msg;
+    };
+    const std::string f = dir + "run.toml";
+    has(error_of(std::string(base) + "strain_rat = 1\n"),
+        f + ": test.strain_rat: unknown key; did you mean 'strain_rate'?");
+    has(error_of(std::string(base) + "drainage = \"wet\"\n"), "test.drainage");
+    has(error_of(R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+strain_rate = 1
+)"),
+        "test.confining: is required; accepted: [1 Pa, 1 GPa]");
+    has(error_of(R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+confining = ["100 kPa", "-5 kPa"]
+)"),
+        "test.confining[1]: = -5000 Pa; accepted: [1 Pa, 1 GPa]");
+    has(error_of(R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+confining = "100 mm"
+)"),
+        "test.confining: unit \"mm\" is not accepted here; accepted: Pa, kPa, MPa, GPa");
+    has(error_of(R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+confining = "100 kPa"
+final_strain = "70 %"
+)"),
+        "test.final_strain: = 0.7 ; accepted range: [0.01 %, 50 %]");
+    has(error_of(R"(
+[specimen]
+folder = "nowhere"
+prepare = "prep.toml"
+[test]
+confining = "100 kPa"
+)"),
+        "give exactly one of specimen.folder");
+    has(error_of(R"(
+[specimen]
+folder = "nowhere"
+[test]
+confining = "100 kPa"
+)"),
+        "specimen.folder: no specimen in nowhere");
+    has(error_of(R"(
+[specimen]
+prepare = "missing.toml"
+[test]
+confining = "100 kPa"
+)"),
+        "specimen.prepare: no such file");
+    has(error_of(std::string(base) + "[material]\nfriction = -1\n"),
+        "material.friction: = -1 ; accepted range: [0, 10]");
+}
