@@ -1,19 +1,20 @@
 // Engine mechanics: determinism across threads and runs, history across rebuilds and re-sorting,
 // the broad phase against brute force, the critical time step, density scaling, walls.
 
+#include "grainlab/engine/errors.hpp"
 #include "grainlab/math/random.hpp"
 #include "helpers.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <sstream>
 
 using namespace grainlab::test;
 
 namespace {
 /// 600 polydisperse spheres poured into a cylinder: contacts form, break, lists are rebuilt and
 /// re-sorted. Returns the state hash after `steps`.
-std::uint64_t pour(int threads, int steps) {
-    omp_set_num_threads(threads);
+World pouring_world() {
     LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
     lin.damp_normal = 0.1;
     World w = make_world(lin, 0.001);
@@ -34,6 +35,12 @@ std::uint64_t pour(int threads, int steps) {
                              rng.uniform(0.001, 0.0025), 0);
                 ++placed;
             }
+    return w;
+}
+
+std::uint64_t pour(int threads, int steps) {
+    omp_set_num_threads(threads);
+    World w = pouring_world();
     w.prepare();
     w.run(static_cast<std::uint64_t>(steps));
     EXPECT_GT(w.rebuild_count(), 5u);
@@ -47,6 +54,27 @@ TEST(Determinism, BitwiseIdenticalForOneAndTwoThreadsAndRepeatedRuns) {
     EXPECT_EQ(one, pour(2, 6000));
     EXPECT_EQ(one, pour(1, 6000));
     omp_set_num_threads(1);
+}
+
+TEST(Checkpoint, RestoredWorldContinuesBitForBitOnAnyThreadCount) {
+    omp_set_num_threads(1);
+    World a = pouring_world();
+    a.prepare();
+    a.run(3000); // mid-pour: moving, touching, re-sorted several times
+    std::stringstream saved;
+    a.save_state(saved);
+    a.run(3000);
+    World b = pouring_world(); // built the same way, not prepared
+    b.load_state(saved, "test checkpoint");
+    omp_set_num_threads(2);
+    b.run(3000);
+    omp_set_num_threads(1);
+    EXPECT_EQ(a.step_count(), b.step_count());
+    EXPECT_EQ(a.state_hash(), b.state_hash());
+    EXPECT_EQ(a.state_hash(), pour(1, 6000));
+    std::stringstream wrong("not a checkpoint at all");
+    World c = pouring_world();
+    EXPECT_THROW(c.load_state(wrong, "x"), grainlab::engine::SetupError);
 }
 
 TEST(History, ShearForceSurvivesRebuildAndReSorting) {

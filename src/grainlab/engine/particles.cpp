@@ -76,4 +76,9 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
 }
 
+void ParticleStore::reindex() {
+    index_.clear();
+    for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
+}
+
 } // namespace grainlab::engine

@@ -54,6 +54,9 @@ class ParticleStore {
     /// Reorders every array so that new index k holds old index order[k].
     void permute(std::span<const std::uint32_t> order);
 
+    /// Rebuilds the ID → index map after the arrays were replaced (checkpoint restore).
+    void reindex();
+
     /// Real moment of inertia of sphere i, (2/5) m R².
     double real_inertia(std::size_t i) const { return 0.4 * mass[i] * radius[i] * radius[i]; }
 

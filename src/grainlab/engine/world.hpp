@@ -25,7 +25,9 @@
 #include "grainlab/engine/walls.hpp"
 
 #include <cstdint>
+#include <istream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -140,6 +142,14 @@ class World {
 
     /// Hash of positions and velocities in ID order: equal for equal states, bit for bit.
     std::uint64_t state_hash() const;
+
+    /// Writes the whole dynamic state (particles in their array order, walls, contact lists
+    /// with their history, time, step and counters) so that load_state continues bit for bit.
+    void save_state(std::ostream& os) const;
+    /// Restores a state written by save_state into a world built the same way (same
+    /// particles, walls and contact models; prepare() need not have been called). Throws
+    /// SetupError naming `what` if the state does not fit this world.
+    void load_state(std::istream& is, const std::string& what);
 
   private:
     void validate() const;
