@@ -1,5 +1,6 @@
 #include "grainlab/lab/triaxial.hpp"
 
+#include "grainlab/engine/binary_io.hpp"
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/gradation.hpp"
@@ -56,8 +57,6 @@ bool TriaxialTest::tick() {
 }
 
 void TriaxialTest::step() {
-    if (obs_.stop && obs_.stop->load(std::memory_order_relaxed))
-        throw TestInterrupted("test interrupted");
     w_.step();
     ++outcome_.steps;
 }
@@ -101,62 +100,72 @@ void TriaxialTest::record(HistoryRow row) {
     history_.push_back(std::move(row));
 }
 
-void TriaxialTest::consolidate() {
+void TriaxialTest::run() {
+    while (stage_ != Stage::done) {
+        const bool stop = obs_.stop && obs_.stop->load(std::memory_order_relaxed);
+        if ((stop || (obs_.checkpoint_due && obs_.checkpoint_due())) && obs_.checkpoint)
+            obs_.checkpoint();
+        if (stop) throw TestInterrupted("test interrupted");
+        if (stage_ == Stage::consolidation)
+            advance_consolidation();
+        else
+            advance_shear();
+    }
+}
+
+void TriaxialTest::advance_consolidation() {
     const auto& cc = spec_.consolidation;
     const double target = spec_.confining;
-    say(fmt::format("consolidation to {:.4g} kPa: every wall within {:.2g} % and an "
-                    "unbalanced-force ratio below {:.1e}",
-                    target / 1e3, 100 * cc.stress_tolerance, cc.unbalanced_force_ratio));
-    std::vector<double> sums;
-    int samples = 0;
-    prep::CellStresses last;
-    for (std::uint64_t k = 1;; ++k) {
-        last = cell_.servo_all(w_, target);
-        std::vector<double> all{last.top, last.bottom};
-        all.insert(all.end(), last.lateral.begin(), last.lateral.end());
-        sums.resize(all.size(), 0.0);
-        for (std::size_t j = 0; j < all.size(); ++j) sums[j] += all[j];
-        ++samples;
-        step();
-        if (k % static_cast<std::uint64_t>(spec_.record_steps) == 0)
-            record(measure("consolidation", cell_.stresses(w_), 0.0));
-        if (k % static_cast<std::uint64_t>(cc.check_interval) != 0) continue;
-        double worst = 0.0;
-        for (double& s : sums) {
-            worst = std::fmax(worst, std::fabs(s / samples - target) / target);
-            s = 0.0;
-        }
-        samples = 0;
-        const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
-        const bool done = worst <= cc.stress_tolerance && ufr <= cc.unbalanced_force_ratio;
-        if (tick() || done)
-            say(fmt::format("consolidation: step {}, wall stress error {:.2f} %, unbalanced-force "
-                            "ratio {:.2e}",
-                            w_.step_count(), 100 * worst, ufr));
-        if (done) {
-            outcome_.consolidated = true;
-            break;
-        }
-        if (k >= cc.max_steps) {
-            outcome_.warnings.push_back(fmt::format(
-                "consolidation: the criteria were not met within {} steps (wall stress error "
-                "{:.2f} %, unbalanced-force ratio {:.2e})",
-                cc.max_steps, 100 * worst, ufr));
-            say("warning: " + outcome_.warnings.back());
-            break;
-        }
+    if (k_ == 0)
+        say(fmt::format("consolidation to {:.4g} kPa: every wall within {:.2g} % and an "
+                        "unbalanced-force ratio below {:.1e}",
+                        target / 1e3, 100 * cc.stress_tolerance, cc.unbalanced_force_ratio));
+    const prep::CellStresses s = cell_.servo_all(w_, target);
+    std::vector<double> all{s.top, s.bottom};
+    all.insert(all.end(), s.lateral.begin(), s.lateral.end());
+    sums_.resize(all.size(), 0.0);
+    for (std::size_t j = 0; j < all.size(); ++j) sums_[j] += all[j];
+    ++samples_;
+    step();
+    ++k_;
+    if (k_ % static_cast<std::uint64_t>(spec_.record_steps) == 0)
+        record(measure("consolidation", cell_.stresses(w_), 0.0));
+    if (k_ % static_cast<std::uint64_t>(cc.check_interval) != 0) return;
+    double worst = 0.0;
+    for (double& x : sums_) {
+        worst = std::fmax(worst, std::fabs(x / samples_ - target) / target);
+        x = 0.0;
+    }
+    samples_ = 0;
+    const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
+    const bool done = worst <= cc.stress_tolerance && ufr <= cc.unbalanced_force_ratio;
+    if (tick() || done)
+        say(fmt::format("consolidation: step {}, wall stress error {:.2f} %, unbalanced-force "
+                        "ratio {:.2e}",
+                        w_.step_count(), 100 * worst, ufr));
+    if (done) {
+        outcome_.consolidated = true;
+    } else if (k_ >= cc.max_steps) {
+        outcome_.warnings.push_back(fmt::format(
+            "consolidation: the criteria were not met within {} steps (wall stress error "
+            "{:.2f} %, unbalanced-force ratio {:.2e})",
+            cc.max_steps, 100 * worst, ufr));
+        say("warning: " + outcome_.warnings.back());
+    } else {
+        return;
     }
     cell_.stop(w_);
     const HistoryRow end = measure("consolidation", cell_.stresses(w_), 0.0);
     outcome_.porosity_consolidated = end.porosity;
     record(end);
+    stage_ = Stage::shear;
+    k_ = 0;
 }
 
-void TriaxialTest::shear() {
+void TriaxialTest::start_shear() {
     c_.update_from_walls(w_);
     h0_ = c_.height;
     v0_ = c_.volume();
-    const bool drained = spec_.drainage == Drainage::drained;
     const double i0 = inertial_number(1.5 * spec_.strain_rate, spec_.confining);
     say(fmt::format("{} shearing at {:.3g} %/s to {:.3g} % axial strain (inertial number about "
                     "{:.1e} at the start; quasi-static below {:.0e})",
@@ -170,49 +179,54 @@ void TriaxialTest::shear() {
         say("warning: " + outcome_.warnings.back());
     }
     record(measure("shear", cell_.stresses(w_), 0.0));
-    double next = spec_.record_strain, sigma3_sum = 0.0;
-    std::uint64_t samples = 0;
-    HistoryRow prev = history_.back();
-    for (;;) {
-        const prep::CellStresses s =
-            drained ? cell_.shear_drained(w_, spec_.strain_rate, h0_, spec_.confining)
-                    : cell_.shear_undrained(w_, spec_.strain_rate, h0_, v0_);
-        sigma3_sum += s.radial();
-        ++samples;
-        step();
-        c_.update_from_walls(w_);
-        const double strain = (h0_ - c_.height) / h0_;
-        if (strain + 1e-12 < next && strain < spec_.final_strain) continue;
-        next += spec_.record_strain;
-        // The rates of the row's interval give the shear rate |ε̇1 − ε̇3|.
-        HistoryRow r = measure("shear", cell_.stresses(w_), 0.0);
-        const double dt = r.time - prev.time;
-        const double rate =
-            dt > 0
-                ? ((r.axial_strain - prev.axial_strain) - (r.radial_strain - prev.radial_strain)) /
-                      dt
-                : 0.0;
-        r.inertial_number = inertial_number(rate, r.p_eff);
-        if (drained) {
-            r.confining_error = std::fabs(sigma3_sum / samples - spec_.confining) / spec_.confining;
-            outcome_.worst_confining_error =
-                std::fmax(outcome_.worst_confining_error, r.confining_error);
-        }
-        outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
-        sigma3_sum = 0.0;
-        samples = 0;
-        if (tick())
-            say(fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric "
-                            "strain {:.2f} %{}",
-                            100 * r.axial_strain / spec_.final_strain, 100 * r.axial_strain,
-                            r.q / 1e3, 100 * r.volumetric_strain,
-                            drained
-                                ? fmt::format(", σ3 error {:.2f} %", 100 * r.confining_error)
-                                : fmt::format(", Δu {:.4g} kPa", r.excess_pore_pressure / 1e3)));
-        prev = r;
-        record(std::move(r));
-        if (prev.axial_strain >= spec_.final_strain - 1e-12) break;
+    next_record_ = spec_.record_strain;
+    sigma3_sum_ = 0.0;
+    sigma3_samples_ = 0;
+    prev_ = history_.back();
+}
+
+void TriaxialTest::advance_shear() {
+    const bool drained = spec_.drainage == Drainage::drained;
+    if (k_ == 0) start_shear();
+    const prep::CellStresses s =
+        drained ? cell_.shear_drained(w_, spec_.strain_rate, h0_, spec_.confining)
+                : cell_.shear_undrained(w_, spec_.strain_rate, h0_, v0_);
+    sigma3_sum_ += s.radial();
+    ++sigma3_samples_;
+    step();
+    ++k_;
+    c_.update_from_walls(w_);
+    const double strain = (h0_ - c_.height) / h0_;
+    if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) return;
+    next_record_ += spec_.record_strain;
+    HistoryRow r = measure("shear", cell_.stresses(w_), 0.0);
+    // The strain increments of the row's interval give the shear rate |ε̇1 − ε̇3|.
+    const double dt = r.time - prev_.time;
+    const double rate =
+        dt > 0
+            ? ((r.axial_strain - prev_.axial_strain) - (r.radial_strain - prev_.radial_strain)) / dt
+            : 0.0;
+    r.inertial_number = inertial_number(rate, r.p_eff);
+    if (drained) {
+        r.confining_error =
+            std::fabs(sigma3_sum_ / static_cast<double>(sigma3_samples_) - spec_.confining) /
+            spec_.confining;
+        outcome_.worst_confining_error =
+            std::fmax(outcome_.worst_confining_error, r.confining_error);
     }
+    outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
+    sigma3_sum_ = 0.0;
+    sigma3_samples_ = 0;
+    if (tick())
+        say(fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric strain "
+                        "{:.2f} %{}",
+                        100 * r.axial_strain / spec_.final_strain, 100 * r.axial_strain, r.q / 1e3,
+                        100 * r.volumetric_strain,
+                        drained ? fmt::format(", σ3 error {:.2f} %", 100 * r.confining_error)
+                                : fmt::format(", Δu {:.4g} kPa", r.excess_pore_pressure / 1e3)));
+    prev_ = r;
+    record(std::move(r));
+    if (prev_.axial_strain < spec_.final_strain - 1e-12) return;
     cell_.stop(w_);
     if (drained && outcome_.worst_confining_error > spec_.confining_tolerance) {
         outcome_.warnings.push_back(fmt::format(
@@ -220,6 +234,74 @@ void TriaxialTest::shear() {
             100 * outcome_.worst_confining_error, 100 * spec_.confining_tolerance));
         say("warning: " + outcome_.warnings.back());
     }
+    stage_ = Stage::done;
+}
+
+namespace {
+// A row is its stage name and then plain numbers.
+template <class IO, class Row>
+void row_numbers(IO& io, Row& r) {
+    io.pod(r.time), io.pod(r.step), io.pod(r.axial_strain), io.pod(r.radial_strain);
+    io.pod(r.volumetric_strain), io.pod(r.sigma1), io.pod(r.sigma3), io.pod(r.q), io.pod(r.p);
+    io.pod(r.p_eff), io.pod(r.excess_pore_pressure), io.pod(r.porosity), io.pod(r.void_ratio);
+    io.pod(r.coordination), io.pod(r.mechanical_coordination), io.pod(r.unbalanced_force_ratio);
+    io.pod(r.inertial_number), io.pod(r.force_top), io.pod(r.force_bottom);
+    io.pod(r.force_lateral), io.pod(r.confining_error);
+}
+constexpr std::uint64_t test_magic = 0x31584952544c47ull; // "GLTRIX1"
+} // namespace
+
+void save_results(std::ostream& os, const std::vector<HistoryRow>& history,
+                  const TriaxialOutcome& o) {
+    BinaryWriter w(os);
+    w.pod(static_cast<std::uint64_t>(history.size()));
+    for (const auto& r : history) {
+        w.str(r.stage);
+        row_numbers(w, r);
+    }
+    w.pod(o.consolidated), w.pod(o.porosity_consolidated), w.pod(o.worst_confining_error);
+    w.pod(o.max_inertial_number), w.pod(o.steps);
+    w.pod(static_cast<std::uint64_t>(o.warnings.size()));
+    for (const auto& x : o.warnings) w.str(x);
+}
+
+void load_results(std::istream& is, const std::string& what, std::vector<HistoryRow>& history,
+                  TriaxialOutcome& o) {
+    BinaryReader r(is, what);
+    history.resize(r.pod<std::uint64_t>());
+    for (auto& x : history) {
+        x.stage = r.str();
+        row_numbers(r, x);
+    }
+    r.pod(o.consolidated), r.pod(o.porosity_consolidated), r.pod(o.worst_confining_error);
+    r.pod(o.max_inertial_number), r.pod(o.steps);
+    o.warnings.resize(r.pod<std::uint64_t>());
+    for (auto& x : o.warnings) x = r.str();
+}
+
+void TriaxialTest::save(std::ostream& os) const {
+    BinaryWriter w(os);
+    w.pod(test_magic);
+    w.pod(stage_), w.pod(k_), w.vec(sums_), w.pod(samples_);
+    w.pod(h0_), w.pod(v0_), w.pod(next_record_), w.pod(sigma3_sum_), w.pod(sigma3_samples_);
+    w.vec(cell_.servo_state());
+    w.str(prev_.stage);
+    row_numbers(w, prev_);
+    save_results(os, history_, outcome_);
+}
+
+void TriaxialTest::restore(std::istream& is, const std::string& what) {
+    BinaryReader r(is, what);
+    if (r.pod<std::uint64_t>() != test_magic) r.fail("not a triaxial test's state");
+    r.pod(stage_), r.pod(k_), r.vec(sums_), r.pod(samples_);
+    r.pod(h0_), r.pod(v0_), r.pod(next_record_), r.pod(sigma3_sum_), r.pod(sigma3_samples_);
+    std::vector<double> servo;
+    r.vec(servo);
+    cell_.set_servo_state(servo);
+    prev_.stage = r.str();
+    row_numbers(r, prev_);
+    load_results(is, what, history_, outcome_);
+    c_.update_from_walls(w_);
 }
 
 const char* to_string(Drainage d) {

@@ -15,6 +15,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <istream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -62,14 +64,18 @@ struct HistoryRow {
     double confining_error = 0.0; ///< |mean σ3 over the row − target| / target (drained shear)
 };
 
-/// Progress lines, recorded rows, and a flag that stops the test between steps.
+/// Progress lines, recorded rows, a flag that stops the test between steps, and checkpoints:
+/// between two steps, `checkpoint_due` is asked and, when it says yes (and before stopping),
+/// `checkpoint` is called; it may save the world and the test (TriaxialTest::save).
 struct TriaxialObserver {
     std::function<void(const std::string&)> message;
     std::function<void(const HistoryRow&)> row;
     const std::atomic<bool>* stop = nullptr;
+    std::function<bool()> checkpoint_due;
+    std::function<void()> checkpoint;
 };
 
-/// Thrown when TriaxialObserver::stop became true (the history so far is kept).
+/// Thrown when TriaxialObserver::stop became true (after a checkpoint; the history is kept).
 struct TestInterrupted : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
@@ -89,13 +95,16 @@ class TriaxialTest {
     TriaxialTest(engine::World& world, prep::Container container, const TriaxialSpec& spec,
                  TriaxialObserver observer = {});
 
-    void consolidate();
-    void shear();
-    /// Both stages.
-    void run() {
-        consolidate();
-        shear();
-    }
+    /// Runs the stages from where the test stands (the start, or a restored checkpoint) to
+    /// the end.
+    void run();
+    bool finished() const { return stage_ == Stage::done; }
+
+    /// Writes the test's own state (stage, counters, servo integrals, history, outcome); with
+    /// World::save_state it makes a checkpoint. restore() reads it back into a test built the
+    /// same way on the restored world.
+    void save(std::ostream& os) const;
+    void restore(std::istream& is, const std::string& what);
 
     const TriaxialOutcome& outcome() const { return outcome_; }
     const std::vector<HistoryRow>& history() const { return history_; }
@@ -106,6 +115,10 @@ class TriaxialTest {
     double inertial_number(double shear_rate, double p) const;
 
   private:
+    enum class Stage : std::uint8_t { consolidation, shear, done };
+    void advance_consolidation();
+    void advance_shear();
+    void start_shear();
     void step();
     HistoryRow measure(const std::string& stage, const prep::CellStresses& s, double shear_rate);
     void record(HistoryRow row);
@@ -118,12 +131,27 @@ class TriaxialTest {
     TriaxialObserver obs_;
     prep::Cell cell_;
     double d50_ = 0.0, density_ = 0.0;
+    Stage stage_ = Stage::consolidation;
+    std::uint64_t k_ = 0; ///< steps taken in the current stage
+    // consolidation: wall stresses summed over the check interval
+    std::vector<double> sums_;
+    int samples_ = 0;
+    // shearing
     double h0_ = 0.0, v0_ = 0.0; ///< height and volume at the start of shearing
+    double next_record_ = 0.0, sigma3_sum_ = 0.0;
+    std::uint64_t sigma3_samples_ = 0;
+    HistoryRow prev_;
     TriaxialOutcome outcome_;
     std::vector<HistoryRow> history_;
     std::int64_t last_tick_ = 0;
 };
 
 const char* to_string(Drainage d);
+
+/// The results of a test (its history and outcome), for checkpoints of several tests.
+void save_results(std::ostream& os, const std::vector<HistoryRow>& history,
+                  const TriaxialOutcome& outcome);
+void load_results(std::istream& is, const std::string& what, std::vector<HistoryRow>& history,
+                  TriaxialOutcome& outcome);
 
 } // namespace grainlab::lab
