@@ -40,11 +40,30 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--threads", run.threads, "OpenMP threads")->check(CLI::PositiveNumber);
     run_cmd->add_option("--out", run.out, "run folder (default: the scenario's output.folder)");
     run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing run folder");
+    run_cmd
+        ->add_option("--checkpoint-every", run.checkpoint_minutes,
+                     "minutes between checkpoints (one is also written on Ctrl-C)")
+        ->check(CLI::Range(1, 100000));
+    grainlab::app::RunOptions resume;
+    auto* resume_cmd =
+        app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
+    resume_cmd->add_option("folder", resume.scenario, "run folder")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    resume_cmd->add_option("--threads", resume.threads, "OpenMP threads")
+        ->check(CLI::PositiveNumber);
+    resume_cmd
+        ->add_option("--checkpoint-every", resume.checkpoint_minutes, "minutes between checkpoints")
+        ->check(CLI::Range(1, 100000));
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
             omp_set_num_threads(demo.threads);
             return grainlab::app::run_demo(demo);
+        }
+        if (*resume_cmd) {
+            omp_set_num_threads(resume.threads);
+            return grainlab::app::resume_test(resume);
         }
         if (*run_cmd) {
             omp_set_num_threads(run.threads);

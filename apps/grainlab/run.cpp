@@ -1,5 +1,6 @@
 #include "run.hpp"
 
+#include "grainlab/engine/binary_io.hpp"
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/run_output.hpp"
 #include "grainlab/io/run_scenario.hpp"
@@ -14,6 +15,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 
 namespace grainlab::app {
 
@@ -39,7 +43,7 @@ engine::WorldSettings world_settings(const io::SpecimenData& s, double local_dam
 /// The log: every line to the terminal and to log.txt.
 class Log {
   public:
-    explicit Log(const fs::path& file) : f_(std::fopen(file.c_str(), "w")) {}
+    Log(const fs::path& file, bool append) : f_(std::fopen(file.c_str(), append ? "a" : "w")) {}
     ~Log() {
         if (f_) std::fclose(f_);
     }
@@ -54,44 +58,67 @@ class Log {
   private:
     std::FILE* f_;
 };
-} // namespace
+/// What a checkpoint holds besides the world and the running test: the tests already done.
+struct Completed {
+    std::vector<std::vector<lab::HistoryRow>> history;
+    std::vector<lab::TriaxialOutcome> outcome;
+};
 
-int run_test(const RunOptions& o) {
-    io::RunScenario s = io::read_run_scenario(o.scenario, o.set);
-    if (!o.out.empty()) s.output = o.out;
-    const fs::path out(s.output);
-    if (fs::exists(out) && !o.overwrite)
-        throw engine::SetupError(fmt::format(
-            "{}: the run folder {} exists; give --overwrite to replace it (or --out DIR)",
-            o.scenario, s.output));
+constexpr std::uint64_t checkpoint_magic = 0x31504b43524c47ull; // "GLRCKP1"
 
-    fmt::print("grainlab run {}\n", o.scenario);
-    if (!fs::exists(fs::path(s.specimen_folder) / "specimen.toml")) {
-        fmt::print("  the specimen {} does not exist yet: preparing it from {}\n",
-                   s.specimen_folder, *s.prepare_file);
-        PrepareOptions po;
-        po.scenario = *s.prepare_file;
-        po.threads = o.threads;
-        if (const int rc = run_prepare(po); rc != 0) return rc;
-        s = io::read_run_scenario(o.scenario, o.set); // the specimen's material is known now
-        if (!o.out.empty()) s.output = o.out;
-    }
+void write_checkpoint(const fs::path& dir, const Completed& done, const engine::World& world,
+                      const lab::TriaxialTest& test) {
+    std::ostringstream os;
+    engine::BinaryWriter w(os);
+    w.pod(checkpoint_magic);
+    w.pod(static_cast<std::uint64_t>(done.history.size()));
+    for (std::size_t i = 0; i < done.history.size(); ++i)
+        lab::save_results(os, done.history[i], done.outcome[i]);
+    world.save_state(os);
+    test.save(os);
+    fs::create_directories(dir / "checkpoint");
+    io::write_atomic((dir / "checkpoint" / "state.bin").string(), os.str());
+}
+
+/// Runs every confining pressure of the scenario into the run folder `out`, from the start or
+/// from the checkpoint found there.
+int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, bool resume) {
     io::SpecimenData specimen = io::load_specimen(s.specimen_folder);
     specimen.material.particle_contact = s.material.particle_contact;
     specimen.material.wall_contact = s.material.wall_contact;
+    Log log(out / "log.txt", resume);
+    const std::atomic<bool>& stop = catch_interrupts();
 
-    if (fs::exists(out)) fs::remove_all(out);
-    fs::create_directories(out);
-    io::write_atomic((out / "scenario.toml").string(), io::resolved_toml(s));
-    Log log(out / "log.txt");
-    const std::atomic<bool>& stop_requested = catch_interrupts();
+    Completed done;
+    std::istringstream saved;
+    const fs::path ckpt = out / "checkpoint" / "state.bin";
+    if (resume) {
+        std::ifstream f(ckpt, std::ios::binary);
+        if (!f)
+            throw engine::SetupError(
+                fmt::format("{}: no checkpoint to resume from", ckpt.string()));
+        saved.str(std::string(std::istreambuf_iterator<char>(f), {}));
+        engine::BinaryReader r(saved, ckpt.string());
+        if (r.pod<std::uint64_t>() != checkpoint_magic) r.fail("not a run checkpoint");
+        const auto n = r.pod<std::uint64_t>();
+        if (n >= s.confining.size()) r.fail("more tests done than the scenario has");
+        done.history.resize(n), done.outcome.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            lab::load_results(saved, ckpt.string(), done.history[i], done.outcome[i]);
+        log.line(fmt::format("resuming {} from its checkpoint: {} of {} test(s) done", out.string(),
+                             n, s.confining.size()));
+    }
 
     const bool several = s.confining.size() > 1;
     std::vector<lab::TriaxialSummary> summaries;
-    for (double confining : s.confining) {
+    for (std::size_t i = 0; i < s.confining.size(); ++i) {
         lab::TriaxialSpec spec = s.test;
-        spec.confining = confining;
-        const fs::path dir = several ? out / fmt::format("{:g}kPa", confining / 1e3) : out;
+        spec.confining = s.confining[i];
+        if (i < done.history.size()) {
+            summaries.push_back(lab::summarise(done.history[i], spec, done.outcome[i]));
+            continue;
+        }
+        const fs::path dir = several ? out / fmt::format("{:g}kPa", spec.confining / 1e3) : out;
         fs::create_directories(dir);
 
         engine::World world =
@@ -104,31 +131,43 @@ int run_test(const RunOptions& o) {
             "{:.3g} s; shearing to {:.3g} % at {:.3g} %/s takes about {:.3g} steps (roughly {:.0f} "
             "s on {} thread(s) at 3 million particle-steps per second per thread), consolidation "
             "comes first",
-            lab::to_string(spec.drainage), confining / 1e3, world.particles().size(),
+            lab::to_string(spec.drainage), spec.confining / 1e3, world.particles().size(),
             specimen.material.name, s.specimen_folder,
             s.material_changed ? " (material changed for the test)" : "", world.timestep(),
             100 * spec.final_strain, 100 * spec.strain_rate, shear_steps,
             particle_steps / (3e6 * o.threads), o.threads));
 
-        std::vector<lab::HistoryRow> rows;
-        auto last_write = Clock::now();
+        const lab::TriaxialTest* running = nullptr;
+        auto last_write = Clock::now(), last_checkpoint = Clock::now();
         const auto t0 = Clock::now();
         auto flush = [&] {
-            io::write_atomic((dir / "history.csv").string(), io::history_csv(rows));
+            io::write_atomic((dir / "history.csv").string(), io::history_csv(running->history()));
             last_write = Clock::now();
         };
-        lab::TriaxialObserver obs{[&](const std::string& m) {
-                                      const double el =
-                                          std::chrono::duration<double>(Clock::now() - t0).count();
-                                      log.line(fmt::format("  [{:6.0f} s] {}", el, m));
-                                  },
-                                  [&](const lab::HistoryRow& r) {
-                                      rows.push_back(r);
-                                      if (Clock::now() - last_write > std::chrono::seconds(10))
-                                          flush();
-                                  },
-                                  &stop_requested};
+        lab::TriaxialObserver obs;
+        obs.message = [&](const std::string& m) {
+            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+            log.line(fmt::format("  [{:6.0f} s] {}", el, m));
+        };
+        obs.row = [&](const lab::HistoryRow&) {
+            if (Clock::now() - last_write > std::chrono::seconds(10)) flush();
+        };
+        obs.stop = &stop;
+        obs.checkpoint_due = [&] {
+            return Clock::now() - last_checkpoint > std::chrono::minutes(o.checkpoint_minutes);
+        };
+        obs.checkpoint = [&] {
+            write_checkpoint(out, done, world, *running);
+            last_checkpoint = Clock::now();
+        };
         lab::TriaxialTest test(world, specimen.container, spec, obs);
+        running = &test;
+        if (resume && i == done.history.size()) {
+            world.load_state(saved, ckpt.string());
+            test.restore(saved, ckpt.string());
+            log.line(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),
+                                 world.time()));
+        }
         bool interrupted = false;
         try {
             test.run();
@@ -136,13 +175,13 @@ int run_test(const RunOptions& o) {
             interrupted = true;
         }
         flush();
-        const lab::TriaxialSummary sum = lab::summarise(rows, spec, test.outcome());
+        const lab::TriaxialSummary sum = lab::summarise(test.history(), spec, test.outcome());
         io::write_atomic((dir / "summary.json").string(),
                          io::summary_json(sum, test.outcome().warnings, interrupted));
         if (interrupted) {
-            log.line(fmt::format("interrupted: the history so far and its summary are in {}/ "
-                                 "(resuming is not available yet: run again to repeat the test)",
-                                 dir.string()));
+            log.line(fmt::format("interrupted at step {}: the history so far, its summary and a "
+                                 "checkpoint are in {}/; continue with: grainlab resume {}",
+                                 world.step_count(), out.string(), out.string()));
             return 130;
         }
         log.line(fmt::format(
@@ -158,6 +197,8 @@ int run_test(const RunOptions& o) {
             100 * sum.worst_confining_error));
         for (const auto& w : test.outcome().warnings) log.line("  warning: " + w);
         summaries.push_back(sum);
+        done.history.push_back(test.history());
+        done.outcome.push_back(test.outcome());
     }
     if (several) {
         const lab::MohrCoulomb mc = lab::fit_mohr_coulomb(summaries);
@@ -166,9 +207,49 @@ int run_test(const RunOptions& o) {
                              "(R² = {:.4f})",
                              mc.friction_deg, mc.cohesion / 1e3, mc.r2));
     }
+    fs::remove_all(out / "checkpoint"); // finished: nothing to resume
     log.line(fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, log.txt)",
-                         s.output));
+                         out.string()));
     return 0;
+}
+} // namespace
+
+int run_test(const RunOptions& o) {
+    io::RunScenario s = io::read_run_scenario(o.scenario, o.set);
+    if (!o.out.empty()) s.output = o.out;
+    const fs::path out(s.output);
+    if (fs::exists(out) && !o.overwrite)
+        throw engine::SetupError(fmt::format(
+            "{}: the run folder {} exists; give --overwrite to replace it, --out DIR, or "
+            "continue an interrupted run with grainlab resume {}",
+            o.scenario, s.output, s.output));
+
+    fmt::print("grainlab run {}\n", o.scenario);
+    if (!fs::exists(fs::path(s.specimen_folder) / "specimen.toml")) {
+        fmt::print("  the specimen {} does not exist yet: preparing it from {}\n",
+                   s.specimen_folder, *s.prepare_file);
+        PrepareOptions po;
+        po.scenario = *s.prepare_file;
+        po.threads = o.threads;
+        if (const int rc = run_prepare(po); rc != 0) return rc;
+        s = io::read_run_scenario(o.scenario, o.set); // the specimen's material is known now
+        if (!o.out.empty()) s.output = o.out;
+    }
+    if (fs::exists(out)) fs::remove_all(out);
+    fs::create_directories(out);
+    io::write_atomic((out / "scenario.toml").string(), io::resolved_toml(s));
+    return execute(s, o, out, false);
+}
+
+int resume_test(const RunOptions& o) {
+    const fs::path out(o.scenario);
+    const fs::path scenario = out / "scenario.toml";
+    if (!fs::exists(scenario))
+        throw engine::SetupError(
+            fmt::format("{}: not a run folder (no scenario.toml in it)", out.string()));
+    io::RunScenario s = io::read_run_scenario(scenario.string(), {});
+    fmt::print("grainlab resume {}\n", out.string());
+    return execute(s, o, out, true);
 }
 
 } // namespace grainlab::app

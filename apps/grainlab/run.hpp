@@ -10,10 +10,15 @@ struct RunOptions {
     int threads = 1;
     std::string out; ///< run folder; empty: the scenario's output.folder
     bool overwrite = false;
+    int checkpoint_minutes = 10; ///< between periodic checkpoints (and one on Ctrl-C/SIGTERM)
 };
 
 /// `grainlab run scenario.toml`: checks the scenario, prepares the specimen if needed, runs the
 /// triaxial test at each confining pressure and writes the run folder. Returns the exit code.
 int run_test(const RunOptions& o);
+
+/// `grainlab resume DIR` (DIR in RunOptions::scenario): continues an interrupted run from the
+/// checkpoint in its folder; the results equal those of an uninterrupted run bit for bit.
+int resume_test(const RunOptions& o);
 
 } // namespace grainlab::app

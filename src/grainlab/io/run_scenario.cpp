@@ -126,7 +126,7 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
 std::string resolved_toml(const RunScenario& s) {
     const auto& t = s.test;
     std::string conf;
-    for (double c : s.confining) conf += fmt::format("{}{} Pa", conf.empty() ? "" : ", ", c);
+    for (double c : s.confining) conf += fmt::format("{}{}", conf.empty() ? "" : ", ", c);
     std::string overrides;
     for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
     auto contact = [](const engine::LinearParams& p) {
