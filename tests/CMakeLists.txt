@@ -7,5 +7,6 @@ foreach(test_source ${GRAINLAB_TESTS})
   target_link_libraries(${test_name} PRIVATE grainlab_engine grainlab_measure grainlab_prep grainlab_lab grainlab_io grainlab_warnings GTest::gtest_main)
   # One OpenMP thread per test (ctest runs tests side by side); tests that compare thread counts
   # set them explicitly.
+  target_compile_definitions(${test_name} PRIVATE GRAINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
