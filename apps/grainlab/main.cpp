@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--threads", run.threads, "OpenMP threads")->check(CLI::PositiveNumber);
     run_cmd->add_option("--out", run.out, "run folder (default: the scenario's output.folder)");
     run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing run folder");
+    run_cmd->add_flag("--quick", run.quick,
+                      "trying things out, not for results: particles 2 times larger (8 times "
+                      "fewer), loading 4 times faster, specimen and run folder named *-quick");
     run_cmd
         ->add_option("--checkpoint-every", run.checkpoint_minutes,
                      "minutes between checkpoints (one is also written on Ctrl-C)")

@@ -34,7 +34,9 @@ void print_stats_table(const GradingStats& in, const GradingStats& sc, const Gra
 } // namespace
 
 int run_prepare(const PrepareOptions& o) {
-    const io::PrepareScenario s = io::read_prepare_scenario(o.scenario);
+    io::PrepareScenario s = io::read_prepare_scenario(o.scenario);
+    s.coarsen = o.coarsen;
+    s.output += o.output_suffix;
     const Container& c = s.container;
     fmt::print("grainlab prepare {}\n", o.scenario);
     fmt::print("  container: {} {}, volume {:.4g} m³\n", to_string(c.shape),

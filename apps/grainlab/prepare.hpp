@@ -7,7 +7,9 @@ struct PrepareOptions {
     std::string scenario;
     int threads = 1;
     bool overwrite = false;
-    bool dry_run = false; ///< check and estimate only
+    bool dry_run = false;      ///< check and estimate only
+    double coarsen = 1.0;      ///< every size × this (grainlab run --quick)
+    std::string output_suffix; ///< appended to the specimen folder (grainlab run --quick)
 };
 
 /// `grainlab prepare scenario.toml`: checks the scenario, reports the gradation and the expected

@@ -212,11 +212,30 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
                          out.string()));
     return 0;
 }
+
+/// The --quick preset: sizes × quick_coarsen (about 8 times fewer particles), loading
+/// quick_speed-up times faster, a specimen and a run folder of their own.
+constexpr double quick_coarsen = 2.0, quick_speed_up = 4.0;
+
+io::RunScenario read_scenario(const RunOptions& o) {
+    io::RunScenario s = io::read_run_scenario(o.scenario, o.set);
+    if (o.quick) {
+        if (!s.prepare_file)
+            throw engine::SetupError(fmt::format(
+                "{}: --quick makes its own, coarser specimen and needs specimen.prepare (a "
+                "preparation scenario), not specimen.folder",
+                o.scenario));
+        s.specimen_folder += "-quick";
+        s.test.strain_rate *= quick_speed_up;
+        s.output += "-quick";
+    }
+    if (!o.out.empty()) s.output = o.out;
+    return s;
+}
 } // namespace
 
 int run_test(const RunOptions& o) {
-    io::RunScenario s = io::read_run_scenario(o.scenario, o.set);
-    if (!o.out.empty()) s.output = o.out;
+    io::RunScenario s = read_scenario(o);
     const fs::path out(s.output);
     if (fs::exists(out) && !o.overwrite)
         throw engine::SetupError(fmt::format(
@@ -231,10 +250,16 @@ int run_test(const RunOptions& o) {
         PrepareOptions po;
         po.scenario = *s.prepare_file;
         po.threads = o.threads;
+        if (o.quick) po.coarsen = quick_coarsen, po.output_suffix = "-quick";
         if (const int rc = run_prepare(po); rc != 0) return rc;
-        s = io::read_run_scenario(o.scenario, o.set); // the specimen's material is known now
-        if (!o.out.empty()) s.output = o.out;
+        s = read_scenario(o); // the specimen's material is known now
     }
+    if (o.quick)
+        fmt::print("  QUICK PRESET, not for results: particles {:g} times larger (about {:g} "
+                   "times fewer), loading {:g} times faster ({:.3g} %/s), specimen {}, results "
+                   "in {}\n",
+                   quick_coarsen, quick_coarsen * quick_coarsen * quick_coarsen, quick_speed_up,
+                   100 * s.test.strain_rate, s.specimen_folder, s.output);
     if (fs::exists(out)) fs::remove_all(out);
     fs::create_directories(out);
     io::write_atomic((out / "scenario.toml").string(), io::resolved_toml(s));

@@ -10,6 +10,7 @@ struct RunOptions {
     int threads = 1;
     std::string out; ///< run folder; empty: the scenario's output.folder
     bool overwrite = false;
+    bool quick = false;          ///< the --quick preset (run_test says what it changes)
     int checkpoint_minutes = 10; ///< between periodic checkpoints (and one on Ctrl-C/SIGTERM)
 };
 

@@ -250,6 +250,15 @@ PreparePlan plan_prepare(const PrepareScenario& s) {
     const Container& c = s.container;
     const double max_size = c.smallest_dimension() / s.max_size_ratio;
     plan.scaling = scale_gradation(s.gradation, s.scaling, max_size, s.file + ": scaling");
+    if (s.coarsen != 1.0) {
+        const Gradation& sg = plan.scaling.gradation;
+        std::vector<prep::SizeRange> ranges = sg.ranges();
+        for (auto& r : ranges) r.d_lo *= s.coarsen, r.d_hi *= s.coarsen;
+        plan.scaling.gradation = Gradation(std::move(ranges), sg.within(), sg.gauss_sigma());
+        plan.scaling.notes.push_back(fmt::format(
+            "quick preset: every size × {:g}, about {:g} times fewer particles (not for results)",
+            s.coarsen, s.coarsen * s.coarsen * s.coarsen));
+    }
     const Gradation& g = plan.scaling.gradation;
     if (g.d_max() >= c.smallest_dimension())
         throw engine::SetupError(fmt::format(

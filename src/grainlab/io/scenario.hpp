@@ -29,6 +29,9 @@ struct PrepareScenario {
     bool check_reachable = true;
     std::optional<double> e_min, e_max;
     std::vector<std::string> notes; ///< adjustments made while reading, for the report
+    /// Every size of the scaled gradation times this (the run's --quick preset: larger, fewer
+    /// particles; 1 otherwise).
+    double coarsen = 1.0;
 };
 
 PrepareScenario read_prepare_scenario(const std::string& path);
