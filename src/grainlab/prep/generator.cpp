@@ -365,16 +365,18 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
             prep.set_friction(mu < spec.friction_min ? 0.0 : mu);
         }
         prep.report().final_friction_prep = prep.friction_now();
-        if (spec.stiffness_factor != 1.0) {
-            prep.restore_stiffness(50 *
-                                   static_cast<std::uint64_t>(spec.equilibrium.check_interval));
-            prep.settle(
-                "unloading with the test stiffness", [&] { return prep.stress_error() <= tol; }, 0,
-                spec.equilibrium.stage_unbalanced_force_ratio);
-        }
+        // The final equilibrium is found with the softer contacts, where the packing settles in
+        // far fewer steps; restoring the stiffness scales every force alike, so the packing
+        // stays balanced and only the walls' elastic unloading remains.
         prep.set_friction(material.particle_contact.friction);
         eq = prep.settle("equilibrium with the test friction",
                          [&] { return prep.stress_error() <= tol; });
+        if (spec.stiffness_factor != 1.0) {
+            prep.restore_stiffness(50 *
+                                   static_cast<std::uint64_t>(spec.equilibrium.check_interval));
+            eq = prep.settle("equilibrium with the test stiffness",
+                             [&] { return prep.stress_error() <= tol; });
+        }
     }
 
     // The specimen is handed over at rest.
