@@ -54,8 +54,9 @@ Result triaxial(bool dense, Drainage drainage, double final_strain) {
     t.strain_rate = 0.5; // inertial number ~6e-4 (quasi-static below 1e-3)
     t.final_strain = final_strain;
     t.record_strain = 0.0025;
-    TriaxialTest test(sp.world, sp.container, t,
-                      {[](const std::string& m) { std::puts(m.c_str()); }, {}, nullptr});
+    TriaxialObserver obs;
+    obs.message = [](const std::string& m) { std::puts(m.c_str()); };
+    TriaxialTest test(sp.world, sp.container, t, obs);
     test.run();
     Result r;
     r.outcome = test.outcome();

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -124,6 +125,15 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         engine::World world =
             io::make_world(specimen, world_settings(specimen, spec.local_damping));
         world.prepare();
+        if (s.density_scaling > 1.0) {
+            auto& ts = world.settings().timestep;
+            ts.mode = engine::TimestepMode::density_scaled;
+            ts.fixed = world.timestep() * std::sqrt(s.density_scaling);
+            world.contact_models_changed(); // inertial masses for the new step
+            log.line(fmt::format("  density scaling: time step {:.3g} s, √{:g} times the "
+                                 "automatic one; the inertial number uses the inertial masses",
+                                 ts.fixed, s.density_scaling));
+        }
         const double shear_steps = spec.final_strain / spec.strain_rate / world.timestep();
         const double particle_steps = static_cast<double>(world.particles().size()) * shear_steps;
         log.line(fmt::format(

@@ -90,8 +90,17 @@ void World::update_timestep(bool first) {
             k.add(hit.normal, effective_stiffness(c.kn, c.cn, mc),
                   effective_stiffness(c.ks, c.cs, mc), rb);
         }
-        const double kt = max3(k.trans), kr = max3(k.rot);
+        double kt = max3(k.trans), kr = max3(k.rot);
         if (scale) {
+            // At least one contact's worth of stiffness: a particle without contacts now may
+            // meet one before the next estimate, and its inertial mass must already hold it.
+            const MaterialIndex mi = p_.material[b];
+            if (table_.has(mi, mi)) {
+                const LinearConstants c =
+                    resolve(table_.model(mi, mi), rb, rb, p_.inv_mass[b], p_.inv_mass[b]);
+                kt = std::max(kt, c.kn);
+                kr = std::max(kr, c.ks * rb * rb);
+            }
             // Inertial mass just large enough for the target step (never below the real mass).
             const double f = target * target / (2.0 * ts.safety * ts.safety);
             p_.inv_mass[b] = 1.0 / std::max(p_.mass[b], kt * f);

@@ -82,7 +82,7 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     const TomlReader tt = root.table("test");
     tt.only({"type", "drainage", "confining", "strain_rate", "final_strain", "record_every",
              "record_steps", "local_damping", "confining_tolerance", "inertial_limit",
-             "consolidation", "servo"});
+             "density_scaling", "consolidation", "servo"});
     tt.choice("type", {"triaxial"}, "triaxial");
     auto& t = s.test;
     t.drainage = tt.choice("drainage", {"drained", "undrained"}, "drained") == "undrained"
@@ -101,6 +101,8 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     t.confining_tolerance =
         tt.number("confining_tolerance", Dimension::fraction, 0.01, 1e-6, 0.5, "[1e-4 %, 50 %]");
     t.inertial_limit = tt.number("inertial_limit", Dimension::none, 1e-3, 1e-8, 1.0, "[1e-8, 1]");
+    s.density_scaling =
+        tt.number("density_scaling", Dimension::none, 1.0, 1.0, 1e6, "[1 (none), 1e6]");
     const TomlReader ct = tt.table("consolidation");
     ct.only({"stress_tolerance", "unbalanced_force_ratio", "check_interval", "max_steps"});
     t.consolidation.stress_tolerance =
@@ -138,7 +140,8 @@ std::string resolved_toml(const RunScenario& s) {
         "[material]  # {}\n{}\n[material.wall]\n{}\n"
         "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
         "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
-        "local_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n\n"
+        "local_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n"
+        "density_scaling = {}\n\n"
         "[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
         "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\nintegral_steps = {}\n\n"
         "[output]\nfolder = \"{}\"\n",
@@ -146,7 +149,7 @@ std::string resolved_toml(const RunScenario& s) {
         s.material.name, contact(s.material.particle_contact), contact(s.material.wall_contact),
         lab::to_string(t.drainage), conf, t.strain_rate, t.final_strain, t.record_strain,
         t.record_steps, t.local_damping, t.confining_tolerance, t.inertial_limit,
-        t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
+        s.density_scaling, t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
         t.consolidation.check_interval, t.consolidation.max_steps, t.servo.gain,
         t.servo.integral_steps, s.output);
 }

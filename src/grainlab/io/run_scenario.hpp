@@ -21,6 +21,9 @@ struct RunScenario {
     bool material_changed = false;
     lab::TriaxialSpec test;             ///< confining: the first of `confining`
     std::vector<double> confining;      ///< [Pa], one test each
+    /// Inertial masses raised so that the time step is √(this) times the automatic one
+    /// (density scaling, physics.md §1.3); 1: real masses.
+    double density_scaling = 1.0;
     std::string output;                 ///< run folder
     std::vector<std::string> overrides; ///< --set, as given
 };

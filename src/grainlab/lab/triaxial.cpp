@@ -37,7 +37,10 @@ TriaxialTest::TriaxialTest(World& world, prep::Container container, const Triaxi
     std::vector<double> d(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) d[i] = 2.0 * p.radius[i];
     d50_ = prep::stats_of_sizes(d).d50; // by mass, as a sieve analysis
-    density_ = w_.contact_models().material(p.material[0]).density;
+    // With density scaling the inertial number sees the inertial masses (physics.md §1.4).
+    double real = 0.0, inertial = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) real += p.mass[i], inertial += 1.0 / p.inv_mass[i];
+    density_ = w_.contact_models().material(p.material[0]).density * inertial / real;
     w_.settings().local_damping = spec_.local_damping;
 }
 
