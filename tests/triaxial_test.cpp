@@ -176,3 +176,25 @@ TEST(Triaxial, ResumeFromACheckpointReproducesAnUninterruptedRunBitwise) {
     EXPECT_EQ(whole.world.state_hash(), second.world.state_hash());
     EXPECT_EQ(a.outcome().steps, c.outcome().steps);
 }
+
+TEST(Triaxial, BoxCellWithFourServoLateralWallsHoldsConfiningStress) {
+    // The arrangement of YADE's TriaxialStressController: six rigid walls, the four lateral
+    // ones each on its own servo.
+    const prep::Gradation g({{4e-3, 6e-3, 1.0}}, prep::WithinRange::uniform_diameter);
+    prep::PrepSpec s;
+    s.method = prep::PrepMethod::servo;
+    s.stress = 100e3, s.seed = 5, s.porosity = 0.42, s.porosity_is_target = false;
+    s.friction = 0.3;
+    auto sp = prep::generate(g, prep::Container::box({0.04, 0.04, 0.08}), sand(), s);
+    TriaxialSpec t;
+    t.confining = 200e3;
+    t.strain_rate = 0.5, t.final_strain = 0.04, t.record_strain = 0.0025;
+    TriaxialTest test(sp.world, sp.container, t);
+    test.run();
+    EXPECT_TRUE(test.outcome().consolidated);
+    EXPECT_LE(test.outcome().worst_confining_error, 0.01);
+    const TriaxialSummary sum = summarise(test.history(), t, test.outcome());
+    std::printf("box: peak q %.1f kPa, φ %.1f°\n", sum.peak_q / 1e3, sum.friction_peak_deg);
+    EXPECT_GT(sum.friction_peak_deg, 15.0); // frictional spheres: a real peak, not noise
+    EXPECT_NEAR(sum.sigma3_peak, 200e3, 0.01 * 200e3);
+}
