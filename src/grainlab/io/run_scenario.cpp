@@ -81,8 +81,8 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
 
     const TomlReader tt = root.table("test");
     tt.only({"type", "drainage", "confining", "strain_rate", "final_strain", "record_every",
-             "record_steps", "local_damping", "confining_tolerance", "inertial_limit",
-             "density_scaling", "consolidation", "servo"});
+             "record_steps", "ramp_strain", "local_damping", "confining_tolerance",
+             "inertial_limit", "density_scaling", "consolidation", "servo"});
     tt.choice("type", {"triaxial"}, "triaxial");
     auto& t = s.test;
     t.drainage = tt.choice("drainage", {"drained", "undrained"}, "drained") == "undrained"
@@ -97,6 +97,8 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
         tt.number("record_every", Dimension::fraction, 0.001, 1e-6, t.final_strain,
                   fmt::format("[1e-4 %, final_strain = {:.4g} %]", 100 * t.final_strain).c_str());
     t.record_steps = static_cast<int>(tt.integer("record_steps", 1000, 1, 100'000'000));
+    t.ramp_strain = tt.number("ramp_strain", Dimension::fraction, 0.0005, 0.0, t.final_strain,
+                              "[0, final_strain]");
     t.local_damping = tt.number("local_damping", Dimension::none, 0.7, 0.0, 0.99, "[0, 0.99]");
     t.confining_tolerance =
         tt.number("confining_tolerance", Dimension::fraction, 0.01, 1e-6, 0.5, "[1e-4 %, 50 %]");
@@ -140,6 +142,7 @@ std::string resolved_toml(const RunScenario& s) {
         "[material]  # {}\n{}\n[material.wall]\n{}\n"
         "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
         "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
+        "ramp_strain = {}\n"
         "local_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n"
         "density_scaling = {}\n\n"
         "[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
@@ -148,7 +151,7 @@ std::string resolved_toml(const RunScenario& s) {
         s.file, s.overrides.empty() ? "" : "\n# with", overrides, s.specimen_folder,
         s.material.name, contact(s.material.particle_contact), contact(s.material.wall_contact),
         lab::to_string(t.drainage), conf, t.strain_rate, t.final_strain, t.record_strain,
-        t.record_steps, t.local_damping, t.confining_tolerance, t.inertial_limit,
+        t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance, t.inertial_limit,
         s.density_scaling, t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
         t.consolidation.check_interval, t.consolidation.max_steps, t.servo.gain,
         t.servo.integral_steps, s.output);

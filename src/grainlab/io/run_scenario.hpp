@@ -19,8 +19,8 @@ struct RunScenario {
     std::optional<std::string> prepare_file;
     prep::ParticleMaterial material; ///< of the test (the specimen's, with overrides)
     bool material_changed = false;
-    lab::TriaxialSpec test;             ///< confining: the first of `confining`
-    std::vector<double> confining;      ///< [Pa], one test each
+    lab::TriaxialSpec test;        ///< confining: the first of `confining`
+    std::vector<double> confining; ///< [Pa], one test each
     /// Inertial masses raised so that the time step is √(this) times the automatic one
     /// (density scaling, physics.md §1.3); 1: real masses.
     double density_scaling = 1.0;

@@ -183,6 +183,10 @@ void TriaxialTest::start_shear() {
     }
     record(measure("shear", cell_.stresses(w_), 0.0));
     next_record_ = spec_.record_strain;
+    // A linear ramp covers ramp_strain in 2 ramp_strain / ε̇ of time.
+    ramp_steps_ = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(
+               std::ceil(2.0 * spec_.ramp_strain / (spec_.strain_rate * w_.timestep()))));
     sigma3_sum_ = 0.0;
     sigma3_samples_ = 0;
     prev_ = history_.back();
@@ -191,9 +195,10 @@ void TriaxialTest::start_shear() {
 void TriaxialTest::advance_shear() {
     const bool drained = spec_.drainage == Drainage::drained;
     if (k_ == 0) start_shear();
-    const prep::CellStresses s =
-        drained ? cell_.shear_drained(w_, spec_.strain_rate, h0_, spec_.confining)
-                : cell_.shear_undrained(w_, spec_.strain_rate, h0_, v0_);
+    const double rate =
+        spec_.strain_rate * std::fmin(1.0, static_cast<double>(k_ + 1) / ramp_steps_);
+    const prep::CellStresses s = drained ? cell_.shear_drained(w_, rate, h0_, spec_.confining)
+                                         : cell_.shear_undrained(w_, rate, h0_, v0_);
     sigma3_sum_ += s.radial();
     ++sigma3_samples_;
     step();
@@ -205,11 +210,11 @@ void TriaxialTest::advance_shear() {
     HistoryRow r = measure("shear", cell_.stresses(w_), 0.0);
     // The strain increments of the row's interval give the shear rate |ε̇1 − ε̇3|.
     const double dt = r.time - prev_.time;
-    const double rate =
+    const double shear_rate =
         dt > 0
             ? ((r.axial_strain - prev_.axial_strain) - (r.radial_strain - prev_.radial_strain)) / dt
             : 0.0;
-    r.inertial_number = inertial_number(rate, r.p_eff);
+    r.inertial_number = inertial_number(shear_rate, r.p_eff);
     if (drained) {
         r.confining_error =
             std::fabs(sigma3_sum_ / static_cast<double>(sigma3_samples_) - spec_.confining) /
@@ -287,6 +292,7 @@ void TriaxialTest::save(std::ostream& os) const {
     w.pod(test_magic);
     w.pod(stage_), w.pod(k_), w.vec(sums_), w.pod(samples_);
     w.pod(h0_), w.pod(v0_), w.pod(next_record_), w.pod(sigma3_sum_), w.pod(sigma3_samples_);
+    w.pod(ramp_steps_);
     w.vec(cell_.servo_state());
     w.str(prev_.stage);
     row_numbers(w, prev_);
@@ -298,6 +304,7 @@ void TriaxialTest::restore(std::istream& is, const std::string& what) {
     if (r.pod<std::uint64_t>() != test_magic) r.fail("not a triaxial test's state");
     r.pod(stage_), r.pod(k_), r.vec(sums_), r.pod(samples_);
     r.pod(h0_), r.pod(v0_), r.pod(next_record_), r.pod(sigma3_sum_), r.pod(sigma3_samples_);
+    r.pod(ramp_steps_);
     std::vector<double> servo;
     r.vec(servo);
     cell_.set_servo_state(servo);

@@ -38,8 +38,11 @@ struct TriaxialSpec {
     double strain_rate = 0.5;     ///< axial, engineering [1/s]
     double final_strain = 0.20;   ///< axial
     double record_strain = 0.001; ///< one history row per this axial strain while shearing
-    int record_steps = 1000;      ///< one history row per this many steps while consolidating
-    double local_damping = 0.7;   ///< PFC local damping during the test
+    /// The platens accelerate linearly over this axial strain (a sudden start sends a stress
+    /// wave through stiff specimens that the lateral servo cannot follow)
+    double ramp_strain = 0.0005;
+    int record_steps = 1000;    ///< one history row per this many steps while consolidating
+    double local_damping = 0.7; ///< PFC local damping during the test
     /// Shearing: the confining stress, averaged over each history row, within this fraction
     /// of its target (seed 001's criterion); drained only.
     double confining_tolerance = 0.01;
@@ -139,6 +142,7 @@ class TriaxialTest {
     // shearing
     double h0_ = 0.0, v0_ = 0.0; ///< height and volume at the start of shearing
     double next_record_ = 0.0, sigma3_sum_ = 0.0;
+    std::uint64_t ramp_steps_ = 1; ///< steps of the platens' acceleration
     std::uint64_t sigma3_samples_ = 0;
     HistoryRow prev_;
     TriaxialOutcome outcome_;
