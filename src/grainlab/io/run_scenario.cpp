@@ -97,7 +97,7 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
         tt.number("record_every", Dimension::fraction, 0.001, 1e-6, t.final_strain,
                   fmt::format("[1e-4 %, final_strain = {:.4g} %]", 100 * t.final_strain).c_str());
     t.record_steps = static_cast<int>(tt.integer("record_steps", 1000, 1, 100'000'000));
-    t.ramp_strain = tt.number("ramp_strain", Dimension::fraction, 0.0005, 0.0, t.final_strain,
+    t.ramp_strain = tt.number("ramp_strain", Dimension::fraction, 0.005, 0.0, t.final_strain,
                               "[0, final_strain]");
     t.local_damping = tt.number("local_damping", Dimension::none, 0.7, 0.0, 0.99, "[0, 0.99]");
     t.confining_tolerance =
@@ -119,7 +119,7 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     st.only({"gain", "integral_steps"});
     t.servo.gain = st.number("gain", Dimension::none, 0.5, 1e-3, 0.99, "[0.001, 0.99]");
     t.servo.integral_steps =
-        st.number("integral_steps", Dimension::none, 1000, 0.0, 1e9, "0 (off) or [1, 1e9]");
+        st.number("integral_steps", Dimension::none, 200, 0.0, 1e9, "0 (off) or [1, 1e9]");
 
     const TomlReader ot = root.table("output");
     ot.only({"folder"});

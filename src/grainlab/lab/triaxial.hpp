@@ -40,7 +40,7 @@ struct TriaxialSpec {
     double record_strain = 0.001; ///< one history row per this axial strain while shearing
     /// The platens accelerate linearly over this axial strain (a sudden start sends a stress
     /// wave through stiff specimens that the lateral servo cannot follow)
-    double ramp_strain = 0.0005;
+    double ramp_strain = 0.005;
     int record_steps = 1000;    ///< one history row per this many steps while consolidating
     double local_damping = 0.7; ///< PFC local damping during the test
     /// Shearing: the confining stress, averaged over each history row, within this fraction
@@ -48,7 +48,9 @@ struct TriaxialSpec {
     double confining_tolerance = 0.01;
     double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (§1.4)
     ConsolidationCriteria consolidation;
-    control::ServoSettings servo; ///< max_speed 0: 0.002 of the smallest radius per step
+    /// max_speed 0: 0.002 of the smallest radius per step. A short integral time: shearing
+    /// a stiff specimen changes its lateral load within a few hundred steps.
+    control::ServoSettings servo{0.5, 0.0, 200};
 };
 
 /// One row of history.csv.
