@@ -172,6 +172,11 @@ void World::contact_models_changed() {
     if (settings_.timestep.mode != TimestepMode::fixed) update_timestep(true);
 }
 
+void World::scale_shear_history(double factor) {
+    for (Vec3& f : pairs_.shear) f = factor * f;
+    for (Vec3& f : wall_contacts_.shear) f = factor * f;
+}
+
 void World::run(std::uint64_t steps) {
     for (std::uint64_t k = 0; k < steps; ++k) step();
 }

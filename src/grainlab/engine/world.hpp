@@ -103,6 +103,10 @@ class World {
     /// Call after changing the contact-model table of a prepared world (stiffer models need a
     /// shorter step at once): estimates the time step again.
     void contact_models_changed();
+    /// Multiplies every stored shear spring force (particle pairs and walls) by `factor`: with
+    /// the shear stiffness scaled by the same factor, the state of the same shear displacements
+    /// (preparation restoring stiffer contacts; the Coulomb ratio is kept).
+    void scale_shear_history(double factor);
     void step();
     void run(std::uint64_t steps);
 
@@ -164,6 +168,8 @@ class World {
     void balance_rows(int threads);
     void update_timestep(bool first);
     double free_flight_timestep() const;
+    template <class IO, class W>
+    static void wall_fields(IO& io, W& wall); ///< checkpoint fields (world_state.cpp)
     [[noreturn]] void report_overlap(std::uint32_t row, bool wall) const;
     [[noreturn]] void report_bad_particle(std::uint32_t i) const;
 

@@ -32,6 +32,16 @@ void wall_contact_arrays(IO& io, Walls& c) {
 }
 } // namespace
 
+/// The fields of a wall that change while running (both directions; the name and the kind of
+/// shape are checked by the caller).
+template <class IO, class W>
+void World::wall_fields(IO& io, W& wall) {
+    std::visit([&](auto& shape) { io.pod(shape); }, wall.shape_);
+    io.pod(wall.velocity_), io.pod(wall.radial_velocity_), io.pod(wall.travel_since_build_);
+    io.pod(wall.force_), io.pod(wall.normal_force_), io.pod(wall.stiffness_);
+    io.pod(wall.contacts_);
+}
+
 void World::save_state(std::ostream& os) const {
     BinaryWriter w(os);
     w.pod(magic);
@@ -41,10 +51,7 @@ void World::save_state(std::ostream& os) const {
     for (const Wall& wall : walls_) {
         w.str(wall.name_);
         w.pod(static_cast<std::uint32_t>(wall.shape_.index()));
-        std::visit([&](const auto& s) { w.pod(s); }, wall.shape_);
-        w.pod(wall.velocity_), w.pod(wall.radial_velocity_), w.pod(wall.travel_since_build_);
-        w.pod(wall.force_), w.pod(wall.normal_force_), w.pod(wall.stiffness_);
-        w.pod(wall.contacts_);
+        wall_fields(w, wall);
     }
     pair_arrays(w, pairs_);
     wall_contact_arrays(w, wall_contacts_);
@@ -66,10 +73,7 @@ void World::load_state(std::istream& is, const std::string& what) {
     for (Wall& wall : walls_) {
         if (r.str() != wall.name_) r.fail("the walls differ from this set-up's");
         if (r.pod<std::uint32_t>() != wall.shape_.index()) r.fail("a wall's shape differs");
-        std::visit([&](auto& s) { r.pod(s); }, wall.shape_);
-        r.pod(wall.velocity_), r.pod(wall.radial_velocity_), r.pod(wall.travel_since_build_);
-        r.pod(wall.force_), r.pod(wall.normal_force_), r.pod(wall.stiffness_);
-        r.pod(wall.contacts_);
+        wall_fields(r, wall);
     }
     pair_arrays(r, pairs_);
     wall_contact_arrays(r, wall_contacts_);

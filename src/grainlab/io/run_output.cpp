@@ -1,6 +1,7 @@
 #include "grainlab/io/run_output.hpp"
 
 #include "grainlab/engine/errors.hpp"
+#include "grainlab/io/text_format.hpp"
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -41,15 +42,6 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
 }
 
 namespace {
-std::string quoted(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') o += '\\';
-        o += c;
-    }
-    return o + "\"";
-}
-
 std::string summary_fields(const lab::TriaxialSummary& s, const char* indent) {
     auto f = [&](const char* k, double v, bool last = false) {
         return fmt::format("{}\"{}\": {:.9g}{}\n", indent, k, v, last ? "" : ",");

@@ -2,6 +2,7 @@
 
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
 #include <filesystem>
@@ -133,10 +134,6 @@ std::string resolved_toml(const RunScenario& s) {
     for (double c : s.confining) conf += fmt::format("{}{}", conf.empty() ? "" : ", ", c);
     std::string overrides;
     for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
-    auto contact = [](const engine::LinearParams& p) {
-        return fmt::format("emod = {}  # Pa\nkratio = {}\nfriction = {}\ndamp_normal = {}\n",
-                           p.emod, p.kratio, p.friction, p.damp_normal);
-    };
     return fmt::format(
         "# The resolved scenario of this run: {}{}{}\n\n[specimen]\nfolder = \"{}\"\n\n"
         "[material]  # {}\n{}\n[material.wall]\n{}\n"
@@ -149,10 +146,11 @@ std::string resolved_toml(const RunScenario& s) {
         "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\nintegral_steps = {}\n\n"
         "[output]\nfolder = \"{}\"\n",
         s.file, s.overrides.empty() ? "" : "\n# with", overrides, s.specimen_folder,
-        s.material.name, contact(s.material.particle_contact), contact(s.material.wall_contact),
-        lab::to_string(t.drainage), conf, t.strain_rate, t.final_strain, t.record_strain,
-        t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance, t.inertial_limit,
-        s.density_scaling, t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
+        s.material.name, contact_toml(s.material.particle_contact),
+        contact_toml(s.material.wall_contact), lab::to_string(t.drainage), conf, t.strain_rate,
+        t.final_strain, t.record_strain, t.record_steps, t.ramp_strain, t.local_damping,
+        t.confining_tolerance, t.inertial_limit, s.density_scaling,
+        t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
         t.consolidation.check_interval, t.consolidation.max_steps, t.servo.gain,
         t.servo.integral_steps, s.output);
 }

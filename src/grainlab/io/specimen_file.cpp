@@ -1,6 +1,7 @@
 #include "grainlab/io/specimen_file.hpp"
 
 #include "grainlab/engine/errors.hpp"
+#include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
 #include <algorithm>
@@ -22,20 +23,6 @@ constexpr const char* format_tag = "grainlab-specimen 1";
 std::string stats_toml(const char* name, const prep::GradingStats& g) {
     return fmt::format("{} = {{ d10 = {}, d30 = {}, d50 = {}, d60 = {}, cu = {}, cc = {} }}\n",
                        name, g.d10, g.d30, g.d50, g.d60, g.cu(), g.cc());
-}
-
-std::string contact_toml(const engine::LinearParams& p) {
-    return fmt::format("emod = {}\nkratio = {}\nfriction = {}\ndamp_normal = {}\n", p.emod,
-                       p.kratio, p.friction, p.damp_normal);
-}
-
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
 }
 
 void write_file(const fs::path& p, const std::string& text) {

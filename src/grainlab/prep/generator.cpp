@@ -168,14 +168,18 @@ class Preparation {
     }
     void set_friction(double mu) { set_contacts(mu, stiffness_now_); }
 
-    /// Raises the stiffness factor geometrically to 1 over `steps` steps, cycling: forces rise
-    /// by the same factor everywhere, so the particles stay balanced, and the slow rise lets the
-    /// servo unload the walls without overshoot (a jump overloads them a hundredfold).
+    /// Raises the stiffness factor geometrically to 1 over `steps` steps, cycling: normal and
+    /// shear forces rise by the same factor everywhere, so the particles stay balanced, and the
+    /// slow rise lets the servo unload the walls without overshoot.
     void restore_stiffness(std::uint64_t steps) {
         const int every = 10;
         const double per = std::pow(1.0 / stiffness_now_, every / static_cast<double>(steps));
         while (stiffness_now_ < 1.0) {
-            set_contacts(friction_now_, std::fmin(1.0, stiffness_now_ * per));
+            const double next = std::fmin(1.0, stiffness_now_ * per);
+            // Normal forces follow the stiffness through the overlaps; the incremental shear
+            // forces are scaled with it, so the packing stays balanced.
+            w_.scale_shear_history(next / stiffness_now_);
+            set_contacts(friction_now_, next);
             for (int i = 0; i < every; ++i) step();
             if (tick())
                 say(fmt::format("restoring the test stiffness: {:.3g} of it, step {}",

@@ -1,0 +1,16 @@
+#pragma once
+// Small pieces of text shared by the files grainlab writes (TOML and JSON).
+
+#include "grainlab/engine/linear_model.hpp"
+
+#include <string>
+
+namespace grainlab::io {
+
+/// A double-quoted string with `"` and `\` escaped (valid in TOML and JSON).
+std::string quoted(const std::string& s);
+
+/// The TOML lines of a linear contact: emod, kratio, friction, damp_normal.
+std::string contact_toml(const engine::LinearParams& p);
+
+} // namespace grainlab::io
