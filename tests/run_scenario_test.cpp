@@ -10,7 +10,11 @@
 using namespace grainlab;
 
 namespace {
-const std::string dir = ::testing::TempDir() + "grainlab-run-scenario/";
+/// One folder per test: ctest runs the tests of this file side by side.
+std::string test_dir() {
+    return ::testing::TempDir() + "grainlab-run-scenario-" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
+}
 
 /// A preparation scenario beside the run scenario (its specimen need not exist).
 const char* prepare = R"(
@@ -38,6 +42,7 @@ final_strain = "15 %"
 )";
 
 std::string write(const std::string& text) {
+    const std::string dir = test_dir();
     std::filesystem::create_directories(dir);
     std::ofstream(dir + "prep.toml") << prepare;
     std::ofstream(dir + "run.toml") << text;
@@ -84,7 +89,7 @@ TEST(RunScenario, ErrorsNameTheKeyAndTheRange) {
     auto has = [](const std::string& msg, const std::string& part) {
         EXPECT_NE(msg.find(part), std::string::npos) << msg;
     };
-    const std::string f = dir + "run.toml";
+    const std::string f = test_dir() + "run.toml";
     has(error_of(std::string(base) + "strain_rat = 1\n"),
         f + ": test.strain_rat: unknown key; did you mean 'strain_rate'?");
     has(error_of(std::string(base) + "drainage = \"wet\"\n"), "test.drainage");

@@ -21,7 +21,10 @@ porosity = 0.4
 )";
 
 std::string write(const std::string& text) {
-    const std::string path = ::testing::TempDir() + "grainlab-scenario.toml";
+    // One file per test: ctest runs the tests of this file side by side.
+    const std::string path = ::testing::TempDir() + "grainlab-scenario-" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                             ".toml";
     std::ofstream(path) << text;
     return path;
 }
@@ -75,7 +78,7 @@ TEST(Scenario, BadValuesNameKeyAndRange) {
     m = error_of(replace(base, "porosity = 0.4", "porosty = 0.4"));
     EXPECT_NE(m.find("did you mean 'porosity'"), std::string::npos) << m;
     m = error_of(replace(base, "height = \"200 mm\"", "height = \"200 mm"));
-    EXPECT_NE(m.find("grainlab-scenario.toml:"), std::string::npos) << m; // line:column
+    EXPECT_NE(m.find("BadValuesNameKeyAndRange.toml:"), std::string::npos) << m; // line:column
 }
 
 TEST(Scenario, UnreachablePorosityIsAnErrorWithTheRangeAndReason) {
