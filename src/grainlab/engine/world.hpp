@@ -170,6 +170,8 @@ class World {
     double free_flight_timestep() const;
     template <class IO, class W>
     static void wall_fields(IO& io, W& wall); ///< checkpoint fields (world_state.cpp)
+    template <class IO, class Self>
+    static void lists_and_counters(IO& io, Self& w); ///< checkpoint fields (world_state.cpp)
     [[noreturn]] void report_overlap(std::uint32_t row, bool wall) const;
     [[noreturn]] void report_bad_particle(std::uint32_t i) const;
 

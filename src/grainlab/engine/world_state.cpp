@@ -42,6 +42,17 @@ void World::wall_fields(IO& io, W& wall) {
     io.pod(wall.contacts_);
 }
 
+/// Everything after the walls: the contact lists and the counters (both directions).
+template <class IO, class Self>
+void World::lists_and_counters(IO& io, Self& w) {
+    pair_arrays(io, w.pairs_);
+    wall_contact_arrays(io, w.wall_contacts_);
+    io.pod(w.time_), io.pod(w.dt_), io.pod(w.dt_last_), io.pod(w.dt_critical_), io.pod(w.dt_free_);
+    io.pod(w.max_speed_), io.pod(w.growth_since_build_), io.pod(w.step_), io.pod(w.rebuilds_);
+    io.pod(w.next_id_), io.pod(w.active_pairs_), io.pod(w.active_walls_);
+    io.pod(w.settings_.local_damping);
+}
+
 void World::save_state(std::ostream& os) const {
     BinaryWriter w(os);
     w.pod(magic);
@@ -53,11 +64,7 @@ void World::save_state(std::ostream& os) const {
         w.pod(static_cast<std::uint32_t>(wall.shape_.index()));
         wall_fields(w, wall);
     }
-    pair_arrays(w, pairs_);
-    wall_contact_arrays(w, wall_contacts_);
-    w.pod(time_), w.pod(dt_), w.pod(dt_last_), w.pod(dt_critical_), w.pod(dt_free_);
-    w.pod(max_speed_), w.pod(growth_since_build_), w.pod(step_), w.pod(rebuilds_);
-    w.pod(next_id_), w.pod(active_pairs_), w.pod(active_walls_), w.pod(settings_.local_damping);
+    lists_and_counters(w, *this);
 }
 
 void World::load_state(std::istream& is, const std::string& what) {
@@ -75,11 +82,7 @@ void World::load_state(std::istream& is, const std::string& what) {
         if (r.pod<std::uint32_t>() != wall.shape_.index()) r.fail("a wall's shape differs");
         wall_fields(r, wall);
     }
-    pair_arrays(r, pairs_);
-    wall_contact_arrays(r, wall_contacts_);
-    r.pod(time_), r.pod(dt_), r.pod(dt_last_), r.pod(dt_critical_), r.pod(dt_free_);
-    r.pod(max_speed_), r.pod(growth_since_build_), r.pod(step_), r.pod(rebuilds_);
-    r.pod(next_id_), r.pod(active_pairs_), r.pod(active_walls_), r.pod(settings_.local_damping);
+    lists_and_counters(r, *this);
     row_split_.clear(); // rebalanced by the next force evaluation
     needs_rebuild_ = false;
 }
