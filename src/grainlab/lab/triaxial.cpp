@@ -124,10 +124,8 @@ void TriaxialTest::advance_consolidation() {
                         "unbalanced-force ratio below {:.1e}",
                         target / 1e3, 100 * cc.stress_tolerance, cc.unbalanced_force_ratio));
     const prep::CellStresses s = cell_.servo_all(w_, target);
-    std::vector<double> all{s.top, s.bottom};
-    all.insert(all.end(), s.lateral.begin(), s.lateral.end());
-    sums_.resize(all.size(), 0.0);
-    for (std::size_t j = 0; j < all.size(); ++j) sums_[j] += all[j];
+    sums_.resize(s.wall_count(), 0.0);
+    for (std::size_t j = 0; j < s.wall_count(); ++j) sums_[j] += s.wall(j);
     ++samples_;
     step();
     ++k_;

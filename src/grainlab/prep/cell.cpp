@@ -1,6 +1,7 @@
 #include "grainlab/prep/cell.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 namespace grainlab::prep {
@@ -14,9 +15,17 @@ constexpr const char* box_sides[] = {"x-", "x+", "y-", "y+"};
 
 double CellStresses::radial() const {
     double s = 0.0;
-    for (double x : lateral) s += x;
-    return lateral.empty() ? 0.0 : s / static_cast<double>(lateral.size());
+    for (std::size_t k = 0; k < lateral.n; ++k) s += lateral[k];
+    return lateral.n == 0 ? 0.0 : s / static_cast<double>(lateral.n);
 }
+
+namespace {
+LateralValues values(std::initializer_list<double> x) {
+    LateralValues l;
+    for (double v : x) l[l.n++] = v;
+    return l;
+}
+} // namespace
 
 Cell::Cell(Container& container, control::ServoSettings servo, double max_step)
     : c_(container), settings_(servo), max_step_(max_step) {}
@@ -25,10 +34,10 @@ std::size_t Cell::lateral_count() const {
     return c_.shape == ContainerShape::cylinder ? 1 : 4;
 }
 
-std::vector<double> Cell::lateral_areas() const {
-    if (c_.shape == ContainerShape::cylinder) return {pi * c_.diameter * c_.height};
+LateralValues Cell::lateral_areas() const {
+    if (c_.shape == ContainerShape::cylinder) return values({pi * c_.diameter * c_.height});
     const double ax = c_.size.y * c_.height, ay = c_.size.x * c_.height;
-    return {ax, ax, ay, ay};
+    return values({ax, ax, ay, ay});
 }
 
 double Cell::end_area() const {
@@ -52,9 +61,10 @@ CellStresses Cell::stresses(const World& w) {
     CellStresses s;
     s.top = w.wall("top").normal_force() / end;
     s.bottom = w.wall("bottom").normal_force() / end;
-    const std::vector<double> areas = lateral_areas();
-    for (std::size_t k = 0; k < areas.size(); ++k)
-        s.lateral.push_back(w.wall(lateral_name(k)).normal_force() / areas[k]);
+    const LateralValues areas = lateral_areas();
+    s.lateral.n = areas.n;
+    for (std::size_t k = 0; k < areas.n; ++k)
+        s.lateral[k] = w.wall(lateral_name(k)).normal_force() / areas[k];
     return s;
 }
 
@@ -64,7 +74,7 @@ void Cell::set_axial(World& w, double v_top, double v_bottom) {
     w.wall("bottom").set_velocity({0, 0, -v_bottom});
 }
 
-void Cell::set_lateral(World& w, const std::vector<double>& outward) {
+void Cell::set_lateral(World& w, const LateralValues& outward) {
     if (c_.shape == ContainerShape::cylinder) {
         w.wall("lateral").set_radial_velocity(outward[0]);
         return;
@@ -83,9 +93,9 @@ CellStresses Cell::servo_all(World& w, double target) {
     };
     const double end = end_area();
     set_axial(w, speed(0, "top", s.top, end), speed(1, "bottom", s.bottom, end));
-    const std::vector<double> areas = lateral_areas();
-    std::vector<double> out(areas.size());
-    for (std::size_t k = 0; k < areas.size(); ++k)
+    const LateralValues areas = lateral_areas();
+    LateralValues out = areas;
+    for (std::size_t k = 0; k < areas.n; ++k)
         out[k] = speed(2 + k, lateral_name(k), s.lateral[k], areas[k]);
     set_lateral(w, out);
     return s;
@@ -96,9 +106,9 @@ CellStresses Cell::shear_drained(World& w, double strain_rate, double h0, double
     const double v = 0.5 * strain_rate * h0;
     set_axial(w, -v, -v);
     const control::ServoSettings set = settings(w);
-    const std::vector<double> areas = lateral_areas();
-    std::vector<double> out(areas.size());
-    for (std::size_t k = 0; k < areas.size(); ++k) {
+    const LateralValues areas = lateral_areas();
+    LateralValues out = areas;
+    for (std::size_t k = 0; k < areas.n; ++k) {
         const Wall& wall = w.wall(lateral_name(k));
         out[k] = servos_[2 + k].speed(s.lateral[k], confining, areas[k], wall.stiffness(),
                                       w.timestep(), set);
@@ -116,18 +126,18 @@ CellStresses Cell::shear_undrained(World& w, double strain_rate, double h0, doub
     const double h_next = c_.height - 2.0 * v * dt;
     if (c_.shape == ContainerShape::cylinder) {
         const double r_next = std::sqrt(volume / (pi * h_next));
-        set_lateral(w, {(r_next - 0.5 * c_.diameter) / dt});
+        set_lateral(w, values({(r_next - 0.5 * c_.diameter) / dt}));
         return s;
     }
     const double f = std::sqrt(volume / (c_.size.x * c_.size.y * h_next)); // ε_x = ε_y
     const double vx = 0.5 * (f - 1.0) * c_.size.x / dt, vy = 0.5 * (f - 1.0) * c_.size.y / dt;
-    set_lateral(w, {vx, vx, vy, vy});
+    set_lateral(w, values({vx, vx, vy, vy}));
     return s;
 }
 
 void Cell::stop(World& w) {
     set_axial(w, 0.0, 0.0);
-    set_lateral(w, std::vector<double>(lateral_count(), 0.0));
+    set_lateral(w, lateral_count() == 1 ? values({0.0}) : values({0.0, 0.0, 0.0, 0.0}));
     for (auto& s : servos_) s.reset();
 }
 

@@ -14,12 +14,24 @@
 
 namespace grainlab::prep {
 
+/// One value per lateral wall (cylinder: the lateral wall; box: x-, x+, y-, y+); fixed size,
+/// so that the per-step control allocates nothing.
+struct LateralValues {
+    std::array<double, 4> v{};
+    std::size_t n = 0;
+    double operator[](std::size_t k) const { return v[k]; }
+    double& operator[](std::size_t k) { return v[k]; }
+};
+
 /// Compressive wall stresses [Pa] over the loaded areas of the current geometry.
 struct CellStresses {
     double top = 0.0, bottom = 0.0;
-    std::vector<double> lateral; ///< cylinder: the lateral wall; box: x-, x+, y-, y+
+    LateralValues lateral;
     double axial() const { return 0.5 * (top + bottom); }
     double radial() const; ///< mean of the lateral walls
+    /// All walls: top, bottom, then the lateral ones.
+    std::size_t wall_count() const { return 2 + lateral.n; }
+    double wall(std::size_t k) const { return k == 0 ? top : k == 1 ? bottom : lateral[k - 2]; }
 };
 
 class Cell {
@@ -50,8 +62,8 @@ class Cell {
 
   private:
     void set_axial(engine::World& w, double v_top, double v_bottom);
-    void set_lateral(engine::World& w, const std::vector<double>& outward);
-    std::vector<double> lateral_areas() const;
+    void set_lateral(engine::World& w, const LateralValues& outward);
+    LateralValues lateral_areas() const;
     double end_area() const;
     const char* lateral_name(std::size_t k) const;
     control::ServoSettings settings(const engine::World& w) const;

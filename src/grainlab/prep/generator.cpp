@@ -215,10 +215,8 @@ class Preparation {
     /// One servo update of every wall from the last forces (physics.md §9.2).
     void control_walls() {
         const CellStresses s = cell_.servo_all(w_, spec_.stress);
-        std::vector<double> all{s.top, s.bottom};
-        all.insert(all.end(), s.lateral.begin(), s.lateral.end());
-        stress_sum_.resize(all.size(), 0.0);
-        for (std::size_t k = 0; k < all.size(); ++k) stress_sum_[k] += all[k];
+        stress_sum_.resize(s.wall_count(), 0.0);
+        for (std::size_t k = 0; k < s.wall_count(); ++k) stress_sum_[k] += s.wall(k);
         ++stress_samples_;
     }
 
