@@ -10,6 +10,16 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+namespace {
+/// The options `run` and `resume` share.
+void add_run_options(CLI::App* cmd, grainlab::app::RunOptions& o) {
+    cmd->add_option("--threads", o.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    cmd->add_option("--checkpoint-every", o.checkpoint_minutes,
+                    "minutes between checkpoints (one is also written on Ctrl-C)")
+        ->check(CLI::Range(1, 100000));
+}
+} // namespace
+
 int main(int argc, char** argv) {
     CLI::App app{"grainlab: discrete element virtual geotechnical laboratory"};
     app.require_subcommand(1);
@@ -37,27 +47,19 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::ExistingFile);
     run_cmd->add_option("--set", run.set, "override a key: --set test.confining=\"200 kPa\"");
-    run_cmd->add_option("--threads", run.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    add_run_options(run_cmd, run);
     run_cmd->add_option("--out", run.out, "run folder (default: the scenario's output.folder)");
     run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing run folder");
     run_cmd->add_flag("--quick", run.quick,
                       "trying things out, not for results: particles 2 times larger (8 times "
                       "fewer), loading 4 times faster, specimen and run folder named *-quick");
-    run_cmd
-        ->add_option("--checkpoint-every", run.checkpoint_minutes,
-                     "minutes between checkpoints (one is also written on Ctrl-C)")
-        ->check(CLI::Range(1, 100000));
     grainlab::app::RunOptions resume;
     auto* resume_cmd =
         app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
     resume_cmd->add_option("folder", resume.scenario, "run folder")
         ->required()
         ->check(CLI::ExistingDirectory);
-    resume_cmd->add_option("--threads", resume.threads, "OpenMP threads")
-        ->check(CLI::PositiveNumber);
-    resume_cmd
-        ->add_option("--checkpoint-every", resume.checkpoint_minutes, "minutes between checkpoints")
-        ->check(CLI::Range(1, 100000));
+    add_run_options(resume_cmd, resume);
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
