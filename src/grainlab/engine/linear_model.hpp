@@ -56,7 +56,6 @@ struct LinearParams {
     void validate(const std::string& where) const;
 };
 
-/// The constants of one contact, resolved from the parameters and the pieces' sizes.
 /// The constants of one contact, resolved from the parameters and the pieces' sizes; the modes
 /// are numbers so that a batch of contacts can be evaluated in SIMD lanes.
 struct LinearConstants {
@@ -64,6 +63,7 @@ struct LinearConstants {
     double friction;
     double no_tension;  ///< 1: DashpotMode::no_tension, 0: full
     double limit_total; ///< 1: SlipLimit::elastic_plus_viscous, 0: elastic
+    double bonded;      ///< 1: an intact contact bond: tension carried, no slip (physics.md §4)
 };
 
 /// Radii r1, r2 of the pieces; r2 = 0 stands for a wall (zero curvature). The dashpots use the
@@ -76,7 +76,8 @@ inline LinearConstants resolve(const LinearParams& p, double r1, double r2, doub
                       p.visc_shear,
                       p.friction,
                       p.dashpot_mode == DashpotMode::no_tension ? 1.0 : 0.0,
-                      p.slip_limit == SlipLimit::elastic_plus_viscous ? 1.0 : 0.0};
+                      p.slip_limit == SlipLimit::elastic_plus_viscous ? 1.0 : 0.0,
+                      0.0};
     if (p.stiffness == StiffnessMethod::deformability) {
         // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
         const double r = r2 > 0.0 ? std::fmin(r1, r2) : r1;
@@ -116,14 +117,15 @@ struct LinearForce {
 
 /// Force–displacement law, physics.md §3.3. `fs` is the shear spring force on piece 2, already
 /// rotated into the current contact plane; it is updated in place. Branch-free (selects only), so
-/// that a loop over a batch of contacts vectorises.
+/// that a loop over a batch of contacts vectorises. A bonded contact (c.bonded, §4) may have a
+/// negative overlap: its normal spring then pulls, and its shear spring never slips.
 inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs) {
     const double vn = math::dot(k.vrel, k.n);
     const Vec3 vs = k.vrel - vn * k.n;
     // Only the part of the increment after first touch counts (§3.3 step 1): f = δ/(−Δδ_n)
     // when the pieces approached by more than they now overlap.
     const double approach = -vn * k.dt;
-    const bool new_contact = approach > k.overlap;
+    const bool new_contact = approach > k.overlap && c.bonded == 0.0;
     const double f = new_contact ? k.overlap / (new_contact ? approach : 1.0) : 1.0;
 
     const double fn_el = c.kn * k.overlap;
@@ -134,7 +136,7 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     fs -= (f * c.ks * k.dt) * vs;
     const double limit = c.friction * (c.limit_total != 0.0 ? std::fabs(fn) : fn_el);
     const double fs2 = math::norm2(fs);
-    const bool slip = fs2 > limit * limit;
+    const bool slip = fs2 > limit * limit && c.bonded == 0.0;
     fs *= slip ? limit / std::sqrt(slip ? fs2 : 1.0) : 1.0;
 
     return {fn * k.n + fs - c.cs * vs, fn};

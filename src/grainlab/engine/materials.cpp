@@ -6,29 +6,6 @@
 
 namespace grainlab::engine {
 
-namespace {
-void require_range(const std::string& where, const char* key, double v, double lo, bool lo_open,
-                   const char* range) {
-    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo);
-    if (!ok) throw SetupError(fmt::format("{}: {} = {}; accepted range: {}", where, key, v, range));
-}
-} // namespace
-
-void LinearParams::validate(const std::string& where) const {
-    if (stiffness == StiffnessMethod::direct) {
-        require_range(where, "kn", kn, 0.0, true, "> 0 N/m");
-        require_range(where, "ks", ks, 0.0, false, ">= 0 N/m");
-    } else {
-        require_range(where, "emod", emod, 0.0, true, "> 0 Pa");
-        require_range(where, "kratio", kratio, 0.0, true, "> 0");
-    }
-    require_range(where, "friction", friction, 0.0, false, ">= 0");
-    require_range(where, "damp_normal", damp_normal, 0.0, false, ">= 0 (critical-damping ratio)");
-    require_range(where, "damp_shear", damp_shear, 0.0, false, ">= 0 (critical-damping ratio)");
-    require_range(where, "visc_normal", visc_normal, 0.0, false, ">= 0 N s/m");
-    require_range(where, "visc_shear", visc_shear, 0.0, false, ">= 0 N s/m");
-}
-
 MaterialIndex ContactModelTable::add_material(const std::string& name, double density) {
     for (const auto& m : materials_)
         if (m.name == name) throw SetupError(fmt::format("material '{}' defined twice", name));
@@ -78,6 +55,12 @@ void ContactModelTable::require(MaterialIndex a, MaterialIndex b) const {
     if (!has(a, b))
         throw SetupError(fmt::format("no contact model assigned between materials '{}' and '{}'",
                                      materials_.at(a).name, materials_.at(b).name));
+}
+
+bool ContactModelTable::uses(ModelKind kind) const {
+    for (const ContactModel& m : models_)
+        if (m.kind == kind) return true;
+    return false;
 }
 
 } // namespace grainlab::engine

@@ -2,12 +2,9 @@
 // Materials and the contact-model assignment table (as PFC's contact model assignment): every
 // particle and every wall belongs to a material; the table says which model, with which
 // parameters, acts between each pair of materials. A missing pair is an error at set-up.
-//
-// Only the linear model exists so far. Further models (contact bond, parallel bond, rolling
-// resistance, Hertz–Mindlin) become alternatives of ContactModel; the engine then partitions
-// the contact list by model and runs one loop per model, so no call is dispatched per contact.
+// The models themselves are in contact_model.hpp.
 
-#include "grainlab/engine/linear_model.hpp"
+#include "grainlab/engine/contact_model.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -22,8 +19,6 @@ struct Material {
     std::string name;
     double density = 0.0; ///< [kg/m³]; unused for wall materials
 };
-
-using ContactModel = LinearParams;
 
 class ContactModelTable {
   public:
@@ -40,6 +35,10 @@ class ContactModelTable {
     const ContactModel& model(MaterialIndex a, MaterialIndex b) const {
         return models_[slot_[a * stride_ + b]];
     }
+    /// Every assigned model (each pair once).
+    const std::vector<ContactModel>& models() const { return models_; }
+    /// Whether some assigned model is of `kind`.
+    bool uses(ModelKind kind) const;
     bool has(MaterialIndex a, MaterialIndex b) const;
 
     /// Throws SetupError naming both materials if the pair has no model.

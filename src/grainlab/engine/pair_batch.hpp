@@ -9,6 +9,8 @@
 
 namespace grainlab::engine {
 
+struct ContactModel;
+
 struct PairBatch {
     static constexpr std::size_t capacity = 128;
     std::size_t count = 0;
@@ -23,12 +25,18 @@ struct PairBatch {
     alignas(64) double wjx[capacity], wjy[capacity], wjz[capacity];
     alignas(64) double kn[capacity], ks[capacity], cn[capacity], cs[capacity];
     alignas(64) double friction[capacity], no_tension[capacity], limit_total[capacity];
+    alignas(64) double bonded[capacity];
     // shear spring: input, then output
     alignas(64) double fsx[capacity], fsy[capacity], fsz[capacity];
     // outputs: force on piece 2, moment on piece 1, moment on piece 2
     alignas(64) double fx[capacity], fy[capacity], fz[capacity];
     alignas(64) double m1x[capacity], m1y[capacity], m1z[capacity];
     alignas(64) double m2x[capacity], m2y[capacity], m2z[capacity];
+
+    // Lanes whose model adds a rolling moment or a bond after the linear law (contact_laws.hpp).
+    std::size_t specials = 0;
+    std::uint16_t special[capacity];
+    const ContactModel* model[capacity];
 };
 
 } // namespace grainlab::engine

@@ -134,6 +134,7 @@ void World::prepare() {
     single_material_ = !p_.material.empty() &&
                        std::all_of(p_.material.begin(), p_.material.end(),
                                    [&](MaterialIndex m) { return m == p_.material.front(); });
+    rolling_models_ = table_.uses(ModelKind::rolling_linear);
     rebuild(reorder_due());
     compute_forces(0.0); // no increment: the state is taken as given
     dt_free_ = free_flight_timestep();
@@ -175,6 +176,77 @@ void World::contact_models_changed() {
 void World::scale_shear_history(double factor) {
     for (Vec3& f : pairs_.shear) f = factor * f;
     for (Vec3& f : wall_contacts_.shear) f = factor * f;
+    for (Vec3& m : pairs_.roll) m = factor * m; // k_r = k_s R̄² scales with k_s
+    for (Vec3& m : wall_contacts_.roll) m = factor * m;
+}
+
+std::size_t World::install_bonds(const std::string& a, const std::string& b, double gap) {
+    if (!prepared_) prepare();
+    if (!(gap >= 0.0 && gap <= settings_.skin))
+        throw SetupError(fmt::format("install_bonds: gap = {} m; accepted range: [0, {}] m (the "
+                                     "Verlet skin: farther pairs are not in the contact list)",
+                                     gap, settings_.skin));
+    const bool any_a = a.empty(), any_b = b.empty();
+    const MaterialIndex ma = any_a ? 0 : table_.material_index(a);
+    const MaterialIndex mb = any_b ? 0 : table_.material_index(b);
+    auto selected = [&](MaterialIndex m1, MaterialIndex m2) {
+        return ((any_a || m1 == ma) && (any_b || m2 == mb)) ||
+               ((any_a || m2 == ma) && (any_b || m1 == mb));
+    };
+    PairContacts& pc = pairs_;
+    if (pc.bond.empty()) pc.bond.assign(pc.size(), no_bond);
+    std::size_t made = 0;
+    for (std::uint32_t i = 0; i < p_.size(); ++i) {
+        for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
+            const std::uint32_t j = pc.other[p];
+            const ContactModel& m = table_.model(p_.material[i], p_.material[j]);
+            if (!m.is_bond() || pc.bond[p] != no_bond || !selected(p_.material[i], p_.material[j]))
+                continue;
+            const double r1 = p_.radius[i], r2 = p_.radius[j];
+            if (math::norm(p_.pos[j] - p_.pos[i]) - r1 - r2 > gap) continue;
+            Bond bond;
+            bond.id1 = p_.id[i], bond.id2 = p_.id[j];
+            const double r_min = std::min(r1, r2);
+            if (m.kind == ModelKind::contact_bond) { // §4: A = π r_min²
+                const ContactBondParams& cb = m.contact_bond;
+                const double area = cb.unit == ContactBondParams::Unit::stress
+                                        ? std::numbers::pi * r_min * r_min
+                                        : 1.0;
+                bond.tensile_force = cb.tensile * area;
+                bond.shear_force = cb.shear * area;
+                bond.radius = r_min;
+            } else { // §5.2
+                const ParallelBondParams& pb = m.parallel_bond;
+                bond.parallel = true;
+                bond.radius = pb.radius_multiplier * r_min;
+                bond.area = std::numbers::pi * bond.radius * bond.radius;
+                bond.inertia = 0.25 * bond.area * bond.radius * bond.radius;
+                if (pb.stiffness == StiffnessMethod::deformability) {
+                    bond.kn = pb.emod / (r1 + r2);
+                    bond.ks = bond.kn / pb.kratio;
+                } else {
+                    bond.kn = pb.kn, bond.ks = pb.ks;
+                }
+                bond.tensile = pb.tensile;
+                bond.cohesion = pb.cohesion;
+                bond.tan_friction = std::tan(pb.friction_angle * std::numbers::pi / 180.0);
+                bond.moment_factor = pb.moment_factor;
+            }
+            pc.bond[p] = static_cast<std::uint32_t>(bonds_.size());
+            pc.touching[p] = 1;
+            bonds_.push_back(bond);
+            ++made;
+        }
+    }
+    row_split_.clear();
+    compute_forces(0.0);      // the bonded pairs' constants, no increment
+    contact_models_changed(); // bond stiffness shortens the step
+    return made;
+}
+
+std::size_t World::intact_bond_count() const {
+    return static_cast<std::size_t>(std::count_if(
+        bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.state == BondState::intact; }));
 }
 
 void World::run(std::uint64_t steps) {
@@ -328,21 +400,26 @@ double World::strain_energy() const {
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             const std::uint32_t j = pairs_.other[p];
             const double overlap = p_.radius[i] + p_.radius[j] - math::norm(p_.pos[j] - p_.pos[i]);
-            if (overlap <= 0.0) continue;
+            const bool bonded = !pairs_.bond.empty() && pairs_.bond[p] != no_bond;
+            if (overlap <= 0.0 && !bonded) continue;
+            const ContactModel& m = table_.model(p_.material[i], p_.material[j]);
             const LinearConstants c =
-                resolve(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
-                        p_.inv_mass[i], p_.inv_mass[j]);
-            e += 0.5 * c.kn * overlap * overlap;
-            if (c.ks > 0.0) e += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
+                resolve(m, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], overlap);
+            const bool linear_acts = overlap > 0.0 || !bonds_[pairs_.bond[p]].parallel;
+            if (linear_acts) {
+                // Hertz: ∫ (4/3)E*√R* δ^{3/2} dδ = (2/5) k_n δ² with the secant k_n.
+                e += (m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5) * c.kn * overlap * overlap;
+                if (c.ks > 0.0) e += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
+            }
         }
         for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
              ++k) {
             const Wall& w = walls_[wall_contacts_.wall[k]];
             const double overlap = p_.radius[i] - w.hit(p_.pos[i]).distance;
             if (overlap <= 0.0) continue;
-            const LinearConstants c = resolve(table_.model(p_.material[i], w.material()),
-                                              p_.radius[i], 0.0, p_.inv_mass[i], 0.0);
-            e += 0.5 * c.kn * overlap * overlap;
+            const ContactModel& m = table_.model(p_.material[i], w.material());
+            const LinearConstants c = resolve(m, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
+            e += (m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5) * c.kn * overlap * overlap;
             if (c.ks > 0.0) e += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
         }
     }

@@ -17,6 +17,7 @@
 //   4. contact forces (particle pairs in parallel by row, then summed per particle in a fixed
 //   order, then particle–wall contacts);  5. the time step is re-estimated on its schedule.
 
+#include "grainlab/engine/bonds.hpp"
 #include "grainlab/engine/contacts.hpp"
 #include "grainlab/engine/hierarchical_grid.hpp"
 #include "grainlab/engine/materials.hpp"
@@ -110,6 +111,18 @@ class World {
     void step();
     void run(std::uint64_t steps);
 
+    /// Bonds every pair of particles of materials `a` and `b` (either order; an empty name
+    /// matches every material) whose model is a bond model and whose surfaces are at most `gap`
+    /// apart (gap ≤ the skin; 0 bonds touching pairs only), as PFC's `contact method bond gap`.
+    /// The bonds start free of force (physics.md §5.2). Returns how many were made. Call on a
+    /// prepared world, at the end of preparation.
+    std::size_t install_bonds(const std::string& a, const std::string& b, double gap);
+    /// Every bond installed, intact or failed, in the order of installation.
+    const std::vector<Bond>& bonds() const { return bonds_; }
+    std::size_t intact_bond_count() const;
+    /// Every bond failure so far, in the order they happened.
+    const std::vector<Crack>& cracks() const { return cracks_; }
+
     double time() const { return time_; }
     double timestep() const { return dt_; }
     std::uint64_t step_count() const { return step_; }
@@ -164,7 +177,8 @@ class World {
     void build_pairs();
     void build_wall_contacts();
     void compute_forces(double dt_increment);
-    void evaluate_batch(PairBatch& batch, double dt_increment);
+    void evaluate_batch(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
+    void evaluate_extras(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     void balance_rows(int threads);
     void update_timestep(bool first);
     double free_flight_timestep() const;
@@ -184,12 +198,16 @@ class World {
     WallContacts wall_contacts_, old_wall_contacts_;
     std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
     std::vector<std::uint32_t> row_len_;
-    std::vector<PairBatch> batches_;     ///< one per thread
+    std::vector<PairBatch> batches_;                ///< one per thread
+    std::vector<std::vector<Crack>> thread_cracks_; ///< one per thread, emptied every step
+    std::vector<Bond> bonds_;
+    std::vector<Crack> cracks_;
     std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds
 
     Box domain_{};
     bool prepared_ = false;
     bool single_material_ = false; ///< all particles share one material (set by prepare)
+    bool rolling_models_ = false;  ///< some model has a rolling moment (set by prepare)
     bool needs_rebuild_ = false;
     double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
     double max_speed_ = 0.0;

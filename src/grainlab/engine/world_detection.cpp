@@ -1,6 +1,7 @@
 // Contact detection: the Verlet list of particle pairs and particle–wall contacts, rebuilt when
 // the skin is used up, with the contact history carried over (contacts.hpp).
 
+#include "grainlab/engine/errors.hpp"
 #include "grainlab/engine/world.hpp"
 
 #include <algorithm>
@@ -66,6 +67,9 @@ void World::rebuild(bool reorder) {
     std::swap(pairs_, old_pairs_);
     std::swap(wall_contacts_, old_wall_contacts_);
     if (old_pairs_.row_start.size() != p_.size() + 1) { // particles were added: no history
+        if (!bonds_.empty())
+            throw SetupError("particles were added or removed after bonds were installed; "
+                             "install the bonds once the specimen is complete");
         old_pairs_ = {};
         old_pairs_.row_start.assign(p_.size() + 1, 0);
         old_wall_contacts_ = {};
@@ -98,10 +102,13 @@ void World::reorder_particles() {
 
     const auto from = remap_rows(old_pairs_.row_start, &old_pairs_.other, inv);
     gather(old_pairs_.shear, from);
+    if (!old_pairs_.roll.empty()) gather(old_pairs_.roll, from);
+    if (!old_pairs_.bond.empty()) gather(old_pairs_.bond, from);
     const auto wfrom = remap_rows(old_wall_contacts_.row_start, nullptr, inv);
     gather(old_wall_contacts_.wall, wfrom);
     gather(old_wall_contacts_.shear, wfrom);
     gather(old_wall_contacts_.normal, wfrom);
+    gather(old_wall_contacts_.roll, wfrom);
 }
 
 void World::build_pairs() {
@@ -110,7 +117,14 @@ void World::build_pairs() {
     thread_rows_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     row_len_.resize(n);
     PairContacts& pc = pairs_;
+    const PairContacts& old = old_pairs_;
     pc.row_start.resize(n + 1);
+    const bool keep_bonds = !bonds_.empty() && !old.bond.empty();
+    // Whether the old list bonds the pair (i, j) in this orientation.
+    auto bonded = [&](std::uint32_t i, std::uint32_t j) {
+        const std::uint32_t q = find_sorted(old.other, old.row_start[i], old.row_start[i + 1], j);
+        return q != old.row_start[i + 1] && old.bond[q] != no_bond;
+    };
 
 #pragma omp parallel if (n >= settings_.parallel_min_particles)
     {
@@ -130,6 +144,18 @@ void World::build_pairs() {
                                          if (math::norm2(p_.pos[j] - xi) < reach * reach)
                                              buf.push_back(j);
                                      });
+            if (keep_bonds) { // bonded pairs stay, in the orientation they were bonded in
+                const auto ii = static_cast<std::uint32_t>(i);
+                const auto row = buf.begin() + static_cast<std::ptrdiff_t>(begin);
+                buf.erase(
+                    std::remove_if(row, buf.end(), [&](std::uint32_t j) { return bonded(j, ii); }),
+                    buf.end());
+                for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
+                    if (old.bond[q] != no_bond &&
+                        std::find(buf.begin() + static_cast<std::ptrdiff_t>(begin), buf.end(),
+                                  old.other[q]) == buf.end())
+                        buf.push_back(old.other[q]);
+            }
             std::sort(buf.begin() + static_cast<std::ptrdiff_t>(begin), buf.end());
             row_len_[i] = static_cast<std::uint32_t>(buf.size() - begin);
         }
@@ -141,26 +167,33 @@ void World::build_pairs() {
             pc.other.resize(m);
             pc.shear.resize(m);
             pc.touching.resize(m);
+            pc.roll.assign(rolling_models_ ? m : 0, Vec3{});
+            pc.bond.assign(keep_bonds ? m : 0, no_bond);
         }
         if (first_row < n)
             std::copy(buf.begin(), buf.end(), pc.other.begin() + pc.row_start[first_row]);
 #pragma omp barrier
-        // Carry the shear history over from the old list, in either orientation.
-        const PairContacts& old = old_pairs_;
+        // Carry the history over from the old list, in either orientation.
+        const bool carry_roll = !pc.roll.empty() && !old.roll.empty();
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
                 const std::uint32_t j = pc.other[p];
                 const auto ii = static_cast<std::uint32_t>(i);
                 std::uint32_t q = find_sorted(old.other, old.row_start[i], old.row_start[i + 1], j);
+                bool bond = false;
                 if (q != old.row_start[i + 1]) {
                     pc.shear[p] = old.shear[q];
+                    if (carry_roll) pc.roll[p] = old.roll[q];
+                    if (keep_bonds) pc.bond[p] = old.bond[q], bond = old.bond[q] != no_bond;
                 } else {
                     q = find_sorted(old.other, old.row_start[j], old.row_start[j + 1], ii);
-                    pc.shear[p] = q != old.row_start[j + 1] ? -old.shear[q] : Vec3{};
+                    const bool found = q != old.row_start[j + 1];
+                    pc.shear[p] = found ? -old.shear[q] : Vec3{};
+                    if (carry_roll) pc.roll[p] = found ? -old.roll[q] : Vec3{};
                 }
                 // A carried spring is reset by the next evaluation if the pair no longer touches.
-                pc.touching[p] = pc.shear[p] == Vec3{} ? 0 : 1;
+                pc.touching[p] = (pc.shear[p] == Vec3{} && !bond) ? 0 : 1;
             }
         }
     }
@@ -190,6 +223,7 @@ void World::build_wall_contacts() {
     wc.wall.clear();
     wc.shear.clear();
     wc.normal.clear();
+    wc.roll.clear();
     if (!walls_.empty()) {
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -197,11 +231,13 @@ void World::build_wall_contacts() {
                 if (gap >= settings_.skin) continue;
                 const auto wi = static_cast<std::uint16_t>(w);
                 wc.wall.push_back(wi);
-                Vec3 shear{}, normal{};
+                Vec3 shear{}, normal{}, roll{};
                 for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
-                    if (old.wall[q] == wi) shear = old.shear[q], normal = old.normal[q];
+                    if (old.wall[q] == wi)
+                        shear = old.shear[q], normal = old.normal[q], roll = old.roll[q];
                 wc.shear.push_back(shear);
                 wc.normal.push_back(normal);
+                wc.roll.push_back(roll);
             }
             wc.row_start[i + 1] = static_cast<std::uint32_t>(wc.wall.size());
         }

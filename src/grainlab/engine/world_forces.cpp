@@ -2,6 +2,7 @@
 // particle–wall contacts, wall totals. Formulas: physics.md §3 (linear model) and §3.4 (contact
 // point, relative motion, rotation of the shear spring into the current contact plane).
 
+#include "grainlab/engine/contact_laws.hpp"
 #include "grainlab/engine/world.hpp"
 
 #include <algorithm>
@@ -23,7 +24,36 @@ inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n
 }
 } // namespace
 
-void World::evaluate_batch(PairBatch& b, double dt) {
+namespace {
+/// Geometry and relative motion of batch lane k (physics.md §3.4).
+struct LaneGeometry {
+    Vec3 n;              ///< unit normal from piece 1 to piece 2
+    double inv_dist;     ///< 1/|d|
+    double overlap;      ///< δ (negative: a gap, for a bonded pair)
+    double arm_i, arm_j; ///< distances from the centres to the contact point
+    Vec3 dv, wi, wj;     ///< vj − vi, ωi, ωj
+    Vec3 vrel;           ///< velocity of the contact point on 2 relative to 1
+};
+inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k) {
+    LaneGeometry g;
+    const Vec3 d{bp->dx[k], bp->dy[k], bp->dz[k]};
+    const double dist = std::sqrt(bp->dist2[k]);
+    g.inv_dist = 1.0 / dist;
+    g.n = d * g.inv_dist;
+    g.overlap = bp->ri[k] + bp->rj[k] - dist;
+    g.dv = {bp->vx[k], bp->vy[k], bp->vz[k]};
+    g.wi = {bp->wix[k], bp->wiy[k], bp->wiz[k]};
+    g.wj = {bp->wjx[k], bp->wjy[k], bp->wjz[k]};
+    // Contact point in the middle of the overlap: arms (ri − δ/2)n from i, −(rj − δ/2)n from
+    // j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n).
+    g.arm_i = bp->ri[k] - 0.5 * g.overlap;
+    g.arm_j = bp->rj[k] - 0.5 * g.overlap;
+    g.vrel = g.dv - math::cross(g.arm_i * g.wi + g.arm_j * g.wj, g.n);
+    return g;
+}
+} // namespace
+
+void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) {
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;
 #pragma GCC ivdep // lanes are independent: lets the loop vectorise
@@ -40,12 +70,12 @@ void World::evaluate_batch(PairBatch& b, double dt) {
         const Vec3 tilt = (dt * inv_dist) * math::cross(nrm, dv);
         Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm,
                                        0.5 * dt * math::dot(wi + wj, nrm));
-        // Contact point in the middle of the overlap: arms (ri − δ/2)n from i, −(rj − δ/2)n
-        // from j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n).
+        // Contact point in the middle of the overlap (as lane_geometry).
         const double arm_i = bp->ri[k] - 0.5 * overlap, arm_j = bp->rj[k] - 0.5 * overlap;
         const Vec3 vrel = dv - math::cross(arm_i * wi + arm_j * wj, nrm);
-        const LinearConstants c{bp->kn[k],       bp->ks[k],         bp->cn[k],         bp->cs[k],
-                                bp->friction[k], bp->no_tension[k], bp->limit_total[k]};
+        const LinearConstants c{bp->kn[k],          bp->ks[k],       bp->cn[k],
+                                bp->cs[k],          bp->friction[k], bp->no_tension[k],
+                                bp->limit_total[k], bp->bonded[k]};
         const LinearForce lf = linear_force(c, {nrm, overlap, vrel, dt}, fs);
         const Vec3 n_x_f = math::cross(nrm, lf.force);
         bp->fsx[k] = fs.x, bp->fsy[k] = fs.y, bp->fsz[k] = fs.z;
@@ -53,6 +83,7 @@ void World::evaluate_batch(PairBatch& b, double dt) {
         bp->m1x[k] = -arm_i * n_x_f.x, bp->m1y[k] = -arm_i * n_x_f.y, bp->m1z[k] = -arm_i * n_x_f.z;
         bp->m2x[k] = -arm_j * n_x_f.x, bp->m2y[k] = -arm_j * n_x_f.y, bp->m2z[k] = -arm_j * n_x_f.z;
     }
+    if (b.specials != 0) evaluate_extras(b, dt, cracks);
     // Scatter in batch order = pair order.
     Vec3* __restrict force = p_.force.data();
     Vec3* __restrict torque = p_.torque.data();
@@ -66,6 +97,74 @@ void World::evaluate_batch(PairBatch& b, double dt) {
         pc.on_other[pc.in_slot[p]] = {f, {b.m2x[k], b.m2y[k], b.m2z[k]}};
     }
     b.count = 0;
+    b.specials = 0;
+}
+
+void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks) {
+    const PairBatch* __restrict bp = &b;
+    for (std::size_t s = 0; s < b.specials; ++s) {
+        const std::size_t k = b.special[s];
+        const ContactModel& model = *b.model[k];
+        const std::uint32_t p = b.pair[k];
+        const LaneGeometry g = lane_geometry(bp, k);
+        const Vec3 tilt = (dt * g.inv_dist) * math::cross(g.n, g.dv);
+        const double twist = 0.5 * dt * math::dot(g.wi + g.wj, g.n);
+        const Vec3 dtheta = dt * (g.wj - g.wi);
+        const double fn_elastic = b.kn[k] * g.overlap;
+        Vec3 force{}, moment_1{}, moment_2{};
+
+        if (model.kind == ModelKind::rolling_linear) {
+            // physics.md §6.1: R̄ = R1R2/(R1 + R2), k_r = k_s R̄², limit μ_r R̄ F_n.
+            const double rbar = b.ri[k] * b.rj[k] / (b.ri[k] + b.rj[k]);
+            Vec3 mr = follow_contact_plane(pairs_.roll[p], tilt, g.n, twist);
+            rolling_resistance(mr, b.ks[k] * rbar * rbar,
+                               model.rolling.friction * rbar * std::fmax(fn_elastic, 0.0),
+                               split_rotation(dtheta, g.n).bend);
+            pairs_.roll[p] = mr;
+            moment_2 += mr;
+            moment_1 -= mr;
+        }
+
+        const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+        if (bi != no_bond) {
+            Bond& bond = bonds_[bi];
+            BondCheck check;
+            if (!bond.parallel) {
+                check = contact_bond_check(bond, fn_elastic, {b.fsx[k], b.fsy[k], b.fsz[k]});
+                if (check == BondCheck::tension) { // §4: both forces vanish
+                    b.fsx[k] = b.fsy[k] = b.fsz[k] = 0.0;
+                    b.fx[k] = b.fy[k] = b.fz[k] = 0.0;
+                    b.m1x[k] = b.m1y[k] = b.m1z[k] = 0.0;
+                    b.m2x[k] = b.m2y[k] = b.m2z[k] = 0.0;
+                }
+            } else {
+                bond.force_s = follow_contact_plane(bond.force_s, tilt, g.n, twist);
+                bond.moment = math::rotate_by(bond.moment, tilt + twist * g.n);
+                check = parallel_bond_step(bond, g.n, dt * g.vrel, dtheta);
+                if (check == BondCheck::holds) {
+                    const Vec3 fb = bond.force_n * g.n + bond.force_s;
+                    const Vec3 n_x_f = math::cross(g.n, fb);
+                    force += fb;
+                    moment_1 -= g.arm_i * n_x_f + bond.moment;
+                    moment_2 += bond.moment - g.arm_j * n_x_f;
+                } else { // §5.4: force, moment and stiffness removed
+                    bond.force_n = 0.0;
+                    bond.force_s = bond.moment = {};
+                }
+            }
+            if (check != BondCheck::holds) {
+                const bool tensile = check == BondCheck::tension;
+                bond.state = tensile ? BondState::failed_tension : BondState::failed_shear;
+                pairs_.bond[p] = no_bond;
+                const Vec3 x1 = p_.pos[b.owner[k]];
+                cracks.push_back({time_ + dt, step_ + (dt > 0.0 ? 1 : 0), x1 + g.arm_i * g.n, g.n,
+                                  tensile, bond.parallel, bond.id1, bond.id2, bond.radius});
+            }
+        }
+        b.fx[k] += force.x, b.fy[k] += force.y, b.fz[k] += force.z;
+        b.m1x[k] += moment_1.x, b.m1y[k] += moment_1.y, b.m1z[k] += moment_1.z;
+        b.m2x[k] += moment_2.x, b.m2y[k] += moment_2.y, b.m2z[k] += moment_2.z;
+    }
 }
 
 void World::balance_rows(int threads) {
@@ -105,13 +204,17 @@ void World::compute_forces(double dt) {
     PairLoad* __restrict out = pc.on_other.data();
     const std::uint32_t* __restrict slot = pc.in_slot.data();
     std::uint8_t* __restrict touching = pc.touching.data();
+    const bool rolling = !pc.roll.empty(), bonds = !pc.bond.empty();
     // With one particle material (the common case) the model is fixed: skip the per-pair look-up.
-    const LinearParams* uniform =
+    const ContactModel* uniform =
         single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
+    // The common case: one linear model, no bonds; nothing but the linear law per pair.
+    const bool plain = uniform && uniform->kind == ModelKind::linear && !bonds;
 
     const int threads = n >= settings_.parallel_min_particles ? omp_get_max_threads() : 1;
     if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
     batches_.resize(static_cast<std::size_t>(threads));
+    thread_cracks_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = none, bad_wall = none;
     std::size_t active = 0, active_w = 0;
 
@@ -126,6 +229,8 @@ void World::compute_forces(double dt) {
         const std::size_t last = as_planned ? row_split_[t + 1] : n;
         PairBatch& batch = batches_[t];
         batch.count = 0;
+        batch.specials = 0;
+        std::vector<Crack>& cracks = thread_cracks_[t];
         // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
         //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
         //    transposed rows.
@@ -141,9 +246,12 @@ void World::compute_forces(double dt) {
                 const double rj = radius[j];
                 const double rsum = ri + rj;
                 const double dist2 = math::norm2(d);
-                if (dist2 >= rsum * rsum) {
-                    if (touching[p]) { // just separated: the spring is gone
+                const std::uint32_t bond = bonds ? pc.bond[p] : no_bond;
+                const bool apart = dist2 >= rsum * rsum;
+                if (apart && bond == no_bond) { // a bonded pair acts whatever its gap
+                    if (touching[p]) {          // just separated: the springs are gone
                         shear[p] = {};
+                        if (rolling) pc.roll[p] = {};
                         touching[p] = 0;
                         out[slot[p]] = {};
                     }
@@ -155,10 +263,32 @@ void World::compute_forces(double dt) {
                 const double limit = rsum - 0.5 * (ri < rj ? ri : rj);
                 if (dist2 < limit * limit)
                     bad_pair = std::min(bad_pair, static_cast<std::uint32_t>(i));
-                const LinearConstants c = resolve(uniform ? *uniform : table_.model(mi, mat[j]), ri,
-                                                  rj, inv_mi, inv_mass[j]);
+                LinearConstants c;
+                Vec3 fs = shear[p];
                 const std::size_t k = batch.count++;
-                const Vec3 dv = vel[j] - vi, wj = angvel[j], fs = shear[p];
+                if (plain) {
+                    c = resolve(uniform->linear, ri, rj, inv_mi, inv_mass[j]);
+                } else {
+                    const ContactModel& model = uniform ? *uniform : table_.model(mi, mat[j]);
+                    c = model.kind == ModelKind::hertz_mindlin
+                            ? resolve_hertz(model.hertz, ri, rj, inv_mi, inv_mass[j],
+                                            rsum - std::sqrt(dist2))
+                            : resolve(model.linear, ri, rj, inv_mi, inv_mass[j]);
+                    if (bond != no_bond) {
+                        if (!bonds_[bond].parallel) { // §4: tension carried, no slip
+                            c.bonded = 1.0;
+                            c.no_tension = 0.0;
+                        } else if (apart) { // §5: the linear part of a parallel bond needs contact
+                            c.kn = c.ks = c.cn = c.cs = 0.0;
+                            fs = {};
+                        }
+                    }
+                    if (model.kind == ModelKind::rolling_linear || bond != no_bond) {
+                        batch.special[batch.specials++] = static_cast<std::uint16_t>(k);
+                        batch.model[k] = &model;
+                    }
+                }
+                const Vec3 dv = vel[j] - vi, wj = angvel[j];
                 batch.pair[k] = p, batch.owner[k] = static_cast<std::uint32_t>(i);
                 batch.dx[k] = d.x, batch.dy[k] = d.y, batch.dz[k] = d.z, batch.dist2[k] = dist2;
                 batch.ri[k] = ri, batch.rj[k] = rj;
@@ -167,12 +297,12 @@ void World::compute_forces(double dt) {
                 batch.wjx[k] = wj.x, batch.wjy[k] = wj.y, batch.wjz[k] = wj.z;
                 batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
                 batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
-                batch.limit_total[k] = c.limit_total;
+                batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
                 batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
-                if (batch.count == PairBatch::capacity) evaluate_batch(batch, dt);
+                if (batch.count == PairBatch::capacity) evaluate_batch(batch, dt, cracks);
             }
         }
-        evaluate_batch(batch, dt);
+        evaluate_batch(batch, dt, cracks);
 #pragma omp barrier
 
         // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
@@ -189,6 +319,7 @@ void World::compute_forces(double dt) {
                 const double overlap = radius[j] - hit.distance;
                 if (overlap <= 0.0) {
                     wc.shear[k] = {};
+                    wc.roll[k] = {};
                     wc.normal[k] = {};
                     wc.force_on_wall[k] = {};
                     wc.normal_force[k] = 0.0;
@@ -205,9 +336,20 @@ void World::compute_forces(double dt) {
                                               0.5 * dt * math::dot(angvel[j], nrm));
                 const Vec3 arm = hit.point - pos[j];
                 const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
-                const LinearConstants c =
-                    resolve(table_.model(mat[j], w.material()), radius[j], 0.0, inv_mass[j], 0.0);
+                const ContactModel& model = table_.model(mat[j], w.material());
+                const LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
                 const LinearForce lf = linear_force(c, {nrm, overlap, vrel, dt}, fs);
+                if (model.kind == ModelKind::rolling_linear) { // §6.1, R̄ = R1 against a wall
+                    Vec3 mr = wc.roll[k];
+                    if (mr.x != 0.0 || mr.y != 0.0 || mr.z != 0.0)
+                        mr = follow_contact_plane(mr, math::cross(wc.normal[k], nrm), nrm,
+                                                  0.5 * dt * math::dot(angvel[j], nrm));
+                    rolling_resistance(mr, c.ks * radius[j] * radius[j],
+                                       model.rolling.friction * radius[j] * c.kn * overlap,
+                                       split_rotation(dt * angvel[j], nrm).bend);
+                    wc.roll[k] = mr;
+                    t += mr;
+                }
                 wc.shear[k] = fs;
                 wc.normal[k] = nrm;
                 wc.force_on_wall[k] = -lf.force;
@@ -222,6 +364,11 @@ void World::compute_forces(double dt) {
     }
     active_pairs_ = active;
     active_walls_ = active_w;
+    // Cracks in row order: the threads' rows are consecutive.
+    for (std::vector<Crack>& c : thread_cracks_) {
+        cracks_.insert(cracks_.end(), c.begin(), c.end());
+        c.clear();
+    }
     if (bad_pair != none) report_overlap(bad_pair, false);
     if (bad_wall != none) report_overlap(bad_wall, true);
 

@@ -2,7 +2,9 @@
 // (§1.3): per body, the diagonal of the translational and rotational contact stiffness,
 //   K_jj = Σ_c [(kn − ks) n_j² + ks],   K^rot_jj = Σ_c ks R² (1 − n_j²),
 // with dashpots raising kn, ks to their effective values; Δt_cr = √2 · min √(m/K) over bodies
-// and degrees of freedom (YADE GlobalStiffnessTimeStepper).
+// and degrees of freedom (YADE GlobalStiffnessTimeStepper). Hertz contacts count with their
+// tangent stiffness; an intact parallel bond adds k̄nĀ, k̄sĀ and its bending and twisting
+// stiffnesses k̄nĪ, k̄sJ̄; a rolling-resistance contact adds k_r = k_s R̄².
 
 #include "grainlab/engine/world.hpp"
 
@@ -14,13 +16,25 @@ namespace grainlab::engine {
 namespace {
 struct Stiffness {
     Vec3 trans{}, rot{};
-    void add(const Vec3& n, double kn, double ks, double r) {
+    /// A contact of normal n with springs kn, ks at lever arm r, plus `k_rot` of moment springs.
+    void add(const Vec3& n, double kn, double ks, double r, double k_rot) {
         const Vec3 n2{n.x * n.x, n.y * n.y, n.z * n.z};
         trans += Vec3{(kn - ks) * n2.x + ks, (kn - ks) * n2.y + ks, (kn - ks) * n2.z + ks};
         const double kr = ks * r * r;
-        rot += Vec3{kr * (1.0 - n2.x), kr * (1.0 - n2.y), kr * (1.0 - n2.z)};
+        rot +=
+            Vec3{kr * (1.0 - n2.x) + k_rot, kr * (1.0 - n2.y) + k_rot, kr * (1.0 - n2.z) + k_rot};
     }
 };
+/// Overlap at which a Hertz contact of radii r1, r2 (r2 = 0: wall) is judged without contact.
+double reference_overlap(double r1, double r2) {
+    return hertz_reference_overlap * (r2 > 0.0 ? r1 * r2 / (r1 + r2) : r1);
+}
+/// Rolling stiffness k_r = k_s R̄² of a rrlinear contact (physics.md §6.1), else 0.
+double rolling_stiffness(const ContactModel& m, double ks, double r1, double r2) {
+    if (m.kind != ModelKind::rolling_linear) return 0.0;
+    const double rbar = r2 > 0.0 ? r1 * r2 / (r1 + r2) : r1;
+    return ks * rbar * rbar;
+}
 double max3(const Vec3& v) {
     return std::max({v.x, v.y, v.z});
 }
@@ -34,13 +48,14 @@ double World::free_flight_timestep() const {
         const double r = p_.radius[i], m = 1.0 / p_.inv_mass[i], inertia = 1.0 / p_.inv_inertia[i];
         auto consider = [&](MaterialIndex other, double r2) {
             if (!table_.has(mi, other)) return;
-            const LinearParams& prm = table_.model(mi, other);
+            const ContactModel& prm = table_.model(mi, other);
             const double mc = r2 > 0.0 ? 0.5 * m : m;
-            const LinearConstants c = resolve(prm, r, r2, 1.0 / mc, 0.0);
-            const double kn = effective_stiffness(c.kn, c.cn, mc);
+            const LinearConstants c = resolve(prm, r, r2, 1.0 / mc, 0.0, reference_overlap(r, r2));
+            const double kn = effective_stiffness(tangent_normal_stiffness(prm, c), c.cn, mc);
             const double ks = effective_stiffness(c.ks, c.cs, mc);
             dt2 = std::min(dt2, m / kn);
-            if (ks > 0.0) dt2 = std::min(dt2, inertia / (ks * r * r));
+            const double k_rot = ks * r * r + rolling_stiffness(prm, c.ks, r, r2);
+            if (k_rot > 0.0) dt2 = std::min(dt2, inertia / k_rot);
         };
         consider(mi, r);
         for (const Wall& w : walls_) consider(w.material(), 0.0);
@@ -64,31 +79,49 @@ void World::update_timestep(bool first) {
         Stiffness k;
         const Vec3 xb = p_.pos[b];
         const double rb = p_.radius[b];
-        auto pair = [&](std::uint32_t i, std::uint32_t j) {
+        auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t p) {
             const Vec3 d = p_.pos[j] - p_.pos[i];
-            const double rsum = p_.radius[i] + p_.radius[j];
+            const double ri = p_.radius[i], rj = p_.radius[j];
+            const double rsum = ri + rj;
             const double dist2 = math::norm2(d);
-            if (dist2 >= rsum * rsum) return;
+            const std::uint32_t bi = pc.bond.empty() ? no_bond : pc.bond[p];
+            if (dist2 >= rsum * rsum && bi == no_bond) return;
             const double mc = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+            const ContactModel& m = table_.model(p_.material[i], p_.material[j]);
             const LinearConstants c =
-                resolve(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
-                        p_.inv_mass[i], p_.inv_mass[j]);
-            k.add(d * (1.0 / std::sqrt(dist2)), effective_stiffness(c.kn, c.cn, mc),
-                  effective_stiffness(c.ks, c.cs, mc), rb);
+                resolve(m, ri, rj, p_.inv_mass[i], p_.inv_mass[j],
+                        std::max(rsum - std::sqrt(dist2), reference_overlap(ri, rj)));
+            double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
+            double ks = effective_stiffness(c.ks, c.cs, mc);
+            double k_rot = rolling_stiffness(m, c.ks, ri, rj);
+            if (bi != no_bond && bonds_[bi].parallel) {
+                const Bond& bd = bonds_[bi];
+                kn += bd.kn * bd.area, ks += bd.ks * bd.area;
+                k_rot += std::max(bd.kn * bd.inertia, 2.0 * bd.ks * bd.inertia);
+            }
+            k.add(d * (1.0 / std::sqrt(dist2)), kn, ks, rb, k_rot);
         };
         for (std::uint32_t p = pc.row_start[b]; p < pc.row_start[b + 1]; ++p)
-            pair(static_cast<std::uint32_t>(b), pc.other[p]);
-        for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q)
-            pair(pc.in_owner[q], static_cast<std::uint32_t>(b));
+            pair(static_cast<std::uint32_t>(b), pc.other[p], p);
+        for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q) {
+            const std::uint32_t i = pc.in_owner[q];
+            const std::uint32_t p =
+                pc.bond.empty() ? 0
+                                : find_sorted(pc.other, pc.row_start[i], pc.row_start[i + 1],
+                                              static_cast<std::uint32_t>(b));
+            pair(i, static_cast<std::uint32_t>(b), p);
+        }
         for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
             const Wall& w = walls_[wc.wall[q]];
             const WallHit hit = w.hit(xb);
             if (hit.distance >= rb) continue;
             const double mc = 1.0 / p_.inv_mass[b];
+            const ContactModel& m = table_.model(p_.material[b], w.material());
             const LinearConstants c =
-                resolve(table_.model(p_.material[b], w.material()), rb, 0.0, p_.inv_mass[b], 0.0);
-            k.add(hit.normal, effective_stiffness(c.kn, c.cn, mc),
-                  effective_stiffness(c.ks, c.cs, mc), rb);
+                resolve(m, rb, 0.0, p_.inv_mass[b], 0.0,
+                        std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
+            k.add(hit.normal, effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc),
+                  effective_stiffness(c.ks, c.cs, mc), rb, rolling_stiffness(m, c.ks, rb, 0.0));
         }
         double kt = max3(k.trans), kr = max3(k.rot);
         if (scale) {
@@ -96,10 +129,11 @@ void World::update_timestep(bool first) {
             // meet one before the next estimate, and its inertial mass must already hold it.
             const MaterialIndex mi = p_.material[b];
             if (table_.has(mi, mi)) {
+                const ContactModel& m = table_.model(mi, mi);
                 const LinearConstants c =
-                    resolve(table_.model(mi, mi), rb, rb, p_.inv_mass[b], p_.inv_mass[b]);
-                kt = std::max(kt, c.kn);
-                kr = std::max(kr, c.ks * rb * rb);
+                    resolve(m, rb, rb, p_.inv_mass[b], p_.inv_mass[b], reference_overlap(rb, rb));
+                kt = std::max(kt, tangent_normal_stiffness(m, c));
+                kr = std::max(kr, c.ks * rb * rb + rolling_stiffness(m, c.ks, rb, rb));
             }
             // Inertial mass just large enough for the target step (never below the real mass).
             const double f = target * target / (2.0 * ts.safety * ts.safety);

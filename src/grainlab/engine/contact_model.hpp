@@ -1,0 +1,125 @@
+#pragma once
+// The contact models the assignment table can hold (physics.md §3–7), as one plain value type:
+//   linear          PFC `linear`: springs, Coulomb friction, dashpots (linear_model.hpp);
+//   rolling_linear  PFC `rrlinear`: linear plus a rolling-resistance moment (§6.1);
+//   hertz_mindlin   Hertz normal and incremental Mindlin shear stiffness with restitution
+//                   damping (§7);
+//   contact_bond    PFC `linearcbond`: linear, and while bonded tension is carried and slip is
+//                   suppressed up to tensile and shear strengths given as forces (§4);
+//   parallel_bond   PFC `linearpbond`: linear in parallel with a cement patch that carries force
+//                   and moment up to Mohr–Coulomb strengths with a tension cut-off (§5).
+// A bond model acts as its linear part until bonds are installed (World::install_bonds) and
+// again once the bond has broken.
+//
+// Every model resolves, per contact, to the constants of the linear force law (LinearConstants);
+// Hertz–Mindlin does so from the current overlap. The rolling moment and the parallel bond are
+// evaluated after the linear law, for the contacts that have them (contact_laws.hpp). Models are
+// selected by a switch on `kind`, never by a virtual call.
+
+#include "grainlab/engine/linear_model.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace grainlab::engine {
+
+enum class ModelKind : std::uint8_t {
+    linear,
+    rolling_linear,
+    hertz_mindlin,
+    contact_bond,
+    parallel_bond
+};
+
+/// PFC rrlinear: k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n (physics.md §6.1).
+struct RollingParams {
+    double friction = 0.0; ///< rolling-resistance coefficient μ_r [-]
+};
+
+/// Hertz–Mindlin with the same elastic constants for both pieces; a wall is rigid (§7).
+struct HertzParams {
+    double youngs_modulus = 0.0; ///< E of the grains [Pa]
+    double poisson = 0.0;        ///< ν of the grains, [0, 0.5)
+    double restitution = 1.0;    ///< normal coefficient of restitution e, (0, 1]
+    double friction = 0.0;       ///< Coulomb μ
+};
+
+/// Strengths of a contact bond: forces, or stresses on A = π r_min² (ball–wall π R1²), §4.
+struct ContactBondParams {
+    enum class Unit { force, stress };
+    double tensile = 0.0; ///< T_F [N] or σ_t [Pa]
+    double shear = 0.0;   ///< S_F [N] or τ_s [Pa]
+    Unit unit = Unit::force;
+};
+
+/// Potyondy & Cundall (2004) parallel bond, §5.1–5.2.
+struct ParallelBondParams {
+    double radius_multiplier = 1.0;                             ///< λ̄: R̄ = λ̄ min(R1, R2)
+    StiffnessMethod stiffness = StiffnessMethod::deformability; ///< k̄n, k̄s direct or from Ē*
+    double kn = 0.0;                                            ///< k̄n [Pa/m] (direct)
+    double ks = 0.0;                                            ///< k̄s [Pa/m] (direct)
+    double emod = 0.0;           ///< Ē* [Pa]: k̄n = Ē*/(R1 + R2) (deformability)
+    double kratio = 0.0;         ///< k̄n/k̄s (deformability)
+    double tensile = 0.0;        ///< σ̄c [Pa]
+    double cohesion = 0.0;       ///< c̄ [Pa]
+    double friction_angle = 0.0; ///< φ̄ [degrees]
+    double moment_factor = 1.0;  ///< β̄ ∈ [0, 1]
+};
+
+struct ContactModel {
+    ModelKind kind = ModelKind::linear;
+    LinearParams linear; ///< every model but Hertz–Mindlin: its springs, friction, dashpots
+    RollingParams rolling;
+    HertzParams hertz;
+    ContactBondParams contact_bond;
+    ParallelBondParams parallel_bond;
+
+    ContactModel() = default;
+    ContactModel(const LinearParams& p) : linear(p) {} // NOLINT: a linear model is a model
+
+    static ContactModel rolling_linear(const LinearParams& p, double rolling_friction);
+    static ContactModel hertz_mindlin(const HertzParams& h);
+    static ContactModel linear_contact_bond(const LinearParams& p, const ContactBondParams& b);
+    static ContactModel linear_parallel_bond(const LinearParams& p, const ParallelBondParams& b);
+
+    bool is_bond() const {
+        return kind == ModelKind::contact_bond || kind == ModelKind::parallel_bond;
+    }
+    /// The model's name as in PFC (linear, rrlinear, hertz, linearcbond, linearpbond).
+    const char* name() const;
+    /// Coulomb friction coefficient of the unbonded law.
+    double friction() const {
+        return kind == ModelKind::hertz_mindlin ? hertz.friction : linear.friction;
+    }
+    void set_friction(double mu) {
+        (kind == ModelKind::hertz_mindlin ? hertz.friction : linear.friction) = mu;
+    }
+
+    /// Throws SetupError naming `where`, the parameter and its accepted range.
+    void validate(const std::string& where) const;
+};
+
+/// Hertz–Mindlin constants at overlap δ (physics.md §7), cast into the linear law: secant
+/// k_n = (4/3)E*√(R*δ) so that k_n δ = (4/3)E*√R* δ^{3/2}; k_t = 8G*√(R*δ); dashpots
+/// γ = −2√(5/6) β √(S m*) with β = ln e/√(ln²e + π²). r2 = 0 stands for a rigid wall.
+LinearConstants resolve_hertz(const HertzParams& h, double r1, double r2, double inv_m1,
+                              double inv_m2, double overlap);
+
+/// The linear-law constants of one contact of `m` at overlap δ (δ matters for Hertz only).
+inline LinearConstants resolve(const ContactModel& m, double r1, double r2, double inv_m1,
+                               double inv_m2, double overlap) {
+    if (m.kind == ModelKind::hertz_mindlin)
+        return resolve_hertz(m.hertz, r1, r2, inv_m1, inv_m2, overlap);
+    return resolve(m.linear, r1, r2, inv_m1, inv_m2);
+}
+
+/// Normal stiffness that sets the stability limit: the tangent dF/dδ (Hertz: 3/2 the secant).
+inline double tangent_normal_stiffness(const ContactModel& m, const LinearConstants& c) {
+    return m.kind == ModelKind::hertz_mindlin ? 1.5 * c.kn : c.kn;
+}
+
+/// Overlap at which a Hertz contact's stiffness is judged when no contact exists yet (the free
+/// flight and density-scaling floors): 1 % of the contact radius R*.
+constexpr double hertz_reference_overlap = 0.01;
+
+} // namespace grainlab::engine
