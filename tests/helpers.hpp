@@ -16,7 +16,7 @@ inline double sphere_mass(double r, double rho) {
 }
 
 /// A world with one particle material "grain" and one wall material "wall", both using `model`.
-inline World make_world(const LinearParams& model, double skin, double density = 2650.0) {
+inline World make_world(const ContactModel& model, double skin, double density = 2650.0) {
     WorldSettings s;
     s.skin = skin;
     World w(s);
