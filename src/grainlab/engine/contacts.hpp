@@ -10,7 +10,8 @@
 // order, which makes results independent of the number of threads.
 //
 // Models with more history add per-pair arrays of the same length, empty while no model needs
-// them: the rolling moment, and the index of the pair's bond (bonds.hpp).
+// them: the rolling moment, the index of the pair's bond (bonds.hpp), and, while energy is
+// tracked, the dashpot force of the last evaluation.
 
 #include "grainlab/math/vec3.hpp"
 
@@ -34,6 +35,7 @@ struct PairContacts {
     std::vector<std::uint8_t> touching;   ///< 1 if touching at the last evaluation (outputs valid)
     std::vector<Vec3> roll;               ///< history: rolling moment on piece 2 [N m] (rrlinear)
     std::vector<std::uint32_t> bond;      ///< index into the World's bonds, or no_bond
+    std::vector<Vec3> dashpot;            ///< dashpot force on piece 2 (energy tracking only)
     std::vector<std::uint32_t> in_start;  ///< size N+1
     std::vector<std::uint32_t> in_owner;  ///< piece 1 of each pair whose piece 2 is the row's
     std::vector<std::uint32_t> in_slot;   ///< per pair: its position in the transposed rows
@@ -51,6 +53,7 @@ struct WallContacts {
     std::vector<Vec3> shear;          ///< history: shear spring force on the particle [N]
     std::vector<Vec3> normal;         ///< history: contact normal of the last evaluation (0: none)
     std::vector<Vec3> roll;           ///< history: rolling moment on the particle (rrlinear)
+    std::vector<Vec3> dashpot;        ///< dashpot force on the particle (energy tracking only)
     std::vector<Vec3> force_on_wall;  ///< output [N]
     std::vector<double> normal_force; ///< output: compressive normal force [N]
     std::vector<double> stiffness;    ///< output: normal stiffness kn while touching, else 0 [N/m]

@@ -115,11 +115,23 @@ struct LinearForce {
     double fn;  ///< normal component, elastic + viscous, compression positive [N]
 };
 
+/// What one evaluation of a contact dissipated over its increment [J] (physics.md §13).
+struct ContactDissipation {
+    double slip = 0.0;    ///< friction: −½(F_s,old + F_s,new)·ΔU_slip
+    double dashpot = 0.0; ///< dashpots: −½(F_d,old + F_d,new)·ΔU
+    /// In: the dashpot force of the last evaluation; out: this one's [N]. The trapezoid pairs
+    /// each force with the displacements on both sides of it, as the leapfrog step applies it.
+    Vec3 dashpot_force{};
+};
+
 /// Force–displacement law, physics.md §3.3. `fs` is the shear spring force on piece 2, already
 /// rotated into the current contact plane; it is updated in place. Branch-free (selects only), so
 /// that a loop over a batch of contacts vectorises. A bonded contact (c.bonded, §4) may have a
-/// negative overlap: its normal spring then pulls, and its shear spring never slips.
-inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs) {
+/// negative overlap: its normal spring then pulls, and its shear spring never slips. With
+/// `Energy`, also writes what the increment dissipated into `*diss`.
+template <bool Energy = false>
+inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs,
+                                ContactDissipation* diss = nullptr) {
     const double vn = math::dot(k.vrel, k.n);
     const Vec3 vs = k.vrel - vn * k.n;
     // Only the part of the increment after first touch counts (§3.3 step 1): f = δ/(−Δδ_n)
@@ -133,12 +145,23 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     const double fn_visc = (c.no_tension != 0.0 && fn_el + fn_visc0 < 0.0) ? -fn_el : fn_visc0;
     const double fn = fn_el + fn_visc;
 
+    const Vec3 fs_old = fs;
     fs -= (f * c.ks * k.dt) * vs;
     const double limit = c.friction * (c.limit_total != 0.0 ? std::fabs(fn) : fn_el);
     const double fs2 = math::norm2(fs);
     const bool slip = fs2 > limit * limit && c.bonded == 0.0;
+    const Vec3 trial = fs;
     fs *= slip ? limit / std::sqrt(slip ? fs2 : 1.0) : 1.0;
 
+    if constexpr (Energy) {
+        // The trial spring holds the elastic increment; what clipping removed slipped:
+        // ΔU_slip = −(trial − fs)/ks, so −½(fs_old + fs)·ΔU_slip = ½(fs_old + fs)·(trial − fs)/ks.
+        const double slip_work = 0.5 * math::dot(fs_old + fs, trial - fs);
+        diss->slip = c.ks > 0.0 ? slip_work / (c.ks > 0.0 ? c.ks : 1.0) : 0.0;
+        const Vec3 dashpot_force = fn_visc * k.n - c.cs * vs;
+        diss->dashpot = -0.5 * k.dt * math::dot(diss->dashpot_force + dashpot_force, k.vrel);
+        diss->dashpot_force = dashpot_force;
+    }
     return {fn * k.n + fs - c.cs * vs, fn};
 }
 

@@ -36,6 +36,7 @@ std::size_t ParticleStore::add(ParticleId pid, const Vec3& x, double r, double d
         ext_force.push_back({});
         ext_torque.push_back({});
     }
+    if (!energy.empty()) energy.push_back({});
     return id.size() - 1;
 }
 
@@ -73,6 +74,7 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     apply_order(pos_at_build, order);
     apply_order(ext_force, order);
     apply_order(ext_torque, order);
+    apply_order(energy, order);
     for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
 }
 

@@ -9,6 +9,7 @@
 // `inv_mass` and `inv_inertia` are the inverse *inertial* mass and moment of inertia, which density
 // scaling may enlarge for quasi-static runs.
 
+#include "grainlab/engine/energy.hpp"
 #include "grainlab/math/vec3.hpp"
 
 #include <cstdint>
@@ -39,6 +40,8 @@ class ParticleStore {
 
     /// Applied loads; empty until the first set_external_load (most runs have none).
     std::vector<Vec3> ext_force, ext_torque;
+    /// Works and dissipations; empty unless energy is tracked (energy.hpp).
+    std::vector<EnergyTally> energy;
 
     std::size_t size() const { return id.size(); }
 

@@ -244,6 +244,29 @@ std::size_t World::install_bonds(const std::string& a, const std::string& b, dou
     return made;
 }
 
+void World::start_energy_tracking() {
+    if (!prepared_) prepare();
+    p_.energy.assign(p_.size(), EnergyTally{});
+    pairs_.dashpot.assign(pairs_.size(), Vec3{}); // taken as zero at the start
+    wall_contacts_.dashpot.assign(wall_contacts_.size(), Vec3{});
+    EnergyBudget now;
+    held_energy(now);
+    energy_initial_ = now.held();
+}
+
+EnergyBudget World::energy() const {
+    EnergyBudget e;
+    if (p_.energy.empty()) return e;
+    for (const EnergyTally& t : p_.energy) {
+        e.boundary += t.boundary, e.body += t.body, e.damping += t.damping;
+        e.slip += t.slip, e.dashpot += t.dashpot, e.rolling_slip += t.rolling_slip;
+        e.broken += t.broken;
+    }
+    held_energy(e);
+    e.initial = energy_initial_;
+    return e;
+}
+
 std::size_t World::intact_bond_count() const {
     return static_cast<std::size_t>(std::count_if(
         bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.state == BondState::intact; }));
@@ -274,6 +297,7 @@ void World::integrate(double dt) {
     const Vec3 g = settings_.gravity;
     const double alpha = settings_.local_damping;
     const bool loads = !p_.ext_force.empty();
+    EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     const Box dom = domain_;
     double max_disp2 = 0.0, max_v2 = 0.0;
     std::uint32_t bad = none;
@@ -289,12 +313,22 @@ void World::integrate(double dt) {
         Vec3 f = p_.force[i] + p_.mass[i] * g;
         Vec3 m = p_.torque[i];
         if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
+        const Vec3 f_undamped = f, m_undamped = m, v_before = vel[i], w_before = angvel[i];
         if (alpha > 0.0) {
             f = local_damping(f, vel[i], p_.inv_mass[i], dt, alpha);
             m = local_damping(m, angvel[i], p_.inv_inertia[i], dt, alpha);
         }
         vel[i] += (dt * p_.inv_mass[i]) * f;
         angvel[i] += (dt * p_.inv_inertia[i]) * m;
+        if (tally) { // physics.md §13: works over the step, with the mean of v⁻ and v⁺
+            const Vec3 dx = (0.5 * dt) * (v_before + vel[i]);
+            const Vec3 dtheta = (0.5 * dt) * (w_before + angvel[i]);
+            Vec3 body_force = p_.mass[i] * g;
+            double body = 0.0;
+            if (loads) body_force += p_.ext_force[i], body += math::dot(p_.ext_torque[i], dtheta);
+            tally[i].body += body + math::dot(body_force, dx);
+            tally[i].damping -= math::dot(f - f_undamped, dx) + math::dot(m - m_undamped, dtheta);
+        }
         pos[i] += dt * vel[i];
         max_disp2 = std::max(max_disp2, math::norm2(pos[i] - p_.pos_at_build[i]));
         max_v2 = std::max(max_v2, math::norm2(vel[i]));
@@ -395,21 +429,46 @@ double World::gravitational_energy() const {
 }
 
 double World::strain_energy() const {
-    double e = 0.0;
+    EnergyBudget e;
+    held_energy(e);
+    return e.strain;
+}
+
+void World::held_energy(EnergyBudget& e) const {
+    e.kinetic = e.strain = e.bond_strain = e.rolling_strain = 0.0;
+    const Vec3 g = settings_.gravity;
+    const bool loads = !p_.ext_force.empty();
+    // Hertz: ∫ (4/3)E*√R* δ^{3/2} dδ = (2/5) k_n δ² with the secant k_n; linear ½ k_n δ².
+    auto normal_factor = [](const ContactModel& m) {
+        return m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5;
+    };
     for (std::size_t i = 0; i < p_.size(); ++i) {
+        // Half-step velocities brought on step with the forces of the last evaluation; the
+        // inertial masses, which are the ones the motion obeys.
+        Vec3 f = p_.force[i] + p_.mass[i] * g, m = p_.torque[i];
+        if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
+        const Vec3 v = p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * f;
+        const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m;
+        e.kinetic +=
+            0.5 * math::norm2(v) / p_.inv_mass[i] + 0.5 * math::norm2(w) / p_.inv_inertia[i];
+
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             const std::uint32_t j = pairs_.other[p];
-            const double overlap = p_.radius[i] + p_.radius[j] - math::norm(p_.pos[j] - p_.pos[i]);
-            const bool bonded = !pairs_.bond.empty() && pairs_.bond[p] != no_bond;
-            if (overlap <= 0.0 && !bonded) continue;
-            const ContactModel& m = table_.model(p_.material[i], p_.material[j]);
+            const Vec3 d = p_.pos[j] - p_.pos[i];
+            const double overlap = p_.radius[i] + p_.radius[j] - math::norm(d);
+            const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+            if (overlap <= 0.0 && bi == no_bond) continue;
+            const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
             const LinearConstants c =
-                resolve(m, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], overlap);
-            const bool linear_acts = overlap > 0.0 || !bonds_[pairs_.bond[p]].parallel;
-            if (linear_acts) {
-                // Hertz: ∫ (4/3)E*√R* δ^{3/2} dδ = (2/5) k_n δ² with the secant k_n.
-                e += (m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5) * c.kn * overlap * overlap;
-                if (c.ks > 0.0) e += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
+                resolve(model, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], overlap);
+            if (overlap > 0.0 || !bonds_[bi].parallel) {
+                e.strain += normal_factor(model) * c.kn * overlap * overlap;
+                if (c.ks > 0.0) e.strain += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
+            }
+            if (bi != no_bond) e.bond_strain += bonds_[bi].strain_energy(d * (1.0 / math::norm(d)));
+            if (!pairs_.roll.empty() && model.kind == ModelKind::rolling_linear) {
+                const double rbar = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+                e.rolling_strain += 0.5 * math::norm2(pairs_.roll[p]) / (c.ks * rbar * rbar);
             }
         }
         for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
@@ -417,13 +476,16 @@ double World::strain_energy() const {
             const Wall& w = walls_[wall_contacts_.wall[k]];
             const double overlap = p_.radius[i] - w.hit(p_.pos[i]).distance;
             if (overlap <= 0.0) continue;
-            const ContactModel& m = table_.model(p_.material[i], w.material());
-            const LinearConstants c = resolve(m, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
-            e += (m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5) * c.kn * overlap * overlap;
-            if (c.ks > 0.0) e += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
+            const ContactModel& model = table_.model(p_.material[i], w.material());
+            const LinearConstants c =
+                resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
+            e.strain += normal_factor(model) * c.kn * overlap * overlap;
+            if (c.ks > 0.0) e.strain += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
+            if (model.kind == ModelKind::rolling_linear)
+                e.rolling_strain += 0.5 * math::norm2(wall_contacts_.roll[k]) /
+                                    (c.ks * p_.radius[i] * p_.radius[i]);
         }
     }
-    return e;
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() const {

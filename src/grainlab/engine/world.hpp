@@ -123,6 +123,13 @@ class World {
     /// Every bond failure so far, in the order they happened.
     const std::vector<Crack>& cracks() const { return cracks_; }
 
+    /// Starts the energy accounting (energy.hpp, physics.md §13) from the current state, or
+    /// restarts it. It costs a little per contact and per particle, so it is off by default.
+    void start_energy_tracking();
+    bool energy_tracked() const { return !p_.energy.empty(); }
+    /// The energy budget since tracking started (all zero if it never did).
+    EnergyBudget energy() const;
+
     double time() const { return time_; }
     double timestep() const { return dt_; }
     std::uint64_t step_count() const { return step_; }
@@ -177,8 +184,12 @@ class World {
     void build_pairs();
     void build_wall_contacts();
     void compute_forces(double dt_increment);
+    template <bool Energy>
     void evaluate_batch(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
+    template <bool Energy>
     void evaluate_extras(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
+    /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
+    void held_energy(EnergyBudget& e) const;
     void balance_rows(int threads);
     void update_timestep(bool first);
     double free_flight_timestep() const;
@@ -211,6 +222,7 @@ class World {
     bool needs_rebuild_ = false;
     double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
     double max_speed_ = 0.0;
+    double energy_initial_ = 0.0;     ///< energy held when tracking started
     double growth_since_build_ = 0.0; ///< largest radius increase since the contact-list build
     std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;
     std::size_t active_pairs_ = 0, active_walls_ = 0;

@@ -104,11 +104,13 @@ void World::reorder_particles() {
     gather(old_pairs_.shear, from);
     if (!old_pairs_.roll.empty()) gather(old_pairs_.roll, from);
     if (!old_pairs_.bond.empty()) gather(old_pairs_.bond, from);
+    if (!old_pairs_.dashpot.empty()) gather(old_pairs_.dashpot, from);
     const auto wfrom = remap_rows(old_wall_contacts_.row_start, nullptr, inv);
     gather(old_wall_contacts_.wall, wfrom);
     gather(old_wall_contacts_.shear, wfrom);
     gather(old_wall_contacts_.normal, wfrom);
     gather(old_wall_contacts_.roll, wfrom);
+    if (!old_wall_contacts_.dashpot.empty()) gather(old_wall_contacts_.dashpot, wfrom);
 }
 
 void World::build_pairs() {
@@ -169,12 +171,14 @@ void World::build_pairs() {
             pc.touching.resize(m);
             pc.roll.assign(rolling_models_ ? m : 0, Vec3{});
             pc.bond.assign(keep_bonds ? m : 0, no_bond);
+            pc.dashpot.assign(p_.energy.empty() ? 0 : m, Vec3{});
         }
         if (first_row < n)
             std::copy(buf.begin(), buf.end(), pc.other.begin() + pc.row_start[first_row]);
 #pragma omp barrier
         // Carry the history over from the old list, in either orientation.
         const bool carry_roll = !pc.roll.empty() && !old.roll.empty();
+        const bool carry_dashpot = !pc.dashpot.empty() && !old.dashpot.empty();
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
@@ -185,12 +189,14 @@ void World::build_pairs() {
                 if (q != old.row_start[i + 1]) {
                     pc.shear[p] = old.shear[q];
                     if (carry_roll) pc.roll[p] = old.roll[q];
+                    if (carry_dashpot) pc.dashpot[p] = old.dashpot[q];
                     if (keep_bonds) pc.bond[p] = old.bond[q], bond = old.bond[q] != no_bond;
                 } else {
                     q = find_sorted(old.other, old.row_start[j], old.row_start[j + 1], ii);
                     const bool found = q != old.row_start[j + 1];
                     pc.shear[p] = found ? -old.shear[q] : Vec3{};
                     if (carry_roll) pc.roll[p] = found ? -old.roll[q] : Vec3{};
+                    if (carry_dashpot) pc.dashpot[p] = found ? -old.dashpot[q] : Vec3{};
                 }
                 // A carried spring is reset by the next evaluation if the pair no longer touches.
                 pc.touching[p] = (pc.shear[p] == Vec3{} && !bond) ? 0 : 1;
@@ -224,6 +230,8 @@ void World::build_wall_contacts() {
     wc.shear.clear();
     wc.normal.clear();
     wc.roll.clear();
+    wc.dashpot.clear();
+    const bool dashpots = !p_.energy.empty();
     if (!walls_.empty()) {
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -231,13 +239,16 @@ void World::build_wall_contacts() {
                 if (gap >= settings_.skin) continue;
                 const auto wi = static_cast<std::uint16_t>(w);
                 wc.wall.push_back(wi);
-                Vec3 shear{}, normal{}, roll{};
+                Vec3 shear{}, normal{}, roll{}, dashpot{};
                 for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
-                    if (old.wall[q] == wi)
+                    if (old.wall[q] == wi) {
                         shear = old.shear[q], normal = old.normal[q], roll = old.roll[q];
+                        if (!old.dashpot.empty()) dashpot = old.dashpot[q];
+                    }
                 wc.shear.push_back(shear);
                 wc.normal.push_back(normal);
                 wc.roll.push_back(roll);
+                if (dashpots) wc.dashpot.push_back(dashpot);
             }
             wc.row_start[i + 1] = static_cast<std::uint32_t>(wc.wall.size());
         }

@@ -53,6 +53,7 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
 }
 } // namespace
 
+template <bool Energy>
 void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) {
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;
@@ -76,14 +77,22 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         const LinearConstants c{bp->kn[k],          bp->ks[k],       bp->cn[k],
                                 bp->cs[k],          bp->friction[k], bp->no_tension[k],
                                 bp->limit_total[k], bp->bonded[k]};
-        const LinearForce lf = linear_force(c, {nrm, overlap, vrel, dt}, fs);
+        ContactDissipation diss;
+        if constexpr (Energy) diss.dashpot_force = {bp->dfx[k], bp->dfy[k], bp->dfz[k]};
+        const LinearForce lf = linear_force<Energy>(c, {nrm, overlap, vrel, dt}, fs, &diss);
+        if constexpr (Energy) {
+            bp->dfx[k] = diss.dashpot_force.x, bp->dfy[k] = diss.dashpot_force.y;
+            bp->dfz[k] = diss.dashpot_force.z;
+            bp->e_slip[k] = diss.slip, bp->e_dashpot[k] = diss.dashpot;
+            bp->e_rolling[k] = 0.0, bp->e_broken[k] = 0.0;
+        }
         const Vec3 n_x_f = math::cross(nrm, lf.force);
         bp->fsx[k] = fs.x, bp->fsy[k] = fs.y, bp->fsz[k] = fs.z;
         bp->fx[k] = lf.force.x, bp->fy[k] = lf.force.y, bp->fz[k] = lf.force.z;
         bp->m1x[k] = -arm_i * n_x_f.x, bp->m1y[k] = -arm_i * n_x_f.y, bp->m1z[k] = -arm_i * n_x_f.z;
         bp->m2x[k] = -arm_j * n_x_f.x, bp->m2y[k] = -arm_j * n_x_f.y, bp->m2z[k] = -arm_j * n_x_f.z;
     }
-    if (b.specials != 0) evaluate_extras(b, dt, cracks);
+    if (b.specials != 0) evaluate_extras<Energy>(b, dt, cracks);
     // Scatter in batch order = pair order.
     Vec3* __restrict force = p_.force.data();
     Vec3* __restrict torque = p_.torque.data();
@@ -95,11 +104,18 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         force[i] -= f;
         torque[i] += Vec3{b.m1x[k], b.m1y[k], b.m1z[k]};
         pc.on_other[pc.in_slot[p]] = {f, {b.m2x[k], b.m2y[k], b.m2z[k]}};
+        if constexpr (Energy) {
+            pc.dashpot[p] = {b.dfx[k], b.dfy[k], b.dfz[k]};
+            EnergyTally& t = p_.energy[i];
+            t.slip += b.e_slip[k], t.dashpot += b.e_dashpot[k];
+            t.rolling_slip += b.e_rolling[k], t.broken += b.e_broken[k];
+        }
     }
     b.count = 0;
     b.specials = 0;
 }
 
+template <bool Energy>
 void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks) {
     const PairBatch* __restrict bp = &b;
     for (std::size_t s = 0; s < b.specials; ++s) {
@@ -117,9 +133,11 @@ void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks)
             // physics.md §6.1: R̄ = R1R2/(R1 + R2), k_r = k_s R̄², limit μ_r R̄ F_n.
             const double rbar = b.ri[k] * b.rj[k] / (b.ri[k] + b.rj[k]);
             Vec3 mr = follow_contact_plane(pairs_.roll[p], tilt, g.n, twist);
-            rolling_resistance(mr, b.ks[k] * rbar * rbar,
-                               model.rolling.friction * rbar * std::fmax(fn_elastic, 0.0),
-                               split_rotation(dtheta, g.n).bend);
+            const double slipped =
+                rolling_resistance(mr, b.ks[k] * rbar * rbar,
+                                   model.rolling.friction * rbar * std::fmax(fn_elastic, 0.0),
+                                   split_rotation(dtheta, g.n).bend);
+            if constexpr (Energy) b.e_rolling[k] += slipped;
             pairs_.roll[p] = mr;
             moment_2 += mr;
             moment_1 -= mr;
@@ -130,8 +148,12 @@ void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks)
             Bond& bond = bonds_[bi];
             BondCheck check;
             if (!bond.parallel) {
-                check = contact_bond_check(bond, fn_elastic, {b.fsx[k], b.fsy[k], b.fsz[k]});
+                const Vec3 fs{b.fsx[k], b.fsy[k], b.fsz[k]};
+                check = contact_bond_check(bond, fn_elastic, fs);
                 if (check == BondCheck::tension) { // §4: both forces vanish
+                    if constexpr (Energy)
+                        b.e_broken[k] += 0.5 * fn_elastic * g.overlap +
+                                         (b.ks[k] > 0.0 ? 0.5 * math::norm2(fs) / b.ks[k] : 0.0);
                     b.fsx[k] = b.fsy[k] = b.fsz[k] = 0.0;
                     b.fx[k] = b.fy[k] = b.fz[k] = 0.0;
                     b.m1x[k] = b.m1y[k] = b.m1z[k] = 0.0;
@@ -140,7 +162,10 @@ void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks)
             } else {
                 bond.force_s = follow_contact_plane(bond.force_s, tilt, g.n, twist);
                 bond.moment = math::rotate_by(bond.moment, tilt + twist * g.n);
+                const Bond before = bond; // what a failure releases: the energy it held
                 check = parallel_bond_step(bond, g.n, dt * g.vrel, dtheta);
+                if constexpr (Energy)
+                    if (check != BondCheck::holds) b.e_broken[k] += before.strain_energy(g.n);
                 if (check == BondCheck::holds) {
                     const Vec3 fb = bond.force_n * g.n + bond.force_s;
                     const Vec3 n_x_f = math::cross(g.n, fb);
@@ -216,6 +241,13 @@ void World::compute_forces(double dt) {
     batches_.resize(static_cast<std::size_t>(threads));
     thread_cracks_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = none, bad_wall = none;
+    EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
+    auto flush = [&](PairBatch& batch, std::vector<Crack>& cracks) {
+        if (tally)
+            evaluate_batch<true>(batch, dt, cracks);
+        else
+            evaluate_batch<false>(batch, dt, cracks);
+    };
     std::size_t active = 0, active_w = 0;
 
 #pragma omp parallel num_threads(threads) reduction(min : bad_pair, bad_wall) \
@@ -252,6 +284,10 @@ void World::compute_forces(double dt) {
                     if (touching[p]) {          // just separated: the springs are gone
                         shear[p] = {};
                         if (rolling) pc.roll[p] = {};
+                        if (tally) { // the last dashpot force over this step's separation
+                            tally[i].dashpot -= 0.5 * dt * math::dot(pc.dashpot[p], vel[j] - vi);
+                            pc.dashpot[p] = {};
+                        }
                         touching[p] = 0;
                         out[slot[p]] = {};
                     }
@@ -299,10 +335,14 @@ void World::compute_forces(double dt) {
                 batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
                 batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
                 batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
-                if (batch.count == PairBatch::capacity) evaluate_batch(batch, dt, cracks);
+                if (tally) {
+                    const Vec3 fd = pc.dashpot[p];
+                    batch.dfx[k] = fd.x, batch.dfy[k] = fd.y, batch.dfz[k] = fd.z;
+                }
+                if (batch.count == PairBatch::capacity) flush(batch, cracks);
             }
         }
-        evaluate_batch(batch, dt, cracks);
+        flush(batch, cracks);
 #pragma omp barrier
 
         // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
@@ -318,6 +358,12 @@ void World::compute_forces(double dt) {
                 const WallHit hit = w.hit(pos[j]);
                 const double overlap = radius[j] - hit.distance;
                 if (overlap <= 0.0) {
+                    if (tally) { // the last forces' works over this step's motion
+                        const Vec3 v_wall = w.surface_velocity(hit.normal);
+                        tally[j].boundary -= 0.5 * dt * math::dot(wc.force_on_wall[k], v_wall);
+                        tally[j].dashpot -= 0.5 * dt * math::dot(wc.dashpot[k], vel[j] - v_wall);
+                        wc.dashpot[k] = {};
+                    }
                     wc.shear[k] = {};
                     wc.roll[k] = {};
                     wc.normal[k] = {};
@@ -338,15 +384,29 @@ void World::compute_forces(double dt) {
                 const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
                 const ContactModel& model = table_.model(mat[j], w.material());
                 const LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
-                const LinearForce lf = linear_force(c, {nrm, overlap, vrel, dt}, fs);
+                ContactDissipation diss;
+                if (tally) diss.dashpot_force = wc.dashpot[k];
+                const LinearForce lf =
+                    tally ? linear_force<true>(c, {nrm, overlap, vrel, dt}, fs, &diss)
+                          : linear_force(c, {nrm, overlap, vrel, dt}, fs);
+                if (tally) {
+                    // The wall's work on the particle over the step, trapezoidal in the force.
+                    const Vec3 v_wall = w.surface_velocity(nrm);
+                    tally[j].boundary +=
+                        0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
+                    tally[j].slip += diss.slip, tally[j].dashpot += diss.dashpot;
+                    wc.dashpot[k] = diss.dashpot_force;
+                }
                 if (model.kind == ModelKind::rolling_linear) { // §6.1, R̄ = R1 against a wall
                     Vec3 mr = wc.roll[k];
                     if (mr.x != 0.0 || mr.y != 0.0 || mr.z != 0.0)
                         mr = follow_contact_plane(mr, math::cross(wc.normal[k], nrm), nrm,
                                                   0.5 * dt * math::dot(angvel[j], nrm));
-                    rolling_resistance(mr, c.ks * radius[j] * radius[j],
-                                       model.rolling.friction * radius[j] * c.kn * overlap,
-                                       split_rotation(dt * angvel[j], nrm).bend);
+                    const double slipped =
+                        rolling_resistance(mr, c.ks * radius[j] * radius[j],
+                                           model.rolling.friction * radius[j] * c.kn * overlap,
+                                           split_rotation(dt * angvel[j], nrm).bend);
+                    if (tally) tally[j].rolling_slip += slipped;
                     wc.roll[k] = mr;
                     t += mr;
                 }

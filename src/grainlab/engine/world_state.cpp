@@ -18,17 +18,18 @@ void particle_arrays(IO& io, Store& p) {
     io.vec(p.id), io.vec(p.pos), io.vec(p.vel), io.vec(p.angvel), io.vec(p.force);
     io.vec(p.torque), io.vec(p.radius), io.vec(p.mass), io.vec(p.inv_mass);
     io.vec(p.inv_inertia), io.vec(p.material), io.vec(p.pos_at_build);
-    io.vec(p.ext_force), io.vec(p.ext_torque);
+    io.vec(p.ext_force), io.vec(p.ext_torque), io.vec(p.energy);
 }
 template <class IO, class Pairs>
 void pair_arrays(IO& io, Pairs& c) {
     io.vec(c.row_start), io.vec(c.other), io.vec(c.shear), io.vec(c.touching), io.vec(c.roll);
-    io.vec(c.bond);
+    io.vec(c.bond), io.vec(c.dashpot);
     io.vec(c.in_start), io.vec(c.in_owner), io.vec(c.in_slot), io.vec(c.on_other);
 }
 template <class IO, class Walls>
 void wall_contact_arrays(IO& io, Walls& c) {
     io.vec(c.row_start), io.vec(c.wall), io.vec(c.shear), io.vec(c.normal), io.vec(c.roll);
+    io.vec(c.dashpot);
     io.vec(c.force_on_wall), io.vec(c.normal_force), io.vec(c.stiffness);
 }
 } // namespace
@@ -48,7 +49,7 @@ template <class IO, class Self>
 void World::lists_and_counters(IO& io, Self& w) {
     pair_arrays(io, w.pairs_);
     wall_contact_arrays(io, w.wall_contacts_);
-    io.vec(w.bonds_), io.vec(w.cracks_);
+    io.vec(w.bonds_), io.vec(w.cracks_), io.pod(w.energy_initial_);
     io.pod(w.time_), io.pod(w.dt_), io.pod(w.dt_last_), io.pod(w.dt_critical_), io.pod(w.dt_free_);
     io.pod(w.max_speed_), io.pod(w.growth_since_build_), io.pod(w.step_), io.pod(w.rebuilds_);
     io.pod(w.next_id_), io.pod(w.active_pairs_), io.pod(w.active_walls_);

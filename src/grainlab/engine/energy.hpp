@@ -1,0 +1,45 @@
+#pragma once
+// Energy accounting as PFC does it (physics.md §13), switched on by World::start_energy_tracking.
+//
+// Work done on the particles (by moving walls, by gravity and applied loads) must equal what they
+// hold (kinetic energy, strain energy in contacts, bonds and rolling springs) plus what has been
+// dissipated (friction slip, dashpots, local damping, rolling slip, bonds breaking). The works and
+// dissipations accumulate every step per particle — a contact's share goes to the particle that
+// owns its row — so that every sum has a fixed order and the totals do not depend on the number
+// of threads; the stored energies are evaluated from the current state when asked.
+
+namespace grainlab::engine {
+
+/// Cumulative works and dissipations of one particle [J].
+struct EnergyTally {
+    double boundary = 0.0;     ///< work of moving walls on it, ½(F_old + F_new)·v_wall Δt
+    double body = 0.0;         ///< work of gravity and applied loads, F·½(v⁻ + v⁺)Δt
+    double damping = 0.0;      ///< dissipated by local damping, −F_d·½(v⁻ + v⁺)Δt
+    double slip = 0.0;         ///< dissipated by friction slip (PFC energy-slip, §3.3)
+    double dashpot = 0.0;      ///< dissipated by contact dashpots (§2.2)
+    double rolling_slip = 0.0; ///< dissipated by rolling-resistance slip (§6.1)
+    double broken = 0.0;       ///< strain energy held by bonds when they broke (§13)
+};
+
+/// The energy budget of the whole assembly since tracking started [J].
+struct EnergyBudget {
+    // work done on the particles
+    double boundary = 0.0, body = 0.0;
+    // held now
+    double kinetic = 0.0;     ///< ½ m v² + ½ I ω² with the inertial masses, on-step velocities
+    double strain = 0.0;      ///< contact springs (linear, Hertz)
+    double bond_strain = 0.0; ///< parallel bonds
+    double rolling_strain = 0.0; ///< rolling-resistance springs, ½|M_r|²/k_r
+    // dissipated
+    double slip = 0.0, dashpot = 0.0, damping = 0.0, rolling_slip = 0.0, broken = 0.0;
+    // held when tracking started
+    double initial = 0.0;
+
+    double work_in() const { return boundary + body; }
+    double held() const { return kinetic + strain + bond_strain + rolling_strain; }
+    double dissipated() const { return slip + dashpot + damping + rolling_slip + broken; }
+    /// work in − (change of what is held + dissipated); zero for an exact balance.
+    double imbalance() const { return work_in() - (held() - initial + dissipated()); }
+};
+
+} // namespace grainlab::engine
