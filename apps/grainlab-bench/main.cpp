@@ -1,7 +1,10 @@
 // grainlab-bench: whole-program timings of the engine, never a unit test.
 //
 //   grainlab-bench --packing FILE.xyzr[.gz] --steps N [--warmup 500] [--threads T]
-//       the dense-packing problem of the peer comparison; last line: one JSON object.
+//                  [--model linear|rrlinear|hertz|linearcbond|linearpbond] [--energy]
+//       the dense-packing problem of the peer comparison; last line: one JSON object. --model
+//       measures another contact model's cost (bond models bond every touching pair first);
+//       --energy tracks the energy budget.
 //   grainlab-bench --size-ratio R [--particles N] [--rebuilds K] [--threads T]
 //       cost of one contact-list rebuild per particle for a polydisperse packing.
 
@@ -25,11 +28,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup, int threads) {
+int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup, int threads,
+              const std::string& model, bool energy) {
     const io::Packing packing = io::read_packing(path);
     engine::World world;
-    bench::setup_dense_packing(world, packing);
+    bench::setup_dense_packing(world, packing, model);
     world.prepare();
+    const std::size_t bonds = world.contact_models().model(0, 0).is_bond()
+                                  ? world.install_bonds("grain", "grain", 0.0)
+                                  : 0;
+    if (energy) world.start_energy_tracking();
     fmt::print(stderr,
                "grainlab-bench: {} spheres, {} candidate pairs, {} contacts, dt {:.3g} s "
                "(critical {:.3g} s), {} threads\n",
@@ -43,15 +51,16 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
     const double n = static_cast<double>(world.particles().size());
     const engine::KineticEnergy ke = world.kinetic_energy_parts();
     fmt::print(
-        "{{\"benchmark\": \"dense-packing\", \"packing\": \"{}\", \"particles\": {}, "
+        "{{\"benchmark\": \"dense-packing\", \"packing\": \"{}\", \"model\": \"{}\", "
+        "\"bonds\": {}, \"energy\": {}, \"particles\": {}, "
         "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
         "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
         "\"kinetic_energy_J\": {:.6e}, \"rotational_energy_J\": {:.6e}, "
         "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
-        path, world.particles().size(), steps, secs, n * static_cast<double>(steps) / secs,
-        world.contact_count(), world.wall_contact_count(), world.rebuild_count() - rebuilds0,
-        threads, ke.translational, ke.rotational, peak_rss_bytes(),
-        static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
+        path, model, bonds, energy, world.particles().size(), steps, secs,
+        n * static_cast<double>(steps) / secs, world.contact_count(), world.wall_contact_count(),
+        world.rebuild_count() - rebuilds0, threads, ke.translational, ke.rotational,
+        peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
     return 0;
 }
 
@@ -87,6 +96,8 @@ int main(int argc, char** argv) {
     int threads = 1, rebuilds = 5;
     double ratio = 0.0;
     std::size_t particles = 50000;
+    std::string model = "linear";
+    bool energy = false;
     app.add_option("--packing", packing, "sphere packing (x y z r per line, .gz allowed)")
         ->check(CLI::ExistingFile);
     app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
@@ -98,6 +109,9 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--rebuilds", rebuilds, "timed rebuilds for --size-ratio")
         ->check(CLI::PositiveNumber);
+    app.add_option("--model", model, "contact model between the spheres")
+        ->check(CLI::IsMember({"linear", "rrlinear", "hertz", "linearcbond", "linearpbond"}));
+    app.add_flag("--energy", energy, "track the energy budget");
     CLI11_PARSE(app, argc, argv);
     omp_set_num_threads(threads);
     try {
@@ -106,7 +120,7 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "grainlab-bench: give --packing FILE or --size-ratio R\n");
             return 2;
         }
-        return run_dense(packing, steps, warmup, threads);
+        return run_dense(packing, steps, warmup, threads, model, energy);
     } catch (const std::exception& e) {
         fmt::print(stderr, "grainlab-bench: error: {}\n", e.what());
         return 1;

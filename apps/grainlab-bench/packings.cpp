@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace grainlab::bench {
@@ -14,7 +15,36 @@ using engine::PlaneWall;
 using engine::Wall;
 using math::Vec3;
 
-void setup_dense_packing(engine::World& world, const io::Packing& packing) {
+engine::ContactModel benchmark_model(const std::string& name, const engine::LinearParams& lin,
+                                     double radius) {
+    using engine::ContactModel;
+    if (name == "linear") return lin;
+    if (name == "rrlinear") return ContactModel::rolling_linear(lin, 0.1);
+    if (name == "hertz") {
+        // E chosen so that the tangent stiffness at an overlap of 1 % of the radius equals
+        // the linear kn: the same time step stays stable.
+        const double r_star = 0.5 * radius, nu = 0.3;
+        const double e_star = lin.kn / (2.0 * std::sqrt(r_star * 0.01 * r_star));
+        return ContactModel::hertz_mindlin({2.0 * (1.0 - nu * nu) * e_star, nu, 0.5, 0.5});
+    }
+    if (name == "linearcbond")
+        return ContactModel::linear_contact_bond(
+            lin, {1e6, 1e6, engine::ContactBondParams::Unit::force}); // strong: none breaks
+    if (name == "linearpbond") {
+        engine::ParallelBondParams pb;
+        // k̄n Ā = Ē π R²/(2R) = half the linear kn for equal spheres: the step stays stable.
+        pb.emod = lin.kn / (std::numbers::pi * radius);
+        pb.kratio = 1.5;
+        pb.tensile = pb.cohesion = 1e12; // none breaks
+        pb.friction_angle = 30.0;
+        return ContactModel::linear_parallel_bond(lin, pb);
+    }
+    throw std::invalid_argument("unknown model '" + name +
+                                "'; known: linear, rrlinear, hertz, linearcbond, linearpbond");
+}
+
+void setup_dense_packing(engine::World& world, const io::Packing& packing,
+                         const std::string& model) {
     auto& s = world.settings();
     s.gravity = {0.0, 0.0, -9.81};
     s.skin = 0.002;
@@ -28,8 +58,12 @@ void setup_dense_packing(engine::World& world, const io::Packing& packing) {
     LinearParams lin = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.5);
     lin.visc_normal = 1.268;
     lin.slip_limit = engine::SlipLimit::elastic_plus_viscous; // as LIGGGHTS and LAMMPS
-    table.assign("grain", "grain", lin);
-    table.assign("grain", "wall", lin);
+    double mean_radius = 0.0;
+    for (const auto& sp : packing.spheres) mean_radius += sp.radius;
+    mean_radius /= static_cast<double>(std::max<std::size_t>(packing.spheres.size(), 1));
+    const engine::ContactModel m = benchmark_model(model, lin, mean_radius);
+    table.assign("grain", "grain", m);
+    table.assign("grain", "wall", m.is_bond() ? engine::ContactModel(lin) : m);
 
     for (const auto& sp : packing.spheres) world.add_sphere(sp.centre, sp.radius, grain);
     Vec3 hi{0.2, 0.2, 0.2};

@@ -10,7 +10,11 @@ namespace grainlab::bench {
 
 /// The dense-packing problem of the peer comparison (docs/performance.md): five plane walls,
 /// linear spring with absolute normal dashpot, friction 0.5, gravity, fixed Δt = 6e-6 s.
-void setup_dense_packing(engine::World& world, const io::Packing& packing);
+/// The peer benchmark's set-up; `model` names the contact model between the spheres (linear as
+/// the peers ran it, or rrlinear, hertz, linearcbond, linearpbond with stiffnesses that keep the
+/// same step stable), to measure each model's cost per contact.
+void setup_dense_packing(engine::World& world, const io::Packing& packing,
+                         const std::string& model = "linear");
 
 /// A random, non-overlapping packing of `count` spheres with radii from r_min to ratio·r_min,
 /// equal solid volume per octave of size, at a solid fraction of about 0.35 (random sequential

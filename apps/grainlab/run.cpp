@@ -122,9 +122,20 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         const fs::path dir = several ? out / fmt::format("{:g}kPa", spec.confining / 1e3) : out;
         fs::create_directories(dir);
 
-        engine::World world =
-            io::make_world(specimen, world_settings(specimen, spec.local_damping));
+        engine::World world = io::make_world(specimen, world_settings(specimen, spec.local_damping),
+                                             &s.particle_model);
         world.prepare();
+        if (s.particle_model.is_bond() && !(resume && i == done.history.size())) {
+            // End of preparation: bond the specimen as it stands, free of force (PFC `contact
+            // method bond gap`).
+            const std::size_t made =
+                world.install_bonds(specimen.material.name, specimen.material.name, s.bond_gap);
+            log.line(fmt::format("  {}: {} bonds installed between pairs at most {:g} mm apart "
+                                 "({:.2f} per particle)",
+                                 s.particle_model.name(), made, 1e3 * s.bond_gap,
+                                 static_cast<double>(made) /
+                                     static_cast<double>(world.particles().size())));
+        }
         if (s.density_scaling > 1.0) {
             auto& ts = world.settings().timestep;
             ts.mode = engine::TimestepMode::density_scaled;
@@ -152,6 +163,9 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         const auto t0 = Clock::now();
         auto flush = [&] {
             io::write_atomic((dir / "history.csv").string(), io::history_csv(running->history()));
+            if (s.particle_model.is_bond())
+                io::write_atomic((dir / "cracks.csv").string(),
+                                 io::cracks_csv(world.cracks(), running->history()));
             last_write = Clock::now();
         };
         lab::TriaxialObserver obs;

@@ -27,17 +27,52 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
         "sigma1 [Pa],sigma3 [Pa],q [Pa],p [Pa],p_eff [Pa],excess_pore_pressure [Pa],"
         "porosity [-],void_ratio [-],coordination [-],mechanical_coordination [-],"
         "unbalanced_force_ratio [-],inertial_number [-],force_top [N],force_bottom [N],"
-        "force_lateral [N],confining_error [-]\n";
-    out.reserve(rows.size() * 320);
-    for (const auto& r : rows)
+        "force_lateral [N],confining_error [-],bonds [-],cracks [-],cracks_tensile [-],"
+        "cracks_shear [-],energy_boundary [J],energy_body [J],energy_kinetic [J],"
+        "energy_strain [J],energy_bond_strain [J],energy_rolling_strain [J],energy_slip [J],"
+        "energy_dashpot [J],energy_damping [J],energy_rolling_slip [J],energy_broken [J],"
+        "energy_imbalance [J]\n";
+    out.reserve(rows.size() * 520);
+    for (const auto& r : rows) {
+        const engine::EnergyBudget& e = r.energy;
         out += fmt::format("{},{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
                            "{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},"
-                           "{:.6g}\n",
+                           "{:.6g},{},{},{},{},",
                            r.stage, r.time, r.step, r.axial_strain, r.radial_strain,
                            r.volumetric_strain, r.sigma1, r.sigma3, r.q, r.p, r.p_eff,
                            r.excess_pore_pressure, r.porosity, r.void_ratio, r.coordination,
                            r.mechanical_coordination, r.unbalanced_force_ratio, r.inertial_number,
-                           r.force_top, r.force_bottom, r.force_lateral, r.confining_error);
+                           r.force_top, r.force_bottom, r.force_lateral, r.confining_error, r.bonds,
+                           r.cracks, r.cracks_tensile, r.cracks_shear);
+        out += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
+                           "{:.9g},{:.6g}\n",
+                           e.boundary, e.body, e.kinetic, e.strain, e.bond_strain, e.rolling_strain,
+                           e.slip, e.dashpot, e.damping, e.rolling_slip, e.broken, e.imbalance());
+    }
+    return out;
+}
+
+std::string cracks_csv(const std::vector<engine::Crack>& cracks,
+                       const std::vector<lab::HistoryRow>& rows) {
+    std::string out = "time [s],step,axial_strain [-],x [m],y [m],z [m],nx [-],ny [-],nz [-],"
+                      "mode,bond,id1,id2,size [m]\n";
+    out.reserve(cracks.size() * 200);
+    std::size_t k = 0;
+    for (const engine::Crack& c : cracks) {
+        // Axial strain at the crack's step, linear between the history rows around it.
+        while (k + 1 < rows.size() && rows[k + 1].step < c.step) ++k;
+        double strain = rows.empty() ? 0.0 : rows[k].axial_strain;
+        if (k + 1 < rows.size() && rows[k + 1].step > rows[k].step && c.step >= rows[k].step) {
+            const double f = static_cast<double>(c.step - rows[k].step) /
+                             static_cast<double>(rows[k + 1].step - rows[k].step);
+            strain += f * (rows[k + 1].axial_strain - rows[k].axial_strain);
+        }
+        out += fmt::format("{:.9g},{},{:.6g},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6f},{},{},{},{},"
+                           "{:.6g}\n",
+                           c.time, c.step, strain, c.position.x, c.position.y, c.position.z,
+                           c.normal.x, c.normal.y, c.normal.z, c.tensile ? "tensile" : "shear",
+                           c.parallel ? "parallel" : "contact", c.id1, c.id2, c.size);
+    }
     return out;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The files of a run folder (docs/triaxial.md): history.csv (a header naming every quantity
-// and its unit, one row per recording), summary.json, and atomic writes: a file is written
-// beside its final name and renamed over it, so a reader (or a killed run) never leaves half
-// a file.
+// and its unit, one row per recording), cracks.csv, summary.json, and atomic writes: a file is
+// written beside its final name and renamed over it, so a reader (or a killed run) never leaves
+// half a file.
 
 #include "grainlab/lab/summary.hpp"
 #include "grainlab/lab/triaxial.hpp"
@@ -16,6 +16,11 @@ namespace grainlab::io {
 void write_atomic(const std::string& path, const std::string& text);
 
 std::string history_csv(const std::vector<lab::HistoryRow>& rows);
+
+/// cracks.csv: one row per bond failure (physics.md §4), with the axial strain at its step
+/// interpolated from the history rows.
+std::string cracks_csv(const std::vector<engine::Crack>& cracks,
+                       const std::vector<lab::HistoryRow>& rows);
 
 /// One test's summary as JSON (SI units, angles in degrees), with its warnings and whether it
 /// was interrupted.

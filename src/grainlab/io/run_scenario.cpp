@@ -70,20 +70,23 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
 
     // The test's material: the specimen's unless overridden.
     const TomlReader mt = root.table("material");
-    mt.only({"emod", "kratio", "friction", "damp_normal", "wall"});
+    mt.only({"emod", "kratio", "friction", "damp_normal", "wall", "model", "rolling_friction",
+             "hertz", "bond"});
     const TomlReader wt = mt.table("wall");
     wt.only({"emod", "kratio", "friction", "damp_normal"});
     const prep::ParticleMaterial before = s.material;
     s.material.particle_contact = read_contact(mt, before.particle_contact);
     s.material.wall_contact = read_contact(wt, before.wall_contact);
+    s.particle_model = read_model(mt, s.material.particle_contact);
+    if (s.particle_model.is_bond()) s.bond_gap = read_bond_gap(mt);
     s.material_changed = mt.has("emod") || mt.has("kratio") || mt.has("friction") ||
-                         mt.has("damp_normal") || wt.has("emod") || wt.has("kratio") ||
-                         wt.has("friction") || wt.has("damp_normal");
+                         mt.has("damp_normal") || mt.has("model") || wt.has("emod") ||
+                         wt.has("kratio") || wt.has("friction") || wt.has("damp_normal");
 
     const TomlReader tt = root.table("test");
     tt.only({"type", "drainage", "confining", "strain_rate", "final_strain", "record_every",
              "record_steps", "ramp_strain", "local_damping", "confining_tolerance",
-             "inertial_limit", "density_scaling", "consolidation", "servo"});
+             "inertial_limit", "density_scaling", "energy", "consolidation", "servo"});
     tt.choice("type", {"triaxial"}, "triaxial");
     auto& t = s.test;
     t.drainage = tt.choice("drainage", {"drained", "undrained"}, "drained") == "undrained"
@@ -106,6 +109,7 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     t.inertial_limit = tt.number("inertial_limit", Dimension::none, 1e-3, 1e-8, 1.0, "[1e-8, 1]");
     s.density_scaling =
         tt.number("density_scaling", Dimension::none, 1.0, 1.0, 1e6, "[1 (none), 1e6]");
+    t.energy = tt.boolean("energy", true);
     const TomlReader ct = tt.table("consolidation");
     ct.only({"stress_tolerance", "unbalanced_force_ratio", "check_interval", "max_steps"});
     t.consolidation.stress_tolerance =
@@ -136,23 +140,23 @@ std::string resolved_toml(const RunScenario& s) {
     for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
     return fmt::format(
         "# The resolved scenario of this run: {}{}{}\n\n[specimen]\nfolder = \"{}\"\n\n"
-        "[material]  # {}\n{}\n[material.wall]\n{}\n"
+        "[material]  # {}\n{}{}\n[material.wall]\n{}\n"
         "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
         "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
         "ramp_strain = {}\n"
         "local_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n"
-        "density_scaling = {}\n\n"
+        "density_scaling = {}\nenergy = {}\n\n"
         "[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
         "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\nintegral_steps = {}\n\n"
         "[output]\nfolder = \"{}\"\n",
         s.file, s.overrides.empty() ? "" : "\n# with", overrides, s.specimen_folder,
         s.material.name, contact_toml(s.material.particle_contact),
-        contact_toml(s.material.wall_contact), lab::to_string(t.drainage), conf, t.strain_rate,
-        t.final_strain, t.record_strain, t.record_steps, t.ramp_strain, t.local_damping,
-        t.confining_tolerance, t.inertial_limit, s.density_scaling,
-        t.consolidation.stress_tolerance, t.consolidation.unbalanced_force_ratio,
-        t.consolidation.check_interval, t.consolidation.max_steps, t.servo.gain,
-        t.servo.integral_steps, s.output);
+        model_toml(s.particle_model, s.bond_gap), contact_toml(s.material.wall_contact),
+        lab::to_string(t.drainage), conf, t.strain_rate, t.final_strain, t.record_strain,
+        t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance, t.inertial_limit,
+        s.density_scaling, t.energy, t.consolidation.stress_tolerance,
+        t.consolidation.unbalanced_force_ratio, t.consolidation.check_interval,
+        t.consolidation.max_steps, t.servo.gain, t.servo.integral_steps, s.output);
 }
 
 } // namespace grainlab::io

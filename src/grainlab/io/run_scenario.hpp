@@ -18,6 +18,10 @@ struct RunScenario {
     std::string specimen_folder;
     std::optional<std::string> prepare_file;
     prep::ParticleMaterial material; ///< of the test (the specimen's, with overrides)
+    /// The model between the particles: material.particle_contact, or a model built on it;
+    /// a bond model's bonds are installed on every pair within `bond_gap` before consolidation.
+    engine::ContactModel particle_model;
+    double bond_gap = 0.0;
     bool material_changed = false;
     lab::TriaxialSpec test;        ///< confining: the first of `confining`
     std::vector<double> confining; ///< [Pa], one test each

@@ -128,6 +128,79 @@ engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParam
     return p;
 }
 
+engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear) {
+    using engine::ContactModel;
+    const std::string kind =
+        t.choice("model", {"linear", "rrlinear", "hertz", "linearcbond", "linearpbond"}, "linear");
+    const TomlReader ht = t.table("hertz");
+    const TomlReader bt = t.table("bond");
+    auto unused = [&](const char* key, const char* by) {
+        if (t.has(key)) t.fail(key, fmt::format("is used by model = \"{}\" only", by));
+    };
+    if (kind != "rrlinear") unused("rolling_friction", "rrlinear");
+    if (kind != "hertz") unused("hertz", "hertz");
+    if (kind != "linearcbond" && kind != "linearpbond")
+        unused("bond", "linearcbond\" or \"linearpbond");
+
+    ContactModel m;
+    if (kind == "linear") {
+        m = linear;
+    } else if (kind == "rrlinear") {
+        m = ContactModel::rolling_linear(
+            linear, t.number("rolling_friction", Dimension::none, {}, 0.0, 10.0, "[0, 10]"));
+    } else if (kind == "hertz") {
+        ht.only({"youngs_modulus", "poisson", "restitution"});
+        engine::HertzParams h;
+        h.youngs_modulus =
+            ht.number("youngs_modulus", Dimension::stress, {}, 1.0, 1e13, "(0, 1e13] Pa");
+        h.poisson = ht.number("poisson", Dimension::none, 0.25, 0.0, 0.499, "[0, 0.499]");
+        h.restitution = ht.number("restitution", Dimension::none, 0.5, 1e-3, 1.0, "[0.001, 1]");
+        h.friction = linear.friction;
+        m = ContactModel::hertz_mindlin(h);
+    } else if (kind == "linearcbond") {
+        bt.only({"tensile", "shear", "gap"});
+        // Strengths as forces ("10 N") or as stresses on π r_min² ("150 kPa", plain numbers).
+        auto is_force = [&](const char* key) {
+            if (!bt.has(key)) return false;
+            const auto* str = bt.node(key).as_string();
+            if (!str) return false;
+            const std::string& v = str->get();
+            return v.size() > 1 && v.back() == 'N';
+        };
+        const bool force = is_force("tensile");
+        if (is_force("shear") != force)
+            bt.fail("shear", "give tensile and shear both as forces (N) or both as stresses (Pa)");
+        const Dimension dim = force ? Dimension::force : Dimension::stress;
+        const char* range = force ? "(0, 1e12] N" : "(0, 1e12] Pa";
+        engine::ContactBondParams b;
+        b.unit = force ? engine::ContactBondParams::Unit::force
+                       : engine::ContactBondParams::Unit::stress;
+        b.tensile = bt.number("tensile", dim, {}, 1e-12, 1e12, range);
+        b.shear = bt.number("shear", dim, {}, 1e-12, 1e12, range);
+        m = ContactModel::linear_contact_bond(linear, b);
+    } else {
+        bt.only({"radius_multiplier", "emod", "kratio", "tensile", "cohesion", "friction_angle",
+                 "moment_factor", "gap"});
+        engine::ParallelBondParams b;
+        b.radius_multiplier =
+            bt.number("radius_multiplier", Dimension::none, 1.0, 1e-3, 10.0, "[0.001, 10]");
+        b.emod = bt.number("emod", Dimension::stress, linear.emod, 1.0, 1e13, "(0, 1e13] Pa");
+        b.kratio = bt.number("kratio", Dimension::none, linear.kratio, 1e-3, 1e3, "[0.001, 1000]");
+        b.tensile = bt.number("tensile", Dimension::stress, {}, 1e-6, 1e13, "(0, 1e13] Pa");
+        b.cohesion = bt.number("cohesion", Dimension::stress, {}, 1e-6, 1e13, "(0, 1e13] Pa");
+        b.friction_angle =
+            bt.number("friction_angle", Dimension::none, 0.0, 0.0, 89.9, "[0, 89.9] degrees");
+        b.moment_factor = bt.number("moment_factor", Dimension::none, 1.0, 0.0, 1.0, "[0, 1]");
+        m = ContactModel::linear_parallel_bond(linear, b);
+    }
+    m.validate(fmt::format("{}: [{}]", t.file(), t.prefix()));
+    return m;
+}
+
+double read_bond_gap(const TomlReader& t) {
+    return t.table("bond").number("gap", Dimension::length, 0.0, 0.0, 1.0, "[0, 1] m");
+}
+
 PrepareScenario read_prepare_scenario(const std::string& path) {
     if (!std::filesystem::exists(path))
         throw engine::SetupError(fmt::format("{}: no such file", path));

@@ -40,6 +40,13 @@ PrepareScenario read_prepare_scenario(const std::string& path);
 /// each defaulting to `defaults`.
 engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& defaults);
 
+/// A contact model read from the keys of `t` beyond its linear part (docs/contact-models.md):
+/// `model` (linear, rrlinear, hertz, linearcbond, linearpbond), `rolling_friction`, and the
+/// tables `hertz` and `bond`; `linear` is the linear part, already read from t.
+engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear);
+/// The bond installation gap of `t` (its table `bond`, key `gap`; default 0).
+double read_bond_gap(const TomlReader& t);
+
 /// What a scenario will make, worked out before any simulation.
 struct PreparePlan {
     prep::ScalingResult scaling;

@@ -216,12 +216,15 @@ SpecimenData load_specimen(const std::string& folder) {
     return s;
 }
 
-engine::World make_world(const SpecimenData& s, engine::WorldSettings settings) {
+engine::World make_world(const SpecimenData& s, engine::WorldSettings settings,
+                         const engine::ContactModel* particle_model) {
     engine::World w(settings);
     auto& table = w.contact_models();
     const auto soil = table.add_material(s.material.name, s.material.density);
     const auto wall = table.add_material("wall", 7800.0);
-    table.assign(s.material.name, s.material.name, s.material.particle_contact);
+    table.assign(s.material.name, s.material.name,
+                 particle_model ? *particle_model
+                                : engine::ContactModel(s.material.particle_contact));
     table.assign(s.material.name, "wall", s.material.wall_contact);
     for (std::size_t i = 0; i < s.id.size(); ++i)
         w.add_sphere(s.id[i], s.pos[i], s.radius[i], soil);

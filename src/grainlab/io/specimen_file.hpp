@@ -37,7 +37,9 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
 /// Reads a folder written by save_specimen; errors name the file and line.
 SpecimenData load_specimen(const std::string& folder);
 
-/// A World holding the specimen's particles, walls and contact models, ready to prepare().
-engine::World make_world(const SpecimenData& s, engine::WorldSettings settings);
+/// A World holding the specimen's particles, walls and contact models, ready to prepare();
+/// `particle_model`, if given, acts between the particles instead of the specimen's linear one.
+engine::World make_world(const SpecimenData& s, engine::WorldSettings settings,
+                         const engine::ContactModel* particle_model = nullptr);
 
 } // namespace grainlab::io

@@ -18,4 +18,40 @@ std::string contact_toml(const engine::LinearParams& p) {
                        p.kratio, p.friction, p.damp_normal);
 }
 
+std::string model_toml(const engine::ContactModel& m, double bond_gap) {
+    using engine::ModelKind;
+    std::string out = fmt::format("model = {}\n", quoted(m.name()));
+    switch (m.kind) {
+    case ModelKind::linear:
+        break;
+    case ModelKind::rolling_linear:
+        out += fmt::format("rolling_friction = {}\n", m.rolling.friction);
+        break;
+    case ModelKind::hertz_mindlin:
+        out += fmt::format("hertz = {{ youngs_modulus = {}, poisson = {}, restitution = {} }}\n",
+                           m.hertz.youngs_modulus, m.hertz.poisson, m.hertz.restitution);
+        break;
+    case ModelKind::contact_bond: {
+        const bool force = m.contact_bond.unit == engine::ContactBondParams::Unit::force;
+        out += fmt::format("bond = {{ tensile = {}, shear = {}, gap = {} }}\n",
+                           force ? quoted(fmt::format("{} N", m.contact_bond.tensile))
+                                 : fmt::format("{}", m.contact_bond.tensile),
+                           force ? quoted(fmt::format("{} N", m.contact_bond.shear))
+                                 : fmt::format("{}", m.contact_bond.shear),
+                           bond_gap);
+        break;
+    }
+    case ModelKind::parallel_bond: {
+        const engine::ParallelBondParams& b = m.parallel_bond;
+        out +=
+            fmt::format("bond = {{ radius_multiplier = {}, emod = {}, kratio = {}, tensile = {}, "
+                        "cohesion = {}, friction_angle = {}, moment_factor = {}, gap = {} }}\n",
+                        b.radius_multiplier, b.emod, b.kratio, b.tensile, b.cohesion,
+                        b.friction_angle, b.moment_factor, bond_gap);
+        break;
+    }
+    }
+    return out;
+}
+
 } // namespace grainlab::io

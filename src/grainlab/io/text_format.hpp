@@ -1,7 +1,7 @@
 #pragma once
 // Small pieces of text shared by the files grainlab writes (TOML and JSON).
 
-#include "grainlab/engine/linear_model.hpp"
+#include "grainlab/engine/contact_model.hpp"
 
 #include <string>
 
@@ -12,5 +12,8 @@ std::string quoted(const std::string& s);
 
 /// The TOML lines of a linear contact: emod, kratio, friction, damp_normal.
 std::string contact_toml(const engine::LinearParams& p);
+/// The keys of a model beyond its linear part (scenario.hpp read_model), as TOML lines; the
+/// tables `hertz` and `bond` as inline tables.
+std::string model_toml(const engine::ContactModel& m, double bond_gap);
 
 } // namespace grainlab::io

@@ -23,7 +23,8 @@ const std::vector<Unit>& units(Dimension d) {
         stress{{"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}},
         density{{"kg/m3", 1}, {"kg/m^3", 1}, {"g/cm3", 1e3}},
         memory{{"B", 1}, {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}},
-        fraction{{"%", 1e-2}}, rate{{"1/s", 1}, {"/s", 1}, {"%/s", 1e-2}, {"%/min", 1e-2 / 60}};
+        fraction{{"%", 1e-2}}, rate{{"1/s", 1}, {"/s", 1}, {"%/s", 1e-2}, {"%/min", 1e-2 / 60}},
+        force{{"N", 1}, {"kN", 1e3}, {"MN", 1e6}};
     switch (d) {
     case Dimension::length:
         return length;
@@ -37,6 +38,8 @@ const std::vector<Unit>& units(Dimension d) {
         return fraction;
     case Dimension::rate:
         return rate;
+    case Dimension::force:
+        return force;
     case Dimension::none:
         return none;
     }
@@ -57,6 +60,8 @@ const char* si_name(Dimension d) {
         return "";
     case Dimension::rate:
         return "1/s";
+    case Dimension::force:
+        return "N";
     case Dimension::none:
         return "";
     }

@@ -14,7 +14,7 @@ namespace grainlab::io {
 
 /// What a quantity measures; `fraction` accepts "%" ("20 %" = 0.2), `rate` is per second
 /// ("1/s", "%/s", "%/min").
-enum class Dimension { none, length, stress, density, memory, fraction, rate };
+enum class Dimension { none, length, stress, density, memory, fraction, rate, force };
 
 class TomlReader {
   public:
@@ -26,6 +26,8 @@ class TomlReader {
     TomlReader(const std::string& file, const toml::table& table, std::string prefix);
 
     const std::string& file() const { return file_; }
+    /// Dotted path of this table in the file ("" for the root).
+    const std::string& prefix() const { return prefix_; }
     bool has(const std::string& key) const { return table_->contains(key); }
     /// The node at key (which must exist: check has() first).
     const toml::node& node(const std::string& key) const { return *table_->get(key); }

@@ -42,6 +42,7 @@ TriaxialTest::TriaxialTest(World& world, prep::Container container, const Triaxi
     for (std::size_t i = 0; i < p.size(); ++i) real += p.mass[i], inertial += 1.0 / p.inv_mass[i];
     density_ = w_.contact_models().material(p.material[0]).density * inertial / real;
     w_.settings().local_damping = spec_.local_damping;
+    if (spec_.energy) w_.start_energy_tracking();
 }
 
 double TriaxialTest::inertial_number(double shear_rate, double p) const {
@@ -95,6 +96,13 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
         r.force_lateral += s.lateral[k] * (c_.shape == prep::ContainerShape::cylinder
                                                ? std::numbers::pi * c_.diameter * c_.height
                                                : (k < 2 ? c_.size.y : c_.size.x) * c_.height);
+    r.bonds = w_.intact_bond_count();
+    const auto& cracks = w_.cracks();
+    r.cracks = cracks.size();
+    r.cracks_tensile = static_cast<std::uint64_t>(std::count_if(
+        cracks.begin(), cracks.end(), [](const engine::Crack& c) { return c.tensile; }));
+    r.cracks_shear = r.cracks - r.cracks_tensile;
+    r.energy = w_.energy();
     return r;
 }
 
@@ -252,9 +260,10 @@ void row_numbers(IO& io, Row& r) {
     io.pod(r.p_eff), io.pod(r.excess_pore_pressure), io.pod(r.porosity), io.pod(r.void_ratio);
     io.pod(r.coordination), io.pod(r.mechanical_coordination), io.pod(r.unbalanced_force_ratio);
     io.pod(r.inertial_number), io.pod(r.force_top), io.pod(r.force_bottom);
-    io.pod(r.force_lateral), io.pod(r.confining_error);
+    io.pod(r.force_lateral), io.pod(r.confining_error), io.pod(r.bonds), io.pod(r.cracks);
+    io.pod(r.cracks_tensile), io.pod(r.cracks_shear), io.pod(r.energy);
 }
-constexpr std::uint64_t test_magic = 0x31584952544c47ull; // "GLTRIX1"
+constexpr std::uint64_t test_magic = 0x32584952544c47ull; // "GLTRIX2"
 } // namespace
 
 void save_results(std::ostream& os, const std::vector<HistoryRow>& history,

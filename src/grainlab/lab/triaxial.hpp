@@ -47,6 +47,8 @@ struct TriaxialSpec {
     /// of its target (seed 001's criterion); drained only.
     double confining_tolerance = 0.01;
     double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (§1.4)
+    /// Track the energy budget from the start of the test (physics.md §13).
+    bool energy = true;
     ConsolidationCriteria consolidation;
     /// max_speed 0: 0.002 of the smallest radius per step. A short integral time: shearing
     /// a stiff specimen changes its lateral load within a few hundred steps.
@@ -67,6 +69,9 @@ struct HistoryRow {
     double unbalanced_force_ratio = 0.0, inertial_number = 0.0;
     double force_top = 0.0, force_bottom = 0.0, force_lateral = 0.0; ///< normal [N]
     double confining_error = 0.0; ///< |mean σ3 over the row − target| / target (drained shear)
+    std::uint64_t bonds = 0;      ///< intact bonds
+    std::uint64_t cracks = 0, cracks_tensile = 0, cracks_shear = 0; ///< bond failures so far
+    engine::EnergyBudget energy; ///< since the start of the test (zero unless tracked)
 };
 
 /// Progress lines, recorded rows, a flag that stops the test between steps, and checkpoints:
