@@ -44,10 +44,19 @@ struct Result {
     double peak_q = 0, max_contraction = 0, end_ev = 0, end_du = 0;
     TriaxialSummary summary;
     TriaxialOutcome outcome;
+    HistoryRow last;
 };
 
-Result triaxial(bool dense, Drainage drainage, double final_strain) {
+/// A triaxial test of the specimen; `model`, if given, replaces the linear contacts between the
+/// spheres after preparation, and bonds every touching pair if it is a bond model.
+Result triaxial(bool dense, Drainage drainage, double final_strain,
+                const engine::ContactModel* model = nullptr) {
     auto sp = specimen(dense);
+    if (model) {
+        sp.world.contact_models().assign("sand", "sand", *model);
+        sp.world.contact_models_changed();
+        if (model->is_bond()) std::printf("%zu bonds\n", sp.world.install_bonds("", "", 0.0));
+    }
     TriaxialSpec t;
     t.confining = 100e3;
     t.drainage = drainage;
@@ -68,6 +77,13 @@ Result triaxial(bool dense, Drainage drainage, double final_strain) {
         r.end_ev = h.volumetric_strain;
         r.end_du = h.excess_pore_pressure;
     }
+    r.last = test.history().back();
+    const engine::EnergyBudget& e = r.last.energy;
+    std::printf("energy [J]: boundary %.4g = kinetic %.3g + strain %.4g + bond %.4g + slip %.4g "
+                "+ dashpot %.3g + damping %.4g + broken %.3g − initial %.4g; imbalance %.2e of "
+                "the work\n",
+                e.boundary, e.kinetic, e.strain, e.bond_strain, e.slip, e.dashpot, e.damping,
+                e.broken, e.initial, e.imbalance() / e.work_in());
     std::printf("%s %s: n %.4f, peak q %.1f kPa (φ %.1f°), residual φ %.1f°, max contraction "
                 "%.4f, final ε_v %.4f, final Δu %.1f kPa, σ3 error %.3f %%, I max %.1e\n",
                 dense ? "dense" : "loose", to_string(drainage), r.outcome.porosity_consolidated,
@@ -93,6 +109,27 @@ TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
     EXPECT_GT(d.summary.friction_peak_deg, 25.0);
     EXPECT_LT(d.summary.friction_peak_deg, 40.0);
     EXPECT_LT(d.outcome.max_inertial_number, 1e-3);
+    // physics.md §13: the walls' work is held or dissipated, to within 1 %.
+    const engine::EnergyBudget& e = d.last.energy;
+    EXPECT_GT(e.slip, 0.3 * e.work_in()); // friction takes a large share of a dense shear
+    EXPECT_LT(std::fabs(e.imbalance()), 0.01 * e.work_in());
+}
+
+TEST(Triaxial, ContactBondsAddStrengthAndBreakInTensionAndShear) {
+    // 001's contact bond: normal and shear strengths as stresses on π r_min².
+    engine::LinearParams lin = sand().particle_contact;
+    const auto cb = engine::ContactModel::linear_contact_bond(
+        lin, {150e3, 500e3, engine::ContactBondParams::Unit::stress});
+    const Result bonded = triaxial(true, Drainage::drained, 0.06, &cb);
+    const Result plain = triaxial(true, Drainage::drained, 0.06);
+    EXPECT_GT(bonded.peak_q, 1.1 * plain.peak_q);
+    EXPECT_GT(bonded.last.cracks, 100u);
+    EXPECT_GT(bonded.last.cracks_tensile, 0u);
+    EXPECT_GT(bonded.last.cracks_shear, 0u);
+    EXPECT_EQ(bonded.last.cracks, bonded.last.cracks_tensile + bonded.last.cracks_shear);
+    const engine::EnergyBudget& e = bonded.last.energy;
+    EXPECT_GT(e.broken, 0.0);
+    EXPECT_LT(std::fabs(e.imbalance()), 0.01 * e.work_in());
 }
 
 TEST(Triaxial, DenseIsStrongerThanLoose) {
