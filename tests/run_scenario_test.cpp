@@ -147,3 +147,80 @@ confining = "100 kPa"
     has(error_of(std::string(base) + "[material]\nfriction = -1\n"),
         "material.friction: = -1 ; accepted range: [0, 10]");
 }
+
+TEST(RunScenario, ContactModelsAndBondsAreRead) {
+    const std::string cb = std::string(base) + R"(
+[material]
+model = "linearcbond"
+bond = { tensile = "150 kPa", shear = "500 kPa", gap = "0.1 mm" }
+)";
+    const io::RunScenario s = io::read_run_scenario(write(cb), {});
+    EXPECT_EQ(s.particle_model.kind, engine::ModelKind::contact_bond);
+    EXPECT_DOUBLE_EQ(s.particle_model.contact_bond.tensile, 150e3);
+    EXPECT_EQ(s.particle_model.contact_bond.unit, engine::ContactBondParams::Unit::stress);
+    EXPECT_DOUBLE_EQ(s.bond_gap, 1e-4);
+    EXPECT_TRUE(s.material_changed);
+
+    const io::RunScenario f = io::read_run_scenario(
+        write(std::string(base) + "[material]\nmodel = \"linearcbond\"\n"
+                                  "bond = { tensile = \"10 N\", shear = \"2 kN\" }\n"),
+        {});
+    EXPECT_EQ(f.particle_model.contact_bond.unit, engine::ContactBondParams::Unit::force);
+    EXPECT_DOUBLE_EQ(f.particle_model.contact_bond.shear, 2e3);
+
+    const io::RunScenario pb = io::read_run_scenario(
+        write(std::string(base) + "[material]\nmodel = \"linearpbond\"\n"
+                                  "bond = { tensile = \"1 MPa\", cohesion = \"2 MPa\", "
+                                  "friction_angle = 30 }\n"),
+        {});
+    EXPECT_EQ(pb.particle_model.kind, engine::ModelKind::parallel_bond);
+    EXPECT_DOUBLE_EQ(pb.particle_model.parallel_bond.emod, s.material.particle_contact.emod);
+    EXPECT_DOUBLE_EQ(pb.particle_model.parallel_bond.cohesion, 2e6);
+
+    const io::RunScenario rr = io::read_run_scenario(
+        write(std::string(base) + "[material]\nmodel = \"rrlinear\"\nrolling_friction = 0.2\n"),
+        {"material.friction=0.4"});
+    EXPECT_DOUBLE_EQ(rr.particle_model.rolling.friction, 0.2);
+    EXPECT_DOUBLE_EQ(rr.particle_model.linear.friction, 0.4);
+}
+
+TEST(RunScenario, MoistureContentGivesTheContactBondStrengths) {
+    // Seed 004: bond strength as a function of moisture content, linear between the rows.
+    const std::string text = std::string(base) + R"(
+[material]
+model = "linearcbond"
+[material.bond.moisture]
+content = "7.8 %"
+table = [["6.9 %", "200 kPa", "400 kPa"], ["9.1 %", "90 kPa", "180 kPa"]]
+)";
+    const io::RunScenario s = io::read_run_scenario(write(text), {});
+    const double f = (7.8 - 6.9) / (9.1 - 6.9);
+    EXPECT_NEAR(s.particle_model.contact_bond.tensile, 200e3 + f * (90e3 - 200e3), 1e-6);
+    EXPECT_NEAR(s.particle_model.contact_bond.shear, 400e3 + f * (180e3 - 400e3), 1e-6);
+    EXPECT_NE(error_of(text, {"material.bond.moisture.content=\"10 %\""})
+                  .find("material.bond.moisture.content"),
+              std::string::npos);
+}
+
+TEST(RunScenario, ContactModelErrorsNameTheKey) {
+    auto with = [](const std::string& material) {
+        return error_of(std::string(base) + "[material]\n" + material);
+    };
+    EXPECT_NE(with("model = \"hertzian\"\n").find("one of: linear, rrlinear, hertz"),
+              std::string::npos)
+        << with("model = \"hertzian\"\n");
+    EXPECT_NE(with("model = \"linearcbond\"\nbond = { tensile = \"10 N\", shear = \"5 kPa\" }\n")
+                  .find("both as forces"),
+              std::string::npos);
+    EXPECT_NE(with("model = \"linearcbond\"\nbond = { shear = \"5 kPa\" }\n")
+                  .find("material.bond.tensile"),
+              std::string::npos);
+    EXPECT_NE(with("rolling_friction = 0.1\n").find("rrlinear"), std::string::npos);
+    EXPECT_NE(with("model = \"linearpbond\"\nbond = { tensile = \"1 MPa\", cohesion = \"1 MPa\", "
+                   "moment_factor = 2 }\n")
+                  .find("[0, 1]"),
+              std::string::npos);
+    EXPECT_NE(with("model = \"hertz\"\nhertz = { youngs_modulus = \"70 GPa\", poisson = 0.6 }\n")
+                  .find("material.hertz.poisson"),
+              std::string::npos);
+}

@@ -128,6 +128,35 @@ engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParam
     return p;
 }
 
+namespace {
+/// Contact-bond strengths from a moisture content (seed 004: the bond strength of a fill
+/// depends on its moisture content): `content` and a `table` of [moisture, tensile, shear]
+/// rows, moisture increasing, strengths as stresses; linear between rows, no extrapolation.
+engine::ContactBondParams moisture_strengths(const TomlReader& t) {
+    t.only({"content", "table"});
+    const auto rows = t.rows("table", {Dimension::fraction, Dimension::stress, Dimension::stress});
+    if (rows.size() < 2) t.fail("table", "needs at least two rows [moisture, tensile, shear]");
+    for (std::size_t i = 1; i < rows.size(); ++i)
+        if (!(rows[i][0] > rows[i - 1][0]))
+            t.fail(fmt::format("table[{}]", i), "moisture contents must increase row to row");
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (!(rows[i][1] > 0.0 && rows[i][2] > 0.0))
+            t.fail(fmt::format("table[{}]", i), "strengths must be > 0 Pa");
+    const double lo = rows.front()[0], hi = rows.back()[0];
+    const double w =
+        t.number("content", Dimension::fraction, {}, lo, hi,
+                 fmt::format("[{:g} %, {:g} %] (the table's span)", 100 * lo, 100 * hi).c_str());
+    std::size_t k = 1;
+    while (k + 1 < rows.size() && rows[k][0] < w) ++k;
+    const double f = (w - rows[k - 1][0]) / (rows[k][0] - rows[k - 1][0]);
+    engine::ContactBondParams b;
+    b.unit = engine::ContactBondParams::Unit::stress;
+    b.tensile = rows[k - 1][1] + f * (rows[k][1] - rows[k - 1][1]);
+    b.shear = rows[k - 1][2] + f * (rows[k][2] - rows[k - 1][2]);
+    return b;
+}
+} // namespace
+
 engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear) {
     using engine::ContactModel;
     const std::string kind =
@@ -158,25 +187,30 @@ engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams&
         h.friction = linear.friction;
         m = ContactModel::hertz_mindlin(h);
     } else if (kind == "linearcbond") {
-        bt.only({"tensile", "shear", "gap"});
-        // Strengths as forces ("10 N") or as stresses on π r_min² ("150 kPa", plain numbers).
-        auto is_force = [&](const char* key) {
-            if (!bt.has(key)) return false;
-            const auto* str = bt.node(key).as_string();
-            if (!str) return false;
-            const std::string& v = str->get();
-            return v.size() > 1 && v.back() == 'N';
-        };
-        const bool force = is_force("tensile");
-        if (is_force("shear") != force)
-            bt.fail("shear", "give tensile and shear both as forces (N) or both as stresses (Pa)");
-        const Dimension dim = force ? Dimension::force : Dimension::stress;
-        const char* range = force ? "(0, 1e12] N" : "(0, 1e12] Pa";
+        bt.only({"tensile", "shear", "gap", "moisture"});
         engine::ContactBondParams b;
-        b.unit = force ? engine::ContactBondParams::Unit::force
-                       : engine::ContactBondParams::Unit::stress;
-        b.tensile = bt.number("tensile", dim, {}, 1e-12, 1e12, range);
-        b.shear = bt.number("shear", dim, {}, 1e-12, 1e12, range);
+        if (bt.has("moisture")) {
+            if (bt.has("tensile") || bt.has("shear"))
+                bt.fail("moisture", "gives the strengths: leave out tensile and shear");
+            b = moisture_strengths(bt.table("moisture"));
+        } else {
+            // Strengths as forces ("10 N") or as stresses on π r_min² ("150 kPa", numbers).
+            auto is_force = [&](const char* key) {
+                if (!bt.has(key)) return false;
+                const auto* str = bt.node(key).as_string();
+                return str && str->get().size() > 1 && str->get().back() == 'N';
+            };
+            const bool force = is_force("tensile");
+            if (is_force("shear") != force)
+                bt.fail("shear",
+                        "give tensile and shear both as forces (N) or both as stresses (Pa)");
+            const Dimension dim = force ? Dimension::force : Dimension::stress;
+            const char* range = force ? "(0, 1e12] N" : "(0, 1e12] Pa";
+            b.unit = force ? engine::ContactBondParams::Unit::force
+                           : engine::ContactBondParams::Unit::stress;
+            b.tensile = bt.number("tensile", dim, {}, 1e-12, 1e12, range);
+            b.shear = bt.number("shear", dim, {}, 1e-12, 1e12, range);
+        }
         m = ContactModel::linear_contact_bond(linear, b);
     } else {
         bt.only({"radius_multiplier", "emod", "kratio", "tensile", "cohesion", "friction_angle",
