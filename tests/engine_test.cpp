@@ -77,6 +77,61 @@ TEST(Checkpoint, RestoredWorldContinuesBitForBitOnAnyThreadCount) {
     EXPECT_THROW(c.load_state(wrong, "x"), grainlab::engine::SetupError);
 }
 
+namespace {
+/// The pour with parallel bonds installed mid-way on pairs up to 0.5 mm apart (weak: many break
+/// as the pile settles),
+/// rolling resistance against the walls and the energy budget tracked.
+World bonded_pour(int threads, int steps, std::stringstream* save_at_half = nullptr) {
+    omp_set_num_threads(threads);
+    World w = pouring_world();
+    LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
+    lin.damp_normal = 0.1;
+    ParallelBondParams pb;
+    pb.emod = 1e7, pb.kratio = 1.5, pb.tensile = 2e3, pb.cohesion = 2e3, pb.friction_angle = 20;
+    w.contact_models().assign("grain", "grain", ContactModel::linear_parallel_bond(lin, pb));
+    w.contact_models().assign("grain", "wall", ContactModel::rolling_linear(lin, 0.05));
+    w.prepare();
+    w.run(3500);
+    EXPECT_GT(w.install_bonds("", "", 5e-4), 100u);
+    w.start_energy_tracking();
+    for (int k = 0; k < steps; ++k) {
+        if (save_at_half && k == steps / 2) w.save_state(*save_at_half);
+        w.step();
+    }
+    return w;
+}
+} // namespace
+
+TEST(Determinism, BondsCracksAndEnergyAreIdenticalForOneAndTwoThreadsAndAfterRestore) {
+    std::stringstream saved;
+    const World one = bonded_pour(1, 2000, &saved);
+    const World two = bonded_pour(2, 2000);
+    EXPECT_GT(one.cracks().size(), 10u);
+    EXPECT_EQ(one.state_hash(), two.state_hash());
+    EXPECT_EQ(one.cracks().size(), two.cracks().size());
+    EXPECT_EQ(one.energy().broken, two.energy().broken);
+    EXPECT_EQ(one.energy().slip, two.energy().slip);
+    EXPECT_EQ(one.energy().rolling_slip, two.energy().rolling_slip);
+    EXPECT_EQ(one.energy().bond_strain, two.energy().bond_strain);
+
+    // Restored at half-way into a world built the same way, on 2 threads.
+    omp_set_num_threads(2);
+    World r = pouring_world();
+    LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
+    lin.damp_normal = 0.1;
+    ParallelBondParams pb;
+    pb.emod = 1e7, pb.kratio = 1.5, pb.tensile = 2e3, pb.cohesion = 2e3, pb.friction_angle = 20;
+    r.contact_models().assign("grain", "grain", ContactModel::linear_parallel_bond(lin, pb));
+    r.contact_models().assign("grain", "wall", ContactModel::rolling_linear(lin, 0.05));
+    r.load_state(saved, "bonded checkpoint");
+    r.run(1000);
+    omp_set_num_threads(1);
+    EXPECT_EQ(one.state_hash(), r.state_hash());
+    EXPECT_EQ(one.cracks().size(), r.cracks().size());
+    EXPECT_EQ(one.intact_bond_count(), r.intact_bond_count());
+    EXPECT_EQ(one.energy().imbalance(), r.energy().imbalance());
+}
+
 TEST(History, ShearForceSurvivesRebuildAndReSorting) {
     // Heavy spheres, so that the pair stays in contact while it is sheared.
     World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 10.0), 0.001, 1e12);

@@ -316,6 +316,7 @@ void World::compute_forces(double dt) {
                             c.no_tension = 0.0;
                         } else if (apart) { // §5: the linear part of a parallel bond needs contact
                             c.kn = c.ks = c.cn = c.cs = 0.0;
+                            c.bonded = 1.0; // no first-touch fraction of a negative overlap
                             fs = {};
                         }
                     }
