@@ -9,8 +9,6 @@
 
 namespace grainlab::engine {
 
-struct ContactModel;
-
 struct PairBatch {
     static constexpr std::size_t capacity = 128;
     std::size_t count = 0;
@@ -38,10 +36,16 @@ struct PairBatch {
     alignas(64) double e_slip[capacity], e_dashpot[capacity], e_rolling[capacity];
     alignas(64) double e_broken[capacity];
 
-    // Lanes whose model adds a rolling moment or a bond after the linear law (contact_laws.hpp).
+    // With rolling models or bonds: the rolling spring (in, then out) and μ_r (0 for lanes
+    // without one), and a contact bond's strengths (infinite for lanes without one); `broke`
+    // marks a contact bond that failed in this evaluation.
+    alignas(64) double mrx[capacity], mry[capacity], mrz[capacity], roll_mu[capacity];
+    alignas(64) double bond_tensile[capacity], bond_shear[capacity], broke[capacity];
+    alignas(64) double parallel[capacity]; ///< 1: an intact parallel bond
+
+    // Lanes with a parallel bond or a broken contact bond: finished after the SIMD loop.
     std::size_t specials = 0;
     std::uint16_t special[capacity];
-    const ContactModel* model[capacity];
 };
 
 } // namespace grainlab::engine

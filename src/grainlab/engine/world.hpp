@@ -184,10 +184,12 @@ class World {
     void build_pairs();
     void build_wall_contacts();
     void compute_forces(double dt_increment);
-    template <bool Energy>
+    /// One batch of touching pairs; the flags say whether the world tracks energy, has
+    /// rolling-resistance models, has bonds (a function per combination, chosen per batch).
+    template <bool Energy, bool Rolling, bool Bonds>
     void evaluate_batch(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     template <bool Energy>
-    void evaluate_extras(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
+    void evaluate_bonds(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
     void held_energy(EnergyBudget& e) const;
     void balance_rows(int threads);

@@ -53,7 +53,7 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
 }
 } // namespace
 
-template <bool Energy>
+template <bool Energy, bool Rolling, bool Bonds>
 void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) {
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;
@@ -69,8 +69,8 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt (a zero
         // spring stays zero).
         const Vec3 tilt = (dt * inv_dist) * math::cross(nrm, dv);
-        Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm,
-                                       0.5 * dt * math::dot(wi + wj, nrm));
+        const double twist = 0.5 * dt * math::dot(wi + wj, nrm);
+        Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm, twist);
         // Contact point in the middle of the overlap (as lane_geometry).
         const double arm_i = bp->ri[k] - 0.5 * overlap, arm_j = bp->rj[k] - 0.5 * overlap;
         const Vec3 vrel = dv - math::cross(arm_i * wi + arm_j * wj, nrm);
@@ -87,12 +87,49 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             bp->e_rolling[k] = 0.0, bp->e_broken[k] = 0.0;
         }
         const Vec3 n_x_f = math::cross(nrm, lf.force);
+        Vec3 m1 = -arm_i * n_x_f, m2 = -arm_j * n_x_f;
+        const double fn_elastic = c.kn * overlap;
+        if constexpr (Rolling) {
+            // physics.md §6.1, branch-free: R̄ = R1R2/(R1 + R2), k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n;
+            // lanes without rolling resistance have μ_r = 0 and k_r = 0: their moment stays 0.
+            const double mu_r = bp->roll_mu[k];
+            const double rbar = bp->ri[k] * bp->rj[k] / (bp->ri[k] + bp->rj[k]);
+            const double kr = mu_r > 0.0 ? c.ks * rbar * rbar : 0.0;
+            const Vec3 mr_before =
+                follow_contact_plane({bp->mrx[k], bp->mry[k], bp->mrz[k]}, tilt, nrm, twist);
+            const Vec3 dtheta = dt * (wj - wi);
+            const Vec3 bend = dtheta - math::dot(dtheta, nrm) * nrm;
+            Vec3 mr = mr_before - kr * bend;
+            const double limit = mu_r * rbar * std::fmax(fn_elastic, 0.0);
+            const double mr2 = math::norm2(mr);
+            const bool rolls = mr2 > limit * limit;
+            mr *= rolls ? limit / std::sqrt(rolls ? mr2 : 1.0) : 1.0;
+            if constexpr (Energy) // the mean moment's work over the slip part (as friction)
+                bp->e_rolling[k] =
+                    rolls
+                        ? -0.5 * math::dot(mr_before + mr,
+                                           bend + (mr - mr_before) * (1.0 / (kr > 0.0 ? kr : 1.0)))
+                        : 0.0;
+            bp->mrx[k] = mr.x, bp->mry[k] = mr.y, bp->mrz[k] = mr.z;
+            m1 -= mr, m2 += mr;
+        }
+        if constexpr (Bonds) // §4: an intact contact bond fails in tension first, then in shear
+            bp->broke[k] = (-fn_elastic >= bp->bond_tensile[k] ||
+                            math::norm2(fs) >= bp->bond_shear[k] * bp->bond_shear[k])
+                               ? 1.0
+                               : 0.0;
         bp->fsx[k] = fs.x, bp->fsy[k] = fs.y, bp->fsz[k] = fs.z;
         bp->fx[k] = lf.force.x, bp->fy[k] = lf.force.y, bp->fz[k] = lf.force.z;
-        bp->m1x[k] = -arm_i * n_x_f.x, bp->m1y[k] = -arm_i * n_x_f.y, bp->m1z[k] = -arm_i * n_x_f.z;
-        bp->m2x[k] = -arm_j * n_x_f.x, bp->m2y[k] = -arm_j * n_x_f.y, bp->m2z[k] = -arm_j * n_x_f.z;
+        bp->m1x[k] = m1.x, bp->m1y[k] = m1.y, bp->m1z[k] = m1.z;
+        bp->m2x[k] = m2.x, bp->m2y[k] = m2.y, bp->m2z[k] = m2.z;
     }
-    if (b.specials != 0) evaluate_extras<Energy>(b, dt, cracks);
+    if constexpr (Bonds) {
+        b.specials = 0;
+        for (std::size_t k = 0; k < count; ++k) // in lane order: cracks in pair order
+            if (b.broke[k] != 0.0 || b.parallel[k] != 0.0)
+                b.special[b.specials++] = static_cast<std::uint16_t>(k);
+        if (b.specials != 0) evaluate_bonds<Energy>(b, dt, cracks);
+    }
     // Scatter in batch order = pair order.
     Vec3* __restrict force = p_.force.data();
     Vec3* __restrict torque = p_.torque.data();
@@ -104,6 +141,7 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         force[i] -= f;
         torque[i] += Vec3{b.m1x[k], b.m1y[k], b.m1z[k]};
         pc.on_other[pc.in_slot[p]] = {f, {b.m2x[k], b.m2y[k], b.m2z[k]}};
+        if constexpr (Rolling) pc.roll[p] = {b.mrx[k], b.mry[k], b.mrz[k]};
         if constexpr (Energy) {
             pc.dashpot[p] = {b.dfx[k], b.dfy[k], b.dfz[k]};
             EnergyTally& t = p_.energy[i];
@@ -112,15 +150,16 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         }
     }
     b.count = 0;
-    b.specials = 0;
 }
 
 template <bool Energy>
-void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks) {
+void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) {
+    // The lanes listed: parallel bonds (each step) and contact bonds that just failed.
     const PairBatch* __restrict bp = &b;
-    for (std::size_t s = 0; s < b.specials; ++s) {
+    const std::size_t listed = b.specials;
+    b.specials = 0;
+    for (std::size_t s = 0; s < listed; ++s) {
         const std::size_t k = b.special[s];
-        const ContactModel& model = *b.model[k];
         const std::uint32_t p = b.pair[k];
         const LaneGeometry g = lane_geometry(bp, k);
         const Vec3 tilt = (dt * g.inv_dist) * math::cross(g.n, g.dv);
@@ -128,20 +167,6 @@ void World::evaluate_extras(PairBatch& b, double dt, std::vector<Crack>& cracks)
         const Vec3 dtheta = dt * (g.wj - g.wi);
         const double fn_elastic = b.kn[k] * g.overlap;
         Vec3 force{}, moment_1{}, moment_2{};
-
-        if (model.kind == ModelKind::rolling_linear) {
-            // physics.md §6.1: R̄ = R1R2/(R1 + R2), k_r = k_s R̄², limit μ_r R̄ F_n.
-            const double rbar = b.ri[k] * b.rj[k] / (b.ri[k] + b.rj[k]);
-            Vec3 mr = follow_contact_plane(pairs_.roll[p], tilt, g.n, twist);
-            const double slipped =
-                rolling_resistance(mr, b.ks[k] * rbar * rbar,
-                                   model.rolling.friction * rbar * std::fmax(fn_elastic, 0.0),
-                                   split_rotation(dtheta, g.n).bend);
-            if constexpr (Energy) b.e_rolling[k] += slipped;
-            pairs_.roll[p] = mr;
-            moment_2 += mr;
-            moment_1 -= mr;
-        }
 
         const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
         if (bi != no_bond) {
@@ -235,6 +260,7 @@ void World::compute_forces(double dt) {
         single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
     // The common case: one linear model, no bonds; nothing but the linear law per pair.
     const bool plain = uniform && uniform->kind == ModelKind::linear && !bonds;
+    constexpr double infinity = std::numeric_limits<double>::infinity();
 
     const int threads = n >= settings_.parallel_min_particles ? omp_get_max_threads() : 1;
     if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
@@ -242,11 +268,16 @@ void World::compute_forces(double dt) {
     thread_cracks_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = none, bad_wall = none;
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
+    // One instantiation per combination: each loop carries only what the world needs.
+    using Evaluate = void (World::*)(PairBatch&, double, std::vector<Crack>&);
+    static constexpr Evaluate kernels[2][2][2] = {
+        {{&World::evaluate_batch<false, false, false>, &World::evaluate_batch<false, false, true>},
+         {&World::evaluate_batch<false, true, false>, &World::evaluate_batch<false, true, true>}},
+        {{&World::evaluate_batch<true, false, false>, &World::evaluate_batch<true, false, true>},
+         {&World::evaluate_batch<true, true, false>, &World::evaluate_batch<true, true, true>}}};
+    const Evaluate kernel = kernels[tally != nullptr][rolling][bonds];
     auto flush = [&](PairBatch& batch, std::vector<Crack>& cracks) {
-        if (tally)
-            evaluate_batch<true>(batch, dt, cracks);
-        else
-            evaluate_batch<false>(batch, dt, cracks);
+        (this->*kernel)(batch, dt, cracks);
     };
     std::size_t active = 0, active_w = 0;
 
@@ -261,7 +292,6 @@ void World::compute_forces(double dt) {
         const std::size_t last = as_planned ? row_split_[t + 1] : n;
         PairBatch& batch = batches_[t];
         batch.count = 0;
-        batch.specials = 0;
         std::vector<Crack>& cracks = thread_cracks_[t];
         // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
         //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
@@ -310,19 +340,31 @@ void World::compute_forces(double dt) {
                             ? resolve_hertz(model.hertz, ri, rj, inv_mi, inv_mass[j],
                                             rsum - std::sqrt(dist2))
                             : resolve(model.linear, ri, rj, inv_mi, inv_mass[j]);
+                    if (rolling) {
+                        const Vec3 mr = pc.roll[p];
+                        batch.mrx[k] = mr.x, batch.mry[k] = mr.y, batch.mrz[k] = mr.z;
+                        batch.roll_mu[k] =
+                            model.kind == ModelKind::rolling_linear ? model.rolling.friction : 0.0;
+                    }
+                    if (bonds) {
+                        batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
+                        batch.parallel[k] = 0.0;
+                    }
                     if (bond != no_bond) {
-                        if (!bonds_[bond].parallel) { // §4: tension carried, no slip
+                        const Bond& bd = bonds_[bond];
+                        if (!bd.parallel) { // §4: tension carried, no slip
                             c.bonded = 1.0;
                             c.no_tension = 0.0;
-                        } else if (apart) { // §5: the linear part of a parallel bond needs contact
-                            c.kn = c.ks = c.cn = c.cs = 0.0;
-                            c.bonded = 1.0; // no first-touch fraction of a negative overlap
-                            fs = {};
+                            batch.bond_tensile[k] = bd.tensile_force;
+                            batch.bond_shear[k] = bd.shear_force;
+                        } else {
+                            batch.parallel[k] = 1.0;
+                            if (apart) { // §5: the linear part of a parallel bond needs contact
+                                c.kn = c.ks = c.cn = c.cs = 0.0;
+                                c.bonded = 1.0; // no first-touch fraction of a negative overlap
+                                fs = {};
+                            }
                         }
-                    }
-                    if (model.kind == ModelKind::rolling_linear || bond != no_bond) {
-                        batch.special[batch.specials++] = static_cast<std::uint16_t>(k);
-                        batch.model[k] = &model;
                     }
                 }
                 const Vec3 dv = vel[j] - vi, wj = angvel[j];
