@@ -149,40 +149,53 @@ TEST(ParallelBond, PullsWithItsAreaStiffnessAndBreaksAtTheTensileStrength) {
     EXPECT_TRUE(w.cracks().front().parallel);
 }
 
-TEST(ParallelBond, ResistsBendingWithKnIAndBreaksAtTheBendingStress) {
-    // Opposite spins about z bend the bond without moving its contact point:
-    // M̄b = −k̄n Ī Δθ, Δθ = 2ωt; σ̄ = β̄|M̄b|R̄/Ī reaches σ̄c at Δθ = σ̄c/(β̄ R̄ k̄n).
+namespace {
+struct Spin {
+    double moment_ratio;  ///< bond moment on piece 2 / expected, after 200 steps
+    double failure_ratio; ///< relative rotation at failure / expected
+    bool tensile;
+};
+/// Spins the pieces of a parallel-bonded pair oppositely about `axis` at ω = 1 rad/s (the contact
+/// point stays put): the moment should be −k Δθ about the axis, Δθ = 2ωt, and the bond should
+/// fail at Δθ = `theta_fail`.
+Spin opposite_spins(const Vec3& axis, double k, double theta_fail) {
     const ParallelBondParams pb = parallel_bond_params();
     const double omega = 1.0, dt = 1e-6;
     World w = bonded_pair(
         ContactModel::linear_parallel_bond(LinearParams::from_stiffness(kn, ks, 0.5), pb), 0.0, {},
-        {0, 0, -omega}, {0, 0, omega}, dt);
-    const double inertia = 0.25 * std::numbers::pi * std::pow(r, 4);
+        -omega * axis, omega * axis, dt);
     w.run(200);
-    const double theta = 2 * omega * w.time();
-    const double expected = -pb.kn * inertia * theta;
-    EXPECT_NEAR(w.particles().torque[1].z / expected, 1.0, 1e-9);
-    EXPECT_NEAR(w.particles().torque[0].z / -expected, 1.0, 1e-9);
+    const double expected = -k * 2 * omega * w.time();
+    Spin s;
+    s.moment_ratio = grainlab::math::dot(w.particles().torque[1], axis) / expected;
+    EXPECT_NEAR(grainlab::math::dot(w.particles().torque[0], axis) / -expected, 1.0, 1e-9);
     const int steps = run_to_crack(w, 1000000) + 200;
-    EXPECT_NEAR(2 * omega * steps * dt / (pb.tensile / (r * pb.kn)), 1.0, 1e-3);
-    EXPECT_TRUE(w.cracks().front().tensile);
+    s.failure_ratio = 2 * omega * steps * dt / theta_fail;
+    s.tensile = w.cracks().front().tensile;
+    return s;
+}
+} // namespace
+
+TEST(ParallelBond, ResistsBendingWithKnIAndBreaksAtTheBendingStress) {
+    // Spins about z (across the normal x) bend it: M̄b = −k̄n Ī Δθ; σ̄ = β̄|M̄b|R̄/Ī reaches σ̄c at
+    // Δθ = σ̄c/(β̄ R̄ k̄n).
+    const ParallelBondParams pb = parallel_bond_params();
+    const double inertia = 0.25 * std::numbers::pi * std::pow(r, 4);
+    const Spin s = opposite_spins({0, 0, 1}, pb.kn * inertia, pb.tensile / (r * pb.kn));
+    EXPECT_NEAR(s.moment_ratio, 1.0, 1e-9);
+    EXPECT_NEAR(s.failure_ratio, 1.0, 1e-3);
+    EXPECT_TRUE(s.tensile);
 }
 
 TEST(ParallelBond, ResistsTwistingWithKsJAndBreaksAtTheCohesion) {
-    // Opposite spins about the normal twist it: M̄t = −k̄s J̄ Δθ; with no normal stress the
-    // shear strength is c̄, reached when β̄|M̄t|R̄/J̄ = c̄, at Δθ = c̄/(R̄ k̄s).
+    // Spins about the normal twist it: M̄t = −k̄s J̄ Δθ; with no normal stress the shear strength
+    // is c̄, reached when β̄|M̄t|R̄/J̄ = c̄, at Δθ = c̄/(R̄ k̄s).
     const ParallelBondParams pb = parallel_bond_params();
-    const double omega = 1.0, dt = 1e-6;
-    World w = bonded_pair(
-        ContactModel::linear_parallel_bond(LinearParams::from_stiffness(kn, ks, 0.5), pb), 0.0, {},
-        {-omega, 0, 0}, {omega, 0, 0}, dt);
     const double polar = 0.5 * std::numbers::pi * std::pow(r, 4);
-    w.run(200);
-    const double expected = -pb.ks * polar * 2 * omega * w.time();
-    EXPECT_NEAR(w.particles().torque[1].x / expected, 1.0, 1e-9);
-    const int steps = run_to_crack(w, 1000000) + 200;
-    EXPECT_NEAR(2 * omega * steps * dt / (pb.cohesion / (r * pb.ks)), 1.0, 1e-3);
-    EXPECT_FALSE(w.cracks().front().tensile);
+    const Spin s = opposite_spins({1, 0, 0}, pb.ks * polar, pb.cohesion / (r * pb.ks));
+    EXPECT_NEAR(s.moment_ratio, 1.0, 1e-9);
+    EXPECT_NEAR(s.failure_ratio, 1.0, 1e-3);
+    EXPECT_FALSE(s.tensile);
 }
 
 TEST(ParallelBond, CompressionRaisesTheShearStrength) {

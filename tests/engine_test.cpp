@@ -81,8 +81,7 @@ namespace {
 /// The pour with parallel bonds installed mid-way on pairs up to 0.5 mm apart (weak: many break
 /// as the pile settles),
 /// rolling resistance against the walls and the energy budget tracked.
-World bonded_pour(int threads, int steps, std::stringstream* save_at_half = nullptr) {
-    omp_set_num_threads(threads);
+World bonded_pouring_world() {
     World w = pouring_world();
     LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
     lin.damp_normal = 0.1;
@@ -90,6 +89,12 @@ World bonded_pour(int threads, int steps, std::stringstream* save_at_half = null
     pb.emod = 1e7, pb.kratio = 1.5, pb.tensile = 2e3, pb.cohesion = 2e3, pb.friction_angle = 20;
     w.contact_models().assign("grain", "grain", ContactModel::linear_parallel_bond(lin, pb));
     w.contact_models().assign("grain", "wall", ContactModel::rolling_linear(lin, 0.05));
+    return w;
+}
+
+World bonded_pour(int threads, int steps, std::stringstream* save_at_half = nullptr) {
+    omp_set_num_threads(threads);
+    World w = bonded_pouring_world();
     w.prepare();
     w.run(3500);
     EXPECT_GT(w.install_bonds("", "", 5e-4), 100u);
@@ -116,13 +121,7 @@ TEST(Determinism, BondsCracksAndEnergyAreIdenticalForOneAndTwoThreadsAndAfterRes
 
     // Restored at half-way into a world built the same way, on 2 threads.
     omp_set_num_threads(2);
-    World r = pouring_world();
-    LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
-    lin.damp_normal = 0.1;
-    ParallelBondParams pb;
-    pb.emod = 1e7, pb.kratio = 1.5, pb.tensile = 2e3, pb.cohesion = 2e3, pb.friction_angle = 20;
-    r.contact_models().assign("grain", "grain", ContactModel::linear_parallel_bond(lin, pb));
-    r.contact_models().assign("grain", "wall", ContactModel::rolling_linear(lin, 0.05));
+    World r = bonded_pouring_world();
     r.load_state(saved, "bonded checkpoint");
     r.run(1000);
     omp_set_num_threads(1);
