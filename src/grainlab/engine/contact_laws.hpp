@@ -67,7 +67,7 @@ inline BondCheck parallel_bond_step(Bond& b, const Vec3& n, const Vec3& du, cons
         math::norm(b.force_s) / b.area + b.moment_factor * std::fabs(twist) * b.radius / polar;
     if (sigma >= b.tensile) return BondCheck::tension;
     // Mohr–Coulomb with the tension cut-off: compression raises the shear strength.
-    const double tau_c = b.cohesion - std::fmin(sigma_n, b.tensile) * b.tan_friction;
+    const double tau_c = b.cohesion - (sigma_n < b.tensile ? sigma_n : b.tensile) * b.tan_friction;
     if (tau >= tau_c) return BondCheck::shear;
     return BondCheck::holds;
 }

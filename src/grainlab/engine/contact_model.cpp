@@ -130,6 +130,12 @@ void ContactModel::validate(const std::string& where) const {
     }
 }
 
+double hertz_damping(double restitution) {
+    const double log_e = std::log(restitution);
+    const double beta = log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
+    return -2.0 * std::sqrt(5.0 / 6.0) * beta;
+}
+
 LinearConstants resolve_hertz(const HertzParams& h, double r1, double r2, double inv_m1,
                               double inv_m2, double overlap) {
     const double nu = h.poisson, e = h.youngs_modulus;
@@ -138,12 +144,10 @@ LinearConstants resolve_hertz(const HertzParams& h, double r1, double r2, double
     const double e_star = e / (pieces * (1.0 - nu * nu));
     const double g_star = e / (pieces * 2.0 * (2.0 - nu) * (1.0 + nu));
     const double r_star = r2 > 0.0 ? r1 * r2 / (r1 + r2) : r1;
-    const double root = std::sqrt(r_star * std::fmax(overlap, 0.0));
+    const double root = std::sqrt(r_star * (overlap > 0.0 ? overlap : 0.0));
     const double s_n = 2.0 * e_star * root, s_t = 8.0 * g_star * root;
     const double m_star = 1.0 / (inv_m1 + inv_m2);
-    const double log_e = std::log(h.restitution);
-    const double beta = log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
-    const double damp = -2.0 * std::sqrt(5.0 / 6.0) * beta;
+    const double damp = h.damping >= 0.0 ? h.damping : hertz_damping(h.restitution);
     return {(4.0 / 3.0) * e_star * root,
             s_t,
             damp * std::sqrt(s_n * m_star),

@@ -42,7 +42,13 @@ struct HertzParams {
     double poisson = 0.0;        ///< ν of the grains, [0, 0.5)
     double restitution = 1.0;    ///< normal coefficient of restitution e, (0, 1]
     double friction = 0.0;       ///< Coulomb μ
+    /// Derived, not an input: −2√(5/6)β of the restitution, set by the contact-model table
+    /// (saves a logarithm per contact); negative: worked out at each use.
+    double damping = -1.0;
 };
+
+/// The Hertz damping factor −2√(5/6)β, β = ln e/√(ln²e + π²) (physics.md §7).
+double hertz_damping(double restitution);
 
 /// Strengths of a contact bond: forces, or stresses on A = π r_min² (ball–wall π R1²), §4.
 struct ContactBondParams {

@@ -80,7 +80,7 @@ inline LinearConstants resolve(const LinearParams& p, double r1, double r2, doub
                       0.0};
     if (p.stiffness == StiffnessMethod::deformability) {
         // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
-        const double r = r2 > 0.0 ? std::fmin(r1, r2) : r1;
+        const double r = r2 > 0.0 && r2 < r1 ? r2 : r1; // (not std::fmin: a libm call)
         const double len = r1 + r2;
         c.kn = std::numbers::pi * r * r * p.emod / len;
         c.ks = c.kn / p.kratio;

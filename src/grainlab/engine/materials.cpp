@@ -37,12 +37,15 @@ void ContactModelTable::assign(const std::string& a, const std::string& b,
                                const ContactModel& model) {
     const MaterialIndex ia = material_index(a), ib = material_index(b);
     model.validate(fmt::format("contact model {}–{}", a, b));
+    ContactModel stored = model;
+    if (stored.kind == ModelKind::hertz_mindlin)
+        stored.hertz.damping = hertz_damping(stored.hertz.restitution);
     std::int32_t& s = slot_[ia * stride_ + ib];
     if (s < 0) {
         s = static_cast<std::int32_t>(models_.size());
-        models_.push_back(model);
+        models_.push_back(stored);
     } else {
-        models_[s] = model;
+        models_[s] = stored;
     }
     slot_[ib * stride_ + ia] = s;
 }

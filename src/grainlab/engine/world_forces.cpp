@@ -84,7 +84,6 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             bp->dfx[k] = diss.dashpot_force.x, bp->dfy[k] = diss.dashpot_force.y;
             bp->dfz[k] = diss.dashpot_force.z;
             bp->e_slip[k] = diss.slip, bp->e_dashpot[k] = diss.dashpot;
-            bp->e_rolling[k] = 0.0, bp->e_broken[k] = 0.0;
         }
         const Vec3 n_x_f = math::cross(nrm, lf.force);
         Vec3 m1 = -arm_i * n_x_f, m2 = -arm_j * n_x_f;
@@ -100,7 +99,8 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             const Vec3 dtheta = dt * (wj - wi);
             const Vec3 bend = dtheta - math::dot(dtheta, nrm) * nrm;
             Vec3 mr = mr_before - kr * bend;
-            const double limit = mu_r * rbar * std::fmax(fn_elastic, 0.0);
+            // (a select, not std::fmax: fmax keeps its NaN rules in a libm call, unvectorised)
+            const double limit = mu_r * rbar * (fn_elastic > 0.0 ? fn_elastic : 0.0);
             const double mr2 = math::norm2(mr);
             const bool rolls = mr2 > limit * limit;
             mr *= rolls ? limit / std::sqrt(rolls ? mr2 : 1.0) : 1.0;
@@ -125,9 +125,11 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
     }
     if constexpr (Bonds) {
         b.specials = 0;
-        for (std::size_t k = 0; k < count; ++k) // in lane order: cracks in pair order
+        for (std::size_t k = 0; k < count; ++k) { // in lane order: cracks in pair order
+            if constexpr (Energy) b.e_broken[k] = 0.0;
             if (b.broke[k] != 0.0 || b.parallel[k] != 0.0)
                 b.special[b.specials++] = static_cast<std::uint16_t>(k);
+        }
         if (b.specials != 0) evaluate_bonds<Energy>(b, dt, cracks);
     }
     // Scatter in batch order = pair order.
@@ -146,7 +148,8 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             pc.dashpot[p] = {b.dfx[k], b.dfy[k], b.dfz[k]};
             EnergyTally& t = p_.energy[i];
             t.slip += b.e_slip[k], t.dashpot += b.e_dashpot[k];
-            t.rolling_slip += b.e_rolling[k], t.broken += b.e_broken[k];
+            if constexpr (Rolling) t.rolling_slip += b.e_rolling[k];
+            if constexpr (Bonds) t.broken += b.e_broken[k];
         }
     }
     b.count = 0;
