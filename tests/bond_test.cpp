@@ -200,17 +200,24 @@ TEST(ParallelBond, ResistsTwistingWithKsJAndBreaksAtTheCohesion) {
 
 TEST(ParallelBond, CompressionRaisesTheShearStrength) {
     // Mohr–Coulomb: τ̄c = c̄ − σn tan φ̄ with σn = −F̄n/Ā < 0 in compression (physics.md §5.4).
-    ParallelBondParams pb = parallel_bond_params();
-    Bond b;
-    b.parallel = true;
-    b.radius = r, b.area = std::numbers::pi * r * r, b.inertia = 0.25 * b.area * r * r;
-    b.kn = pb.kn, b.ks = pb.ks, b.tensile = pb.tensile, b.cohesion = pb.cohesion;
-    b.tan_friction = std::tan(pb.friction_angle * std::numbers::pi / 180.0);
+    const ParallelBondParams pb = parallel_bond_params();
+    const double area = std::numbers::pi * r * r, inertia = 0.25 * area * r * r;
+    const ParallelBondProps props{pb.kn * area,
+                                  pb.ks * area,
+                                  pb.kn * inertia,
+                                  2 * pb.ks * inertia,
+                                  area,
+                                  inertia,
+                                  r,
+                                  1.0,
+                                  pb.tensile,
+                                  pb.cohesion,
+                                  std::tan(pb.friction_angle * std::numbers::pi / 180.0)};
     const Vec3 n{1, 0, 0};
-    b.force_n = 1e6 * b.area; // σn = −1 MPa
-    b.force_s = {0, 3.4e6 * b.area, 0};
     // τ = 3.4 MPa < c̄ + 1 MPa tan 30° = 3.577 MPa: holds; without the compression it fails.
-    EXPECT_EQ(parallel_bond_step(b, n, {}, {}), BondCheck::holds);
-    b.force_n = 0.0;
-    EXPECT_EQ(parallel_bond_step(b, n, {}, {}), BondCheck::shear);
+    double fn = 1e6 * area; // σn = −1 MPa
+    Vec3 fs{0, 3.4e6 * area, 0}, moment{};
+    EXPECT_EQ(parallel_bond_update(fn, fs, moment, props, n, {}, {}), bond_holds);
+    fn = 0.0;
+    EXPECT_EQ(parallel_bond_update(fn, fs, moment, props, n, {}, {}), bond_fails_in_shear);
 }

@@ -7,6 +7,7 @@
 // pieces are. A failed bond stays in the list with its failure mode; its pair reverts to the
 // linear law.
 
+#include "grainlab/engine/contact_laws.hpp"
 #include "grainlab/engine/particles.hpp"
 #include "grainlab/math/vec3.hpp"
 
@@ -45,9 +46,15 @@ struct Bond {
     Vec3 force_s{};       ///< F̄s [N]
     Vec3 moment{};        ///< M̄ [N m]
 
-    /// Strain energy of the parallel bond, ½[F̄n²/(k̄nĀ) + |F̄s|²/(k̄sĀ) + M̄t²/(k̄sJ̄) +
-    /// |M̄b|²/(k̄nĪ)] (§5.4); `n` is the current contact normal.
-    double strain_energy(const Vec3& n) const;
+    ParallelBondProps props() const {
+        return {kn * area, ks * area,     kn * inertia, 2.0 * ks * inertia, area,        inertia,
+                radius,    moment_factor, tensile,      cohesion,           tan_friction};
+    }
+    /// Strain energy of an intact parallel bond (§5.4), `n` the current contact normal.
+    double strain_energy(const Vec3& n) const {
+        if (!parallel || state != BondState::intact) return 0.0;
+        return parallel_bond_energy(force_n, force_s, moment, props(), n);
+    }
 };
 
 /// One bond failure (physics.md §4, Potyondy & Cundall 2004): a crack on the contact plane.
@@ -61,16 +68,5 @@ struct Crack {
     ParticleId id1 = 0, id2 = 0;
     double size = 0.0; ///< bond radius (contact bond: smaller piece radius) [m]
 };
-
-inline double Bond::strain_energy(const Vec3& n) const {
-    if (!parallel || state != BondState::intact) return 0.0;
-    const double kn_a = kn * area, ks_a = ks * area;
-    const double twist = math::dot(moment, n);
-    const Vec3 bend = moment - twist * n;
-    double e = 0.5 * force_n * force_n / kn_a + 0.5 * math::norm2(bend) / (kn * inertia);
-    if (ks > 0.0)
-        e += 0.5 * math::norm2(force_s) / ks_a + 0.5 * twist * twist / (ks * 2.0 * inertia);
-    return e;
-}
 
 } // namespace grainlab::engine

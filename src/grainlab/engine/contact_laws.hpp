@@ -1,9 +1,9 @@
 #pragma once
-// The parts of a contact law evaluated after the linear force (contact_model.hpp): the rolling
-// resistance moment (physics.md §6.1) and the bonds (§4, §5). Scalar and inlined; only the
-// contacts that have them pay for them.
+// The parts of a contact law evaluated beside the linear force (contact_model.hpp): the rolling
+// resistance moment (physics.md §6.1) and the bonds (§4, §5). Branch-free (selects only) and
+// inlined, so that the batch loops over contacts vectorise; the particle–wall contacts call the
+// same functions one at a time.
 
-#include "grainlab/engine/bonds.hpp"
 #include "grainlab/math/vec3.hpp"
 
 #include <cmath>
@@ -12,64 +12,76 @@ namespace grainlab::engine {
 
 using math::Vec3;
 
-/// Relative rotation increment Δθ = (ω2 − ω1)Δt split into twist (along n) and bend.
-struct RotationIncrement {
-    double twist;
-    Vec3 bend;
-};
-inline RotationIncrement split_rotation(const Vec3& dtheta, const Vec3& n) {
-    const double t = math::dot(dtheta, n);
-    return {t, dtheta - t * n};
-}
-
-/// PFC rrlinear (physics.md §6.1): M_r ← M_r − k_r Δθ_b, |M_r| ≤ μ_r R̄ F_n. `mr` is the stored
-/// moment on piece 2, already carried into the current contact plane; updated in place.
-/// Returns the energy the rolling slip dissipated in this increment (≥ 0).
-inline double rolling_resistance(Vec3& mr, double kr, double limit, const Vec3& dtheta_bend) {
+/// PFC rrlinear (physics.md §6.1): M_r ← M_r − k_r Δθ_b, |M_r| ≤ `limit` = μ_r R̄ F_n. `mr` is the
+/// stored moment on piece 2, already carried into the current contact plane, `bend` the bending
+/// part of the relative rotation increment; updated in place. Returns the energy the rolling slip
+/// dissipated (≥ 0): the mean moment's work over the slip part of the rotation, as for friction.
+inline double rolling_resistance(Vec3& mr, double kr, double limit, const Vec3& bend) {
     const Vec3 before = mr;
-    mr -= kr * dtheta_bend;
+    mr -= kr * bend;
     const double m2 = math::norm2(mr);
-    if (m2 <= limit * limit) return 0.0;
-    mr *= limit / std::sqrt(m2);
-    // Work of the mean moment over the slip part of the rotation (as for friction, §3.3).
-    const Vec3 slip = dtheta_bend + (mr - before) * (1.0 / kr);
-    return -0.5 * math::dot(before + mr, slip);
+    const bool slips = m2 > limit * limit;
+    mr *= slips ? limit / std::sqrt(slips ? m2 : 1.0) : 1.0;
+    const double inv_kr = 1.0 / (kr > 0.0 ? kr : 1.0);
+    return slips ? -0.5 * math::dot(before + mr, bend + (mr - before) * inv_kr) : 0.0;
 }
 
-enum class BondCheck { holds, tension, shear };
+/// Failure codes of a bond check: numbers, so that a batch of checks vectorises.
+inline constexpr double bond_holds = 0.0, bond_fails_in_tension = 1.0, bond_fails_in_shear = 2.0;
 
 /// Contact bond (§4): the linear spring's elastic normal force `fn` (compression positive) and
-/// shear force `fs` against the bond's strengths; tension is checked first.
-inline BondCheck contact_bond_check(const Bond& b, double fn, const Vec3& fs) {
-    if (-fn >= b.tensile_force) return BondCheck::tension;
-    if (math::norm2(fs) >= b.shear_force * b.shear_force) return BondCheck::shear;
-    return BondCheck::holds;
+/// shear force `fs` against the strengths T_F and S_F, tension first.
+inline double contact_bond_check(double tensile_force, double shear_force, double fn,
+                                 const Vec3& fs) {
+    return -fn >= tensile_force                           ? bond_fails_in_tension
+           : math::norm2(fs) >= shear_force * shear_force ? bond_fails_in_shear
+                                                          : bond_holds;
 }
 
-/// Parallel bond (§5.3–5.4): increments the bond force and moment by the relative displacement
-/// `du` of the contact point and the relative rotation `dtheta` (both piece 2 relative to 1),
-/// with `n` the current normal; F̄s and M̄ were carried into the current frame by the caller.
-/// Then compares the peripheral stresses with the strengths, tension first.
-inline BondCheck parallel_bond_step(Bond& b, const Vec3& n, const Vec3& du, const Vec3& dtheta) {
-    const double dn = math::dot(du, n); // opening positive
-    const Vec3 ds = du - dn * n;
-    const RotationIncrement rot = split_rotation(dtheta, n);
-    const double polar = 2.0 * b.inertia; // J̄
-    b.force_n -= b.kn * b.area * dn;
-    b.force_s -= (b.ks * b.area) * ds;
-    double twist = math::dot(b.moment, n) - b.ks * polar * rot.twist;
-    const Vec3 bend = (b.moment - math::dot(b.moment, n) * n) - (b.kn * b.inertia) * rot.bend;
-    b.moment = twist * n + bend;
+/// What a parallel bond is made of (§5.2): stiffnesses k̄nĀ, k̄sĀ, k̄nĪ, k̄sJ̄ (J̄ = 2Ī), area,
+/// moment of inertia, radius, moment-contribution factor and strengths.
+struct ParallelBondProps {
+    double kn_a, ks_a, kn_i, ks_j;
+    double area, inertia, radius, beta;
+    double tensile, cohesion, tan_phi;
+};
 
-    const double sigma_n = -b.force_n / b.area; // tension positive
-    const double sigma = sigma_n + b.moment_factor * math::norm(bend) * b.radius / b.inertia;
+/// Parallel bond (§5.3–5.4): increments the force F̄ = fn n + fs and the moment M̄ on piece 2
+/// (already carried into the current frame) by the relative displacement `du` of the contact
+/// point and the relative rotation `dtheta` (piece 2 relative to 1), `n` the current normal.
+/// Then compares the peripheral stresses with the strengths, tension first; returns the code.
+inline double parallel_bond_update(double& fn, Vec3& fs, Vec3& moment, const ParallelBondProps& p,
+                                   const Vec3& n, const Vec3& du, const Vec3& dtheta) {
+    const double dn = math::dot(du, n), rot_t = math::dot(dtheta, n); // opening positive
+    const Vec3 ds = du - dn * n, rot_b = dtheta - rot_t * n;
+    const double twist0 = math::dot(moment, n);
+    fn -= p.kn_a * dn;
+    fs -= p.ks_a * ds;
+    const double mt = twist0 - p.ks_j * rot_t;
+    const Vec3 mb = (moment - twist0 * n) - p.kn_i * rot_b;
+    moment = mt * n + mb;
+
+    const double rb = p.beta * p.radius;
+    const double sigma_n = -fn / p.area; // tension positive
+    const double sigma = sigma_n + rb * std::sqrt(math::norm2(mb)) / p.inertia;
     const double tau =
-        math::norm(b.force_s) / b.area + b.moment_factor * std::fabs(twist) * b.radius / polar;
-    if (sigma >= b.tensile) return BondCheck::tension;
+        std::sqrt(math::norm2(fs)) / p.area + rb * (mt < 0.0 ? -mt : mt) / (2.0 * p.inertia);
     // Mohr–Coulomb with the tension cut-off: compression raises the shear strength.
-    const double tau_c = b.cohesion - (sigma_n < b.tensile ? sigma_n : b.tensile) * b.tan_friction;
-    if (tau >= tau_c) return BondCheck::shear;
-    return BondCheck::holds;
+    const double tau_c = p.cohesion - (sigma_n < p.tensile ? sigma_n : p.tensile) * p.tan_phi;
+    return sigma >= p.tensile ? bond_fails_in_tension
+           : tau >= tau_c     ? bond_fails_in_shear
+                              : bond_holds;
+}
+
+/// Strain energy of a parallel bond, ½[F̄n²/(k̄nĀ) + |F̄s|²/(k̄sĀ) + M̄t²/(k̄sJ̄) + |M̄b|²/(k̄nĪ)]
+/// (§5.4); a zero stiffness contributes nothing.
+inline double parallel_bond_energy(double fn, const Vec3& fs, const Vec3& moment,
+                                   const ParallelBondProps& p, const Vec3& n) {
+    const double twist = math::dot(moment, n);
+    const Vec3 bend = moment - twist * n;
+    auto part = [](double x2, double k) { return k > 0.0 ? x2 / (k > 0.0 ? k : 1.0) : 0.0; };
+    return 0.5 * (part(fn * fn, p.kn_a) + part(math::norm2(fs), p.ks_a) +
+                  part(twist * twist, p.ks_j) + part(math::norm2(bend), p.kn_i));
 }
 
 } // namespace grainlab::engine

@@ -43,6 +43,18 @@ struct PairBatch {
     alignas(64) double bond_tensile[capacity], bond_shear[capacity], broke[capacity];
     alignas(64) double parallel[capacity]; ///< 1: an intact parallel bond
 
+    // With parallel bonds (physics.md §5): the bond's state (in, then out), stiffnesses
+    // k̄nĀ, k̄sĀ, k̄nĪ, k̄sJ̄, geometry and strengths; neutral values for lanes without one.
+    // `pb_failed`: 0 holds, 1 failed in tension, 2 in shear.
+    std::size_t parallel_count = 0;
+    std::uint32_t bond_index[capacity];
+    alignas(64) double pb_fn[capacity], pb_fsx[capacity], pb_fsy[capacity], pb_fsz[capacity];
+    alignas(64) double pb_mx[capacity], pb_my[capacity], pb_mz[capacity];
+    alignas(64) double pb_kn_a[capacity], pb_ks_a[capacity], pb_kn_i[capacity], pb_ks_j[capacity];
+    alignas(64) double pb_area[capacity], pb_radius[capacity], pb_inertia[capacity];
+    alignas(64) double pb_tensile[capacity], pb_cohesion[capacity], pb_tan_phi[capacity];
+    alignas(64) double pb_beta[capacity], pb_failed[capacity];
+
     // Lanes with a parallel bond or a broken contact bond: finished after the SIMD loop.
     std::size_t specials = 0;
     std::uint16_t special[capacity];

@@ -234,6 +234,7 @@ std::size_t World::install_bonds(const std::string& a, const std::string& b, dou
             }
             pc.bond[p] = static_cast<std::uint32_t>(bonds_.size());
             pc.touching[p] = 1;
+            parallel_bonds_ = parallel_bonds_ || bond.parallel;
             bonds_.push_back(bond);
             ++made;
         }

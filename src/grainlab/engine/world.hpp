@@ -189,6 +189,8 @@ class World {
     template <bool Energy, bool Rolling, bool Bonds>
     void evaluate_batch(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     template <bool Energy>
+    void evaluate_parallel_bonds(PairBatch& batch, double dt_increment);
+    template <bool Energy>
     void evaluate_bonds(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
     void held_energy(EnergyBudget& e) const;
@@ -221,6 +223,7 @@ class World {
     bool prepared_ = false;
     bool single_material_ = false; ///< all particles share one material (set by prepare)
     bool rolling_models_ = false;  ///< some model has a rolling moment (set by prepare)
+    bool parallel_bonds_ = false;  ///< some bond is a parallel bond (install_bonds, load_state)
     bool needs_rebuild_ = false;
     double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
     double max_speed_ = 0.0;

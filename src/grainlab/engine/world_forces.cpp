@@ -94,40 +94,32 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             const double mu_r = bp->roll_mu[k];
             const double rbar = bp->ri[k] * bp->rj[k] / (bp->ri[k] + bp->rj[k]);
             const double kr = mu_r > 0.0 ? c.ks * rbar * rbar : 0.0;
-            const Vec3 mr_before =
-                follow_contact_plane({bp->mrx[k], bp->mry[k], bp->mrz[k]}, tilt, nrm, twist);
+            Vec3 mr = follow_contact_plane({bp->mrx[k], bp->mry[k], bp->mrz[k]}, tilt, nrm, twist);
             const Vec3 dtheta = dt * (wj - wi);
             const Vec3 bend = dtheta - math::dot(dtheta, nrm) * nrm;
-            Vec3 mr = mr_before - kr * bend;
             // (a select, not std::fmax: fmax keeps its NaN rules in a libm call, unvectorised)
             const double limit = mu_r * rbar * (fn_elastic > 0.0 ? fn_elastic : 0.0);
-            const double mr2 = math::norm2(mr);
-            const bool rolls = mr2 > limit * limit;
-            mr *= rolls ? limit / std::sqrt(rolls ? mr2 : 1.0) : 1.0;
-            if constexpr (Energy) // the mean moment's work over the slip part (as friction)
-                bp->e_rolling[k] =
-                    rolls
-                        ? -0.5 * math::dot(mr_before + mr,
-                                           bend + (mr - mr_before) * (1.0 / (kr > 0.0 ? kr : 1.0)))
-                        : 0.0;
+            const double slipped = rolling_resistance(mr, kr, limit, bend);
+            if constexpr (Energy) bp->e_rolling[k] = slipped;
             bp->mrx[k] = mr.x, bp->mry[k] = mr.y, bp->mrz[k] = mr.z;
             m1 -= mr, m2 += mr;
         }
-        if constexpr (Bonds) // §4: an intact contact bond fails in tension first, then in shear
-            bp->broke[k] = (-fn_elastic >= bp->bond_tensile[k] ||
-                            math::norm2(fs) >= bp->bond_shear[k] * bp->bond_shear[k])
-                               ? 1.0
-                               : 0.0;
+        if constexpr (Bonds) // §4; lanes without a contact bond have infinite strengths
+            bp->broke[k] =
+                contact_bond_check(bp->bond_tensile[k], bp->bond_shear[k], fn_elastic, fs);
         bp->fsx[k] = fs.x, bp->fsy[k] = fs.y, bp->fsz[k] = fs.z;
         bp->fx[k] = lf.force.x, bp->fy[k] = lf.force.y, bp->fz[k] = lf.force.z;
         bp->m1x[k] = m1.x, bp->m1y[k] = m1.y, bp->m1z[k] = m1.z;
         bp->m2x[k] = m2.x, bp->m2y[k] = m2.y, bp->m2z[k] = m2.z;
     }
     if constexpr (Bonds) {
+        const bool parallel = b.parallel_count != 0;
+        if (parallel) evaluate_parallel_bonds<Energy>(b, dt); // sets e_broken of every lane
         b.specials = 0;
         for (std::size_t k = 0; k < count; ++k) { // in lane order: cracks in pair order
-            if constexpr (Energy) b.e_broken[k] = 0.0;
-            if (b.broke[k] != 0.0 || b.parallel[k] != 0.0)
+            if constexpr (Energy)
+                if (!parallel) b.e_broken[k] = 0.0;
+            if (b.broke[k] != 0.0 || b.pb_failed[k] != 0.0)
                 b.special[b.specials++] = static_cast<std::uint16_t>(k);
         }
         if (b.specials != 0) evaluate_bonds<Energy>(b, dt, cracks);
@@ -144,6 +136,13 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         torque[i] += Vec3{b.m1x[k], b.m1y[k], b.m1z[k]};
         pc.on_other[pc.in_slot[p]] = {f, {b.m2x[k], b.m2y[k], b.m2z[k]}};
         if constexpr (Rolling) pc.roll[p] = {b.mrx[k], b.mry[k], b.mrz[k]};
+        if constexpr (Bonds)
+            if (b.parallel[k] != 0.0) {
+                Bond& bond = bonds_[b.bond_index[k]];
+                bond.force_n = b.pb_fn[k];
+                bond.force_s = {b.pb_fsx[k], b.pb_fsy[k], b.pb_fsz[k]};
+                bond.moment = {b.pb_mx[k], b.pb_my[k], b.pb_mz[k]};
+            }
         if constexpr (Energy) {
             pc.dashpot[p] = {b.dfx[k], b.dfy[k], b.dfz[k]};
             EnergyTally& t = p_.energy[i];
@@ -153,11 +152,61 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         }
     }
     b.count = 0;
+    if constexpr (Bonds) b.parallel_count = 0;
+}
+
+template <bool Energy>
+void World::evaluate_parallel_bonds(PairBatch& b, double dt) {
+    // physics.md §5.3–5.4 for every lane, branch-free: lanes without a parallel bond carry zero
+    // stiffness, unit geometry and infinite strengths, and add nothing.
+    PairBatch* __restrict bp = &b;
+    const std::size_t count = b.count;
+#pragma GCC ivdep
+    for (std::size_t k = 0; k < count; ++k) {
+        const Vec3 d{bp->dx[k], bp->dy[k], bp->dz[k]};
+        const double dist = std::sqrt(bp->dist2[k]);
+        const double inv_dist = 1.0 / dist;
+        const Vec3 n = d * inv_dist;
+        const double overlap = bp->ri[k] + bp->rj[k] - dist;
+        const Vec3 dv{bp->vx[k], bp->vy[k], bp->vz[k]};
+        const Vec3 wi{bp->wix[k], bp->wiy[k], bp->wiz[k]}, wj{bp->wjx[k], bp->wjy[k], bp->wjz[k]};
+        const Vec3 tilt = (dt * inv_dist) * math::cross(n, dv);
+        const double twist = 0.5 * dt * math::dot(wi + wj, n);
+        const double arm_i = bp->ri[k] - 0.5 * overlap, arm_j = bp->rj[k] - 0.5 * overlap;
+        const Vec3 du = dt * (dv - math::cross(arm_i * wi + arm_j * wj, n));
+        const Vec3 dtheta = dt * (wj - wi);
+        // The stored force and moment carried into the current frame, as the shear spring.
+        double fn = bp->pb_fn[k];
+        Vec3 fs =
+            follow_contact_plane({bp->pb_fsx[k], bp->pb_fsy[k], bp->pb_fsz[k]}, tilt, n, twist);
+        Vec3 mom = math::rotate_by({bp->pb_mx[k], bp->pb_my[k], bp->pb_mz[k]}, tilt + twist * n);
+        const ParallelBondProps props{bp->pb_kn_a[k],     bp->pb_ks_a[k],   bp->pb_kn_i[k],
+                                      bp->pb_ks_j[k],     bp->pb_area[k],   bp->pb_inertia[k],
+                                      bp->pb_radius[k],   bp->pb_beta[k],   bp->pb_tensile[k],
+                                      bp->pb_cohesion[k], bp->pb_tan_phi[k]};
+        // What a failure releases: the energy the bond held.
+        const double held = Energy ? parallel_bond_energy(fn, fs, mom, props, n) : 0.0;
+        const double failed = parallel_bond_update(fn, fs, mom, props, n, du, dtheta);
+        const double keep = failed == bond_holds ? 1.0 : 0.0;
+        bp->pb_failed[k] = failed;
+        if constexpr (Energy) bp->e_broken[k] = keep == 0.0 ? held : 0.0;
+        // §5.4: a failed bond loses its force, moment and stiffness.
+        const Vec3 moment = keep * mom;
+        const Vec3 fb = keep * (fn * n + fs);
+        bp->pb_fn[k] = keep * fn;
+        bp->pb_fsx[k] = keep * fs.x, bp->pb_fsy[k] = keep * fs.y, bp->pb_fsz[k] = keep * fs.z;
+        bp->pb_mx[k] = moment.x, bp->pb_my[k] = moment.y, bp->pb_mz[k] = moment.z;
+        const Vec3 n_x_f = math::cross(n, fb);
+        bp->fx[k] += fb.x, bp->fy[k] += fb.y, bp->fz[k] += fb.z;
+        const Vec3 m1 = arm_i * n_x_f + moment, m2 = moment - arm_j * n_x_f;
+        bp->m1x[k] -= m1.x, bp->m1y[k] -= m1.y, bp->m1z[k] -= m1.z;
+        bp->m2x[k] += m2.x, bp->m2y[k] += m2.y, bp->m2z[k] += m2.z;
+    }
 }
 
 template <bool Energy>
 void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) {
-    // The lanes listed: parallel bonds (each step) and contact bonds that just failed.
+    // The lanes listed: bonds that failed in this evaluation.
     const PairBatch* __restrict bp = &b;
     const std::size_t listed = b.specials;
     b.specials = 0;
@@ -165,48 +214,29 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         const std::size_t k = b.special[s];
         const std::uint32_t p = b.pair[k];
         const LaneGeometry g = lane_geometry(bp, k);
-        const Vec3 tilt = (dt * g.inv_dist) * math::cross(g.n, g.dv);
-        const double twist = 0.5 * dt * math::dot(g.wi + g.wj, g.n);
-        const Vec3 dtheta = dt * (g.wj - g.wi);
         const double fn_elastic = b.kn[k] * g.overlap;
-        Vec3 force{}, moment_1{}, moment_2{};
-
         const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
         if (bi != no_bond) {
             Bond& bond = bonds_[bi];
-            BondCheck check;
-            if (!bond.parallel) {
-                const Vec3 fs{b.fsx[k], b.fsy[k], b.fsz[k]};
-                check = contact_bond_check(bond, fn_elastic, fs);
-                if (check == BondCheck::tension) { // §4: both forces vanish
-                    if constexpr (Energy)
-                        b.e_broken[k] += 0.5 * fn_elastic * g.overlap +
-                                         (b.ks[k] > 0.0 ? 0.5 * math::norm2(fs) / b.ks[k] : 0.0);
-                    b.fsx[k] = b.fsy[k] = b.fsz[k] = 0.0;
-                    b.fx[k] = b.fy[k] = b.fz[k] = 0.0;
-                    b.m1x[k] = b.m1y[k] = b.m1z[k] = 0.0;
-                    b.m2x[k] = b.m2y[k] = b.m2z[k] = 0.0;
-                }
-            } else {
-                bond.force_s = follow_contact_plane(bond.force_s, tilt, g.n, twist);
-                bond.moment = math::rotate_by(bond.moment, tilt + twist * g.n);
-                const Bond before = bond; // what a failure releases: the energy it held
-                check = parallel_bond_step(bond, g.n, dt * g.vrel, dtheta);
+            // The failure code of the batch loop: a contact bond's in `broke`, a parallel
+            // bond's in `pb_failed` (which already removed its force).
+            const double check = bond.parallel ? b.pb_failed[k] : b.broke[k];
+            if (!bond.parallel && check == bond_fails_in_tension) { // §4: both forces vanish
                 if constexpr (Energy)
-                    if (check != BondCheck::holds) b.e_broken[k] += before.strain_energy(g.n);
-                if (check == BondCheck::holds) {
-                    const Vec3 fb = bond.force_n * g.n + bond.force_s;
-                    const Vec3 n_x_f = math::cross(g.n, fb);
-                    force += fb;
-                    moment_1 -= g.arm_i * n_x_f + bond.moment;
-                    moment_2 += bond.moment - g.arm_j * n_x_f;
-                } else { // §5.4: force, moment and stiffness removed
-                    bond.force_n = 0.0;
-                    bond.force_s = bond.moment = {};
-                }
+                    b.e_broken[k] +=
+                        0.5 * fn_elastic * g.overlap +
+                        (b.ks[k] > 0.0 ? 0.5 *
+                                             (b.fsx[k] * b.fsx[k] + b.fsy[k] * b.fsy[k] +
+                                              b.fsz[k] * b.fsz[k]) /
+                                             b.ks[k]
+                                       : 0.0);
+                b.fsx[k] = b.fsy[k] = b.fsz[k] = 0.0;
+                b.fx[k] = b.fy[k] = b.fz[k] = 0.0;
+                b.m1x[k] = b.m1y[k] = b.m1z[k] = 0.0;
+                b.m2x[k] = b.m2y[k] = b.m2z[k] = 0.0;
             }
-            if (check != BondCheck::holds) {
-                const bool tensile = check == BondCheck::tension;
+            if (check != bond_holds) {
+                const bool tensile = check == bond_fails_in_tension;
                 bond.state = tensile ? BondState::failed_tension : BondState::failed_shear;
                 pairs_.bond[p] = no_bond;
                 const Vec3 x1 = p_.pos[b.owner[k]];
@@ -214,9 +244,6 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                                   tensile, bond.parallel, bond.id1, bond.id2, bond.radius});
             }
         }
-        b.fx[k] += force.x, b.fy[k] += force.y, b.fz[k] += force.z;
-        b.m1x[k] += moment_1.x, b.m1y[k] += moment_1.y, b.m1z[k] += moment_1.z;
-        b.m2x[k] += moment_2.x, b.m2y[k] += moment_2.y, b.m2z[k] += moment_2.z;
     }
 }
 
@@ -351,7 +378,16 @@ void World::compute_forces(double dt) {
                     }
                     if (bonds) {
                         batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
-                        batch.parallel[k] = 0.0;
+                        batch.parallel[k] = batch.pb_failed[k] = 0.0;
+                    }
+                    if (parallel_bonds_) { // neutral: no stiffness, unit geometry, no failure
+                        batch.pb_fn[k] = batch.pb_fsx[k] = batch.pb_fsy[k] = batch.pb_fsz[k] = 0.0;
+                        batch.pb_mx[k] = batch.pb_my[k] = batch.pb_mz[k] = 0.0;
+                        batch.pb_kn_a[k] = batch.pb_ks_a[k] = batch.pb_kn_i[k] = 0.0;
+                        batch.pb_ks_j[k] = batch.pb_radius[k] = batch.pb_beta[k] = 0.0;
+                        batch.pb_area[k] = batch.pb_inertia[k] = 1.0;
+                        batch.pb_tensile[k] = batch.pb_cohesion[k] = infinity;
+                        batch.pb_tan_phi[k] = 0.0;
                     }
                     if (bond != no_bond) {
                         const Bond& bd = bonds_[bond];
@@ -362,6 +398,20 @@ void World::compute_forces(double dt) {
                             batch.bond_shear[k] = bd.shear_force;
                         } else {
                             batch.parallel[k] = 1.0;
+                            ++batch.parallel_count;
+                            batch.bond_index[k] = bond;
+                            batch.pb_fn[k] = bd.force_n;
+                            batch.pb_fsx[k] = bd.force_s.x, batch.pb_fsy[k] = bd.force_s.y;
+                            batch.pb_fsz[k] = bd.force_s.z;
+                            batch.pb_mx[k] = bd.moment.x, batch.pb_my[k] = bd.moment.y;
+                            batch.pb_mz[k] = bd.moment.z;
+                            batch.pb_kn_a[k] = bd.kn * bd.area, batch.pb_ks_a[k] = bd.ks * bd.area;
+                            batch.pb_kn_i[k] = bd.kn * bd.inertia;
+                            batch.pb_ks_j[k] = 2.0 * bd.ks * bd.inertia;
+                            batch.pb_area[k] = bd.area, batch.pb_inertia[k] = bd.inertia;
+                            batch.pb_radius[k] = bd.radius, batch.pb_beta[k] = bd.moment_factor;
+                            batch.pb_tensile[k] = bd.tensile, batch.pb_cohesion[k] = bd.cohesion;
+                            batch.pb_tan_phi[k] = bd.tan_friction;
                             if (apart) { // §5: the linear part of a parallel bond needs contact
                                 c.kn = c.ks = c.cn = c.cs = 0.0;
                                 c.bonded = 1.0; // no first-touch fraction of a negative overlap
@@ -451,7 +501,7 @@ void World::compute_forces(double dt) {
                     const double slipped =
                         rolling_resistance(mr, c.ks * radius[j] * radius[j],
                                            model.rolling.friction * radius[j] * c.kn * overlap,
-                                           split_rotation(dt * angvel[j], nrm).bend);
+                                           dt * (angvel[j] - math::dot(angvel[j], nrm) * nrm));
                     if (tally) tally[j].rolling_slip += slipped;
                     wc.roll[k] = mr;
                     t += mr;

@@ -6,6 +6,7 @@
 #include "grainlab/engine/binary_io.hpp"
 #include "grainlab/engine/world.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace grainlab::engine {
@@ -86,6 +87,8 @@ void World::load_state(std::istream& is, const std::string& what) {
         wall_fields(r, wall);
     }
     lists_and_counters(r, *this);
+    parallel_bonds_ =
+        std::any_of(bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.parallel; });
     row_split_.clear(); // rebalanced by the next force evaluation
     needs_rebuild_ = false;
 }
