@@ -80,6 +80,23 @@ TEST(BlowUp, ExcessiveOverlapNamesParticlesStepAndCause) {
     EXPECT_NE(m.find("moves too fast"), std::string::npos) << m;
 }
 
+TEST(BlowUp, ASmallSphereCrushedBetweenLargeOnesIsNamedAsTooSoft) {
+    // Deformability method, E* = 150 MPa: a 2.5 mm sphere between two 30 mm ones has
+    // kn = π r_min² E*/(r1 + r2) ≈ 9e4 N/m; 200 N squeeze it by more than half its radius.
+    World w = make_world(LinearParams::from_modulus(1.5e8, 1.0, 0.5), 0.001);
+    w.settings().local_damping = 0.7;
+    w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
+    w.add_sphere(1, {-0.0325, 0, 0}, 0.03, 0);
+    w.add_sphere(2, {0, 0, 0}, 0.0025, 0);
+    w.add_sphere(3, {0.0325, 0, 0}, 0.03, 0);
+    w.prepare();
+    w.particles().set_external_load(w.particles().index_of(1), {200, 0, 0}, {});
+    w.particles().set_external_load(w.particles().index_of(3), {-200, 0, 0}, {});
+    const std::string m = message_of<SimulationError>([&] { w.run(1000000); });
+    EXPECT_NE(m.find("too soft for the load it carries"), std::string::npos) << m;
+    EXPECT_NE(m.find("N/m carrying"), std::string::npos) << m;
+}
+
 TEST(BlowUp, LeavingTheDomainIsReported) {
     World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 0.5), 0.001);
     w.settings().domain = Box{{-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01}};

@@ -389,18 +389,31 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
         const std::uint32_t j = pairs_.other[p];
         const double overlap = ri + p_.radius[j] - math::norm(p_.pos[j] - x);
         const double rmin = std::min(ri, p_.radius[j]);
-        if (overlap > 0.5 * rmin)
-            throw SimulationError(fmt::format(
-                "step {}: particles ID {} at {} and ID {} at {} overlap by {:.4g} m ({:.0f} % of "
-                "the smaller radius; the limit is 50 %). Likely cause: {}",
-                step_, p_.id[row], fmt_vec(x), p_.id[j], fmt_vec(p_.pos[j]), overlap,
-                100.0 * overlap / rmin,
-                step_ == 0 ? std::string("the initial packing overlaps too much; generate it "
-                                         "with smaller radii and let it expand.")
-                           : fmt::format("the time step ({:.4g} s; critical estimate {:.4g} s) is "
-                                         "too large for the contact stiffness, or a wall moving "
-                                         "too fast is crushing them.",
-                                         dt_, dt_critical_)));
+        if (overlap <= 0.5 * rmin) continue;
+        const LinearConstants c = resolve(table_.model(p_.material[row], p_.material[j]), ri,
+                                          p_.radius[j], p_.inv_mass[row], p_.inv_mass[j], overlap);
+        // A stable step and a wide gradation: the deformability method gives a small sphere
+        // between large ones the stiffness π r_min² E*/(r1 + r2), which may be too soft for the
+        // force the large ones pass through it.
+        const bool soft = dt_ <= dt_critical_ && std::max(ri, p_.radius[j]) > 3.0 * rmin;
+        throw SimulationError(fmt::format(
+            "step {}: particles ID {} at {} and ID {} at {} (radii {:.4g} and {:.4g} m) overlap "
+            "by {:.4g} m ({:.0f} % of the smaller radius; the limit is 50 %): a normal stiffness "
+            "of {:.4g} N/m carrying {:.4g} N. Likely cause: {}",
+            step_, p_.id[row], fmt_vec(x), p_.id[j], fmt_vec(p_.pos[j]), ri, p_.radius[j], overlap,
+            100.0 * overlap / rmin, c.kn, c.kn * overlap,
+            step_ == 0 ? std::string("the initial packing overlaps too much; generate it with "
+                                     "smaller radii and let it expand.")
+            : soft     ? fmt::format("the contact between a small and a large sphere is too soft "
+                                         "for the load it carries (with the deformability method "
+                                         "its stiffness is π r_min² E*/(r1 + r2)): raise the "
+                                         "modulus, lower the stress, or narrow the gradation. "
+                                         "(The time step, {:.4g} s, is within the critical {:.4g} s.)",
+                                     dt_, dt_critical_)
+                       : fmt::format("the time step ({:.4g} s; critical estimate {:.4g} s) is too "
+                                         "large for the contact stiffness, or a wall moving too fast is "
+                                         "crushing them.",
+                                     dt_, dt_critical_)));
     }
     throw SimulationError(
         fmt::format("step {}: excessive overlap at particle ID {}", step_, p_.id[row]));
