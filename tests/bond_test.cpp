@@ -221,3 +221,51 @@ TEST(ParallelBond, CompressionRaisesTheShearStrength) {
     fn = 0.0;
     EXPECT_EQ(parallel_bond_update(fn, fs, moment, props, n, {}, {}), bond_fails_in_shear);
 }
+
+namespace {
+/// A heavy sphere resting on a floor (just touching), bonded to it, with a prescribed velocity
+/// and spin.
+World bonded_to_floor(const ContactModel& model, const Vec3& v, const Vec3& w0, double dt) {
+    World w = make_world(model, 0.5 * r, heavy);
+    use_fixed_step(w, dt);
+    w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.add_sphere(7, {0, 0, r}, r, 0);
+    w.particles().vel[0] = v;
+    w.particles().angvel[0] = w0;
+    w.prepare();
+    EXPECT_EQ(w.install_bonds("grain", "wall", 0.0), 1u);
+    return w;
+}
+} // namespace
+
+TEST(WallBond, ContactBondToAPlaneBreaksAtItsTensileStrength) {
+    const double tensile = 10.0, v = 1e-3, dt = 1e-6;
+    World w = bonded_to_floor(contact_bond(tensile, 1e9), {0, 0, v}, {}, dt);
+    EXPECT_EQ(w.bonds().front().wall, 0);
+    w.run(1000);
+    EXPECT_NEAR(w.wall("floor").force().z / (kn * v * w.time()), 1.0, 1e-9); // pulled up
+    const int steps = run_to_crack(w, 100000) + 1000;
+    EXPECT_NEAR(kn * v * steps * dt / tensile, 1.0, 1e-3);
+    const Crack& c = w.cracks().front();
+    EXPECT_TRUE(c.tensile);
+    EXPECT_EQ(c.wall, 0);
+    EXPECT_EQ(c.id1, 7u);
+    EXPECT_NEAR(c.normal.z, 1.0, 1e-12);
+}
+
+TEST(WallBond, ParallelBondToAPlaneResistsBendingWithKnIAndFails) {
+    // Spinning about x bends it: M̄b = −k̄n Ī θ, θ = ωt (the wall does not turn); ball–wall
+    // R̄ = λ̄R1.
+    const ParallelBondParams pb = parallel_bond_params();
+    const double omega = 1.0, dt = 1e-6, inertia = 0.25 * std::numbers::pi * std::pow(r, 4);
+    World w = bonded_to_floor(
+        ContactModel::linear_parallel_bond(LinearParams::from_stiffness(kn, ks, 0.5), pb), {},
+        {omega, 0, 0}, dt);
+    w.run(200);
+    EXPECT_NEAR(w.bonds().front().moment.x / (-pb.kn * inertia * omega * w.time()), 1.0, 1e-6);
+    run_to_crack(w, 1000000);
+    EXPECT_EQ(w.cracks().front().wall, 0);
+    EXPECT_TRUE(w.cracks().front().parallel);
+    EXPECT_EQ(w.intact_bond_count(), 0u);
+}

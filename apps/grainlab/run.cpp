@@ -165,7 +165,7 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
             io::write_atomic((dir / "history.csv").string(), io::history_csv(running->history()));
             if (s.particle_model.is_bond())
                 io::write_atomic((dir / "cracks.csv").string(),
-                                 io::cracks_csv(world.cracks(), running->history()));
+                                 io::cracks_csv(world.cracks(), running->history(), world.walls()));
             last_write = Clock::now();
         };
         lab::TriaxialObserver obs;

@@ -26,6 +26,7 @@ inline constexpr std::uint32_t no_bond = std::numeric_limits<std::uint32_t>::max
 
 struct Bond {
     ParticleId id1 = 0, id2 = 0; ///< pieces 1 and 2 of the pair (its orientation)
+    std::int32_t wall = -1;      ///< ≥ 0: bonded to this wall (piece 1), id1 the particle
     BondState state = BondState::intact;
     bool parallel = false; ///< parallel bond (else contact bond)
 
@@ -66,7 +67,8 @@ struct Crack {
     bool tensile = false;
     bool parallel = false;
     ParticleId id1 = 0, id2 = 0;
-    double size = 0.0; ///< bond radius (contact bond: smaller piece radius) [m]
+    std::int32_t wall = -1; ///< ≥ 0: a particle–wall bond, id1 the particle
+    double size = 0.0;      ///< bond radius (contact bond: smaller piece radius) [m]
 };
 
 } // namespace grainlab::engine

@@ -54,6 +54,7 @@ struct WallContacts {
     std::vector<Vec3> normal;         ///< history: contact normal of the last evaluation (0: none)
     std::vector<Vec3> roll;           ///< history: rolling moment on the particle (rrlinear)
     std::vector<Vec3> dashpot;        ///< dashpot force on the particle (energy tracking only)
+    std::vector<std::uint32_t> bond;  ///< index into the World's bonds, or no_bond (once any)
     std::vector<Vec3> force_on_wall;  ///< output [N]
     std::vector<double> normal_force; ///< output: compressive normal force [N]
     std::vector<double> stiffness;    ///< output: normal stiffness kn while touching, else 0 [N/m]

@@ -23,6 +23,38 @@ double sign(double x) {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
 
+/// A bond of model `m` between pieces of radii r1, r2 (r2 = 0: a wall), free of force, with its
+/// strengths and stiffnesses resolved (physics.md §4, §5.2).
+Bond make_bond(const ContactModel& m, double r1, double r2) {
+    Bond bond;
+    const double r_min = r2 > 0.0 && r2 < r1 ? r2 : r1;
+    if (m.kind == ModelKind::contact_bond) { // §4: A = π r_min² (ball–wall π R1²)
+        const ContactBondParams& cb = m.contact_bond;
+        const double area =
+            cb.unit == ContactBondParams::Unit::stress ? std::numbers::pi * r_min * r_min : 1.0;
+        bond.tensile_force = cb.tensile * area;
+        bond.shear_force = cb.shear * area;
+        bond.radius = r_min;
+        return bond;
+    }
+    const ParallelBondParams& pb = m.parallel_bond; // §5.2
+    bond.parallel = true;
+    bond.radius = pb.radius_multiplier * r_min;
+    bond.area = std::numbers::pi * bond.radius * bond.radius;
+    bond.inertia = 0.25 * bond.area * bond.radius * bond.radius;
+    if (pb.stiffness == StiffnessMethod::deformability) {
+        bond.kn = pb.emod / (r1 + r2); // L = R1 + R2 (ball–wall: R1)
+        bond.ks = bond.kn / pb.kratio;
+    } else {
+        bond.kn = pb.kn, bond.ks = pb.ks;
+    }
+    bond.tensile = pb.tensile;
+    bond.cohesion = pb.cohesion;
+    bond.tan_friction = std::tan(pb.friction_angle * std::numbers::pi / 180.0);
+    bond.moment_factor = pb.moment_factor;
+    return bond;
+}
+
 /// PFC local damping, physics.md §2.1, with the on-step velocity estimate v + ½aΔt (YADE's
 /// cundallDamp2nd) deciding the sign, component by component.
 Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
@@ -204,36 +236,29 @@ std::size_t World::install_bonds(const std::string& a, const std::string& b, dou
                 continue;
             const double r1 = p_.radius[i], r2 = p_.radius[j];
             if (math::norm(p_.pos[j] - p_.pos[i]) - r1 - r2 > gap) continue;
-            Bond bond;
+            Bond bond = make_bond(m, r1, r2);
             bond.id1 = p_.id[i], bond.id2 = p_.id[j];
-            const double r_min = std::min(r1, r2);
-            if (m.kind == ModelKind::contact_bond) { // §4: A = π r_min²
-                const ContactBondParams& cb = m.contact_bond;
-                const double area = cb.unit == ContactBondParams::Unit::stress
-                                        ? std::numbers::pi * r_min * r_min
-                                        : 1.0;
-                bond.tensile_force = cb.tensile * area;
-                bond.shear_force = cb.shear * area;
-                bond.radius = r_min;
-            } else { // §5.2
-                const ParallelBondParams& pb = m.parallel_bond;
-                bond.parallel = true;
-                bond.radius = pb.radius_multiplier * r_min;
-                bond.area = std::numbers::pi * bond.radius * bond.radius;
-                bond.inertia = 0.25 * bond.area * bond.radius * bond.radius;
-                if (pb.stiffness == StiffnessMethod::deformability) {
-                    bond.kn = pb.emod / (r1 + r2);
-                    bond.ks = bond.kn / pb.kratio;
-                } else {
-                    bond.kn = pb.kn, bond.ks = pb.ks;
-                }
-                bond.tensile = pb.tensile;
-                bond.cohesion = pb.cohesion;
-                bond.tan_friction = std::tan(pb.friction_angle * std::numbers::pi / 180.0);
-                bond.moment_factor = pb.moment_factor;
-            }
             pc.bond[p] = static_cast<std::uint32_t>(bonds_.size());
             pc.touching[p] = 1;
+            parallel_bonds_ = parallel_bonds_ || bond.parallel;
+            bonds_.push_back(bond);
+            ++made;
+        }
+    }
+    // Particle–wall contacts (physics.md §4, §5.2: ball–wall R̄ = λ̄R1, L = R1, A = πR1²).
+    WallContacts& wc = wall_contacts_;
+    for (std::uint32_t i = 0; i < p_.size(); ++i) {
+        for (std::uint32_t k = wc.row_start[i]; k < wc.row_start[i + 1]; ++k) {
+            const Wall& w = walls_[wc.wall[k]];
+            const ContactModel& m = table_.model(p_.material[i], w.material());
+            if (!m.is_bond() || !selected(p_.material[i], w.material())) continue;
+            if (!wc.bond.empty() && wc.bond[k] != no_bond) continue;
+            const double r1 = p_.radius[i];
+            if (w.hit(p_.pos[i]).distance - r1 > gap) continue;
+            if (wc.bond.empty()) wc.bond.assign(wc.size(), no_bond);
+            Bond bond = make_bond(m, r1, 0.0);
+            bond.id1 = p_.id[i], bond.wall = wc.wall[k];
+            wc.bond[k] = static_cast<std::uint32_t>(bonds_.size());
             parallel_bonds_ = parallel_bonds_ || bond.parallel;
             bonds_.push_back(bond);
             ++made;
@@ -488,11 +513,15 @@ void World::held_energy(EnergyBudget& e) const {
         for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
              ++k) {
             const Wall& w = walls_[wall_contacts_.wall[k]];
-            const double overlap = p_.radius[i] - w.hit(p_.pos[i]).distance;
-            if (overlap <= 0.0) continue;
+            const WallHit hit = w.hit(p_.pos[i]);
+            const double overlap = p_.radius[i] - hit.distance;
+            const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
+            if (overlap <= 0.0 && bi == no_bond) continue;
             const ContactModel& model = table_.model(p_.material[i], w.material());
             const LinearConstants c =
                 resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
+            if (bi != no_bond) e.bond_strain += bonds_[bi].strain_energy(hit.normal);
+            if (overlap <= 0.0 && bonds_[bi].parallel) continue;
             e.strain += normal_factor(model) * c.kn * overlap * overlap;
             if (c.ks > 0.0) e.strain += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
             if (model.kind == ModelKind::rolling_linear)

@@ -213,8 +213,9 @@ class World {
     WallContacts wall_contacts_, old_wall_contacts_;
     std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
     std::vector<std::uint32_t> row_len_;
-    std::vector<PairBatch> batches_;                ///< one per thread
-    std::vector<std::vector<Crack>> thread_cracks_; ///< one per thread, emptied every step
+    std::vector<PairBatch> batches_;                     ///< one per thread
+    std::vector<std::vector<Crack>> thread_cracks_;      ///< one per thread, emptied every step
+    std::vector<std::vector<Crack>> thread_wall_cracks_; ///< of particle–wall bonds, likewise
     std::vector<Bond> bonds_;
     std::vector<Crack> cracks_;
     std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds

@@ -111,6 +111,7 @@ void World::reorder_particles() {
     gather(old_wall_contacts_.normal, wfrom);
     gather(old_wall_contacts_.roll, wfrom);
     if (!old_wall_contacts_.dashpot.empty()) gather(old_wall_contacts_.dashpot, wfrom);
+    if (!old_wall_contacts_.bond.empty()) gather(old_wall_contacts_.bond, wfrom);
 }
 
 void World::build_pairs() {
@@ -231,20 +232,26 @@ void World::build_wall_contacts() {
     wc.normal.clear();
     wc.roll.clear();
     wc.dashpot.clear();
-    const bool dashpots = !p_.energy.empty();
+    wc.bond.clear();
+    const bool dashpots = !p_.energy.empty(), bonds = !old.bond.empty();
     if (!walls_.empty()) {
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t w = 0; w < walls_.size(); ++w) {
-                const double gap = walls_[w].hit(p_.pos[i]).distance - p_.radius[i];
-                if (gap >= settings_.skin) continue;
                 const auto wi = static_cast<std::uint16_t>(w);
+                std::uint32_t from = old.row_start[i + 1];
+                for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
+                    if (old.wall[q] == wi) from = q;
+                const bool carried = from != old.row_start[i + 1];
+                const std::uint32_t bond = carried && bonds ? old.bond[from] : no_bond;
+                const double gap = walls_[w].hit(p_.pos[i]).distance - p_.radius[i];
+                if (gap >= settings_.skin && bond == no_bond) continue; // bonded: kept
                 wc.wall.push_back(wi);
                 Vec3 shear{}, normal{}, roll{}, dashpot{};
-                for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
-                    if (old.wall[q] == wi) {
-                        shear = old.shear[q], normal = old.normal[q], roll = old.roll[q];
-                        if (!old.dashpot.empty()) dashpot = old.dashpot[q];
-                    }
+                if (carried) {
+                    shear = old.shear[from], normal = old.normal[from], roll = old.roll[from];
+                    if (!old.dashpot.empty()) dashpot = old.dashpot[from];
+                }
+                if (bonds) wc.bond.push_back(bond);
                 wc.shear.push_back(shear);
                 wc.normal.push_back(normal);
                 wc.roll.push_back(roll);

@@ -241,7 +241,7 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                 pairs_.bond[p] = no_bond;
                 const Vec3 x1 = p_.pos[b.owner[k]];
                 cracks.push_back({time_ + dt, step_ + (dt > 0.0 ? 1 : 0), x1 + g.arm_i * g.n, g.n,
-                                  tensile, bond.parallel, bond.id1, bond.id2, bond.radius});
+                                  tensile, bond.parallel, bond.id1, bond.id2, -1, bond.radius});
             }
         }
     }
@@ -285,6 +285,7 @@ void World::compute_forces(double dt) {
     const std::uint32_t* __restrict slot = pc.in_slot.data();
     std::uint8_t* __restrict touching = pc.touching.data();
     const bool rolling = !pc.roll.empty(), bonds = !pc.bond.empty();
+    const bool wall_bonds = !wc.bond.empty();
     // With one particle material (the common case) the model is fixed: skip the per-pair look-up.
     const ContactModel* uniform =
         single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
@@ -296,6 +297,7 @@ void World::compute_forces(double dt) {
     if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
     batches_.resize(static_cast<std::size_t>(threads));
     thread_cracks_.resize(static_cast<std::size_t>(threads));
+    thread_wall_cracks_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = none, bad_wall = none;
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     // One instantiation per combination: each loop carries only what the world needs.
@@ -323,6 +325,7 @@ void World::compute_forces(double dt) {
         PairBatch& batch = batches_[t];
         batch.count = 0;
         std::vector<Crack>& cracks = thread_cracks_[t];
+        std::vector<Crack>& wall_cracks = thread_wall_cracks_[t];
         // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
         //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
         //    transposed rows.
@@ -453,7 +456,8 @@ void World::compute_forces(double dt) {
                 const Wall& w = walls_[wc.wall[k]];
                 const WallHit hit = w.hit(pos[j]);
                 const double overlap = radius[j] - hit.distance;
-                if (overlap <= 0.0) {
+                const std::uint32_t wbond = wall_bonds ? wc.bond[k] : no_bond;
+                if (overlap <= 0.0 && wbond == no_bond) { // a bonded contact acts at any gap
                     if (tally) { // the last forces' works over this step's motion
                         const Vec3 v_wall = w.surface_velocity(hit.normal);
                         tally[j].boundary -= 0.5 * dt * math::dot(wc.force_on_wall[k], v_wall);
@@ -479,12 +483,63 @@ void World::compute_forces(double dt) {
                 const Vec3 arm = hit.point - pos[j];
                 const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
                 const ContactModel& model = table_.model(mat[j], w.material());
-                const LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
+                LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
+                Bond* bond = wbond != no_bond ? &bonds_[wbond] : nullptr;
+                if (bond && !bond->parallel) { // §4: tension carried, no slip
+                    c.bonded = 1.0;
+                    c.no_tension = 0.0;
+                } else if (bond && overlap <= 0.0) { // §5: the linear part needs contact
+                    c.kn = c.ks = c.cn = c.cs = 0.0;
+                    c.bonded = 1.0;
+                    fs = {};
+                }
                 ContactDissipation diss;
                 if (tally) diss.dashpot_force = wc.dashpot[k];
-                const LinearForce lf =
-                    tally ? linear_force<true>(c, {nrm, overlap, vrel, dt}, fs, &diss)
-                          : linear_force(c, {nrm, overlap, vrel, dt}, fs);
+                LinearForce lf = tally ? linear_force<true>(c, {nrm, overlap, vrel, dt}, fs, &diss)
+                                       : linear_force(c, {nrm, overlap, vrel, dt}, fs);
+                double stiffness = c.kn;
+                if (bond) { // the same laws as between particles, the wall as piece 1
+                    double failed = bond_holds, released = 0.0;
+                    if (!bond->parallel) {
+                        failed = contact_bond_check(bond->tensile_force, bond->shear_force,
+                                                    c.kn * overlap, fs);
+                        if (failed == bond_fails_in_tension) { // both forces vanish
+                            released = 0.5 * c.kn * overlap * overlap +
+                                       (c.ks > 0.0 ? 0.5 * math::norm2(fs) / c.ks : 0.0);
+                            fs = {};
+                            lf = {};
+                        }
+                    } else {
+                        const Vec3 tilt = math::cross(wc.normal[k], nrm);
+                        const double twist = 0.5 * dt * math::dot(angvel[j], nrm);
+                        bond->force_s = follow_contact_plane(bond->force_s, tilt, nrm, twist);
+                        bond->moment = math::rotate_by(bond->moment, tilt + twist * nrm);
+                        const ParallelBondProps props = bond->props();
+                        released = parallel_bond_energy(bond->force_n, bond->force_s, bond->moment,
+                                                        props, nrm);
+                        failed = parallel_bond_update(bond->force_n, bond->force_s, bond->moment,
+                                                      props, nrm, dt * vrel, dt * angvel[j]);
+                        if (failed == bond_holds) {
+                            released = 0.0;
+                            lf.force += bond->force_n * nrm + bond->force_s;
+                            lf.fn += bond->force_n;
+                            stiffness += props.kn_a;
+                            t += bond->moment;
+                        } else {
+                            bond->force_n = 0.0;
+                            bond->force_s = bond->moment = {};
+                        }
+                    }
+                    if (failed != bond_holds) {
+                        const bool tensile = failed == bond_fails_in_tension;
+                        bond->state = tensile ? BondState::failed_tension : BondState::failed_shear;
+                        wc.bond[k] = no_bond;
+                        wall_cracks.push_back({time_ + dt, step_ + (dt > 0.0 ? 1 : 0), hit.point,
+                                               nrm, tensile, bond->parallel, bond->id1, 0,
+                                               bond->wall, bond->radius});
+                        if (tally) tally[j].broken += released;
+                    }
+                }
                 if (tally) {
                     // The wall's work on the particle over the step, trapezoidal in the force.
                     const Vec3 v_wall = w.surface_velocity(nrm);
@@ -510,7 +565,7 @@ void World::compute_forces(double dt) {
                 wc.normal[k] = nrm;
                 wc.force_on_wall[k] = -lf.force;
                 wc.normal_force[k] = lf.fn;
-                wc.stiffness[k] = c.kn;
+                wc.stiffness[k] = stiffness;
                 f += lf.force;
                 t += math::cross(arm, lf.force);
             }
@@ -520,11 +575,12 @@ void World::compute_forces(double dt) {
     }
     active_pairs_ = active;
     active_walls_ = active_w;
-    // Cracks in row order: the threads' rows are consecutive.
-    for (std::vector<Crack>& c : thread_cracks_) {
-        cracks_.insert(cracks_.end(), c.begin(), c.end());
-        c.clear();
-    }
+    // Cracks in row order (the threads' rows are consecutive): particle pairs, then walls.
+    for (auto* lists : {&thread_cracks_, &thread_wall_cracks_})
+        for (std::vector<Crack>& c : *lists) {
+            cracks_.insert(cracks_.end(), c.begin(), c.end());
+            c.clear();
+        }
     if (bad_pair != none) report_overlap(bad_pair, false);
     if (bad_wall != none) report_overlap(bad_wall, true);
 

@@ -30,7 +30,7 @@ void pair_arrays(IO& io, Pairs& c) {
 template <class IO, class Walls>
 void wall_contact_arrays(IO& io, Walls& c) {
     io.vec(c.row_start), io.vec(c.wall), io.vec(c.shear), io.vec(c.normal), io.vec(c.roll);
-    io.vec(c.dashpot);
+    io.vec(c.dashpot), io.vec(c.bond);
     io.vec(c.force_on_wall), io.vec(c.normal_force), io.vec(c.stiffness);
 }
 } // namespace

@@ -114,14 +114,22 @@ void World::update_timestep(bool first) {
         for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
             const Wall& w = walls_[wc.wall[q]];
             const WallHit hit = w.hit(xb);
-            if (hit.distance >= rb) continue;
+            const Bond* bond =
+                wc.bond.empty() || wc.bond[q] == no_bond ? nullptr : &bonds_[wc.bond[q]];
+            if (hit.distance >= rb && !bond) continue;
             const double mc = 1.0 / p_.inv_mass[b];
             const ContactModel& m = table_.model(p_.material[b], w.material());
             const LinearConstants c =
                 resolve(m, rb, 0.0, p_.inv_mass[b], 0.0,
                         std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
-            k.add(hit.normal, effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc),
-                  effective_stiffness(c.ks, c.cs, mc), rb, rolling_stiffness(m, c.ks, rb, 0.0));
+            double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
+            double ks = effective_stiffness(c.ks, c.cs, mc);
+            double k_rot = rolling_stiffness(m, c.ks, rb, 0.0);
+            if (bond && bond->parallel) {
+                kn += bond->kn * bond->area, ks += bond->ks * bond->area;
+                k_rot += std::max(bond->kn * bond->inertia, 2.0 * bond->ks * bond->inertia);
+            }
+            k.add(hit.normal, kn, ks, rb, k_rot);
         }
         double kt = max3(k.trans), kr = max3(k.rot);
         if (scale) {

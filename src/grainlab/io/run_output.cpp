@@ -53,9 +53,10 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
 }
 
 std::string cracks_csv(const std::vector<engine::Crack>& cracks,
-                       const std::vector<lab::HistoryRow>& rows) {
+                       const std::vector<lab::HistoryRow>& rows,
+                       const std::vector<engine::Wall>& walls) {
     std::string out = "time [s],step,axial_strain [-],x [m],y [m],z [m],nx [-],ny [-],nz [-],"
-                      "mode,bond,id1,id2,size [m]\n";
+                      "mode,bond,id1,id2,wall,size [m]\n";
     out.reserve(cracks.size() * 200);
     std::size_t k = 0;
     for (const engine::Crack& c : cracks) {
@@ -67,11 +68,16 @@ std::string cracks_csv(const std::vector<engine::Crack>& cracks,
                              static_cast<double>(rows[k + 1].step - rows[k].step);
             strain += f * (rows[k + 1].axial_strain - rows[k].axial_strain);
         }
-        out += fmt::format("{:.9g},{},{:.6g},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6f},{},{},{},{},"
-                           "{:.6g}\n",
-                           c.time, c.step, strain, c.position.x, c.position.y, c.position.z,
-                           c.normal.x, c.normal.y, c.normal.z, c.tensile ? "tensile" : "shear",
-                           c.parallel ? "parallel" : "contact", c.id1, c.id2, c.size);
+        // A particle–wall bond names its wall and leaves id2 empty.
+        const bool wall = c.wall >= 0 && static_cast<std::size_t>(c.wall) < walls.size();
+        out += fmt::format(
+            "{:.9g},{},{:.6g},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6f},{},{},{},{},{},"
+            "{:.6g}\n",
+            c.time, c.step, strain, c.position.x, c.position.y, c.position.z, c.normal.x,
+            c.normal.y, c.normal.z, c.tensile ? "tensile" : "shear",
+            c.parallel ? "parallel" : "contact", c.id1,
+            wall ? std::string() : std::to_string(c.id2),
+            wall ? walls[static_cast<std::size_t>(c.wall)].name() : std::string(), c.size);
     }
     return out;
 }

@@ -18,9 +18,10 @@ void write_atomic(const std::string& path, const std::string& text);
 std::string history_csv(const std::vector<lab::HistoryRow>& rows);
 
 /// cracks.csv: one row per bond failure (physics.md §4), with the axial strain at its step
-/// interpolated from the history rows.
+/// interpolated from the history rows; a particle–wall bond's row names the wall.
 std::string cracks_csv(const std::vector<engine::Crack>& cracks,
-                       const std::vector<lab::HistoryRow>& rows);
+                       const std::vector<lab::HistoryRow>& rows,
+                       const std::vector<engine::Wall>& walls);
 
 /// One test's summary as JSON (SI units, angles in degrees), with its warnings and whether it
 /// was interrupted.
