@@ -13,9 +13,12 @@ using namespace grainlab::test;
 
 namespace {
 
-/// Two spheres meet head-on with a damped linear contact; returns the imbalance and what the
-/// dashpot dissipated, both relative to the initial kinetic energy, once they have separated.
-std::pair<double, double> damped_impact(int steps_per_contact, double beta) {
+struct ImpactEnergy {
+    double imbalance, dashpot, lost; ///< relative to the initial kinetic energy
+};
+
+/// Two spheres meet head-on with a damped linear contact; the budget once they have separated.
+ImpactEnergy damped_impact(int steps_per_contact, double beta) {
     const double r = 0.005, rho = 2650.0, v0 = 0.1, kn = 1e5;
     LinearParams lin = LinearParams::from_stiffness(kn, kn / 1.5, 0.5);
     lin.damp_normal = beta;
@@ -37,7 +40,7 @@ std::pair<double, double> damped_impact(int steps_per_contact, double beta) {
         if (touched && w.contact_count() == 0) break;
     }
     const EnergyBudget e = w.energy();
-    return {e.imbalance() / e0, e.dashpot / e0};
+    return {e.imbalance() / e0, e.dashpot / e0, e.broken / e0};
 }
 
 /// A box of frictional, damped spheres thrown in sideways, settling under gravity with local
@@ -77,13 +80,20 @@ World settling_box(double lid_speed) {
 
 } // namespace
 
-TEST(Energy, DampedImpactClosesAndTheDashpotTakesWhatRestitutionLoses) {
+TEST(Energy, DampedImpactClosesToRoundOffAndTheDashpotTakesWhatRestitutionLoses) {
+    // Every force is paired with the displacements on both sides of it, as the leapfrog step
+    // applies it: the balance closes to round-off. What the spring still holds when the
+    // contact ends (the time-integration error of its first and last steps, O((ωΔt)²)) is
+    // booked as lost with the contact.
     const double beta = 0.2;
     const double e = std::exp(-beta * std::numbers::pi / std::sqrt(1.0 - beta * beta));
     for (int n : {250, 1000, 4000}) {
-        const auto [imbalance, dashpot] = damped_impact(n, beta);
-        EXPECT_LT(std::fabs(imbalance), 1e-5) << n << " steps per contact";
-        EXPECT_NEAR(dashpot / (1.0 - e * e), 1.0, 5e-3) << n << " steps per contact";
+        const ImpactEnergy got = damped_impact(n, beta);
+        std::printf("%d steps per contact: imbalance %.2e, lost with the contact %.2e\n", n,
+                    got.imbalance, got.lost);
+        EXPECT_LT(std::fabs(got.imbalance), 1e-13) << n << " steps per contact";
+        EXPECT_LT(std::fabs(got.lost), 1e-4) << n << " steps per contact";
+        EXPECT_NEAR(got.dashpot / (1.0 - e * e), 1.0, 5e-3) << n << " steps per contact";
     }
 }
 

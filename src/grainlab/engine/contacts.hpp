@@ -11,7 +11,7 @@
 //
 // Models with more history add per-pair arrays of the same length, empty while no model needs
 // them: the rolling moment, the index of the pair's bond (bonds.hpp), and, while energy is
-// tracked, the dashpot force of the last evaluation.
+// tracked, its energy history.
 
 #include "grainlab/math/vec3.hpp"
 
@@ -21,6 +21,17 @@
 namespace grainlab::engine {
 
 using math::Vec3;
+
+/// A contact's energy history while energy is tracked (energy.hpp): the dashpot and elastic
+/// forces of the last evaluation (on piece 2) and the elastic work the contact holds.
+struct ContactWork {
+    Vec3 dashpot{};
+    Vec3 elastic{};
+    double stored = 0.0; ///< [J]
+};
+inline ContactWork reversed(const ContactWork& w) {
+    return {-w.dashpot, -w.elastic, w.stored};
+}
 
 /// What a pair exerts on its second piece; read together when the piece sums its forces.
 struct PairLoad {
@@ -35,7 +46,7 @@ struct PairContacts {
     std::vector<std::uint8_t> touching;   ///< 1 if touching at the last evaluation (outputs valid)
     std::vector<Vec3> roll;               ///< history: rolling moment on piece 2 [N m] (rrlinear)
     std::vector<std::uint32_t> bond;      ///< index into the World's bonds, or no_bond
-    std::vector<Vec3> dashpot;            ///< dashpot force on piece 2 (energy tracking only)
+    std::vector<ContactWork> work;        ///< energy history (energy tracking only)
     std::vector<std::uint32_t> in_start;  ///< size N+1
     std::vector<std::uint32_t> in_owner;  ///< piece 1 of each pair whose piece 2 is the row's
     std::vector<std::uint32_t> in_slot;   ///< per pair: its position in the transposed rows
@@ -53,7 +64,7 @@ struct WallContacts {
     std::vector<Vec3> shear;          ///< history: shear spring force on the particle [N]
     std::vector<Vec3> normal;         ///< history: contact normal of the last evaluation (0: none)
     std::vector<Vec3> roll;           ///< history: rolling moment on the particle (rrlinear)
-    std::vector<Vec3> dashpot;        ///< dashpot force on the particle (energy tracking only)
+    std::vector<ContactWork> work;    ///< energy history, the particle as piece 2 (tracking only)
     std::vector<std::uint32_t> bond;  ///< index into the World's bonds, or no_bond (once any)
     std::vector<Vec3> force_on_wall;  ///< output [N]
     std::vector<double> normal_force; ///< output: compressive normal force [N]

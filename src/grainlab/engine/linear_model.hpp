@@ -115,13 +115,16 @@ struct LinearForce {
     double fn;  ///< normal component, elastic + viscous, compression positive [N]
 };
 
-/// What one evaluation of a contact dissipated over its increment [J] (physics.md §13).
+/// The energy of one evaluation of a contact (physics.md §13). The forces are paired with the
+/// displacement between this evaluation and the last, as the leapfrog step applies each force
+/// over the half steps on both sides of it, so the works add up to the particles' kinetic
+/// energy change exactly.
 struct ContactDissipation {
-    double slip = 0.0;    ///< friction: −½(F_s,old + F_s,new)·ΔU_slip
-    double dashpot = 0.0; ///< dashpots: −½(F_d,old + F_d,new)·ΔU
-    /// In: the dashpot force of the last evaluation; out: this one's [N]. The trapezoid pairs
-    /// each force with the displacements on both sides of it, as the leapfrog step applies it.
-    Vec3 dashpot_force{};
+    double slip = 0.0;    ///< out: friction, −½(F_s,old + F_s,new)·ΔU_slip [J]
+    double dashpot = 0.0; ///< out: dashpots, −½(F_d,old + F_d,new)·ΔU [J]
+    Vec3 dashpot_force{}; ///< in: the dashpot force of the last evaluation; out: this one's [N]
+    Vec3 elastic_force{}; ///< in: the spring force of the last evaluation; out: this one's [N]
+    double stored = 0.0;  ///< in/out: the springs' work less slip, their strain energy [J]
 };
 
 /// Force–displacement law, physics.md §3.3. `fs` is the shear spring force on piece 2, already
@@ -161,6 +164,10 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
         const Vec3 dashpot_force = fn_visc * k.n - c.cs * vs;
         diss->dashpot = -0.5 * k.dt * math::dot(diss->dashpot_force + dashpot_force, k.vrel);
         diss->dashpot_force = dashpot_force;
+        const Vec3 elastic_force = fn_el * k.n + fs;
+        diss->stored +=
+            -0.5 * k.dt * math::dot(diss->elastic_force + elastic_force, k.vrel) - diss->slip;
+        diss->elastic_force = elastic_force;
     }
     return {fn * k.n + fs - c.cs * vs, fn};
 }

@@ -30,9 +30,10 @@ struct PairBatch {
     alignas(64) double fx[capacity], fy[capacity], fz[capacity];
     alignas(64) double m1x[capacity], m1y[capacity], m1z[capacity];
     alignas(64) double m2x[capacity], m2y[capacity], m2z[capacity];
-    // with energy tracking: the dashpot force (in: last evaluation's, out: this one's) and what
-    // the lane dissipated (energy.hpp)
+    // with energy tracking: the dashpot and elastic forces (in: last evaluation's, out: this
+    // one's), the stored elastic work (in/out) and what the lane dissipated (energy.hpp)
     alignas(64) double dfx[capacity], dfy[capacity], dfz[capacity];
+    alignas(64) double elx[capacity], ely[capacity], elz[capacity], stored[capacity];
     alignas(64) double e_slip[capacity], e_dashpot[capacity], e_rolling[capacity];
     alignas(64) double e_broken[capacity];
 

@@ -273,8 +273,14 @@ std::size_t World::install_bonds(const std::string& a, const std::string& b, dou
 void World::start_energy_tracking() {
     if (!prepared_) prepare();
     p_.energy.assign(p_.size(), EnergyTally{});
-    pairs_.dashpot.assign(pairs_.size(), Vec3{}); // taken as zero at the start
-    wall_contacts_.dashpot.assign(wall_contacts_.size(), Vec3{});
+    // Each contact starts holding its current strain energy, with the spring force of the last
+    // evaluation (the dashpots' taken as zero).
+    pairs_.work.assign(pairs_.size(), ContactWork{});
+    wall_contacts_.work.assign(wall_contacts_.size(), ContactWork{});
+    for_each_spring([&](ContactWork& w, const Vec3& elastic, double energy) {
+        w.elastic = elastic;
+        w.stored = energy;
+    });
     EnergyBudget now;
     held_energy(now);
     energy_initial_ = now.held();
@@ -473,14 +479,60 @@ double World::strain_energy() const {
     return e.strain;
 }
 
-void World::held_energy(EnergyBudget& e) const {
-    e.kinetic = e.strain = e.bond_strain = e.rolling_strain = 0.0;
-    const Vec3 g = settings_.gravity;
-    const bool loads = !p_.ext_force.empty();
+template <class F>
+void World::for_each_spring(F&& f) {
+    const_cast<const World&>(*this).for_each_spring(
+        [&](const ContactWork& w, const Vec3& elastic, double energy) {
+            f(const_cast<ContactWork&>(w), elastic, energy);
+        });
+}
+
+template <class F>
+void World::for_each_spring(F&& f) const {
+    static const ContactWork none{};
     // Hertz: ∫ (4/3)E*√R* δ^{3/2} dδ = (2/5) k_n δ² with the secant k_n; linear ½ k_n δ².
     auto normal_factor = [](const ContactModel& m) {
         return m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5;
     };
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
+            const std::uint32_t j = pairs_.other[p];
+            const Vec3 d = p_.pos[j] - p_.pos[i];
+            const double overlap = p_.radius[i] + p_.radius[j] - math::norm(d);
+            const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+            if (overlap <= 0.0 && (bi == no_bond || bonds_[bi].parallel)) continue;
+            const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
+            const LinearConstants c =
+                resolve(model, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], overlap);
+            const Vec3 n = d * (1.0 / math::norm(d));
+            const Vec3& fs = pairs_.shear[p];
+            f(pairs_.work.empty() ? none : pairs_.work[p], c.kn * overlap * n + fs,
+              normal_factor(model) * c.kn * overlap * overlap +
+                  (c.ks > 0.0 ? 0.5 * math::norm2(fs) / c.ks : 0.0));
+        }
+        for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
+             ++k) {
+            const Wall& w = walls_[wall_contacts_.wall[k]];
+            const WallHit hit = w.hit(p_.pos[i]);
+            const double overlap = p_.radius[i] - hit.distance;
+            const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
+            if (overlap <= 0.0 && (bi == no_bond || bonds_[bi].parallel)) continue;
+            const ContactModel& model = table_.model(p_.material[i], w.material());
+            const LinearConstants c =
+                resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
+            const Vec3& fs = wall_contacts_.shear[k];
+            f(wall_contacts_.work.empty() ? none : wall_contacts_.work[k],
+              c.kn * overlap * hit.normal + fs,
+              normal_factor(model) * c.kn * overlap * overlap +
+                  (c.ks > 0.0 ? 0.5 * math::norm2(fs) / c.ks : 0.0));
+        }
+    }
+}
+
+void World::held_energy(EnergyBudget& e) const {
+    e.kinetic = e.strain = e.bond_strain = e.rolling_strain = 0.0;
+    const Vec3 g = settings_.gravity;
+    const bool loads = !p_.ext_force.empty();
     for (std::size_t i = 0; i < p_.size(); ++i) {
         // Half-step velocities brought on step with the forces of the last evaluation; the
         // inertial masses, which are the ones the motion obeys.
@@ -490,45 +542,39 @@ void World::held_energy(EnergyBudget& e) const {
         const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m;
         e.kinetic +=
             0.5 * math::norm2(v) / p_.inv_mass[i] + 0.5 * math::norm2(w) / p_.inv_inertia[i];
-
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             const std::uint32_t j = pairs_.other[p];
-            const Vec3 d = p_.pos[j] - p_.pos[i];
-            const double overlap = p_.radius[i] + p_.radius[j] - math::norm(d);
             const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
-            if (overlap <= 0.0 && bi == no_bond) continue;
+            if (bi != no_bond) {
+                const Vec3 d = p_.pos[j] - p_.pos[i];
+                e.bond_strain += bonds_[bi].strain_energy(d * (1.0 / math::norm(d)));
+            }
             const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
+            if (pairs_.roll.empty() || model.kind != ModelKind::rolling_linear) continue;
+            const double rbar = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
             const LinearConstants c =
-                resolve(model, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], overlap);
-            if (overlap > 0.0 || !bonds_[bi].parallel) {
-                e.strain += normal_factor(model) * c.kn * overlap * overlap;
-                if (c.ks > 0.0) e.strain += 0.5 * math::norm2(pairs_.shear[p]) / c.ks;
-            }
-            if (bi != no_bond) e.bond_strain += bonds_[bi].strain_energy(d * (1.0 / math::norm(d)));
-            if (!pairs_.roll.empty() && model.kind == ModelKind::rolling_linear) {
-                const double rbar = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-                e.rolling_strain += 0.5 * math::norm2(pairs_.roll[p]) / (c.ks * rbar * rbar);
-            }
+                resolve(model, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], 0.0);
+            e.rolling_strain += 0.5 * math::norm2(pairs_.roll[p]) / (c.ks * rbar * rbar);
         }
         for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
              ++k) {
             const Wall& w = walls_[wall_contacts_.wall[k]];
             const WallHit hit = w.hit(p_.pos[i]);
-            const double overlap = p_.radius[i] - hit.distance;
             const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
-            if (overlap <= 0.0 && bi == no_bond) continue;
-            const ContactModel& model = table_.model(p_.material[i], w.material());
-            const LinearConstants c =
-                resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
             if (bi != no_bond) e.bond_strain += bonds_[bi].strain_energy(hit.normal);
-            if (overlap <= 0.0 && bonds_[bi].parallel) continue;
-            e.strain += normal_factor(model) * c.kn * overlap * overlap;
-            if (c.ks > 0.0) e.strain += 0.5 * math::norm2(wall_contacts_.shear[k]) / c.ks;
-            if (model.kind == ModelKind::rolling_linear)
-                e.rolling_strain += 0.5 * math::norm2(wall_contacts_.roll[k]) /
-                                    (c.ks * p_.radius[i] * p_.radius[i]);
+            const ContactModel& model = table_.model(p_.material[i], w.material());
+            if (model.kind != ModelKind::rolling_linear || hit.distance >= p_.radius[i]) continue;
+            const LinearConstants c =
+                resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, p_.radius[i] - hit.distance);
+            e.rolling_strain +=
+                0.5 * math::norm2(wall_contacts_.roll[k]) / (c.ks * p_.radius[i] * p_.radius[i]);
         }
     }
+    // Tracked, the springs hold the work done on them (less slip); otherwise ½F²/k.
+    const bool tracked = !p_.energy.empty();
+    for_each_spring([&](const ContactWork& w, const Vec3&, double energy) {
+        e.strain += tracked ? w.stored : energy;
+    });
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() const {

@@ -194,6 +194,12 @@ class World {
     void evaluate_bonds(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
     void held_energy(EnergyBudget& e) const;
+    /// Calls f(work history, spring force on piece 2, ½F²/k strain energy) for every contact
+    /// whose linear springs act.
+    template <class F>
+    void for_each_spring(F&& f) const;
+    template <class F>
+    void for_each_spring(F&& f);
     void balance_rows(int threads);
     void update_timestep(bool first);
     double free_flight_timestep() const;

@@ -104,13 +104,13 @@ void World::reorder_particles() {
     gather(old_pairs_.shear, from);
     if (!old_pairs_.roll.empty()) gather(old_pairs_.roll, from);
     if (!old_pairs_.bond.empty()) gather(old_pairs_.bond, from);
-    if (!old_pairs_.dashpot.empty()) gather(old_pairs_.dashpot, from);
+    if (!old_pairs_.work.empty()) gather(old_pairs_.work, from);
     const auto wfrom = remap_rows(old_wall_contacts_.row_start, nullptr, inv);
     gather(old_wall_contacts_.wall, wfrom);
     gather(old_wall_contacts_.shear, wfrom);
     gather(old_wall_contacts_.normal, wfrom);
     gather(old_wall_contacts_.roll, wfrom);
-    if (!old_wall_contacts_.dashpot.empty()) gather(old_wall_contacts_.dashpot, wfrom);
+    if (!old_wall_contacts_.work.empty()) gather(old_wall_contacts_.work, wfrom);
     if (!old_wall_contacts_.bond.empty()) gather(old_wall_contacts_.bond, wfrom);
 }
 
@@ -172,14 +172,14 @@ void World::build_pairs() {
             pc.touching.resize(m);
             pc.roll.assign(rolling_models_ ? m : 0, Vec3{});
             pc.bond.assign(keep_bonds ? m : 0, no_bond);
-            pc.dashpot.assign(p_.energy.empty() ? 0 : m, Vec3{});
+            pc.work.assign(p_.energy.empty() ? 0 : m, ContactWork{});
         }
         if (first_row < n)
             std::copy(buf.begin(), buf.end(), pc.other.begin() + pc.row_start[first_row]);
 #pragma omp barrier
         // Carry the history over from the old list, in either orientation.
         const bool carry_roll = !pc.roll.empty() && !old.roll.empty();
-        const bool carry_dashpot = !pc.dashpot.empty() && !old.dashpot.empty();
+        const bool carry_work = !pc.work.empty() && !old.work.empty();
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
@@ -190,14 +190,14 @@ void World::build_pairs() {
                 if (q != old.row_start[i + 1]) {
                     pc.shear[p] = old.shear[q];
                     if (carry_roll) pc.roll[p] = old.roll[q];
-                    if (carry_dashpot) pc.dashpot[p] = old.dashpot[q];
+                    if (carry_work) pc.work[p] = old.work[q];
                     if (keep_bonds) pc.bond[p] = old.bond[q], bond = old.bond[q] != no_bond;
                 } else {
                     q = find_sorted(old.other, old.row_start[j], old.row_start[j + 1], ii);
                     const bool found = q != old.row_start[j + 1];
                     pc.shear[p] = found ? -old.shear[q] : Vec3{};
                     if (carry_roll) pc.roll[p] = found ? -old.roll[q] : Vec3{};
-                    if (carry_dashpot) pc.dashpot[p] = found ? -old.dashpot[q] : Vec3{};
+                    if (carry_work) pc.work[p] = found ? reversed(old.work[q]) : ContactWork{};
                 }
                 // A carried spring is reset by the next evaluation if the pair no longer touches.
                 pc.touching[p] = (pc.shear[p] == Vec3{} && !bond) ? 0 : 1;
@@ -231,7 +231,7 @@ void World::build_wall_contacts() {
     wc.shear.clear();
     wc.normal.clear();
     wc.roll.clear();
-    wc.dashpot.clear();
+    wc.work.clear();
     wc.bond.clear();
     const bool dashpots = !p_.energy.empty(), bonds = !old.bond.empty();
     if (!walls_.empty()) {
@@ -246,16 +246,17 @@ void World::build_wall_contacts() {
                 const double gap = walls_[w].hit(p_.pos[i]).distance - p_.radius[i];
                 if (gap >= settings_.skin && bond == no_bond) continue; // bonded: kept
                 wc.wall.push_back(wi);
-                Vec3 shear{}, normal{}, roll{}, dashpot{};
+                Vec3 shear{}, normal{}, roll{};
+                ContactWork work;
                 if (carried) {
                     shear = old.shear[from], normal = old.normal[from], roll = old.roll[from];
-                    if (!old.dashpot.empty()) dashpot = old.dashpot[from];
+                    if (!old.work.empty()) work = old.work[from];
                 }
                 if (bonds) wc.bond.push_back(bond);
                 wc.shear.push_back(shear);
                 wc.normal.push_back(normal);
                 wc.roll.push_back(roll);
-                if (dashpots) wc.dashpot.push_back(dashpot);
+                if (dashpots) wc.work.push_back(work);
             }
             wc.row_start[i + 1] = static_cast<std::uint32_t>(wc.wall.size());
         }

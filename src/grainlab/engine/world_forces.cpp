@@ -78,11 +78,17 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                                 bp->cs[k],          bp->friction[k], bp->no_tension[k],
                                 bp->limit_total[k], bp->bonded[k]};
         ContactDissipation diss;
-        if constexpr (Energy) diss.dashpot_force = {bp->dfx[k], bp->dfy[k], bp->dfz[k]};
+        if constexpr (Energy) {
+            diss.dashpot_force = {bp->dfx[k], bp->dfy[k], bp->dfz[k]};
+            diss.elastic_force = {bp->elx[k], bp->ely[k], bp->elz[k]};
+            diss.stored = bp->stored[k];
+        }
         const LinearForce lf = linear_force<Energy>(c, {nrm, overlap, vrel, dt}, fs, &diss);
         if constexpr (Energy) {
             bp->dfx[k] = diss.dashpot_force.x, bp->dfy[k] = diss.dashpot_force.y;
             bp->dfz[k] = diss.dashpot_force.z;
+            bp->elx[k] = diss.elastic_force.x, bp->ely[k] = diss.elastic_force.y;
+            bp->elz[k] = diss.elastic_force.z, bp->stored[k] = diss.stored;
             bp->e_slip[k] = diss.slip, bp->e_dashpot[k] = diss.dashpot;
         }
         const Vec3 n_x_f = math::cross(nrm, lf.force);
@@ -144,7 +150,8 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                 bond.moment = {b.pb_mx[k], b.pb_my[k], b.pb_mz[k]};
             }
         if constexpr (Energy) {
-            pc.dashpot[p] = {b.dfx[k], b.dfy[k], b.dfz[k]};
+            pc.work[p] = {
+                {b.dfx[k], b.dfy[k], b.dfz[k]}, {b.elx[k], b.ely[k], b.elz[k]}, b.stored[k]};
             EnergyTally& t = p_.energy[i];
             t.slip += b.e_slip[k], t.dashpot += b.e_dashpot[k];
             if constexpr (Rolling) t.rolling_slip += b.e_rolling[k];
@@ -214,7 +221,6 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         const std::size_t k = b.special[s];
         const std::uint32_t p = b.pair[k];
         const LaneGeometry g = lane_geometry(bp, k);
-        const double fn_elastic = b.kn[k] * g.overlap;
         const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
         if (bi != no_bond) {
             Bond& bond = bonds_[bi];
@@ -222,14 +228,11 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             // bond's in `pb_failed` (which already removed its force).
             const double check = bond.parallel ? b.pb_failed[k] : b.broke[k];
             if (!bond.parallel && check == bond_fails_in_tension) { // §4: both forces vanish
-                if constexpr (Energy)
-                    b.e_broken[k] +=
-                        0.5 * fn_elastic * g.overlap +
-                        (b.ks[k] > 0.0 ? 0.5 *
-                                             (b.fsx[k] * b.fsx[k] + b.fsy[k] * b.fsy[k] +
-                                              b.fsz[k] * b.fsz[k]) /
-                                             b.ks[k]
-                                       : 0.0);
+                if constexpr (Energy) { // the springs' work without this evaluation's force
+                    const Vec3 elastic{b.elx[k], b.ely[k], b.elz[k]};
+                    b.e_broken[k] += b.stored[k] + 0.5 * dt * math::dot(elastic, g.vrel);
+                    b.stored[k] = b.elx[k] = b.ely[k] = b.elz[k] = 0.0;
+                }
                 b.fsx[k] = b.fsy[k] = b.fsz[k] = 0.0;
                 b.fx[k] = b.fy[k] = b.fz[k] = 0.0;
                 b.m1x[k] = b.m1y[k] = b.m1z[k] = 0.0;
@@ -347,9 +350,13 @@ void World::compute_forces(double dt) {
                     if (touching[p]) {          // just separated: the springs are gone
                         shear[p] = {};
                         if (rolling) pc.roll[p] = {};
-                        if (tally) { // the last dashpot force over this step's separation
-                            tally[i].dashpot -= 0.5 * dt * math::dot(pc.dashpot[p], vel[j] - vi);
-                            pc.dashpot[p] = {};
+                        if (tally) { // the last forces over this step's separation; what the
+                                     // springs still hold is lost with the contact
+                            const ContactWork& cw = pc.work[p];
+                            const Vec3 du = dt * (vel[j] - vi);
+                            tally[i].dashpot -= 0.5 * math::dot(cw.dashpot, du);
+                            tally[i].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
+                            pc.work[p] = {};
                         }
                         touching[p] = 0;
                         out[slot[p]] = {};
@@ -435,8 +442,11 @@ void World::compute_forces(double dt) {
                 batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
                 batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
                 if (tally) {
-                    const Vec3 fd = pc.dashpot[p];
-                    batch.dfx[k] = fd.x, batch.dfy[k] = fd.y, batch.dfz[k] = fd.z;
+                    const ContactWork& cw = pc.work[p];
+                    batch.dfx[k] = cw.dashpot.x, batch.dfy[k] = cw.dashpot.y;
+                    batch.dfz[k] = cw.dashpot.z;
+                    batch.elx[k] = cw.elastic.x, batch.ely[k] = cw.elastic.y;
+                    batch.elz[k] = cw.elastic.z, batch.stored[k] = cw.stored;
                 }
                 if (batch.count == PairBatch::capacity) flush(batch, cracks);
             }
@@ -459,10 +469,13 @@ void World::compute_forces(double dt) {
                 const std::uint32_t wbond = wall_bonds ? wc.bond[k] : no_bond;
                 if (overlap <= 0.0 && wbond == no_bond) { // a bonded contact acts at any gap
                     if (tally) { // the last forces' works over this step's motion
+                        const ContactWork& cw = wc.work[k];
                         const Vec3 v_wall = w.surface_velocity(hit.normal);
+                        const Vec3 du = dt * (vel[j] - v_wall);
                         tally[j].boundary -= 0.5 * dt * math::dot(wc.force_on_wall[k], v_wall);
-                        tally[j].dashpot -= 0.5 * dt * math::dot(wc.dashpot[k], vel[j] - v_wall);
-                        wc.dashpot[k] = {};
+                        tally[j].dashpot -= 0.5 * math::dot(cw.dashpot, du);
+                        tally[j].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
+                        wc.work[k] = {};
                     }
                     wc.shear[k] = {};
                     wc.roll[k] = {};
@@ -494,7 +507,11 @@ void World::compute_forces(double dt) {
                     fs = {};
                 }
                 ContactDissipation diss;
-                if (tally) diss.dashpot_force = wc.dashpot[k];
+                if (tally) {
+                    diss.dashpot_force = wc.work[k].dashpot;
+                    diss.elastic_force = wc.work[k].elastic;
+                    diss.stored = wc.work[k].stored;
+                }
                 LinearForce lf = tally ? linear_force<true>(c, {nrm, overlap, vrel, dt}, fs, &diss)
                                        : linear_force(c, {nrm, overlap, vrel, dt}, fs);
                 double stiffness = c.kn;
@@ -504,8 +521,9 @@ void World::compute_forces(double dt) {
                         failed = contact_bond_check(bond->tensile_force, bond->shear_force,
                                                     c.kn * overlap, fs);
                         if (failed == bond_fails_in_tension) { // both forces vanish
-                            released = 0.5 * c.kn * overlap * overlap +
-                                       (c.ks > 0.0 ? 0.5 * math::norm2(fs) / c.ks : 0.0);
+                            released = diss.stored + 0.5 * dt * math::dot(diss.elastic_force, vrel);
+                            diss.stored = 0.0;
+                            diss.elastic_force = {};
                             fs = {};
                             lf = {};
                         }
@@ -546,7 +564,7 @@ void World::compute_forces(double dt) {
                     tally[j].boundary +=
                         0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
                     tally[j].slip += diss.slip, tally[j].dashpot += diss.dashpot;
-                    wc.dashpot[k] = diss.dashpot_force;
+                    wc.work[k] = {diss.dashpot_force, diss.elastic_force, diss.stored};
                 }
                 if (model.kind == ModelKind::rolling_linear) { // §6.1, R̄ = R1 against a wall
                     Vec3 mr = wc.roll[k];

@@ -24,13 +24,13 @@ void particle_arrays(IO& io, Store& p) {
 template <class IO, class Pairs>
 void pair_arrays(IO& io, Pairs& c) {
     io.vec(c.row_start), io.vec(c.other), io.vec(c.shear), io.vec(c.touching), io.vec(c.roll);
-    io.vec(c.bond), io.vec(c.dashpot);
+    io.vec(c.bond), io.vec(c.work);
     io.vec(c.in_start), io.vec(c.in_owner), io.vec(c.in_slot), io.vec(c.on_other);
 }
 template <class IO, class Walls>
 void wall_contact_arrays(IO& io, Walls& c) {
     io.vec(c.row_start), io.vec(c.wall), io.vec(c.shear), io.vec(c.normal), io.vec(c.roll);
-    io.vec(c.dashpot), io.vec(c.bond);
+    io.vec(c.work), io.vec(c.bond);
     io.vec(c.force_on_wall), io.vec(c.normal_force), io.vec(c.stiffness);
 }
 } // namespace
