@@ -3,7 +3,8 @@
 //
 // Work done on the particles (by moving walls, by gravity and applied loads) must equal what they
 // hold (kinetic energy, strain energy in contacts, bonds and rolling springs) plus what has been
-// dissipated (friction slip, dashpots, local damping, rolling slip, bonds breaking). The works and
+// dissipated (friction slip, dashpots, local damping, rolling slip, bonds breaking, contacts
+// ending). The works and
 // dissipations accumulate every step per particle — a contact's share goes to the particle that
 // owns its row — so that every sum has a fixed order and the totals do not depend on the number
 // of threads; the stored energies are evaluated from the current state when asked.
@@ -18,7 +19,9 @@ struct EnergyTally {
     double slip = 0.0;         ///< dissipated by friction slip (PFC energy-slip, §3.3)
     double dashpot = 0.0;      ///< dissipated by contact dashpots (§2.2)
     double rolling_slip = 0.0; ///< dissipated by rolling-resistance slip (§6.1)
-    double broken = 0.0;       ///< strain energy held by bonds when they broke (§13)
+    /// Strain energy held by bonds when they broke and by contacts when they ended (§13); for
+    /// a contact that ends unloaded, the time-integration error of its first and last steps.
+    double broken = 0.0;
 };
 
 /// The energy budget of the whole assembly since tracking started [J].
