@@ -4,10 +4,10 @@
 // Work done on the particles (by moving walls, by gravity and applied loads) must equal what they
 // hold (kinetic energy, strain energy in contacts, bonds and rolling springs) plus what has been
 // dissipated (friction slip, dashpots, local damping, rolling slip, bonds breaking, contacts
-// ending). The works and
-// dissipations accumulate every step per particle — a contact's share goes to the particle that
-// owns its row — so that every sum has a fixed order and the totals do not depend on the number
-// of threads; the stored energies are evaluated from the current state when asked.
+// ending). The works and dissipations accumulate every step per particle — a contact's share
+// goes to the particle that owns its row — so that every sum has a fixed order and the totals do
+// not depend on the number of threads. A contact's strain energy is the work done on its springs
+// (contacts.hpp ContactWork); the kinetic, bond and rolling energies come from the state.
 
 namespace grainlab::engine {
 
