@@ -450,16 +450,18 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
         fmt::format("step {}: excessive overlap at particle ID {}", step_, p_.id[row]));
 }
 
+std::pair<Vec3, Vec3> World::on_step_velocity(std::size_t i) const {
+    // Half-step velocities brought on step with the forces of the last evaluation.
+    Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity, m = p_.torque[i];
+    if (!p_.ext_force.empty()) f += p_.ext_force[i], m += p_.ext_torque[i];
+    return {p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * f,
+            p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m};
+}
+
 KineticEnergy World::kinetic_energy_parts() const {
     KineticEnergy e;
-    const Vec3 g = settings_.gravity;
-    const bool loads = !p_.ext_force.empty();
     for (std::size_t i = 0; i < p_.size(); ++i) {
-        // Half-step velocities brought on step with the forces of the last evaluation.
-        Vec3 f = p_.force[i] + p_.mass[i] * g, m = p_.torque[i];
-        if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
-        const Vec3 v = p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * f;
-        const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m;
+        const auto [v, w] = on_step_velocity(i);
         e.translational += 0.5 * p_.mass[i] * math::norm2(v);
         e.rotational += 0.5 * p_.real_inertia(i) * math::norm2(w);
     }
@@ -531,15 +533,9 @@ void World::for_each_spring(F&& f) const {
 
 void World::held_energy(EnergyBudget& e) const {
     e.kinetic = e.strain = e.bond_strain = e.rolling_strain = 0.0;
-    const Vec3 g = settings_.gravity;
-    const bool loads = !p_.ext_force.empty();
     for (std::size_t i = 0; i < p_.size(); ++i) {
-        // Half-step velocities brought on step with the forces of the last evaluation; the
-        // inertial masses, which are the ones the motion obeys.
-        Vec3 f = p_.force[i] + p_.mass[i] * g, m = p_.torque[i];
-        if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
-        const Vec3 v = p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * f;
-        const Vec3 w = p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m;
+        // With the inertial masses, which are the ones the motion obeys.
+        const auto [v, w] = on_step_velocity(i);
         e.kinetic +=
             0.5 * math::norm2(v) / p_.inv_mass[i] + 0.5 * math::norm2(w) / p_.inv_inertia[i];
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {

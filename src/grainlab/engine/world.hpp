@@ -192,6 +192,8 @@ class World {
     void evaluate_parallel_bonds(PairBatch& batch, double dt_increment);
     template <bool Energy>
     void evaluate_bonds(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
+    /// Velocity and angular velocity of particle i at the step (not the half step).
+    std::pair<Vec3, Vec3> on_step_velocity(std::size_t i) const;
     /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
     void held_energy(EnergyBudget& e) const;
     /// Calls f(work history, spring force on piece 2, ½F²/k strain energy) for every contact
