@@ -59,21 +59,14 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
     const std::size_t count = b.count;
 #pragma GCC ivdep // lanes are independent: lets the loop vectorise
     for (std::size_t k = 0; k < count; ++k) {
-        const Vec3 d{bp->dx[k], bp->dy[k], bp->dz[k]};
-        const double dist = std::sqrt(bp->dist2[k]);
-        const double inv_dist = 1.0 / dist;
-        const Vec3 nrm = d * inv_dist;
-        const double overlap = bp->ri[k] + bp->rj[k] - dist;
-        const Vec3 dv{bp->vx[k], bp->vy[k], bp->vz[k]};
-        const Vec3 wi{bp->wix[k], bp->wiy[k], bp->wiz[k]}, wj{bp->wjx[k], bp->wjy[k], bp->wjz[k]};
+        const LaneGeometry g = lane_geometry(bp, k);
+        const Vec3 &nrm = g.n, &wi = g.wi, &wj = g.wj, &vrel = g.vrel;
+        const double overlap = g.overlap, arm_i = g.arm_i, arm_j = g.arm_j;
         // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt (a zero
         // spring stays zero).
-        const Vec3 tilt = (dt * inv_dist) * math::cross(nrm, dv);
+        const Vec3 tilt = (dt * g.inv_dist) * math::cross(nrm, g.dv);
         const double twist = 0.5 * dt * math::dot(wi + wj, nrm);
         Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm, twist);
-        // Contact point in the middle of the overlap (as lane_geometry).
-        const double arm_i = bp->ri[k] - 0.5 * overlap, arm_j = bp->rj[k] - 0.5 * overlap;
-        const Vec3 vrel = dv - math::cross(arm_i * wi + arm_j * wj, nrm);
         const LinearConstants c{bp->kn[k],          bp->ks[k],       bp->cn[k],
                                 bp->cs[k],          bp->friction[k], bp->no_tension[k],
                                 bp->limit_total[k], bp->bonded[k]};
@@ -170,18 +163,13 @@ void World::evaluate_parallel_bonds(PairBatch& b, double dt) {
     const std::size_t count = b.count;
 #pragma GCC ivdep
     for (std::size_t k = 0; k < count; ++k) {
-        const Vec3 d{bp->dx[k], bp->dy[k], bp->dz[k]};
-        const double dist = std::sqrt(bp->dist2[k]);
-        const double inv_dist = 1.0 / dist;
-        const Vec3 n = d * inv_dist;
-        const double overlap = bp->ri[k] + bp->rj[k] - dist;
-        const Vec3 dv{bp->vx[k], bp->vy[k], bp->vz[k]};
-        const Vec3 wi{bp->wix[k], bp->wiy[k], bp->wiz[k]}, wj{bp->wjx[k], bp->wjy[k], bp->wjz[k]};
-        const Vec3 tilt = (dt * inv_dist) * math::cross(n, dv);
-        const double twist = 0.5 * dt * math::dot(wi + wj, n);
-        const double arm_i = bp->ri[k] - 0.5 * overlap, arm_j = bp->rj[k] - 0.5 * overlap;
-        const Vec3 du = dt * (dv - math::cross(arm_i * wi + arm_j * wj, n));
-        const Vec3 dtheta = dt * (wj - wi);
+        const LaneGeometry g = lane_geometry(bp, k);
+        const Vec3& n = g.n;
+        const double arm_i = g.arm_i, arm_j = g.arm_j;
+        const Vec3 tilt = (dt * g.inv_dist) * math::cross(n, g.dv);
+        const double twist = 0.5 * dt * math::dot(g.wi + g.wj, n);
+        const Vec3 du = dt * g.vrel;
+        const Vec3 dtheta = dt * (g.wj - g.wi);
         // The stored force and moment carried into the current frame, as the shear spring.
         double fn = bp->pb_fn[k];
         Vec3 fs =
