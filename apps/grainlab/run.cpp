@@ -7,6 +7,7 @@
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/lab/summary.hpp"
 #include "grainlab/lab/triaxial.hpp"
+#include "grainlab/output/snapshot.hpp"
 #include "interrupt.hpp"
 #include "prepare.hpp"
 
@@ -18,6 +19,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 namespace grainlab::app {
@@ -158,6 +160,27 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
             100 * spec.final_strain, 100 * spec.strain_rate, shear_steps,
             particle_steps / (3e6 * o.threads), o.threads));
 
+        std::optional<output::SnapshotSeries> snapshots;
+        if (s.snapshot_every > 0) snapshots.emplace(dir / "snapshots");
+        // Snapshots while shearing, labelled with the axial strain in %: the first, at the start,
+        // is the reference of the displacements (and starts the rotations).
+        auto snapshot_due = [&](const lab::HistoryRow& r) {
+            if (!snapshots || r.stage != "shear") return false;
+            if (snapshots->count() == 0) {
+                world.start_rotation_tracking();
+                snapshots->set_reference(world);
+                return true;
+            }
+            return 100 * r.axial_strain >=
+                   snapshots->last_label() + 100 * s.snapshot_every * (1 - 1e-9);
+        };
+        double snapshot_seconds = 0.0;
+        auto snapshot = [&](double strain) {
+            const auto t = Clock::now();
+            snapshots->write(world, 100 * strain);
+            snapshot_seconds += std::chrono::duration<double>(Clock::now() - t).count();
+        };
+
         const lab::TriaxialTest* running = nullptr;
         auto last_write = Clock::now(), last_checkpoint = Clock::now();
         const auto t0 = Clock::now();
@@ -173,7 +196,8 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
             const double el = std::chrono::duration<double>(Clock::now() - t0).count();
             log.line(fmt::format("  [{:6.0f} s] {}", el, m));
         };
-        obs.row = [&](const lab::HistoryRow&) {
+        obs.row = [&](const lab::HistoryRow& r) {
+            if (snapshot_due(r)) snapshot(r.axial_strain);
             if (Clock::now() - last_write > std::chrono::seconds(10)) flush();
         };
         obs.stop = &stop;
@@ -198,7 +222,17 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         } catch (const lab::TestInterrupted&) {
             interrupted = true;
         }
+        if (!interrupted && snapshots && !test.history().empty() &&
+            100 * test.history().back().axial_strain > snapshots->last_label() + 1e-9)
+            snapshot(test.history().back().axial_strain); // the end of shearing
         flush();
+        if (snapshots && snapshot_seconds > 0)
+            log.line(fmt::format(
+                "  {} snapshots in {}/ (open the .pvd files in ParaView); writing them took "
+                "{:.1f} s, {:.1f} % of the test's {:.0f} s",
+                snapshots->count(), snapshots->folder().string(), snapshot_seconds,
+                100 * snapshot_seconds / std::chrono::duration<double>(Clock::now() - t0).count(),
+                std::chrono::duration<double>(Clock::now() - t0).count()));
         const lab::TriaxialSummary sum = lab::summarise(test.history(), spec, test.outcome());
         io::write_atomic((dir / "summary.json").string(),
                          io::summary_json(sum, test.outcome().warnings, interrupted));

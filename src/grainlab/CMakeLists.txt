@@ -18,3 +18,7 @@ target_link_libraries(grainlab_prep PUBLIC grainlab_engine grainlab_measure PRIV
 file(GLOB GRAINLAB_LAB_SOURCES CONFIGURE_DEPENDS lab/*.cpp)
 add_library(grainlab_lab STATIC ${GRAINLAB_LAB_SOURCES})
 target_link_libraries(grainlab_lab PUBLIC grainlab_prep grainlab_measure PRIVATE grainlab_warnings)
+
+file(GLOB GRAINLAB_OUTPUT_SOURCES CONFIGURE_DEPENDS output/*.cpp)
+add_library(grainlab_output STATIC ${GRAINLAB_OUTPUT_SOURCES})
+target_link_libraries(grainlab_output PUBLIC grainlab_engine grainlab_io PRIVATE ZLIB::ZLIB grainlab_warnings)

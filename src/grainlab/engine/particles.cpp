@@ -37,6 +37,7 @@ std::size_t ParticleStore::add(ParticleId pid, const Vec3& x, double r, double d
         ext_torque.push_back({});
     }
     if (!energy.empty()) energy.push_back({});
+    if (!rotation.empty()) rotation.push_back({});
     return id.size() - 1;
 }
 
@@ -75,6 +76,7 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     apply_order(ext_force, order);
     apply_order(ext_torque, order);
     apply_order(energy, order);
+    apply_order(rotation, order);
     for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
 }
 

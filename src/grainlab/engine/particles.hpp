@@ -42,6 +42,9 @@ class ParticleStore {
     std::vector<Vec3> ext_force, ext_torque;
     /// Works and dissipations; empty unless energy is tracked (energy.hpp).
     std::vector<EnergyTally> energy;
+    /// Rotation ∫ω dt since tracking started [rad] (a sphere's orientation is not otherwise
+    /// needed); empty unless World::start_rotation_tracking was called. Snapshots report it.
+    std::vector<Vec3> rotation;
 
     std::size_t size() const { return id.size(); }
 

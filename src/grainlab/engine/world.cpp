@@ -330,6 +330,7 @@ void World::integrate(double dt) {
     const double alpha = settings_.local_damping;
     const bool loads = !p_.ext_force.empty();
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
+    Vec3* __restrict rotation = p_.rotation.empty() ? nullptr : p_.rotation.data();
     const Box dom = domain_;
     double max_disp2 = 0.0, max_v2 = 0.0;
     std::uint32_t bad = none;
@@ -362,6 +363,7 @@ void World::integrate(double dt) {
             tally[i].damping -= math::dot(f - f_undamped, dx) + math::dot(m - m_undamped, dtheta);
         }
         pos[i] += dt * vel[i];
+        if (rotation) rotation[i] += dt * angvel[i];
         max_disp2 = std::max(max_disp2, math::norm2(pos[i] - p_.pos_at_build[i]));
         max_v2 = std::max(max_v2, math::norm2(vel[i]));
         const Vec3& x = pos[i];
@@ -578,6 +580,19 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() con
     for (std::uint32_t i = 0; i < p_.size(); ++i)
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p)
             if (pairs_.touching[p]) out.emplace_back(i, pairs_.other[p]);
+    return out;
+}
+
+std::vector<ContactReport> World::contact_reports() const {
+    std::vector<ContactReport> out;
+    out.reserve(active_pairs_);
+    for (std::uint32_t i = 0; i < p_.size(); ++i)
+        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
+            const std::uint32_t b = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+            const BondState bond = b == no_bond ? BondState::never : bonds_[b].state;
+            if (!pairs_.touching[p] && bond != BondState::intact) continue;
+            out.push_back({i, pairs_.other[p], pairs_.on_other[pairs_.in_slot[p]].force, bond});
+        }
     return out;
 }
 

@@ -68,6 +68,13 @@ struct WorldSettings {
     std::size_t parallel_min_particles = 2048;
 };
 
+/// A particle pair as outputs see it (snapshots): touching, or held by an intact bond.
+struct ContactReport {
+    std::uint32_t i = 0, j = 0; ///< array indices of pieces 1 and 2
+    Vec3 force{}; ///< everything the pair exerts on piece 2 (springs, dashpots, bond) [N]
+    BondState bond = BondState::never; ///< the pair's bond, if it ever had one
+};
+
 struct KineticEnergy {
     double translational = 0.0, rotational = 0.0; ///< [J]
     double total() const { return translational + rotational; }
@@ -130,6 +137,9 @@ class World {
     /// The energy budget since tracking started (all zero if it never did).
     EnergyBudget energy() const;
 
+    /// Starts accumulating every particle's rotation ∫ω dt from zero (ParticleStore::rotation).
+    void start_rotation_tracking() { p_.rotation.assign(p_.size(), Vec3{}); }
+
     double time() const { return time_; }
     double timestep() const { return dt_; }
     std::uint64_t step_count() const { return step_; }
@@ -163,6 +173,9 @@ class World {
 
     /// Array indices (i, j) of the touching particle pairs of the last force evaluation.
     std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
+
+    /// Every touching or bonded particle pair of the last force evaluation, in row order.
+    std::vector<ContactReport> contact_reports() const;
 
     /// Hash of positions and velocities in ID order: equal for equal states, bit for bit.
     std::uint64_t state_hash() const;

@@ -12,14 +12,14 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x32544b4843474c47ull; // "GLGCHKT2"
+constexpr std::uint64_t magic = 0x33544b4843474c47ull; // "GLGCHKT3"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
     io.vec(p.id), io.vec(p.pos), io.vec(p.vel), io.vec(p.angvel), io.vec(p.force);
     io.vec(p.torque), io.vec(p.radius), io.vec(p.mass), io.vec(p.inv_mass);
     io.vec(p.inv_inertia), io.vec(p.material), io.vec(p.pos_at_build);
-    io.vec(p.ext_force), io.vec(p.ext_torque), io.vec(p.energy);
+    io.vec(p.ext_force), io.vec(p.ext_torque), io.vec(p.energy), io.vec(p.rotation);
 }
 template <class IO, class Pairs>
 void pair_arrays(IO& io, Pairs& c) {

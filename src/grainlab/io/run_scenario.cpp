@@ -127,8 +127,12 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
         st.number("integral_steps", Dimension::none, 200, 0.0, 1e9, "0 (off) or [1, 1e9]");
 
     const TomlReader ot = root.table("output");
-    ot.only({"folder"});
+    ot.only({"folder", "snapshot_every", "report"});
     s.output = ot.string("folder", (fs::path("runs") / fs::path(path).stem()).string());
+    s.snapshot_every = ot.number(
+        "snapshot_every", Dimension::fraction, 0.02, 0.0, t.final_strain,
+        fmt::format("0 (none) or (0, final_strain = {:.4g} %]", 100 * t.final_strain).c_str());
+    s.report = ot.boolean("report", true);
     return s;
 }
 
@@ -148,7 +152,7 @@ std::string resolved_toml(const RunScenario& s) {
         "density_scaling = {}\nenergy = {}\n\n"
         "[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
         "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\nintegral_steps = {}\n\n"
-        "[output]\nfolder = \"{}\"\n",
+        "[output]\nfolder = \"{}\"\nsnapshot_every = {}\nreport = {}\n",
         s.file, s.overrides.empty() ? "" : "\n# with", overrides, s.specimen_folder,
         s.material.name, contact_toml(s.material.particle_contact),
         model_toml(s.particle_model, s.bond_gap), contact_toml(s.material.wall_contact),
@@ -156,7 +160,8 @@ std::string resolved_toml(const RunScenario& s) {
         t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance, t.inertial_limit,
         s.density_scaling, t.energy, t.consolidation.stress_tolerance,
         t.consolidation.unbalanced_force_ratio, t.consolidation.check_interval,
-        t.consolidation.max_steps, t.servo.gain, t.servo.integral_steps, s.output);
+        t.consolidation.max_steps, t.servo.gain, t.servo.integral_steps, s.output, s.snapshot_every,
+        s.report);
 }
 
 } // namespace grainlab::io

@@ -28,7 +28,10 @@ struct RunScenario {
     /// Inertial masses raised so that the time step is √(this) times the automatic one
     /// (density scaling, physics.md §1.3); 1: real masses.
     double density_scaling = 1.0;
-    std::string output;                 ///< run folder
+    std::string output; ///< run folder
+    /// Axial strain between snapshots while shearing (docs/output.md); 0: none.
+    double snapshot_every = 0.02;
+    bool report = true;                 ///< write report.html at the end
     std::vector<std::string> overrides; ///< --set, as given
 };
 

@@ -1,0 +1,166 @@
+// Snapshots (docs/output.md): the VTK files hold the engine's state. Read back by our own reader
+// (bit for bit) and by an independent one, meshio (Debian's python3-meshio), through
+// tests/read_snapshot.py, which compares every value with what this test writes as JSON.
+
+#include "grainlab/output/snapshot.hpp"
+#include "helpers.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+#include <map>
+#include <set>
+#include <unistd.h>
+
+using namespace grainlab::test;
+namespace fs = std::filesystem;
+namespace out = grainlab::output;
+
+namespace {
+
+constexpr double r = 0.005;
+
+/// A 4×4×4 lattice of bonded spheres, squeezed between a floor and a falling disc inside a
+/// cylinder, with a rectangle beside it: every kind of wall, contacts, bonds and cracks.
+World bonded_lattice() {
+    const auto model = ContactModel::linear_contact_bond(
+        LinearParams::from_stiffness(1e5, 5e4, 0.5), {1.0, 1.0, ContactBondParams::Unit::force});
+    World w = make_world(model, 0.5 * r);
+    w.settings().gravity = {0, 0, -9.81};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k)
+                w.add_sphere({(2 * i - 3) * r * 0.999, (2 * j - 3) * r * 0.999, (2 * k + 1) * r}, r,
+                             0);
+    Wall floor("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1);
+    floor.set_reference_area(0.04 * 0.04);
+    w.add_wall(floor);
+    Wall disc("platen", DiscWall{{0, 0, 8.3 * r}, {0, 0, 1}, 0.03}, 1);
+    disc.set_velocity({0, 0, -0.02});
+    w.add_wall(disc);
+    w.add_wall(Wall("side", RectangleWall{{0.03, 0, 0.02}, {0, 1, 0}, {0, 0, 1}, 0.02, 0.02}, 1));
+    w.add_wall(Wall("cell", CylinderWall{{0, 0, 0}, {0, 0, 1}, 0.0285, 0.05}, 1));
+    for (std::size_t i = 0; i < w.particles().size(); ++i) // the top layer pushed sideways
+        if (w.particles().pos[i].z > 6 * r) w.particles().vel[i] = {0.05, 0, 0};
+    w.prepare();
+    EXPECT_EQ(w.install_bonds("grain", "grain", 0.01 * r), 144u); // 3·4·4·4·(3/4)
+    w.start_rotation_tracking();
+    return w;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(f), {}};
+}
+
+void expect_same(const out::VtkArray& a, const out::VtkArray& b) {
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.type, b.type);
+    EXPECT_EQ(a.components, b.components);
+    EXPECT_TRUE(a.bytes == b.bytes) << a.name;
+}
+
+fs::path temp_dir(const char* name) {
+    const fs::path d = fs::temp_directory_path() / fmt::format("{}-{}", name, ::getpid());
+    fs::remove_all(d);
+    return d;
+}
+
+} // namespace
+
+TEST(Snapshot, OwnReaderReadsBackEveryArrayBitForBit) {
+    World w = bonded_lattice();
+    w.run(400);
+    const fs::path dir = temp_dir("grainlab-snapshot-own");
+    out::SnapshotSeries series(dir);
+    series.set_reference(w);
+    series.write(w, 0.0);
+    w.run(400);
+    series.write(w, 1.5);
+    const out::VtkGrid expected[] = {out::particle_grid(w, {}), out::contact_grid(w),
+                                     out::wall_grid(w), out::crack_grid(w)};
+    for (std::size_t s = 0; s < 4; ++s) {
+        const fs::path f = dir / fmt::format("{}_0001.vtu", out::snapshot_kinds[s]);
+        const out::VtkGrid g = out::read_vtu(slurp(f), f.string());
+        EXPECT_EQ(g.points, expected[s].points);
+        EXPECT_EQ(g.connectivity, expected[s].connectivity);
+        EXPECT_EQ(g.offsets, expected[s].offsets);
+        EXPECT_EQ(g.types, expected[s].types);
+        ASSERT_EQ(g.cell_data.size(), expected[s].cell_data.size());
+        for (std::size_t k = 0; k < g.cell_data.size(); ++k)
+            expect_same(g.cell_data[k], expected[s].cell_data[k]);
+        ASSERT_EQ(g.point_data.size(), expected[s].point_data.size());
+        for (std::size_t k = 0; k < g.point_data.size(); ++k)
+            if (g.point_data[k].name != "displacement") // the written one has a reference
+                expect_same(g.point_data[k], expected[s].point_data[k]);
+    }
+    // The series continues where it stopped, with the same displacement reference.
+    out::SnapshotSeries again(dir);
+    EXPECT_EQ(again.count(), 2u);
+    EXPECT_EQ(again.last_label(), 1.5);
+    again.write(w, 3.0);
+    const fs::path f1 = dir / "particles_0001.vtu", f2 = dir / "particles_0002.vtu";
+    EXPECT_TRUE(out::read_vtu(slurp(f1), "1").point_array("displacement", "1").bytes ==
+                out::read_vtu(slurp(f2), "2").point_array("displacement", "2").bytes);
+    EXPECT_NE(slurp(dir / "particles.pvd").find("particles_0002.vtu"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(Snapshot, IndependentReaderFindsTheEngineState) {
+    World w = bonded_lattice();
+    const fs::path dir = temp_dir("grainlab-snapshot-meshio");
+    out::SnapshotSeries series(dir);
+    series.set_reference(w);
+    std::vector<Vec3> start = w.particles().pos;
+    std::vector<ParticleId> start_id = w.particles().id;
+    series.write(w, 0.0);
+    w.run(1500);
+    ASSERT_GT(w.cracks().size(), 0u);
+    ASSERT_GT(w.intact_bond_count(), 0u);
+    series.write(w, 2.0);
+
+    // The engine's state, by particle ID, for the script to compare with.
+    const auto& p = w.particles();
+    std::map<ParticleId, Vec3> origin;
+    for (std::size_t i = 0; i < start.size(); ++i) origin[start_id[i]] = start[i];
+    std::string json = "{\"particles\": [";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 d = p.pos[i] - origin[p.id[i]];
+        json += fmt::format(
+            "{}{{\"id\": {}, \"pos\": [{:.17g}, {:.17g}, {:.17g}], \"radius\": {:.17g}, "
+            "\"vel\": [{:.17g}, {:.17g}, {:.17g}], \"disp\": [{:.17g}, {:.17g}, {:.17g}], "
+            "\"rotation\": [{:.17g}, {:.17g}, {:.17g}], \"force\": {:.17g}}}",
+            i ? ", " : "", p.id[i], p.pos[i].x, p.pos[i].y, p.pos[i].z, p.radius[i], p.vel[i].x,
+            p.vel[i].y, p.vel[i].z, d.x, d.y, d.z, p.rotation[i].x, p.rotation[i].y,
+            p.rotation[i].z, grainlab::math::norm(p.force[i]));
+    }
+    // Intact bonds whose pieces no longer touch are drawn too.
+    std::set<std::pair<ParticleId, ParticleId>> touching;
+    for (const auto& [i, j] : w.touching_pairs()) touching.insert(std::minmax(p.id[i], p.id[j]));
+    std::size_t bonded_apart = 0;
+    for (const Bond& b : w.bonds())
+        bonded_apart += b.state == BondState::intact && !touching.count(std::minmax(b.id1, b.id2));
+    json += fmt::format("], \"touching\": {}, \"bonded_apart\": {}, \"cracks\": [",
+                        w.contact_count(), bonded_apart);
+    for (std::size_t k = 0; k < w.cracks().size(); ++k) {
+        const Crack& c = w.cracks()[k];
+        json +=
+            fmt::format("{}{{\"pos\": [{:.17g}, {:.17g}, {:.17g}], \"tensile\": {}}}",
+                        k ? ", " : "", c.position.x, c.position.y, c.position.z, c.tensile ? 1 : 0);
+    }
+    json += "], \"walls\": [";
+    for (std::size_t k = 0; k < w.walls().size(); ++k) {
+        const double s = w.walls()[k].normal_stress();
+        json += fmt::format("{}{:.17g}", k ? ", " : "", std::isfinite(s) ? s : 0.0);
+    }
+    json += fmt::format("], \"wall_cells\": [1, 1, 1, 48], \"intact_bonds\": {}}}\n",
+                        w.intact_bond_count());
+    std::ofstream(dir / "expected.json") << json;
+
+    const std::string cmd = fmt::format("/usr/bin/python3 {}/tests/read_snapshot.py {} 0001 2>&1",
+                                        GRAINLAB_SOURCE_DIR, dir.string());
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    fs::remove_all(dir);
+}
