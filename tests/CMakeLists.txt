@@ -10,3 +10,8 @@ foreach(test_source ${GRAINLAB_TESTS})
   target_compile_definitions(${test_name} PRIVATE GRAINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+
+# The report page in headless Chromium (needs the grainlab program, node and chromium).
+add_test(NAME report_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_page.sh
+         $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/report-page)
+set_tests_properties(report_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -1,8 +1,10 @@
 // grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`,
-// `grainlab run scenario.toml`.
+// `grainlab run scenario.toml`,
+// `grainlab resume DIR`, `grainlab report DIR`.
 
 #include "demo.hpp"
 #include "grainlab/engine/errors.hpp"
+#include "grainlab/report/report.hpp"
 #include "prepare.hpp"
 #include "run.hpp"
 
@@ -17,6 +19,7 @@ void add_run_options(CLI::App* cmd, grainlab::app::RunOptions& o) {
     cmd->add_option("--checkpoint-every", o.checkpoint_minutes,
                     "minutes between checkpoints (one is also written on Ctrl-C)")
         ->check(CLI::Range(1, 100000));
+    cmd->add_flag("--no-report", o.no_report, "do not write report.html at the end");
 }
 } // namespace
 
@@ -60,6 +63,12 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::ExistingDirectory);
     add_run_options(resume_cmd, resume);
+    std::string report_folder;
+    auto* report_cmd =
+        app.add_subcommand("report", "write report.html of a run folder (its charts and views)");
+    report_cmd->add_option("folder", report_folder, "run folder")
+        ->required()
+        ->check(CLI::ExistingDirectory);
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
@@ -73,6 +82,10 @@ int main(int argc, char** argv) {
         if (*run_cmd) {
             omp_set_num_threads(run.threads);
             return grainlab::app::run_test(run);
+        }
+        if (*report_cmd) {
+            fmt::print("report: {}\n", grainlab::report::write_report(report_folder).string());
+            return 0;
         }
         if (*prep_cmd) {
             omp_set_num_threads(prep.threads);

@@ -8,6 +8,7 @@
 #include "grainlab/lab/summary.hpp"
 #include "grainlab/lab/triaxial.hpp"
 #include "grainlab/output/snapshot.hpp"
+#include "grainlab/report/report.hpp"
 #include "interrupt.hpp"
 #include "prepare.hpp"
 
@@ -266,8 +267,11 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
                              mc.friction_deg, mc.cohesion / 1e3, mc.r2));
     }
     fs::remove_all(out / "checkpoint"); // finished: nothing to resume
-    log.line(fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, log.txt)",
-                         out.string()));
+    if (s.report && !o.no_report)
+        log.line(fmt::format("report: {} (open it in a browser; grainlab report {} remakes it)",
+                             report::write_report(out).string(), out.string()));
+    log.line(fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, log.txt{})",
+                         out.string(), s.snapshot_every > 0 ? ", snapshots/" : ""));
     return 0;
 }
 

@@ -12,6 +12,7 @@ struct RunOptions {
     bool overwrite = false;
     bool quick = false;          ///< the --quick preset (run_test says what it changes)
     int checkpoint_minutes = 10; ///< between periodic checkpoints (and one on Ctrl-C/SIGTERM)
+    bool no_report = false;      ///< skip report.html at the end (--no-report)
 };
 
 /// `grainlab run scenario.toml`: checks the scenario, prepares the specimen if needed, runs the

@@ -22,3 +22,30 @@ target_link_libraries(grainlab_lab PUBLIC grainlab_prep grainlab_measure PRIVATE
 file(GLOB GRAINLAB_OUTPUT_SOURCES CONFIGURE_DEPENDS output/*.cpp)
 add_library(grainlab_output STATIC ${GRAINLAB_OUTPUT_SOURCES})
 target_link_libraries(grainlab_output PUBLIC grainlab_engine grainlab_io PRIVATE ZLIB::ZLIB grainlab_warnings)
+
+# The report page's script: web/report bundled by esbuild (from web/node_modules, which the
+# set-up installs with npm ci), then compiled in as text.
+set(GRAINLAB_ESBUILD ${PROJECT_SOURCE_DIR}/web/node_modules/.bin/esbuild)
+if(NOT EXISTS ${GRAINLAB_ESBUILD})
+  message(FATAL_ERROR "web/node_modules is missing: run `make setup` (it runs npm ci in web/)")
+endif()
+file(GLOB GRAINLAB_PAGE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/report/*.js)
+set(GRAINLAB_PAGE_BUNDLE ${CMAKE_BINARY_DIR}/report/page.js)
+set(GRAINLAB_PAGE_SOURCE ${CMAKE_BINARY_DIR}/report/page_script.cpp)
+add_custom_command(
+  OUTPUT ${GRAINLAB_PAGE_BUNDLE}
+  COMMAND ${GRAINLAB_ESBUILD} ${PROJECT_SOURCE_DIR}/web/report/main.js --bundle --minify
+          --format=iife --target=es2020 --charset=ascii --log-level=warning
+          --outfile=${GRAINLAB_PAGE_BUNDLE}
+  DEPENDS ${GRAINLAB_PAGE_SOURCES} ${PROJECT_SOURCE_DIR}/web/package-lock.json
+  COMMENT "Bundling the report page (web/report) with esbuild")
+add_custom_command(
+  OUTPUT ${GRAINLAB_PAGE_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${GRAINLAB_PAGE_BUNDLE} -DOUTPUT=${GRAINLAB_PAGE_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${GRAINLAB_PAGE_BUNDLE} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Compiling the report page's script into grainlab")
+
+file(GLOB GRAINLAB_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp)
+add_library(grainlab_report STATIC ${GRAINLAB_REPORT_SOURCES} ${GRAINLAB_PAGE_SOURCE})
+target_link_libraries(grainlab_report PUBLIC grainlab_output PRIVATE grainlab_warnings)

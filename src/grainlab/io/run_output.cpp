@@ -3,6 +3,7 @@
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/text_format.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -84,8 +85,9 @@ std::string cracks_csv(const std::vector<engine::Crack>& cracks,
 
 namespace {
 std::string summary_fields(const lab::TriaxialSummary& s, const char* indent) {
-    auto f = [&](const char* k, double v, bool last = false) {
-        return fmt::format("{}\"{}\": {:.9g}{}\n", indent, k, v, last ? "" : ",");
+    auto f = [&](const char* k, double v, bool last = false) { // JSON has no NaN: null
+        return std::isfinite(v) ? fmt::format("{}\"{}\": {:.9g}{}\n", indent, k, v, last ? "" : ",")
+                                : fmt::format("{}\"{}\": null{}\n", indent, k, last ? "" : ",");
     };
     return fmt::format("{}\"drainage\": {},\n{}\"consolidated\": {},\n", indent, quoted(s.drainage),
                        indent, s.consolidated) +

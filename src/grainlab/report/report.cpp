@@ -1,0 +1,221 @@
+#include "grainlab/report/report.hpp"
+
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/io/run_output.hpp"
+#include "grainlab/output/vtk.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+#include <numeric>
+#include <sstream>
+
+namespace grainlab::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    if (!f) throw engine::SetupError(fmt::format("{}: cannot be read", p.string()));
+    return {std::istreambuf_iterator<char>(f), {}};
+}
+
+/// A JSON string; '<' is escaped too, so that no "</script>" can end the data block early.
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        switch (c) {
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
+        case '<':
+            out += "\\u003c";
+            break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20)
+                out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
+            else
+                out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string base64(const void* data, std::size_t n) {
+    static constexpr char digits[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const auto* b = static_cast<const unsigned char*>(data);
+    std::string out;
+    out.reserve(4 * ((n + 2) / 3));
+    for (std::size_t i = 0; i < n; i += 3) {
+        const unsigned v =
+            (b[i] << 16) | ((i + 1 < n ? b[i + 1] : 0) << 8) | (i + 2 < n ? b[i + 2] : 0);
+        out += digits[(v >> 18) & 63];
+        out += digits[(v >> 12) & 63];
+        out += i + 1 < n ? digits[(v >> 6) & 63] : '=';
+        out += i + 2 < n ? digits[v & 63] : '=';
+    }
+    return out;
+}
+
+template <class T>
+std::string base64(const std::vector<T>& v) {
+    return json_string(base64(v.data(), v.size() * sizeof(T)));
+}
+
+/// history.csv as {"column": [values…]}, the column names without their units.
+std::string history_json(const fs::path& file) {
+    std::istringstream in(read_text(file));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    for (std::stringstream h(line); std::getline(h, line, ',');)
+        names.push_back(line.substr(0, line.find(" [")));
+    if (names.empty() || names.front() != "stage")
+        throw engine::SetupError(fmt::format("{}: not a triaxial history", file.string()));
+    std::vector<std::string> columns(names.size());
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        std::stringstream row(line);
+        std::string cell;
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            if (!std::getline(row, cell, ','))
+                throw engine::SetupError(fmt::format("{}: row {} has {} of {} columns",
+                                                     file.string(), rows + 2, k, names.size()));
+            std::string& c = columns[k];
+            if (rows) c += ',';
+            if (k == 0) {
+                c += json_string(cell);
+            } else {
+                const double v = std::strtod(cell.c_str(), nullptr);
+                c += std::isfinite(v) ? fmt::format("{:.9g}", v) : "null";
+            }
+        }
+        ++rows;
+    }
+    std::string out = "{";
+    for (std::size_t k = 0; k < names.size(); ++k)
+        out += fmt::format("{}{}: [{}]", k ? ", " : "", json_string(names[k]), columns[k]);
+    return out + "}";
+}
+
+/// The last snapshot of a test folder (null when it has none): positions, radii and
+/// displacements of the particles, and the strong force network — the contacts whose normal
+/// force is at least the mean (Radjai et al. 1998), strongest first.
+std::string snapshot_json(const fs::path& dir) {
+    const fs::path pvd = dir / "snapshots" / "particles.pvd";
+    if (!fs::exists(pvd)) return "null";
+    const auto entries = output::read_pvd(read_text(pvd), pvd.string());
+    if (entries.empty()) return "null";
+    const fs::path pf = pvd.parent_path() / entries.back().file;
+    std::string cname = entries.back().file;
+    cname.replace(0, std::string("particles").size(), "contacts");
+    const fs::path cf = pvd.parent_path() / cname;
+    const output::VtkGrid p = output::read_vtu(read_text(pf), pf.string());
+    const output::VtkGrid c = output::read_vtu(read_text(cf), cf.string());
+
+    const std::vector<float> pos(p.points.begin(), p.points.end());
+    const auto radius = p.point_array("radius", pf.string()).values<double>();
+    const std::vector<float> r(radius.begin(), radius.end());
+    const auto disp = p.point_array("displacement", pf.string()).values<float>();
+    const auto fn = c.cell_array("normal_force", cf.string()).values<float>();
+    double mean = 0.0;
+    for (float f : fn) mean += std::abs(f);
+    mean = fn.empty() ? 1.0 : mean / static_cast<double>(fn.size());
+    std::vector<std::uint32_t> strong;
+    for (std::uint32_t k = 0; k < fn.size(); ++k)
+        if (std::abs(fn[k]) >= mean) strong.push_back(k);
+    std::stable_sort(strong.begin(), strong.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return std::abs(fn[a]) > std::abs(fn[b]);
+    });
+    std::vector<std::uint32_t> a, b;
+    std::vector<float> force;
+    for (std::uint32_t k : strong) {
+        a.push_back(static_cast<std::uint32_t>(c.connectivity[2 * k]));
+        b.push_back(static_cast<std::uint32_t>(c.connectivity[2 * k + 1]));
+        force.push_back(fn[k]);
+    }
+    return fmt::format("{{\"label\": {:.9g}, \"count\": {}, \"position\": {}, \"radius\": {}, "
+                       "\"displacement\": {}, \"chains\": {{\"count\": {}, \"mean\": {:.9g}, "
+                       "\"a\": {}, \"b\": {}, \"force\": {}}}}}",
+                       entries.back().time, p.point_count(), base64(pos), base64(r), base64(disp),
+                       strong.size(), mean, base64(a), base64(b), base64(force));
+}
+
+std::string test_json(const fs::path& dir, const std::string& name) {
+    return fmt::format("{{\"name\": {}, \"summary\": {}, \"history\": {}, \"snapshot\": {}}}",
+                       json_string(name), read_text(dir / "summary.json"),
+                       history_json(dir / "history.csv"), snapshot_json(dir));
+}
+
+/// The folder's own name, also when given as "runs/x/" or ".".
+std::string folder_name(const fs::path& run) {
+    fs::path p = fs::absolute(run).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();
+    return p.filename().string();
+}
+
+} // namespace
+
+std::string report_html(const fs::path& run) {
+    std::vector<std::pair<fs::path, std::string>> tests; // folder, name
+    if (fs::exists(run / "history.csv")) {
+        tests.emplace_back(run, "");
+    } else if (fs::is_directory(run)) {
+        for (const auto& e : fs::directory_iterator(run))
+            if (e.is_directory() && fs::exists(e.path() / "history.csv"))
+                tests.emplace_back(e.path(), e.path().filename().string());
+        // "100kPa" before "1000kPa" and after "50kPa": by the number.
+        std::sort(tests.begin(), tests.end(), [](const auto& x, const auto& y) {
+            return std::strtod(x.second.c_str(), nullptr) < std::strtod(y.second.c_str(), nullptr);
+        });
+    }
+    if (tests.empty())
+        throw engine::SetupError(fmt::format(
+            "{}: not a run folder (no history.csv in it or in a sub-folder)", run.string()));
+    std::string list;
+    for (const auto& [dir, name] : tests) list += (list.empty() ? "" : ", ") + test_json(dir, name);
+    const fs::path scenario = run / "scenario.toml";
+    const std::string summary =
+        fs::exists(run / "summary.json") ? read_text(run / "summary.json") : "{}";
+    const std::string data = fmt::format(
+        "{{\"title\": {}, \"folder\": {}, \"generated\": {}, \"scenario\": {}, \"summary\": {}, "
+        "\"tests\": [{}]}}",
+        json_string(folder_name(run)), json_string(run.string()),
+        json_string(fmt::format("made by grainlab on {:%Y-%m-%d %H:%M} UTC",
+                                std::chrono::system_clock::now())),
+        json_string(fs::exists(scenario) ? read_text(scenario) : std::string("(none)")), summary,
+        list);
+    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+           "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+           "<title>grainlab report</title>\n</head>\n<body>\n"
+           "<script id=\"grainlab-data\" type=\"application/json\">" +
+           data + "</script>\n<script>\n" + page_script() + "\n</script>\n</body>\n</html>\n";
+}
+
+fs::path write_report(const fs::path& run) {
+    const fs::path out = run / "report.html";
+    io::write_atomic(out.string(), report_html(run));
+    return out;
+}
+
+} // namespace grainlab::report

@@ -1,0 +1,23 @@
+#pragma once
+// report.html (docs/output.md): one self-contained page per run folder that opens offline — the
+// summary table, interactive charts of the history, Mohr circles for several confining
+// pressures, the mid-section slice with displacement vectors and a 3D view of the last
+// snapshot with force chains. The run's data is embedded as JSON beside the page script, which
+// is bundled from web/report at build time (chart.js, three.js) and compiled into grainlab.
+
+#include <filesystem>
+#include <string>
+
+namespace grainlab::report {
+
+/// The bundled page script (generated at build time from web/report).
+const std::string& page_script();
+
+/// The page of a run folder: one test (history.csv in it) or several (sub-folders with one,
+/// and a combined summary.json). Throws engine::SetupError naming the folder if it is neither.
+std::string report_html(const std::filesystem::path& run);
+
+/// Writes run/report.html atomically; returns its path.
+std::filesystem::path write_report(const std::filesystem::path& run);
+
+} // namespace grainlab::report

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The report end to end: a quick triaxial run at two confining pressures writes its snapshots and
+# report.html; `grainlab report` remakes it; headless Chromium checks the page
+# (web/test/report_page.mjs).
+#   report_page.sh GRAINLAB WORK_DIR
+set -euo pipefail
+grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$work" && cd "$work"
+"$grainlab" run "$source/examples/quick/triaxial.toml" --out run --overwrite \
+  --set 'test.confining=["100 kPa", "200 kPa"]' --set 'test.final_strain="3 %"' \
+  --set 'output.snapshot_every="1 %"'
+test -s run/report.html
+rm run/report.html
+"$grainlab" report run
+node "$source/web/test/report_page.mjs" run

@@ -1,0 +1,271 @@
+// The run report (report.html): reads the run's data that grainlab embeds in the page
+// (<script id="grainlab-data">) and draws the summary, the interactive charts, the mid-section
+// slice with displacement vectors and the 3D view. Bundled by esbuild into one script at build
+// time; the page needs no server and no network.
+
+import {
+  Chart,
+  Legend,
+  LinearScale,
+  LineElement,
+  PointElement,
+  ScatterController,
+  Title,
+  Tooltip,
+} from "chart.js";
+import zoomPlugin from "chartjs-plugin-zoom";
+import { styles } from "./style.js";
+import { particleView } from "./view3d.js";
+import { sliceView } from "./slice.js";
+import { decode } from "./data.js";
+
+Chart.register(ScatterController, LineElement, PointElement, LinearScale, Title, Tooltip, Legend,
+               zoomPlugin);
+
+const data = JSON.parse(document.getElementById("grainlab-data").textContent);
+const api = { charts: {}, ready: false, views: {} };
+window.grainlab = api;
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  for (const c of children) e.append(c);
+  return e;
+}
+
+const palette = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"];
+
+/// The shearing rows of a test's history as {column: values}.
+function shearing(test) {
+  const h = test.history;
+  const keep = h.stage.map((s) => s === "shear");
+  const out = {};
+  for (const [k, v] of Object.entries(h)) out[k] = v.filter((_, i) => keep[i]);
+  return out;
+}
+
+/// One chart: series = [{label, x: [], y: []}], axes titled.
+function chart(id, title, xTitle, yTitle, series, options = {}) {
+  const canvas = el("canvas", { id: `chart-${id}` });
+  const box = el("figure", { class: "chart" }, canvas);
+  document.getElementById("charts").append(box);
+  api.charts[id] = new Chart(canvas, {
+    type: "scatter",
+    data: {
+      datasets: series.map((s, k) => ({
+        label: s.label,
+        data: s.x.map((x, i) => ({ x, y: s.y[i] })),
+        showLine: s.line !== false,
+        borderColor: s.colour ?? palette[k % palette.length],
+        backgroundColor: s.colour ?? palette[k % palette.length],
+        pointRadius: s.line === false ? 4 : 0,
+        pointHitRadius: 6,
+        borderWidth: 1.5,
+        borderDash: s.dash ?? [],
+      })),
+    },
+    options: {
+      animation: false,
+      responsive: true,
+      maintainAspectRatio: false,
+      interaction: { mode: "nearest", intersect: false },
+      plugins: {
+        title: { display: true, text: title },
+        legend: { display: series.length > 1 },
+        tooltip: {
+          callbacks: {
+            label: (c) => `${c.dataset.label}: ${xTitle} ${c.parsed.x.toPrecision(4)}, ` +
+                          `${yTitle} ${c.parsed.y.toPrecision(4)}`,
+          },
+        },
+        zoom: {
+          zoom: { wheel: { enabled: true }, drag: { enabled: true, modifierKey: "shift" },
+                  mode: "xy" },
+          pan: { enabled: true, mode: "xy" },
+        },
+      },
+      scales: {
+        x: { type: "linear", title: { display: true, text: xTitle } },
+        y: { type: "linear", title: { display: true, text: yTitle }, ...options.y },
+      },
+    },
+  });
+  canvas.addEventListener("dblclick", () => api.charts[id].resetZoom());
+}
+
+function charts(tests) {
+  const sheared = tests.map(shearing);
+  const per = (f) => tests.map((t, k) => ({ label: t.name, ...f(sheared[k]) }));
+  const pct = (v) => v.map((x) => 100 * x);
+  const kpa = (v) => v.map((x) => x / 1e3);
+  chart("q", "Deviator stress", "axial strain ε_a [%]", "q [kPa]",
+        per((h) => ({ x: pct(h.axial_strain), y: kpa(h.q) })));
+  chart("ev", "Volumetric strain (compression positive)", "axial strain ε_a [%]", "ε_v [%]",
+        per((h) => ({ x: pct(h.axial_strain), y: pct(h.volumetric_strain) })));
+  chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
+        per((h) => ({ x: kpa(h.p_eff), y: kpa(h.q) })));
+  if (tests.some((t) => t.summary.drainage === "undrained"))
+    chart("du", "Excess pore pressure", "axial strain ε_a [%]", "Δu [kPa]",
+          per((h) => ({ x: pct(h.axial_strain), y: kpa(h.excess_pore_pressure) })));
+  chart("cn", "Coordination number (solid: all, dashed: mechanical)", "axial strain ε_a [%]",
+        "contacts per particle",
+        tests.flatMap((t, k) => [
+          { label: `${t.name} Z`, x: pct(sheared[k].axial_strain), y: sheared[k].coordination,
+            colour: palette[k % palette.length] },
+          { label: `${t.name} Zm`, x: pct(sheared[k].axial_strain),
+            y: sheared[k].mechanical_coordination, colour: palette[k % palette.length],
+            dash: [5, 4] },
+        ]));
+  if (tests.some((t) => Math.max(...t.history.bonds, 0) > 0))
+    chart("cracks", "Bond failures (solid: total, dashed: tensile, dotted: shear)",
+          "axial strain ε_a [%]", "cracks",
+          tests.flatMap((t, k) => {
+            const h = sheared[k], c = palette[k % palette.length], x = pct(h.axial_strain);
+            return [{ label: `${t.name} total`, x, y: h.cracks, colour: c },
+                    { label: `${t.name} tensile`, x, y: h.cracks_tensile, colour: c, dash: [6, 3] },
+                    { label: `${t.name} shear`, x, y: h.cracks_shear, colour: c, dash: [2, 2] }];
+          }));
+  const energy = ["boundary", "strain", "bond_strain", "kinetic", "slip", "dashpot", "damping",
+                  "rolling_slip", "broken"];
+  const first = sheared[0];
+  if (first.energy_boundary && first.energy_boundary.some((e) => e !== 0))
+    chart("energy", `Energy partition${tests.length > 1 ? ` (${tests[0].name})` : ""}`,
+          "axial strain ε_a [%]", "energy [J]",
+          energy.filter((e) => first[`energy_${e}`].some((v) => v !== 0))
+                .map((e) => ({ label: e.replace("_", " "), x: pct(first.axial_strain),
+                               y: first[`energy_${e}`] })));
+  if (tests.length > 1 && data.summary.mohr_coulomb_peak) mohr(tests);
+}
+
+/// Mohr circles at the peak of each test, with the fitted envelope τ = c′ + σ′ tan φ′.
+function mohr(tests) {
+  const mc = data.summary.mohr_coulomb_peak;
+  const series = tests.map((t) => {
+    const s3 = t.summary.sigma3_at_peak_Pa / 1e3, s1 = t.summary.sigma1_at_peak_Pa / 1e3;
+    const c = (s1 + s3) / 2, r = (s1 - s3) / 2, x = [], y = [];
+    for (let k = 0; k <= 90; ++k) {
+      const a = (Math.PI * k) / 90;
+      x.push(c - r * Math.cos(a)), y.push(r * Math.sin(a));
+    }
+    return { label: t.name, x, y };
+  });
+  const smax = Math.max(...tests.map((t) => t.summary.sigma1_at_peak_Pa / 1e3));
+  const tan = Math.tan((mc.friction_angle_deg * Math.PI) / 180), c = mc.cohesion_Pa / 1e3;
+  series.push({ label: `φ′ = ${mc.friction_angle_deg.toFixed(1)}°, c′ = ${c.toFixed(1)} kPa`,
+                x: [0, smax], y: [c, c + tan * smax], colour: "#000", dash: [6, 4] });
+  chart("mohr", "Mohr circles at the peak and the fitted envelope", "σ′ [kPa]", "τ [kPa]",
+        series, { y: { min: 0 } });
+}
+
+function summaryTable(tests) {
+  const rows = [
+    ["drainage", (s) => s.drainage],
+    ["confining stress [kPa]", (s) => s.confining_Pa / 1e3],
+    ["porosity after consolidation", (s) => s.porosity_after_consolidation],
+    ["peak q [kPa]", (s) => s.peak_q_Pa / 1e3],
+    ["axial strain at peak [%]", (s) => 100 * s.axial_strain_at_peak],
+    ["residual q [kPa]", (s) => s.residual_q_Pa / 1e3],
+    ["E50 [MPa]", (s) => s.E50_Pa / 1e6],
+    ["initial tangent modulus [MPa]", (s) => s.initial_tangent_modulus_Pa / 1e6],
+    ["peak friction angle (c = 0) [°]", (s) => s.peak_friction_angle_deg],
+    ["residual friction angle (c = 0) [°]", (s) => s.residual_friction_angle_deg],
+    ["max dilatancy angle [°]", (s) => s.max_dilatancy_angle_deg],
+    ["final volumetric strain [%]", (s) => 100 * s.final_volumetric_strain],
+    ["final Δu [kPa]", (s) => s.final_excess_pore_pressure_Pa / 1e3],
+    ["worst σ3 error [%]", (s) => 100 * s.worst_confining_error],
+    ["max inertial number", (s) => s.max_inertial_number],
+  ];
+  const fmt = (v) => (typeof v === "number" ? Number(v.toPrecision(4)).toString() : String(v));
+  const table = el("table", { id: "summary" },
+                   el("tr", {}, el("th", {}, "quantity"),
+                      ...tests.map((t) => el("th", {}, t.name || "value"))));
+  for (const [name, f] of rows)
+    table.append(el("tr", {}, el("td", {}, name),
+                    ...tests.map((t) => el("td", {}, fmt(f(t.summary))))));
+  const warnings = tests.flatMap((t) => t.summary.warnings.map((w) => `${t.name} ${w}`));
+  const box = document.getElementById("summary-box");
+  box.append(table);
+  if (data.summary.mohr_coulomb_peak) {
+    const mc = data.summary.mohr_coulomb_peak;
+    box.append(el("p", {}, `Mohr–Coulomb envelope of the peaks: φ′ = ` +
+                           `${mc.friction_angle_deg.toFixed(2)}°, c′ = ` +
+                           `${(mc.cohesion_Pa / 1e3).toFixed(2)} kPa (R² = ${mc.r2.toFixed(4)})`));
+  }
+  for (const w of warnings) box.append(el("p", { class: "warning" }, `warning: ${w}`));
+}
+
+/// The slice and the 3D view of one test's last snapshot.
+function snapshotViews(tests) {
+  const withSnapshot = tests.filter((t) => t.snapshot);
+  const section = document.getElementById("snapshot");
+  if (withSnapshot.length === 0) {
+    section.append(el("p", {}, "This run wrote no snapshots (output.snapshot_every = 0)."));
+    return;
+  }
+  const pick = el("select", { id: "test-pick" },
+                  ...withSnapshot.map((t, k) => el("option", { value: k }, t.name || "test")));
+  const threshold = el("input", { id: "chain-threshold", type: "range", min: "1", max: "6",
+                                  step: "0.1", value: "1.5" });
+  const thresholdLabel = el("span", {});
+  const colourPick = el("select", { id: "colour-pick" },
+                        el("option", { value: "disp" }, "coloured by displacement"),
+                        el("option", { value: "none" }, "grey"),
+                        el("option", { value: "translucent" }, "translucent"),
+                        el("option", { value: "hidden" }, "hidden"));
+  const controls = el("div", { class: "controls" });
+  if (withSnapshot.length > 1) controls.append("test ", pick, " ");
+  controls.append("particles ", colourPick, "; force chains above ", threshold,
+                  thresholdLabel, " × the mean normal force");
+  const sliceCanvas = el("canvas", { id: "slice", width: "640", height: "640" });
+  const viewBox = el("div", { id: "view3d" });
+  const legend = el("div", { class: "legend" });
+  section.append(controls, el("div", { class: "views" },
+                              el("figure", {}, sliceCanvas, el("figcaption", {},
+                                 "Mid-section through the axis (x–z plane): particles cut by the " +
+                                 "plane, arrows the displacement since the start of shearing " +
+                                 "(scaled; colour by magnitude)")),
+                              el("figure", {}, viewBox, legend, el("figcaption", {},
+                                 "3D view: drag to turn, wheel to zoom, right-drag to pan. Force " +
+                                 "chains: thickness by normal force, red compression, blue " +
+                                 "tension."))));
+  let view = null;
+  const show = () => {
+    const t = withSnapshot[Number(pick.value) || 0];
+    const s = decode(t.snapshot);
+    api.views.slice = sliceView(sliceCanvas, s);
+    if (view) view.dispose();
+    view = particleView(viewBox, s, legend);
+    api.views.view3d = view;
+    const update = () => {
+      thresholdLabel.textContent = ` ${Number(threshold.value).toFixed(1)}`;
+      view.setChainThreshold(Number(threshold.value));
+      view.setColouring(colourPick.value);
+    };
+    threshold.oninput = update;
+    colourPick.onchange = update;
+    update();
+  };
+  pick.onchange = show;
+  show();
+}
+
+function page() {
+  const style = el("style", {}, styles);
+  document.head.append(style);
+  document.title = `grainlab report: ${data.title}`;
+  const body = document.body;
+  body.append(
+    el("header", {}, el("h1", {}, `Triaxial test: ${data.title}`),
+       el("p", {}, `Run folder ${data.folder}; ${data.generated}. Charts: wheel or shift-drag ` +
+                   "to zoom, drag to pan, double-click to reset; hover for values.")),
+    el("section", { id: "summary-box" }, el("h2", {}, "Summary")),
+    el("section", {}, el("h2", {}, "Curves"), el("div", { id: "charts" })),
+    el("section", { id: "snapshot" }, el("h2", {}, "Specimen at the last snapshot")),
+    el("section", {}, el("h2", {}, "Resolved scenario"), el("pre", {}, data.scenario)));
+  summaryTable(data.tests);
+  charts(data.tests);
+  snapshotViews(data.tests);
+  api.ready = true;
+}
+
+page();

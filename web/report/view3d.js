@@ -1,0 +1,127 @@
+// The 3D view: every particle as an instanced low-polygon sphere coloured by its displacement
+// since the start of shearing, and the force chains above a threshold as instanced cylinders
+// between the centres, as thick as their normal force (red compression, blue tension). One draw
+// call per kind keeps it responsive for tens of thousands of particles; it renders on demand.
+
+import * as THREE from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { cssColour, displacementMagnitudes, sequentialColour } from "./data.js";
+
+export function particleView(box, s, legend) {
+  const width = box.clientWidth || 640, height = box.clientHeight || 640;
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.setSize(width, height);
+  box.append(renderer.domElement);
+
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xffffff);
+  scene.add(new THREE.AmbientLight(0xffffff, 1.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.0);
+  sun.position.set(1, -2, 3);
+  scene.add(sun);
+
+  const n = s.count, p = s.position, r = s.radius;
+  const lo = new THREE.Vector3(Infinity, Infinity, Infinity);
+  const hi = new THREE.Vector3(-Infinity, -Infinity, -Infinity);
+  let rmean = 0;
+  for (let i = 0; i < n; ++i) {
+    lo.min(new THREE.Vector3(p[3 * i], p[3 * i + 1], p[3 * i + 2]));
+    hi.max(new THREE.Vector3(p[3 * i], p[3 * i + 1], p[3 * i + 2]));
+    rmean += r[i] / n;
+  }
+  const centre = lo.clone().add(hi).multiplyScalar(0.5);
+  const size = hi.clone().sub(lo).length();
+
+  // Particles.
+  const sphereMaterial = new THREE.MeshLambertMaterial({ transparent: true, opacity: 1 });
+  const spheres = new THREE.InstancedMesh(new THREE.IcosahedronGeometry(1, 1), sphereMaterial, n);
+  const m = new THREE.Matrix4(), q = new THREE.Quaternion(), v = new THREE.Vector3();
+  const one = new THREE.Vector3();
+  for (let i = 0; i < n; ++i) {
+    m.compose(v.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]), q, one.setScalar(r[i]));
+    spheres.setMatrixAt(i, m);
+  }
+  const { magnitude, max } = displacementMagnitudes(s);
+  const colour = new THREE.Color();
+  const colourBy = (mode) => {
+    for (let i = 0; i < n; ++i) {
+      if (mode === "disp") colour.setRGB(...sequentialColour(magnitude[i] / max));
+      else colour.setRGB(0.75, 0.75, 0.75);
+      spheres.setColorAt(i, colour);
+    }
+    spheres.instanceColor.needsUpdate = true;
+  };
+  scene.add(spheres);
+
+  // Force chains, strongest first.
+  const c = s.chains;
+  const fmax = c.count ? Math.abs(c.force[0]) : 1;
+  const chains = new THREE.InstancedMesh(new THREE.CylinderGeometry(1, 1, 1, 6, 1, true),
+                                         new THREE.MeshLambertMaterial(), Math.max(c.count, 1));
+  const up = new THREE.Vector3(0, 1, 0), a = new THREE.Vector3(), b = new THREE.Vector3();
+  for (let k = 0; k < c.count; ++k) {
+    a.set(p[3 * c.a[k]], p[3 * c.a[k] + 1], p[3 * c.a[k] + 2]);
+    b.set(p[3 * c.b[k]], p[3 * c.b[k] + 1], p[3 * c.b[k] + 2]);
+    const dir = b.clone().sub(a);
+    const len = dir.length();
+    const thick = rmean * Math.max(0.05, 0.5 * Math.abs(c.force[k]) / fmax);
+    q.setFromUnitVectors(up, dir.normalize());
+    m.compose(a.add(b).multiplyScalar(0.5), q, one.set(thick, len, thick));
+    chains.setMatrixAt(k, m);
+    chains.setColorAt(k, colour.set(c.force[k] >= 0 ? 0xd62728 : 0x1f5fd6));
+  }
+  chains.count = 0;
+  scene.add(chains);
+
+  const camera = new THREE.PerspectiveCamera(35, width / height, size / 100, size * 20);
+  camera.up.set(0, 0, 1);
+  camera.position.copy(centre).add(new THREE.Vector3(0.2, -1.6, 0.5).multiplyScalar(size));
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.copy(centre);
+  const render = () => renderer.render(scene, camera);
+  controls.addEventListener("change", render);
+  controls.update();
+
+  legend.replaceChildren();
+  const bar = document.createElement("span");
+  bar.className = "bar";
+  bar.style.background = `linear-gradient(to right, ${[0, 0.25, 0.5, 0.75, 1]
+    .map((t) => cssColour(sequentialColour(t))).join(", ")})`;
+  legend.append("displacement 0 mm", bar, `${(1e3 * max).toFixed(2)} mm`);
+
+  let shownChains = 0;
+  return {
+    particles: n,
+    chainCount: c.count,
+    shownChains: () => shownChains,
+    /// Shows the chains whose normal force is at least `t` times the mean.
+    setChainThreshold(t) {
+      let lo = 0, hi = c.count; // the chains are sorted by |force|, descending
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (Math.abs(c.force[mid]) >= t * c.mean) lo = mid + 1;
+        else hi = mid;
+      }
+      shownChains = chains.count = lo;
+      chains.instanceMatrix.needsUpdate = true;
+      if (chains.instanceColor) chains.instanceColor.needsUpdate = true;
+      render();
+    },
+    /// "disp": coloured by displacement; "none": grey; "translucent": grey, see-through;
+    /// "hidden": chains only.
+    setColouring(mode) {
+      colourBy(mode === "disp" ? "disp" : "none");
+      spheres.visible = mode !== "hidden";
+      sphereMaterial.opacity = mode === "translucent" ? 0.2 : 1;
+      sphereMaterial.depthWrite = mode !== "translucent";
+      render();
+    },
+    render,
+    dispose() {
+      controls.dispose();
+      renderer.dispose();
+      renderer.domElement.remove();
+    },
+  };
+}
