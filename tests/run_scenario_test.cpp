@@ -146,6 +146,23 @@ confining = "100 kPa"
         "specimen.prepare: no such file");
     has(error_of(std::string(base) + "[material]\nfriction = -1\n"),
         "material.friction: = -1 ; accepted range: [0, 10]");
+    has(error_of(std::string(base) + "[output]\nsnapshot_every = \"20 %\"\n"),
+        "output.snapshot_every: = 0.2 ; accepted range: 0 (none) or (0, final_strain = 15 %]");
+    has(error_of(std::string(base) + "[output]\nreport = \"yes\"\n"), "output.report");
+    has(error_of(std::string(base) + "[output]\nsnapshots = 1\n"),
+        "output.snapshots: unknown key; did you mean 'snapshot_every'?");
+}
+
+TEST(RunScenario, OutputKeysHaveDefaultsAndAreRead) {
+    const io::RunScenario d = io::read_run_scenario(write(base), {});
+    EXPECT_DOUBLE_EQ(d.snapshot_every, 0.02);
+    EXPECT_TRUE(d.report);
+    const io::RunScenario s = io::read_run_scenario(
+        write(base), {"output.snapshot_every=0.5 %", "output.report=false"});
+    EXPECT_DOUBLE_EQ(s.snapshot_every, 0.005);
+    EXPECT_FALSE(s.report);
+    EXPECT_NE(io::resolved_toml(s).find("snapshot_every = 0.005\nreport = false"),
+              std::string::npos);
 }
 
 TEST(RunScenario, ContactModelsAndBondsAreRead) {

@@ -118,6 +118,19 @@ export function particleView(box, s, legend) {
       render();
     },
     render,
+    /// Milliseconds per frame over n frames, each waited for (a pixel read back).
+    frameTime(n) {
+      const gl = renderer.getContext(), pixel = new Uint8Array(4);
+      const t0 = performance.now();
+      for (let k = 0; k < n; ++k) {
+        const offset = camera.position.clone().sub(controls.target);
+        camera.position.copy(controls.target).add(offset.applyAxisAngle(camera.up, 0.05));
+        camera.lookAt(controls.target);
+        render();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      }
+      return (performance.now() - t0) / n;
+    },
     dispose() {
       controls.dispose();
       renderer.dispose();

@@ -45,6 +45,7 @@ try {
       charts[id] = c.data.datasets.map((d) => d.data.length);
     const v = g.views.view3d;
     return { charts, particles: v?.particles, chains: v?.chainCount, shown: v?.shownChains(),
+             frame: v?.frameTime(5),
              cut: g.views.slice?.cut, table: document.querySelectorAll("#summary tr").length };
   });
   check(`console errors: ${errors.join(" | ")}`, errors.length === 0);
@@ -84,7 +85,7 @@ try {
   console.log(`report page: ${Object.keys(state.charts).length} charts of ${shearRows} points, ` +
               `${state.particles} particles, ${state.shown} force chains shown, ` +
               `${state.cut} particles in the slice, ${(100 * fraction).toFixed(1)} % of the ` +
-              `screenshot inked`);
+              `screenshot inked; 3D view ${state.frame.toFixed(0)} ms per frame (software WebGL)`);
 } finally {
   await browser.close();
 }
