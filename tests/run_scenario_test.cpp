@@ -157,8 +157,8 @@ TEST(RunScenario, OutputKeysHaveDefaultsAndAreRead) {
     const io::RunScenario d = io::read_run_scenario(write(base), {});
     EXPECT_DOUBLE_EQ(d.snapshot_every, 0.02);
     EXPECT_TRUE(d.report);
-    const io::RunScenario s = io::read_run_scenario(
-        write(base), {"output.snapshot_every=0.5 %", "output.report=false"});
+    const io::RunScenario s =
+        io::read_run_scenario(write(base), {"output.snapshot_every=0.5 %", "output.report=false"});
     EXPECT_DOUBLE_EQ(s.snapshot_every, 0.005);
     EXPECT_FALSE(s.report);
     EXPECT_NE(io::resolved_toml(s).find("snapshot_every = 0.005\nreport = false"),

@@ -7,10 +7,14 @@
 //       --energy tracks the energy budget.
 //   grainlab-bench --size-ratio R [--particles N] [--rebuilds K] [--threads T]
 //       cost of one contact-list rebuild per particle for a polydisperse packing.
+//   grainlab-bench --specimen FOLDER [--rebuilds K] [--threads T]
+//       the same in a saved (dense, consolidated) specimen.
 
+#include "grainlab/io/specimen_file.hpp"
 #include "packings.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
 #include <omp.h>
@@ -64,6 +68,25 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
     return 0;
 }
 
+/// Times `rebuilds` full contact-list rebuilds of a prepared world and prints one JSON line.
+int time_rebuilds(engine::World& world, const std::string& what, int rebuilds, int threads) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < rebuilds; ++k) world.rebuild_contacts(false);
+    const double secs = seconds_since(t0) / rebuilds;
+    const auto& p = world.particles();
+    const double n = static_cast<double>(p.size());
+    const auto [lo, hi] = std::minmax_element(p.radius.begin(), p.radius.end());
+    fmt::print("{{\"benchmark\": \"detection\", {}, \"size_ratio\": {:.4g}, \"particles\": {}, "
+               "\"levels\": {}, \"cells\": {}, \"candidate_pairs_per_particle\": {:.2f}, "
+               "\"contacts_per_particle\": {:.2f}, \"seconds_per_rebuild\": {:.6f}, "
+               "\"ns_per_particle\": {:.1f}, \"threads\": {}, \"peak_rss_bytes\": {}}}\n",
+               what, *hi / *lo, p.size(), world.grid().level_count(), world.grid().cell_count(),
+               static_cast<double>(world.candidate_pair_count()) / n,
+               static_cast<double>(world.contact_count()) / n, secs, secs / n * 1e9, threads,
+               peak_rss_bytes());
+    return 0;
+}
+
 int run_size_ratio(double ratio, std::size_t count, int rebuilds, int threads) {
     const io::Packing packing = bench::polydisperse_packing(count, ratio, 12345);
     engine::World world;
@@ -74,18 +97,18 @@ int run_size_ratio(double ratio, std::size_t count, int rebuilds, int threads) {
                                   engine::LinearParams::from_stiffness(1e5, 6e4, 0.5));
     for (const auto& sp : packing.spheres) world.add_sphere(sp.centre, sp.radius, 0);
     world.prepare();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < rebuilds; ++k) world.rebuild_contacts(false);
-    const double secs = seconds_since(t0) / rebuilds;
-    const double n = static_cast<double>(world.particles().size());
-    fmt::print("{{\"benchmark\": \"detection\", \"size_ratio\": {}, \"particles\": {}, "
-               "\"levels\": {}, \"cells\": {}, \"candidate_pairs_per_particle\": {:.2f}, "
-               "\"seconds_per_rebuild\": {:.6f}, \"ns_per_particle\": {:.1f}, \"threads\": {}, "
-               "\"peak_rss_bytes\": {}}}\n",
-               ratio, world.particles().size(), world.grid().level_count(),
-               world.grid().cell_count(), static_cast<double>(world.candidate_pair_count()) / n,
-               secs, secs / n * 1e9, threads, peak_rss_bytes());
-    return 0;
+    return time_rebuilds(world, "\"packing\": \"random addition\"", rebuilds, threads);
+}
+
+/// Detection in a saved specimen (dense, consolidated), with its walls and a skin of a tenth of
+/// the smallest diameter, as for the random packings.
+int run_specimen(const std::string& folder, int rebuilds, int threads) {
+    const io::SpecimenData specimen = io::load_specimen(folder);
+    engine::WorldSettings ws;
+    ws.skin = 0.2 * *std::min_element(specimen.radius.begin(), specimen.radius.end());
+    engine::World world = io::make_world(specimen, ws, nullptr);
+    world.prepare();
+    return time_rebuilds(world, fmt::format("\"specimen\": \"{}\"", folder), rebuilds, threads);
 }
 } // namespace
 
@@ -109,6 +132,10 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--rebuilds", rebuilds, "timed rebuilds for --size-ratio")
         ->check(CLI::PositiveNumber);
+    std::string specimen;
+    app.add_option("--specimen", specimen,
+                   "measure detection in a saved specimen folder (grainlab prepare)")
+        ->check(CLI::ExistingDirectory);
     app.add_option("--model", model, "contact model between the spheres")
         ->check(CLI::IsMember({"linear", "rrlinear", "hertz", "linearcbond", "linearpbond"}));
     app.add_flag("--energy", energy, "track the energy budget");
@@ -116,6 +143,7 @@ int main(int argc, char** argv) {
     omp_set_num_threads(threads);
     try {
         if (ratio > 0.0) return run_size_ratio(ratio, particles, rebuilds, threads);
+        if (!specimen.empty()) return run_specimen(specimen, rebuilds, threads);
         if (packing.empty()) {
             fmt::print(stderr, "grainlab-bench: give --packing FILE or --size-ratio R\n");
             return 2;

@@ -1,7 +1,8 @@
-// The 3D view: every particle as an instanced low-polygon sphere coloured by its displacement
-// since the start of shearing, and the force chains above a threshold as instanced cylinders
-// between the centres, as thick as their normal force (red compression, blue tension). One draw
-// call per kind keeps it responsive for tens of thousands of particles; it renders on demand.
+// The 3D view: every particle as a sphere impostor (a shaded point sprite of its radius)
+// coloured by its displacement since the start of shearing, and the force chains above a
+// threshold as instanced cylinders between the centres, as thick as their normal force (red
+// compression, blue tension). One draw call per kind keeps it responsive for tens of thousands
+// of particles; it renders on demand.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
@@ -33,24 +34,47 @@ export function particleView(box, s, legend) {
   const centre = lo.clone().add(hi).multiplyScalar(0.5);
   const size = hi.clone().sub(lo).length();
 
-  // Particles.
-  const sphereMaterial = new THREE.MeshLambertMaterial({ transparent: true, opacity: 1 });
-  const spheres = new THREE.InstancedMesh(new THREE.IcosahedronGeometry(1, 1), sphereMaterial, n);
-  const m = new THREE.Matrix4(), q = new THREE.Quaternion(), v = new THREE.Vector3();
-  const one = new THREE.Vector3();
-  for (let i = 0; i < n; ++i) {
-    m.compose(v.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]), q, one.setScalar(r[i]));
-    spheres.setMatrixAt(i, m);
-  }
+  // Particles: one point each, drawn as a shaded sphere impostor of its radius (a few
+  // fragments per particle instead of a mesh: fast even with software WebGL).
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute("position", new THREE.BufferAttribute(p, 3));
+  geometry.setAttribute("radius", new THREE.BufferAttribute(r, 1));
+  const tint = new Float32Array(3 * n);
+  geometry.setAttribute("tint", new THREE.BufferAttribute(tint, 3));
+  const sphereMaterial = new THREE.ShaderMaterial({
+    uniforms: { scale: { value: 1 }, opacity: { value: 1 } },
+    vertexShader: `
+      attribute float radius;
+      attribute vec3 tint;
+      uniform float scale;
+      varying vec3 vTint;
+      void main() {
+        vec4 mv = modelViewMatrix * vec4(position, 1.0);
+        gl_Position = projectionMatrix * mv;
+        gl_PointSize = 2.0 * radius * scale / -mv.z;
+        vTint = tint;
+      }`,
+    fragmentShader: `
+      uniform float opacity;
+      varying vec3 vTint;
+      void main() {
+        vec2 c = 2.0 * gl_PointCoord - 1.0;
+        float d = dot(c, c);
+        if (d > 1.0) discard;
+        vec3 normal = vec3(c.x, -c.y, sqrt(1.0 - d));
+        float light = 0.35 + 0.65 * max(dot(normal, normalize(vec3(0.4, 0.5, 0.8))), 0.0);
+        gl_FragColor = vec4(vTint * light, opacity);
+      }`,
+    transparent: true,
+  });
+  const spheres = new THREE.Points(geometry, sphereMaterial);
   const { magnitude, max } = displacementMagnitudes(s);
-  const colour = new THREE.Color();
   const colourBy = (mode) => {
     for (let i = 0; i < n; ++i) {
-      if (mode === "disp") colour.setRGB(...sequentialColour(magnitude[i] / max));
-      else colour.setRGB(0.75, 0.75, 0.75);
-      spheres.setColorAt(i, colour);
+      const c = mode === "disp" ? sequentialColour(magnitude[i] / max) : [0.75, 0.75, 0.75];
+      tint[3 * i] = c[0], tint[3 * i + 1] = c[1], tint[3 * i + 2] = c[2];
     }
-    spheres.instanceColor.needsUpdate = true;
+    geometry.attributes.tint.needsUpdate = true;
   };
   scene.add(spheres);
 
@@ -59,6 +83,8 @@ export function particleView(box, s, legend) {
   const fmax = c.count ? Math.abs(c.force[0]) : 1;
   const chains = new THREE.InstancedMesh(new THREE.CylinderGeometry(1, 1, 1, 6, 1, true),
                                          new THREE.MeshLambertMaterial(), Math.max(c.count, 1));
+  const m = new THREE.Matrix4(), q = new THREE.Quaternion(), one = new THREE.Vector3();
+  const colour = new THREE.Color();
   const up = new THREE.Vector3(0, 1, 0), a = new THREE.Vector3(), b = new THREE.Vector3();
   for (let k = 0; k < c.count; ++k) {
     a.set(p[3 * c.a[k]], p[3 * c.a[k] + 1], p[3 * c.a[k] + 2]);
@@ -79,7 +105,12 @@ export function particleView(box, s, legend) {
   camera.position.copy(centre).add(new THREE.Vector3(0.2, -1.6, 0.5).multiplyScalar(size));
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.copy(centre);
-  const render = () => renderer.render(scene, camera);
+  const render = () => {
+    // Pixels per unit of length at unit distance, for the impostors' size.
+    const pixels = renderer.getDrawingBufferSize(new THREE.Vector2()).y;
+    sphereMaterial.uniforms.scale.value = pixels / (2 * Math.tan((camera.fov * Math.PI) / 360));
+    renderer.render(scene, camera);
+  };
   controls.addEventListener("change", render);
   controls.update();
 
@@ -113,7 +144,7 @@ export function particleView(box, s, legend) {
     setColouring(mode) {
       colourBy(mode === "disp" ? "disp" : "none");
       spheres.visible = mode !== "hidden";
-      sphereMaterial.opacity = mode === "translucent" ? 0.2 : 1;
+      sphereMaterial.uniforms.opacity.value = mode === "translucent" ? 0.2 : 1;
       sphereMaterial.depthWrite = mode !== "translucent";
       render();
     },

@@ -60,6 +60,14 @@ bool TriaxialTest::tick() {
     return true;
 }
 
+std::string TriaxialTest::eta(double strain) const {
+    const double done = (strain - shear_clock_strain_) / (spec_.final_strain - shear_clock_strain_);
+    if (!(done > 1e-3) || done >= 1.0) return {};
+    const double left = 1e-3 * static_cast<double>(now_ms() - shear_clock_) * (1.0 - done) / done;
+    return left < 120 ? fmt::format(", about {:.0f} s left", left)
+                      : fmt::format(", about {:.0f} min left", left / 60);
+}
+
 void TriaxialTest::step() {
     w_.step();
     ++outcome_.steps;
@@ -211,7 +219,17 @@ void TriaxialTest::advance_shear() {
     ++k_;
     c_.update_from_walls(w_);
     const double strain = (h0_ - c_.height) / h0_;
-    if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) return;
+    if (shear_clock_ < 0) shear_clock_ = now_ms(), shear_clock_strain_ = strain;
+    if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
+        // Between history rows too (rows of a large specimen can be minutes apart).
+        if (k_ % 256 == 0 && now_ms() - last_tick_ >= 10000) {
+            last_tick_ = now_ms();
+            say(fmt::format("shear: {:.1f} %, axial strain {:.3f} %, step {}{}",
+                            100 * strain / spec_.final_strain, 100 * strain, w_.step_count(),
+                            eta(strain)));
+        }
+        return;
+    }
     next_record_ += spec_.record_strain;
     HistoryRow r = measure("shear", cell_.stresses(w_), 0.0);
     // The strain increments of the row's interval give the shear rate |ε̇1 − ε̇3|.
@@ -233,11 +251,12 @@ void TriaxialTest::advance_shear() {
     sigma3_samples_ = 0;
     if (tick())
         say(fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric strain "
-                        "{:.2f} %{}",
+                        "{:.2f} %{}{}",
                         100 * r.axial_strain / spec_.final_strain, 100 * r.axial_strain, r.q / 1e3,
                         100 * r.volumetric_strain,
                         drained ? fmt::format(", σ3 error {:.2f} %", 100 * r.confining_error)
-                                : fmt::format(", Δu {:.4g} kPa", r.excess_pore_pressure / 1e3)));
+                                : fmt::format(", Δu {:.4g} kPa", r.excess_pore_pressure / 1e3),
+                        eta(r.axial_strain)));
     prev_ = r;
     record(std::move(r));
     if (prev_.axial_strain < spec_.final_strain - 1e-12) return;

@@ -134,6 +134,8 @@ class TriaxialTest {
     void record(HistoryRow row);
     void say(const std::string& s) const;
     bool tick();
+    /// ", about … left" from the wall time and strain since shearing started in this process.
+    std::string eta(double strain) const;
 
     engine::World& w_;
     prep::Container c_;
@@ -155,6 +157,8 @@ class TriaxialTest {
     TriaxialOutcome outcome_;
     std::vector<HistoryRow> history_;
     std::int64_t last_tick_ = 0;
+    std::int64_t shear_clock_ = -1; ///< wall time [ms] of the first shear step in this process
+    double shear_clock_strain_ = 0.0;
 };
 
 const char* to_string(Drainage d);
