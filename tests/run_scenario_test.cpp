@@ -149,8 +149,8 @@ confining = "100 kPa"
     has(error_of(std::string(base) + "[output]\nsnapshot_every = \"20 %\"\n"),
         "output.snapshot_every: = 0.2 ; accepted range: 0 (none) or (0, final_strain = 15 %]");
     has(error_of(std::string(base) + "[output]\nreport = \"yes\"\n"), "output.report");
-    has(error_of(std::string(base) + "[output]\nsnapshots = 1\n"),
-        "output.snapshots: unknown key; did you mean 'snapshot_every'?");
+    has(error_of(std::string(base) + "[output]\nsnapshot_evry = 1\n"),
+        "output.snapshot_evry: unknown key; did you mean 'snapshot_every'?");
 }
 
 TEST(RunScenario, OutputKeysHaveDefaultsAndAreRead) {
