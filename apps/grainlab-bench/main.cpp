@@ -68,7 +68,8 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
     return 0;
 }
 
-/// Times `rebuilds` full contact-list rebuilds of a prepared world and prints one JSON line.
+/// Times `rebuilds` full contact-list rebuilds of a prepared world and prints one JSON line
+/// (radius_ratio: the largest radius over the smallest, as placed).
 int time_rebuilds(engine::World& world, const std::string& what, int rebuilds, int threads) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < rebuilds; ++k) world.rebuild_contacts(false);
@@ -76,7 +77,7 @@ int time_rebuilds(engine::World& world, const std::string& what, int rebuilds, i
     const auto& p = world.particles();
     const double n = static_cast<double>(p.size());
     const auto [lo, hi] = std::minmax_element(p.radius.begin(), p.radius.end());
-    fmt::print("{{\"benchmark\": \"detection\", {}, \"size_ratio\": {:.4g}, \"particles\": {}, "
+    fmt::print("{{\"benchmark\": \"detection\", {}, \"radius_ratio\": {:.4g}, \"particles\": {}, "
                "\"levels\": {}, \"cells\": {}, \"candidate_pairs_per_particle\": {:.2f}, "
                "\"contacts_per_particle\": {:.2f}, \"seconds_per_rebuild\": {:.6f}, "
                "\"ns_per_particle\": {:.1f}, \"threads\": {}, \"peak_rss_bytes\": {}}}\n",
@@ -97,7 +98,9 @@ int run_size_ratio(double ratio, std::size_t count, int rebuilds, int threads) {
                                   engine::LinearParams::from_stiffness(1e5, 6e4, 0.5));
     for (const auto& sp : packing.spheres) world.add_sphere(sp.centre, sp.radius, 0);
     world.prepare();
-    return time_rebuilds(world, "\"packing\": \"random addition\"", rebuilds, threads);
+    return time_rebuilds(world,
+                         fmt::format("\"packing\": \"random addition\", \"size_ratio\": {}", ratio),
+                         rebuilds, threads);
 }
 
 /// Detection in a saved specimen (dense, consolidated), with its walls and a skin of a tenth of

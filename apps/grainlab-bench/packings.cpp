@@ -90,6 +90,9 @@ io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t 
         r = std::pow(a - u * (a - b), -1.0 / 3.0);
     }
     std::sort(radii.begin(), radii.end(), std::greater<>());
+    // r⁻⁴ seldom draws near the top size (20,000 draws at a ratio of 40 reach 21): the largest
+    // sphere is set to it, so the packing spans the whole ratio.
+    if (!radii.empty()) radii.front() = ratio > 1.0 ? ratio * rmin : rmin;
     double volume = 0.0;
     for (double r : radii) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const double side = std::max(std::cbrt(volume / 0.35), 4.0 * radii.front());
