@@ -1,5 +1,5 @@
-// Every scenario in examples/ is read and checked as the commands would (so that an example
-// never rots): preparation scenarios through their plan, run scenarios through the reader.
+// Every scenario in examples/ and bench/ is read and checked as the commands would (so that an
+// example never rots): preparation scenarios through their plan, run scenarios through the reader.
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/run_scenario.hpp"
 #include "grainlab/io/scenario.hpp"
@@ -8,24 +8,27 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <vector>
 
 using namespace grainlab;
 namespace fs = std::filesystem;
 
 TEST(Examples, EveryScenarioIsValid) {
     int prepare = 0, run = 0;
-    for (const auto& e :
-         fs::recursive_directory_iterator(fs::path(GRAINLAB_SOURCE_DIR) / "examples")) {
-        if (e.path().extension() != ".toml") continue;
-        std::ifstream f(e.path());
+    std::vector<fs::path> files;
+    for (const char* dir : {"examples", "bench"})
+        for (const auto& e : fs::recursive_directory_iterator(fs::path(GRAINLAB_SOURCE_DIR) / dir))
+            if (e.path().extension() == ".toml") files.push_back(e.path());
+    for (const auto& path : files) {
+        std::ifstream f(path);
         std::stringstream text;
         text << f.rdbuf();
-        SCOPED_TRACE(e.path().string());
+        SCOPED_TRACE(path.string());
         if (text.str().find("[preparation]") != std::string::npos) {
-            EXPECT_NO_THROW(io::plan_prepare(io::read_prepare_scenario(e.path().string())));
+            EXPECT_NO_THROW(io::plan_prepare(io::read_prepare_scenario(path.string())));
             ++prepare;
         } else {
-            EXPECT_NO_THROW(io::read_run_scenario(e.path().string(), {}));
+            EXPECT_NO_THROW(io::read_run_scenario(path.string(), {}));
             ++run;
         }
     }
