@@ -13,9 +13,10 @@ build: setup
 	cmake --preset $(PRESET)
 	cmake --build $(BUILD) -j $(JOBS)
 
-# A drained triaxial test on a small sand specimen (prepared first when missing), about a minute.
+# Seed 000's reduced triaxial test (its specimen prepared first when missing), about 4 minutes on
+# 2 cores; `grainlab run examples/quick/triaxial.toml` is the one-minute version.
 demo: build
-	$(BUILD)/grainlab run examples/quick/triaxial.toml --threads $(JOBS) --overwrite
+	$(BUILD)/grainlab run examples/sand-pebble/triaxial-reduced.toml --threads $(JOBS) --overwrite
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
