@@ -270,8 +270,13 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
     if (s.report && !o.no_report)
         log.line(fmt::format("report: {} (open it in a browser; grainlab report {} remakes it)",
                              report::write_report(out).string(), out.string()));
-    log.line(fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, log.txt{})",
-                         out.string(), s.snapshot_every > 0 ? ", snapshots/" : ""));
+    log.line(several ? fmt::format("results in {}/ (summary.json with the Mohr–Coulomb envelope, "
+                                   "scenario.toml, log.txt, and a folder per pressure with its "
+                                   "history.csv, summary.json{})",
+                                   out.string(), s.snapshot_every > 0 ? ", snapshots/" : "")
+                     : fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, "
+                                   "log.txt{})",
+                                   out.string(), s.snapshot_every > 0 ? ", snapshots/" : ""));
     return 0;
 }
 
