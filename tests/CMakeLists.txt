@@ -15,3 +15,8 @@ endforeach()
 add_test(NAME report_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_page.sh
          $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/report-page)
 set_tests_properties(report_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# Ctrl-C while shearing, then resume: history, summary and every snapshot byte for byte.
+add_test(NAME resume_snapshots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_snapshots.sh
+         $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/resume-snapshots)
+set_tests_properties(resume_snapshots PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
