@@ -31,7 +31,8 @@ std::int64_t now_ms() {
 TriaxialTest::TriaxialTest(World& world, prep::Container container, const TriaxialSpec& spec,
                            TriaxialObserver observer)
     : w_(world), c_(container), spec_(spec), obs_(std::move(observer)),
-      cell_(c_, spec.servo, 0.002 * smallest_radius(world)), last_tick_(now_ms()) {
+      cell_(c_, spec.servo, 0.002 * smallest_radius(world)), last_tick_(now_ms()),
+      started_ms_(last_tick_) {
     const auto& p = w_.particles();
     if (p.size() == 0) throw SetupError("triaxial test: the specimen has no particles");
     std::vector<double> d(p.size());
@@ -58,6 +59,20 @@ bool TriaxialTest::tick() {
     if (t - last_tick_ < 2000) return false;
     last_tick_ = t;
     return true;
+}
+
+std::string TriaxialTest::shear_estimate() const {
+    const double steps =
+        static_cast<double>(ramp_steps_) +
+        std::max(0.0, spec_.final_strain - spec_.ramp_strain) / (spec_.strain_rate * w_.timestep());
+    const double seconds = 1e-3 * static_cast<double>(now_ms() - started_ms_);
+    const double taken = static_cast<double>(outcome_.steps - started_steps_);
+    if (seconds < 1.0 || taken < 100) return fmt::format("; about {:.3g} steps", steps);
+    const double left = steps * seconds / taken;
+    return fmt::format("; about {:.3g} steps, {} at the {:.0f} steps/s of the consolidation", steps,
+                       left < 120 ? fmt::format("{:.0f} s", left)
+                                  : fmt::format("{:.0f} min", left / 60),
+                       taken / seconds);
 }
 
 std::string TriaxialTest::eta(double strain) const {
@@ -184,10 +199,14 @@ void TriaxialTest::start_shear() {
     h0_ = c_.height;
     v0_ = c_.volume();
     const double i0 = inertial_number(1.5 * spec_.strain_rate, spec_.confining);
+    // A linear ramp covers ramp_strain in 2 ramp_strain / ε̇ of time.
+    ramp_steps_ = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(
+               std::ceil(2.0 * spec_.ramp_strain / (spec_.strain_rate * w_.timestep()))));
     say(fmt::format("{} shearing at {:.3g} %/s to {:.3g} % axial strain (inertial number about "
-                    "{:.1e} at the start; quasi-static below {:.0e})",
+                    "{:.1e} at the start; quasi-static below {:.0e}){}",
                     to_string(spec_.drainage), 100 * spec_.strain_rate, 100 * spec_.final_strain,
-                    i0, spec_.inertial_limit));
+                    i0, spec_.inertial_limit, shear_estimate()));
     if (i0 > spec_.inertial_limit) {
         outcome_.warnings.push_back(fmt::format(
             "shearing at {:.3g} %/s gives an inertial number of {:.1e}, above the quasi-static "
@@ -197,10 +216,6 @@ void TriaxialTest::start_shear() {
     }
     record(measure("shear", cell_.stresses(w_), 0.0));
     next_record_ = spec_.record_strain;
-    // A linear ramp covers ramp_strain in 2 ramp_strain / ε̇ of time.
-    ramp_steps_ = std::max<std::uint64_t>(
-        1, static_cast<std::uint64_t>(
-               std::ceil(2.0 * spec_.ramp_strain / (spec_.strain_rate * w_.timestep()))));
     sigma3_sum_ = 0.0;
     sigma3_samples_ = 0;
     prev_ = history_.back();
@@ -338,6 +353,7 @@ void TriaxialTest::restore(std::istream& is, const std::string& what) {
     row_numbers(r, prev_);
     load_results(is, what, history_, outcome_);
     c_.update_from_walls(w_);
+    started_ms_ = now_ms(), started_steps_ = outcome_.steps; // speed from here on
 }
 
 const char* to_string(Drainage d) {

@@ -136,6 +136,8 @@ class TriaxialTest {
     bool tick();
     /// ", about … left" from the wall time and strain since shearing started in this process.
     std::string eta(double strain) const;
+    /// "; about N steps, T at the … steps/s of the consolidation" (its speed in this process).
+    std::string shear_estimate() const;
 
     engine::World& w_;
     prep::Container c_;
@@ -157,7 +159,9 @@ class TriaxialTest {
     TriaxialOutcome outcome_;
     std::vector<HistoryRow> history_;
     std::int64_t last_tick_ = 0;
-    std::int64_t shear_clock_ = -1; ///< wall time [ms] of the first shear step in this process
+    std::int64_t started_ms_ = 0;     ///< wall time [ms] when this process built or restored it
+    std::uint64_t started_steps_ = 0; ///< outcome_.steps then
+    std::int64_t shear_clock_ = -1;   ///< wall time [ms] of the first shear step in this process
     double shear_clock_strain_ = 0.0;
 };
 
