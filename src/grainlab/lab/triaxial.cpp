@@ -61,6 +61,14 @@ bool TriaxialTest::tick() {
     return true;
 }
 
+namespace {
+/// "42 s" below two minutes, else "17 min".
+std::string duration_text(double seconds) {
+    return seconds < 120 ? fmt::format("{:.0f} s", seconds)
+                         : fmt::format("{:.0f} min", seconds / 60);
+}
+} // namespace
+
 std::string TriaxialTest::shear_estimate() const {
     const double steps =
         static_cast<double>(ramp_steps_) +
@@ -70,17 +78,14 @@ std::string TriaxialTest::shear_estimate() const {
     if (seconds < 1.0 || taken < 100) return fmt::format("; about {:.3g} steps", steps);
     const double left = steps * seconds / taken;
     return fmt::format("; about {:.3g} steps, {} at the {:.0f} steps/s of the consolidation", steps,
-                       left < 120 ? fmt::format("{:.0f} s", left)
-                                  : fmt::format("{:.0f} min", left / 60),
-                       taken / seconds);
+                       duration_text(left), taken / seconds);
 }
 
 std::string TriaxialTest::eta(double strain) const {
     const double done = (strain - shear_clock_strain_) / (spec_.final_strain - shear_clock_strain_);
     if (!(done > 1e-3) || done >= 1.0) return {};
     const double left = 1e-3 * static_cast<double>(now_ms() - shear_clock_) * (1.0 - done) / done;
-    return left < 120 ? fmt::format(", about {:.0f} s left", left)
-                      : fmt::format(", about {:.0f} min left", left / 60);
+    return fmt::format(", about {} left", duration_text(left));
 }
 
 void TriaxialTest::step() {
