@@ -15,6 +15,7 @@ find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(grainlab_warnings INTERFACE)
 target_compile_options(grainlab_warnings INTERFACE -Wall -Wextra -Wpedantic

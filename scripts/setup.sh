@@ -12,6 +12,7 @@ packages=(
   libfmt-dev      # formatting of reports, progress and error messages
   zlib1g-dev      # gzip-compressed packings (*.xyzr.gz) and compressed VTK snapshots
   libtomlplusplus-dev # scenario files (TOML) and saved specimens
+  libeigen3-dev   # clump templates: principal axes of the inertia tensor (symmetric eigen-solver)
   python3-meshio  # test: an independent reader of the VTK snapshots
   chromium        # test: the report page in a headless browser
 )

@@ -4,7 +4,7 @@ file(GLOB GRAINLAB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cp
 foreach(test_source ${GRAINLAB_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE grainlab_engine grainlab_measure grainlab_prep grainlab_lab grainlab_io grainlab_output grainlab_report grainlab_warnings GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE grainlab_engine grainlab_shapes grainlab_measure grainlab_prep grainlab_lab grainlab_io grainlab_output grainlab_report grainlab_warnings GTest::gtest_main)
   # One OpenMP thread per test (ctest runs tests side by side); tests that compare thread counts
   # set them explicitly.
   target_compile_definitions(${test_name} PRIVATE GRAINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -49,3 +49,7 @@ add_custom_command(
 file(GLOB GRAINLAB_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp)
 add_library(grainlab_report STATIC ${GRAINLAB_REPORT_SOURCES} ${GRAINLAB_PAGE_SOURCE})
 target_link_libraries(grainlab_report PUBLIC grainlab_output PRIVATE grainlab_warnings)
+
+file(GLOB GRAINLAB_SHAPES_SOURCES CONFIGURE_DEPENDS shapes/*.cpp)
+add_library(grainlab_shapes STATIC ${GRAINLAB_SHAPES_SOURCES})
+target_link_libraries(grainlab_shapes PUBLIC grainlab_engine PRIVATE Eigen3::Eigen grainlab_warnings)

@@ -38,6 +38,7 @@ std::size_t ParticleStore::add(ParticleId pid, const Vec3& x, double r, double d
     }
     if (!energy.empty()) energy.push_back({});
     if (!rotation.empty()) rotation.push_back({});
+    if (!body.empty()) body.push_back(no_clump);
     return id.size() - 1;
 }
 
@@ -77,6 +78,7 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     apply_order(ext_torque, order);
     apply_order(energy, order);
     apply_order(rotation, order);
+    apply_order(body, order);
     for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
 }
 

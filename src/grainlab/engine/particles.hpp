@@ -21,6 +21,8 @@ namespace grainlab::engine {
 
 using math::Vec3;
 using ParticleId = std::uint64_t;
+/// ParticleStore::body of a free sphere.
+constexpr std::uint32_t no_clump = 0xffffffffu;
 
 class ParticleStore {
   public:
@@ -45,6 +47,10 @@ class ParticleStore {
     /// Rotation ∫ω dt since tracking started [rad] (a sphere's orientation is not otherwise
     /// needed); empty unless World::start_rotation_tracking was called. Snapshots report it.
     std::vector<Vec3> rotation;
+    /// The clump holding each particle (no_clump for a free sphere); empty while the world has
+    /// no clumps. A pebble's mass and inverse mass are its clump's (contact damping needs the
+    /// body's mass).
+    std::vector<std::uint32_t> body;
 
     std::size_t size() const { return id.size(); }
 
@@ -62,6 +68,8 @@ class ParticleStore {
 
     /// Rebuilds the ID → index map after the arrays were replaced (checkpoint restore).
     void reindex();
+
+    bool is_pebble(std::size_t i) const { return !body.empty() && body[i] != no_clump; }
 
     /// Real moment of inertia of sphere i, (2/5) m R².
     double real_inertia(std::size_t i) const { return 0.4 * mass[i] * radius[i] * radius[i]; }

@@ -55,6 +55,12 @@ Bond make_bond(const ContactModel& m, double r1, double r2) {
     return bond;
 }
 
+/// ½ ωᵀ I ω for a body of principal moments I and orientation q (ω global).
+double rotational_energy(const Quat& q, const Vec3& w, const Vec3& moments) {
+    const Vec3 wb = math::rotate_inverse(q, w);
+    return 0.5 * (moments.x * wb.x * wb.x + moments.y * wb.y * wb.y + moments.z * wb.z * wb.z);
+}
+
 /// PFC local damping, physics.md §2.1, with the on-step velocity estimate v + ½aΔt (YADE's
 /// cundallDamp2nd) deciding the sign, component by component.
 Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
@@ -80,6 +86,59 @@ ParticleId World::add_sphere(ParticleId id, const Vec3& pos, double radius,
     p_.add(id, pos, radius, table_.material(material).density, material);
     prepared_ = false;
     return id;
+}
+
+std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
+                               MaterialIndex material) {
+    const std::size_t c = c_.size();
+    if (material >= table_.material_count())
+        throw SetupError(fmt::format("clump {}: material index {} is not defined", c, material));
+    if (g.centre.empty() || g.centre.size() != g.radius.size())
+        throw SetupError(
+            fmt::format("clump {}: no pebbles, or centres and radii differ in number", c));
+    if (!(g.volume > 0.0) || !(g.inertia_per_density.x > 0.0) || !(g.inertia_per_density.y > 0.0) ||
+        !(g.inertia_per_density.z > 0.0))
+        throw SetupError(
+            fmt::format("clump {}: volume {} m3 and principal moments must be > 0", c, g.volume));
+    if (!math::is_finite(centroid))
+        throw SetupError(fmt::format("clump {}: centroid is not finite", c));
+    const auto first = static_cast<std::uint32_t>(p_.size());
+    const double rho = table_.material(material).density;
+    const Quat qn = math::normalized(q);
+    for (std::size_t k = 0; k < g.centre.size(); ++k) {
+        while (p_.contains(next_id_)) ++next_id_;
+        p_.add(next_id_, centroid + math::rotate(qn, g.centre[k]), g.radius[k], rho, material);
+        p_.body.resize(p_.size(), no_clump); // the first pebble starts the array
+        p_.body.back() = static_cast<std::uint32_t>(c);
+    }
+    c_.add(g, centroid, qn, rho, first);
+    place_pebbles(c);
+    pebble_masses(c);
+    prepared_ = false;
+    return static_cast<std::uint32_t>(c);
+}
+
+void World::place_pebbles(std::size_t c) {
+    const Quat q = c_.orientation[c];
+    const Vec3 xc = c_.pos[c], vc = c_.vel[c], w = c_.angvel[c];
+    for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
+        const std::uint32_t i = c_.member[k];
+        const Vec3 arm = math::rotate(q, c_.offset[k]);
+        p_.pos[i] = xc + arm;
+        p_.vel[i] = vc + math::cross(w, arm);
+        p_.angvel[i] = w;
+    }
+}
+
+void World::pebble_masses(std::size_t c) {
+    const Vec3 moments = c_.inertial_moments(c);
+    const double inv_i = 1.0 / std::min({moments.x, moments.y, moments.z});
+    for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
+        const std::uint32_t i = c_.member[k];
+        p_.mass[i] = c_.mass[c];
+        p_.inv_mass[i] = c_.inv_mass[c];
+        p_.inv_inertia[i] = inv_i;
+    }
 }
 
 std::size_t World::add_wall(Wall wall) {
@@ -187,13 +246,22 @@ void World::scale_radii(double factor) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
         p_.radius[i] *= factor;
         r_max = std::max(r_max, p_.radius[i]);
+        if (p_.is_pebble(i)) continue; // its clump's mass is scaled below
         const double rho = table_.material(p_.material[i]).density;
         p_.mass[i] =
             rho * 4.0 / 3.0 * std::numbers::pi * p_.radius[i] * p_.radius[i] * p_.radius[i];
         p_.inv_mass[i] = 1.0 / p_.mass[i];
         p_.inv_inertia[i] = 1.0 / p_.real_inertia(i);
     }
-    if (factor > 1.0) growth_since_build_ += r_max * (1.0 - 1.0 / factor);
+    // A clump grows about its centroid: its pebbles move out as their radii grow.
+    c_.scale(factor);
+    double reach = r_max;
+    for (std::size_t c = 0; c < c_.size(); ++c) {
+        place_pebbles(c);
+        pebble_masses(c);
+        reach = std::max(reach, c_.lever[c]);
+    }
+    if (factor > 1.0) growth_since_build_ += reach * (1.0 - 1.0 / factor);
     // Stiffnesses (deformability method) and masses changed: estimate the step again.
     if (prepared_) dt_free_ = free_flight_timestep();
     if (prepared_ && settings_.timestep.mode != TimestepMode::fixed) update_timestep(false);
@@ -337,12 +405,14 @@ void World::integrate(double dt) {
     Vec3* __restrict pos = p_.pos.data();
     Vec3* __restrict vel = p_.vel.data();
     Vec3* __restrict angvel = p_.angvel.data();
+    const std::uint32_t* __restrict body = p_.body.empty() ? nullptr : p_.body.data();
 
 #pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
     reduction(max                                                                                  \
               : max_disp2, max_v2) reduction(min                                                   \
                                              : bad)
     for (std::size_t i = 0; i < n; ++i) {
+        if (body && body[i] != no_clump) continue; // moved with its clump
         Vec3 f = p_.force[i] + p_.mass[i] * g;
         Vec3 m = p_.torque[i];
         if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
@@ -372,6 +442,18 @@ void World::integrate(double dt) {
               x.y <= dom.hi.y && x.z <= dom.hi.z && math::is_finite(vel[i]) &&
               math::is_finite(angvel[i])))
             bad = std::min(bad, static_cast<std::uint32_t>(i));
+    }
+    if (c_.size() != 0) {
+        const auto [disp2, v2] = integrate_clumps(dt);
+        max_disp2 = std::max(max_disp2, disp2);
+        max_v2 = std::max(max_v2, v2);
+        for (std::size_t i = 0; body && i < n && bad == none; ++i) {
+            const Vec3& x = pos[i];
+            if (body[i] != no_clump && !(x.x >= dom.lo.x && x.y >= dom.lo.y && x.z >= dom.lo.z &&
+                                         x.x <= dom.hi.x && x.y <= dom.hi.y && x.z <= dom.hi.z &&
+                                         math::is_finite(vel[i]) && math::is_finite(angvel[i])))
+                bad = static_cast<std::uint32_t>(i);
+        }
     }
     if (bad != none) report_bad_particle(bad);
     max_speed_ = std::sqrt(max_v2);
@@ -463,9 +545,15 @@ std::pair<Vec3, Vec3> World::on_step_velocity(std::size_t i) const {
 KineticEnergy World::kinetic_energy_parts() const {
     KineticEnergy e;
     for (std::size_t i = 0; i < p_.size(); ++i) {
+        if (p_.is_pebble(i)) continue;
         const auto [v, w] = on_step_velocity(i);
         e.translational += 0.5 * p_.mass[i] * math::norm2(v);
         e.rotational += 0.5 * p_.real_inertia(i) * math::norm2(w);
+    }
+    for (std::size_t c = 0; c < c_.size(); ++c) {
+        const auto [v, w] = clump_on_step_velocity(c);
+        e.translational += 0.5 * c_.mass[c] * math::norm2(v);
+        e.rotational += rotational_energy(c_.orientation[c], w, c_.inertia[c]);
     }
     return e;
 }
@@ -473,7 +561,9 @@ KineticEnergy World::kinetic_energy_parts() const {
 double World::gravitational_energy() const {
     double e = 0.0;
     for (std::size_t i = 0; i < p_.size(); ++i)
-        e -= p_.mass[i] * math::dot(settings_.gravity, p_.pos[i]);
+        if (!p_.is_pebble(i)) e -= p_.mass[i] * math::dot(settings_.gravity, p_.pos[i]);
+    for (std::size_t c = 0; c < c_.size(); ++c)
+        e -= c_.mass[c] * math::dot(settings_.gravity, c_.pos[c]);
     return e;
 }
 
@@ -537,9 +627,11 @@ void World::held_energy(EnergyBudget& e) const {
     e.kinetic = e.strain = e.bond_strain = e.rolling_strain = 0.0;
     for (std::size_t i = 0; i < p_.size(); ++i) {
         // With the inertial masses, which are the ones the motion obeys.
-        const auto [v, w] = on_step_velocity(i);
-        e.kinetic +=
-            0.5 * math::norm2(v) / p_.inv_mass[i] + 0.5 * math::norm2(w) / p_.inv_inertia[i];
+        if (!p_.is_pebble(i)) {
+            const auto [v, w] = on_step_velocity(i);
+            e.kinetic +=
+                0.5 * math::norm2(v) / p_.inv_mass[i] + 0.5 * math::norm2(w) / p_.inv_inertia[i];
+        }
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             const std::uint32_t j = pairs_.other[p];
             const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
@@ -567,6 +659,11 @@ void World::held_energy(EnergyBudget& e) const {
             e.rolling_strain +=
                 0.5 * math::norm2(wall_contacts_.roll[k]) / (c.ks * p_.radius[i] * p_.radius[i]);
         }
+    }
+    for (std::size_t c = 0; c < c_.size(); ++c) {
+        const auto [v, w] = clump_on_step_velocity(c);
+        e.kinetic += 0.5 * math::norm2(v) / c_.inv_mass[c] +
+                     rotational_energy(c_.orientation[c], w, c_.inertial_moments(c));
     }
     // Tracked, the springs hold the work done on them (less slip); otherwise ½F²/k.
     const bool tracked = !p_.energy.empty();
@@ -599,10 +696,11 @@ std::vector<ContactReport> World::contact_reports() const {
 double World::unbalanced_force_ratio() const {
     double unbalanced = 0.0, contact = 0.0;
     std::size_t n_contacts = 0;
+    for (std::size_t c = 0; c < c_.size(); ++c) unbalanced += math::norm(clump_load(c).first);
     for (std::size_t i = 0; i < p_.size(); ++i) {
         Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity;
         if (!p_.ext_force.empty()) f += p_.ext_force[i];
-        unbalanced += math::norm(f);
+        if (!p_.is_pebble(i)) unbalanced += math::norm(f);
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             if (!pairs_.touching[p]) continue;
             contact += math::norm(pairs_.on_other[pairs_.in_slot[p]].force);
@@ -614,7 +712,7 @@ double World::unbalanced_force_ratio() const {
         if (fc > 0.0) contact += fc, ++n_contacts;
     }
     if (n_contacts == 0 || p_.size() == 0) return std::numeric_limits<double>::infinity();
-    return (unbalanced / static_cast<double>(p_.size())) /
+    return (unbalanced / static_cast<double>(body_count())) /
            (contact / static_cast<double>(n_contacts));
 }
 

@@ -18,6 +18,7 @@
 //   order, then particle–wall contacts);  5. the time step is re-estimated on its schedule.
 
 #include "grainlab/engine/bonds.hpp"
+#include "grainlab/engine/clumps.hpp"
 #include "grainlab/engine/contacts.hpp"
 #include "grainlab/engine/hierarchical_grid.hpp"
 #include "grainlab/engine/materials.hpp"
@@ -92,10 +93,20 @@ class World {
     /// Adds a sphere at rest with the next free ID (or the one given); returns its ID.
     ParticleId add_sphere(const Vec3& pos, double radius, MaterialIndex material);
     ParticleId add_sphere(ParticleId id, const Vec3& pos, double radius, MaterialIndex material);
+    /// Adds a rigid clump at rest (physics.md §8): its pebbles become particles with the next
+    /// free IDs, placed at `centroid` + R(q) g.centre[k]; its mass and inertia are ρ times the
+    /// geometry's union volume and moments. Returns the clump's index. A pebble's material is
+    /// the clump's.
+    std::uint32_t add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
+                            MaterialIndex material);
     std::size_t add_wall(Wall wall);
 
     ParticleStore& particles() { return p_; }
     const ParticleStore& particles() const { return p_; }
+    ClumpStore& clumps() { return c_; }
+    const ClumpStore& clumps() const { return c_; }
+    /// Bodies: free spheres and clumps.
+    std::size_t body_count() const { return p_.size() - c_.member.size() + c_.size(); }
     std::vector<Wall>& walls() { return walls_; }
     const std::vector<Wall>& walls() const { return walls_; }
     Wall& wall(const std::string& name);
@@ -207,6 +218,23 @@ class World {
     void evaluate_bonds(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     /// Velocity and angular velocity of particle i at the step (not the half step).
     std::pair<Vec3, Vec3> on_step_velocity(std::size_t i) const;
+    /// Resultant force and moment (about the centroid) on clump c: its pebbles' contact forces,
+    /// applied loads and gravity.
+    std::pair<Vec3, Vec3> clump_load(std::size_t c) const;
+    /// Velocity and angular velocity of clump c at the step.
+    std::pair<Vec3, Vec3> clump_on_step_velocity(std::size_t c) const;
+    /// Moves the clumps (physics.md §8.4) and puts their pebbles in place; returns the largest
+    /// squared pebble displacement since the last build and squared speed.
+    std::pair<double, double> integrate_clumps(double dt);
+    /// Places clump c's pebbles from its centroid, orientation and velocities.
+    void place_pebbles(std::size_t c);
+    /// Gives clump c's pebbles its real and inertial mass (contact damping uses them).
+    void pebble_masses(std::size_t c);
+    /// Clump critical steps and density scaling from the pebbles' stiffness sums
+    /// (world_timestep.cpp); returns the smallest squared critical step over clumps.
+    double clump_timestep(bool scale, double f);
+    /// Δt²/(2 safety²) of the density-scaled step: inertial mass = stiffness × this.
+    double scaling_factor() const;
     /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
     void held_energy(EnergyBudget& e) const;
     /// Calls f(work history, spring force on piece 2, ½F²/k strain energy) for every contact
@@ -228,6 +256,14 @@ class World {
     WorldSettings settings_;
     ContactModelTable table_;
     ParticleStore p_;
+    ClumpStore c_;
+    /// Per pebble, from the last time-step estimate: the translational stiffness diagonal, Σ
+    /// max(kn, ks) and the moment springs' Σ k_rot (world_timestep.cpp).
+    struct PebbleStiffness {
+        Vec3 trans;
+        double spring_sum = 0.0, moment = 0.0;
+    };
+    std::vector<PebbleStiffness> pebble_k_;
     std::vector<Wall> walls_;
     HierarchicalGrid grid_;
     PairContacts pairs_, old_pairs_;

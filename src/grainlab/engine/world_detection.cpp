@@ -99,6 +99,7 @@ void World::reorder_particles() {
     p_.permute(order);
     std::vector<std::uint32_t> inv(n);
     for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+    c_.remap(inv);
 
     const auto from = remap_rows(old_pairs_.row_start, &old_pairs_.other, inv);
     gather(old_pairs_.shear, from);
@@ -141,10 +142,13 @@ void World::build_pairs() {
             const std::size_t begin = buf.size();
             const Vec3 xi = p_.pos[i];
             const double ri = p_.radius[i] + skin;
+            // Pebbles of one clump never touch each other (physics.md §8.3).
+            const std::uint32_t own = p_.body.empty() ? no_clump : p_.body[i];
             grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, p_.radius[i],
                                      [&](std::uint32_t j) {
                                          const double reach = ri + p_.radius[j];
-                                         if (math::norm2(p_.pos[j] - xi) < reach * reach)
+                                         if (math::norm2(p_.pos[j] - xi) < reach * reach &&
+                                             (own == no_clump || p_.body[j] != own))
                                              buf.push_back(j);
                                      });
             if (keep_bonds) { // bonded pairs stay, in the orientation they were bonded in

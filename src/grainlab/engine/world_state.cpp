@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x33544b4843474c47ull; // "GLGCHKT3"
+constexpr std::uint64_t magic = 0x34544b4843474c47ull; // "GLGCHKT4"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -20,6 +20,13 @@ void particle_arrays(IO& io, Store& p) {
     io.vec(p.torque), io.vec(p.radius), io.vec(p.mass), io.vec(p.inv_mass);
     io.vec(p.inv_inertia), io.vec(p.material), io.vec(p.pos_at_build);
     io.vec(p.ext_force), io.vec(p.ext_torque), io.vec(p.energy), io.vec(p.rotation);
+    io.vec(p.body);
+}
+template <class IO, class Store>
+void clump_arrays(IO& io, Store& c) {
+    io.vec(c.pos), io.vec(c.vel), io.vec(c.angmom), io.vec(c.angvel), io.vec(c.orientation);
+    io.vec(c.mass), io.vec(c.inv_mass), io.vec(c.inertia), io.vec(c.inertia_scale);
+    io.vec(c.volume), io.vec(c.lever), io.vec(c.member_start), io.vec(c.member), io.vec(c.offset);
 }
 template <class IO, class Pairs>
 void pair_arrays(IO& io, Pairs& c) {
@@ -62,7 +69,9 @@ void World::save_state(std::ostream& os) const {
     w.pod(magic);
     w.pod(static_cast<std::uint64_t>(p_.size()));
     w.pod(static_cast<std::uint64_t>(walls_.size()));
+    w.pod(static_cast<std::uint64_t>(c_.size()));
     particle_arrays(w, p_);
+    clump_arrays(w, c_);
     for (const Wall& wall : walls_) {
         w.str(wall.name_);
         w.pod(static_cast<std::uint32_t>(wall.shape_.index()));
@@ -76,10 +85,12 @@ void World::load_state(std::istream& is, const std::string& what) {
     BinaryReader r(is, what);
     if (r.pod<std::uint64_t>() != magic) r.fail("wrong file type");
     const auto n = r.pod<std::uint64_t>(), nw = r.pod<std::uint64_t>();
-    if (n != p_.size() || nw != walls_.size())
-        r.fail(fmt::format("{} particles and {} walls, this set-up has {} and {}", n, nw, p_.size(),
-                           walls_.size()));
+    const auto nc = r.pod<std::uint64_t>();
+    if (n != p_.size() || nw != walls_.size() || nc != c_.size())
+        r.fail(fmt::format("{} particles, {} walls and {} clumps, this set-up has {}, {} and {}", n,
+                           nw, nc, p_.size(), walls_.size(), c_.size()));
     particle_arrays(r, p_);
+    clump_arrays(r, c_);
     p_.reindex();
     for (Wall& wall : walls_) {
         if (r.str() != wall.name_) r.fail("the walls differ from this set-up's");

@@ -16,8 +16,11 @@ namespace grainlab::engine {
 namespace {
 struct Stiffness {
     Vec3 trans{}, rot{};
+    double spring_sum = 0.0, moment = 0.0; ///< Σ max(kn, ks) and Σ k_rot (for clumps)
     /// A contact of normal n with springs kn, ks at lever arm r, plus `k_rot` of moment springs.
     void add(const Vec3& n, double kn, double ks, double r, double k_rot) {
+        spring_sum += std::max(kn, ks);
+        moment += k_rot;
         const Vec3 n2{n.x * n.x, n.y * n.y, n.z * n.z};
         trans += Vec3{(kn - ks) * n2.x + ks, (kn - ks) * n2.y + ks, (kn - ks) * n2.z + ks};
         const double kr = ks * r * r;
@@ -46,6 +49,9 @@ double World::free_flight_timestep() const {
     for (std::size_t i = 0; i < p_.size(); ++i) {
         const MaterialIndex mi = p_.material[i];
         const double r = p_.radius[i], m = 1.0 / p_.inv_mass[i], inertia = 1.0 / p_.inv_inertia[i];
+        // A pebble turns its clump about the centroid: the lever is up to the clump's reach
+        // (its inv_inertia is the clump's smallest principal moment).
+        const double arm = p_.is_pebble(i) ? c_.lever[p_.body[i]] : r;
         auto consider = [&](MaterialIndex other, double r2) {
             if (!table_.has(mi, other)) return;
             const ContactModel& prm = table_.model(mi, other);
@@ -54,7 +60,7 @@ double World::free_flight_timestep() const {
             const double kn = effective_stiffness(tangent_normal_stiffness(prm, c), c.cn, mc);
             const double ks = effective_stiffness(c.ks, c.cs, mc);
             dt2 = std::min(dt2, m / kn);
-            const double k_rot = ks * r * r + rolling_stiffness(prm, c.ks, r, r2);
+            const double k_rot = ks * arm * arm + rolling_stiffness(prm, c.ks, r, r2);
             if (k_rot > 0.0) dt2 = std::min(dt2, inertia / k_rot);
         };
         consider(mi, r);
@@ -71,6 +77,8 @@ void World::update_timestep(bool first) {
     const PairContacts& pc = pairs_;
     const WallContacts& wc = wall_contacts_;
     double dt2_min = std::numeric_limits<double>::infinity();
+    const bool clumps = c_.size() != 0;
+    if (clumps) pebble_k_.resize(n);
 
 #pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
     reduction(min                                                                                  \
@@ -131,6 +139,10 @@ void World::update_timestep(bool first) {
             }
             k.add(hit.normal, kn, ks, rb, k_rot);
         }
+        if (clumps && p_.is_pebble(b)) { // summed on its clump below
+            pebble_k_[b] = {k.trans, k.spring_sum, k.moment};
+            continue;
+        }
         double kt = max3(k.trans), kr = max3(k.rot);
         if (scale) {
             // At least one contact's worth of stiffness: a particle without contacts now may
@@ -144,13 +156,14 @@ void World::update_timestep(bool first) {
                 kr = std::max(kr, c.ks * rb * rb + rolling_stiffness(m, c.ks, rb, rb));
             }
             // Inertial mass just large enough for the target step (never below the real mass).
-            const double f = target * target / (2.0 * ts.safety * ts.safety);
+            const double f = scaling_factor();
             p_.inv_mass[b] = 1.0 / std::max(p_.mass[b], kt * f);
             p_.inv_inertia[b] = 1.0 / std::max(p_.real_inertia(b), kr * f);
         }
         if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (p_.inv_mass[b] * kt));
         if (kr > 0.0) dt2_min = std::min(dt2_min, 1.0 / (p_.inv_inertia[b] * kr));
     }
+    if (clumps) dt2_min = std::min(dt2_min, clump_timestep(scale, scaling_factor()));
     dt_critical_ = std::min(std::sqrt(2.0 * dt2_min), dt_free_);
 
     switch (ts.mode) {
@@ -166,6 +179,59 @@ void World::update_timestep(bool first) {
         break;
     }
     }
+}
+
+} // namespace grainlab::engine
+
+namespace grainlab::engine {
+
+double World::scaling_factor() const {
+    const auto& ts = settings_.timestep;
+    return ts.fixed * ts.fixed / (2.0 * ts.safety * ts.safety);
+}
+
+double World::clump_timestep(bool scale, double f) {
+    // A clump's translational stiffness is the sum of its pebbles'; its rotational stiffness
+    // about the centroid is bounded by Σ max(kn, ks) L² over its contacts, L ≤ |p_k| + r_k the
+    // lever of a contact point, plus the moment springs (physics.md §8.3: the pebbles'
+    // stiffnesses summed on the clump).
+    double dt2_min = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < c_.size(); ++c) {
+        Vec3 trans{};
+        double kr = 0.0, r_max = 0.0;
+        MaterialIndex mat = 0;
+        for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
+            const std::uint32_t i = c_.member[k];
+            const PebbleStiffness& s = pebble_k_[i];
+            trans += s.trans;
+            const double lever = math::norm(c_.offset[k]) + p_.radius[i];
+            kr += s.spring_sum * lever * lever + s.moment;
+            r_max = std::max(r_max, p_.radius[i]);
+            mat = p_.material[i];
+        }
+        double kt = max3(trans);
+        const Vec3 real = c_.inertia[c];
+        const double i_min = std::min({real.x, real.y, real.z});
+        if (scale) {
+            if (table_.has(mat, mat)) { // one contact's worth, as for spheres
+                const ContactModel& m = table_.model(mat, mat);
+                const LinearConstants lc = resolve(m, r_max, r_max, c_.inv_mass[c], c_.inv_mass[c],
+                                                   reference_overlap(r_max, r_max));
+                const double k1 = tangent_normal_stiffness(m, lc);
+                kt = std::max(kt, k1);
+                kr = std::max(kr, k1 * c_.lever[c] * c_.lever[c]);
+            }
+            c_.inv_mass[c] = 1.0 / std::max(c_.mass[c], kt * f);
+            const double s = std::max(1.0, kr * f / i_min);
+            c_.angmom[c] = (s / c_.inertia_scale[c]) * c_.angmom[c]; // ω is kept
+            c_.inertia_scale[c] = s;
+            pebble_masses(c);
+        }
+        const double inertial_min = c_.inertia_scale[c] * i_min;
+        if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (c_.inv_mass[c] * kt));
+        if (kr > 0.0) dt2_min = std::min(dt2_min, inertial_min / kr);
+    }
+    return dt2_min;
 }
 
 } // namespace grainlab::engine

@@ -1,0 +1,49 @@
+#include "grainlab/engine/clumps.hpp"
+
+#include <algorithm>
+
+namespace grainlab::engine {
+
+std::uint32_t ClumpStore::add(const ClumpGeometry& g, const Vec3& x, const Quat& q, double density,
+                              std::uint32_t first_pebble) {
+    if (member_start.empty()) member_start.push_back(0);
+    pos.push_back(x);
+    vel.push_back({});
+    angmom.push_back({});
+    angvel.push_back({});
+    orientation.push_back(math::normalized(q));
+    const double m = density * g.volume;
+    mass.push_back(m);
+    inv_mass.push_back(1.0 / m);
+    inertia.push_back(density * g.inertia_per_density);
+    inertia_scale.push_back(1.0);
+    volume.push_back(g.volume);
+    double reach = 0.0;
+    for (std::size_t k = 0; k < g.centre.size(); ++k) {
+        member.push_back(first_pebble + static_cast<std::uint32_t>(k));
+        offset.push_back(g.centre[k]);
+        reach = std::max(reach, math::norm(g.centre[k]) + g.radius[k]);
+    }
+    lever.push_back(reach);
+    member_start.push_back(static_cast<std::uint32_t>(member.size()));
+    return static_cast<std::uint32_t>(pos.size() - 1);
+}
+
+void ClumpStore::remap(const std::vector<std::uint32_t>& inv) {
+    for (std::uint32_t& m : member) m = inv[m];
+}
+
+void ClumpStore::scale(double factor) {
+    const double f3 = factor * factor * factor, f5 = f3 * factor * factor;
+    for (Vec3& p : offset) p = factor * p;
+    for (std::size_t c = 0; c < size(); ++c) {
+        volume[c] *= f3;
+        mass[c] *= f3;
+        inv_mass[c] = 1.0 / mass[c];
+        inertia[c] = f5 * inertia[c];
+        inertia_scale[c] = 1.0;
+        lever[c] *= factor;
+    }
+}
+
+} // namespace grainlab::engine

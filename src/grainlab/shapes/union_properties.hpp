@@ -1,0 +1,36 @@
+#pragma once
+// Volume, centroid and inertia of a union of overlapping spheres (physics.md §8.1), and the
+// clump geometry in its principal frame (§8.2).
+//
+// Summing the pebbles' own volumes would count every lens of overlap twice. The union is
+// integrated by an octree over its bounding cube: a cell inside some sphere counts whole, a cell
+// clear of every sphere counts nothing, a cell on a surface is split, down to the finest level,
+// where its centre decides. Each cell adds its exact cube moments, so the only error is in the
+// finest surface cells (relative volume error ≈ 1e-4 at the default resolution).
+
+#include "grainlab/engine/clumps.hpp"
+
+#include <array>
+#include <vector>
+
+namespace grainlab::shapes {
+
+using engine::Vec3;
+
+struct UnionProperties {
+    double volume = 0.0;             ///< [m³]
+    Vec3 centroid;                   ///< [m]
+    std::array<double, 9> inertia{}; ///< about the centroid, per unit density, row-major [m⁵]
+};
+
+/// `resolution`: cells per edge of the bounding cube at the finest level (a power of two).
+UnionProperties union_properties(const std::vector<Vec3>& centre, const std::vector<double>& radius,
+                                 int resolution = 512);
+
+/// The clump geometry of pebbles given in any frame: centred on the union's centroid and turned
+/// into its principal frame (a proper rotation, moments ascending). Throws SetupError for an
+/// empty list or a non-positive radius.
+engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
+                                     const std::vector<double>& radius, int resolution = 512);
+
+} // namespace grainlab::shapes
