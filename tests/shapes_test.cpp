@@ -283,3 +283,21 @@ TEST(Polyhedra, DrawnShapesFollowTheRequestedDistributions) {
          {PolyhedronKind::tetrahedron, PolyhedronKind::pentahedron, PolyhedronKind::hexahedron})
         EXPECT_NEAR(kinds[k], n / 3.0, 4 * std::sqrt(n * 2.0 / 9.0));
 }
+
+TEST(SphereFill, ShippedStonesMakeTemplates) {
+    // examples/stones/*.stl (scripts/make_test_stones.py), in mm.
+    for (const char* name : {"rounded", "angular", "flaky"}) {
+        const std::string path =
+            std::string(GRAINLAB_SOURCE_DIR) + "/examples/stones/" + name + ".stl";
+        TriangleMesh m = read_stl(path, 1e-3);
+        ASSERT_NO_THROW(validate_solid(m, path));
+        FillSettings s;
+        s.max_pebbles = 30;
+        s.resolution = 24;
+        const FilledShape f = fill_with_spheres(m, s);
+        EXPECT_EQ(f.centre.size(), 30u) << name;
+        EXPECT_GT(f.fidelity.volume_ratio, 0.75) << name;
+        EXPECT_LE(f.fidelity.volume_ratio, 1.0) << name;
+        EXPECT_LT(f.fidelity.mean_distance, 0.06 * f.fidelity.equivalent_diameter) << name;
+    }
+}
