@@ -3,6 +3,7 @@
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
+#include "grainlab/measure/porosity.hpp"
 #include "interrupt.hpp"
 
 #include <atomic>
@@ -79,9 +80,11 @@ int run_prepare(const PrepareOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     Progress progress{[](const std::string& m) { fmt::print("    {}\n", m), std::fflush(stdout); },
                       &stop_requested};
+    const ClumpMix mix = io::build_clump_mix(
+        s.clumps, [](const std::string& m) { fmt::print("  {}\n", m), std::fflush(stdout); });
     GeneratedSpecimen out;
     try {
-        out = generate(g, c, s.material, s.prep, progress);
+        out = generate(g, c, s.material, s.prep, progress, mix);
     } catch (const Interrupted&) {
         fmt::print(stderr, "grainlab: interrupted; no specimen was written ({} is unchanged)\n",
                    s.output);
@@ -90,13 +93,18 @@ int run_prepare(const PrepareOptions& o) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    std::vector<double> diameters;
-    for (double r : out.world.particles().radius) diameters.push_back(2 * r);
-    const GradingStats gen = stats_of_sizes(diameters);
+    // Sizes of bodies: a clump's is the diameter of the sphere of its volume.
+    const GradingStats gen = stats_of_sizes(measure::body_diameters(out.world));
     const io::GradingColumns cols{s.gradation.stats(), g.stats(), gen};
     const auto& r = out.report;
     fmt::print("\nspecimen\n");
     fmt::print("  particles            {}\n", r.particles);
+    if (r.clumps)
+        fmt::print("  clumps               {} ({} pebbles){}\n", r.clumps, r.pebbles,
+                   r.deleted_spheres
+                       ? fmt::format("; {} spheres deleted where they overlapped a clump",
+                                     r.deleted_spheres)
+                       : std::string());
     fmt::print("  porosity             {:.4f} (target {:.4f}), void ratio {:.4f}\n", r.porosity,
                n_t, r.void_ratio);
     if (s.e_min)

@@ -13,7 +13,7 @@ target_link_libraries(grainlab_measure PUBLIC grainlab_engine PRIVATE grainlab_w
 
 file(GLOB GRAINLAB_PREP_SOURCES CONFIGURE_DEPENDS prep/*.cpp)
 add_library(grainlab_prep STATIC ${GRAINLAB_PREP_SOURCES})
-target_link_libraries(grainlab_prep PUBLIC grainlab_engine grainlab_measure PRIVATE grainlab_warnings)
+target_link_libraries(grainlab_prep PUBLIC grainlab_engine grainlab_shapes grainlab_measure PRIVATE grainlab_warnings)
 
 file(GLOB GRAINLAB_LAB_SOURCES CONFIGURE_DEPENDS lab/*.cpp)
 add_library(grainlab_lab STATIC ${GRAINLAB_LAB_SOURCES})

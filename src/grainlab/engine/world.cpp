@@ -90,7 +90,21 @@ ParticleId World::add_sphere(ParticleId id, const Vec3& pos, double radius,
 
 std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
                                MaterialIndex material) {
+    std::vector<ParticleId> ids;
+    for (std::size_t k = 0; k < g.centre.size(); ++k) {
+        while (p_.contains(next_id_) || std::find(ids.begin(), ids.end(), next_id_) != ids.end())
+            ++next_id_;
+        ids.push_back(next_id_);
+    }
+    return add_clump(g, centroid, q, material, ids);
+}
+
+std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
+                               MaterialIndex material, const std::vector<ParticleId>& ids) {
     const std::size_t c = c_.size();
+    if (ids.size() != g.centre.size())
+        throw SetupError(
+            fmt::format("clump {}: {} pebble IDs for {} pebbles", c, ids.size(), g.centre.size()));
     if (material >= table_.material_count())
         throw SetupError(fmt::format("clump {}: material index {} is not defined", c, material));
     if (g.centre.empty() || g.centre.size() != g.radius.size())
@@ -106,8 +120,7 @@ std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, con
     const double rho = table_.material(material).density;
     const Quat qn = math::normalized(q);
     for (std::size_t k = 0; k < g.centre.size(); ++k) {
-        while (p_.contains(next_id_)) ++next_id_;
-        p_.add(next_id_, centroid + math::rotate(qn, g.centre[k]), g.radius[k], rho, material);
+        p_.add(ids[k], centroid + math::rotate(qn, g.centre[k]), g.radius[k], rho, material);
         p_.body.resize(p_.size(), no_clump); // the first pebble starts the array
         p_.body.back() = static_cast<std::uint32_t>(c);
     }

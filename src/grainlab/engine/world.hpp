@@ -99,6 +99,9 @@ class World {
     /// the clump's.
     std::uint32_t add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
                             MaterialIndex material);
+    /// The same with the pebbles' IDs given (one per pebble, all unused): a saved specimen.
+    std::uint32_t add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
+                            MaterialIndex material, const std::vector<ParticleId>& ids);
     std::size_t add_wall(Wall wall);
 
     ParticleStore& particles() { return p_; }

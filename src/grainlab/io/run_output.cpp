@@ -29,7 +29,9 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
         "porosity [-],void_ratio [-],coordination [-],mechanical_coordination [-],"
         "unbalanced_force_ratio [-],inertial_number [-],force_top [N],force_bottom [N],"
         "force_lateral [N],confining_error [-],bonds [-],cracks [-],cracks_tensile [-],"
-        "cracks_shear [-],energy_boundary [J],energy_body [J],energy_kinetic [J],"
+        "cracks_shear [-],contacts_sphere_sphere [-],contacts_sphere_clump [-],"
+        "contacts_clump_clump [-],fn_sphere_sphere [N],fn_sphere_clump [N],fn_clump_clump [N],"
+        "energy_boundary [J],energy_body [J],energy_kinetic [J],"
         "energy_strain [J],energy_bond_strain [J],energy_rolling_strain [J],energy_slip [J],"
         "energy_dashpot [J],energy_damping [J],energy_rolling_slip [J],energy_broken [J],"
         "energy_imbalance [J]\n";
@@ -45,6 +47,8 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
                            r.mechanical_coordination, r.unbalanced_force_ratio, r.inertial_number,
                            r.force_top, r.force_bottom, r.force_lateral, r.confining_error, r.bonds,
                            r.cracks, r.cracks_tensile, r.cracks_shear);
+        out += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},", r.contacts_ss, r.contacts_sc,
+                           r.contacts_cc, r.fn_ss, r.fn_sc, r.fn_cc);
         out += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
                            "{:.9g},{:.6g}\n",
                            e.boundary, e.body, e.kinetic, e.strain, e.bond_strain, e.rolling_strain,

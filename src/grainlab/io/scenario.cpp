@@ -239,7 +239,8 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
     if (!std::filesystem::exists(path))
         throw engine::SetupError(fmt::format("{}: no such file", path));
     const TomlReader root(path);
-    root.only({"specimen", "container", "gradation", "scaling", "material", "preparation"});
+    root.only(
+        {"specimen", "container", "gradation", "scaling", "material", "preparation", "clumps"});
     PrepareScenario s;
     s.file = path;
 
@@ -349,6 +350,7 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
     p.equilibrium.max_steps =
         static_cast<std::uint64_t>(eq.integer("max_steps", 500000, 100, 1'000'000'000));
     p.equilibrium.check_interval = static_cast<int>(eq.integer("check_interval", 100, 1, 100000));
+    s.clumps = read_clump_scenario(root.table("clumps"), path);
     return s;
 }
 

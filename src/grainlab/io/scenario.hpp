@@ -3,6 +3,7 @@
 // and checked here, before any computation: a bad value names the file, the key and the
 // accepted range. docs/specimens.md lists every key with its default.
 
+#include "grainlab/io/clump_scenario.hpp"
 #include "grainlab/io/toml_reader.hpp"
 #include "grainlab/prep/container.hpp"
 #include "grainlab/prep/generator.hpp"
@@ -26,6 +27,7 @@ struct PrepareScenario {
     double max_size_ratio = 5.0; ///< largest particle ≤ smallest dimension / this
     prep::ParticleMaterial material;
     prep::PrepSpec prep;
+    ClumpScenario clumps; ///< [clumps]; inactive when absent
     bool check_reachable = true;
     std::optional<double> e_min, e_max;
     std::vector<std::string> notes; ///< adjustments made while reading, for the report

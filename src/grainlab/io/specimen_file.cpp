@@ -45,9 +45,21 @@ SpecimenData specimen_from(const prep::GeneratedSpecimen& g, const prep::Particl
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.id[a] < p.id[b]; });
     for (std::size_t i : order) {
+        if (p.is_pebble(i)) continue;
         s.id.push_back(p.id[i]);
         s.pos.push_back(p.pos[i]);
         s.radius.push_back(p.radius[i]);
+    }
+    const auto& c = g.world.clumps();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        SpecimenClump sc{
+            c.pos[k], c.orientation[k], c.volume[k], (1.0 / m.density) * c.inertia[k], {}, {}, {}};
+        for (std::uint32_t j = c.member_start[k]; j < c.member_start[k + 1]; ++j) {
+            sc.ids.push_back(p.id[c.member[j]]);
+            sc.offset.push_back(c.offset[j]);
+            sc.radius.push_back(p.radius[c.member[j]]);
+        }
+        s.clumps.push_back(std::move(sc));
     }
     return s;
 }
@@ -65,7 +77,9 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
 
     const auto& c = s.container;
     const auto& r = s.report;
-    std::string t = fmt::format("format = \"{}\"\nparticles = \"particles.csv\"\n\n", format_tag);
+    std::string t = fmt::format("format = \"{}\"\nparticles = \"particles.csv\"\n", format_tag);
+    if (!s.clumps.empty()) t += "clumps = \"clumps.csv\"\npebbles = \"pebbles.csv\"\n";
+    t += "\n";
     t += fmt::format("[container]\nshape = \"{}\"\n", prep::to_string(c.shape));
     if (c.shape == prep::ContainerShape::cylinder)
         t += fmt::format("diameter = {}\nheight = {}\n", c.diameter, c.height);
@@ -79,10 +93,12 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
     t += fmt::format("\n[report]\nmethod = \"{}\"\nseed = {}\nparticles = {}\nporosity = {}\n"
                      "void_ratio = {}\ncoordination_number = {}\nunbalanced_force_ratio = {}\n"
                      "wall_stress_error = {}\nfriction_at_end_of_compression = {}\n"
-                     "equilibrium = {}\nsteps = {}\nsimulated_time = {}\nwarnings = [",
+                     "equilibrium = {}\nsteps = {}\nsimulated_time = {}\nclumps = {}\n"
+                     "pebbles = {}\ndeleted_spheres = {}\nwarnings = [",
                      r.method, r.seed, r.particles, r.porosity, r.void_ratio, r.coordination,
                      r.unbalanced_force_ratio, r.wall_stress_error, r.final_friction_prep,
-                     r.equilibrium, r.steps, r.simulated_time);
+                     r.equilibrium, r.steps, r.simulated_time, r.clumps, r.pebbles,
+                     r.deleted_spheres);
     for (std::size_t i = 0; i < r.warnings.size(); ++i)
         t += (i ? ", " : "") + quoted(r.warnings[i]);
     t += "]\n\n[report.gradation]  # diameters in m\n";
@@ -96,6 +112,22 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
         csv += fmt::format("{},{},{},{},{},{}\n", s.id[i], s.pos[i].x, s.pos[i].y, s.pos[i].z,
                            s.radius[i], s.material.name);
     write_file(tmp / "particles.csv", csv);
+    if (!s.clumps.empty()) {
+        std::string cc = "clump,x,y,z,qw,qx,qy,qz,volume,i1,i2,i3\n";
+        std::string pc = "clump,id,bx,by,bz,radius\n";
+        for (std::size_t k = 0; k < s.clumps.size(); ++k) {
+            const SpecimenClump& c = s.clumps[k];
+            const engine::Quat& q = c.orientation;
+            cc += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", k, c.pos.x, c.pos.y, c.pos.z,
+                              q.w, q.x, q.y, q.z, c.volume, c.inertia_per_density.x,
+                              c.inertia_per_density.y, c.inertia_per_density.z);
+            for (std::size_t j = 0; j < c.ids.size(); ++j)
+                pc += fmt::format("{},{},{},{},{},{}\n", k, c.ids[j], c.offset[j].x, c.offset[j].y,
+                                  c.offset[j].z, c.radius[j]);
+        }
+        write_file(tmp / "clumps.csv", cc);
+        write_file(tmp / "pebbles.csv", pc);
+    }
 
     if (fs::exists(dst)) {
         const fs::path old = dst.string() + fmt::format(".old-{}", ::getpid());
@@ -108,6 +140,36 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
 }
 
 namespace {
+/// The rows of a CSV file of numbers with the given header; errors name the file and line.
+std::vector<std::vector<double>> read_numbers(const std::string& path, const std::string& header) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw SetupError(fmt::format("{}: cannot be read", path));
+    std::string line;
+    std::getline(f, line);
+    if (line != header) throw SetupError(fmt::format("{}:1: header must be {}", path, header));
+    const auto columns =
+        static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1);
+    std::vector<std::vector<double>> rows;
+    std::size_t line_no = 1;
+    while (std::getline(f, line)) {
+        ++line_no;
+        if (line.empty()) continue;
+        std::vector<double> v(columns);
+        const char* p = line.data();
+        const char* end = line.data() + line.size();
+        for (std::size_t c = 0; c < columns; ++c) {
+            auto r = std::from_chars(p, end, v[c]);
+            const bool last = c + 1 == columns;
+            if (r.ec != std::errc() || (last ? r.ptr != end : (r.ptr == end || *r.ptr != ',')))
+                throw SetupError(
+                    fmt::format("{}:{}: expected {} numbers: {}", path, line_no, columns, header));
+            p = r.ptr + 1;
+        }
+        rows.push_back(std::move(v));
+    }
+    return rows;
+}
+
 prep::GradingStats read_stats(const TomlReader& t, const std::string& key) {
     const toml::table* s = t.has(key) ? t.node(key).as_table() : nullptr;
     if (!s) t.fail(key, "missing");
@@ -173,6 +235,12 @@ SpecimenData load_specimen(const std::string& folder) {
     r.steps = static_cast<std::uint64_t>(
         rt.integer("steps", {}, 0, std::numeric_limits<std::int64_t>::max()));
     r.simulated_time = num("simulated_time");
+    auto count = [&](const char* k) {
+        return static_cast<std::size_t>(
+            rt.integer(k, 0, 0, std::numeric_limits<std::int64_t>::max()));
+    };
+    r.clumps = count("clumps"), r.pebbles = count("pebbles");
+    r.deleted_spheres = count("deleted_spheres");
     if (const auto* w = rt.has("warnings") ? rt.node("warnings").as_array() : nullptr)
         for (const auto& n : *w)
             if (auto v = n.value<std::string>()) r.warnings.push_back(*v);
@@ -213,6 +281,36 @@ SpecimenData load_specimen(const std::string& folder) {
         s.pos.push_back({v[0], v[1], v[2]});
         s.radius.push_back(v[3]);
     }
+    if (root.has("clumps")) {
+        const auto clumps = read_numbers((dir / root.string("clumps", {})).string(),
+                                         "clump,x,y,z,qw,qx,qy,qz,volume,i1,i2,i3");
+        for (std::size_t k = 0; k < clumps.size(); ++k) {
+            const auto& v = clumps[k];
+            if (v[0] != static_cast<double>(k))
+                throw SetupError(fmt::format("{}: clumps.csv:{}: clumps must be numbered 0, 1, 2, "
+                                             "… in order",
+                                             folder, k + 2));
+            s.clumps.push_back({{v[1], v[2], v[3]},
+                                {v[4], v[5], v[6], v[7]},
+                                v[8],
+                                {v[9], v[10], v[11]},
+                                {},
+                                {},
+                                {}});
+        }
+        const std::string pebbles = (dir / root.string("pebbles", "pebbles.csv")).string();
+        const auto rows = read_numbers(pebbles, "clump,id,bx,by,bz,radius");
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            const auto& v = rows[k];
+            const auto c = static_cast<std::size_t>(v[0]);
+            if (v[0] < 0 || c >= s.clumps.size() || static_cast<double>(c) != v[0])
+                throw SetupError(
+                    fmt::format("{}:{}: clump {} is not in clumps.csv", pebbles, k + 2, v[0]));
+            s.clumps[c].ids.push_back(static_cast<engine::ParticleId>(v[1]));
+            s.clumps[c].offset.push_back({v[2], v[3], v[4]});
+            s.clumps[c].radius.push_back(v[5]);
+        }
+    }
     return s;
 }
 
@@ -228,6 +326,9 @@ engine::World make_world(const SpecimenData& s, engine::WorldSettings settings,
     table.assign(s.material.name, "wall", s.material.wall_contact);
     for (std::size_t i = 0; i < s.id.size(); ++i)
         w.add_sphere(s.id[i], s.pos[i], s.radius[i], soil);
+    for (const SpecimenClump& c : s.clumps)
+        w.add_clump({c.offset, c.radius, c.volume, c.inertia_per_density}, c.pos, c.orientation,
+                    soil, c.ids);
     s.container.add_walls(w, wall);
     return w;
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Saved specimens: a folder with specimen.toml (container, materials, preparation report) and
-// particles.csv (id, x, y, z, radius, material; SI units). Numbers are written in their shortest
-// exact form, so a specimen loads back bit for bit. The folder is written beside its final
+// particles.csv (id, x, y, z, radius, material; SI units) of the free spheres; with clumps also
+// clumps.csv (clump, centroid, orientation quaternion, union volume, principal moments per unit
+// density) and pebbles.csv (clump, id, body-frame centre, radius). Numbers are written in their
+// shortest exact form, so a specimen loads back bit for bit. The folder is written beside its final
 // place and renamed into it, so a reader never sees half a specimen.
 
 #include "grainlab/engine/world.hpp"
@@ -18,12 +20,23 @@ struct GradingColumns {
     prep::GradingStats input, scaled, generated;
 };
 
+struct SpecimenClump {
+    engine::Vec3 pos;
+    engine::Quat orientation;
+    double volume = 0.0;
+    engine::Vec3 inertia_per_density;
+    std::vector<engine::ParticleId> ids; ///< of the pebbles
+    std::vector<engine::Vec3> offset;    ///< pebble centres in the body frame
+    std::vector<double> radius;
+};
+
 struct SpecimenData {
     prep::Container container;
     prep::ParticleMaterial material;
     std::vector<engine::ParticleId> id;
     std::vector<engine::Vec3> pos;
     std::vector<double> radius;
+    std::vector<SpecimenClump> clumps;
     prep::PrepReport report;
     GradingColumns grading;
 };

@@ -35,13 +35,10 @@ TriaxialTest::TriaxialTest(World& world, prep::Container container, const Triaxi
       started_ms_(last_tick_) {
     const auto& p = w_.particles();
     if (p.size() == 0) throw SetupError("triaxial test: the specimen has no particles");
-    std::vector<double> d(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) d[i] = 2.0 * p.radius[i];
-    d50_ = prep::stats_of_sizes(d).d50; // by mass, as a sieve analysis
+    d50_ = prep::stats_of_sizes(measure::body_diameters(w_)).d50; // by mass, as a sieve analysis
     // With density scaling the inertial number sees the inertial masses (physics.md §1.4).
-    double real = 0.0, inertial = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) real += p.mass[i], inertial += 1.0 / p.inv_mass[i];
-    density_ = w_.contact_models().material(p.material[0]).density * inertial / real;
+    const measure::BodyMasses m = measure::body_masses(w_);
+    density_ = w_.contact_models().material(p.material[0]).density * m.inertial / m.real;
     w_.settings().local_damping = spec_.local_damping;
     if (spec_.energy) w_.start_energy_tracking();
 }
@@ -116,6 +113,10 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     r.void_ratio = n.void_ratio;
     r.coordination = measure::coordination_number(w_);
     r.mechanical_coordination = measure::mechanical_coordination_number(w_);
+    const measure::ContactClasses cc = measure::contact_classes(w_);
+    r.contacts_ss = cc.sphere_sphere.contacts, r.fn_ss = cc.sphere_sphere.mean_normal;
+    r.contacts_sc = cc.sphere_clump.contacts, r.fn_sc = cc.sphere_clump.mean_normal;
+    r.contacts_cc = cc.clump_clump.contacts, r.fn_cc = cc.clump_clump.mean_normal;
     r.unbalanced_force_ratio = w_.contact_count() ? w_.unbalanced_force_ratio() : 0.0;
     r.inertial_number = inertial_number(shear_rate, r.p_eff);
     r.force_top = w_.wall("top").normal_force();
@@ -300,9 +301,10 @@ void row_numbers(IO& io, Row& r) {
     io.pod(r.coordination), io.pod(r.mechanical_coordination), io.pod(r.unbalanced_force_ratio);
     io.pod(r.inertial_number), io.pod(r.force_top), io.pod(r.force_bottom);
     io.pod(r.force_lateral), io.pod(r.confining_error), io.pod(r.bonds), io.pod(r.cracks);
-    io.pod(r.cracks_tensile), io.pod(r.cracks_shear), io.pod(r.energy);
+    io.pod(r.cracks_tensile), io.pod(r.cracks_shear), io.pod(r.contacts_ss), io.pod(r.contacts_sc);
+    io.pod(r.contacts_cc), io.pod(r.fn_ss), io.pod(r.fn_sc), io.pod(r.fn_cc), io.pod(r.energy);
 }
-constexpr std::uint64_t test_magic = 0x32584952544c47ull; // "GLTRIX2"
+constexpr std::uint64_t test_magic = 0x33584952544c47ull; // "GLTRIX3"
 } // namespace
 
 void save_results(std::ostream& os, const std::vector<HistoryRow>& history,

@@ -71,6 +71,10 @@ struct HistoryRow {
     double confining_error = 0.0; ///< |mean σ3 over the row − target| / target (drained shear)
     std::uint64_t bonds = 0;      ///< intact bonds
     std::uint64_t cracks = 0, cracks_tensile = 0, cracks_shear = 0; ///< bond failures so far
+    /// Contacts and mean normal force by class (seed 002's Figure 13): sphere–sphere,
+    /// sphere–clump and clump–clump (sand–sand, sand–gravel, gravel–gravel).
+    std::uint64_t contacts_ss = 0, contacts_sc = 0, contacts_cc = 0;
+    double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
     engine::EnergyBudget energy; ///< since the start of the test (zero unless tracked)
 };
 

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <limits>
 #include <numbers>
+#include <numeric>
 
 namespace grainlab::prep {
 
@@ -275,7 +277,7 @@ std::vector<double> draw_diameters(const Gradation& g, double solid_volume, math
 
 GeneratedSpecimen generate(const Gradation& g, const Container& container,
                            const ParticleMaterial& material, const PrepSpec& spec,
-                           const Progress& progress) {
+                           const Progress& progress, const ClumpMix& clumps) {
     math::Random rng(spec.seed);
     const bool servo = spec.method == PrepMethod::servo;
     const double solid = (1.0 - spec.porosity) * container.volume();
@@ -284,15 +286,68 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     Container vessel =
         servo ? container.scaled(std::cbrt((1.0 - spec.porosity) / (1.0 - spec.initial_porosity)))
               : container;
-    std::vector<double> r0(diameters.size());
-    for (std::size_t i = 0; i < r0.size(); ++i)
-        r0[i] = 0.5 * diameters[i] * spec.insert_radius_fraction;
-    const std::vector<Vec3> pos = insert(vessel, r0, rng);
+    const double f = spec.insert_radius_fraction;
+    // Bodies at full size: spheres (radius) and clumps (geometry, bounding radius).
+    std::vector<double> sphere_r;
+    std::vector<ClumpGeometry> grains;
+    for (double d : diameters) {
+        if (clumps.active() && d >= clumps.from_size)
+            grains.push_back(grain_geometry(clumps, d, rng, "clumps"));
+        else
+            sphere_r.push_back(0.5 * d);
+    }
+    double r_min = sphere_r.empty() ? std::numeric_limits<double>::infinity() : sphere_r.back();
+    double r_max = sphere_r.empty() ? 0.0 : sphere_r.front();
+    std::vector<double> bound(grains.size());
+    for (std::size_t k = 0; k < grains.size(); ++k) {
+        bound[k] = bounding_radius(grains[k]);
+        r_max = std::max(r_max, bound[k]);
+        for (double r : grains[k].radius) r_min = std::min(r_min, r);
+    }
+    // Insertion at a fraction of the size, largest first: clumps by their bounding spheres.
+    std::vector<std::size_t> order(grains.size() + sphere_r.size()); // < grains: a clump
+    std::iota(order.begin(), order.end(), 0);
+    auto size_of = [&](std::size_t k) {
+        return k < grains.size() ? bound[k] : sphere_r[k - grains.size()];
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](auto a, auto b) { return size_of(a) > size_of(b); });
+    std::vector<Vec3> at(order.size());
+    std::vector<char> keep(order.size(), 1);
+    std::size_t deleted = 0;
+    auto place = [&](const std::vector<std::size_t>& which) {
+        std::vector<double> r;
+        for (std::size_t k : which) r.push_back(f * size_of(k));
+        const std::vector<Vec3> x = insert(vessel, r, rng);
+        for (std::size_t i = 0; i < which.size(); ++i) at[which[i]] = x[i];
+    };
+    std::vector<Quat> turn(grains.size());
+    if (!clumps.delete_overlapped_spheres) {
+        place(order);
+    } else { // seed 002: each kind on its own, then spheres that overlap a clump go
+        std::vector<std::size_t> first, second;
+        for (std::size_t k : order) (k < grains.size() ? first : second).push_back(k);
+        if (!first.empty()) place(first);
+        if (!second.empty()) place(second);
+    }
+    for (std::size_t k = 0; k < grains.size(); ++k) turn[k] = random_orientation(rng);
+    if (clumps.delete_overlapped_spheres)
+        for (std::size_t s = grains.size(); s < order.size(); ++s) {
+            const double rs = f * sphere_r[s - grains.size()];
+            for (std::size_t k = 0; k < grains.size() && keep[s]; ++k) {
+                if (math::norm(at[s] - at[k]) >= rs + f * bound[k]) continue;
+                for (std::size_t m = 0; m < grains[k].centre.size() && keep[s]; ++m) {
+                    const Vec3 c = at[k] + math::rotate(turn[k], f * grains[k].centre[m]);
+                    if (math::norm(at[s] - c) < rs + f * grains[k].radius[m]) keep[s] = 0;
+                }
+            }
+            deleted += keep[s] ? 0 : 1;
+        }
 
     WorldSettings ws;
     ws.local_damping = spec.local_damping;
-    ws.skin = 0.5 * 0.5 * diameters.back(); // half the smallest final radius
-    const double reach = 2.0 * vessel.smallest_dimension() + diameters.front();
+    ws.skin = 0.5 * r_min; // half the smallest final radius (a pebble's, with clumps)
+    const double reach = 2.0 * vessel.smallest_dimension() + 2.0 * r_max;
     const double half = 0.5 * std::fmax(vessel.diameter, std::fmax(vessel.size.x, vessel.size.y));
     ws.domain = Box{{-half - reach, -half - reach, vessel.bottom - reach},
                     {half + reach, half + reach, vessel.bottom + vessel.height + reach}};
@@ -303,16 +358,26 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     const auto steel = table.add_material("wall", 7800.0);
     table.assign(material.name, material.name, material.particle_contact);
     table.assign(material.name, "wall", material.wall_contact);
-    for (std::size_t i = 0; i < pos.size(); ++i) w.add_sphere(pos[i], r0[i], soil);
+    for (std::size_t k : order) {
+        if (k < grains.size())
+            w.add_clump(scaled(grains[k], f), at[k], turn[k], soil);
+        else if (keep[k])
+            w.add_sphere(at[k], f * sphere_r[k - grains.size()], soil);
+    }
     vessel.add_walls(w, steel);
     w.prepare();
 
-    Preparation prep(w, out.container, material, spec, progress, 0.5 * diameters.back(),
-                     0.5 * diameters.front());
-    prep.say(fmt::format("{} spheres inserted at {:.0f} % of their radii in a {} of volume "
-                         "{:.4g} m³",
-                         pos.size(), 100 * spec.insert_radius_fraction, to_string(vessel.shape),
-                         vessel.volume()));
+    Preparation prep(w, out.container, material, spec, progress, r_min, r_max);
+    prep.say(fmt::format(
+        "{} spheres{} inserted at {:.0f} % of their size in a {} of volume "
+        "{:.4g} m³{}",
+        sphere_r.size() - deleted,
+        grains.empty()
+            ? std::string()
+            : fmt::format(" and {} clumps ({} pebbles)", grains.size(), w.clumps().member.size()),
+        100 * spec.insert_radius_fraction, to_string(vessel.shape), vessel.volume(),
+        deleted ? fmt::format("; {} spheres that overlapped a clump deleted", deleted)
+                : std::string()));
     prep.set_friction(0.0); // frictionless growth (physics.md §14.2)
     prep.grow(1.0 / spec.insert_radius_fraction, "expansion");
     // Overlaps relax over a few thousand steps; the porosity is measured after that.
@@ -385,6 +450,10 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     auto& p = w.particles();
     std::fill(p.vel.begin(), p.vel.end(), Vec3{});
     std::fill(p.angvel.begin(), p.angvel.end(), Vec3{});
+    auto& cl = w.clumps();
+    std::fill(cl.vel.begin(), cl.vel.end(), Vec3{});
+    std::fill(cl.angvel.begin(), cl.angvel.end(), Vec3{});
+    std::fill(cl.angmom.begin(), cl.angmom.end(), Vec3{});
     for (Wall& wall : w.walls()) {
         wall.set_velocity({});
         if (std::holds_alternative<CylinderWall>(wall.shape())) wall.set_radial_velocity(0.0);
@@ -394,7 +463,10 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     const double n = prep.porosity();
     r.method = to_string(spec.method);
     r.seed = spec.seed;
-    r.particles = p.size();
+    r.particles = w.body_count();
+    r.clumps = cl.size();
+    r.pebbles = cl.member.size();
+    r.deleted_spheres = deleted;
     r.porosity = n;
     r.void_ratio = n / (1 - n);
     r.coordination = measure::coordination_number(w);

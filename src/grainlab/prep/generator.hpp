@@ -12,6 +12,7 @@
 
 #include "grainlab/control/servo.hpp"
 #include "grainlab/engine/world.hpp"
+#include "grainlab/prep/clump_mix.hpp"
 #include "grainlab/prep/container.hpp"
 #include "grainlab/prep/gradation.hpp"
 
@@ -71,7 +72,9 @@ struct ParticleMaterial {
 struct PrepReport {
     std::string method;
     std::uint64_t seed = 0;
-    std::size_t particles = 0;
+    std::size_t particles = 0; ///< bodies: spheres and clumps
+    std::size_t clumps = 0, pebbles = 0;
+    std::size_t deleted_spheres = 0; ///< ClumpMix::delete_overlapped_spheres
     double porosity = 0.0, void_ratio = 0.0, coordination = 0.0;
     double unbalanced_force_ratio = 0.0;
     double wall_stress_error = 0.0; ///< servo: largest relative error at the end
@@ -103,9 +106,10 @@ struct GeneratedSpecimen {
 /// all scaled by one factor so the total is exact; largest first.
 std::vector<double> draw_diameters(const Gradation& g, double solid_volume, math::Random& rng);
 
+/// Sizes from `clumps.from_size` up become clumps when `clumps` is active (clump_mix.hpp).
 GeneratedSpecimen generate(const Gradation& g, const Container& container,
                            const ParticleMaterial& material, const PrepSpec& spec,
-                           const Progress& progress = {});
+                           const Progress& progress = {}, const ClumpMix& clumps = {});
 
 const char* to_string(PrepMethod m);
 
