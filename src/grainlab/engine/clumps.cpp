@@ -11,13 +11,15 @@ std::uint32_t ClumpStore::add(const ClumpGeometry& g, const Vec3& x, const Quat&
     vel.push_back({});
     angmom.push_back({});
     angvel.push_back({});
-    orientation.push_back(math::normalized(q));
+    orientation.push_back(q);
     const double m = density * g.volume;
     mass.push_back(m);
     inv_mass.push_back(1.0 / m);
     inertia.push_back(density * g.inertia_per_density);
     inertia_scale.push_back(1.0);
     volume.push_back(g.volume);
+    inertia_per_density.push_back(g.inertia_per_density);
+    this->density.push_back(density);
     double reach = 0.0;
     for (std::size_t k = 0; k < g.centre.size(); ++k) {
         member.push_back(first_pebble + static_cast<std::uint32_t>(k));
@@ -37,10 +39,13 @@ void ClumpStore::scale(double factor) {
     const double f3 = factor * factor * factor, f5 = f3 * factor * factor;
     for (Vec3& p : offset) p = factor * p;
     for (std::size_t c = 0; c < size(); ++c) {
+        // Mass and inertia from the scaled geometry, as add() makes them: a clump saved and
+        // loaded again has the same bits.
         volume[c] *= f3;
-        mass[c] *= f3;
+        inertia_per_density[c] = f5 * inertia_per_density[c];
+        mass[c] = density[c] * volume[c];
         inv_mass[c] = 1.0 / mass[c];
-        inertia[c] = f5 * inertia[c];
+        inertia[c] = density[c] * inertia_per_density[c];
         inertia_scale[c] = 1.0;
         lever[c] *= factor;
     }

@@ -44,6 +44,8 @@ class ClumpStore {
     std::vector<Vec3> inertia;         ///< real principal moments [kg m²]
     std::vector<double> inertia_scale; ///< inertial / real moments (density scaling), ≥ 1
     std::vector<double> volume;        ///< union volume [m³]
+    std::vector<Vec3> inertia_per_density; ///< principal moments / ρ [m⁵]
+    std::vector<double> density;           ///< [kg/m³]; mass = ρ V, inertia = ρ × the above
     std::vector<double> lever;         ///< largest |p_k| + r_k: the farthest contact point [m]
     std::vector<std::uint32_t> member_start; ///< CSR rows of size() + 1 into the member arrays
 
@@ -53,7 +55,7 @@ class ClumpStore {
 
     std::size_t size() const { return pos.size(); }
 
-    /// Appends a clump at rest; `first_pebble` is the array index of its first pebble, the
+    /// Appends a clump at rest (q a unit quaternion); `first_pebble` is the array index of its first pebble, the
     /// others following it.
     std::uint32_t add(const ClumpGeometry& g, const Vec3& x, const Quat& q, double density,
                       std::uint32_t first_pebble);

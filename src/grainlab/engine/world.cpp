@@ -118,7 +118,9 @@ std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, con
         throw SetupError(fmt::format("clump {}: centroid is not finite", c));
     const auto first = static_cast<std::uint32_t>(p_.size());
     const double rho = table_.material(material).density;
-    const Quat qn = math::normalized(q);
+    // A unit quaternion (a saved one) is kept as it is: normalising again could change its bits.
+    const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    const Quat qn = std::fabs(q2 - 1.0) < 1e-14 ? q : math::normalized(q);
     for (std::size_t k = 0; k < g.centre.size(); ++k) {
         p_.add(ids[k], centroid + math::rotate(qn, g.centre[k]), g.radius[k], rho, material);
         p_.body.resize(p_.size(), no_clump); // the first pebble starts the array
