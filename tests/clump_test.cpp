@@ -1,6 +1,7 @@
 // Rigid clumps (physics.md §8): mass properties of the union against exact values, torque-free
 // rotation of an asymmetric body, a clump resting on a plane, contact exclusion, determinism.
 
+#include "grainlab/engine/errors.hpp"
 #include "grainlab/math/random.hpp"
 #include "grainlab/shapes/union_properties.hpp"
 #include "helpers.hpp"
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 #include <omp.h>
+#include <sstream>
 
 using namespace grainlab;
 using namespace grainlab::test;
@@ -81,6 +83,16 @@ TEST(ClumpMass, EightSpheresAtTheCornersOfACubeMatchTheSumOfSpheres) {
     const ClumpGeometry g = clump_geometry(c, radius);
     EXPECT_NEAR(g.inertia_per_density.x, i_exact, 2e-3 * i_exact);
     for (const Vec3& p : g.centre) EXPECT_NEAR(math::norm(p), std::sqrt(3.0) * a, 1e-6 * a);
+    // The exact sum for pebbles that do not overlap.
+    const shapes::PlacedClump exact = shapes::disjoint_clump(c, radius);
+    EXPECT_NEAR(exact.geometry.volume, 8 * v1, 1e-15);
+    EXPECT_NEAR(exact.geometry.inertia_per_density.z, i_exact, 1e-12 * i_exact);
+    EXPECT_THROW(shapes::disjoint_clump({{0, 0, 0}, {0.001, 0, 0}}, {r, r}), SetupError);
+    // Its pose puts the pebbles back where they were given.
+    for (std::size_t k = 0; k < 8; ++k) {
+        const Vec3 x = exact.centroid + math::rotate(exact.orientation, exact.geometry.centre[k]);
+        EXPECT_NEAR(math::norm(x - c[k]), 0.0, 1e-15);
+    }
 }
 
 TEST(ClumpMass, PrincipalFrameOfAnAsymmetricBody) {
@@ -215,4 +227,71 @@ TEST(ClumpMotion, SameBitsOnOneAndTwoThreads) {
     const auto one = run(1), two = run(2);
     omp_set_num_threads(1);
     EXPECT_EQ(one, two);
+}
+
+TEST(ClumpMotion, SettlingClumpsAndSpheresBalanceTheirEnergy) {
+    // Clumps and spheres fall into a box with friction, dashpots and local damping: gravity's
+    // work equals what is held plus what was dissipated (physics.md §13), the clumps' rotation
+    // included.
+    const double r = 0.002, side = 0.02;
+    LinearParams lin = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.4);
+    lin.damp_normal = 0.2, lin.damp_shear = 0.1;
+    World w = make_world(lin, 0.5 * r);
+    w.settings().gravity = {0, 0, -9.81};
+    w.settings().local_damping = 0.3;
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.add_wall(Wall("x0", PlaneWall{{0, 0, 0}, {1, 0, 0}}, 1));
+    w.add_wall(Wall("x1", PlaneWall{{side, 0, 0}, {-1, 0, 0}}, 1));
+    w.add_wall(Wall("y0", PlaneWall{{0, 0, 0}, {0, 1, 0}}, 1));
+    w.add_wall(Wall("y1", PlaneWall{{0, side, 0}, {0, -1, 0}}, 1));
+    const ClumpGeometry g = clump_geometry({{-0.8 * r, 0, 0}, {0.8 * r, 0, 0}}, {r, 0.8 * r});
+    math::Random rng(5);
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                const Vec3 x{(i + 0.5) * side / 3, (j + 0.5) * side / 3, 1.5 * r + k * 3 * r};
+                if ((i + j + k) % 2)
+                    w.add_clump(g, x, math::from_axis_angle({0, 0, 1}, rng.uniform() * 3), 0);
+                else
+                    w.add_sphere(x, r * rng.uniform(0.8, 1.0), 0);
+            }
+    w.settings().domain = Box{{-side, -side, -side}, {2 * side, 2 * side, 2 * side}};
+    use_fixed_step(w, 0.1 * std::sqrt(sphere_mass(0.8 * r, 2650.0) / 1e5));
+    w.prepare();
+    w.start_energy_tracking();
+    w.run(100000);
+    const EnergyBudget e = w.energy();
+    EXPECT_GT(e.body, 0.0);
+    EXPECT_GT(e.slip + e.dashpot + e.damping, 0.5 * e.body);
+    EXPECT_LT(e.kinetic, 1e-2 * e.body); // nearly at rest
+    EXPECT_LT(std::fabs(e.imbalance()), 5e-3 * (e.body + e.initial));
+}
+
+TEST(ClumpMotion, CheckpointContinuesBitForBit) {
+    auto build = [] {
+        World w = make_world(stiff_linear(2e5), 5e-4);
+        w.settings().gravity = {0, 0, -9.81};
+        w.settings().reorder_interval = 1; // re-sort (and renumber the clumps) at every rebuild
+        const ClumpGeometry g = clump_geometry({{-0.004, 0, 0}, {0.004, 0, 0}}, {0.005, 0.004});
+        for (int k = 0; k < 12; ++k)
+            w.add_clump(g, {0.02 * (k % 3), 0.02 * ((k / 3) % 2), 0.006 + 0.011 * (k / 6)},
+                        math::from_axis_angle({0, 0, 1}, 0.5 * k), 0);
+        w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+        w.prepare();
+        return w;
+    };
+    World a = build();
+    a.run(2000);
+    std::stringstream state;
+    a.save_state(state);
+    a.run(2000);
+    World b = build();
+    b.load_state(state, "clump checkpoint");
+    b.run(2000);
+    EXPECT_EQ(a.state_hash(), b.state_hash());
+    EXPECT_GT(a.rebuild_count(), 2u);
+    for (std::size_t k = 0; k < a.clumps().size(); ++k) {
+        EXPECT_EQ(a.clumps().orientation[k], b.clumps().orientation[k]);
+        EXPECT_EQ(a.clumps().id[k], b.clumps().id[k]);
+    }
 }

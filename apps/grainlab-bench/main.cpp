@@ -4,7 +4,8 @@
 //                  [--model linear|rrlinear|hertz|linearcbond|linearpbond] [--energy]
 //       the dense-packing problem of the peer comparison; last line: one JSON object. --model
 //       measures another contact model's cost (bond models bond every touching pair first);
-//       --energy tracks the energy budget.
+//       --energy tracks the energy budget; --clumps K groups the spheres into rigid clumps of K
+//       pebbles (neighbours that do not touch), to compare a clump's cost with its pebbles'.
 //   grainlab-bench --size-ratio R [--particles N] [--rebuilds K] [--threads T]
 //       cost of one contact-list rebuild per particle for a polydisperse packing.
 //   grainlab-bench --specimen FOLDER [--rebuilds K] [--threads T]
@@ -33,10 +34,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup, int threads,
-              const std::string& model, bool energy) {
+              const std::string& model, bool energy, int clumps) {
     const io::Packing packing = io::read_packing(path);
     engine::World world;
-    bench::setup_dense_packing(world, packing, model);
+    bench::setup_dense_packing(world, packing, model, clumps);
     world.prepare();
     const std::size_t bonds = world.contact_models().model(0, 0).is_bond()
                                   ? world.install_bonds("grain", "grain", 0.0)
@@ -56,15 +57,16 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
     const engine::KineticEnergy ke = world.kinetic_energy_parts();
     fmt::print(
         "{{\"benchmark\": \"dense-packing\", \"packing\": \"{}\", \"model\": \"{}\", "
-        "\"bonds\": {}, \"energy\": {}, \"particles\": {}, "
+        "\"bonds\": {}, \"energy\": {}, \"clumps\": {}, \"pebbles\": {}, \"particles\": {}, "
         "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
         "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
         "\"kinetic_energy_J\": {:.6e}, \"rotational_energy_J\": {:.6e}, "
         "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
-        path, model, bonds, energy, world.particles().size(), steps, secs,
-        n * static_cast<double>(steps) / secs, world.contact_count(), world.wall_contact_count(),
-        world.rebuild_count() - rebuilds0, threads, ke.translational, ke.rotational,
-        peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
+        path, model, bonds, energy, world.clumps().size(), world.clumps().member.size(),
+        world.particles().size(), steps, secs, n * static_cast<double>(steps) / secs,
+        world.contact_count(), world.wall_contact_count(), world.rebuild_count() - rebuilds0,
+        threads, ke.translational, ke.rotational, peak_rss_bytes(),
+        static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
     return 0;
 }
 
@@ -124,6 +126,7 @@ int main(int argc, char** argv) {
     std::size_t particles = 50000;
     std::string model = "linear";
     bool energy = false;
+    int clumps = 0;
     app.add_option("--packing", packing, "sphere packing (x y z r per line, .gz allowed)")
         ->check(CLI::ExistingFile);
     app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
@@ -142,6 +145,8 @@ int main(int argc, char** argv) {
     app.add_option("--model", model, "contact model between the spheres")
         ->check(CLI::IsMember({"linear", "rrlinear", "hertz", "linearcbond", "linearpbond"}));
     app.add_flag("--energy", energy, "track the energy budget");
+    app.add_option("--clumps", clumps, "group the spheres into rigid clumps of this many pebbles")
+        ->check(CLI::Range(2, 64));
     CLI11_PARSE(app, argc, argv);
     omp_set_num_threads(threads);
     try {
@@ -151,7 +156,7 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "grainlab-bench: give --packing FILE or --size-ratio R\n");
             return 2;
         }
-        return run_dense(packing, steps, warmup, threads, model, energy);
+        return run_dense(packing, steps, warmup, threads, model, energy, clumps);
     } catch (const std::exception& e) {
         fmt::print(stderr, "grainlab-bench: error: {}\n", e.what());
         return 1;

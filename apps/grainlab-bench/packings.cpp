@@ -1,11 +1,14 @@
 #include "packings.hpp"
 
 #include "grainlab/math/random.hpp"
+#include "grainlab/shapes/union_properties.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 namespace grainlab::bench {
@@ -43,8 +46,61 @@ engine::ContactModel benchmark_model(const std::string& name, const engine::Line
                                 "'; known: linear, rrlinear, hertz, linearcbond, linearpbond");
 }
 
-void setup_dense_packing(engine::World& world, const io::Packing& packing,
-                         const std::string& model) {
+std::vector<std::vector<std::size_t>> group_into_clumps(const io::Packing& packing, int pebbles,
+                                                        double reach) {
+    const auto& sp = packing.spheres;
+    double r_max = 0.0;
+    for (const auto& s : sp) r_max = std::max(r_max, s.radius);
+    const double cell = 2.0 * r_max + reach;
+    auto key = [&](const Vec3& x) {
+        return std::make_tuple(static_cast<long>(std::floor(x.x / cell)),
+                               static_cast<long>(std::floor(x.y / cell)),
+                               static_cast<long>(std::floor(x.z / cell)));
+    };
+    std::map<std::tuple<long, long, long>, std::vector<std::size_t>> grid;
+    for (std::size_t i = 0; i < sp.size(); ++i) grid[key(sp[i].centre)].push_back(i);
+    std::vector<char> used(sp.size(), 0);
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < sp.size(); ++i) {
+        if (used[i]) continue;
+        std::vector<std::size_t> g{i};
+        used[i] = 1;
+        while (static_cast<int>(g.size()) < pebbles) {
+            const auto& last = sp[g.back()];
+            const auto [cx, cy, cz] = key(last.centre);
+            std::size_t best = sp.size();
+            double best_gap = reach;
+            for (long dz = -1; dz <= 1; ++dz)
+                for (long dy = -1; dy <= 1; ++dy)
+                    for (long dx = -1; dx <= 1; ++dx) {
+                        auto it = grid.find({cx + dx, cy + dy, cz + dz});
+                        if (it == grid.end()) continue;
+                        for (std::size_t j : it->second) {
+                            if (used[j]) continue;
+                            bool clear = true; // touches no member of the group
+                            for (std::size_t m : g)
+                                clear = clear && math::norm(sp[j].centre - sp[m].centre) >
+                                                     sp[j].radius + sp[m].radius;
+                            const double gap =
+                                math::norm(sp[j].centre - last.centre) - sp[j].radius - last.radius;
+                            if (clear && gap < best_gap) best_gap = gap, best = j;
+                        }
+                    }
+            if (best == sp.size()) break;
+            g.push_back(best);
+            used[best] = 1;
+        }
+        if (static_cast<int>(g.size()) == pebbles)
+            groups.push_back(g);
+        else // i stays a free sphere; the others may join later groups
+            for (std::size_t m : g)
+                if (m != i) used[m] = 0;
+    }
+    return groups;
+}
+
+void setup_dense_packing(engine::World& world, const io::Packing& packing, const std::string& model,
+                         int pebbles) {
     auto& s = world.settings();
     s.gravity = {0.0, 0.0, -9.81};
     s.skin = 0.002;
@@ -65,7 +121,21 @@ void setup_dense_packing(engine::World& world, const io::Packing& packing,
     table.assign("grain", "grain", m);
     table.assign("grain", "wall", m.is_bond() ? engine::ContactModel(lin) : m);
 
-    for (const auto& sp : packing.spheres) world.add_sphere(sp.centre, sp.radius, grain);
+    std::vector<char> in_clump(packing.spheres.size(), 0);
+    if (pebbles > 1)
+        for (const auto& g : group_into_clumps(packing, pebbles, s.skin)) {
+            std::vector<Vec3> c;
+            std::vector<double> r;
+            for (std::size_t k : g) {
+                c.push_back(packing.spheres[k].centre), r.push_back(packing.spheres[k].radius);
+                in_clump[k] = 1;
+            }
+            const shapes::PlacedClump placed = shapes::disjoint_clump(c, r);
+            world.add_clump(placed.geometry, placed.centroid, placed.orientation, grain);
+        }
+    for (std::size_t k = 0; k < packing.spheres.size(); ++k)
+        if (!in_clump[k])
+            world.add_sphere(packing.spheres[k].centre, packing.spheres[k].radius, grain);
     Vec3 hi{0.2, 0.2, 0.2};
     if (packing.box) hi = packing.box->second;
     world.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, steel));

@@ -5,6 +5,7 @@
 #include "grainlab/io/packing.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace grainlab::bench {
 
@@ -13,8 +14,16 @@ namespace grainlab::bench {
 /// The peer benchmark's set-up; `model` names the contact model between the spheres (linear as
 /// the peers ran it, or rrlinear, hertz, linearcbond, linearpbond with stiffnesses that keep the
 /// same step stable), to measure each model's cost per contact.
+/// `pebbles` > 1 makes clumps of that many pebbles out of the packing (see group_into_clumps).
 void setup_dense_packing(engine::World& world, const io::Packing& packing,
-                         const std::string& model = "linear");
+                         const std::string& model = "linear", int pebbles = 0);
+
+/// Groups spheres of the packing into chains of `pebbles` neighbours that do not touch (a gap
+/// below `reach`), so that a clump of them excludes only pairs that carry no force: the same
+/// spheres with and without clumps then differ by the clumps' own cost. Returns the groups
+/// (indices into the packing); spheres left over stay free.
+std::vector<std::vector<std::size_t>> group_into_clumps(const io::Packing& packing, int pebbles,
+                                                        double reach);
 
 /// A random, non-overlapping packing of `count` spheres with radii from r_min to ratio·r_min,
 /// equal solid volume per octave of size, at a solid fraction of about 0.35 (random sequential

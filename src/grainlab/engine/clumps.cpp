@@ -7,6 +7,7 @@ namespace grainlab::engine {
 std::uint32_t ClumpStore::add(const ClumpGeometry& g, const Vec3& x, const Quat& q, double density,
                               std::uint32_t first_pebble) {
     if (member_start.empty()) member_start.push_back(0);
+    id.push_back(static_cast<std::uint32_t>(pos.size()));
     pos.push_back(x);
     vel.push_back({});
     angmom.push_back({});
@@ -31,8 +32,42 @@ std::uint32_t ClumpStore::add(const ClumpGeometry& g, const Vec3& x, const Quat&
     return static_cast<std::uint32_t>(pos.size() - 1);
 }
 
-void ClumpStore::remap(const std::vector<std::uint32_t>& inv) {
+namespace {
+template <class T>
+void apply_order(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+    std::vector<T> out(v.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+    v.swap(out);
+}
+} // namespace
+
+void ClumpStore::remap(const std::vector<std::uint32_t>& inv, std::vector<std::uint32_t>& body) {
     for (std::uint32_t& m : member) m = inv[m];
+    const std::size_t n = size();
+    std::vector<std::uint32_t> first(n), order(n);
+    for (std::size_t c = 0; c < n; ++c) {
+        first[c] = *std::min_element(member.begin() + member_start[c],
+                                     member.begin() + member_start[c + 1]);
+        order[c] = static_cast<std::uint32_t>(c);
+    }
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return first[a] < first[b]; });
+    apply_order(id, order), apply_order(pos, order), apply_order(vel, order);
+    apply_order(angmom, order);
+    apply_order(angvel, order), apply_order(orientation, order), apply_order(mass, order);
+    apply_order(inv_mass, order), apply_order(inertia, order), apply_order(inertia_scale, order);
+    apply_order(volume, order), apply_order(inertia_per_density, order);
+    apply_order(density, order), apply_order(lever, order);
+    std::vector<std::uint32_t> start{0}, mem;
+    std::vector<Vec3> off;
+    for (std::uint32_t c : order) {
+        for (std::uint32_t k = member_start[c]; k < member_start[c + 1]; ++k) {
+            mem.push_back(member[k]);
+            off.push_back(offset[k]);
+            body[member[k]] = static_cast<std::uint32_t>(start.size() - 1);
+        }
+        start.push_back(static_cast<std::uint32_t>(mem.size()));
+    }
+    member_start.swap(start), member.swap(mem), offset.swap(off);
 }
 
 void ClumpStore::scale(double factor) {

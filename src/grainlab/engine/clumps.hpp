@@ -34,19 +34,21 @@ struct ClumpGeometry {
 class ClumpStore {
   public:
     // --- per-clump arrays, all of size() ---
+    /// Stable number (order of creation); the arrays' order changes when they are re-sorted.
+    std::vector<std::uint32_t> id;
     std::vector<Vec3> pos;    ///< centroid [m]
     std::vector<Vec3> vel;    ///< at the half step [m/s]
     std::vector<Vec3> angmom; ///< global angular momentum (inertial) at the half step [kg m²/s]
     std::vector<Vec3> angvel; ///< global angular velocity at the half step [rad/s]
-    std::vector<Quat> orientation;     ///< body → global
-    std::vector<double> mass;          ///< real mass, ρ V_union [kg]
-    std::vector<double> inv_mass;      ///< 1 / inertial mass (density scaling may enlarge it)
-    std::vector<Vec3> inertia;         ///< real principal moments [kg m²]
-    std::vector<double> inertia_scale; ///< inertial / real moments (density scaling), ≥ 1
-    std::vector<double> volume;        ///< union volume [m³]
+    std::vector<Quat> orientation;         ///< body → global
+    std::vector<double> mass;              ///< real mass, ρ V_union [kg]
+    std::vector<double> inv_mass;          ///< 1 / inertial mass (density scaling may enlarge it)
+    std::vector<Vec3> inertia;             ///< real principal moments [kg m²]
+    std::vector<double> inertia_scale;     ///< inertial / real moments (density scaling), ≥ 1
+    std::vector<double> volume;            ///< union volume [m³]
     std::vector<Vec3> inertia_per_density; ///< principal moments / ρ [m⁵]
     std::vector<double> density;           ///< [kg/m³]; mass = ρ V, inertia = ρ × the above
-    std::vector<double> lever;         ///< largest |p_k| + r_k: the farthest contact point [m]
+    std::vector<double> lever;             ///< largest |p_k| + r_k: the farthest contact point [m]
     std::vector<std::uint32_t> member_start; ///< CSR rows of size() + 1 into the member arrays
 
     // --- per-member arrays ---
@@ -55,12 +57,14 @@ class ClumpStore {
 
     std::size_t size() const { return pos.size(); }
 
-    /// Appends a clump at rest (q a unit quaternion); `first_pebble` is the array index of its first pebble, the
-    /// others following it.
+    /// Appends a clump at rest (q a unit quaternion); `first_pebble` is the array index of its
+    /// first pebble, the others following it.
     std::uint32_t add(const ClumpGeometry& g, const Vec3& x, const Quat& q, double density,
                       std::uint32_t first_pebble);
-    /// Re-points the member indices after the particle arrays were re-sorted: `inv[old] = new`.
-    void remap(const std::vector<std::uint32_t>& inv);
+    /// Re-points the member indices after the particle arrays were re-sorted (`inv[old] =
+    /// new`), then re-sorts the clumps by their first pebble, so that the clump loop walks the
+    /// particle arrays in memory order; `body` (ParticleStore::body) is renumbered to match.
+    void remap(const std::vector<std::uint32_t>& inv, std::vector<std::uint32_t>& body);
     /// Scales every clump's size by `factor` about its centroid (offsets, volume, mass
     /// ∝ s³, inertia ∝ s⁵).
     void scale(double factor);

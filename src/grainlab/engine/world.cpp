@@ -122,7 +122,7 @@ std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, con
     const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
     const Quat qn = std::fabs(q2 - 1.0) < 1e-14 ? q : math::normalized(q);
     for (std::size_t k = 0; k < g.centre.size(); ++k) {
-        p_.add(ids[k], centroid + math::rotate(qn, g.centre[k]), g.radius[k], rho, material);
+        p_.add(ids[k], centroid + math::rotation_of(qn)(g.centre[k]), g.radius[k], rho, material);
         p_.body.resize(p_.size(), no_clump); // the first pebble starts the array
         p_.body.back() = static_cast<std::uint32_t>(c);
     }
@@ -134,15 +134,23 @@ std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, con
 }
 
 void World::place_pebbles(std::size_t c) {
-    const Quat q = c_.orientation[c];
+    place_pebbles(c, math::rotation_of(c_.orientation[c]));
+}
+
+std::pair<double, double> World::place_pebbles(std::size_t c, const math::Rotation& R) {
     const Vec3 xc = c_.pos[c], vc = c_.vel[c], w = c_.angvel[c];
+    double disp2 = 0.0, v2 = 0.0;
     for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
         const std::uint32_t i = c_.member[k];
-        const Vec3 arm = math::rotate(q, c_.offset[k]);
-        p_.pos[i] = xc + arm;
-        p_.vel[i] = vc + math::cross(w, arm);
+        const Vec3 arm = R(c_.offset[k]);
+        const Vec3 x = xc + arm, v = vc + math::cross(w, arm);
+        p_.pos[i] = x;
+        p_.vel[i] = v;
         p_.angvel[i] = w;
+        disp2 = std::max(disp2, math::norm2(x - p_.pos_at_build[i]));
+        v2 = std::max(v2, math::norm2(v));
     }
+    return {disp2, v2};
 }
 
 void World::pebble_masses(std::size_t c) {
@@ -459,16 +467,10 @@ void World::integrate(double dt) {
             bad = std::min(bad, static_cast<std::uint32_t>(i));
     }
     if (c_.size() != 0) {
-        const auto [disp2, v2] = integrate_clumps(dt);
-        max_disp2 = std::max(max_disp2, disp2);
-        max_v2 = std::max(max_v2, v2);
-        for (std::size_t i = 0; body && i < n && bad == none; ++i) {
-            const Vec3& x = pos[i];
-            if (body[i] != no_clump && !(x.x >= dom.lo.x && x.y >= dom.lo.y && x.z >= dom.lo.z &&
-                                         x.x <= dom.hi.x && x.y <= dom.hi.y && x.z <= dom.hi.z &&
-                                         math::is_finite(vel[i]) && math::is_finite(angvel[i])))
-                bad = static_cast<std::uint32_t>(i);
-        }
+        const ClumpStep s = integrate_clumps(dt);
+        max_disp2 = std::max(max_disp2, s.max_disp2);
+        max_v2 = std::max(max_v2, s.max_v2);
+        if (s.bad != none) bad = std::min(bad, c_.member[c_.member_start[s.bad]]);
     }
     if (bad != none) report_bad_particle(bad);
     max_speed_ = std::sqrt(max_v2);

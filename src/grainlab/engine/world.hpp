@@ -227,10 +227,18 @@ class World {
     /// Velocity and angular velocity of clump c at the step.
     std::pair<Vec3, Vec3> clump_on_step_velocity(std::size_t c) const;
     /// Moves the clumps (physics.md §8.4) and puts their pebbles in place; returns the largest
-    /// squared pebble displacement since the last build and squared speed.
-    std::pair<double, double> integrate_clumps(double dt);
+    /// squared pebble displacement since the last build and squared speed, and the first clump
+    /// whose centroid left the domain or whose motion is not finite (or none).
+    struct ClumpStep {
+        double max_disp2 = 0.0, max_v2 = 0.0;
+        std::uint32_t bad = 0xffffffffu;
+    };
+    ClumpStep integrate_clumps(double dt);
     /// Places clump c's pebbles from its centroid, orientation and velocities.
     void place_pebbles(std::size_t c);
+    /// The same with R = R(q) of the clump; returns the largest squared displacement of a
+    /// pebble since the last build and its largest squared speed.
+    std::pair<double, double> place_pebbles(std::size_t c, const math::Rotation& R);
     /// Gives clump c's pebbles its real and inertial mass (contact damping uses them).
     void pebble_masses(std::size_t c);
     /// Clump critical steps and density scaling from the pebbles' stiffness sums
@@ -260,11 +268,11 @@ class World {
     ContactModelTable table_;
     ParticleStore p_;
     ClumpStore c_;
-    /// Per pebble, from the last time-step estimate: the translational stiffness diagonal, Σ
-    /// max(kn, ks) and the moment springs' Σ k_rot (world_timestep.cpp).
+    /// Per pebble, from the last time-step estimate: the translational stiffness diagonal, Σ kn,
+    /// Σ ks and the moment springs' Σ k_rot (world_timestep.cpp).
     struct PebbleStiffness {
         Vec3 trans;
-        double spring_sum = 0.0, moment = 0.0;
+        double kn_sum = 0.0, ks_sum = 0.0, moment = 0.0;
     };
     std::vector<PebbleStiffness> pebble_k_;
     std::vector<Wall> walls_;

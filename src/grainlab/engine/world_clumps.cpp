@@ -19,10 +19,13 @@ Vec3 damp(const Vec3& f, const Vec3& v, double alpha) {
     return {f.x - alpha * std::fabs(f.x) * sign(v.x), f.y - alpha * std::fabs(f.y) * sign(v.y),
             f.z - alpha * std::fabs(f.z) * sign(v.z)};
 }
-/// (R(q)ᵀ L) ⊘ I: the body-frame angular velocity of momentum L.
-Vec3 body_angvel(const Quat& q, const Vec3& L, const Vec3& moments) {
-    const Vec3 lb = math::rotate_inverse(q, L);
-    return {lb.x / moments.x, lb.y / moments.y, lb.z / moments.z};
+/// (R(q)ᵀ L) ⊘ I: the body-frame angular velocity of momentum L (inv: 1/I).
+Vec3 body_angvel(const math::Rotation& R, const Vec3& L, const Vec3& inv) {
+    const Vec3 lb = R.inverse(L);
+    return {lb.x * inv.x, lb.y * inv.y, lb.z * inv.z};
+}
+Vec3 inverse(const Vec3& m) {
+    return {1.0 / m.x, 1.0 / m.y, 1.0 / m.z};
 }
 } // namespace
 
@@ -43,34 +46,37 @@ std::pair<Vec3, Vec3> World::clump_load(std::size_t c) const {
 std::pair<Vec3, Vec3> World::clump_on_step_velocity(std::size_t c) const {
     const auto [f, t] = clump_load(c);
     const Vec3 L = c_.angmom[c] + (0.5 * dt_last_) * t;
-    const Quat q = c_.orientation[c];
+    const math::Rotation R = math::rotation_of(c_.orientation[c]);
     return {c_.vel[c] + (0.5 * dt_last_ * c_.inv_mass[c]) * f,
-            math::rotate(q, body_angvel(q, L, c_.inertial_moments(c)))};
+            R(body_angvel(R, L, inverse(c_.inertial_moments(c))))};
 }
 
-std::pair<double, double> World::integrate_clumps(double dt) {
+World::ClumpStep World::integrate_clumps(double dt) {
     const std::size_t nc = c_.size();
     const double alpha = settings_.local_damping;
     const Vec3 g = settings_.gravity;
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     Vec3* __restrict rotation = p_.rotation.empty() ? nullptr : p_.rotation.data();
     double max_disp2 = 0.0, max_v2 = 0.0;
+    std::uint32_t bad = 0xffffffffu;
+    const Box dom = domain_;
 
 #pragma omp parallel for schedule(static) if (p_.size() >= settings_.parallel_min_particles)       \
     reduction(max                                                                                  \
-              : max_disp2, max_v2)
+              : max_disp2, max_v2) reduction(min                                                   \
+                                             : bad)
     for (std::size_t c = 0; c < nc; ++c) {
         auto [f, t] = clump_load(c);
         const Vec3 f_undamped = f, t_undamped = t;
         const Vec3 x_before = c_.pos[c], v_before = c_.vel[c], w_before = c_.angvel[c];
-        const Vec3 moments = c_.inertial_moments(c);
+        const Vec3 inv_moments = inverse(c_.inertial_moments(c));
         Quat q = c_.orientation[c];
+        const math::Rotation R = math::rotation_of(q);
         if (alpha > 0.0) {
             // Signs from on-step estimates, as for spheres (YADE damps an aspherical body's
             // torque in global components before the rotation step).
             f = damp(f, v_before + (0.5 * dt * c_.inv_mass[c]) * f, alpha);
-            const Vec3 w_est =
-                math::rotate(q, body_angvel(q, c_.angmom[c] + (0.5 * dt) * t, moments));
+            const Vec3 w_est = R(body_angvel(R, c_.angmom[c] + (0.5 * dt) * t, inv_moments));
             t = damp(t, w_est, alpha);
         }
         // Translation: the leapfrog of spheres.
@@ -78,13 +84,14 @@ std::pair<double, double> World::integrate_clumps(double dt) {
         c_.pos[c] += dt * c_.vel[c];
         // Rotation: Fincham's leapfrog (physics.md §8.4).
         Vec3& L = c_.angmom[c];
-        const Vec3 w_n = body_angvel(q, L + (0.5 * dt) * t, moments);
+        const Vec3 w_n = body_angvel(R, L + (0.5 * dt) * t, inv_moments);
         const Quat q_half = math::normalized(math::advance(q, w_n, 0.5 * dt));
         L += dt * t;
-        const Vec3 w_half = body_angvel(q_half, L, moments);
+        const Vec3 w_half = body_angvel(math::rotation_of(q_half), L, inv_moments);
         q = math::normalized(math::advance(q, w_half, dt));
         c_.orientation[c] = q;
-        c_.angvel[c] = math::rotate(q, w_half);
+        const math::Rotation R_new = math::rotation_of(q);
+        c_.angvel[c] = R_new(w_half);
         if (tally) { // physics.md §13, as for spheres; the clump's works go to its first pebble
             const Vec3 dx = (0.5 * dt) * (v_before + c_.vel[c]);
             const Vec3 dtheta = (0.5 * dt) * (w_before + c_.angvel[c]);
@@ -99,15 +106,20 @@ std::pair<double, double> World::integrate_clumps(double dt) {
                 }
             e.damping -= math::dot(f - f_undamped, dx) + math::dot(t - t_undamped, dtheta);
         }
-        place_pebbles(c);
-        for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
-            const std::uint32_t i = c_.member[k];
-            if (rotation) rotation[i] += dt * c_.angvel[c];
-            max_disp2 = std::max(max_disp2, math::norm2(p_.pos[i] - p_.pos_at_build[i]));
-            max_v2 = std::max(max_v2, math::norm2(p_.vel[i]));
-        }
+        const auto [disp2, v2] = place_pebbles(c, R_new);
+        max_disp2 = std::max(max_disp2, disp2);
+        max_v2 = std::max(max_v2, v2);
+        const Vec3& x = c_.pos[c];
+        // Written so that NaN fails every comparison and is caught too.
+        if (!(x.x >= dom.lo.x && x.y >= dom.lo.y && x.z >= dom.lo.z && x.x <= dom.hi.x &&
+              x.y <= dom.hi.y && x.z <= dom.hi.z && math::is_finite(c_.vel[c]) &&
+              math::is_finite(c_.angvel[c])))
+            bad = std::min(bad, static_cast<std::uint32_t>(c));
+        if (rotation)
+            for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k)
+                rotation[c_.member[k]] += dt * c_.angvel[c];
     }
-    return {max_disp2, max_v2};
+    return {max_disp2, max_v2, bad};
 }
 
 } // namespace grainlab::engine

@@ -91,15 +91,24 @@ void World::rebuild(bool reorder) {
 
 void World::reorder_particles() {
     const std::size_t n = p_.size();
+    // A clump's pebbles share its centroid's key and stay together (then in member order), so
+    // the clump loop reads and writes the particle arrays in one sweep.
     std::vector<std::uint64_t> key(n);
-    for (std::size_t i = 0; i < n; ++i) key[i] = grid_.locality_key(p_.pos[i]);
+    std::vector<std::uint32_t> group(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool pebble = p_.is_pebble(i);
+        key[i] = grid_.locality_key(pebble ? c_.pos[p_.body[i]] : p_.pos[i]);
+        group[i] = pebble ? p_.body[i] : no_clump;
+    }
     std::vector<std::uint32_t> order(n);
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key[a] < key[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) {
+        return key[a] != key[b] ? key[a] < key[b] : group[a] < group[b];
+    });
     p_.permute(order);
     std::vector<std::uint32_t> inv(n);
     for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
-    c_.remap(inv);
+    c_.remap(inv, p_.body);
 
     const auto from = remap_rows(old_pairs_.row_start, &old_pairs_.other, inv);
     gather(old_pairs_.shear, from);

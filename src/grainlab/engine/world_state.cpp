@@ -24,9 +24,11 @@ void particle_arrays(IO& io, Store& p) {
 }
 template <class IO, class Store>
 void clump_arrays(IO& io, Store& c) {
-    io.vec(c.pos), io.vec(c.vel), io.vec(c.angmom), io.vec(c.angvel), io.vec(c.orientation);
+    io.vec(c.id), io.vec(c.pos), io.vec(c.vel), io.vec(c.angmom), io.vec(c.angvel),
+        io.vec(c.orientation);
     io.vec(c.mass), io.vec(c.inv_mass), io.vec(c.inertia), io.vec(c.inertia_scale);
-    io.vec(c.volume), io.vec(c.inertia_per_density), io.vec(c.density), io.vec(c.lever), io.vec(c.member_start), io.vec(c.member), io.vec(c.offset);
+    io.vec(c.volume), io.vec(c.inertia_per_density), io.vec(c.density), io.vec(c.lever),
+        io.vec(c.member_start), io.vec(c.member), io.vec(c.offset);
 }
 template <class IO, class Pairs>
 void pair_arrays(IO& io, Pairs& c) {

@@ -16,10 +16,10 @@ namespace grainlab::engine {
 namespace {
 struct Stiffness {
     Vec3 trans{}, rot{};
-    double spring_sum = 0.0, moment = 0.0; ///< Σ max(kn, ks) and Σ k_rot (for clumps)
+    double kn_sum = 0.0, ks_sum = 0.0, moment = 0.0; ///< Σ kn, Σ ks, Σ k_rot (for clumps)
     /// A contact of normal n with springs kn, ks at lever arm r, plus `k_rot` of moment springs.
     void add(const Vec3& n, double kn, double ks, double r, double k_rot) {
-        spring_sum += std::max(kn, ks);
+        kn_sum += kn, ks_sum += ks;
         moment += k_rot;
         const Vec3 n2{n.x * n.x, n.y * n.y, n.z * n.z};
         trans += Vec3{(kn - ks) * n2.x + ks, (kn - ks) * n2.y + ks, (kn - ks) * n2.z + ks};
@@ -140,7 +140,7 @@ void World::update_timestep(bool first) {
             k.add(hit.normal, kn, ks, rb, k_rot);
         }
         if (clumps && p_.is_pebble(b)) { // summed on its clump below
-            pebble_k_[b] = {k.trans, k.spring_sum, k.moment};
+            pebble_k_[b] = {k.trans, k.kn_sum, k.ks_sum, k.moment};
             continue;
         }
         double kt = max3(k.trans), kr = max3(k.rot);
@@ -191,45 +191,56 @@ double World::scaling_factor() const {
 }
 
 double World::clump_timestep(bool scale, double f) {
-    // A clump's translational stiffness is the sum of its pebbles'; its rotational stiffness
-    // about the centroid is bounded by Σ max(kn, ks) L² over its contacts, L ≤ |p_k| + r_k the
-    // lever of a contact point, plus the moment springs (physics.md §8.3: the pebbles'
-    // stiffnesses summed on the clump).
+    // A clump's translational stiffness is the sum of its pebbles' (physics.md §8.3). About
+    // its principal axis j, a pebble at distance ρ from the axis turns the clump through its
+    // contacts' normal springs at lever ≤ ρ and their shear springs at lever ≤ ρ + r:
+    // K_j = Σ_k [Σkn ρ² + Σks (ρ + r)²] + the moment springs (for a sphere, ρ = 0: ks r²).
     double dt2_min = std::numeric_limits<double>::infinity();
     for (std::size_t c = 0; c < c_.size(); ++c) {
-        Vec3 trans{};
-        double kr = 0.0, r_max = 0.0;
+        Vec3 trans{}, kr{};
+        double r_max = 0.0;
         MaterialIndex mat = 0;
         for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
             const std::uint32_t i = c_.member[k];
             const PebbleStiffness& s = pebble_k_[i];
             trans += s.trans;
-            const double lever = math::norm(c_.offset[k]) + p_.radius[i];
-            kr += s.spring_sum * lever * lever + s.moment;
-            r_max = std::max(r_max, p_.radius[i]);
+            const Vec3 p = c_.offset[k];
+            const double r = p_.radius[i];
+            const Vec3 rho{std::sqrt(p.y * p.y + p.z * p.z), std::sqrt(p.z * p.z + p.x * p.x),
+                           std::sqrt(p.x * p.x + p.y * p.y)};
+            auto about = [&](double d) {
+                return s.kn_sum * d * d + s.ks_sum * (d + r) * (d + r) + s.moment;
+            };
+            kr += Vec3{about(rho.x), about(rho.y), about(rho.z)};
+            r_max = std::max(r_max, r);
             mat = p_.material[i];
         }
         double kt = max3(trans);
         const Vec3 real = c_.inertia[c];
-        const double i_min = std::min({real.x, real.y, real.z});
         if (scale) {
-            if (table_.has(mat, mat)) { // one contact's worth, as for spheres
+            double k1 = 0.0; // one contact's worth, as for spheres
+            if (table_.has(mat, mat)) {
                 const ContactModel& m = table_.model(mat, mat);
                 const LinearConstants lc = resolve(m, r_max, r_max, c_.inv_mass[c], c_.inv_mass[c],
                                                    reference_overlap(r_max, r_max));
-                const double k1 = tangent_normal_stiffness(m, lc);
+                k1 = tangent_normal_stiffness(m, lc);
                 kt = std::max(kt, k1);
-                kr = std::max(kr, k1 * c_.lever[c] * c_.lever[c]);
             }
+            const double one = k1 * c_.lever[c] * c_.lever[c];
             c_.inv_mass[c] = 1.0 / std::max(c_.mass[c], kt * f);
-            const double s = std::max(1.0, kr * f / i_min);
+            // One factor for the three moments keeps the body's shape of inertia.
+            const double s =
+                std::max({1.0, std::max(kr.x, one) * f / real.x, std::max(kr.y, one) * f / real.y,
+                          std::max(kr.z, one) * f / real.z});
             c_.angmom[c] = (s / c_.inertia_scale[c]) * c_.angmom[c]; // ω is kept
             c_.inertia_scale[c] = s;
             pebble_masses(c);
         }
-        const double inertial_min = c_.inertia_scale[c] * i_min;
+        const Vec3 moments = c_.inertial_moments(c);
         if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (c_.inv_mass[c] * kt));
-        if (kr > 0.0) dt2_min = std::min(dt2_min, inertial_min / kr);
+        if (kr.x > 0.0) dt2_min = std::min(dt2_min, moments.x / kr.x);
+        if (kr.y > 0.0) dt2_min = std::min(dt2_min, moments.y / kr.y);
+        if (kr.z > 0.0) dt2_min = std::min(dt2_min, moments.z / kr.z);
     }
     return dt2_min;
 }

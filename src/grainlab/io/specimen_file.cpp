@@ -52,8 +52,8 @@ SpecimenData specimen_from(const prep::GeneratedSpecimen& g, const prep::Particl
     }
     const auto& c = g.world.clumps();
     for (std::size_t k = 0; k < c.size(); ++k) {
-        SpecimenClump sc{
-            c.pos[k], c.orientation[k], c.volume[k], c.inertia_per_density[k], {}, {}, {}};
+        SpecimenClump sc{c.pos[k], c.orientation[k], c.volume[k], c.inertia_per_density[k], {}, {},
+                         {}};
         for (std::uint32_t j = c.member_start[k]; j < c.member_start[k + 1]; ++j) {
             sc.ids.push_back(p.id[c.member[j]]);
             sc.offset.push_back(c.offset[j]);

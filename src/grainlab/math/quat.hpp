@@ -35,6 +35,29 @@ constexpr Vec3 rotate_inverse(const Quat& q, const Vec3& v) {
     return rotate({q.w, -q.x, -q.y, -q.z}, v);
 }
 
+/// The rotation matrix R(q) of a unit quaternion, row-major: cheaper than `rotate` when one
+/// rotation turns several vectors.
+struct Rotation {
+    double m[9];
+    constexpr Vec3 operator()(const Vec3& v) const { // R v
+        return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
+                m[6] * v.x + m[7] * v.y + m[8] * v.z};
+    }
+    constexpr Vec3 inverse(const Vec3& v) const { // Rᵀ v
+        return {m[0] * v.x + m[3] * v.y + m[6] * v.z, m[1] * v.x + m[4] * v.y + m[7] * v.z,
+                m[2] * v.x + m[5] * v.y + m[8] * v.z};
+    }
+};
+
+constexpr Rotation rotation_of(const Quat& q) {
+    const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    return {{1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy), 2.0 * (xy + wz),
+             1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx), 2.0 * (xz - wy), 2.0 * (yz + wx),
+             1.0 - 2.0 * (xx + yy)}};
+}
+
 /// q + h q̇ with q̇ = ½ q ⊗ (0, ω_b), ω_b the angular velocity in the body frame (physics.md §8.4,
 /// YADE's DotQ).
 constexpr Quat advance(const Quat& q, const Vec3& w_body, double h) {

@@ -156,6 +156,12 @@ VtkGrid particle_grid(const engine::World& w,
     g.point_data.push_back(make_array("material", material));
     g.point_data.push_back(make_array("coordination", coordination));
     g.point_data.push_back(make_array("contact_force", force));
+    if (!p.body.empty()) { // with clumps: the clump of each pebble, −1 for a free sphere
+        std::vector<std::int32_t> body(n);
+        for (std::size_t i = 0; i < n; ++i)
+            body[i] = p.is_pebble(i) ? static_cast<std::int32_t>(w.clumps().id[p.body[i]]) : -1;
+        g.point_data.push_back(make_array("clump", body));
+    }
     return g;
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <fmt/format.h>
+#include <numbers>
 
 namespace grainlab::shapes {
 
@@ -110,9 +111,10 @@ UnionProperties union_properties(const std::vector<Vec3>& centre, const std::vec
     return out;
 }
 
-engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
-                                     const std::vector<double>& radius, int resolution) {
-    const UnionProperties u = union_properties(centre, radius, resolution);
+namespace {
+/// Centred on the centroid and turned into the principal frame.
+PlacedClump principal(const UnionProperties& u, const std::vector<Vec3>& centre,
+                      const std::vector<double>& radius) {
     Eigen::Matrix3d inertia;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) inertia(i, j) = u.inertia[3 * i + j];
@@ -128,7 +130,41 @@ engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
         g.centre.push_back({b(0), b(1), b(2)});
         g.radius.push_back(radius[k]);
     }
-    return g;
+    auto column = [&](int c) { return Vec3{axes(0, c), axes(1, c), axes(2, c)}; };
+    return {g, u.centroid, math::from_columns(column(0), column(1), column(2))};
+}
+} // namespace
+
+engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
+                                     const std::vector<double>& radius, int resolution) {
+    return principal(union_properties(centre, radius, resolution), centre, radius).geometry;
+}
+
+PlacedClump disjoint_clump(const std::vector<Vec3>& centre, const std::vector<double>& radius) {
+    check(centre, radius);
+    for (std::size_t a = 0; a < centre.size(); ++a)
+        for (std::size_t b = a + 1; b < centre.size(); ++b)
+            if (math::norm(centre[a] - centre[b]) < radius[a] + radius[b])
+                throw engine::SetupError(fmt::format(
+                    "pebbles {} and {} overlap: use clump_geometry (the union)", a + 1, b + 1));
+    UnionProperties u;
+    Vec3 first{};
+    std::vector<double> v(centre.size());
+    for (std::size_t k = 0; k < centre.size(); ++k) {
+        v[k] = 4.0 / 3.0 * std::numbers::pi * radius[k] * radius[k] * radius[k];
+        u.volume += v[k];
+        first += v[k] * centre[k];
+    }
+    u.centroid = (1.0 / u.volume) * first;
+    for (std::size_t k = 0; k < centre.size(); ++k) {
+        const Vec3 d = centre[k] - u.centroid;
+        const double x[3] = {d.x, d.y, d.z}, own = 0.4 * v[k] * radius[k] * radius[k];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                u.inertia[3 * i + j] +=
+                    (i == j ? own + v[k] * math::norm2(d) : 0.0) - v[k] * x[i] * x[j];
+    }
+    return principal(u, centre, radius);
 }
 
 } // namespace grainlab::shapes

@@ -33,4 +33,15 @@ UnionProperties union_properties(const std::vector<Vec3>& centre, const std::vec
 engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
                                      const std::vector<double>& radius, int resolution = 512);
 
+/// A clump geometry with the pose that puts its pebbles back where they were given.
+struct PlacedClump {
+    engine::ClumpGeometry geometry;
+    Vec3 centroid;
+    engine::Quat orientation; ///< body (principal) frame → the given frame
+};
+
+/// The clump of pebbles that do not overlap, exactly: m = Σ m_k, I = Σ [I_k + m_k (|d|² 𝟙 −
+/// d dᵀ)] (physics.md §8.1). Throws SetupError if two pebbles overlap.
+PlacedClump disjoint_clump(const std::vector<Vec3>& centre, const std::vector<double>& radius);
+
 } // namespace grainlab::shapes
