@@ -234,16 +234,7 @@ TEST(ClumpMotion, SettlingClumpsAndSpheresBalanceTheirEnergy) {
     // work equals what is held plus what was dissipated (physics.md §13), the clumps' rotation
     // included.
     const double r = 0.002, side = 0.02;
-    LinearParams lin = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.4);
-    lin.damp_normal = 0.2, lin.damp_shear = 0.1;
-    World w = make_world(lin, 0.5 * r);
-    w.settings().gravity = {0, 0, -9.81};
-    w.settings().local_damping = 0.3;
-    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
-    w.add_wall(Wall("x0", PlaneWall{{0, 0, 0}, {1, 0, 0}}, 1));
-    w.add_wall(Wall("x1", PlaneWall{{side, 0, 0}, {-1, 0, 0}}, 1));
-    w.add_wall(Wall("y0", PlaneWall{{0, 0, 0}, {0, 1, 0}}, 1));
-    w.add_wall(Wall("y1", PlaneWall{{0, side, 0}, {0, -1, 0}}, 1));
+    World w = damped_box(r, side);
     const ClumpGeometry g = clump_geometry({{-0.8 * r, 0, 0}, {0.8 * r, 0, 0}}, {r, 0.8 * r});
     math::Random rng(5);
     for (int k = 0; k < 3; ++k)

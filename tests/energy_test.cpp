@@ -49,16 +49,7 @@ ImpactEnergy damped_impact(int steps_per_contact, double beta) {
 /// settling is hundreds of collisions.
 World settling_box(double lid_speed) {
     const double r = 0.002, side = 0.02;
-    LinearParams lin = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.4);
-    lin.damp_normal = 0.2, lin.damp_shear = 0.1;
-    World w = make_world(lin, 0.5 * r);
-    w.settings().gravity = {0, 0, -9.81};
-    w.settings().local_damping = 0.3;
-    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
-    w.add_wall(Wall("x0", PlaneWall{{0, 0, 0}, {1, 0, 0}}, 1));
-    w.add_wall(Wall("x1", PlaneWall{{side, 0, 0}, {-1, 0, 0}}, 1));
-    w.add_wall(Wall("y0", PlaneWall{{0, 0, 0}, {0, 1, 0}}, 1));
-    w.add_wall(Wall("y1", PlaneWall{{0, side, 0}, {0, -1, 0}}, 1));
+    World w = damped_box(r, side);
     w.add_wall(Wall("lid", PlaneWall{{0, 0, 8 * r}, {0, 0, -1}}, 1));
     grainlab::math::Random rng(3);
     for (int k = 0; k < 3; ++k)

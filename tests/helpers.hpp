@@ -27,6 +27,27 @@ inline World make_world(const ContactModel& model, double skin, double density =
     return w;
 }
 
+/// A floor and four side walls of material 1 around the square [0, side]² (an open box).
+inline void add_open_box(World& w, double side) {
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.add_wall(Wall("x0", PlaneWall{{0, 0, 0}, {1, 0, 0}}, 1));
+    w.add_wall(Wall("x1", PlaneWall{{side, 0, 0}, {-1, 0, 0}}, 1));
+    w.add_wall(Wall("y0", PlaneWall{{0, 0, 0}, {0, 1, 0}}, 1));
+    w.add_wall(Wall("y1", PlaneWall{{0, side, 0}, {0, -1, 0}}, 1));
+}
+
+/// An open box of side `side` with gravity, local damping 0.3 and frictional, damped linear
+/// contacts (kn 1e5 N/m) for grains of radius about r: the energy tests' settling box.
+inline World damped_box(double r, double side) {
+    LinearParams lin = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.4);
+    lin.damp_normal = 0.2, lin.damp_shear = 0.1;
+    World w = make_world(lin, 0.5 * r);
+    w.settings().gravity = {0, 0, -9.81};
+    w.settings().local_damping = 0.3;
+    add_open_box(w, side);
+    return w;
+}
+
 inline void use_fixed_step(World& w, double dt) {
     w.settings().timestep.mode = TimestepMode::fixed;
     w.settings().timestep.fixed = dt;

@@ -1,5 +1,7 @@
 #include "grainlab/engine/clumps.hpp"
 
+#include "grainlab/engine/array_order.hpp"
+
 #include <algorithm>
 
 namespace grainlab::engine {
@@ -31,15 +33,6 @@ std::uint32_t ClumpStore::add(const ClumpGeometry& g, const Vec3& x, const Quat&
     member_start.push_back(static_cast<std::uint32_t>(member.size()));
     return static_cast<std::uint32_t>(pos.size() - 1);
 }
-
-namespace {
-template <class T>
-void apply_order(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-    std::vector<T> out(v.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-    v.swap(out);
-}
-} // namespace
 
 void ClumpStore::remap(const std::vector<std::uint32_t>& inv, std::vector<std::uint32_t>& body) {
     for (std::uint32_t& m : member) m = inv[m];

@@ -1,5 +1,6 @@
 #include "grainlab/engine/particles.hpp"
 
+#include "grainlab/engine/array_order.hpp"
 #include "grainlab/engine/errors.hpp"
 
 #include <fmt/format.h>
@@ -50,16 +51,6 @@ void ParticleStore::set_external_load(std::size_t i, const Vec3& f, const Vec3& 
     ext_force[i] = f;
     ext_torque[i] = m;
 }
-
-namespace {
-template <class T>
-void apply_order(std::vector<T>& v, std::span<const std::uint32_t> order) {
-    if (v.empty()) return;
-    std::vector<T> out(v.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-    v.swap(out);
-}
-} // namespace
 
 void ParticleStore::permute(std::span<const std::uint32_t> order) {
     apply_order(id, order);
