@@ -125,6 +125,20 @@ function charts(tests) {
                     { label: `${t.name} tensile`, x, y: h.cracks_tensile, colour: c, dash: [6, 3] },
                     { label: `${t.name} shear`, x, y: h.cracks_shear, colour: c, dash: [2, 2] }];
           }));
+  // Seed 002's Figure 13: with clumps (gravel) among spheres (sand), the contact forces by class.
+  const clumped = (t) => ["contacts_sphere_clump", "contacts_clump_clump"]
+    .some((c) => (t.history[c] || []).some((v) => v > 0));
+  if (tests.some(clumped))
+    chart("classes", "Mean normal contact force by class (solid: clump–clump, dashed: sphere–clump, dotted: sphere–sphere)",
+          "axial strain ε_a [%]", "mean normal force [N]",
+          tests.flatMap((t, k) => {
+            const h = sheared[k], c = palette[k % palette.length], x = pct(h.axial_strain);
+            return [{ label: `${t.name} clump–clump`, x, y: h.fn_clump_clump, colour: c },
+                    { label: `${t.name} sphere–clump`, x, y: h.fn_sphere_clump, colour: c,
+                      dash: [6, 3] },
+                    { label: `${t.name} sphere–sphere`, x, y: h.fn_sphere_sphere, colour: c,
+                      dash: [2, 2] }];
+          }));
   const energy = ["boundary", "strain", "bond_strain", "kinetic", "slip", "dashpot", "damping",
                   "rolling_slip", "broken"];
   const first = sheared[0];
