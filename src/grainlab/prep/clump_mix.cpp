@@ -47,18 +47,15 @@ ClumpTemplate make_template(const std::string& name, shapes::TriangleMesh surfac
     return t;
 }
 
-engine::ClumpGeometry grain_geometry(const ClumpMix& mix, double d, math::Random& rng,
-                                     const std::string& where) {
+GrainRecipe grain_recipe(const ClumpMix& mix, double d, math::Random& rng,
+                         const std::string& where) {
+    GrainRecipe r;
+    r.d = d;
     for (const ShapeClass& c : mix.classes) {
         if (d < c.d_lo || d >= c.d_hi) continue;
-        const shapes::GrainDraw draw = shapes::draw_grain(c.stats, rng, where);
-        shapes::FillSettings fill = c.fill;
-        fill.distance = shapes::distance_for_angularity(draw.angularity);
-        const shapes::FilledShape f =
-            shapes::fill_with_spheres(shapes::make_polyhedron(draw.shape), fill);
-        // A coarser octree than for templates: every grain is its own shape.
-        const engine::ClumpGeometry g = shapes::clump_geometry(f.centre, f.radius, 128);
-        return scaled(g, d / equivalent_diameter(g.volume));
+        r.shape_class = &c;
+        r.draw = shapes::draw_grain(c.stats, rng, where);
+        return r;
     }
     if (mix.templates.empty())
         throw engine::SetupError(
@@ -67,15 +64,26 @@ engine::ClumpGeometry grain_geometry(const ClumpMix& mix, double d, math::Random
     double total = 0.0;
     for (const ClumpTemplate& t : mix.templates) total += t.fraction;
     double u = rng.uniform() * total;
-    const ClumpTemplate* pick = &mix.templates.back();
+    r.from_template = &mix.templates.back();
     for (const ClumpTemplate& t : mix.templates) {
         if (u < t.fraction) {
-            pick = &t;
+            r.from_template = &t;
             break;
         }
         u -= t.fraction;
     }
-    return scaled(pick->unit, d);
+    return r;
+}
+
+engine::ClumpGeometry build_grain(const GrainRecipe& r) {
+    if (r.from_template) return scaled(r.from_template->unit, r.d);
+    shapes::FillSettings fill = r.shape_class->fill;
+    fill.distance = shapes::distance_for_angularity(r.draw.angularity);
+    const shapes::FilledShape f =
+        shapes::fill_with_spheres(shapes::make_polyhedron(r.draw.shape), fill, false);
+    // A coarser octree than for templates: every grain is its own shape.
+    const engine::ClumpGeometry g = shapes::clump_geometry(f.centre, f.radius, 128);
+    return scaled(g, r.d / equivalent_diameter(g.volume));
 }
 
 engine::Quat random_orientation(math::Random& rng) {

@@ -48,10 +48,21 @@ ClumpTemplate make_template(const std::string& name, shapes::TriangleMesh surfac
 /// The geometry scaled by s: V ∝ s³, I ∝ s⁵ (physics.md §8.1).
 engine::ClumpGeometry scaled(const engine::ClumpGeometry& g, double s);
 
-/// The grain of equal-volume diameter d: from the class covering d, else from a template drawn
-/// by fraction. Throws SetupError naming `where` if neither applies.
-engine::ClumpGeometry grain_geometry(const ClumpMix& mix, double d, math::Random& rng,
-                                     const std::string& where);
+/// What a grain of equal-volume diameter d will be, drawn in sequence from `rng`: a shape from
+/// the class covering d, else a template drawn by fraction. Throws SetupError naming `where` if
+/// neither applies.
+struct GrainRecipe {
+    double d = 0.0;
+    const ShapeClass* shape_class = nullptr; ///< with `draw`, or
+    shapes::GrainDraw draw;
+    const ClumpTemplate* from_template = nullptr;
+};
+GrainRecipe grain_recipe(const ClumpMix& mix, double d, math::Random& rng,
+                         const std::string& where);
+
+/// The grain's geometry: a function of the recipe alone, so grains can be built in parallel
+/// (a class's grain is filled and integrated here: tens of milliseconds).
+engine::ClumpGeometry build_grain(const GrainRecipe& r);
 
 /// A uniformly random rotation (Shoemake 1992: a uniform point on the unit 3-sphere).
 engine::Quat random_orientation(math::Random& rng);

@@ -289,12 +289,33 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     const double f = spec.insert_radius_fraction;
     // Bodies at full size: spheres (radius) and clumps (geometry, bounding radius).
     std::vector<double> sphere_r;
-    std::vector<ClumpGeometry> grains;
+    std::vector<GrainRecipe> recipes; // drawn in sequence: the same for any thread count
     for (double d : diameters) {
         if (clumps.active() && d >= clumps.from_size)
-            grains.push_back(grain_geometry(clumps, d, rng, "clumps"));
+            recipes.push_back(grain_recipe(clumps, d, rng, "clumps"));
         else
             sphere_r.push_back(0.5 * d);
+    }
+    std::vector<ClumpGeometry> grains(recipes.size());
+    {
+        // Built in parallel, in blocks between which progress is told.
+        const std::size_t block = 512;
+        auto last = std::chrono::steady_clock::now();
+        for (std::size_t b = 0; b < grains.size(); b += block) {
+            const auto end = static_cast<std::ptrdiff_t>(std::min(grains.size(), b + block));
+#pragma omp parallel for schedule(dynamic, 4)
+            for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k)
+                grains[static_cast<std::size_t>(k)] =
+                    build_grain(recipes[static_cast<std::size_t>(k)]);
+            if (progress.stop && progress.stop->load(std::memory_order_relaxed))
+                throw Interrupted("preparation interrupted");
+            const auto now = std::chrono::steady_clock::now();
+            if (progress.message && (now - last > std::chrono::seconds(2) ||
+                                     end == static_cast<std::ptrdiff_t>(grains.size()))) {
+                progress.message(fmt::format("clumps: {} of {} grains built", end, grains.size()));
+                last = now;
+            }
+        }
     }
     double r_min = sphere_r.empty() ? std::numeric_limits<double>::infinity() : sphere_r.back();
     double r_max = sphere_r.empty() ? 0.0 : sphere_r.front();

@@ -24,7 +24,7 @@ void validate(const FillSettings& s, const std::string& where) {
     if (s.resolution < 8 || s.resolution > 200) throw bad("resolution", s.resolution, "8 to 200");
 }
 
-FilledShape fill_with_spheres(const TriangleMesh& solid, const FillSettings& s) {
+FilledShape fill_with_spheres(const TriangleMesh& solid, const FillSettings& s, bool fidelity) {
     validate(s, "sphere filling");
     const Vec3 lo = solid.lower(), hi = solid.upper(), ext = hi - lo;
     const double h = std::max({ext.x, ext.y, ext.z}) / s.resolution;
@@ -68,7 +68,7 @@ FilledShape fill_with_spheres(const TriangleMesh& solid, const FillSettings& s) 
         out.centre.push_back(c.x);
         out.radius.push_back(c.r);
     }
-    out.fidelity = measure_fidelity(solid, out.centre, out.radius);
+    if (fidelity) out.fidelity = measure_fidelity(solid, out.centre, out.radius);
     return out;
 }
 

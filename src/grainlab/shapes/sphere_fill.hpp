@@ -41,7 +41,9 @@ struct FilledShape {
 };
 
 /// Throws SetupError naming the setting and its range for bad settings, or if no pebble fits.
-FilledShape fill_with_spheres(const TriangleMesh& solid, const FillSettings& s);
+/// `fidelity` false skips the fidelity report (it costs more than the filling).
+FilledShape fill_with_spheres(const TriangleMesh& solid, const FillSettings& s,
+                              bool fidelity = true);
 
 Fidelity measure_fidelity(const TriangleMesh& solid, const std::vector<Vec3>& centre,
                           const std::vector<double>& radius, int samples = 4000);
