@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <omp.h>
 
 using namespace grainlab;
 using namespace grainlab::test;
@@ -68,7 +69,7 @@ prep::ParticleMaterial soil() {
     return m;
 }
 
-prep::GeneratedSpecimen small_mixture(bool delete_overlapped) {
+prep::GeneratedSpecimen small_mixture(bool delete_overlapped, bool shape_class = false) {
     using namespace prep;
     Gradation g({{0.002, 0.0021, 0.5}, {0.004, 0.006, 0.5}}, WithinRange::uniform_diameter, 0.2);
     const ParticleMaterial m = soil();
@@ -82,9 +83,19 @@ prep::GeneratedSpecimen small_mixture(bool delete_overlapped) {
     mix.delete_overlapped_spheres = delete_overlapped;
     shapes::FillSettings fill;
     fill.max_pebbles = 6, fill.resolution = 16;
-    mix.templates.push_back(make_template(
-        "block", shapes::make_polyhedron({shapes::PolyhedronKind::hexahedron, 0.02, 0.014, 0.01}),
-        fill, 1.0, "block"));
+    if (shape_class) { // seed 002's 10–5 mm statistics, every grain its own shape
+        ShapeClass c;
+        c.d_lo = 0.004, c.d_hi = 0.006;
+        c.stats.W = {0.0087, 0.0017}, c.stats.t = {0.00782, 0.00163};
+        c.stats.aspect = {1.59, 0.32}, c.stats.angularity = {0.019, 0.007};
+        c.fill = fill;
+        mix.classes.push_back(c);
+    } else {
+        mix.templates.push_back(make_template(
+            "block",
+            shapes::make_polyhedron({shapes::PolyhedronKind::hexahedron, 0.02, 0.014, 0.01}), fill,
+            1.0, "block"));
+    }
     return generate(g, Container::box({0.03, 0.03, 0.03}), m, spec, {}, mix);
 }
 } // namespace
@@ -137,4 +148,20 @@ TEST(ClumpSpecimen, SavedSpecimenLoadsBackBitForBit) {
         EXPECT_EQ(w.clumps().mass[k], s.world.clumps().mass[k]);
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST(ClumpSpecimen, GrainsFromStatisticsAreTheSameForAnyThreadCount) {
+    // Each grain is drawn in sequence and built in parallel: the specimen must not depend on
+    // the thread count.
+    omp_set_num_threads(1);
+    const prep::GeneratedSpecimen one = small_mixture(false, true);
+    omp_set_num_threads(2);
+    const prep::GeneratedSpecimen two = small_mixture(false, true);
+    omp_set_num_threads(1);
+    ASSERT_GT(one.world.clumps().size(), 10u);
+    EXPECT_EQ(one.world.state_hash(), two.world.state_hash());
+    // Every grain has its own shape: volumes at equal size differ through the shape only.
+    const auto& c = one.world.clumps();
+    EXPECT_NE(c.inertia_per_density[0].x / std::pow(c.volume[0], 5.0 / 3.0),
+              c.inertia_per_density[1].x / std::pow(c.volume[1], 5.0 / 3.0));
 }
