@@ -286,3 +286,57 @@ TEST(ClumpMotion, CheckpointContinuesBitForBit) {
         EXPECT_EQ(a.clumps().id[k], b.clumps().id[k]);
     }
 }
+
+TEST(ClumpMotion, GrowingAClumpKeepsItsAngularVelocity) {
+    // Radius expansion scales a clump about its centroid: V ∝ s³, I ∝ s⁵, and ω is kept (as
+    // for a sphere), so the angular momentum grows by s⁵.
+    World w = spinning_clump({3.0, 20.0, 1.0});
+    const auto& c = w.clumps();
+    const Vec3 w0 = c.angvel[0], l0 = c.angmom[0], i0 = c.inertia[0];
+    const double v0 = c.volume[0];
+    w.scale_radii(1.1);
+    EXPECT_NEAR(c.volume[0], v0 * std::pow(1.1, 3), 1e-12 * v0);
+    EXPECT_NEAR(c.inertia[0].x, i0.x * std::pow(1.1, 5), 1e-12 * i0.x);
+    EXPECT_NEAR(math::norm(c.angvel[0] - w0), 0.0, 1e-12);
+    EXPECT_NEAR(math::norm(c.angmom[0] - std::pow(1.1, 5) * l0), 0.0, 1e-9 * math::norm(l0));
+    // The pebbles moved out with their radii: each centre's distance from the centroid grew 10 %.
+    EXPECT_NEAR(math::norm(c.offset[0]) / math::norm(spinning_clump({}).clumps().offset[0]), 1.1,
+                1e-12);
+}
+
+TEST(ClumpMotion, StableAtTheEstimatedCriticalStep) {
+    // An elongated clump rocking on a stiff plane without damping, stepped at 0.95 of the
+    // clump's critical-step estimate: the energy stays bounded (a step above the true limit
+    // grows it exponentially within a few hundred steps).
+    WorldSettings s;
+    s.skin = 5e-4;
+    s.gravity = {0, 0, -9.81};
+    World w(s);
+    w.contact_models().add_material("grain", 2650.0);
+    w.contact_models().add_material("wall", 7800.0);
+    w.contact_models().assign("grain", "grain", LinearParams::from_stiffness(1e7, 1e7, 0.0));
+    w.contact_models().assign("grain", "wall", LinearParams::from_stiffness(1e7, 1e7, 0.0));
+    const ClumpGeometry g =
+        clump_geometry({{-0.006, 0, 0}, {0, 0, 0}, {0.006, 0, 0}}, {0.003, 0.003, 0.003});
+    w.add_clump(g, {0, 0, 0.003001}, {}, 0); // resting on its three pebbles, 1 µm above
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    w.clumps().angvel[0] = {0, 3.0, 0};
+    const Vec3 I = w.clumps().inertia[0];
+    w.clumps().angmom[0] = {0, I.y * 3.0, 0}; // body axes = global at q = 1
+    w.prepare();
+    const double critical = w.critical_timestep();
+    w.settings().timestep.mode = TimestepMode::fixed;
+    w.settings().timestep.fixed = 0.95 * critical;
+    w.prepare();
+    auto energy = [&] { return w.kinetic_energy() + w.strain_energy() + w.gravitational_energy(); };
+    const double e0 = energy(), k0 = w.kinetic_energy();
+    double e_max = e0;
+    int contacts = 0;
+    for (int k = 0; k < 20000; ++k) {
+        w.step();
+        if (k % 10 == 0) e_max = std::max(e_max, energy());
+        contacts += w.wall_contact_count() > 0 ? 1 : 0;
+    }
+    EXPECT_GT(contacts, 100); // steps in contact: some twenty impacts of about ten steps each
+    EXPECT_LT(e_max - e0, 0.1 * k0);
+}

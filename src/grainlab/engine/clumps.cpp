@@ -76,6 +76,10 @@ void ClumpStore::scale(double factor) {
         inertia[c] = density[c] * inertia_per_density[c];
         inertia_scale[c] = 1.0;
         lever[c] *= factor;
+        // The angular velocity is kept, as a sphere's is: L = R I Rᵀ ω with the new moments.
+        const math::Rotation R = math::rotation_of(orientation[c]);
+        const Vec3 wb = R.inverse(angvel[c]), I = inertia[c];
+        angmom[c] = R(Vec3{I.x * wb.x, I.y * wb.y, I.z * wb.z});
     }
 }
 

@@ -66,7 +66,7 @@ class ClumpStore {
     /// particle arrays in memory order; `body` (ParticleStore::body) is renumbered to match.
     void remap(const std::vector<std::uint32_t>& inv, std::vector<std::uint32_t>& body);
     /// Scales every clump's size by `factor` about its centroid (offsets, volume, mass
-    /// ∝ s³, inertia ∝ s⁵).
+    /// ∝ s³, inertia ∝ s⁵), keeping velocities and angular velocities.
     void scale(double factor);
     /// Inertial principal moments of clump c.
     Vec3 inertial_moments(std::size_t c) const { return inertia_scale[c] * inertia[c]; }
