@@ -2,6 +2,7 @@
 // and their shape statistics (physics.md §8, seeds 002 and 003).
 
 #include "grainlab/engine/errors.hpp"
+#include "grainlab/math/triangle.hpp"
 #include "grainlab/shapes/polyhedra.hpp"
 #include "grainlab/shapes/sphere_fill.hpp"
 
@@ -300,4 +301,36 @@ TEST(SphereFill, ShippedStonesMakeTemplates) {
         EXPECT_LE(f.fidelity.volume_ratio, 1.0) << name;
         EXPECT_LT(f.fidelity.mean_distance, 0.06 * f.fidelity.equivalent_diameter) << name;
     }
+}
+
+TEST(Triangle, ClosestPointAndRegionInAllSevenRegions) {
+    // The triangle (0,0,0), (1,0,0), (0,1,0); points 0.5 above the plane project into each of
+    // the face, three edge and three vertex regions (physics.md §9.1).
+    using math::TriangleRegion;
+    const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+    struct Case {
+        Vec3 p, closest;
+        TriangleRegion region;
+    };
+    const Case cases[] = {
+        {{0.2, 0.2, 0.5}, {0.2, 0.2, 0}, TriangleRegion::face},
+        {{0.5, -0.3, 0.5}, {0.5, 0, 0}, TriangleRegion::edge_ab},
+        {{0.8, 0.8, 0.5}, {0.5, 0.5, 0}, TriangleRegion::edge_bc},
+        {{-0.3, 0.4, 0.5}, {0, 0.4, 0}, TriangleRegion::edge_ca},
+        {{-0.2, -0.3, 0.5}, {0, 0, 0}, TriangleRegion::vertex_a},
+        {{1.5, -0.1, 0.5}, {1, 0, 0}, TriangleRegion::vertex_b},
+        {{-0.1, 1.6, 0.5}, {0, 1, 0}, TriangleRegion::vertex_c},
+    };
+    for (const Case& k : cases) {
+        const math::ClosestOnTriangle r = math::closest_on_triangle(k.p, a, b, c);
+        EXPECT_EQ(r.region, k.region) << k.p.x << " " << k.p.y;
+        EXPECT_NEAR(math::norm(r.point - k.closest), 0.0, 1e-15) << k.p.x << " " << k.p.y;
+    }
+    // The solid angle of a triangle seen from far along its normal tends to area / distance²,
+    // positive from behind (the inside of an outward mesh), negative from the front; a closed
+    // surface winds once around an inside point.
+    EXPECT_NEAR(math::solid_angle({0.2, 0.2, -1000}, a, b, c), 0.5 / 1e6, 1e-12);
+    EXPECT_NEAR(math::solid_angle({0.2, 0.2, 1000}, a, b, c), -0.5 / 1e6, 1e-12);
+    EXPECT_NEAR(icosphere(1.0, 2).winding_number({0.1, 0.2, 0.3}), 1.0, 1e-12);
+    EXPECT_NEAR(icosphere(1.0, 2).winding_number({2.0, 0.2, 0.3}), 0.0, 1e-12);
 }
