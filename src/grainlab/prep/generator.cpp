@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <limits>
@@ -298,15 +299,25 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     }
     std::vector<ClumpGeometry> grains(recipes.size());
     {
-        // Built in parallel, in blocks between which progress is told.
+        // Built in parallel, in blocks between which progress is told. An error may not leave
+        // a parallel loop: the first grain's (in order) is rethrown after it.
         const std::size_t block = 512;
         auto last = std::chrono::steady_clock::now();
+        std::vector<std::exception_ptr> failed(grains.size());
         for (std::size_t b = 0; b < grains.size(); b += block) {
             const auto end = static_cast<std::ptrdiff_t>(std::min(grains.size(), b + block));
 #pragma omp parallel for schedule(dynamic, 4)
+            for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k) {
+                const auto i = static_cast<std::size_t>(k);
+                try {
+                    grains[i] = build_grain(recipes[i]);
+                } catch (...) {
+                    failed[i] = std::current_exception();
+                }
+            }
             for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k)
-                grains[static_cast<std::size_t>(k)] =
-                    build_grain(recipes[static_cast<std::size_t>(k)]);
+                if (failed[static_cast<std::size_t>(k)])
+                    std::rethrow_exception(failed[static_cast<std::size_t>(k)]);
             if (progress.stop && progress.stop->load(std::memory_order_relaxed))
                 throw Interrupted("preparation interrupted");
             const auto now = std::chrono::steady_clock::now();
