@@ -2,6 +2,7 @@
 // generation of mixtures (templates and shape classes, seed 002's deletion of overlapped
 // spheres) and saved specimens that load back bit for bit.
 
+#include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/generator.hpp"
@@ -164,4 +165,15 @@ TEST(ClumpSpecimen, GrainsFromStatisticsAreTheSameForAnyThreadCount) {
     const auto& c = one.world.clumps();
     EXPECT_NE(c.inertia_per_density[0].x / std::pow(c.volume[0], 5.0 / 3.0),
               c.inertia_per_density[1].x / std::pow(c.volume[1], 5.0 / 3.0));
+}
+
+TEST(ClumpSpecimen, ThePlanCountsTheClumpsPebbles) {
+    // Seed 002's quick mixture: 486 clumps of 12 pebbles and 1 158 spheres were generated
+    // (docs/clumps.md); the plan, made before any work, counts each clump at its pebble budget.
+    const io::PrepareScenario s = io::read_prepare_scenario(
+        std::string(GRAINLAB_SOURCE_DIR) + "/examples/sand-gravel/mixture-quick.toml");
+    const io::PreparePlan plan = io::plan_prepare(s);
+    EXPECT_NEAR(plan.expected_clumps, 486, 0.1 * 486);
+    const double spheres = plan.expected_particles - 12 * plan.expected_clumps;
+    EXPECT_NEAR(spheres, 1158 + 245, 0.1 * (1158 + 245)); // before the deletion of 245
 }

@@ -68,7 +68,10 @@ int run_prepare(const PrepareOptions& o) {
         fmt::print("  warning: porosity {:.3f} is above the loosest stable packing ({:.3f}): the "
                    "particles will not all touch\n",
                    n_t, lim.loosest);
-    fmt::print("  expected: {:.0f} particles, about {:.0f} MiB\n", plan.expected_particles,
+    fmt::print("  expected: {:.0f} particles{}, about {:.0f} MiB\n", plan.expected_particles,
+               plan.expected_clumps > 0.0
+                   ? fmt::format(" (at most, with {:.0f} clumps' pebbles)", plan.expected_clumps)
+                   : std::string(),
                plan.expected_bytes / 1048576.0);
     if (o.dry_run) return 0;
 

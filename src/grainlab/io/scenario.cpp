@@ -387,7 +387,24 @@ PreparePlan plan_prepare(const PrepareScenario& s) {
             "preparation.check_reachable = false to try anyway.",
             s.file, n_t, plan.limits.densest, plan.limits.loosest,
             100 * plan.scaling.removed_fraction));
-    plan.expected_particles = g.expected_count((1.0 - n_t) * c.volume());
+    // Clumps count with their pebble budget (an upper bound): a class's for the sizes it
+    // covers, else the largest template budget.
+    const double solid = (1.0 - n_t) * c.volume();
+    int template_pebbles = 0;
+    for (const TemplateSpec& t : s.clumps.templates)
+        template_pebbles = std::max(template_pebbles, t.fill.max_pebbles);
+    for (std::size_t k = 0; k < g.ranges().size(); ++k) {
+        const double count = g.ranges()[k].fraction * solid / g.mean_volume(k);
+        const double mid = 0.5 * (g.ranges()[k].d_lo + g.ranges()[k].d_hi);
+        int pebbles = 1;
+        if (s.clumps.active() && mid >= s.clumps.from_size) {
+            pebbles = template_pebbles;
+            for (const prep::ShapeClass& sc : s.clumps.classes)
+                if (mid >= sc.d_lo && mid < sc.d_hi) pebbles = sc.fill.max_pebbles;
+            plan.expected_clumps += count;
+        }
+        plan.expected_particles += count * pebbles;
+    }
     plan.expected_bytes = plan.expected_particles * bytes_per_particle;
     if (plan.expected_bytes > s.memory_budget)
         throw engine::SetupError(fmt::format(

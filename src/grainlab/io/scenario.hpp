@@ -53,7 +53,8 @@ double read_bond_gap(const TomlReader& t);
 struct PreparePlan {
     prep::ScalingResult scaling;
     prep::PorosityLimits limits;
-    double expected_particles = 0.0;
+    double expected_particles = 0.0; ///< spheres, each clump's pebbles counted (at most)
+    double expected_clumps = 0.0;
     double expected_bytes = 0.0;
 };
 
