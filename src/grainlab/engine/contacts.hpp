@@ -57,16 +57,19 @@ struct PairContacts {
     std::size_t size() const { return other.size(); }
 };
 
-/// Particle–wall contacts within the skin, in rows by particle, sorted by wall index.
+/// Particle–wall contacts within the skin, in rows by particle, sorted by wall index and then
+/// facet (a mesh wall has one candidate contact per facet near the particle).
 struct WallContacts {
     std::vector<std::uint32_t> row_start; ///< size N+1
     std::vector<std::uint16_t> wall;
+    std::vector<std::uint32_t> facet; ///< of a mesh wall; 0 for the other shapes
     std::vector<Vec3> shear;          ///< history: shear spring force on the particle [N]
     std::vector<Vec3> normal;         ///< history: contact normal of the last evaluation (0: none)
     std::vector<Vec3> roll;           ///< history: rolling moment on the particle (rrlinear)
     std::vector<ContactWork> work;    ///< energy history, the particle as piece 2 (tracking only)
     std::vector<std::uint32_t> bond;  ///< index into the World's bonds, or no_bond (once any)
     std::vector<Vec3> force_on_wall;  ///< output [N]
+    std::vector<Vec3> moment_on_wall; ///< output: about the wall's reference point [N·m]
     std::vector<double> normal_force; ///< output: compressive normal force [N]
     std::vector<double> stiffness;    ///< output: normal stiffness kn while touching, else 0 [N/m]
 

@@ -81,6 +81,10 @@ void Wall::validate() const {
                         fmt::format("wall '{}': axis_u and axis_v must be orthogonal", name_));
                 require_positive(name_, "half_u", s.half_u);
                 require_positive(name_, "half_v", s.half_v);
+            } else if constexpr (std::is_same_v<S, MeshWall>) {
+                if (!s.mesh) throw SetupError(fmt::format("wall '{}': the mesh is missing", name_));
+                if (!math::is_finite(s.offset))
+                    throw SetupError(fmt::format("wall '{}': the offset is not finite", name_));
             } else {
                 require_unit(name_, "axis", s.axis);
                 require_positive(name_, "radius", s.radius);
@@ -102,7 +106,25 @@ double Wall::area() const {
     if (const auto* r = std::get_if<RectangleWall>(&shape_)) return 4.0 * r->half_u * r->half_v;
     if (const auto* c = std::get_if<CylinderWall>(&shape_))
         if (std::isfinite(c->height)) return 2.0 * std::numbers::pi * c->radius * c->height;
+    if (const auto* m = std::get_if<MeshWall>(&shape_))
+        if (std::isnan(reference_area_)) return m->mesh->area();
     return reference_area_;
+}
+
+Vec3 Wall::reference_point() const {
+    return std::visit(
+        [](const auto& s) -> Vec3 {
+            using S = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<S, PlaneWall>)
+                return s.point;
+            else if constexpr (std::is_same_v<S, CylinderWall>)
+                return s.base;
+            else if constexpr (std::is_same_v<S, MeshWall>)
+                return 0.5 * (s.mesh->lower() + s.mesh->upper()) + s.offset;
+            else
+                return s.centre;
+        },
+        shape_);
 }
 
 Vec3 Wall::surface_velocity(const Vec3& n) const {
@@ -116,6 +138,8 @@ void Wall::advance(double dt) {
             using S = std::decay_t<decltype(s)>;
             if constexpr (std::is_same_v<S, PlaneWall>)
                 s.point += dt * velocity_;
+            else if constexpr (std::is_same_v<S, MeshWall>)
+                s.offset += dt * velocity_;
             else if constexpr (std::is_same_v<S, CylinderWall>) {
                 s.base += dt * velocity_;
                 s.radius += dt * radial_velocity_;

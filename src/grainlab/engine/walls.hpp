@@ -4,8 +4,11 @@
 // evaluation, the total force the particles exert on it and the average normal stress.
 
 #include "grainlab/engine/materials.hpp"
+#include "grainlab/engine/mesh_wall.hpp"
+#include "grainlab/engine/wall_hit.hpp"
 #include "grainlab/math/vec3.hpp"
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <variant>
@@ -13,13 +16,6 @@
 namespace grainlab::engine {
 
 using math::Vec3;
-
-/// Closest point of a wall surface to a sphere centre.
-struct WallHit {
-    double distance; ///< from the centre to the surface point (negative: centre behind a plane)
-    Vec3 normal;     ///< unit, from the wall towards the centre
-    Vec3 point;      ///< the surface point (contact point)
-};
 
 /// Infinite plane, active on the side its normal points to (a centre behind it is an overlap
 /// larger than the radius, caught as a blow-up).
@@ -54,7 +50,9 @@ struct CylinderWall {
     WallHit hit(const Vec3& x) const;
 };
 
-using WallShape = std::variant<PlaneWall, DiscWall, RectangleWall, CylinderWall>;
+/// A facet mesh (mesh_wall.hpp): the only shape a particle can touch at several places, so
+/// its contacts are per facet.
+using WallShape = std::variant<PlaneWall, DiscWall, RectangleWall, CylinderWall, MeshWall>;
 
 class Wall {
   public:
@@ -72,16 +70,31 @@ class Wall {
     void set_radial_velocity(double vr);
 
     /// Area over which the normal stress is averaged. Discs, rectangles and cylinders of finite
-    /// height know theirs; a plane needs one set (else its stress is NaN).
+    /// height know theirs, a mesh takes its facets' (one side) unless one is set; a plane needs
+    /// one set (else its stress is NaN).
     double area() const;
     void set_reference_area(double a) { reference_area_ = a; }
 
     /// Throws SetupError naming the wall and the offending dimension or direction.
     void validate() const;
 
-    WallHit hit(const Vec3& x) const {
-        return std::visit([&](const auto& s) { return s.hit(x); }, shape_);
+    bool is_mesh() const { return std::holds_alternative<MeshWall>(shape_); }
+    /// The contact with a sphere centred at x; `facet` names the facet of a mesh (a contact
+    /// that does not count is at infinite distance) and is ignored by the other shapes.
+    WallHit hit(const Vec3& x, std::uint32_t facet = 0) const {
+        if (const auto* m = std::get_if<MeshWall>(&shape_)) return m->hit(x, facet);
+        return std::visit(
+            [&](const auto& s) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(s)>, MeshWall>)
+                    return WallHit{}; // handled above
+                else
+                    return s.hit(x);
+            },
+            shape_);
     }
+    /// The point the wall's moment is taken about: a plane's point, the centre of a disc or a
+    /// rectangle, a cylinder's base, the centre of a mesh's bounding box; it moves with the wall.
+    Vec3 reference_point() const;
     /// Velocity of the wall's surface at a contact point with outward normal `n` (wall→ball).
     Vec3 surface_velocity(const Vec3& n) const;
 
@@ -89,7 +102,9 @@ class Wall {
     void advance(double dt);
 
     // --- outputs of the last force evaluation ---
-    const Vec3& force() const { return force_; }          ///< exerted by the particles [N]
+    const Vec3& force() const { return force_; } ///< exerted by the particles [N]
+    /// Moment of the particles' forces about reference_point() [N·m].
+    const Vec3& moment() const { return moment_; }
     double normal_force() const { return normal_force_; } ///< Σ compressive normal forces [N]
     double normal_stress() const { return normal_force_ / area(); } ///< [Pa]
     int contact_count() const { return contacts_; }
@@ -105,7 +120,7 @@ class Wall {
     double radial_velocity_ = 0.0;
     double reference_area_ = std::numeric_limits<double>::quiet_NaN();
     double travel_since_build_ = 0.0; ///< bound on surface motion since the contact list build
-    Vec3 force_{};
+    Vec3 force_{}, moment_{};
     double normal_force_ = 0.0;
     double stiffness_ = 0.0;
     int contacts_ = 0;

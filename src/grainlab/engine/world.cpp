@@ -345,7 +345,7 @@ std::size_t World::install_bonds(const std::string& a, const std::string& b, dou
             if (!m.is_bond() || !selected(p_.material[i], w.material())) continue;
             if (!wc.bond.empty() && wc.bond[k] != no_bond) continue;
             const double r1 = p_.radius[i];
-            if (w.hit(p_.pos[i]).distance - r1 > gap) continue;
+            if (w.hit(p_.pos[i], wc.facet[k]).distance - r1 > gap) continue;
             if (wc.bond.empty()) wc.bond.assign(wc.size(), no_bond);
             Bond bond = make_bond(m, r1, 0.0);
             bond.id1 = p_.id[i], bond.wall = wc.wall[k];
@@ -504,7 +504,7 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
         for (std::uint32_t k = wall_contacts_.row_start[row]; k < wall_contacts_.row_start[row + 1];
              ++k) {
             const Wall& w = walls_[wall_contacts_.wall[k]];
-            const double overlap = ri - w.hit(x).distance;
+            const double overlap = ri - w.hit(x, wall_contacts_.facet[k]).distance;
             if (overlap > 0.5 * ri)
                 throw SimulationError(fmt::format(
                     "step {}: particle ID {} at {} overlaps wall '{}' by {:.4g} m ({:.0f} % of its "
@@ -624,7 +624,7 @@ void World::for_each_spring(F&& f) const {
         for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
              ++k) {
             const Wall& w = walls_[wall_contacts_.wall[k]];
-            const WallHit hit = w.hit(p_.pos[i]);
+            const WallHit hit = w.hit(p_.pos[i], wall_contacts_.facet[k]);
             const double overlap = p_.radius[i] - hit.distance;
             const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
             if (overlap <= 0.0 && (bi == no_bond || bonds_[bi].parallel)) continue;
@@ -666,7 +666,7 @@ void World::held_energy(EnergyBudget& e) const {
         for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
              ++k) {
             const Wall& w = walls_[wall_contacts_.wall[k]];
-            const WallHit hit = w.hit(p_.pos[i]);
+            const WallHit hit = w.hit(p_.pos[i], wall_contacts_.facet[k]);
             const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
             if (bi != no_bond) e.bond_strain += bonds_[bi].strain_energy(hit.normal);
             const ContactModel& model = table_.model(p_.material[i], w.material());

@@ -210,6 +210,10 @@ class World {
     void reorder_particles();
     void build_pairs();
     void build_wall_contacts();
+    /// Mesh candidates of particle j's row (slots k0…k1, hits their contacts): one contact
+    /// per place (a candidate meeting another at the same point is dropped), and a contact that
+    /// moved onto a neighbouring facet takes over the history it left (physics.md §9.1).
+    void settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius);
     void compute_forces(double dt_increment);
     /// One batch of touching pairs; the flags say whether the world tracks energy, has
     /// rolling-resistance models, has bonds (a function per combination, chosen per batch).
@@ -284,6 +288,7 @@ class World {
     std::vector<PairBatch> batches_;                     ///< one per thread
     std::vector<std::vector<Crack>> thread_cracks_;      ///< one per thread, emptied every step
     std::vector<std::vector<Crack>> thread_wall_cracks_; ///< of particle–wall bonds, likewise
+    std::vector<std::vector<WallHit>> thread_wall_hits_; ///< one row's wall contacts, per thread
     std::vector<Bond> bonds_;
     std::vector<Crack> cracks_;
     std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds

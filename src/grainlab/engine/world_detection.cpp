@@ -117,6 +117,7 @@ void World::reorder_particles() {
     if (!old_pairs_.work.empty()) gather(old_pairs_.work, from);
     const auto wfrom = remap_rows(old_wall_contacts_.row_start, nullptr, inv);
     gather(old_wall_contacts_.wall, wfrom);
+    gather(old_wall_contacts_.facet, wfrom);
     gather(old_wall_contacts_.shear, wfrom);
     gather(old_wall_contacts_.normal, wfrom);
     gather(old_wall_contacts_.roll, wfrom);
@@ -241,24 +242,28 @@ void World::build_wall_contacts() {
     const WallContacts& old = old_wall_contacts_;
     wc.row_start.assign(n + 1, 0);
     wc.wall.clear();
+    wc.facet.clear();
     wc.shear.clear();
     wc.normal.clear();
     wc.roll.clear();
     wc.work.clear();
     wc.bond.clear();
     const bool dashpots = !p_.energy.empty(), bonds = !old.bond.empty();
+    std::vector<std::uint32_t> near; // facets of a mesh near the particle
     if (!walls_.empty()) {
         for (std::size_t i = 0; i < n; ++i) {
-            for (std::size_t w = 0; w < walls_.size(); ++w) {
-                const auto wi = static_cast<std::uint16_t>(w);
-                std::uint32_t from = old.row_start[i + 1];
-                for (std::uint32_t q = old.row_start[i]; q < old.row_start[i + 1]; ++q)
-                    if (old.wall[q] == wi) from = q;
-                const bool carried = from != old.row_start[i + 1];
+            const std::uint32_t lo = old.row_start[i], hi = old.row_start[i + 1];
+            // A candidate (wall, facet): kept within the skin, or bonded at any gap, with the
+            // history of the old list's same candidate.
+            auto add = [&](std::uint16_t wi, std::uint32_t facet, double gap) {
+                std::uint32_t from = hi;
+                for (std::uint32_t q = lo; q < hi; ++q)
+                    if (old.wall[q] == wi && old.facet[q] == facet) from = q;
+                const bool carried = from != hi;
                 const std::uint32_t bond = carried && bonds ? old.bond[from] : no_bond;
-                const double gap = walls_[w].hit(p_.pos[i]).distance - p_.radius[i];
-                if (gap >= settings_.skin && bond == no_bond) continue; // bonded: kept
+                if (gap >= settings_.skin && bond == no_bond) return;
                 wc.wall.push_back(wi);
+                wc.facet.push_back(facet);
                 Vec3 shear{}, normal{}, roll{};
                 ContactWork work;
                 if (carried) {
@@ -270,11 +275,30 @@ void World::build_wall_contacts() {
                 wc.normal.push_back(normal);
                 wc.roll.push_back(roll);
                 if (dashpots) wc.work.push_back(work);
+            };
+            const Vec3& x = p_.pos[i];
+            const double r = p_.radius[i];
+            for (std::size_t w = 0; w < walls_.size(); ++w) {
+                const auto wi = static_cast<std::uint16_t>(w);
+                if (const auto* m = std::get_if<MeshWall>(&walls_[w].shape())) {
+                    near.clear();
+                    m->mesh->facets_near(x - m->offset, r + settings_.skin, near);
+                    // Bonded candidates stay even beyond the skin.
+                    for (std::uint32_t q = lo; q < hi && bonds; ++q)
+                        if (old.wall[q] == wi && old.bond[q] != no_bond)
+                            near.push_back(old.facet[q]);
+                    std::sort(near.begin(), near.end());
+                    near.erase(std::unique(near.begin(), near.end()), near.end());
+                    for (std::uint32_t f : near) add(wi, f, 0.0);
+                } else {
+                    add(wi, 0, walls_[w].hit(x).distance - r);
+                }
             }
             wc.row_start[i + 1] = static_cast<std::uint32_t>(wc.wall.size());
         }
     }
     wc.force_on_wall.assign(wc.wall.size(), {});
+    wc.moment_on_wall.assign(wc.wall.size(), {});
     wc.normal_force.assign(wc.wall.size(), 0.0);
     wc.stiffness.assign(wc.wall.size(), 0.0);
 }

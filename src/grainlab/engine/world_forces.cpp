@@ -289,6 +289,9 @@ void World::compute_forces(double dt) {
     batches_.resize(static_cast<std::size_t>(threads));
     thread_cracks_.resize(static_cast<std::size_t>(threads));
     thread_wall_cracks_.resize(static_cast<std::size_t>(threads));
+    thread_wall_hits_.resize(static_cast<std::size_t>(threads));
+    const bool meshes =
+        std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.is_mesh(); });
     std::uint32_t bad_pair = none, bad_wall = none;
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     // One instantiation per combination: each loop carries only what the world needs.
@@ -317,6 +320,7 @@ void World::compute_forces(double dt) {
         batch.count = 0;
         std::vector<Crack>& cracks = thread_cracks_[t];
         std::vector<Crack>& wall_cracks = thread_wall_cracks_[t];
+        std::vector<WallHit>& hits = thread_wall_hits_[t];
         // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
         //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
         //    transposed rows.
@@ -450,9 +454,14 @@ void World::compute_forces(double dt) {
                 f += out[k].force;
                 t += out[k].moment;
             }
-            for (std::uint32_t k = wc.row_start[j]; k < wc.row_start[j + 1]; ++k) {
+            const std::uint32_t k0 = wc.row_start[j], k1 = wc.row_start[j + 1];
+            hits.resize(k1 - k0); // within capacity after the first steps
+            for (std::uint32_t k = k0; k < k1; ++k)
+                hits[k - k0] = walls_[wc.wall[k]].hit(pos[j], wc.facet[k]);
+            if (meshes) settle_mesh_contacts(k0, k1, hits.data(), radius[j]);
+            for (std::uint32_t k = k0; k < k1; ++k) {
                 const Wall& w = walls_[wc.wall[k]];
-                const WallHit hit = w.hit(pos[j]);
+                const WallHit& hit = hits[k - k0];
                 const double overlap = radius[j] - hit.distance;
                 const std::uint32_t wbond = wall_bonds ? wc.bond[k] : no_bond;
                 if (overlap <= 0.0 && wbond == no_bond) { // a bonded contact acts at any gap
@@ -469,6 +478,7 @@ void World::compute_forces(double dt) {
                     wc.roll[k] = {};
                     wc.normal[k] = {};
                     wc.force_on_wall[k] = {};
+                    wc.moment_on_wall[k] = {};
                     wc.normal_force[k] = 0.0;
                     wc.stiffness[k] = 0.0;
                     continue;
@@ -570,6 +580,7 @@ void World::compute_forces(double dt) {
                 wc.shear[k] = fs;
                 wc.normal[k] = nrm;
                 wc.force_on_wall[k] = -lf.force;
+                wc.moment_on_wall[k] = math::cross(hit.point - w.reference_point(), -lf.force);
                 wc.normal_force[k] = lf.fn;
                 wc.stiffness[k] = stiffness;
                 f += lf.force;
@@ -592,14 +603,47 @@ void World::compute_forces(double dt) {
 
     // 3. Wall totals, in contact order.
     for (Wall& w : walls_)
-        w.force_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
+        w.force_ = w.moment_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
     for (std::size_t k = 0; k < wc.size(); ++k) {
         if (wc.normal_force[k] == 0.0 && wc.force_on_wall[k] == Vec3{}) continue;
         Wall& w = walls_[wc.wall[k]];
         w.force_ += wc.force_on_wall[k];
+        w.moment_ += wc.moment_on_wall[k];
         w.normal_force_ += wc.normal_force[k];
         w.stiffness_ += wc.stiffness[k];
         ++w.contacts_;
+    }
+}
+
+void World::settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius) {
+    WallContacts& wc = wall_contacts_;
+    const double same2 = 1e-18 * radius * radius;
+    for (std::uint32_t k = k0; k < k1; ++k) {
+        if (!walls_[wc.wall[k]].is_mesh() || !std::isfinite(hits[k - k0].distance)) continue;
+        // Rounding can let two facets claim one point (a centre right above their common edge).
+        for (std::uint32_t q = k0; q < k; ++q)
+            if (wc.wall[q] == wc.wall[k] && std::isfinite(hits[q - k0].distance) &&
+                math::norm2(hits[q - k0].point - hits[k - k0].point) <= same2)
+                hits[k - k0].distance = std::numeric_limits<double>::infinity();
+    }
+    for (std::uint32_t k = k0; k < k1; ++k) {
+        const WallHit& h = hits[k - k0];
+        if (!walls_[wc.wall[k]].is_mesh() || !(h.distance < radius) || wc.normal[k] != Vec3{})
+            continue;
+        // A new contact: take the history of the same wall's contact that stopped counting
+        // this step (it moved here across an edge), the one whose normal is nearest.
+        std::uint32_t from = k1;
+        double best = -2.0;
+        for (std::uint32_t q = k0; q < k1; ++q)
+            if (q != k && wc.wall[q] == wc.wall[k] && wc.normal[q] != Vec3{} &&
+                !std::isfinite(hits[q - k0].distance) && math::dot(wc.normal[q], h.normal) > best)
+                best = math::dot(wc.normal[q], h.normal), from = q;
+        if (from == k1) continue;
+        std::swap(wc.shear[k], wc.shear[from]);
+        std::swap(wc.roll[k], wc.roll[from]);
+        std::swap(wc.normal[k], wc.normal[from]);
+        std::swap(wc.force_on_wall[k], wc.force_on_wall[from]);
+        if (!wc.work.empty()) std::swap(wc.work[k], wc.work[from]);
     }
 }
 

@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x34544b4843474c47ull; // "GLGCHKT4"
+constexpr std::uint64_t magic = 0x35544b4843474c47ull; // "GLGCHKT5"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -38,9 +38,9 @@ void pair_arrays(IO& io, Pairs& c) {
 }
 template <class IO, class Walls>
 void wall_contact_arrays(IO& io, Walls& c) {
-    io.vec(c.row_start), io.vec(c.wall), io.vec(c.shear), io.vec(c.normal), io.vec(c.roll);
-    io.vec(c.work), io.vec(c.bond);
-    io.vec(c.force_on_wall), io.vec(c.normal_force), io.vec(c.stiffness);
+    io.vec(c.row_start), io.vec(c.wall), io.vec(c.facet), io.vec(c.shear), io.vec(c.normal);
+    io.vec(c.roll), io.vec(c.work), io.vec(c.bond);
+    io.vec(c.force_on_wall), io.vec(c.moment_on_wall), io.vec(c.normal_force), io.vec(c.stiffness);
 }
 } // namespace
 
@@ -48,9 +48,16 @@ void wall_contact_arrays(IO& io, Walls& c) {
 /// shape are checked by the caller).
 template <class IO, class W>
 void World::wall_fields(IO& io, W& wall) {
-    std::visit([&](auto& shape) { io.pod(shape); }, wall.shape_);
+    std::visit(
+        [&](auto& shape) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, MeshWall>)
+                io.pod(shape.offset); // the geometry is the set-up's
+            else
+                io.pod(shape);
+        },
+        wall.shape_);
     io.pod(wall.velocity_), io.pod(wall.radial_velocity_), io.pod(wall.travel_since_build_);
-    io.pod(wall.force_), io.pod(wall.normal_force_), io.pod(wall.stiffness_);
+    io.pod(wall.force_), io.pod(wall.moment_), io.pod(wall.normal_force_), io.pod(wall.stiffness_);
     io.pod(wall.contacts_);
 }
 

@@ -121,7 +121,7 @@ void World::update_timestep(bool first) {
         }
         for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
             const Wall& w = walls_[wc.wall[q]];
-            const WallHit hit = w.hit(xb);
+            const WallHit hit = w.hit(xb, wc.facet[q]);
             const Bond* bond =
                 wc.bond.empty() || wc.bond[q] == no_bond ? nullptr : &bonds_[wc.bond[q]];
             if (hit.distance >= rb && !bond) continue;

@@ -58,6 +58,13 @@ constexpr double norm2(const Vec3& a) {
 inline double norm(const Vec3& a) {
     return std::sqrt(norm2(a));
 }
+/// Componentwise minimum and maximum (bounding boxes).
+inline Vec3 min(const Vec3& a, const Vec3& b) {
+    return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
+}
+inline Vec3 max(const Vec3& a, const Vec3& b) {
+    return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
+}
 inline bool is_finite(const Vec3& a) {
     return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
