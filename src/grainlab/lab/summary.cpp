@@ -1,6 +1,7 @@
 #include "grainlab/lab/summary.hpp"
 
 #include "grainlab/engine/errors.hpp"
+#include "grainlab/lab/line_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -96,22 +97,17 @@ TriaxialSummary summarise(const std::vector<HistoryRow>& history, const Triaxial
 MohrCoulomb fit_mohr_coulomb(const std::vector<TriaxialSummary>& tests) {
     if (tests.size() < 2)
         throw engine::SetupError("a Mohr–Coulomb envelope needs at least two confining pressures");
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    const double m = static_cast<double>(tests.size());
-    for (const auto& t : tests) {
-        const double x = 0.5 * (t.sigma1_peak + t.sigma3_peak),
-                     y = 0.5 * (t.sigma1_peak - t.sigma3_peak);
-        sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
-    }
-    const double den = m * sxx - sx * sx;
+    std::vector<std::pair<double, double>> pts;
+    for (const auto& t : tests)
+        pts.push_back(
+            {0.5 * (t.sigma1_peak + t.sigma3_peak), 0.5 * (t.sigma1_peak - t.sigma3_peak)});
+    const Line l = least_squares_line(pts);
     MohrCoulomb mc;
-    if (!(den > 0)) return mc;
-    const double slope = (m * sxy - sx * sy) / den, a = (sy - slope * sx) / m;
-    const double phi = std::asin(std::clamp(slope, -1.0, 1.0));
+    if (!l.valid) return mc;
+    const double phi = std::asin(std::clamp(l.slope, -1.0, 1.0));
     mc.friction_deg = degrees(phi);
-    mc.cohesion = a / std::cos(phi);
-    const double ss_tot = syy - sy * sy / m, ss_res = ss_tot - slope * (sxy - sx * sy / m);
-    mc.r2 = ss_tot > 0 ? 1.0 - ss_res / ss_tot : 1.0;
+    mc.cohesion = l.intercept / std::cos(phi);
+    mc.r2 = l.r2;
     return mc;
 }
 

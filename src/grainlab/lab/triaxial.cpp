@@ -2,11 +2,11 @@
 
 #include "grainlab/engine/binary_io.hpp"
 #include "grainlab/engine/errors.hpp"
+#include "grainlab/lab/progress.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/gradation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -19,12 +19,6 @@ namespace {
 double smallest_radius(const World& w) {
     const auto& r = w.particles().radius;
     return r.empty() ? 0.0 : *std::min_element(r.begin(), r.end());
-}
-
-std::int64_t now_ms() {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
-        .count();
 }
 } // namespace
 
@@ -50,21 +44,6 @@ double TriaxialTest::inertial_number(double shear_rate, double p) const {
 void TriaxialTest::say(const std::string& s) const {
     if (obs_.message) obs_.message(s);
 }
-
-bool TriaxialTest::tick() {
-    const std::int64_t t = now_ms();
-    if (t - last_tick_ < 2000) return false;
-    last_tick_ = t;
-    return true;
-}
-
-namespace {
-/// "42 s" below two minutes, else "17 min".
-std::string duration_text(double seconds) {
-    return seconds < 120 ? fmt::format("{:.0f} s", seconds)
-                         : fmt::format("{:.0f} min", seconds / 60);
-}
-} // namespace
 
 std::string TriaxialTest::shear_estimate() const {
     const double steps =
@@ -177,7 +156,7 @@ void TriaxialTest::advance_consolidation() {
     samples_ = 0;
     const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
     const bool done = worst <= cc.stress_tolerance && ufr <= cc.unbalanced_force_ratio;
-    if (tick() || done)
+    if (tick(last_tick_) || done)
         say(fmt::format("consolidation: step {}, wall stress error {:.2f} %, unbalanced-force "
                         "ratio {:.2e}",
                         w_.step_count(), 100 * worst, ufr));
@@ -243,8 +222,7 @@ void TriaxialTest::advance_shear() {
     if (shear_clock_ < 0) shear_clock_ = now_ms(), shear_clock_strain_ = strain;
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
         // Between history rows too (rows of a large specimen can be minutes apart).
-        if (k_ % 256 == 0 && now_ms() - last_tick_ >= 10000) {
-            last_tick_ = now_ms();
+        if (k_ % 256 == 0 && tick(last_tick_, 10000)) {
             say(fmt::format("shear: {:.1f} %, axial strain {:.3f} %, step {}{}",
                             100 * strain / spec_.final_strain, 100 * strain, w_.step_count(),
                             eta(strain)));
@@ -270,7 +248,7 @@ void TriaxialTest::advance_shear() {
     outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
     sigma3_sum_ = 0.0;
     sigma3_samples_ = 0;
-    if (tick())
+    if (tick(last_tick_))
         say(fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric strain "
                         "{:.2f} %{}{}",
                         100 * r.axial_strain / spec_.final_strain, 100 * r.axial_strain, r.q / 1e3,

@@ -55,6 +55,20 @@ struct TriaxialSpec {
     control::ServoSettings servo{0.5, 0.0, 200};
 };
 
+/// Progress lines, recorded rows, a flag that stops the test between steps, and checkpoints:
+/// between two steps, `checkpoint_due` is asked and, when it says yes (and before stopping),
+/// `checkpoint` is called; it may save the world and the test (its save()).
+template <class Row>
+struct TestObserver {
+    std::function<void(const std::string&)> message;
+    std::function<void(const Row&)> row;
+    const std::atomic<bool>* stop = nullptr;
+    std::function<bool()> checkpoint_due;
+    std::function<void()> checkpoint;
+};
+struct HistoryRow;
+using TriaxialObserver = TestObserver<HistoryRow>;
+
 /// One row of history.csv.
 struct HistoryRow {
     std::string stage;
@@ -76,17 +90,6 @@ struct HistoryRow {
     std::uint64_t contacts_ss = 0, contacts_sc = 0, contacts_cc = 0;
     double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
     engine::EnergyBudget energy; ///< since the start of the test (zero unless tracked)
-};
-
-/// Progress lines, recorded rows, a flag that stops the test between steps, and checkpoints:
-/// between two steps, `checkpoint_due` is asked and, when it says yes (and before stopping),
-/// `checkpoint` is called; it may save the world and the test (TriaxialTest::save).
-struct TriaxialObserver {
-    std::function<void(const std::string&)> message;
-    std::function<void(const HistoryRow&)> row;
-    const std::atomic<bool>* stop = nullptr;
-    std::function<bool()> checkpoint_due;
-    std::function<void()> checkpoint;
 };
 
 /// Thrown when TriaxialObserver::stop became true (after a checkpoint; the history is kept).
@@ -137,7 +140,6 @@ class TriaxialTest {
     HistoryRow measure(const std::string& stage, const prep::CellStresses& s, double shear_rate);
     void record(HistoryRow row);
     void say(const std::string& s) const;
-    bool tick();
     /// ", about … left" from the wall time and strain since shearing started in this process.
     std::string eta(double strain) const;
     /// "; about N steps, T at the … steps/s of the consolidation" (its speed in this process).

@@ -57,6 +57,21 @@ double coordination_number(const engine::World& world) {
     return n > 0 ? 2.0 * static_cast<double>(body_contacts(world).size()) / n : 0.0;
 }
 
+double coordination_number(const engine::World& world, const Region& region) {
+    const auto& p = world.particles();
+    const std::size_t n = p.size() + world.clumps().size();
+    std::vector<std::uint32_t> count(n, 0);
+    for (const auto& [i, j] : body_contacts(world)) ++count[i], ++count[j];
+    double bodies = 0, contacts = 0;
+    for (std::size_t b = 0; b < n; ++b) {
+        if (b < p.size() && p.is_pebble(b)) continue; // its clump is the body
+        const engine::Vec3& x = b < p.size() ? p.pos[b] : world.clumps().pos[b - p.size()];
+        if (!region_contains(region, x)) continue;
+        bodies += 1, contacts += count[b];
+    }
+    return bodies > 0 ? contacts / bodies : 0.0;
+}
+
 double mechanical_coordination_number(const engine::World& world) {
     const auto pairs = body_contacts(world);
     const std::size_t n = world.particles().size() + world.clumps().size();

@@ -34,6 +34,9 @@ PorosityResult porosity(const engine::World& world, const Region& region,
 /// clumps: N counts each clump once, and N_c counts touching pairs of bodies, so two clumps
 /// touching through several pebbles make one contact.
 double coordination_number(const engine::World& world);
+/// The same for the bodies whose centre (a clump's centroid) lies in `region`: the mean number
+/// of body contacts they have, with bodies inside or outside it (PFC's measurement sphere).
+double coordination_number(const engine::World& world, const Region& region);
 /// Mechanical coordination number without rattlers (Thornton 2000; physics.md §11.5):
 /// Z_m = (2 N_c − N_1)/(N_b − N_0 − N_1), N_0 and N_1 the bodies with no and one body
 /// contact (wall contacts not counted).
