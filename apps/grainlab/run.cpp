@@ -11,6 +11,8 @@
 #include "grainlab/report/report.hpp"
 #include "interrupt.hpp"
 #include "prepare.hpp"
+#include "run_support.hpp"
+#include "shear_run.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -30,87 +32,25 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-/// Skin and domain for a specimen: half the smallest radius; the container with room to bulge.
-engine::WorldSettings world_settings(const io::SpecimenData& s, double local_damping) {
-    const auto [lo, hi] = std::minmax_element(s.radius.begin(), s.radius.end());
-    engine::WorldSettings ws;
-    ws.local_damping = local_damping;
-    ws.skin = 0.5 * *lo;
-    const prep::Container& c = s.container;
-    const double half = 0.5 * std::max(c.diameter, std::max(c.size.x, c.size.y));
-    const double reach = c.smallest_dimension() + 2.0 * *hi;
-    ws.domain = engine::Box{{-half - reach, -half - reach, c.bottom - reach},
-                            {half + reach, half + reach, c.bottom + c.height + reach}};
-    return ws;
-}
-
-/// The log: every line to the terminal and to log.txt.
-class Log {
-  public:
-    Log(const fs::path& file, bool append) : f_(std::fopen(file.c_str(), append ? "a" : "w")) {}
-    ~Log() {
-        if (f_) std::fclose(f_);
-    }
-    Log(const Log&) = delete;
-    Log& operator=(const Log&) = delete;
-    void line(const std::string& s) {
-        fmt::print("{}\n", s);
-        std::fflush(stdout);
-        if (f_) fmt::print(f_, "{}\n", s), std::fflush(f_);
-    }
-
-  private:
-    std::FILE* f_;
-};
-/// What a checkpoint holds besides the world and the running test: the tests already done.
-struct Completed {
-    std::vector<std::vector<lab::HistoryRow>> history;
-    std::vector<lab::TriaxialOutcome> outcome;
-};
-
-constexpr std::uint64_t checkpoint_magic = 0x31504b43524c47ull; // "GLRCKP1"
-
-void write_checkpoint(const fs::path& dir, const Completed& done, const engine::World& world,
-                      const lab::TriaxialTest& test) {
-    std::ostringstream os;
-    engine::BinaryWriter w(os);
-    w.pod(checkpoint_magic);
-    w.pod(static_cast<std::uint64_t>(done.history.size()));
-    for (std::size_t i = 0; i < done.history.size(); ++i)
-        lab::save_results(os, done.history[i], done.outcome[i]);
-    world.save_state(os);
-    test.save(os);
-    fs::create_directories(dir / "checkpoint");
-    io::write_atomic((dir / "checkpoint" / "state.bin").string(), os.str());
-}
+using TriaxialDone = Completed<lab::HistoryRow, lab::TriaxialOutcome>;
 
 /// Runs every confining pressure of the scenario into the run folder `out`, from the start or
 /// from the checkpoint found there.
 int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, bool resume) {
+    if (s.kind == io::TestKind::direct_shear) return execute_shear(s, o, out, resume);
     io::SpecimenData specimen = io::load_specimen(s.specimen_folder);
     specimen.material.particle_contact = s.material.particle_contact;
     specimen.material.wall_contact = s.material.wall_contact;
     Log log(out / "log.txt", resume);
     const std::atomic<bool>& stop = catch_interrupts();
 
-    Completed done;
+    TriaxialDone done;
     std::istringstream saved;
     const fs::path ckpt = out / "checkpoint" / "state.bin";
     if (resume) {
-        std::ifstream f(ckpt, std::ios::binary);
-        if (!f)
-            throw engine::SetupError(
-                fmt::format("{}: no checkpoint to resume from", ckpt.string()));
-        saved.str(std::string(std::istreambuf_iterator<char>(f), {}));
-        engine::BinaryReader r(saved, ckpt.string());
-        if (r.pod<std::uint64_t>() != checkpoint_magic) r.fail("not a run checkpoint");
-        const auto n = r.pod<std::uint64_t>();
-        if (n >= s.confining.size()) r.fail("more tests done than the scenario has");
-        done.history.resize(n), done.outcome.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            lab::load_results(saved, ckpt.string(), done.history[i], done.outcome[i]);
+        read_checkpoint(out, s.confining.size(), saved, done);
         log.line(fmt::format("resuming {} from its checkpoint: {} of {} test(s) done", out.string(),
-                             n, s.confining.size()));
+                             done.history.size(), s.confining.size()));
     }
 
     const bool several = s.confining.size() > 1;
@@ -128,26 +68,7 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         engine::World world = io::make_world(specimen, world_settings(specimen, spec.local_damping),
                                              &s.particle_model);
         world.prepare();
-        if (s.particle_model.is_bond() && !(resume && i == done.history.size())) {
-            // End of preparation: bond the specimen as it stands, free of force (PFC `contact
-            // method bond gap`).
-            const std::size_t made =
-                world.install_bonds(specimen.material.name, specimen.material.name, s.bond_gap);
-            log.line(fmt::format("  {}: {} bonds installed between pairs at most {:g} mm apart "
-                                 "({:.2f} per particle)",
-                                 s.particle_model.name(), made, 1e3 * s.bond_gap,
-                                 static_cast<double>(made) /
-                                     static_cast<double>(world.particles().size())));
-        }
-        if (s.density_scaling > 1.0) {
-            auto& ts = world.settings().timestep;
-            ts.mode = engine::TimestepMode::density_scaled;
-            ts.fixed = world.timestep() * std::sqrt(s.density_scaling);
-            world.contact_models_changed(); // inertial masses for the new step
-            log.line(fmt::format("  density scaling: time step {:.3g} s, √{:g} times the "
-                                 "automatic one; the inertial number uses the inertial masses",
-                                 ts.fixed, s.density_scaling));
-        }
+        set_up_test_world(world, s, specimen, !(resume && i == done.history.size()), log);
         const double shear_steps = spec.final_strain / spec.strain_rate / world.timestep();
         const double particle_steps = static_cast<double>(world.particles().size()) * shear_steps;
         log.line(fmt::format(
@@ -294,6 +215,7 @@ io::RunScenario read_scenario(const RunOptions& o) {
                 o.scenario));
         s.specimen_folder += "-quick";
         s.test.strain_rate *= quick_speed_up;
+        s.shear.speed *= quick_speed_up;
         s.output += "-quick";
     }
     if (!o.out.empty()) s.output = o.out;

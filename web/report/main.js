@@ -93,7 +93,55 @@ function chart(id, title, xTitle, yTitle, series, options = {}) {
   canvas.addEventListener("dblclick", () => api.charts[id].resetZoom());
 }
 
+const isShear = (tests) => tests.some((t) => t.summary.test === "direct_shear");
+
+/// Seed 003's curves: shear stress and dilatancy against the shear displacement, the contact
+/// fabric in the measurement sphere, and the envelopes through the peaks and the residuals.
+function shearCharts(tests) {
+  const sheared = tests.map(shearing);
+  const per = (f) => tests.map((t, k) => ({ label: t.name, ...f(sheared[k]) }));
+  const mm = (v) => v.map((x) => 1e3 * x);
+  const kpa = (v) => v.map((x) => x / 1e3);
+  const dh = "shear displacement δh [mm]";
+  chart("tau", "Shear stress (on the overlap area)", dh, "τ [kPa]",
+        per((h) => ({ x: mm(h.shear_displacement), y: kpa(h.shear_stress) })));
+  chart("dv", "Vertical displacement of the platen (dilation positive)", dh, "δv [mm]",
+        per((h) => ({ x: mm(h.shear_displacement), y: mm(h.vertical_displacement) })));
+  chart("ratio", "Stress ratio", dh, "τ / σ_n",
+        per((h) => ({ x: mm(h.shear_displacement), y: h.stress_ratio })));
+  chart("sn", "Normal stress (on the overlap area)", dh, "σ_n [kPa]",
+        per((h) => ({ x: mm(h.shear_displacement), y: kpa(h.normal_stress) })));
+  chart("cn", "Coordination number (solid: measurement sphere, dashed: whole specimen)", dh,
+        "contacts per body",
+        tests.flatMap((t, k) => [
+          { label: `${t.name} sphere`, x: mm(sheared[k].shear_displacement),
+            y: sheared[k].sphere_coordination, colour: palette[k % palette.length] },
+          { label: `${t.name} specimen`, x: mm(sheared[k].shear_displacement),
+            y: sheared[k].coordination, colour: palette[k % palette.length], dash: [5, 4] },
+        ]));
+  chart("n", "Porosity in the measurement sphere", dh, "n",
+        per((h) => ({ x: mm(h.shear_displacement), y: h.sphere_porosity })));
+  const peak = data.summary.mohr_coulomb_peak, res = data.summary.mohr_coulomb_residual;
+  if (tests.length > 1 && peak) {
+    const pts = (label, sigma, tau) => ({ label, line: false,
+      x: tests.map((t) => t.summary[sigma] / 1e3), y: tests.map((t) => t.summary[tau] / 1e3) });
+    const smax = Math.max(...tests.map((t) => t.summary.normal_stress_at_peak_Pa / 1e3)) * 1.1;
+    const line = (mc, label, colour) => ({
+      label: `${label}: φ = ${mc.friction_angle_deg.toFixed(1)}°, c = ` +
+             `${(mc.cohesion_Pa / 1e3).toFixed(1)} kPa`,
+      x: [0, smax], y: [mc.cohesion_Pa / 1e3,
+                        mc.cohesion_Pa / 1e3 + Math.tan(mc.friction_angle_deg * Math.PI / 180) * smax],
+      colour, dash: [6, 4] });
+    chart("envelope", "Mohr–Coulomb lines τ = c + σ_n tan φ", "σ_n [kPa]", "τ [kPa]",
+          [{ ...pts("peaks", "normal_stress_at_peak_Pa", "peak_shear_stress_Pa"), colour: palette[0] }, line(peak, "peak", palette[0]),
+           { ...pts("residuals", "residual_normal_stress_Pa", "residual_shear_stress_Pa"),
+             colour: palette[1] },
+           line(res, "residual", palette[1])], { y: { min: 0 } });
+  }
+}
+
 function charts(tests) {
+  if (isShear(tests)) return shearCharts(tests);
   const sheared = tests.map(shearing);
   const per = (f) => tests.map((t, k) => ({ label: t.name, ...f(sheared[k]) }));
   const pct = (v) => v.map((x) => 100 * x);
@@ -171,8 +219,28 @@ function mohr(tests) {
         series, { y: { min: 0 } });
 }
 
+const shearRows = [
+  ["normal control", (s) => s.control],
+  ["normal stress [kPa]", (s) => s.normal_stress_Pa / 1e3],
+  ["porosity in the measurement sphere after consolidation",
+   (s) => s.sphere_porosity_after_consolidation],
+  ["peak shear stress [kPa]", (s) => s.peak_shear_stress_Pa / 1e3],
+  ["shear displacement at peak [mm]", (s) => 1e3 * s.shear_displacement_at_peak_m],
+  ["residual shear stress [kPa]", (s) => s.residual_shear_stress_Pa / 1e3],
+  ["peak friction angle (c = 0) [°]", (s) => s.peak_friction_angle_deg],
+  ["residual friction angle (c = 0) [°]", (s) => s.residual_friction_angle_deg],
+  ["max dilatancy rate dδv/dδh", (s) => s.max_dilatancy_rate],
+  ["max dilatancy angle [°]", (s) => s.max_dilatancy_angle_deg],
+  ["final vertical displacement [mm]", (s) => 1e3 * s.final_vertical_displacement_m],
+  ["contacts after consolidation (m1)", (s) => s.contacts_after_consolidation],
+  ["contacts at the end (m2)", (s) => s.contacts_at_end],
+  ["α = (m2 − m1)/m1 [%]", (s) => 100 * s.contact_change_alpha],
+  ["worst normal stress error [%]", (s) => 100 * s.worst_normal_error],
+  ["max inertial number", (s) => s.max_inertial_number],
+];
+
 function summaryTable(tests) {
-  const rows = [
+  const rows = isShear(tests) ? shearRows : [
     ["drainage", (s) => s.drainage],
     ["confining stress [kPa]", (s) => s.confining_Pa / 1e3],
     ["porosity after consolidation", (s) => s.porosity_after_consolidation],
@@ -199,7 +267,13 @@ function summaryTable(tests) {
   const warnings = tests.flatMap((t) => t.summary.warnings.map((w) => `${t.name} ${w}`));
   const box = document.getElementById("summary-box");
   box.append(table);
-  if (data.summary.mohr_coulomb_peak) {
+  if (data.summary.mohr_coulomb_residual) {
+    for (const [name, mc] of [["peaks", data.summary.mohr_coulomb_peak],
+                              ["residuals", data.summary.mohr_coulomb_residual]])
+      box.append(el("p", {}, `Mohr–Coulomb line τ = c + σ_n tan φ of the ${name}: φ = ` +
+                             `${mc.friction_angle_deg.toFixed(2)}°, c = ` +
+                             `${(mc.cohesion_Pa / 1e3).toFixed(2)} kPa (R² = ${mc.r2.toFixed(4)})`));
+  } else if (data.summary.mohr_coulomb_peak) {
     const mc = data.summary.mohr_coulomb_peak;
     box.append(el("p", {}, `Mohr–Coulomb envelope of the peaks: φ′ = ` +
                            `${mc.friction_angle_deg.toFixed(2)}°, c′ = ` +
@@ -236,7 +310,8 @@ function snapshotViews(tests) {
   section.append(controls, el("div", { class: "views" },
                               el("figure", {}, sliceCanvas, el("figcaption", {},
                                  "Mid-section through the axis (x–z plane): particles cut by the " +
-                                 "plane, arrows the displacement since the start of shearing " +
+                                 "plane, arrows the displacement since the start of shearing (direct shear: " +
+                                 "since the end of consolidation) " +
                                  "(scaled; colour by magnitude)")),
                               el("figure", {}, viewBox, legend, el("figcaption", {},
                                  "3D view: drag to turn, wheel to zoom, right-drag to pan. Force " +
@@ -269,7 +344,8 @@ function page() {
   document.title = `grainlab report: ${data.title}`;
   const body = document.body;
   body.append(
-    el("header", {}, el("h1", {}, `Triaxial test: ${data.title}`),
+    el("header", {}, el("h1", {}, `${isShear(data.tests) ? "Direct shear" : "Triaxial"} test: ` +
+                                  data.title),
        el("p", {}, `Run folder ${data.folder}; ${data.generated}. Charts: wheel or shift-drag ` +
                    "to zoom, drag to pan, double-click to reset; hover for values.")),
     el("section", { id: "summary-box" }, el("h2", {}, "Summary")),

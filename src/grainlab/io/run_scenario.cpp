@@ -13,25 +13,88 @@ namespace grainlab::io {
 namespace fs = std::filesystem;
 
 namespace {
-std::vector<double> read_confining(const TomlReader& t) {
+/// A stress or a list of stresses under `name`, each in [1 Pa, 1 GPa].
+std::vector<double> read_stresses(const TomlReader& t, const char* name) {
+    const std::string key = name;
     const char* range = "[1 Pa, 1 GPa]";
-    if (!t.has("confining")) t.fail("confining", fmt::format("is required; accepted: {}", range));
+    if (!t.has(key)) t.fail(key, fmt::format("is required; accepted: {}", range));
     std::vector<double> out;
     auto check = [&](double v, const std::string& key) {
         if (!(v >= 1.0 && v <= 1e9))
             t.fail(key, fmt::format("= {:.6g} Pa; accepted: {}", v, range));
         out.push_back(v);
     };
-    if (const auto* a = t.node("confining").as_array()) {
-        if (a->empty()) t.fail("confining", "is an empty list");
+    if (const auto* a = t.node(key).as_array()) {
+        if (a->empty()) t.fail(key, "is an empty list");
         for (std::size_t i = 0; i < a->size(); ++i) {
-            const std::string key = fmt::format("confining[{}]", i);
-            check(t.quantity(*a->get(i), Dimension::stress, key), key);
+            const std::string k = fmt::format("{}[{}]", key, i);
+            check(t.quantity(*a->get(i), Dimension::stress, k), k);
         }
     } else {
-        check(t.quantity(t.node("confining"), Dimension::stress, "confining"), "confining");
+        check(t.quantity(t.node(key), Dimension::stress, key), key);
     }
     return out;
+}
+
+void read_consolidation(const TomlReader& tt, lab::ConsolidationCriteria& c) {
+    const TomlReader ct = tt.table("consolidation");
+    ct.only({"stress_tolerance", "unbalanced_force_ratio", "check_interval", "max_steps"});
+    c.stress_tolerance =
+        ct.number("stress_tolerance", Dimension::fraction, 0.005, 1e-6, 0.5, "[1e-4 %, 50 %]");
+    c.unbalanced_force_ratio =
+        ct.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
+    c.check_interval = static_cast<int>(ct.integer("check_interval", 100, 1, 1'000'000));
+    c.max_steps = static_cast<std::uint64_t>(ct.integer("max_steps", 500000, 100, 1'000'000'000));
+}
+
+void read_servo(const TomlReader& tt, control::ServoSettings& s) {
+    const TomlReader st = tt.table("servo");
+    st.only({"gain", "integral_steps"});
+    s.gain = st.number("gain", Dimension::none, 0.5, 1e-3, 0.99, "[0.001, 0.99]");
+    s.integral_steps =
+        st.number("integral_steps", Dimension::none, 200, 0.0, 1e9, "0 (off) or [1, 1e9]");
+}
+
+/// [test] of a direct shear test (docs/direct-shear.md).
+void read_direct_shear(const TomlReader& tt, RunScenario& s) {
+    tt.only({"type", "normal_stress", "control", "speed", "max_displacement", "record_every",
+             "record_steps", "ramp_displacement", "gap", "baffle", "measure_radius",
+             "local_damping", "normal_tolerance", "inertial_limit", "density_scaling", "energy",
+             "consolidation", "servo"});
+    auto& t = s.shear;
+    s.normal_stresses = read_stresses(tt, "normal_stress");
+    t.normal_stress = s.normal_stresses.front();
+    const std::string c = tt.choice("control", {"load", "stress", "volume"}, "load");
+    t.control = c == "load"     ? lab::NormalControl::load
+                : c == "stress" ? lab::NormalControl::stress
+                                : lab::NormalControl::volume;
+    t.speed = tt.number("speed", Dimension::speed, 1e-3, 1e-7, 10.0, "[1e-4 mm/s, 10 m/s]");
+    t.max_displacement =
+        tt.number("max_displacement", Dimension::length, 0.02, 1e-5, 10.0, "[0.01 mm, 10 m]");
+    t.record_displacement = tt.number(
+        "record_every", Dimension::length, 2e-4, 1e-7, t.max_displacement,
+        fmt::format("[1e-4 mm, max_displacement = {:.4g} mm]", 1e3 * t.max_displacement).c_str());
+    t.record_steps = static_cast<int>(tt.integer("record_steps", 1000, 1, 100'000'000));
+    t.ramp_displacement = tt.number("ramp_displacement", Dimension::length, 5e-4, 0.0,
+                                    t.max_displacement, "[0, max_displacement]");
+    s.gap = tt.number("gap", Dimension::length, 0.0, 0.0, 1.0, "[0, 1 m]");
+    s.baffle = tt.number("baffle", Dimension::length, 0.06, 0.0, 10.0, "[0, 10 m]");
+    if (t.max_displacement > s.baffle)
+        tt.fail("max_displacement",
+                fmt::format("= {:.4g} mm exceeds baffle = {:.4g} mm: the baffles close the "
+                            "box's openings only up to their length",
+                            1e3 * t.max_displacement, 1e3 * s.baffle));
+    t.measure_radius = tt.number("measure_radius", Dimension::length, 0.0, 0.0, 10.0,
+                                 "0 (a fifth of the box's smallest side) or (0, 10 m]");
+    t.local_damping = tt.number("local_damping", Dimension::none, 0.7, 0.0, 0.99, "[0, 0.99]");
+    t.normal_tolerance =
+        tt.number("normal_tolerance", Dimension::fraction, 0.02, 1e-6, 0.5, "[1e-4 %, 50 %]");
+    t.inertial_limit = tt.number("inertial_limit", Dimension::none, 1e-3, 1e-8, 1.0, "[1e-8, 1]");
+    s.density_scaling =
+        tt.number("density_scaling", Dimension::none, 1.0, 1.0, 1e6, "[1 (none), 1e6]");
+    t.energy = tt.boolean("energy", false);
+    read_consolidation(tt, t.consolidation);
+    read_servo(tt, t.servo);
 }
 } // namespace
 
@@ -84,15 +147,27 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
                          wt.has("kratio") || wt.has("friction") || wt.has("damp_normal");
 
     const TomlReader tt = root.table("test");
+    s.kind = tt.choice("type", {"triaxial", "direct_shear"}, "triaxial") == "direct_shear"
+                 ? TestKind::direct_shear
+                 : TestKind::triaxial;
+    const TomlReader ot = root.table("output");
+    ot.only({"folder", "snapshot_every", "report"});
+    s.output = ot.string("folder", (fs::path("runs") / fs::path(path).stem()).string());
+    s.report = ot.boolean("report", true);
+    if (s.kind == TestKind::direct_shear) {
+        read_direct_shear(tt, s);
+        s.snapshot_every = ot.number("snapshot_every", Dimension::fraction, 0.5, 0.0, 1.0,
+                                     "0 (none) or (0, 100 %] of max_displacement");
+        return s;
+    }
     tt.only({"type", "drainage", "confining", "strain_rate", "final_strain", "record_every",
              "record_steps", "ramp_strain", "local_damping", "confining_tolerance",
              "inertial_limit", "density_scaling", "energy", "consolidation", "servo"});
-    tt.choice("type", {"triaxial"}, "triaxial");
     auto& t = s.test;
     t.drainage = tt.choice("drainage", {"drained", "undrained"}, "drained") == "undrained"
                      ? lab::Drainage::undrained
                      : lab::Drainage::drained;
-    s.confining = read_confining(tt);
+    s.confining = read_stresses(tt, "confining");
     t.confining = s.confining.front();
     t.strain_rate = tt.number("strain_rate", Dimension::rate, 0.5, 1e-6, 100.0, "[1e-6, 100] 1/s");
     t.final_strain =
@@ -110,58 +185,73 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     s.density_scaling =
         tt.number("density_scaling", Dimension::none, 1.0, 1.0, 1e6, "[1 (none), 1e6]");
     t.energy = tt.boolean("energy", true);
-    const TomlReader ct = tt.table("consolidation");
-    ct.only({"stress_tolerance", "unbalanced_force_ratio", "check_interval", "max_steps"});
-    t.consolidation.stress_tolerance =
-        ct.number("stress_tolerance", Dimension::fraction, 0.005, 1e-6, 0.5, "[1e-4 %, 50 %]");
-    t.consolidation.unbalanced_force_ratio =
-        ct.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
-    t.consolidation.check_interval =
-        static_cast<int>(ct.integer("check_interval", 100, 1, 1'000'000));
-    t.consolidation.max_steps =
-        static_cast<std::uint64_t>(ct.integer("max_steps", 500000, 100, 1'000'000'000));
-    const TomlReader st = tt.table("servo");
-    st.only({"gain", "integral_steps"});
-    t.servo.gain = st.number("gain", Dimension::none, 0.5, 1e-3, 0.99, "[0.001, 0.99]");
-    t.servo.integral_steps =
-        st.number("integral_steps", Dimension::none, 200, 0.0, 1e9, "0 (off) or [1, 1e9]");
-
-    const TomlReader ot = root.table("output");
-    ot.only({"folder", "snapshot_every", "report"});
-    s.output = ot.string("folder", (fs::path("runs") / fs::path(path).stem()).string());
+    read_consolidation(tt, t.consolidation);
+    read_servo(tt, t.servo);
     s.snapshot_every = ot.number(
         "snapshot_every", Dimension::fraction, 0.02, 0.0, t.final_strain,
         fmt::format("0 (none) or (0, final_strain = {:.4g} %]", 100 * t.final_strain).c_str());
-    s.report = ot.boolean("report", true);
     return s;
 }
 
-std::string resolved_toml(const RunScenario& s) {
+namespace {
+std::string list_of(const std::vector<double>& v) {
+    std::string out;
+    for (double c : v) out += fmt::format("{}{}", out.empty() ? "" : ", ", c);
+    return out;
+}
+
+std::string consolidation_and_servo(const lab::ConsolidationCriteria& c,
+                                    const control::ServoSettings& s) {
+    return fmt::format("[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
+                       "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\n"
+                       "integral_steps = {}\n\n",
+                       c.stress_tolerance, c.unbalanced_force_ratio, c.check_interval, c.max_steps,
+                       s.gain, s.integral_steps);
+}
+
+std::string triaxial_toml(const RunScenario& s) {
     const auto& t = s.test;
-    std::string conf;
-    for (double c : s.confining) conf += fmt::format("{}{}", conf.empty() ? "" : ", ", c);
+    return fmt::format(
+        "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
+        "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
+        "ramp_strain = {}\nlocal_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n"
+        "density_scaling = {}\nenergy = {}\n\n{}",
+        lab::to_string(t.drainage), list_of(s.confining), t.strain_rate, t.final_strain,
+        t.record_strain, t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance,
+        t.inertial_limit, s.density_scaling, t.energy,
+        consolidation_and_servo(t.consolidation, t.servo));
+}
+
+std::string direct_shear_toml(const RunScenario& s) {
+    const auto& t = s.shear;
+    const char* control = t.control == lab::NormalControl::load     ? "load"
+                          : t.control == lab::NormalControl::stress ? "stress"
+                                                                    : "volume";
+    return fmt::format(
+        "[test]\ntype = \"direct_shear\"\nnormal_stress = [{}]  # Pa\ncontrol = \"{}\"\n"
+        "speed = {}  # m/s\nmax_displacement = {}  # m\nrecord_every = {}  # m\n"
+        "record_steps = {}\nramp_displacement = {}  # m\ngap = {}  # m\nbaffle = {}  # m\n"
+        "measure_radius = {}  # m (0: a fifth of the box's smallest side)\nlocal_damping = {}\n"
+        "normal_tolerance = {}\ninertial_limit = {}\ndensity_scaling = {}\nenergy = {}\n\n{}",
+        list_of(s.normal_stresses), control, t.speed, t.max_displacement, t.record_displacement,
+        t.record_steps, t.ramp_displacement, s.gap, s.baffle, t.measure_radius, t.local_damping,
+        t.normal_tolerance, t.inertial_limit, s.density_scaling, t.energy,
+        consolidation_and_servo(t.consolidation, t.servo));
+}
+} // namespace
+
+std::string resolved_toml(const RunScenario& s) {
     std::string overrides;
     for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
     return fmt::format(
         "# The resolved scenario of this run: {}{}{}\n\n[specimen]\nfolder = \"{}\"\n\n"
-        "[material]  # {}\n{}{}\n[material.wall]\n{}\n"
-        "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
-        "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
-        "ramp_strain = {}\n"
-        "local_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n"
-        "density_scaling = {}\nenergy = {}\n\n"
-        "[test.consolidation]\nstress_tolerance = {}\nunbalanced_force_ratio = {}\n"
-        "check_interval = {}\nmax_steps = {}\n\n[test.servo]\ngain = {}\nintegral_steps = {}\n\n"
+        "[material]  # {}\n{}{}\n[material.wall]\n{}\n{}"
         "[output]\nfolder = \"{}\"\nsnapshot_every = {}\nreport = {}\n",
         s.file, s.overrides.empty() ? "" : "\n# with", overrides, s.specimen_folder,
         s.material.name, contact_toml(s.material.particle_contact),
         model_toml(s.particle_model, s.bond_gap), contact_toml(s.material.wall_contact),
-        lab::to_string(t.drainage), conf, t.strain_rate, t.final_strain, t.record_strain,
-        t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance, t.inertial_limit,
-        s.density_scaling, t.energy, t.consolidation.stress_tolerance,
-        t.consolidation.unbalanced_force_ratio, t.consolidation.check_interval,
-        t.consolidation.max_steps, t.servo.gain, t.servo.integral_steps, s.output, s.snapshot_every,
-        s.report);
+        s.kind == TestKind::triaxial ? triaxial_toml(s) : direct_shear_toml(s), s.output,
+        s.snapshot_every, s.report);
 }
 
 } // namespace grainlab::io

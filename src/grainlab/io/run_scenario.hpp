@@ -4,6 +4,7 @@
 // and checked here, before any computation; errors name the file, the key and the range.
 
 #include "grainlab/io/specimen_file.hpp"
+#include "grainlab/lab/direct_shear.hpp"
 #include "grainlab/lab/triaxial.hpp"
 
 #include <optional>
@@ -11,6 +12,8 @@
 #include <vector>
 
 namespace grainlab::io {
+
+enum class TestKind { triaxial, direct_shear };
 
 struct RunScenario {
     std::string file;
@@ -23,13 +26,22 @@ struct RunScenario {
     engine::ContactModel particle_model;
     double bond_gap = 0.0;
     bool material_changed = false;
+    TestKind kind = TestKind::triaxial;
     lab::TriaxialSpec test;        ///< confining: the first of `confining`
-    std::vector<double> confining; ///< [Pa], one test each
+    std::vector<double> confining; ///< [Pa], one test each (triaxial)
+    /// Direct shear (docs/direct-shear.md): normal_stress the first of `normal_stresses`.
+    lab::DirectShearSpec shear;
+    std::vector<double> normal_stresses; ///< [Pa], one test each
+    double gap = 0.0, baffle = 0.06;     ///< of the shear box [m] (its size is the specimen's)
+    std::size_t test_count() const {
+        return kind == TestKind::triaxial ? confining.size() : normal_stresses.size();
+    }
     /// Inertial masses raised so that the time step is √(this) times the automatic one
     /// (density scaling, physics.md §1.3); 1: real masses.
     double density_scaling = 1.0;
     std::string output; ///< run folder
-    /// Axial strain between snapshots while shearing (docs/output.md); 0: none.
+    /// Between snapshots while shearing (docs/output.md): axial strain (triaxial) or fraction
+    /// of the maximum displacement (direct shear, from the end of consolidation); 0: none.
     double snapshot_every = 0.02;
     bool report = true;                 ///< write report.html at the end
     std::vector<std::string> overrides; ///< --set, as given

@@ -315,7 +315,7 @@ SpecimenData load_specimen(const std::string& folder) {
 }
 
 engine::World make_world(const SpecimenData& s, engine::WorldSettings settings,
-                         const engine::ContactModel* particle_model) {
+                         const engine::ContactModel* particle_model, bool container_walls) {
     engine::World w(settings);
     auto& table = w.contact_models();
     const auto soil = table.add_material(s.material.name, s.material.density);
@@ -329,7 +329,7 @@ engine::World make_world(const SpecimenData& s, engine::WorldSettings settings,
     for (const SpecimenClump& c : s.clumps)
         w.add_clump({c.offset, c.radius, c.volume, c.inertia_per_density}, c.pos, c.orientation,
                     soil, c.ids);
-    s.container.add_walls(w, wall);
+    if (container_walls) s.container.add_walls(w, wall);
     return w;
 }
 

@@ -50,9 +50,12 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
 /// Reads a folder written by save_specimen; errors name the file and line.
 SpecimenData load_specimen(const std::string& folder);
 
-/// A World holding the specimen's particles, walls and contact models, ready to prepare();
+/// A World holding the specimen's particles, its container's walls (unless not
+/// `container_walls`: a test that brings its own) and contact models, ready to prepare();
 /// `particle_model`, if given, acts between the particles instead of the specimen's linear one.
+/// The walls' material is "wall".
 engine::World make_world(const SpecimenData& s, engine::WorldSettings settings,
-                         const engine::ContactModel* particle_model = nullptr);
+                         const engine::ContactModel* particle_model = nullptr,
+                         bool container_walls = true);
 
 } // namespace grainlab::io

@@ -24,7 +24,8 @@ const std::vector<Unit>& units(Dimension d) {
         density{{"kg/m3", 1}, {"kg/m^3", 1}, {"g/cm3", 1e3}},
         memory{{"B", 1}, {"KiB", 1024.0}, {"MiB", 1048576.0}, {"GiB", 1073741824.0}},
         fraction{{"%", 1e-2}}, rate{{"1/s", 1}, {"/s", 1}, {"%/s", 1e-2}, {"%/min", 1e-2 / 60}},
-        force{{"N", 1}, {"kN", 1e3}, {"MN", 1e6}};
+        force{{"N", 1}, {"kN", 1e3}, {"MN", 1e6}},
+        speed{{"m/s", 1}, {"mm/s", 1e-3}, {"mm/min", 1e-3 / 60}, {"cm/s", 1e-2}};
     switch (d) {
     case Dimension::length:
         return length;
@@ -40,6 +41,8 @@ const std::vector<Unit>& units(Dimension d) {
         return rate;
     case Dimension::force:
         return force;
+    case Dimension::speed:
+        return speed;
     case Dimension::none:
         return none;
     }
@@ -62,6 +65,8 @@ const char* si_name(Dimension d) {
         return "1/s";
     case Dimension::force:
         return "N";
+    case Dimension::speed:
+        return "m/s";
     case Dimension::none:
         return "";
     }

@@ -14,7 +14,7 @@ namespace grainlab::io {
 
 /// What a quantity measures; `fraction` accepts "%" ("20 %" = 0.2), `rate` is per second
 /// ("1/s", "%/s", "%/min").
-enum class Dimension { none, length, stress, density, memory, fraction, rate, force };
+enum class Dimension { none, length, stress, density, memory, fraction, rate, force, speed };
 
 class TomlReader {
   public:

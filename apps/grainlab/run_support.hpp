@@ -1,0 +1,97 @@
+#pragma once
+// What the runs of every test share: the world's settings for a specimen, the log, and the
+// checkpoint file (the tests already done, the world, the running test).
+
+#include "grainlab/engine/binary_io.hpp"
+#include "grainlab/engine/errors.hpp"
+#include "grainlab/engine/world.hpp"
+#include "grainlab/io/run_output.hpp"
+#include "grainlab/io/run_scenario.hpp"
+#include "grainlab/io/specimen_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace grainlab::app {
+
+/// Skin and domain for a specimen: half the smallest radius; the container with room to bulge
+/// (and, with `shear_length`, to slide along x by that much).
+engine::WorldSettings world_settings(const io::SpecimenData& s, double local_damping,
+                                     double shear_length = 0.0);
+
+/// The log: every line to the terminal and to log.txt.
+class Log {
+  public:
+    Log(const std::filesystem::path& file, bool append)
+        : f_(std::fopen(file.c_str(), append ? "a" : "w")) {}
+    ~Log() {
+        if (f_) std::fclose(f_);
+    }
+    Log(const Log&) = delete;
+    Log& operator=(const Log&) = delete;
+    void line(const std::string& s) {
+        fmt::print("{}\n", s);
+        std::fflush(stdout);
+        if (f_) fmt::print(f_, "{}\n", s), std::fflush(f_);
+    }
+
+  private:
+    std::FILE* f_;
+};
+
+/// After world.prepare(): bonds the specimen as it stands when the model is a bond model and
+/// `install_bonds` (not when a checkpoint will restore them), and applies density scaling.
+void set_up_test_world(engine::World& world, const io::RunScenario& s,
+                       const io::SpecimenData& specimen, bool install_bonds, Log& log);
+
+/// The tests of a run already done, as a checkpoint holds them.
+template <class Row, class Outcome>
+struct Completed {
+    std::vector<std::vector<Row>> history;
+    std::vector<Outcome> outcome;
+};
+
+inline constexpr std::uint64_t checkpoint_magic = 0x31504b43524c47ull; // "GLRCKP1"
+
+/// Writes dir/checkpoint/state.bin atomically: the tests done, the world, the running test.
+template <class Row, class Outcome, class Test>
+void write_checkpoint(const std::filesystem::path& dir, const Completed<Row, Outcome>& done,
+                      const engine::World& world, const Test& test) {
+    std::ostringstream os;
+    engine::BinaryWriter w(os);
+    w.pod(checkpoint_magic);
+    w.pod(static_cast<std::uint64_t>(done.history.size()));
+    for (std::size_t i = 0; i < done.history.size(); ++i)
+        lab::save_results(os, done.history[i], done.outcome[i]);
+    world.save_state(os);
+    test.save(os);
+    std::filesystem::create_directories(dir / "checkpoint");
+    io::write_atomic((dir / "checkpoint" / "state.bin").string(), os.str());
+}
+
+/// Reads the checkpoint of `out` into `saved` (positioned at the world's state) and the tests
+/// done into `done`; `tests` is the scenario's number of tests.
+template <class Row, class Outcome>
+void read_checkpoint(const std::filesystem::path& out, std::size_t tests, std::istringstream& saved,
+                     Completed<Row, Outcome>& done) {
+    const std::filesystem::path ckpt = out / "checkpoint" / "state.bin";
+    std::ifstream f(ckpt, std::ios::binary);
+    if (!f)
+        throw engine::SetupError(fmt::format("{}: no checkpoint to resume from", ckpt.string()));
+    saved.str(std::string(std::istreambuf_iterator<char>(f), {}));
+    engine::BinaryReader r(saved, ckpt.string());
+    if (r.pod<std::uint64_t>() != checkpoint_magic) r.fail("not a run checkpoint");
+    const auto n = r.pod<std::uint64_t>();
+    if (n >= tests) r.fail("more tests done than the scenario has");
+    done.history.resize(n), done.outcome.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        lab::load_results(saved, ckpt.string(), done.history[i], done.outcome[i]);
+}
+
+} // namespace grainlab::app
