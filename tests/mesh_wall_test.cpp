@@ -300,3 +300,28 @@ TEST(MeshWall, ReportsTheMomentOfTheContactForces) {
     EXPECT_NEAR(math::norm(f.moment() - want), 0.0, 1e-12);
     EXPECT_NEAR(f.area(), 0.01, 1e-15);
 }
+
+TEST(MeshWall, AnStlSurfaceIsAWall) {
+    // A ball thrown down onto the test stone (1 280 facets, read from STL) bounces off its
+    // facets: it comes back up with its energy (undamped contacts), never having sunk in.
+    grainlab::shapes::TriangleMesh stone = grainlab::shapes::read_stl(
+        std::string(GRAINLAB_SOURCE_DIR) + "/examples/stones/rounded.stl", 1e-3);
+    auto mesh = shared(FacetMesh(stone.vertex, stone.triangle, "rounded.stl"));
+    const Vec3 top{0.5 * (mesh->lower().x + mesh->upper().x),
+                   0.5 * (mesh->lower().y + mesh->upper().y), mesh->upper().z};
+    World w = one_sphere(Wall("stone", MeshWall{mesh}, 1), top + Vec3{0, 0, 1.5 * r}, {});
+    w.particles().vel[0] = {0, 0, -0.5};
+    use_fixed_step(w, 2e-6);
+    w.prepare();
+    const double m = sphere_mass(r, rho), e0 = 0.5 * m * 0.25;
+    bool touched = false;
+    for (int k = 0; k < 10000; ++k) { // 20 ms: down 2.5 mm, the impact, and back
+        w.step();
+        touched = touched || w.wall("stone").contact_count() > 0;
+    }
+    EXPECT_TRUE(touched);
+    const Vec3 v = w.particles().vel[0], om = w.particles().angvel[0];
+    EXPECT_GT(v.z, 0.3);
+    const double e = 0.5 * m * math::norm2(v) + 0.5 * (0.4 * m * r * r) * math::norm2(om);
+    EXPECT_NEAR(e, e0, 0.05 * e0); // friction takes a little where the facet is inclined
+}

@@ -241,3 +241,55 @@ TEST(RunScenario, ContactModelErrorsNameTheKey) {
                   .find("material.hertz.poisson"),
               std::string::npos);
 }
+
+namespace {
+const char* shear = R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+type = "direct_shear"
+normal_stress = ["50 kPa", "100 kPa"]
+speed = "2 mm/s"
+max_displacement = "10 mm"
+baffle = "20 mm"
+)";
+} // namespace
+
+TEST(RunScenario, DirectShearKeysAreReadWithUnitsAndDefaults) {
+    const io::RunScenario s = io::read_run_scenario(write(shear), {});
+    EXPECT_EQ(s.kind, io::TestKind::direct_shear);
+    ASSERT_EQ(s.normal_stresses.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.normal_stresses[1], 100e3);
+    EXPECT_EQ(s.test_count(), 2u);
+    EXPECT_DOUBLE_EQ(s.shear.speed, 2e-3);
+    EXPECT_DOUBLE_EQ(s.shear.max_displacement, 0.01);
+    EXPECT_DOUBLE_EQ(s.baffle, 0.02);
+    EXPECT_DOUBLE_EQ(s.gap, 0.0);
+    EXPECT_EQ(s.shear.control, lab::NormalControl::load);
+    EXPECT_DOUBLE_EQ(s.shear.normal_tolerance, 0.02);
+    EXPECT_DOUBLE_EQ(s.snapshot_every, 0.5);
+    // The resolved scenario reads back to the same test.
+    const std::string resolved = test_dir() + "resolved.toml";
+    std::ofstream(resolved) << io::resolved_toml(s);
+    const io::RunScenario again = io::read_run_scenario(resolved, {});
+    EXPECT_EQ(again.kind, io::TestKind::direct_shear);
+    EXPECT_EQ(again.normal_stresses, s.normal_stresses);
+    EXPECT_DOUBLE_EQ(again.shear.speed, s.shear.speed);
+    EXPECT_DOUBLE_EQ(again.baffle, s.baffle);
+}
+
+TEST(RunScenario, DirectShearErrorsNameTheKeyAndTheRange) {
+    auto has = [](const std::string& msg, const std::string& part) {
+        EXPECT_NE(msg.find(part), std::string::npos) << msg;
+    };
+    has(error_of(std::string(shear) + "confining = \"100 kPa\"\n"), "test.confining: unknown key");
+    has(error_of(std::string(shear) + "control = \"wet\"\n"), "test.control");
+    has(error_of(std::string(shear), {"test.max_displacement=\"30 mm\""}),
+        "test.max_displacement: = 30 mm exceeds baffle = 20 mm");
+    has(error_of(std::string(shear) + "speed = \"-1 mm/s\"\n"),
+        "test.speed: = -0.001 m/s; accepted range: [1e-4 mm/s, 10 m/s]");
+    has(error_of(std::string(shear), {"test.normal_stress=[]"}),
+        "test.normal_stress: is an empty list");
+    has(error_of(std::string(shear) + "[output]\nsnapshot_every = \"150 %\"\n"),
+        "output.snapshot_every");
+}
