@@ -29,6 +29,7 @@ struct Specimen {
     std::vector<engine::Vec3> pos;
     std::vector<double> radius;
     prep::Container container;
+    ShearBox box;
 };
 
 /// A dense 40 mm cube of 3–4.5 mm spheres at 100 kPa (friction lowered while compressing),
@@ -47,17 +48,15 @@ const Specimen& dense_specimen() {
         out.pos = made.world.particles().pos;
         out.radius = made.world.particles().radius;
         out.container = made.container;
+        out.box = ShearBox::around(made.world, made.container.bottom, made.container.height);
+        out.box.gap = 0.5e-3, out.box.baffle = 0.008;
         return out;
     }();
     return s;
 }
 
 ShearBox box_of(const Specimen& s) {
-    ShearBox b;
-    b.length = s.container.size.x, b.width = s.container.size.y;
-    b.height = s.container.height, b.bottom = s.container.bottom;
-    b.gap = 0.5e-3, b.baffle = 0.008;
-    return b;
+    return s.box;
 }
 
 /// The specimen in the shear box, ready for the test.
@@ -95,6 +94,33 @@ TestObserver<ShearRow> printing() {
     return o;
 }
 } // namespace
+
+TEST(DirectShear, TheBoxFitsTheSpecimenItIsBuiltAround) {
+    // A servo-compressed specimen's side walls need not have moved symmetrically: the box is
+    // placed on the particles, touching the outermost on every side, not pushed into them.
+    const Specimen& sp = dense_specimen();
+    const ShearBox b = box_of(sp);
+    double lo_x = 1, hi_x = -1, lo_y = 1, hi_y = -1;
+    for (std::size_t i = 0; i < sp.pos.size(); ++i) {
+        lo_x = std::min(lo_x, sp.pos[i].x - sp.radius[i]);
+        hi_x = std::max(hi_x, sp.pos[i].x + sp.radius[i]);
+        lo_y = std::min(lo_y, sp.pos[i].y - sp.radius[i]);
+        hi_y = std::max(hi_y, sp.pos[i].y + sp.radius[i]);
+    }
+    EXPECT_NEAR(b.centre_x - 0.5 * b.length, lo_x, 1e-15);
+    EXPECT_NEAR(b.centre_x + 0.5 * b.length, hi_x, 1e-15);
+    EXPECT_NEAR(b.centre_y - 0.5 * b.width, lo_y, 1e-15);
+    EXPECT_NEAR(b.centre_y + 0.5 * b.width, hi_y, 1e-15);
+    // The floor and the platen stand where the container's did: they carry the specimen's
+    // 100 kPa from the start; the side walls only touch.
+    engine::World w = shear_world(sp);
+    for (const char* name : {"top", "lower-bottom"})
+        EXPECT_NEAR(w.wall(name).normal_force() / (b.length * b.width), 100e3, 10e3) << name;
+    for (const auto& wall : w.walls())
+        if (wall.name() != "top" && wall.name() != "lower-bottom") {
+            EXPECT_LT(wall.normal_force(), 0.5) << wall.name();
+        }
+}
 
 TEST(DirectShear, DenseUnderConstantLoadHoldsItPeaksAboveResidualAndDilates) {
     engine::World w = shear_world(dense_specimen());

@@ -21,15 +21,16 @@ using Clock = std::chrono::steady_clock;
 namespace {
 using ShearDone = Completed<lab::ShearRow, lab::ShearOutcome>;
 
-lab::ShearBox box_for(const io::RunScenario& s, const io::SpecimenData& specimen) {
+/// The box fitting the specimen (checked before any work).
+lab::ShearBox box_for(const io::RunScenario& s, const io::SpecimenData& specimen,
+                      const engine::World& world) {
     const prep::Container& c = specimen.container;
     if (c.shape != prep::ContainerShape::box)
         throw engine::SetupError(fmt::format(
             "{}: the direct shear test needs a specimen made in a box (container.shape = "
             "\"box\"), and {} was made in a cylinder",
             s.file, s.specimen_folder));
-    lab::ShearBox b;
-    b.length = c.size.x, b.width = c.size.y, b.height = c.height, b.bottom = c.bottom;
+    lab::ShearBox b = lab::ShearBox::around(world, c.bottom, c.height);
     b.gap = s.gap, b.baffle = s.baffle;
     const auto smallest = std::min_element(specimen.radius.begin(), specimen.radius.end());
     double d_min = 2.0 * *smallest;
@@ -44,7 +45,8 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
     io::SpecimenData specimen = io::load_specimen(s.specimen_folder);
     specimen.material.particle_contact = s.material.particle_contact;
     specimen.material.wall_contact = s.material.wall_contact;
-    const lab::ShearBox box = box_for(s, specimen); // checked before any work
+    const lab::ShearBox box = box_for(
+        s, specimen, io::make_world(specimen, world_settings(specimen, 0.0), nullptr, false));
     Log log(out / "log.txt", resume);
     const std::atomic<bool>& stop = catch_interrupts();
 

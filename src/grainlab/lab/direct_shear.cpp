@@ -46,16 +46,32 @@ void ShearBox::validate(double smallest_diameter) const {
                                      1e3 * baffle, 1e3 * length));
 }
 
+ShearBox ShearBox::around(const World& world, double bottom, double height) {
+    const auto& p = world.particles();
+    if (p.size() == 0) throw SetupError("shear box: the specimen has no particles");
+    Vec3 lo = p.pos[0], hi = p.pos[0];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 r{p.radius[i], p.radius[i], p.radius[i]};
+        lo = math::min(lo, p.pos[i] - r), hi = math::max(hi, p.pos[i] + r);
+    }
+    ShearBox b;
+    b.length = hi.x - lo.x, b.width = hi.y - lo.y;
+    b.centre_x = 0.5 * (lo.x + hi.x), b.centre_y = 0.5 * (lo.y + hi.y);
+    b.bottom = bottom, b.height = height;
+    return b;
+}
+
 void ShearBox::add_walls(World& world, MaterialIndex material) const {
     const double hx = 0.5 * length, hy = 0.5 * width, z0 = bottom, zm = shear_plane();
     const double lower_top = zm - 0.5 * gap, upper_bottom = zm + 0.5 * gap;
     const double upper_top = bottom + 1.5 * height; // room for the platen to rise
     const double hl = lower_top - z0, hu = upper_top - upper_bottom;
     auto add = [&](const std::string& name, const Vec3& corner, const Vec3& u, const Vec3& v) {
-        world.add_wall(Wall(name,
-                            MeshWall{std::make_shared<const FacetMesh>(
-                                rectangle_mesh(corner, u, v, "shear box wall '" + name + "'"))},
-                            material));
+        world.add_wall(
+            Wall(name,
+                 MeshWall{std::make_shared<const FacetMesh>(rectangle_mesh(
+                     corner + Vec3{centre_x, centre_y, 0}, u, v, "shear box wall '" + name + "'"))},
+                 material));
     };
     const Vec3 ex{length, 0, 0}, ey{0, width, 0};
     add("lower-bottom", {-hx, -hy, z0}, ex, ey);
@@ -116,7 +132,7 @@ DirectShearTest::DirectShearTest(World& world, const ShearBox& box, const Direct
 }
 
 measure::SphereRegion DirectShearTest::measurement_sphere() const {
-    return {{0.0, 0.0, box_.shear_plane()}, spec_.measure_radius};
+    return {{box_.centre_x, box_.centre_y, box_.shear_plane()}, spec_.measure_radius};
 }
 
 void DirectShearTest::say(const std::string& s) const {

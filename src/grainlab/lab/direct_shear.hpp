@@ -35,13 +35,17 @@ namespace grainlab::lab {
 enum class NormalControl { load, stress, volume };
 const char* to_string(NormalControl c);
 
-/// The shear box around a specimen standing on z = bottom, centred on the z axis.
+/// The shear box around a specimen standing on z = bottom.
 struct ShearBox {
     double length = 0.2, width = 0.2, height = 0.2; ///< L (along the shear), B, H [m]
     double bottom = 0.0;                            ///< z of the lower box's floor [m]
+    double centre_x = 0.0, centre_y = 0.0;          ///< of its plan [m]
     double gap = 0.0;                               ///< between the halves' side walls [m]
     double baffle = 0.06;                           ///< length of each baffle [m]
     double shear_plane() const { return bottom + 0.5 * height; }
+    /// The box that fits the particles of `world` in plan (a servo-compressed specimen's side
+    /// walls need not have moved symmetrically) between z = bottom and bottom + height.
+    static ShearBox around(const engine::World& world, double bottom, double height);
     /// Throws SetupError naming the dimension and its accepted range.
     void validate(double smallest_diameter) const;
     /// Adds the twelve walls (names above), each a mesh of two facets.
