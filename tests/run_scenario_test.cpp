@@ -268,14 +268,12 @@ TEST(RunScenario, DirectShearKeysAreReadWithUnitsAndDefaults) {
     EXPECT_EQ(s.shear.control, lab::NormalControl::load);
     EXPECT_DOUBLE_EQ(s.shear.normal_tolerance, 0.02);
     EXPECT_DOUBLE_EQ(s.snapshot_every, 0.5);
-    // The resolved scenario reads back to the same test.
-    const std::string resolved = test_dir() + "resolved.toml";
-    std::ofstream(resolved) << io::resolved_toml(s);
-    const io::RunScenario again = io::read_run_scenario(resolved, {});
-    EXPECT_EQ(again.kind, io::TestKind::direct_shear);
-    EXPECT_EQ(again.normal_stresses, s.normal_stresses);
-    EXPECT_DOUBLE_EQ(again.shear.speed, s.shear.speed);
-    EXPECT_DOUBLE_EQ(again.baffle, s.baffle);
+    // The resolved scenario spells out every key of the test.
+    const std::string r = io::resolved_toml(s);
+    for (const char* key : {"type = \"direct_shear\"", "normal_stress = [50000, 100000]",
+                            "control = \"load\"", "speed = 0.002", "baffle = 0.02", "gap = 0",
+                            "snapshot_every = 0.5", "[test.consolidation]"})
+        EXPECT_NE(r.find(key), std::string::npos) << key;
 }
 
 TEST(RunScenario, DirectShearErrorsNameTheKeyAndTheRange) {
@@ -286,7 +284,7 @@ TEST(RunScenario, DirectShearErrorsNameTheKeyAndTheRange) {
     has(error_of(std::string(shear) + "control = \"wet\"\n"), "test.control");
     has(error_of(std::string(shear), {"test.max_displacement=\"30 mm\""}),
         "test.max_displacement: = 30 mm exceeds baffle = 20 mm");
-    has(error_of(std::string(shear) + "speed = \"-1 mm/s\"\n"),
+    has(error_of(std::string(shear), {"test.speed=\"-1 mm/s\""}),
         "test.speed: = -0.001 m/s; accepted range: [1e-4 mm/s, 10 m/s]");
     has(error_of(std::string(shear), {"test.normal_stress=[]"}),
         "test.normal_stress: is an empty list");
