@@ -20,3 +20,8 @@ set_tests_properties(report_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THRE
 add_test(NAME resume_snapshots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_snapshots.sh
          $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/resume-snapshots)
 set_tests_properties(resume_snapshots PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The direct shear test end to end, with its report page in headless Chromium.
+add_test(NAME report_shear_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_shear_page.sh
+         $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/report-shear-page)
+set_tests_properties(report_shear_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)

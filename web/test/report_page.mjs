@@ -49,12 +49,16 @@ try {
              cut: g.views.slice?.cut, table: document.querySelectorAll("#summary tr").length };
   });
   check(`console errors: ${errors.join(" | ")}`, errors.length === 0);
-  for (const id of ["q", "ev", "path"])
+  const shear = JSON.parse(readFileSync(`${tests[0]}/summary.json`, "utf8")).test === "direct_shear";
+  for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "path"])
     check(`chart ${id}: ${state.charts[id]} points, want ${shearRows}`,
           String(state.charts[id]) === String(shearRows));
   check(`chart cn: ${state.charts.cn} points, want ${shearRows} twice`,
         String(state.charts.cn) === String(shearRows.flatMap((n) => [n, n])));
-  if (tests.length > 1) // a circle per test and the envelope
+  if (tests.length > 1 && shear) // peaks, their line, residuals, their line
+    check(`Mohr–Coulomb lines: ${state.charts.envelope}`,
+          String(state.charts.envelope) === String([tests.length, 2, tests.length, 2]));
+  else if (tests.length > 1) // a circle per test and the envelope
     check(`Mohr circles: ${state.charts.mohr}`, state.charts.mohr?.length === tests.length + 1);
   const particles = Number(/NumberOfPoints="(\d+)"/.exec(
     readFileSync(`${tests[0]}/snapshots/particles_0000.vtu`, "latin1"))[1]);
