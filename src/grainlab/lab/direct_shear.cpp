@@ -199,10 +199,7 @@ void DirectShearTest::record(ShearRow row) {
 
 void DirectShearTest::run() {
     while (stage_ != Stage::done) {
-        const bool stop = obs_.stop && obs_.stop->load(std::memory_order_relaxed);
-        if ((stop || (obs_.checkpoint_due && obs_.checkpoint_due())) && obs_.checkpoint)
-            obs_.checkpoint();
-        if (stop) throw TestInterrupted("test interrupted");
+        obs_.between_steps();
         if (stage_ == Stage::consolidation)
             advance_consolidation();
         else

@@ -58,6 +58,11 @@ struct TriaxialSpec {
 /// Progress lines, recorded rows, a flag that stops the test between steps, and checkpoints:
 /// between two steps, `checkpoint_due` is asked and, when it says yes (and before stopping),
 /// `checkpoint` is called; it may save the world and the test (its save()).
+/// Thrown when TestObserver::stop became true (after a checkpoint; the history is kept).
+struct TestInterrupted : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 template <class Row>
 struct TestObserver {
     std::function<void(const std::string&)> message;
@@ -65,6 +70,14 @@ struct TestObserver {
     const std::atomic<bool>* stop = nullptr;
     std::function<bool()> checkpoint_due;
     std::function<void()> checkpoint;
+
+    /// Called by a test between two steps: checkpoints when due or before stopping, then
+    /// throws TestInterrupted if asked to stop.
+    void between_steps() const {
+        const bool stopping = stop && stop->load(std::memory_order_relaxed);
+        if ((stopping || (checkpoint_due && checkpoint_due())) && checkpoint) checkpoint();
+        if (stopping) throw TestInterrupted("test interrupted");
+    }
 };
 struct HistoryRow;
 using TriaxialObserver = TestObserver<HistoryRow>;
@@ -92,10 +105,6 @@ struct HistoryRow {
     engine::EnergyBudget energy; ///< since the start of the test (zero unless tracked)
 };
 
-/// Thrown when TriaxialObserver::stop became true (after a checkpoint; the history is kept).
-struct TestInterrupted : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 struct TriaxialOutcome {
     bool consolidated = false;
