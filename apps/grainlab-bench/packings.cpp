@@ -4,8 +4,10 @@
 #include "grainlab/shapes/union_properties.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <tuple>
@@ -99,8 +101,28 @@ std::vector<std::vector<std::size_t>> group_into_clumps(const io::Packing& packi
     return groups;
 }
 
+namespace {
+/// The rectangle corner + [0, 1]² (u, v) as k × k squares of two facets each.
+engine::FacetMesh grid_mesh(const Vec3& corner, const Vec3& u, const Vec3& v, int k,
+                            const std::string& what) {
+    std::vector<Vec3> x;
+    std::vector<std::array<std::uint32_t, 3>> f;
+    for (int j = 0; j <= k; ++j)
+        for (int i = 0; i <= k; ++i)
+            x.push_back(corner + (static_cast<double>(i) / k) * u +
+                        (static_cast<double>(j) / k) * v);
+    const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(j * (k + 1) + i); };
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+            f.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            f.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    return engine::FacetMesh(std::move(x), std::move(f), what);
+}
+} // namespace
+
 void setup_dense_packing(engine::World& world, const io::Packing& packing, const std::string& model,
-                         int pebbles) {
+                         int pebbles, int facet_grid) {
     auto& s = world.settings();
     s.gravity = {0.0, 0.0, -9.81};
     s.skin = 0.002;
@@ -138,6 +160,21 @@ void setup_dense_packing(engine::World& world, const io::Packing& packing, const
             world.add_sphere(packing.spheres[k].centre, packing.spheres[k].radius, grain);
     Vec3 hi{0.2, 0.2, 0.2};
     if (packing.box) hi = packing.box->second;
+    if (facet_grid > 0) { // the same five walls as facet meshes, up to 1.5 times the box
+        const double h = 1.5 * hi.z;
+        auto add = [&](const char* name, const Vec3& c, const Vec3& u, const Vec3& v) {
+            world.add_wall(Wall(name,
+                                engine::MeshWall{std::make_shared<const engine::FacetMesh>(
+                                    grid_mesh(c, u, v, facet_grid, name))},
+                                steel));
+        };
+        add("floor", {0, 0, 0}, {hi.x, 0, 0}, {0, hi.y, 0});
+        add("x0", {0, 0, 0}, {0, hi.y, 0}, {0, 0, h});
+        add("x1", {hi.x, 0, 0}, {0, hi.y, 0}, {0, 0, h});
+        add("y0", {0, 0, 0}, {hi.x, 0, 0}, {0, 0, h});
+        add("y1", {0, hi.y, 0}, {hi.x, 0, 0}, {0, 0, h});
+        return;
+    }
     world.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, steel));
     world.add_wall(Wall("x0", PlaneWall{{0, 0, 0}, {1, 0, 0}}, steel));
     world.add_wall(Wall("x1", PlaneWall{{hi.x, 0, 0}, {-1, 0, 0}}, steel));

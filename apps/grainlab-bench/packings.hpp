@@ -15,8 +15,10 @@ namespace grainlab::bench {
 /// the peers ran it, or rrlinear, hertz, linearcbond, linearpbond with stiffnesses that keep the
 /// same step stable), to measure each model's cost per contact.
 /// `pebbles` > 1 makes clumps of that many pebbles out of the packing (see group_into_clumps).
+/// `facet_grid` > 0 makes the five walls facet meshes of facet_grid² squares (two facets each),
+/// to measure facet walls against planes and against their facet count.
 void setup_dense_packing(engine::World& world, const io::Packing& packing,
-                         const std::string& model = "linear", int pebbles = 0);
+                         const std::string& model = "linear", int pebbles = 0, int facet_grid = 0);
 
 /// Groups spheres of the packing into chains of `pebbles` neighbours that do not touch (a gap
 /// below `reach`), so that a clump of them excludes only pairs that carry no force: the same

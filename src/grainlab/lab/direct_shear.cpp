@@ -228,22 +228,9 @@ void DirectShearTest::advance_consolidation() {
         spec_.normal_stress;
     stress_sum_ = 0.0, samples_ = 0;
     const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
-    const bool done = err <= cc.stress_tolerance && ufr <= cc.unbalanced_force_ratio;
-    if (tick(last_tick_) || done)
-        say(fmt::format("consolidation: step {}, normal stress error {:.2f} %, unbalanced-force "
-                        "ratio {:.2e}",
-                        w_.step_count(), 100 * err, ufr));
-    if (done) {
-        outcome_.consolidated = true;
-    } else if (k_ >= cc.max_steps) {
-        outcome_.warnings.push_back(fmt::format(
-            "consolidation: the criteria were not met within {} steps (normal stress error "
-            "{:.2f} %, unbalanced-force ratio {:.2e})",
-            cc.max_steps, 100 * err, ufr));
-        say("warning: " + outcome_.warnings.back());
-    } else {
+    if (!consolidation_ends(cc, k_, err, ufr, w_.step_count(), "normal stress", tick(last_tick_),
+                            obs_.message, outcome_.consolidated, outcome_.warnings))
         return;
-    }
     top.set_velocity({});
     const ShearRow end = measure("consolidation");
     outcome_.sphere_porosity_consolidated = end.sphere_porosity;

@@ -152,28 +152,36 @@ void TriaxialTest::advance_consolidation() {
     }
     samples_ = 0;
     const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
-    const bool done = worst <= cc.stress_tolerance && ufr <= cc.unbalanced_force_ratio;
-    if (tick(last_tick_) || done)
-        say(fmt::format("consolidation: step {}, wall stress error {:.2f} %, unbalanced-force "
-                        "ratio {:.2e}",
-                        w_.step_count(), 100 * worst, ufr));
-    if (done) {
-        outcome_.consolidated = true;
-    } else if (k_ >= cc.max_steps) {
-        outcome_.warnings.push_back(fmt::format(
-            "consolidation: the criteria were not met within {} steps (wall stress error "
-            "{:.2f} %, unbalanced-force ratio {:.2e})",
-            cc.max_steps, 100 * worst, ufr));
-        say("warning: " + outcome_.warnings.back());
-    } else {
+    if (!consolidation_ends(cc, k_, worst, ufr, w_.step_count(), "wall stress", tick(last_tick_),
+                            obs_.message, outcome_.consolidated, outcome_.warnings))
         return;
-    }
     cell_.stop(w_);
     const HistoryRow end = measure("consolidation", cell_.stresses(w_), 0.0);
     outcome_.porosity_consolidated = end.porosity;
     record(end);
     stage_ = Stage::shear;
     k_ = 0;
+}
+
+bool consolidation_ends(const ConsolidationCriteria& cc, std::uint64_t steps, double stress_error,
+                        double unbalanced_force_ratio, std::uint64_t step, const char* what,
+                        bool report, const std::function<void(const std::string&)>& say,
+                        bool& consolidated, std::vector<std::string>& warnings) {
+    const bool done =
+        stress_error <= cc.stress_tolerance && unbalanced_force_ratio <= cc.unbalanced_force_ratio;
+    const bool given_up = !done && steps >= cc.max_steps;
+    if ((report || done || given_up) && say)
+        say(fmt::format("consolidation: step {}, {} error {:.2f} %, unbalanced-force ratio {:.2e}",
+                        step, what, 100 * stress_error, unbalanced_force_ratio));
+    if (done) consolidated = true;
+    if (given_up) {
+        warnings.push_back(fmt::format("consolidation: the criteria were not met within {} steps "
+                                       "({} error {:.2f} %, unbalanced-force ratio {:.2e})",
+                                       cc.max_steps, what, 100 * stress_error,
+                                       unbalanced_force_ratio));
+        if (say) say("warning: " + warnings.back());
+    }
+    return done || given_up;
 }
 
 void TriaxialTest::start_shear() {

@@ -32,6 +32,15 @@ struct ConsolidationCriteria {
     std::uint64_t max_steps = 500000;     ///< reaching it is a warning, not hidden
 };
 
+/// One check of a consolidation: when both criteria hold, sets `consolidated` and returns
+/// true; when they do not and `steps` reached max_steps, adds a warning naming `what` (the
+/// stress checked) and returns true too (the consolidation ends, not hidden); otherwise false.
+/// Reports the check through `say` when `report` or when it ends.
+bool consolidation_ends(const ConsolidationCriteria& cc, std::uint64_t steps, double stress_error,
+                        double unbalanced_force_ratio, std::uint64_t step, const char* what,
+                        bool report, const std::function<void(const std::string&)>& say,
+                        bool& consolidated, std::vector<std::string>& warnings);
+
 struct TriaxialSpec {
     double confining = 100e3; ///< σ3 [Pa]
     Drainage drainage = Drainage::drained;
@@ -104,7 +113,6 @@ struct HistoryRow {
     double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
     engine::EnergyBudget energy; ///< since the start of the test (zero unless tracked)
 };
-
 
 struct TriaxialOutcome {
     bool consolidated = false;
