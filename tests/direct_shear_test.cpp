@@ -6,6 +6,7 @@
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/lab/direct_shear.hpp"
 #include "grainlab/prep/generator.hpp"
+#include "helpers.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -16,15 +17,6 @@ using namespace grainlab;
 using namespace grainlab::lab;
 
 namespace {
-prep::ParticleMaterial sand() {
-    prep::ParticleMaterial m;
-    m.name = "sand";
-    m.density = 2650;
-    m.particle_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
-    m.wall_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.0);
-    return m;
-}
-
 struct Specimen {
     std::vector<engine::Vec3> pos;
     std::vector<double> radius;
@@ -43,7 +35,8 @@ const Specimen& dense_specimen() {
         p.seed = 5;
         p.porosity = 0.39;
         p.friction = 0.3;
-        auto made = prep::generate(g, prep::Container::box({0.04, 0.04, 0.04}), sand(), p);
+        auto made =
+            prep::generate(g, prep::Container::box({0.04, 0.04, 0.04}), test::lab_sand(), p);
         Specimen out;
         out.pos = made.world.particles().pos;
         out.radius = made.world.particles().radius;
@@ -65,7 +58,7 @@ engine::World shear_world(const Specimen& s) {
     ws.skin = 0.75e-3;
     ws.domain = engine::Box{{-0.06, -0.04, -0.02}, {0.06, 0.04, 0.08}};
     engine::World w(ws);
-    const prep::ParticleMaterial m = sand();
+    const prep::ParticleMaterial m = test::lab_sand();
     auto& t = w.contact_models();
     const auto soil = t.add_material("sand", m.density);
     const auto wall = t.add_material("wall", 7800.0);

@@ -2,6 +2,7 @@
 // Small set-ups shared by the tests.
 
 #include "grainlab/engine/world.hpp"
+#include "grainlab/prep/generator.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -46,6 +47,17 @@ inline World damped_box(double r, double side) {
     w.settings().local_damping = 0.3;
     add_open_box(w, side);
     return w;
+}
+
+/// The lab tests' sand: 2650 kg/m³, linear contacts of modulus 100 MPa, friction 0.5 between
+/// the grains and none against the walls.
+inline prep::ParticleMaterial lab_sand() {
+    prep::ParticleMaterial m;
+    m.name = "sand";
+    m.density = 2650;
+    m.particle_contact = LinearParams::from_modulus(1e8, 1.5, 0.5);
+    m.wall_contact = LinearParams::from_modulus(1e8, 1.5, 0.0);
+    return m;
 }
 
 inline void use_fixed_step(World& w, double dt) {

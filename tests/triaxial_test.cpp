@@ -4,6 +4,7 @@
 #include "grainlab/lab/summary.hpp"
 #include "grainlab/lab/triaxial.hpp"
 #include "grainlab/prep/generator.hpp"
+#include "helpers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,15 +18,6 @@ using namespace grainlab;
 using namespace grainlab::lab;
 
 namespace {
-prep::ParticleMaterial sand() {
-    prep::ParticleMaterial m;
-    m.name = "sand";
-    m.density = 2650;
-    m.particle_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
-    m.wall_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.0);
-    return m;
-}
-
 /// A φ50 × 100 mm specimen of 4–6 mm spheres at 100 kPa: dense (friction lowered while
 /// compressing) or loose (compressed with friction 0.8).
 prep::GeneratedSpecimen specimen(bool dense) {
@@ -37,7 +29,7 @@ prep::GeneratedSpecimen specimen(bool dense) {
     s.porosity = dense ? 0.40 : 0.44;
     s.porosity_is_target = dense;
     s.friction = dense ? 0.3 : 0.8;
-    return prep::generate(g, prep::Container::cylinder(0.05, 0.1), sand(), s);
+    return prep::generate(g, prep::Container::cylinder(0.05, 0.1), test::lab_sand(), s);
 }
 
 struct Result {
@@ -117,7 +109,7 @@ TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
 
 TEST(Triaxial, ContactBondsAddStrengthAndBreakInTensionAndShear) {
     // 001's contact bond: normal and shear strengths as stresses on π r_min².
-    engine::LinearParams lin = sand().particle_contact;
+    engine::LinearParams lin = test::lab_sand().particle_contact;
     const auto cb = engine::ContactModel::linear_contact_bond(
         lin, {150e3, 500e3, engine::ContactBondParams::Unit::stress});
     const Result bonded = triaxial(true, Drainage::drained, 0.06, &cb);
@@ -173,7 +165,7 @@ TEST(Triaxial, ResumeFromACheckpointReproducesAnUninterruptedRunBitwise) {
         prep::PrepSpec s;
         s.method = prep::PrepMethod::servo;
         s.stress = 100e3, s.seed = 3, s.porosity = 0.43, s.friction = 0.3;
-        return prep::generate(g, prep::Container::cylinder(0.03, 0.06), sand(), s);
+        return prep::generate(g, prep::Container::cylinder(0.03, 0.06), test::lab_sand(), s);
     };
     TriaxialSpec t;
     t.confining = 150e3; // consolidation has work to do
@@ -222,7 +214,7 @@ TEST(Triaxial, BoxCellWithFourServoLateralWallsHoldsConfiningStress) {
     s.method = prep::PrepMethod::servo;
     s.stress = 100e3, s.seed = 5, s.porosity = 0.42, s.porosity_is_target = false;
     s.friction = 0.3;
-    auto sp = prep::generate(g, prep::Container::box({0.04, 0.04, 0.08}), sand(), s);
+    auto sp = prep::generate(g, prep::Container::box({0.04, 0.04, 0.08}), test::lab_sand(), s);
     TriaxialSpec t;
     t.confining = 200e3;
     t.strain_rate = 0.5, t.final_strain = 0.04, t.record_strain = 0.0025;

@@ -89,9 +89,8 @@ std::string cracks_csv(const std::vector<engine::Crack>& cracks,
 
 namespace {
 std::string summary_fields(const lab::TriaxialSummary& s, const char* indent) {
-    auto f = [&](const char* k, double v, bool last = false) { // JSON has no NaN: null
-        return std::isfinite(v) ? fmt::format("{}\"{}\": {:.9g}{}\n", indent, k, v, last ? "" : ",")
-                                : fmt::format("{}\"{}\": null{}\n", indent, k, last ? "" : ",");
+    auto f = [&](const char* k, double v, bool last = false) {
+        return json_number_line(indent, k, v, last);
     };
     return fmt::format("{}\"drainage\": {},\n{}\"consolidated\": {},\n", indent, quoted(s.drainage),
                        indent, s.consolidated) +

@@ -35,9 +35,8 @@ std::string shear_history_csv(const std::vector<lab::ShearRow>& rows) {
 
 namespace {
 std::string fields(const lab::ShearSummary& s, const char* indent) {
-    auto f = [&](const char* k, double v, bool last = false) { // JSON has no NaN: null
-        return std::isfinite(v) ? fmt::format("{}\"{}\": {:.9g}{}\n", indent, k, v, last ? "" : ",")
-                                : fmt::format("{}\"{}\": null{}\n", indent, k, last ? "" : ",");
+    auto f = [&](const char* k, double v, bool last = false) {
+        return json_number_line(indent, k, v, last);
     };
     return fmt::format("{}\"control\": {},\n{}\"consolidated\": {},\n", indent, quoted(s.control),
                        indent, s.consolidated) +

@@ -1,5 +1,6 @@
 #include "grainlab/io/text_format.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 namespace grainlab::io {
@@ -11,6 +12,12 @@ std::string quoted(const std::string& s) {
         out += c;
     }
     return out + "\"";
+}
+
+std::string json_number_line(const char* indent, const char* key, double value, bool last) {
+    return std::isfinite(value)
+               ? fmt::format("{}\"{}\": {:.9g}{}\n", indent, key, value, last ? "" : ",")
+               : fmt::format("{}\"{}\": null{}\n", indent, key, last ? "" : ",");
 }
 
 std::string contact_toml(const engine::LinearParams& p) {
