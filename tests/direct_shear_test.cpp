@@ -1,7 +1,7 @@
 // The direct shear test on a small box (40 mm, ~1 500 spheres): the box's walls close it, the
 // normal load is held within 2 %, a dense specimen peaks above its residual strength and
-// dilates, constant volume keeps the platen still, a checkpoint continues bit for bit, and the
-// summary's figures follow from the history.
+// dilates, constant volume keeps the platen still, a checkpoint continues bit for bit (on two
+// threads), and the summary's figures follow from the history.
 
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/lab/direct_shear.hpp"
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <sstream>
 
 using namespace grainlab;
@@ -52,9 +53,11 @@ ShearBox box_of(const Specimen& s) {
     return s.box;
 }
 
-/// The specimen in the shear box, ready for the test.
-engine::World shear_world(const Specimen& s) {
+/// The specimen in the shear box, ready for the test; `threaded`: the parallel loops run even
+/// for this small specimen.
+engine::World shear_world(const Specimen& s, bool threaded = false) {
     engine::WorldSettings ws;
+    if (threaded) ws.parallel_min_particles = 0;
     ws.skin = 0.75e-3;
     ws.domain = engine::Box{{-0.06, -0.04, -0.02}, {0.06, 0.04, 0.08}};
     engine::World w(ws);
@@ -166,9 +169,10 @@ TEST(DirectShear, ConstantVolumeKeepsThePlatenAndRaisesTheNormalStressOfADenseSp
     EXPECT_GT(s.peak_shear_stress, 0.0);
 }
 
-TEST(DirectShear, ACheckpointContinuesBitForBit) {
+TEST(DirectShear, ACheckpointContinuesBitForBitOnAnyThreadCount) {
     const DirectShearSpec t = spec(NormalControl::stress);
-    engine::World a = shear_world(dense_specimen());
+    omp_set_num_threads(1);
+    engine::World a = shear_world(dense_specimen(), true);
     std::stringstream saved;
     bool taken = false;
     TestObserver<ShearRow> obs;
@@ -187,11 +191,13 @@ TEST(DirectShear, ACheckpointContinuesBitForBit) {
     first.run();
     ASSERT_TRUE(taken);
 
-    engine::World b = shear_world(dense_specimen());
+    engine::World b = shear_world(dense_specimen(), true);
     b.load_state(saved, "checkpoint");
     DirectShearTest second(b, box_of(dense_specimen()), t);
     second.restore(saved, "checkpoint");
+    omp_set_num_threads(2);
     second.run();
+    omp_set_num_threads(1);
     ASSERT_EQ(first.history().size(), second.history().size());
     EXPECT_EQ(a.state_hash(), b.state_hash());
     EXPECT_EQ(first.history().back().shear_stress, second.history().back().shear_stress);
