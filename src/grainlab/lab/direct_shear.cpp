@@ -411,7 +411,9 @@ ShearSummary summarise(const std::vector<ShearRow>& history, const DirectShearSp
     s.residual_normal_stress = sigma / n;
     s.friction_residual_deg = friction(s.residual_shear_stress, s.residual_normal_stress);
     // dδv/dδh: least-squares slope over ±window around each row.
-    const double half = spec.dilatancy_window * spec.max_displacement;
+    // At least three rows in each window, whatever the recording interval.
+    const double half =
+        std::fmax(spec.dilatancy_window * spec.max_displacement, 1.5 * spec.record_displacement);
     s.max_dilatancy_rate = -std::numeric_limits<double>::infinity();
     std::vector<std::pair<double, double>> window;
     for (const ShearRow* c : rows) {
