@@ -53,6 +53,9 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
                              done.history.size(), s.confining.size()));
     }
 
+    // The test the checkpoint holds (the first one not done when it was written); later tests
+    // of this process start afresh.
+    const std::size_t restore_at = resume ? done.history.size() : s.confining.size();
     const bool several = s.confining.size() > 1;
     std::vector<lab::TriaxialSummary> summaries;
     for (std::size_t i = 0; i < s.confining.size(); ++i) {
@@ -68,7 +71,8 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         engine::World world = io::make_world(specimen, world_settings(specimen, spec.local_damping),
                                              &s.particle_model);
         world.prepare();
-        set_up_test_world(world, s, specimen, !(resume && i == done.history.size()), log);
+        const bool restoring = i == restore_at;
+        set_up_test_world(world, s, specimen, !restoring, log);
         const double shear_steps = spec.final_strain / spec.strain_rate / world.timestep();
         const double particle_steps = static_cast<double>(world.particles().size()) * shear_steps;
         log.line(fmt::format(
@@ -104,7 +108,7 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         };
 
         const lab::TriaxialTest* running = nullptr;
-        auto last_write = Clock::now(), last_checkpoint = Clock::now();
+        auto last_write = Clock::now();
         const auto t0 = Clock::now();
         auto flush = [&] {
             io::write_atomic((dir / "history.csv").string(), io::history_csv(running->history()));
@@ -114,36 +118,14 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
             last_write = Clock::now();
         };
         lab::TriaxialObserver obs;
-        obs.message = [&](const std::string& m) {
-            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-            log.line(fmt::format("  [{:6.0f} s] {}", el, m));
-        };
         obs.row = [&](const lab::HistoryRow& r) {
             if (snapshot_due(r)) snapshot(r.axial_strain);
             if (Clock::now() - last_write > std::chrono::seconds(10)) flush();
         };
-        obs.stop = &stop;
-        obs.checkpoint_due = [&] {
-            return Clock::now() - last_checkpoint > std::chrono::minutes(o.checkpoint_minutes);
-        };
-        obs.checkpoint = [&] {
-            write_checkpoint(out, done, world, *running);
-            last_checkpoint = Clock::now();
-        };
+        connect_observer(obs, log, o, stop, out, done, world, running, t0);
         lab::TriaxialTest test(world, specimen.container, spec, obs);
         running = &test;
-        if (resume && i == done.history.size()) {
-            world.load_state(saved, ckpt.string());
-            test.restore(saved, ckpt.string());
-            log.line(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),
-                                 world.time()));
-        }
-        bool interrupted = false;
-        try {
-            test.run();
-        } catch (const lab::TestInterrupted&) {
-            interrupted = true;
-        }
+        const bool interrupted = restore_and_run(test, world, saved, ckpt.string(), restoring, log);
         if (!interrupted && snapshots && !test.history().empty() &&
             100 * test.history().back().axial_strain > snapshots->last_label() + 1e-9)
             snapshot(test.history().back().axial_strain); // the end of shearing

@@ -8,12 +8,17 @@
 #include "grainlab/io/run_output.hpp"
 #include "grainlab/io/run_scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
+#include "grainlab/lab/triaxial.hpp"
+#include "run.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -92,6 +97,48 @@ void read_checkpoint(const std::filesystem::path& out, std::size_t tests, std::i
     done.history.resize(n), done.outcome.resize(n);
     for (std::size_t i = 0; i < n; ++i)
         lab::load_results(saved, ckpt.string(), done.history[i], done.outcome[i]);
+}
+
+/// Wires a test's observer to its run (all but `row`): progress lines to the log with the
+/// seconds since `t0`, the stop flag of Ctrl-C/SIGTERM, and a checkpoint of the run folder `out`
+/// every o.checkpoint_minutes and before stopping. `running` is the test once it is built.
+template <class Row, class Outcome, class Test>
+void connect_observer(lab::TestObserver<Row>& obs, Log& log, const RunOptions& o,
+                      const std::atomic<bool>& stop, const std::filesystem::path& out,
+                      const Completed<Row, Outcome>& done, const engine::World& world,
+                      const Test* const& running, std::chrono::steady_clock::time_point t0) {
+    using Clock = std::chrono::steady_clock;
+    obs.message = [&log, t0](const std::string& m) {
+        const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+        log.line(fmt::format("  [{:6.0f} s] {}", el, m));
+    };
+    obs.stop = &stop;
+    auto last = std::make_shared<Clock::time_point>(Clock::now());
+    const auto every = std::chrono::minutes(o.checkpoint_minutes);
+    obs.checkpoint_due = [last, every] { return Clock::now() - *last > every; };
+    obs.checkpoint = [last, out, &done, &world, &running] {
+        write_checkpoint(out, done, world, *running);
+        *last = Clock::now();
+    };
+}
+
+/// Restores the test from the checkpoint stream when `restoring`, then runs it; returns true
+/// when it was interrupted (its checkpoint is written).
+template <class Test>
+bool restore_and_run(Test& test, engine::World& world, std::istream& saved,
+                     const std::string& checkpoint, bool restoring, Log& log) {
+    if (restoring) {
+        world.load_state(saved, checkpoint);
+        test.restore(saved, checkpoint);
+        log.line(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),
+                             world.time()));
+    }
+    try {
+        test.run();
+    } catch (const lab::TestInterrupted&) {
+        return true;
+    }
+    return false;
 }
 
 } // namespace grainlab::app

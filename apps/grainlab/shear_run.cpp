@@ -60,6 +60,9 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
                              done.history.size(), tests));
     }
 
+    // The test the checkpoint holds (the first one not done when it was written); later tests
+    // of this process start afresh.
+    const std::size_t restore_at = resume ? done.history.size() : tests;
     const bool several = tests > 1;
     std::vector<lab::ShearSummary> summaries;
     for (std::size_t i = 0; i < tests; ++i) {
@@ -77,7 +80,7 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
             &s.particle_model, false);
         box.add_walls(world, world.contact_models().material_index("wall"));
         world.prepare();
-        const bool restoring = resume && i == done.history.size();
+        const bool restoring = i == restore_at;
         set_up_test_world(world, s, specimen, !restoring, log);
         const double steps = spec.max_displacement / spec.speed / world.timestep();
         log.line(fmt::format(
@@ -110,7 +113,7 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
         };
 
         const lab::DirectShearTest* running = nullptr;
-        auto last_write = Clock::now(), last_checkpoint = Clock::now();
+        auto last_write = Clock::now();
         const auto t0 = Clock::now();
         auto flush = [&] {
             io::write_atomic((dir / "history.csv").string(),
@@ -118,36 +121,14 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
             last_write = Clock::now();
         };
         lab::TestObserver<lab::ShearRow> obs;
-        obs.message = [&](const std::string& m) {
-            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-            log.line(fmt::format("  [{:6.0f} s] {}", el, m));
-        };
         obs.row = [&](const lab::ShearRow& r) {
             if (snapshot_due(r)) snapshots->write(world, label(r));
             if (Clock::now() - last_write > std::chrono::seconds(10)) flush();
         };
-        obs.stop = &stop;
-        obs.checkpoint_due = [&] {
-            return Clock::now() - last_checkpoint > std::chrono::minutes(o.checkpoint_minutes);
-        };
-        obs.checkpoint = [&] {
-            write_checkpoint(out, done, world, *running);
-            last_checkpoint = Clock::now();
-        };
+        connect_observer(obs, log, o, stop, out, done, world, running, t0);
         lab::DirectShearTest test(world, box, spec, obs);
         running = &test;
-        if (restoring) {
-            world.load_state(saved, ckpt.string());
-            test.restore(saved, ckpt.string());
-            log.line(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),
-                                 world.time()));
-        }
-        bool interrupted = false;
-        try {
-            test.run();
-        } catch (const lab::TestInterrupted&) {
-            interrupted = true;
-        }
+        const bool interrupted = restore_and_run(test, world, saved, ckpt.string(), restoring, log);
         if (!interrupted && snapshots && !test.history().empty() &&
             label(test.history().back()) > snapshots->last_label() + 1e-9)
             snapshots->write(world, label(test.history().back())); // the end of shearing
