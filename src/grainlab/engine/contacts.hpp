@@ -69,7 +69,7 @@ struct WallContacts {
     std::vector<ContactWork> work;    ///< energy history, the particle as piece 2 (tracking only)
     std::vector<std::uint32_t> bond;  ///< index into the World's bonds, or no_bond (once any)
     std::vector<Vec3> force_on_wall;  ///< output [N]
-    std::vector<Vec3> moment_on_wall; ///< output: about the wall's reference point [N·m]
+    std::vector<Vec3> moment_on_wall; ///< output: about the world's origin [N·m]
     std::vector<double> normal_force; ///< output: compressive normal force [N]
     std::vector<double> stiffness;    ///< output: normal stiffness kn while touching, else 0 [N/m]
 

@@ -580,7 +580,7 @@ void World::compute_forces(double dt) {
                 wc.shear[k] = fs;
                 wc.normal[k] = nrm;
                 wc.force_on_wall[k] = -lf.force;
-                wc.moment_on_wall[k] = math::cross(hit.point - w.reference_point(), -lf.force);
+                wc.moment_on_wall[k] = math::cross(hit.point, -lf.force); // about the origin
                 wc.normal_force[k] = lf.fn;
                 wc.stiffness[k] = stiffness;
                 f += lf.force;
@@ -613,6 +613,8 @@ void World::compute_forces(double dt) {
         w.stiffness_ += wc.stiffness[k];
         ++w.contacts_;
     }
+    // Σ x × F about the origin, moved to the wall's reference point: M_ref = M_0 − x_ref × F.
+    for (Wall& w : walls_) w.moment_ -= math::cross(w.reference_point(), w.force_);
 }
 
 void World::settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius) {
