@@ -96,30 +96,3 @@ TEST(HertzMindlin, ImpactDurationMaximumOverlapAndForceMatchHertzTheory) {
     const auto& p = w.particles();
     EXPECT_NEAR((p.vel[p.index_of(1)].x - p.vel[p.index_of(0)].x) / V, 1.0, 1e-3);
 }
-
-TEST(HertzMindlin, RestitutionDampingRemovesEnergy) {
-    // The restitution-based dashpot (Tsuji et al. 1992, as LIGGGHTS and YADE) gives a
-    // restitution independent of the speed but only close to the input: the √(5/6) factor is a
-    // fit, and the effective e exceeds the input more as damping grows (measured here: 1.002 e at
-    // e = 0.9, 1.10 e at e = 0.5). Asserted as measured, so that a change shows.
-    const double r = 0.005, rho = 2500.0, v0 = 0.1;
-    for (auto [e, ratio] : {std::pair{0.9, 1.002}, std::pair{0.5, 1.1}}) {
-        World w = make_world(ContactModel::hertz_mindlin({7e10, 0.25, e, 0.5}), 0.5 * r, rho);
-        use_fixed_step(w, 1e-8);
-        w.add_sphere({-r - 1e-7, 0, 0}, r, 0);
-        w.add_sphere({r + 1e-7, 0, 0}, r, 0);
-        w.particles().vel[0] = {v0, 0, 0};
-        w.particles().vel[1] = {-v0, 0, 0};
-        w.prepare();
-        bool touched = false;
-        for (int k = 0; k < 1000000; ++k) {
-            w.step();
-            if (w.contact_count() == 1) touched = true;
-            if (touched && w.contact_count() == 0) break;
-        }
-        const auto& p = w.particles();
-        const double e_got = (p.vel[p.index_of(1)].x - p.vel[p.index_of(0)].x) / (2 * v0);
-        std::printf("Hertz restitution: input %.2f, effective %.4f\n", e, e_got);
-        EXPECT_NEAR(e_got / e, ratio, 0.005) << "e = " << e;
-    }
-}

@@ -14,16 +14,32 @@ using math::Vec3;
 
 /// PFC rrlinear (physics.md §6.1): M_r ← M_r − k_r Δθ_b, |M_r| ≤ `limit` = μ_r R̄ F_n. `mr` is the
 /// stored moment on piece 2, already carried into the current contact plane, `bend` the bending
-/// part of the relative rotation increment; updated in place. Returns the energy the rolling slip
-/// dissipated (≥ 0): the mean moment's work over the slip part of the rotation, as for friction.
-inline double rolling_resistance(Vec3& mr, double kr, double limit, const Vec3& bend) {
+/// part of the relative rotation increment, `rate` that of the relative angular velocity; updated
+/// in place. With a damper c_r > 0, Ai et al. (2011)'s type C adds the viscous moment −c_r ω_b
+/// while the spring holds (none at full mobilisation, §6.2). Returns the moment that acts on
+/// piece 2 and, in `dissipated`, the energy the rolling slip (the mean moment's work over the slip
+/// part of the rotation, as for friction) and the damper took (≥ 0).
+inline Vec3 rolling_resistance(Vec3& mr, double kr, double limit, const Vec3& bend, double cr,
+                               const Vec3& rate, double& dissipated) {
     const Vec3 before = mr;
     mr -= kr * bend;
     const double m2 = math::norm2(mr);
     const bool slips = m2 > limit * limit;
     mr *= slips ? limit / std::sqrt(slips ? m2 : 1.0) : 1.0;
     const double inv_kr = 1.0 / (kr > 0.0 ? kr : 1.0);
-    return slips ? -0.5 * math::dot(before + mr, bend + (mr - before) * inv_kr) : 0.0;
+    const Vec3 damper = (slips ? 0.0 : -cr) * rate;
+    dissipated = (slips ? -0.5 * math::dot(before + mr, bend + (mr - before) * inv_kr) : 0.0) -
+                 math::dot(damper, bend);
+    return mr + damper;
+}
+
+/// The rolling damper of Ai et al. (2011): c_r = η_r · 2√(I_r k_r), I_r the pair's moment of
+/// inertia about the contact point, 1/I_r = 1/(I1 + m1R1²) + 1/(I2 + m2R2²) = (1/1.4)(1/(m1R1²) +
+/// 1/(m2R2²)) for spheres; a wall (inv_m2 = 0) adds nothing.
+inline double rolling_damper(double eta, double kr, double r1, double inv_m1, double r2,
+                             double inv_m2) {
+    const double inv_ir = (inv_m1 / (r1 * r1) + (r2 > 0.0 ? inv_m2 / (r2 * r2) : 0.0)) / 1.4;
+    return eta > 0.0 ? 2.0 * eta * std::sqrt(kr / inv_ir) : 0.0;
 }
 
 /// Failure codes of a bond check: numbers, so that a batch of checks vectorises.

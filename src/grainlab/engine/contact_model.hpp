@@ -31,24 +31,41 @@ enum class ModelKind : std::uint8_t {
     parallel_bond
 };
 
-/// PFC rrlinear: k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n (physics.md §6.1).
+/// PFC rrlinear: k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n (physics.md §6.1), optionally with the viscous
+/// rolling damper of Ai et al. (2011)'s type C (§6.2), a fraction η_r of its critical value.
 struct RollingParams {
     double friction = 0.0; ///< rolling-resistance coefficient μ_r [-]
+    double damping = 0.0;  ///< rolling damping ratio η_r [-], [0, 1]: 0 is PFC's rrlinear
 };
 
-/// Hertz–Mindlin with the same elastic constants for both pieces; a wall is rigid (§7).
+/// Hertz–Mindlin (physics.md §7). Each piece has its own elastic constants: the first are the
+/// particle's (of both particles unless `youngs_modulus_2` is given), the second the other
+/// particle's or the wall's; a wall without them is rigid. The damping is the Tsuji et al. (1992)
+/// dashpot γ = 2√(5/6)β√(S m*); `restitution` is the coefficient an impact then really has
+/// (β found from it, hertz_damping_ratio), or `damping_ratio` gives β directly.
 struct HertzParams {
-    double youngs_modulus = 0.0; ///< E of the grains [Pa]
-    double poisson = 0.0;        ///< ν of the grains, [0, 0.5)
-    double restitution = 1.0;    ///< normal coefficient of restitution e, (0, 1]
-    double friction = 0.0;       ///< Coulomb μ
-    /// Derived, not an input: −2√(5/6)β of the restitution, set by the contact-model table
-    /// (saves a logarithm per contact); negative: worked out at each use.
+    double youngs_modulus = 0.0;   ///< E of the (first) particle [Pa]
+    double poisson = 0.0;          ///< ν of the (first) particle, [0, 0.5)
+    double restitution = 1.0;      ///< normal coefficient of restitution e, (0, 1]
+    double friction = 0.0;         ///< Coulomb μ
+    double youngs_modulus_2 = 0.0; ///< E of the other particle or of the wall [Pa]; 0: see above
+    double poisson_2 = 0.0;        ///< ν of the other particle or of the wall
+    double damping_ratio = -1.0;   ///< β of the dashpot, [0, 1); negative: from `restitution`
+
+    /// Derived by derive(), not inputs: the dashpot factor 2√(5/6)β and E*, G* of particle
+    /// pairs and of particle–wall contacts.
     double damping = -1.0;
+    double e_star_pair = 0.0, g_star_pair = 0.0, e_star_wall = 0.0, g_star_wall = 0.0;
+    /// Sets the derived constants (the contact-model table calls it on assignment).
+    void derive();
 };
 
-/// The Hertz damping factor −2√(5/6)β, β = ln e/√(ln²e + π²) (physics.md §7).
-double hertz_damping(double restitution);
+/// β of the Tsuji dashpot for which a Hertz impact rebounds with restitution e. The impact with
+/// no tension is a one-parameter ODE once scaled (contact-models.md): e(β) is found by
+/// integrating it and inverted by bisection, to 1e-6 in e.
+double hertz_damping_ratio(double restitution);
+/// The restitution a Hertz impact with the Tsuji dashpot of ratio β really has.
+double hertz_restitution(double damping_ratio);
 
 /// Strengths of a contact bond: forces, or stresses on A = π r_min² (ball–wall π R1²), §4.
 struct ContactBondParams {

@@ -19,8 +19,12 @@ enum class StiffnessMethod {
     deformability ///< kn = A E*/L, ks = kn/kratio (PFC `contact method deformability`)
 };
 
-/// PFC dp_mode 0 and 1: whether the normal dashpot may pull the pieces together.
-enum class DashpotMode { full, no_tension };
+/// PFC dp_mode 0–3 (physics.md §2.2): whether the normal dashpot may pull the pieces together
+/// (no_tension, both) and whether the shear dashpot gives way to friction (slip_cut, both): it is
+/// removed while the contact slides, and no step's total tangential force exceeds the Coulomb
+/// limit (PFC's mode 2 removes it while sliding only, so a sticking step may exceed the limit).
+/// With full and no_tension the shear dashpot acts on top of the limit, as in PFC.
+enum class DashpotMode { full, no_tension, slip_cut, both };
 
 /// Which normal force bounds the shear force. PFC applies μ to the elastic normal force;
 /// LIGGGHTS and LAMMPS to |elastic + viscous| (used by the peer benchmark).
@@ -37,7 +41,7 @@ struct LinearParams {
     double damp_shear = 0.0;  ///< shear critical-damping ratio β_s (PFC dp_sratio)
     double visc_normal = 0.0; ///< absolute normal dashpot coefficient [N s/m], added to β_n's
     double visc_shear = 0.0;  ///< absolute shear dashpot coefficient [N s/m], added to β_s's
-    DashpotMode dashpot_mode = DashpotMode::full;
+    DashpotMode dashpot_mode = DashpotMode::slip_cut;
     SlipLimit slip_limit = SlipLimit::elastic;
 
     static LinearParams from_stiffness(double kn, double ks, double friction) {
@@ -61,23 +65,30 @@ struct LinearParams {
 struct LinearConstants {
     double kn, ks, cn, cs;
     double friction;
-    double no_tension;  ///< 1: DashpotMode::no_tension, 0: full
+    double no_tension;  ///< 1: the normal force never pulls (no_tension, both), 0: it may
     double limit_total; ///< 1: SlipLimit::elastic_plus_viscous, 0: elastic
     double bonded;      ///< 1: an intact contact bond: tension carried, no slip (physics.md §4)
+    /// 1: the shear dashpot gives way to friction (slip_cut, both; Hertz), 0: it never does
+    double shear_capped = 0.0;
 };
 
 /// Radii r1, r2 of the pieces; r2 = 0 stands for a wall (zero curvature). The dashpots use the
 /// contact's inertial mass m_c = 1/(1/m1 + 1/m2), against a wall (1/m2 = 0) the body's mass.
 inline LinearConstants resolve(const LinearParams& p, double r1, double r2, double inv_m1,
                                double inv_m2) {
+    const bool no_tension =
+        p.dashpot_mode == DashpotMode::no_tension || p.dashpot_mode == DashpotMode::both;
+    const bool slip_cut =
+        p.dashpot_mode == DashpotMode::slip_cut || p.dashpot_mode == DashpotMode::both;
     LinearConstants c{p.kn,
                       p.ks,
                       p.visc_normal,
                       p.visc_shear,
                       p.friction,
-                      p.dashpot_mode == DashpotMode::no_tension ? 1.0 : 0.0,
+                      no_tension ? 1.0 : 0.0,
                       p.slip_limit == SlipLimit::elastic_plus_viscous ? 1.0 : 0.0,
-                      0.0};
+                      0.0,
+                      slip_cut ? 1.0 : 0.0};
     if (p.stiffness == StiffnessMethod::deformability) {
         // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
         const double r = r2 > 0.0 && r2 < r1 ? r2 : r1; // (not std::fmin: a libm call)
@@ -131,7 +142,9 @@ struct ContactDissipation {
 /// rotated into the current contact plane; it is updated in place. Branch-free (selects only), so
 /// that a loop over a batch of contacts vectorises. A bonded contact (c.bonded, §4) may have a
 /// negative overlap: its normal spring then pulls, and its shear spring never slips. With
-/// `Energy`, also writes what the increment dissipated into `*diss`.
+/// c.shear_capped, a sliding contact's tangential force is the spring's, exactly μ times the
+/// limiting normal force, and no step's exceeds it. With `Energy`, also writes what the increment
+/// dissipated into `*diss`.
 template <bool Energy = false>
 inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs,
                                 ContactDissipation* diss = nullptr) {
@@ -156,12 +169,22 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     const Vec3 trial = fs;
     fs *= slip ? limit / std::sqrt(slip ? fs2 : 1.0) : 1.0;
 
+    // Tangential force: the spring and the shear dashpot. Capped, the dashpot is cut while the
+    // spring slides, and where spring and dashpot together exceed the limit the sum is scaled
+    // back onto it (the dashpot gives way, the spring keeps its value). Without a shear dashpot
+    // the spring alone is the force, bit for bit.
+    const bool capped = c.shear_capped != 0.0 && c.cs > 0.0 && c.bonded == 0.0;
+    Vec3 ft = fs - (capped && slip ? 0.0 : c.cs) * vs;
+    const double ft2 = math::norm2(ft);
+    const bool cap = capped && ft2 > limit * limit;
+    ft *= cap ? limit / std::sqrt(cap ? ft2 : 1.0) : 1.0;
+
     if constexpr (Energy) {
         // The trial spring holds the elastic increment; what clipping removed slipped:
         // ΔU_slip = −(trial − fs)/ks, so −½(fs_old + fs)·ΔU_slip = ½(fs_old + fs)·(trial − fs)/ks.
         const double slip_work = 0.5 * math::dot(fs_old + fs, trial - fs);
         diss->slip = c.ks > 0.0 ? slip_work / (c.ks > 0.0 ? c.ks : 1.0) : 0.0;
-        const Vec3 dashpot_force = fn_visc * k.n - c.cs * vs;
+        const Vec3 dashpot_force = fn_visc * k.n + (ft - fs);
         diss->dashpot = -0.5 * k.dt * math::dot(diss->dashpot_force + dashpot_force, k.vrel);
         diss->dashpot_force = dashpot_force;
         const Vec3 elastic_force = fn_el * k.n + fs;
@@ -169,7 +192,7 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
             -0.5 * k.dt * math::dot(diss->elastic_force + elastic_force, k.vrel) - diss->slip;
         diss->elastic_force = elastic_force;
     }
-    return {fn * k.n + fs - c.cs * vs, fn};
+    return {fn * k.n + ft, fn};
 }
 
 } // namespace grainlab::engine

@@ -38,8 +38,7 @@ void ContactModelTable::assign(const std::string& a, const std::string& b,
     const MaterialIndex ia = material_index(a), ib = material_index(b);
     model.validate(fmt::format("contact model {}–{}", a, b));
     ContactModel stored = model;
-    if (stored.kind == ModelKind::hertz_mindlin)
-        stored.hertz.damping = hertz_damping(stored.hertz.restitution);
+    if (stored.kind == ModelKind::hertz_mindlin) stored.hertz.derive();
     std::int32_t& s = slot_[ia * stride_ + ib];
     if (s < 0) {
         s = static_cast<std::int32_t>(models_.size());

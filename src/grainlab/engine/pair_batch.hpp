@@ -12,6 +12,7 @@ namespace grainlab::engine {
 struct PairBatch {
     static constexpr std::size_t capacity = 128;
     std::size_t count = 0;
+    double lever_overlap = 0.5; ///< the lever arm is R − lever_overlap·δ (WorldSettings::lever)
 
     // which pair
     std::uint32_t pair[capacity], owner[capacity];
@@ -23,7 +24,7 @@ struct PairBatch {
     alignas(64) double wjx[capacity], wjy[capacity], wjz[capacity];
     alignas(64) double kn[capacity], ks[capacity], cn[capacity], cs[capacity];
     alignas(64) double friction[capacity], no_tension[capacity], limit_total[capacity];
-    alignas(64) double bonded[capacity];
+    alignas(64) double bonded[capacity], shear_capped[capacity];
     // shear spring: input, then output
     alignas(64) double fsx[capacity], fsy[capacity], fsz[capacity];
     // outputs: force on piece 2, moment on piece 1, moment on piece 2
@@ -37,10 +38,11 @@ struct PairBatch {
     alignas(64) double e_slip[capacity], e_dashpot[capacity], e_rolling[capacity];
     alignas(64) double e_broken[capacity];
 
-    // With rolling models or bonds: the rolling spring (in, then out) and μ_r (0 for lanes
+    // With rolling models or bonds: the rolling spring (in, then out), μ_r and c_r (0 for lanes
     // without one), and a contact bond's strengths (infinite for lanes without one); `broke`
     // marks a contact bond that failed in this evaluation.
     alignas(64) double mrx[capacity], mry[capacity], mrz[capacity], roll_mu[capacity];
+    alignas(64) double roll_damper[capacity]; ///< c_r of the rolling damper (0: none)
     alignas(64) double bond_tensile[capacity], bond_shear[capacity], broke[capacity];
     alignas(64) double parallel[capacity]; ///< 1: an intact parallel bond
 

@@ -55,8 +55,14 @@ struct Box {
     Vec3 lo, hi;
 };
 
+/// The lever arm of a contact force about a particle's centre. PFC's contact point: R − δ/2
+/// between particles (the middle of the overlap), R − δ against a wall (its surface). Radius: R,
+/// as rigid-body theories assume (contact-models.md).
+enum class Lever { contact_point, radius };
+
 struct WorldSettings {
     Vec3 gravity{};
+    Lever lever = Lever::contact_point;
     double local_damping = 0.0; ///< PFC local damping coefficient α, [0, 1)
     double skin = 0.0;          ///< Verlet skin [m], > 0; half the smallest diameter is typical
     TimestepSettings timestep;

@@ -45,9 +45,10 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
     g.wi = {bp->wix[k], bp->wiy[k], bp->wiz[k]};
     g.wj = {bp->wjx[k], bp->wjy[k], bp->wjz[k]};
     // Contact point in the middle of the overlap: arms (ri − δ/2)n from i, −(rj − δ/2)n from
-    // j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n).
-    g.arm_i = bp->ri[k] - 0.5 * g.overlap;
-    g.arm_j = bp->rj[k] - 0.5 * g.overlap;
+    // j, so ω_j × arm_j − ω_i × arm_i = ((ri − δ/2)ω_i + (rj − δ/2)ω_j) × (−n); with
+    // Lever::radius the arms are ri and rj (bp->lever_overlap 0 instead of ½).
+    g.arm_i = bp->ri[k] - bp->lever_overlap * g.overlap;
+    g.arm_j = bp->rj[k] - bp->lever_overlap * g.overlap;
     g.vrel = g.dv - math::cross(g.arm_i * g.wi + g.arm_j * g.wj, g.n);
     return g;
 }
@@ -69,7 +70,7 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm, twist);
         const LinearConstants c{bp->kn[k],          bp->ks[k],       bp->cn[k],
                                 bp->cs[k],          bp->friction[k], bp->no_tension[k],
-                                bp->limit_total[k], bp->bonded[k]};
+                                bp->limit_total[k], bp->bonded[k],   bp->shear_capped[k]};
         ContactDissipation diss;
         if constexpr (Energy) {
             diss.dashpot_force = {bp->dfx[k], bp->dfy[k], bp->dfz[k]};
@@ -94,14 +95,16 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             const double rbar = bp->ri[k] * bp->rj[k] / (bp->ri[k] + bp->rj[k]);
             const double kr = mu_r > 0.0 ? c.ks * rbar * rbar : 0.0;
             Vec3 mr = follow_contact_plane({bp->mrx[k], bp->mry[k], bp->mrz[k]}, tilt, nrm, twist);
-            const Vec3 dtheta = dt * (wj - wi);
-            const Vec3 bend = dtheta - math::dot(dtheta, nrm) * nrm;
+            const Vec3 spin = wj - wi;
+            const Vec3 rate = spin - math::dot(spin, nrm) * nrm;
             // (a select, not std::fmax: fmax keeps its NaN rules in a libm call, unvectorised)
             const double limit = mu_r * rbar * (fn_elastic > 0.0 ? fn_elastic : 0.0);
-            const double slipped = rolling_resistance(mr, kr, limit, bend);
-            if constexpr (Energy) bp->e_rolling[k] = slipped;
+            double dissipated;
+            const Vec3 moment =
+                rolling_resistance(mr, kr, limit, dt * rate, bp->roll_damper[k], rate, dissipated);
+            if constexpr (Energy) bp->e_rolling[k] = dissipated;
             bp->mrx[k] = mr.x, bp->mry[k] = mr.y, bp->mrz[k] = mr.z;
-            m1 -= mr, m2 += mr;
+            m1 -= moment, m2 += moment;
         }
         if constexpr (Bonds) // §4; lanes without a contact bond have infinite strengths
             bp->broke[k] =
@@ -318,6 +321,8 @@ void World::compute_forces(double dt) {
         const std::size_t last = as_planned ? row_split_[t + 1] : n;
         PairBatch& batch = batches_[t];
         batch.count = 0;
+        batch.lever_overlap = settings_.lever == Lever::contact_point ? 0.5 : 0.0;
+        const double wall_lever = settings_.lever == Lever::contact_point ? 1.0 : 0.0;
         std::vector<Crack>& cracks = thread_cracks_[t];
         std::vector<Crack>& wall_cracks = thread_wall_cracks_[t];
         std::vector<WallHit>& hits = thread_wall_hits_[t];
@@ -375,8 +380,13 @@ void World::compute_forces(double dt) {
                     if (rolling) {
                         const Vec3 mr = pc.roll[p];
                         batch.mrx[k] = mr.x, batch.mry[k] = mr.y, batch.mrz[k] = mr.z;
-                        batch.roll_mu[k] =
-                            model.kind == ModelKind::rolling_linear ? model.rolling.friction : 0.0;
+                        const bool rr = model.kind == ModelKind::rolling_linear;
+                        batch.roll_mu[k] = rr ? model.rolling.friction : 0.0;
+                        const double rbar = ri * rj / (ri + rj);
+                        batch.roll_damper[k] =
+                            rr ? rolling_damper(model.rolling.damping, c.ks * rbar * rbar, ri,
+                                                inv_mi, rj, inv_mass[j])
+                               : 0.0;
                     }
                     if (bonds) {
                         batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
@@ -432,6 +442,7 @@ void World::compute_forces(double dt) {
                 batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
                 batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
                 batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
+                batch.shear_capped[k] = c.shear_capped;
                 batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
                 if (tally) {
                     const ContactWork& cw = pc.work[p];
@@ -491,7 +502,8 @@ void World::compute_forces(double dt) {
                 if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0)
                     fs = follow_contact_plane(fs, math::cross(wc.normal[k], nrm), nrm,
                                               0.5 * dt * math::dot(angvel[j], nrm));
-                const Vec3 arm = hit.point - pos[j];
+                // From the centre to the contact point, R − δ; with Lever::radius, R.
+                const Vec3 arm = hit.point - pos[j] - ((1.0 - wall_lever) * overlap) * nrm;
                 const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
                 const ContactModel& model = table_.model(mat[j], w.material());
                 LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
@@ -569,13 +581,16 @@ void World::compute_forces(double dt) {
                     if (mr.x != 0.0 || mr.y != 0.0 || mr.z != 0.0)
                         mr = follow_contact_plane(mr, math::cross(wc.normal[k], nrm), nrm,
                                                   0.5 * dt * math::dot(angvel[j], nrm));
-                    const double slipped =
-                        rolling_resistance(mr, c.ks * radius[j] * radius[j],
-                                           model.rolling.friction * radius[j] * c.kn * overlap,
-                                           dt * (angvel[j] - math::dot(angvel[j], nrm) * nrm));
-                    if (tally) tally[j].rolling_slip += slipped;
+                    const double kr = c.ks * radius[j] * radius[j];
+                    const Vec3 rate = angvel[j] - math::dot(angvel[j], nrm) * nrm;
+                    double dissipated;
+                    const Vec3 moment = rolling_resistance(
+                        mr, kr, model.rolling.friction * radius[j] * c.kn * overlap, dt * rate,
+                        rolling_damper(model.rolling.damping, kr, radius[j], inv_mass[j], 0.0, 0.0),
+                        rate, dissipated);
+                    if (tally) tally[j].rolling_slip += dissipated;
                     wc.roll[k] = mr;
-                    t += mr;
+                    t += moment;
                 }
                 wc.shear[k] = fs;
                 wc.normal[k] = nrm;

@@ -134,7 +134,7 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     // The test's material: the specimen's unless overridden.
     const TomlReader mt = root.table("material");
     mt.only({"emod", "kratio", "friction", "damp_normal", "wall", "model", "rolling_friction",
-             "hertz", "bond"});
+             "rolling_damping", "hertz", "bond"});
     const TomlReader wt = mt.table("wall");
     wt.only({"emod", "kratio", "friction", "damp_normal"});
     const prep::ParticleMaterial before = s.material;

@@ -167,6 +167,7 @@ engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams&
         if (t.has(key)) t.fail(key, fmt::format("is used by model = \"{}\" only", by));
     };
     if (kind != "rrlinear") unused("rolling_friction", "rrlinear");
+    if (kind != "rrlinear") unused("rolling_damping", "rrlinear");
     if (kind != "hertz") unused("hertz", "hertz");
     if (kind != "linearcbond" && kind != "linearpbond")
         unused("bond", "linearcbond\" or \"linearpbond");
@@ -177,13 +178,20 @@ engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams&
     } else if (kind == "rrlinear") {
         m = ContactModel::rolling_linear(
             linear, t.number("rolling_friction", Dimension::none, {}, 0.0, 10.0, "[0, 10]"));
+        m.rolling.damping = t.number("rolling_damping", Dimension::none, 0.0, 0.0, 1.0, "[0, 1]");
     } else if (kind == "hertz") {
-        ht.only({"youngs_modulus", "poisson", "restitution"});
+        ht.only({"youngs_modulus", "poisson", "restitution", "damping_ratio"});
         engine::HertzParams h;
         h.youngs_modulus =
             ht.number("youngs_modulus", Dimension::stress, {}, 1.0, 1e13, "(0, 1e13] Pa");
         h.poisson = ht.number("poisson", Dimension::none, 0.25, 0.0, 0.499, "[0, 0.499]");
+        // The restitution an impact really has; or the dashpot's ratio β itself (physics.md §7).
+        if (ht.has("damping_ratio") && ht.has("restitution"))
+            ht.fail("damping_ratio", "sets the damping that restitution gives: give one of them");
         h.restitution = ht.number("restitution", Dimension::none, 0.5, 1e-3, 1.0, "[0.001, 1]");
+        if (ht.has("damping_ratio"))
+            h.damping_ratio =
+                ht.number("damping_ratio", Dimension::none, {}, 0.0, 0.999, "[0, 0.999]");
         h.friction = linear.friction;
         m = ContactModel::hertz_mindlin(h);
     } else if (kind == "linearcbond") {

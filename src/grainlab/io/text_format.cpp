@@ -32,11 +32,14 @@ std::string model_toml(const engine::ContactModel& m, double bond_gap) {
     case ModelKind::linear:
         break;
     case ModelKind::rolling_linear:
-        out += fmt::format("rolling_friction = {}\n", m.rolling.friction);
+        out += fmt::format("rolling_friction = {}\nrolling_damping = {}\n", m.rolling.friction,
+                           m.rolling.damping);
         break;
     case ModelKind::hertz_mindlin:
-        out += fmt::format("hertz = {{ youngs_modulus = {}, poisson = {}, restitution = {} }}\n",
-                           m.hertz.youngs_modulus, m.hertz.poisson, m.hertz.restitution);
+        out += fmt::format(
+            "hertz = {{ youngs_modulus = {}, poisson = {}, {} = {} }}\n", m.hertz.youngs_modulus,
+            m.hertz.poisson, m.hertz.damping_ratio >= 0.0 ? "damping_ratio" : "restitution",
+            m.hertz.damping_ratio >= 0.0 ? m.hertz.damping_ratio : m.hertz.restitution);
         break;
     case ModelKind::contact_bond: {
         const bool force = m.contact_bond.unit == engine::ContactBondParams::Unit::force;
