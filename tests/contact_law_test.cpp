@@ -2,6 +2,7 @@
 
 #include "helpers.hpp"
 
+#include <cstdio>
 #include <gtest/gtest.h>
 
 using namespace grainlab::test;
@@ -12,15 +13,15 @@ struct Impact {
     double duration, restitution;
 };
 
-/// Two equal spheres meet head-on at relative speed 2 v0 without gravity.
-Impact head_on_impact(double beta, double kn) {
+/// Two equal spheres meet head-on at relative speed 2 v0 without gravity, `steps` per contact.
+Impact head_on_impact(double beta, double kn, double steps = 2000.0) {
     const double r = 0.005, rho = 2650.0, v0 = 0.1;
     LinearParams lin = LinearParams::from_stiffness(kn, kn / 1.5, 0.5);
     lin.damp_normal = beta;
     World w = make_world(lin, 0.5 * r, rho);
     const double m = sphere_mass(r, rho), mc = 0.5 * m;
     const double tc = std::numbers::pi / (std::sqrt(kn / mc) * std::sqrt(1.0 - beta * beta));
-    use_fixed_step(w, tc / 2000.0);
+    use_fixed_step(w, tc / steps);
     w.add_sphere({-r - 0.0001, 0, 0}, r, 0);
     w.add_sphere({r + 0.0001, 0, 0}, r, 0);
     w.particles().vel[0] = {v0, 0, 0};
@@ -49,6 +50,22 @@ TEST(LinearContact, ImpactDurationAndRestitutionMatchSpringDashpot) {
         const Impact got = head_on_impact(beta, kn);
         EXPECT_NEAR(got.duration / tc, 1.0, 0.01) << "e = " << e;
         EXPECT_NEAR(got.restitution / e, 1.0, 0.01) << "e = " << e;
+    }
+}
+
+TEST(LinearContact, DashpotRestitutionErrorIsFirstOrderInTheStep) {
+    // The dashpot acts with the half-step velocity v(t − Δt/2) and for whole steps at first
+    // touch and separation, so the restitution error is of first order in Δt: for e = 0.5 it is
+    // 0.34–0.36 divided by the steps per contact, of either sign as the touch falls between
+    // steps (contact-models.md tabulates it); the spring alone is second order (below).
+    const double e = 0.5;
+    const double beta =
+        -std::log(e) / std::sqrt(std::numbers::pi * std::numbers::pi + std::log(e) * std::log(e));
+    for (double steps : {250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0, 16000.0}) {
+        const double error = head_on_impact(beta, 1e5, steps).restitution - e;
+        std::printf("e = 0.5, %5.0f steps per contact: e_measured − e = %+.3e\n", steps, error);
+        EXPECT_GT(std::fabs(error) * steps, 0.30) << steps << " steps";
+        EXPECT_LT(std::fabs(error) * steps, 0.40) << steps << " steps";
     }
 }
 

@@ -8,6 +8,7 @@
 #include "grainlab/prep/generator.hpp"
 #include "helpers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -153,6 +154,37 @@ TEST(DirectShear, DenseUnderConstantLoadHoldsItPeaksAboveResidualAndDilates) {
     EXPECT_GT(last.sphere_porosity, 0.3);
     EXPECT_LT(last.sphere_porosity, 0.5);
     EXPECT_LT(s.contact_change, 0.0); // shearing loosens the dense specimen: fewer contacts
+    // The measurement sphere's stress from its contacts (a dozen grains across) against the
+    // walls': σ_zz at the end of consolidation and the mean stress ratio while shearing.
+    // Few grains, so the agreement is within a quarter, and τ has the walls' sign.
+    double sphere_ratio = 0.0, wall_ratio = 0.0;
+    for (const ShearRow& r : test.history()) {
+        if (r.stage != "shear") continue;
+        sphere_ratio += r.sphere_shear_stress / r.sphere_normal_stress;
+        wall_ratio += r.stress_ratio; // the same number of rows: the ratio of the means
+    }
+    const ShearRow& start = *std::find_if(test.history().begin(), test.history().end(),
+                                          [](const ShearRow& r) { return r.stage == "shear"; });
+    std::printf("sphere: σ_zz %.1f kPa against σ_n %.1f kPa at the start; Σ τ/σ over the rows "
+                "%.3f against %.3f on the walls\n",
+                start.sphere_normal_stress / 1e3, start.normal_stress / 1e3, sphere_ratio,
+                wall_ratio);
+    EXPECT_NEAR(start.sphere_normal_stress / start.normal_stress, 1.0, 0.25);
+    EXPECT_NEAR(sphere_ratio / wall_ratio, 1.0, 0.25);
+    // The whole specimen's tensor over L·B·H: σ_zz is the platen's N/A0, in equilibrium exactly
+    // (the start of shearing). Its σ_xz is the box's average, F·e/V with e the height between
+    // the lower box's push and the upper box's hold, so σ_xz/σ_zz = (e/H)·τ/σ_n: below half of
+    // the walls' ratio when both act within their halves' heights, above zero.
+    double specimen_ratio = 0.0;
+    for (const ShearRow& r : test.history())
+        if (r.stage == "shear")
+            specimen_ratio += r.specimen_shear_stress / r.specimen_normal_stress;
+    std::printf("specimen: σ_zz %.1f kPa against %.1f kPa; Σ τ/σ %.3f against %.3f\n",
+                start.specimen_normal_stress / 1e3, start.normal_stress / 1e3, specimen_ratio,
+                wall_ratio);
+    EXPECT_NEAR(start.specimen_normal_stress / start.normal_stress, 1.0, 0.01);
+    EXPECT_GT(specimen_ratio, 0.0);
+    EXPECT_LT(specimen_ratio, 0.5 * wall_ratio);
 }
 
 TEST(DirectShear, ConstantVolumeKeepsThePlatenAndRaisesTheNormalStressOfADenseSpecimen) {

@@ -201,6 +201,56 @@ bond = { tensile = "150 kPa", shear = "500 kPa", gap = "0.1 mm" }
     EXPECT_DOUBLE_EQ(rr.particle_model.linear.friction, 0.4);
 }
 
+TEST(RunScenario, MeasurementSpheresRollingDampingAndHertzDampingAreRead) {
+    const io::RunScenario s = io::read_run_scenario(
+        write(std::string(base) + "measure_spheres = [[0, 0, \"-25 mm\", \"5 mm\"], "
+                                  "[\"10 mm\", 0, 0, \"5 mm\"]]\n"
+                                  "[material]\nmodel = \"rrlinear\"\nrolling_friction = 0.2\n"
+                                  "rolling_damping = 0.3\n"),
+        {});
+    ASSERT_EQ(s.test.measure_spheres.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.test.measure_spheres[0].centre.z, -0.025);
+    EXPECT_DOUBLE_EQ(s.test.measure_spheres[1].centre.x, 0.01);
+    EXPECT_DOUBLE_EQ(s.test.measure_spheres[1].radius, 0.005);
+    EXPECT_DOUBLE_EQ(s.particle_model.rolling.damping, 0.3);
+    const std::string resolved = io::resolved_toml(s);
+    EXPECT_NE(resolved.find("measure_spheres = [[0, 0, -0.025, 0.005], [0.01, 0, 0, 0.005]]"),
+              std::string::npos)
+        << resolved;
+    EXPECT_NE(resolved.find("rolling_damping = 0.3"), std::string::npos) << resolved;
+
+    const io::RunScenario h = io::read_run_scenario(
+        write(std::string(base) + "[material]\nmodel = \"hertz\"\n"
+                                  "hertz = { youngs_modulus = \"70 GPa\", damping_ratio = 0.2 }\n"),
+        {});
+    EXPECT_DOUBLE_EQ(h.particle_model.hertz.damping_ratio, 0.2);
+    EXPECT_NE(io::resolved_toml(h).find("damping_ratio = 0.2"), std::string::npos);
+    EXPECT_NE(error_of(std::string(base) + "[material]\nmodel = \"hertz\"\nhertz = { "
+                                           "youngs_modulus = \"70 GPa\", damping_ratio = 0.2, "
+                                           "restitution = 0.5 }\n")
+                  .find("material.hertz.damping_ratio"),
+              std::string::npos);
+    EXPECT_NE(error_of(std::string(base) + "measure_spheres = [[0, 0, 0]]\n")
+                  .find("test.measure_spheres"),
+              std::string::npos);
+
+    // The shear dashpot and PFC's dp_mode, read and written back.
+    const io::RunScenario d = io::read_run_scenario(
+        write(std::string(base) +
+              "[material]\ndamp_normal = 0.1\ndamp_shear = 0.2\ndashpot_mode = \"both\"\n"),
+        {});
+    EXPECT_DOUBLE_EQ(d.material.particle_contact.damp_shear, 0.2);
+    EXPECT_EQ(d.material.particle_contact.dashpot_mode, engine::DashpotMode::both);
+    EXPECT_EQ(d.material.wall_contact.dashpot_mode, engine::DashpotMode::slip_cut);
+    EXPECT_TRUE(d.material_changed);
+    EXPECT_NE(io::resolved_toml(d).find("damp_shear = 0.2\ndashpot_mode = \"both\""),
+              std::string::npos)
+        << io::resolved_toml(d);
+    EXPECT_NE(error_of(std::string(base) + "[material]\ndashpot_mode = \"slipcut\"\n")
+                  .find("material.dashpot_mode"),
+              std::string::npos);
+}
+
 TEST(RunScenario, MoistureContentGivesTheContactBondStrengths) {
     // Seed 004: bond strength as a function of moisture content, linear between the rows.
     const std::string text = std::string(base) + R"(

@@ -200,6 +200,11 @@ TEST(SlidingContact, LinearDashpotModesKeepOrBreakCoulomb) {
     auto elastic = [&](double overlap, double) { return kn * overlap; };
     const double angle = 60.0, th = angle * std::numbers::pi / 180.0;
     for (DashpotMode mode : {DashpotMode::slip_cut, DashpotMode::both}) {
+        // rrlinear and the bond models once broken share the linear law: the same holds.
+        const ContactModel rolling = ContactModel::rolling_linear(model(mode).linear, 0.1);
+        const Rebound rr = oblique_impact(rolling, angle, tc / 4000.0, elastic);
+        EXPECT_LE(rr.worst_excess, 1e-12);
+        EXPECT_NEAR(rr.impulse_ratio / mu, 1.0, 1e-3);
         const Rebound got = oblique_impact(model(mode), angle, tc / 4000.0, elastic, Lever::radius);
         EXPECT_LE(got.worst_excess, 1e-12);
         EXPECT_NEAR(got.impulse_ratio / mu, 1.0, 1e-3);
@@ -265,6 +270,7 @@ TEST(RollingDamping, RockingSphereComesToRestAtThePredictedRate) {
     const double omega0 = std::sqrt(kn * r * r / inertia);
     struct Peaks {
         double first, last, elapsed;
+        double dissipated, imbalance; ///< the energy budget's [J]
     };
     auto rock = [&](double eta) {
         ContactModel model =
@@ -278,7 +284,8 @@ TEST(RollingDamping, RockingSphereComesToRestAtThePredictedRate) {
         w.particles().angvel[0] = {0, spin0, 0};
         use_fixed_step(w, 2 * std::numbers::pi / omega0 / 2000.0);
         w.prepare();
-        Peaks p{-1.0, 0.0, 0.0};
+        w.start_energy_tracking();
+        Peaks p{-1.0, 0.0, 0.0, 0.0, 0.0};
         double before = 0.0, now = w.particles().angvel[0].y, t_first = 0.0;
         for (int k = 0; k < 20 * 2000; ++k) {
             w.step();
@@ -289,6 +296,7 @@ TEST(RollingDamping, RockingSphereComesToRestAtThePredictedRate) {
             }
             before = now, now = next;
         }
+        p.dissipated = w.energy().dissipated(), p.imbalance = w.energy().imbalance();
         return p;
     };
     const Peaks undamped = rock(0.0);
@@ -298,4 +306,12 @@ TEST(RollingDamping, RockingSphereComesToRestAtThePredictedRate) {
     const Peaks damped = rock(eta);
     EXPECT_NEAR(std::log(damped.last / damped.first) / (-zeta * omega0 * damped.elapsed), 1.0,
                 1e-3);
+    // The damper's work is booked as a dashpot's, its mean moment over each rotation. Tracking
+    // starts with the damper already acting (as for a dashpot, the moment of the evaluation
+    // before is taken as zero, and the initial kinetic energy, brought on step, holds half a
+    // kick of it), so one step's work, c_r ω₀² Δt, is not booked: that is the whole imbalance.
+    const double cr = eta * 2.0 * std::sqrt(1.4 * m * r * r * kn * r * r);
+    const double first_step = cr * spin0 * spin0 * (2 * std::numbers::pi / omega0 / 2000);
+    EXPECT_NEAR(damped.imbalance / first_step, 1.0, 1e-3);
+    EXPECT_LT(first_step, 1e-2 * damped.dissipated);
 }

@@ -1,6 +1,7 @@
 // The triaxial test on small specimens (~1 000 spheres): the confining stress is held, dense is
 // stronger than loose, dense dilates, loose undrained builds pore pressure, and the friction
 // angles of frictional spheres fall in published ranges.
+#include "grainlab/engine/errors.hpp"
 #include "grainlab/lab/summary.hpp"
 #include "grainlab/lab/triaxial.hpp"
 #include "grainlab/prep/generator.hpp"
@@ -37,6 +38,7 @@ struct Result {
     TriaxialSummary summary;
     TriaxialOutcome outcome;
     HistoryRow last;
+    std::vector<HistoryRow> history;
 };
 
 /// A triaxial test of the specimen; `model`, if given, replaces the linear contacts between the
@@ -55,6 +57,8 @@ Result triaxial(bool dense, Drainage drainage, double final_strain,
     t.strain_rate = 0.5; // inertial number ~6e-4 (quasi-static below 1e-3)
     t.final_strain = final_strain;
     t.record_strain = 0.0025;
+    // Three measurement spheres on the axis: the centre and a quarter height above and below.
+    t.measure_spheres = {{{0, 0, -0.025}, 0.012}, {{0, 0, 0}, 0.012}, {{0, 0, 0.025}, 0.012}};
     TriaxialObserver obs;
     obs.message = [](const std::string& m) { std::puts(m.c_str()); };
     TriaxialTest test(sp.world, sp.container, t, obs);
@@ -70,6 +74,7 @@ Result triaxial(bool dense, Drainage drainage, double final_strain,
         r.end_du = h.excess_pore_pressure;
     }
     r.last = test.history().back();
+    r.history = test.history();
     const engine::EnergyBudget& e = r.last.energy;
     std::printf("energy [J]: boundary %.4g = kinetic %.3g + strain %.4g + bond %.4g + slip %.4g "
                 "+ dashpot %.3g + damping %.4g + broken %.3g − initial %.4g; imbalance %.2e of "
@@ -101,6 +106,42 @@ TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
     EXPECT_GT(d.summary.friction_peak_deg, 25.0);
     EXPECT_LT(d.summary.friction_peak_deg, 40.0);
     EXPECT_LT(d.outcome.max_inertial_number, 1e-3);
+    // The specimen's Love–Weber stress from its contacts equals the walls' in equilibrium (the
+    // end of consolidation), and stays close while shearing quasi-statically.
+    const HistoryRow* consolidated = nullptr;
+    double worst = 0.0;
+    for (const HistoryRow& h : d.history) {
+        if (h.stage == "consolidation") consolidated = &h;
+        if (h.stage != "shear") continue;
+        worst = std::max({worst, std::fabs(h.sigma1_contacts / h.sigma1 - 1.0),
+                          std::fabs(h.sigma3_contacts / h.sigma3 - 1.0)});
+    }
+    ASSERT_NE(consolidated, nullptr);
+    std::printf("contacts against walls: consolidated σ1 %.4f, σ3 %.4f; shearing worst %.4f\n",
+                consolidated->sigma1_contacts / consolidated->sigma1,
+                consolidated->sigma3_contacts / consolidated->sigma3, worst);
+    EXPECT_NEAR(consolidated->sigma1_contacts / consolidated->sigma1, 1.0, 0.01);
+    EXPECT_NEAR(consolidated->sigma3_contacts / consolidated->sigma3, 1.0, 0.01);
+    EXPECT_LT(worst, 0.02);
+    // The measurement spheres (about 40 grains each) against the specimen at the end of
+    // consolidation, on average: the interior is denser and better connected than the whole,
+    // whose porosity and Z include the looser layer along the walls (the wall effect), and its
+    // contacts carry the walls' stress to within the scatter of so few grains.
+    ASSERT_EQ(consolidated->spheres.size(), 3u);
+    double n = 0.0, z = 0.0, s1 = 0.0, s3 = 0.0;
+    for (const SphereMeasure& m : consolidated->spheres)
+        n += m.porosity / 3, z += m.coordination / 3, s1 += m.sigma_axial / 3,
+            s3 += m.sigma_radial / 3;
+    std::printf("spheres: n %.4f (specimen %.4f), Z %.2f (%.2f), σ_a %.1f kPa (%.1f), σ_r %.1f "
+                "kPa (%.1f)\n",
+                n, consolidated->porosity, z, consolidated->coordination, s1 / 1e3,
+                consolidated->sigma1 / 1e3, s3 / 1e3, consolidated->sigma3 / 1e3);
+    EXPECT_LT(n, consolidated->porosity);
+    EXPECT_GT(n, consolidated->porosity - 0.06);
+    EXPECT_GT(z, consolidated->coordination);
+    EXPECT_LT(z, 1.25 * consolidated->coordination);
+    EXPECT_NEAR(s1 / consolidated->sigma1, 1.0, 0.15);
+    EXPECT_NEAR(s3 / consolidated->sigma3, 1.0, 0.15);
     // physics.md §13: the walls' work is held or dissipated, to within 1 %.
     const engine::EnergyBudget& e = d.last.energy;
     EXPECT_GT(e.slip, 0.3 * e.work_in()); // friction takes a large share of a dense shear
@@ -226,4 +267,17 @@ TEST(Triaxial, BoxCellWithFourServoLateralWallsHoldsConfiningStress) {
     std::printf("box: peak q %.1f kPa, φ %.1f°\n", sum.peak_q / 1e3, sum.friction_peak_deg);
     EXPECT_GT(sum.friction_peak_deg, 15.0); // frictional spheres: a real peak, not noise
     EXPECT_NEAR(sum.sigma3_peak, 200e3, 0.01 * 200e3);
+}
+
+TEST(Triaxial, MeasurementSphereOutsideTheSpecimenIsRefused) {
+    auto sp = specimen(true);
+    TriaxialSpec t;
+    t.measure_spheres = {{{0, 0, 0.045}, 0.01}}; // reaches 55 mm above the centre of 100 mm
+    try {
+        TriaxialTest test(sp.world, sp.container, t);
+        FAIL() << "accepted";
+    } catch (const grainlab::engine::SetupError& e) {
+        EXPECT_NE(std::string(e.what()).find("test.measure_spheres[0]"), std::string::npos)
+            << e.what();
+    }
 }

@@ -15,21 +15,20 @@ using math::Vec3;
 /// PFC rrlinear (physics.md §6.1): M_r ← M_r − k_r Δθ_b, |M_r| ≤ `limit` = μ_r R̄ F_n. `mr` is the
 /// stored moment on piece 2, already carried into the current contact plane, `bend` the bending
 /// part of the relative rotation increment, `rate` that of the relative angular velocity; updated
-/// in place. With a damper c_r > 0, Ai et al. (2011)'s type C adds the viscous moment −c_r ω_b
-/// while the spring holds (none at full mobilisation, §6.2). Returns the moment that acts on
-/// piece 2 and, in `dissipated`, the energy the rolling slip (the mean moment's work over the slip
-/// part of the rotation, as for friction) and the damper took (≥ 0).
+/// in place. With a damper c_r > 0, Ai et al. (2011)'s type C adds the viscous moment
+/// `damper` = −c_r ω_b while the spring holds (none at full mobilisation, §6.2). Returns the
+/// moment that acts on piece 2 (spring and damper) and, in `slipped`, the energy the rolling slip
+/// dissipated (≥ 0): the mean moment's work over the slip part of the rotation, as for friction.
 inline Vec3 rolling_resistance(Vec3& mr, double kr, double limit, const Vec3& bend, double cr,
-                               const Vec3& rate, double& dissipated) {
+                               const Vec3& rate, double& slipped, Vec3& damper) {
     const Vec3 before = mr;
     mr -= kr * bend;
     const double m2 = math::norm2(mr);
     const bool slips = m2 > limit * limit;
     mr *= slips ? limit / std::sqrt(slips ? m2 : 1.0) : 1.0;
     const double inv_kr = 1.0 / (kr > 0.0 ? kr : 1.0);
-    const Vec3 damper = (slips ? 0.0 : -cr) * rate;
-    dissipated = (slips ? -0.5 * math::dot(before + mr, bend + (mr - before) * inv_kr) : 0.0) -
-                 math::dot(damper, bend);
+    damper = (slips ? 0.0 : -cr) * rate;
+    slipped = slips ? -0.5 * math::dot(before + mr, bend + (mr - before) * inv_kr) : 0.0;
     return mr + damper;
 }
 

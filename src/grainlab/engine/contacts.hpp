@@ -28,9 +28,10 @@ struct ContactWork {
     Vec3 dashpot{};
     Vec3 elastic{};
     double stored = 0.0; ///< [J]
+    Vec3 roll_damper{};  ///< the rolling damper's moment on piece 2 (rrlinear) [N m]
 };
 inline ContactWork reversed(const ContactWork& w) {
-    return {-w.dashpot, -w.elastic, w.stored};
+    return {-w.dashpot, -w.elastic, w.stored, -w.roll_damper};
 }
 
 /// What a pair exerts on its second piece; read together when the piece sums its forces.

@@ -25,6 +25,14 @@ enum class StiffnessMethod {
 /// limit (PFC's mode 2 removes it while sliding only, so a sticking step may exceed the limit).
 /// With full and no_tension the shear dashpot acts on top of the limit, as in PFC.
 enum class DashpotMode { full, no_tension, slip_cut, both };
+/// The modes' names in scenarios, in the enum's order (PFC's dp_mode 0–3).
+inline constexpr const char* dashpot_mode_names[] = {"full", "no_tension", "slip_cut", "both"};
+/// The mode of one of those names (the readers accept no other); slip_cut for any other.
+inline DashpotMode dashpot_mode_named(const std::string& name) {
+    for (int k = 0; k < 4; ++k)
+        if (name == dashpot_mode_names[k]) return static_cast<DashpotMode>(k);
+    return DashpotMode::slip_cut;
+}
 
 /// Which normal force bounds the shear force. PFC applies μ to the elastic normal force;
 /// LIGGGHTS and LAMMPS to |elastic + viscous| (used by the peer benchmark).

@@ -43,6 +43,8 @@ struct PairBatch {
     // marks a contact bond that failed in this evaluation.
     alignas(64) double mrx[capacity], mry[capacity], mrz[capacity], roll_mu[capacity];
     alignas(64) double roll_damper[capacity]; ///< c_r of the rolling damper (0: none)
+    /// with energy tracking: the damper's moment (in: last evaluation's, out: this one's)
+    alignas(64) double rdx[capacity], rdy[capacity], rdz[capacity];
     alignas(64) double bond_tensile[capacity], bond_shear[capacity], broke[capacity];
     alignas(64) double parallel[capacity]; ///< 1: an intact parallel bond
 

@@ -40,6 +40,7 @@ std::size_t ParticleStore::add(ParticleId pid, const Vec3& x, double r, double d
     if (!energy.empty()) energy.push_back({});
     if (!rotation.empty()) rotation.push_back({});
     if (!body.empty()) body.push_back(no_clump);
+    if (!fixed.empty()) fixed.push_back(0);
     return id.size() - 1;
 }
 
@@ -70,6 +71,7 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     apply_order(energy, order);
     apply_order(rotation, order);
     apply_order(body, order);
+    apply_order(fixed, order);
     for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
 }
 

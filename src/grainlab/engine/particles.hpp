@@ -51,6 +51,9 @@ class ParticleStore {
     /// no clumps. A pebble's mass and inverse mass are its clump's (contact damping needs the
     /// body's mass).
     std::vector<std::uint32_t> body;
+    /// Components held by World::fix_velocity / fix_spin (PFC's `ball fix`): bits 0–2 the
+    /// velocity's x, y, z, bits 3–5 the angular velocity's; empty until the first fix.
+    std::vector<std::uint8_t> fixed;
 
     std::size_t size() const { return id.size(); }
 

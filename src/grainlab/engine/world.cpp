@@ -415,6 +415,48 @@ void World::step() {
     needs_rebuild_ = false;
 }
 
+namespace {
+/// The components of `v` that bits `first`, +1, +2 of `mask` mark; the others zero.
+inline Vec3 held(std::uint8_t mask, int first, const Vec3& v) {
+    return {(mask >> first & 1) ? v.x : 0.0, (mask >> (first + 1) & 1) ? v.y : 0.0,
+            (mask >> (first + 2) & 1) ? v.z : 0.0};
+}
+} // namespace
+
+void World::fix_velocity(ParticleId id, const Vec3& v, Axes axes) {
+    fix_motion(id, 0, v, axes);
+}
+
+void World::fix_spin(ParticleId id, const Vec3& w, Axes axes) {
+    fix_motion(id, 3, w, axes);
+}
+
+void World::fix_motion(ParticleId id, int first_bit, const Vec3& value, Axes axes) {
+    const std::size_t i = p_.index_of(id);
+    if (p_.is_pebble(i))
+        throw SetupError(fmt::format(
+            "particle {} is a pebble: it moves with its clump and cannot be fixed alone", id));
+    if (p_.fixed.empty()) p_.fixed.assign(p_.size(), 0);
+    const auto bits = static_cast<std::uint8_t>(
+        ((axes.x ? 1 : 0) | (axes.y ? 2 : 0) | (axes.z ? 4 : 0)) << first_bit);
+    p_.fixed[i] |= bits;
+    Vec3& v = (first_bit == 0 ? p_.vel : p_.angvel)[i];
+    v = v - held(bits, first_bit, v) + held(bits, first_bit, value);
+}
+
+void World::free_motion(ParticleId id) {
+    if (!p_.fixed.empty()) p_.fixed[p_.index_of(id)] = 0;
+}
+
+void World::set_velocity_on_step(ParticleId id, const Vec3& v, const Vec3& w) {
+    if (!prepared_) prepare();
+    const std::size_t i = p_.index_of(id);
+    Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity, m = p_.torque[i];
+    if (!p_.ext_force.empty()) f += p_.ext_force[i], m += p_.ext_torque[i];
+    p_.vel[i] = v - (0.5 * dt_ * p_.inv_mass[i]) * f;
+    p_.angvel[i] = w - (0.5 * dt_ * p_.inv_inertia[i]) * m;
+}
+
 void World::integrate(double dt) {
     const std::size_t n = p_.size();
     const Vec3 g = settings_.gravity;
@@ -429,6 +471,7 @@ void World::integrate(double dt) {
     Vec3* __restrict vel = p_.vel.data();
     Vec3* __restrict angvel = p_.angvel.data();
     const std::uint32_t* __restrict body = p_.body.empty() ? nullptr : p_.body.data();
+    const std::uint8_t* __restrict fixed = p_.fixed.empty() ? nullptr : p_.fixed.data();
 
 #pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
     reduction(max                                                                                  \
@@ -439,6 +482,10 @@ void World::integrate(double dt) {
         Vec3 f = p_.force[i] + p_.mass[i] * g;
         Vec3 m = p_.torque[i];
         if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
+        // A fixed component's force is taken by the fixation (it does the holding work).
+        const Vec3 f_hold = fixed ? -held(fixed[i], 0, f) : Vec3{};
+        const Vec3 m_hold = fixed ? -held(fixed[i], 3, m) : Vec3{};
+        f += f_hold, m += m_hold;
         const Vec3 f_undamped = f, m_undamped = m, v_before = vel[i], w_before = angvel[i];
         if (alpha > 0.0) {
             f = local_damping(f, vel[i], p_.inv_mass[i], dt, alpha);
@@ -452,6 +499,7 @@ void World::integrate(double dt) {
             Vec3 body_force = p_.mass[i] * g;
             double body = 0.0;
             if (loads) body_force += p_.ext_force[i], body += math::dot(p_.ext_torque[i], dtheta);
+            body_force += f_hold, body += math::dot(m_hold, dtheta);
             tally[i].body += body + math::dot(body_force, dx);
             tally[i].damping -= math::dot(f - f_undamped, dx) + math::dot(m - m_undamped, dtheta);
         }
@@ -705,7 +753,29 @@ std::vector<ContactReport> World::contact_reports() const {
             const std::uint32_t b = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
             const BondState bond = b == no_bond ? BondState::never : bonds_[b].state;
             if (!pairs_.touching[p] && bond != BondState::intact) continue;
-            out.push_back({i, pairs_.other[p], pairs_.on_other[pairs_.in_slot[p]].force, bond});
+            const std::uint32_t j = pairs_.other[p];
+            const Vec3 d = p_.pos[j] - p_.pos[i];
+            const double dist = math::norm(d);
+            const Vec3 n = (1.0 / dist) * d;
+            const double overlap = p_.radius[i] + p_.radius[j] - dist;
+            out.push_back({i, j, pairs_.on_other[pairs_.in_slot[p]].force, bond, n, overlap,
+                           p_.pos[i] + (p_.radius[i] - 0.5 * overlap) * n});
+        }
+    return out;
+}
+
+std::vector<WallContactReport> World::wall_contact_reports() const {
+    std::vector<WallContactReport> out;
+    out.reserve(active_walls_);
+    const WallContacts& wc = wall_contacts_;
+    for (std::uint32_t i = 0; i < p_.size(); ++i)
+        for (std::uint32_t k = wc.row_start[i]; k < wc.row_start[i + 1]; ++k) {
+            const std::uint32_t b = wc.bond.empty() ? no_bond : wc.bond[k];
+            const BondState bond = b == no_bond ? BondState::never : bonds_[b].state;
+            if (wc.normal[k] == Vec3{} && bond != BondState::intact) continue; // not touching
+            const WallHit hit = walls_[wc.wall[k]].hit(p_.pos[i], wc.facet[k]);
+            out.push_back({i, wc.wall[k], -wc.force_on_wall[k], bond, hit.normal,
+                           p_.radius[i] - hit.distance, hit.point});
         }
     return out;
 }

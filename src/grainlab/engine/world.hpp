@@ -55,6 +55,11 @@ struct Box {
     Vec3 lo, hi;
 };
 
+/// Which components World::fix_velocity and fix_spin hold.
+struct Axes {
+    bool x = true, y = true, z = true;
+};
+
 /// The lever arm of a contact force about a particle's centre. PFC's contact point: R − δ/2
 /// between particles (the middle of the overlap), R − δ against a wall (its surface). Radius: R,
 /// as rigid-body theories assume (contact-models.md).
@@ -75,11 +80,29 @@ struct WorldSettings {
     std::size_t parallel_min_particles = 2048;
 };
 
-/// A particle pair as outputs see it (snapshots): touching, or held by an intact bond.
+/// A particle pair as outputs and users see it: touching, or held by an intact bond.
 struct ContactReport {
     std::uint32_t i = 0, j = 0; ///< array indices of pieces 1 and 2
     Vec3 force{}; ///< everything the pair exerts on piece 2 (springs, dashpots, bond) [N]
     BondState bond = BondState::never; ///< the pair's bond, if it ever had one
+    Vec3 normal{};                     ///< unit, from piece 1 to piece 2
+    double overlap = 0; ///< δ = R1 + R2 − |x2 − x1| (negative: a bonded gap) [m]
+    Vec3 point{};       ///< the middle of the overlap, x1 + (R1 − δ/2) n [m]
+    double normal_force() const { return math::dot(force, normal); }     ///< compression > 0 [N]
+    Vec3 shear_force() const { return force - normal_force() * normal; } ///< on piece 2 [N]
+};
+
+/// A particle–wall contact: touching, or held by an intact bond.
+struct WallContactReport {
+    std::uint32_t particle = 0; ///< array index
+    std::uint16_t wall = 0;     ///< index in World::walls()
+    Vec3 force{};               ///< everything the wall exerts on the particle [N]
+    BondState bond = BondState::never;
+    Vec3 normal{};      ///< unit, from the wall to the particle
+    double overlap = 0; ///< δ = R − distance (negative: a bonded gap) [m]
+    Vec3 point{};       ///< on the wall's surface [m]
+    double normal_force() const { return math::dot(force, normal); }     ///< compression > 0 [N]
+    Vec3 shear_force() const { return force - normal_force() * normal; } ///< on the particle [N]
 };
 
 struct KineticEnergy {
@@ -109,6 +132,20 @@ class World {
     std::uint32_t add_clump(const ClumpGeometry& g, const Vec3& centroid, const Quat& q,
                             MaterialIndex material, const std::vector<ParticleId>& ids);
     std::size_t add_wall(Wall wall);
+
+    /// PFC's `ball fix`: holds the chosen components of a sphere's velocity at those of `v`
+    /// (set now); the forces on them are taken by the fixation, whose work is booked as body
+    /// work. A pebble moves with its clump and cannot be fixed (SetupError).
+    void fix_velocity(ParticleId id, const Vec3& v, Axes axes = {});
+    /// The same for the angular velocity.
+    void fix_spin(ParticleId id, const Vec3& w, Axes axes = {});
+    /// Releases every fixed component of a sphere.
+    void free_motion(ParticleId id);
+    /// Sets a sphere's velocity and spin at the current time t. The arrays hold them at the
+    /// half step t − Δt/2 (leapfrog), which is what writing particles().vel sets; this converts
+    /// with the last force evaluation, v(t − Δt/2) = v(t) − ½Δt(F/m + g), so that a free flight
+    /// follows x(t) + v t + ½ g t² exactly. Prepares the world first if needed.
+    void set_velocity_on_step(ParticleId id, const Vec3& v, const Vec3& w = {});
 
     ParticleStore& particles() { return p_; }
     const ParticleStore& particles() const { return p_; }
@@ -196,6 +233,8 @@ class World {
 
     /// Every touching or bonded particle pair of the last force evaluation, in row order.
     std::vector<ContactReport> contact_reports() const;
+    /// Every touching or bonded particle–wall contact of the last force evaluation, by particle.
+    std::vector<WallContactReport> wall_contact_reports() const;
 
     /// Hash of positions and velocities in ID order: equal for equal states, bit for bit.
     std::uint64_t state_hash() const;
@@ -216,6 +255,8 @@ class World {
     void reorder_particles();
     void build_pairs();
     void build_wall_contacts();
+    /// fix_velocity (first_bit 0) and fix_spin (3).
+    void fix_motion(ParticleId id, int first_bit, const Vec3& value, Axes axes);
     /// Mesh candidates of particle j's row (slots k0…k1, hits their contacts): one contact
     /// per place (a candidate meeting another at the same point is dropped), and a contact that
     /// moved onto a neighbouring facet takes over the history it left (physics.md §9.1).

@@ -99,10 +99,15 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             const Vec3 rate = spin - math::dot(spin, nrm) * nrm;
             // (a select, not std::fmax: fmax keeps its NaN rules in a libm call, unvectorised)
             const double limit = mu_r * rbar * (fn_elastic > 0.0 ? fn_elastic : 0.0);
-            double dissipated;
-            const Vec3 moment =
-                rolling_resistance(mr, kr, limit, dt * rate, bp->roll_damper[k], rate, dissipated);
-            if constexpr (Energy) bp->e_rolling[k] = dissipated;
+            double slipped;
+            Vec3 damper;
+            const Vec3 moment = rolling_resistance(mr, kr, limit, dt * rate, bp->roll_damper[k],
+                                                   rate, slipped, damper);
+            if constexpr (Energy) { // the damper's mean moment over the rotation, as a dashpot
+                const Vec3 before{bp->rdx[k], bp->rdy[k], bp->rdz[k]};
+                bp->e_rolling[k] = slipped - 0.5 * dt * math::dot(before + damper, rate);
+                bp->rdx[k] = damper.x, bp->rdy[k] = damper.y, bp->rdz[k] = damper.z;
+            }
             bp->mrx[k] = mr.x, bp->mry[k] = mr.y, bp->mrz[k] = mr.z;
             m1 -= moment, m2 += moment;
         }
@@ -146,8 +151,10 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                 bond.moment = {b.pb_mx[k], b.pb_my[k], b.pb_mz[k]};
             }
         if constexpr (Energy) {
-            pc.work[p] = {
-                {b.dfx[k], b.dfy[k], b.dfz[k]}, {b.elx[k], b.ely[k], b.elz[k]}, b.stored[k]};
+            pc.work[p] = {{b.dfx[k], b.dfy[k], b.dfz[k]},
+                          {b.elx[k], b.ely[k], b.elz[k]},
+                          b.stored[k],
+                          Rolling ? Vec3{b.rdx[k], b.rdy[k], b.rdz[k]} : Vec3{}};
             EnergyTally& t = p_.energy[i];
             t.slip += b.e_slip[k], t.dashpot += b.e_dashpot[k];
             if constexpr (Rolling) t.rolling_slip += b.e_rolling[k];
@@ -353,6 +360,8 @@ void World::compute_forces(double dt) {
                             const Vec3 du = dt * (vel[j] - vi);
                             tally[i].dashpot -= 0.5 * math::dot(cw.dashpot, du);
                             tally[i].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
+                            tally[i].rolling_slip -=
+                                0.5 * dt * math::dot(cw.roll_damper, angvel[j] - wi);
                             pc.work[p] = {};
                         }
                         touching[p] = 0;
@@ -450,6 +459,8 @@ void World::compute_forces(double dt) {
                     batch.dfz[k] = cw.dashpot.z;
                     batch.elx[k] = cw.elastic.x, batch.ely[k] = cw.elastic.y;
                     batch.elz[k] = cw.elastic.z, batch.stored[k] = cw.stored;
+                    batch.rdx[k] = cw.roll_damper.x, batch.rdy[k] = cw.roll_damper.y;
+                    batch.rdz[k] = cw.roll_damper.z;
                 }
                 if (batch.count == PairBatch::capacity) flush(batch, cracks);
             }
@@ -483,6 +494,7 @@ void World::compute_forces(double dt) {
                         tally[j].boundary -= 0.5 * dt * math::dot(wc.force_on_wall[k], v_wall);
                         tally[j].dashpot -= 0.5 * math::dot(cw.dashpot, du);
                         tally[j].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
+                        tally[j].rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, angvel[j]);
                         wc.work[k] = {};
                     }
                     wc.shear[k] = {};
@@ -574,7 +586,8 @@ void World::compute_forces(double dt) {
                     tally[j].boundary +=
                         0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
                     tally[j].slip += diss.slip, tally[j].dashpot += diss.dashpot;
-                    wc.work[k] = {diss.dashpot_force, diss.elastic_force, diss.stored};
+                    wc.work[k] = {diss.dashpot_force, diss.elastic_force, diss.stored,
+                                  wc.work[k].roll_damper};
                 }
                 if (model.kind == ModelKind::rolling_linear) { // §6.1, R̄ = R1 against a wall
                     Vec3 mr = wc.roll[k];
@@ -583,12 +596,18 @@ void World::compute_forces(double dt) {
                                                   0.5 * dt * math::dot(angvel[j], nrm));
                     const double kr = c.ks * radius[j] * radius[j];
                     const Vec3 rate = angvel[j] - math::dot(angvel[j], nrm) * nrm;
-                    double dissipated;
+                    double slipped;
+                    Vec3 damper;
                     const Vec3 moment = rolling_resistance(
                         mr, kr, model.rolling.friction * radius[j] * c.kn * overlap, dt * rate,
                         rolling_damper(model.rolling.damping, kr, radius[j], inv_mass[j], 0.0, 0.0),
-                        rate, dissipated);
-                    if (tally) tally[j].rolling_slip += dissipated;
+                        rate, slipped, damper);
+                    if (tally) {
+                        Vec3& before = wc.work[k].roll_damper;
+                        tally[j].rolling_slip +=
+                            slipped - 0.5 * dt * math::dot(before + damper, rate);
+                        before = damper;
+                    }
                     wc.roll[k] = mr;
                     t += moment;
                 }

@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x35544b4843474c47ull; // "GLGCHKT5"
+constexpr std::uint64_t magic = 0x36544b4843474c47ull; // "GLGCHKT6"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -20,7 +20,7 @@ void particle_arrays(IO& io, Store& p) {
     io.vec(p.torque), io.vec(p.radius), io.vec(p.mass), io.vec(p.inv_mass);
     io.vec(p.inv_inertia), io.vec(p.material), io.vec(p.pos_at_build);
     io.vec(p.ext_force), io.vec(p.ext_torque), io.vec(p.energy), io.vec(p.rotation);
-    io.vec(p.body);
+    io.vec(p.body), io.vec(p.fixed);
 }
 template <class IO, class Store>
 void clump_arrays(IO& io, Store& c) {

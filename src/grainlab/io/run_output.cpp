@@ -31,11 +31,19 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
         "force_lateral [N],confining_error [-],bonds [-],cracks [-],cracks_tensile [-],"
         "cracks_shear [-],contacts_sphere_sphere [-],contacts_sphere_clump [-],"
         "contacts_clump_clump [-],fn_sphere_sphere [N],fn_sphere_clump [N],fn_clump_clump [N],"
-        "energy_boundary [J],energy_body [J],energy_kinetic [J],"
+        "sigma1_contacts [Pa],sigma3_contacts [Pa],energy_boundary [J],energy_body "
+        "[J],energy_kinetic [J],"
         "energy_strain [J],energy_bond_strain [J],energy_rolling_strain [J],energy_slip [J],"
         "energy_dashpot [J],energy_damping [J],energy_rolling_slip [J],energy_broken [J],"
-        "energy_imbalance [J]\n";
-    out.reserve(rows.size() * 520);
+        "energy_imbalance [J]";
+    // The measurement spheres' columns, numbered from 1 as in the scenario's list.
+    const std::size_t spheres = rows.empty() ? 0 : rows.front().spheres.size();
+    for (std::size_t k = 1; k <= spheres; ++k)
+        out += fmt::format(",sphere{0}_porosity [-],sphere{0}_coordination [-],"
+                           "sphere{0}_sigma_axial [Pa],sphere{0}_sigma_radial [Pa]",
+                           k);
+    out += '\n';
+    out.reserve(rows.size() * (520 + 60 * spheres));
     for (const auto& r : rows) {
         const engine::EnergyBudget& e = r.energy;
         out += fmt::format("{},{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
@@ -47,12 +55,17 @@ std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
                            r.mechanical_coordination, r.unbalanced_force_ratio, r.inertial_number,
                            r.force_top, r.force_bottom, r.force_lateral, r.confining_error, r.bonds,
                            r.cracks, r.cracks_tensile, r.cracks_shear);
-        out += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},", r.contacts_ss, r.contacts_sc,
-                           r.contacts_cc, r.fn_ss, r.fn_sc, r.fn_cc);
+        out += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},", r.contacts_ss,
+                           r.contacts_sc, r.contacts_cc, r.fn_ss, r.fn_sc, r.fn_cc,
+                           r.sigma1_contacts, r.sigma3_contacts);
         out += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
-                           "{:.9g},{:.6g}\n",
+                           "{:.9g},{:.6g}",
                            e.boundary, e.body, e.kinetic, e.strain, e.bond_strain, e.rolling_strain,
                            e.slip, e.dashpot, e.damping, e.rolling_slip, e.broken, e.imbalance());
+        for (const lab::SphereMeasure& m : r.spheres)
+            out += fmt::format(",{:.6g},{:.6g},{:.9g},{:.9g}", m.porosity, m.coordination,
+                               m.sigma_axial, m.sigma_radial);
+        out += '\n';
     }
     return out;
 }

@@ -133,18 +133,22 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
 
     // The test's material: the specimen's unless overridden.
     const TomlReader mt = root.table("material");
-    mt.only({"emod", "kratio", "friction", "damp_normal", "wall", "model", "rolling_friction",
-             "rolling_damping", "hertz", "bond"});
+    mt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode", "wall",
+             "model", "rolling_friction", "rolling_damping", "hertz", "bond"});
     const TomlReader wt = mt.table("wall");
-    wt.only({"emod", "kratio", "friction", "damp_normal"});
+    wt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"});
     const prep::ParticleMaterial before = s.material;
     s.material.particle_contact = read_contact(mt, before.particle_contact);
     s.material.wall_contact = read_contact(wt, before.wall_contact);
     s.particle_model = read_model(mt, s.material.particle_contact);
     if (s.particle_model.is_bond()) s.bond_gap = read_bond_gap(mt);
-    s.material_changed = mt.has("emod") || mt.has("kratio") || mt.has("friction") ||
-                         mt.has("damp_normal") || mt.has("model") || wt.has("emod") ||
-                         wt.has("kratio") || wt.has("friction") || wt.has("damp_normal");
+    auto contact_given = [](const TomlReader& t) {
+        for (const char* k :
+             {"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"})
+            if (t.has(k)) return true;
+        return false;
+    };
+    s.material_changed = contact_given(mt) || mt.has("model") || contact_given(wt);
 
     const TomlReader tt = root.table("test");
     s.kind = tt.choice("type", {"triaxial", "direct_shear"}, "triaxial") == "direct_shear"
@@ -162,7 +166,8 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     }
     tt.only({"type", "drainage", "confining", "strain_rate", "final_strain", "record_every",
              "record_steps", "ramp_strain", "local_damping", "confining_tolerance",
-             "inertial_limit", "density_scaling", "energy", "consolidation", "servo"});
+             "inertial_limit", "density_scaling", "energy", "consolidation", "servo",
+             "measure_spheres"});
     auto& t = s.test;
     t.drainage = tt.choice("drainage", {"drained", "undrained"}, "drained") == "undrained"
                      ? lab::Drainage::undrained
@@ -185,6 +190,11 @@ RunScenario read_run_scenario(const std::string& path, const std::vector<std::st
     s.density_scaling =
         tt.number("density_scaling", Dimension::none, 1.0, 1.0, 1e6, "[1 (none), 1e6]");
     t.energy = tt.boolean("energy", true);
+    // [x, y, z, radius] from the specimen's centre (inside it: checked against the specimen).
+    if (tt.has("measure_spheres"))
+        for (const auto& row : tt.rows("measure_spheres", {Dimension::length, Dimension::length,
+                                                           Dimension::length, Dimension::length}))
+            t.measure_spheres.push_back({{row[0], row[1], row[2]}, row[3]});
     read_consolidation(tt, t.consolidation);
     read_servo(tt, t.servo);
     s.snapshot_every = ot.number(
@@ -209,16 +219,25 @@ std::string consolidation_and_servo(const lab::ConsolidationCriteria& c,
                        s.gain, s.integral_steps);
 }
 
+std::string measure_spheres_toml(const std::vector<measure::SphereRegion>& spheres) {
+    if (spheres.empty()) return {};
+    std::string rows;
+    for (const auto& m : spheres)
+        rows += fmt::format("{}[{}, {}, {}, {}]", rows.empty() ? "" : ", ", m.centre.x, m.centre.y,
+                            m.centre.z, m.radius);
+    return fmt::format("measure_spheres = [{}]  # [x, y, z, radius] in m\n", rows);
+}
+
 std::string triaxial_toml(const RunScenario& s) {
     const auto& t = s.test;
     return fmt::format(
         "[test]\ntype = \"triaxial\"\ndrainage = \"{}\"\nconfining = [{}]  # Pa\n"
         "strain_rate = {}  # 1/s\nfinal_strain = {}\nrecord_every = {}\nrecord_steps = {}\n"
         "ramp_strain = {}\nlocal_damping = {}\nconfining_tolerance = {}\ninertial_limit = {}\n"
-        "density_scaling = {}\nenergy = {}\n\n{}",
+        "density_scaling = {}\nenergy = {}\n{}\n{}",
         lab::to_string(t.drainage), list_of(s.confining), t.strain_rate, t.final_strain,
         t.record_strain, t.record_steps, t.ramp_strain, t.local_damping, t.confining_tolerance,
-        t.inertial_limit, s.density_scaling, t.energy,
+        t.inertial_limit, s.density_scaling, t.energy, measure_spheres_toml(t.measure_spheres),
         consolidation_and_servo(t.consolidation, t.servo));
 }
 

@@ -125,6 +125,11 @@ engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParam
         t.number("kratio", Dimension::none, d.kratio, 1e-3, 1e3, "[0.001, 1000]"),
         t.number("friction", Dimension::none, d.friction, 0.0, 10.0, "[0, 10]"));
     p.damp_normal = t.number("damp_normal", Dimension::none, d.damp_normal, 0.0, 1.0, "[0, 1]");
+    p.damp_shear = t.number("damp_shear", Dimension::none, d.damp_shear, 0.0, 1.0, "[0, 1]");
+    const auto& names = engine::dashpot_mode_names;
+    const std::string mode = t.choice("dashpot_mode", {names[0], names[1], names[2], names[3]},
+                                      names[static_cast<int>(d.dashpot_mode)]);
+    p.dashpot_mode = engine::dashpot_mode_named(mode);
     return p;
 }
 
@@ -290,7 +295,8 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
     s.max_size_ratio = sc.number("max_size_ratio", Dimension::none, 5.0, 1.0, 1e4, "[1, 1e4]");
 
     const TomlReader mt = root.table("material");
-    mt.only({"name", "density", "emod", "kratio", "friction", "damp_normal", "wall"});
+    mt.only({"name", "density", "emod", "kratio", "friction", "damp_normal", "damp_shear",
+             "dashpot_mode", "wall"});
     s.material.name = mt.string("name", "soil");
     if (s.material.name == "wall") mt.fail("name", "\"wall\" is reserved for the walls' material");
     s.material.density =
@@ -298,7 +304,7 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
     s.material.particle_contact =
         read_contact(mt, engine::LinearParams::from_modulus(1e8, 1.5, 0.5));
     const TomlReader wt = mt.table("wall");
-    wt.only({"emod", "kratio", "friction", "damp_normal"});
+    wt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"});
     engine::LinearParams wall_default = s.material.particle_contact;
     wall_default.friction = 0.0, wall_default.damp_normal = 0.0;
     s.material.wall_contact = read_contact(wt, wall_default);

@@ -38,7 +38,8 @@ struct PrepareScenario {
 
 PrepareScenario read_prepare_scenario(const std::string& path);
 
-/// The keys of a linear contact (emod, kratio, friction, damp_normal) of a [material] table,
+/// The keys of a linear contact (emod, kratio, friction, damp_normal, damp_shear, dashpot_mode)
+/// of a [material] table,
 /// each defaulting to `defaults`.
 engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& defaults);
 

@@ -12,7 +12,9 @@ std::string shear_history_csv(const std::vector<lab::ShearRow>& rows) {
         "stage,time [s],step,shear_displacement [m],vertical_displacement [m],area [m2],"
         "shear_force [N],normal_force [N],shear_stress [Pa],normal_stress [Pa],"
         "stress_ratio [-],normal_error [-],contacts [-],coordination [-],sphere_porosity [-],"
-        "sphere_coordination [-],unbalanced_force_ratio [-],inertial_number [-],"
+        "sphere_coordination [-],sphere_normal_stress [Pa],sphere_shear_stress [Pa],"
+        "specimen_normal_stress [Pa],specimen_shear_stress [Pa],"
+        "unbalanced_force_ratio [-],inertial_number [-],"
         "energy_boundary [J],energy_body [J],energy_kinetic [J],energy_strain [J],"
         "energy_slip [J],energy_dashpot [J],energy_damping [J],energy_rolling_slip [J],"
         "energy_imbalance [J]\n";
@@ -20,12 +22,14 @@ std::string shear_history_csv(const std::vector<lab::ShearRow>& rows) {
     for (const auto& r : rows) {
         const engine::EnergyBudget& e = r.energy;
         out += fmt::format("{},{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},"
-                           "{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},",
+                           "{:.6g},{},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},"
+                           "{:.6g},",
                            r.stage, r.time, r.step, r.displacement, r.vertical_displacement, r.area,
                            r.shear_force, r.normal_force, r.shear_stress, r.normal_stress,
                            r.stress_ratio, r.normal_error, r.contacts, r.coordination,
-                           r.sphere_porosity, r.sphere_coordination, r.unbalanced_force_ratio,
-                           r.inertial_number);
+                           r.sphere_porosity, r.sphere_coordination, r.sphere_normal_stress,
+                           r.sphere_shear_stress, r.specimen_normal_stress, r.specimen_shear_stress,
+                           r.unbalanced_force_ratio, r.inertial_number);
         out += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}\n",
                            e.boundary, e.body, e.kinetic, e.strain, e.slip, e.dashpot, e.damping,
                            e.rolling_slip, e.imbalance());

@@ -183,6 +183,12 @@ engine::LinearParams read_params(const TomlReader& t) {
     engine::LinearParams p =
         engine::LinearParams::from_modulus(v("emod"), v("kratio"), v("friction"));
     p.damp_normal = v("damp_normal");
+    // Specimens saved before the shear dashpot was a key have none.
+    p.damp_shear = t.number("damp_shear", Dimension::none, 0.0, 0, 1e15, ">= 0");
+    const auto& names = engine::dashpot_mode_names;
+    const std::string mode =
+        t.choice("dashpot_mode", {names[0], names[1], names[2], names[3]}, names[2]);
+    p.dashpot_mode = engine::dashpot_mode_named(mode);
     return p;
 }
 } // namespace

@@ -21,8 +21,10 @@ std::string json_number_line(const char* indent, const char* key, double value, 
 }
 
 std::string contact_toml(const engine::LinearParams& p) {
-    return fmt::format("emod = {}\nkratio = {}\nfriction = {}\ndamp_normal = {}\n", p.emod,
-                       p.kratio, p.friction, p.damp_normal);
+    return fmt::format("emod = {}\nkratio = {}\nfriction = {}\ndamp_normal = {}\n"
+                       "damp_shear = {}\ndashpot_mode = {}\n",
+                       p.emod, p.kratio, p.friction, p.damp_normal, p.damp_shear,
+                       quoted(engine::dashpot_mode_names[static_cast<int>(p.dashpot_mode)]));
 }
 
 std::string model_toml(const engine::ContactModel& m, double bond_gap) {

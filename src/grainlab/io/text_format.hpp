@@ -14,7 +14,8 @@ std::string quoted(const std::string& s);
 /// not finite is written null (JSON has no NaN).
 std::string json_number_line(const char* indent, const char* key, double value, bool last = false);
 
-/// The TOML lines of a linear contact: emod, kratio, friction, damp_normal.
+/// The TOML lines of a linear contact: emod, kratio, friction, damp_normal, damp_shear,
+/// dashpot_mode.
 std::string contact_toml(const engine::LinearParams& p);
 /// The keys of a model beyond its linear part (scenario.hpp read_model), as TOML lines; the
 /// tables `hertz` and `bond` as inline tables.

@@ -5,6 +5,7 @@
 #include "grainlab/lab/line_fit.hpp"
 #include "grainlab/lab/progress.hpp"
 #include "grainlab/measure/porosity.hpp"
+#include "grainlab/measure/stress.hpp"
 #include "grainlab/prep/gradation.hpp"
 
 #include <algorithm>
@@ -182,6 +183,13 @@ ShearRow DirectShearTest::measure(const std::string& stage) {
     const measure::SphereRegion sphere = measurement_sphere();
     r.sphere_porosity = measure::porosity(w_, sphere).porosity;
     r.sphere_coordination = measure::coordination_number(w_, sphere);
+    const measure::Tensor3 love = measure::average_stress(w_, sphere);
+    r.sphere_normal_stress = love(2, 2);
+    r.sphere_shear_stress = love(0, 2);
+    const double volume = box_.length * box_.width * (box_.height + offset_of(w_.walls()[top_]).z);
+    const measure::Tensor3 whole = measure::average_stress(w_, volume);
+    r.specimen_normal_stress = whole(2, 2);
+    r.specimen_shear_stress = whole(0, 2);
     r.unbalanced_force_ratio = w_.contact_count() ? w_.unbalanced_force_ratio() : 0.0;
     // Shear rate: the speed over a shear band of about ten median diameters.
     const double band = 10.0 * d50_;
@@ -328,9 +336,11 @@ void row_numbers(IO& io, Row& r) {
     io.pod(r.area), io.pod(r.shear_force), io.pod(r.normal_force), io.pod(r.shear_stress);
     io.pod(r.normal_stress), io.pod(r.stress_ratio), io.pod(r.normal_error), io.pod(r.contacts);
     io.pod(r.coordination), io.pod(r.sphere_porosity), io.pod(r.sphere_coordination);
+    io.pod(r.sphere_normal_stress), io.pod(r.sphere_shear_stress);
+    io.pod(r.specimen_normal_stress), io.pod(r.specimen_shear_stress);
     io.pod(r.unbalanced_force_ratio), io.pod(r.inertial_number), io.pod(r.energy);
 }
-constexpr std::uint64_t test_magic = 0x31485344544c47ull; // "GLTDSH1"
+constexpr std::uint64_t test_magic = 0x32485344544c47ull; // "GLTDSH2"
 } // namespace
 
 void save_results(std::ostream& os, const std::vector<ShearRow>& history, const ShearOutcome& o) {

@@ -86,6 +86,12 @@ struct ShearRow {
     std::uint64_t contacts = 0; ///< touching particle pairs
     double coordination = 0.0;  ///< Z of the whole specimen (bodies)
     double sphere_porosity = 0.0, sphere_coordination = 0.0; ///< in the measurement sphere
+    /// The Love–Weber stress in the measurement sphere (measure/stress.hpp): σ_zz and σ_xz,
+    /// compression positive, the sign of τ on the walls [Pa]
+    double sphere_normal_stress = 0.0, sphere_shear_stress = 0.0;
+    /// The same for the whole specimen, over the box's volume L·B·H (H from the floor to the
+    /// platen; the halves' offset leaves it unchanged) [Pa]
+    double specimen_normal_stress = 0.0, specimen_shear_stress = 0.0;
     double unbalanced_force_ratio = 0.0, inertial_number = 0.0;
     engine::EnergyBudget energy;
 };

@@ -4,6 +4,7 @@
 #include "grainlab/engine/errors.hpp"
 #include "grainlab/lab/progress.hpp"
 #include "grainlab/measure/porosity.hpp"
+#include "grainlab/measure/stress.hpp"
 #include "grainlab/prep/gradation.hpp"
 
 #include <algorithm>
@@ -35,6 +36,26 @@ TriaxialTest::TriaxialTest(World& world, prep::Container container, const Triaxi
     density_ = w_.contact_models().material(p.material[0]).density * m.inertial / m.real;
     w_.settings().local_damping = spec_.local_damping;
     if (spec_.energy) w_.start_energy_tracking();
+    // The measurement spheres, from the specimen's centre; each must lie inside the specimen.
+    const Vec3 centre{0.0, 0.0, c_.bottom + 0.5 * c_.height};
+    for (std::size_t k = 0; k < spec_.measure_spheres.size(); ++k) {
+        const measure::SphereRegion& m = spec_.measure_spheres[k];
+        const double lateral =
+            c_.shape == prep::ContainerShape::cylinder
+                ? std::hypot(m.centre.x, m.centre.y) + m.radius - 0.5 * c_.diameter
+                : std::max(std::fabs(m.centre.x) - 0.5 * c_.size.x,
+                           std::fabs(m.centre.y) - 0.5 * c_.size.y) +
+                      m.radius;
+        if (!(m.radius > 0.0) || lateral > 0.0 ||
+            std::fabs(m.centre.z) + m.radius > 0.5 * c_.height)
+            throw SetupError(fmt::format(
+                "test.measure_spheres[{}]: the sphere at ({:.4g}, {:.4g}, {:.4g}) mm from the "
+                "specimen's centre, radius {:.4g} mm, does not lie inside the {:.4g} mm high "
+                "specimen; accepted: radius > 0 and the whole sphere inside",
+                k, 1e3 * m.centre.x, 1e3 * m.centre.y, 1e3 * m.centre.z, 1e3 * m.radius,
+                1e3 * c_.height));
+        spheres_.push_back({centre + m.centre, m.radius});
+    }
 }
 
 double TriaxialTest::inertial_number(double shear_rate, double p) const {
@@ -83,6 +104,9 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     r.sigma1 = s.axial();
     r.sigma3 = s.radial();
     r.q = r.sigma1 - r.sigma3;
+    const measure::Tensor3 love = measure::average_stress(w_, v);
+    r.sigma1_contacts = love(2, 2);
+    r.sigma3_contacts = 0.5 * (love(0, 0) + love(1, 1));
     r.p_eff = (r.sigma1 + 2.0 * r.sigma3) / 3.0;
     r.excess_pore_pressure =
         spec_.drainage == Drainage::undrained && h0_ > 0.0 ? spec_.confining - r.sigma3 : 0.0;
@@ -111,6 +135,12 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
         cracks.begin(), cracks.end(), [](const engine::Crack& c) { return c.tensile; }));
     r.cracks_shear = r.cracks - r.cracks_tensile;
     r.energy = w_.energy();
+    for (const measure::SphereRegion& sphere : spheres_) {
+        const measure::Tensor3 t = measure::average_stress(w_, sphere);
+        r.spheres.push_back({measure::porosity(w_, sphere).porosity,
+                             measure::coordination_number(w_, sphere), t(2, 2),
+                             0.5 * (t(0, 0) + t(1, 1))});
+    }
     return r;
 }
 
@@ -279,15 +309,17 @@ namespace {
 template <class IO, class Row>
 void row_numbers(IO& io, Row& r) {
     io.pod(r.time), io.pod(r.step), io.pod(r.axial_strain), io.pod(r.radial_strain);
-    io.pod(r.volumetric_strain), io.pod(r.sigma1), io.pod(r.sigma3), io.pod(r.q), io.pod(r.p);
+    io.pod(r.volumetric_strain), io.pod(r.sigma1), io.pod(r.sigma3), io.pod(r.sigma1_contacts);
+    io.pod(r.sigma3_contacts), io.pod(r.q), io.pod(r.p);
     io.pod(r.p_eff), io.pod(r.excess_pore_pressure), io.pod(r.porosity), io.pod(r.void_ratio);
     io.pod(r.coordination), io.pod(r.mechanical_coordination), io.pod(r.unbalanced_force_ratio);
     io.pod(r.inertial_number), io.pod(r.force_top), io.pod(r.force_bottom);
     io.pod(r.force_lateral), io.pod(r.confining_error), io.pod(r.bonds), io.pod(r.cracks);
     io.pod(r.cracks_tensile), io.pod(r.cracks_shear), io.pod(r.contacts_ss), io.pod(r.contacts_sc);
     io.pod(r.contacts_cc), io.pod(r.fn_ss), io.pod(r.fn_sc), io.pod(r.fn_cc), io.pod(r.energy);
+    io.vec(r.spheres);
 }
-constexpr std::uint64_t test_magic = 0x33584952544c47ull; // "GLTRIX3"
+constexpr std::uint64_t test_magic = 0x34584952544c47ull; // "GLTRIX4"
 } // namespace
 
 void save_results(std::ostream& os, const std::vector<HistoryRow>& history,

@@ -59,6 +59,9 @@ struct TriaxialSpec {
     /// Track the energy budget from the start of the test (physics.md §13).
     bool energy = true;
     ConsolidationCriteria consolidation;
+    /// PFC measurement spheres (seed 004 uses five): centres from the specimen's centre at the
+    /// start of the test, fixed in space; each row gives their porosity, coordination and stress.
+    std::vector<measure::SphereRegion> measure_spheres;
     /// max_speed 0: 0.002 of the smallest radius per step. A short integral time: shearing
     /// a stiff specimen changes its lateral load within a few hundred steps.
     control::ServoSettings servo{0.5, 0.0, 200};
@@ -91,6 +94,12 @@ struct TestObserver {
 struct HistoryRow;
 using TriaxialObserver = TestObserver<HistoryRow>;
 
+/// What a measurement sphere holds at a row: porosity, coordination number, and the Love–Weber
+/// stress of its contacts, axial σ_zz and radial (σ_xx + σ_yy)/2 [Pa].
+struct SphereMeasure {
+    double porosity = 0.0, coordination = 0.0, sigma_axial = 0.0, sigma_radial = 0.0;
+};
+
 /// One row of history.csv.
 struct HistoryRow {
     std::string stage;
@@ -98,7 +107,10 @@ struct HistoryRow {
     std::uint64_t step = 0;
     double axial_strain = 0.0, radial_strain = 0.0, volumetric_strain = 0.0;
     double sigma1 = 0.0, sigma3 = 0.0; ///< effective (measured on the walls) [Pa]
-    double q = 0.0, p = 0.0;           ///< p: total mean stress, p' + Δu [Pa]
+    /// The same from the contacts: the specimen's Love–Weber tensor over its volume, σ_zz and
+    /// the mean of σ_xx and σ_yy (measure/stress.hpp); equal to the walls' in equilibrium [Pa]
+    double sigma1_contacts = 0.0, sigma3_contacts = 0.0;
+    double q = 0.0, p = 0.0; ///< p: total mean stress, p' + Δu [Pa]
     double p_eff = 0.0, excess_pore_pressure = 0.0;
     double porosity = 0.0, void_ratio = 0.0;
     double coordination = 0.0, mechanical_coordination = 0.0;
@@ -111,7 +123,8 @@ struct HistoryRow {
     /// sphere–clump and clump–clump (sand–sand, sand–gravel, gravel–gravel).
     std::uint64_t contacts_ss = 0, contacts_sc = 0, contacts_cc = 0;
     double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
-    engine::EnergyBudget energy; ///< since the start of the test (zero unless tracked)
+    engine::EnergyBudget energy;        ///< since the start of the test (zero unless tracked)
+    std::vector<SphereMeasure> spheres; ///< one per TriaxialSpec::measure_spheres
 };
 
 struct TriaxialOutcome {
@@ -168,6 +181,7 @@ class TriaxialTest {
     TriaxialObserver obs_;
     prep::Cell cell_;
     double d50_ = 0.0, density_ = 0.0;
+    std::vector<measure::SphereRegion> spheres_; ///< the measurement spheres, placed
     Stage stage_ = Stage::consolidation;
     std::uint64_t k_ = 0; ///< steps taken in the current stage
     // consolidation: wall stresses summed over the check interval
