@@ -483,9 +483,11 @@ void World::integrate(double dt) {
         Vec3 m = p_.torque[i];
         if (loads) f += p_.ext_force[i], m += p_.ext_torque[i];
         // A fixed component's force is taken by the fixation (it does the holding work).
-        const Vec3 f_hold = fixed ? -held(fixed[i], 0, f) : Vec3{};
-        const Vec3 m_hold = fixed ? -held(fixed[i], 3, m) : Vec3{};
-        f += f_hold, m += m_hold;
+        Vec3 f_hold{}, m_hold{};
+        if (fixed) {
+            f_hold = -held(fixed[i], 0, f), m_hold = -held(fixed[i], 3, m);
+            f += f_hold, m += m_hold;
+        }
         const Vec3 f_undamped = f, m_undamped = m, v_before = vel[i], w_before = angvel[i];
         if (alpha > 0.0) {
             f = local_damping(f, vel[i], p_.inv_mass[i], dt, alpha);
@@ -499,7 +501,7 @@ void World::integrate(double dt) {
             Vec3 body_force = p_.mass[i] * g;
             double body = 0.0;
             if (loads) body_force += p_.ext_force[i], body += math::dot(p_.ext_torque[i], dtheta);
-            body_force += f_hold, body += math::dot(m_hold, dtheta);
+            if (fixed) body_force += f_hold, body += math::dot(m_hold, dtheta);
             tally[i].body += body + math::dot(body_force, dx);
             tally[i].damping -= math::dot(f - f_undamped, dx) + math::dot(m - m_undamped, dtheta);
         }
