@@ -210,11 +210,13 @@ TEST(SlidingContact, LinearDashpotModesKeepOrBreakCoulomb) {
         EXPECT_NEAR(got.impulse_ratio / mu, 1.0, 1e-3);
         // The normal dashpot's impulse over a contact, c_n(δ_in − δ_out), vanishes when it may
         // pull (slip_cut): J_t = μJ_n and the rigid-body limit holds. The no-tension cut (both)
-        // leaves J_n below ∫k_nδ dt, so there J_t/J_n exceeds μ.
+        // removes part of its pull, so J_n exceeds ∫k_nδ dt and J_t/J_n falls below μ.
         const double en = got.normal_restitution;
         const double ratio = (1.0 - got.tangential_ratio) * std::tan(th) / (1.0 + en);
         if (mode == DashpotMode::slip_cut) {
             EXPECT_NEAR(ratio / mu, 1.0, 1e-3);
+        } else {
+            EXPECT_LT(ratio, 0.99 * mu);
         }
     }
     for (DashpotMode mode : {DashpotMode::full, DashpotMode::no_tension}) {
