@@ -84,34 +84,6 @@ TEST(LinearContact, DeformabilityMethodGivesStiffnessFromModulus) {
     EXPECT_DOUBLE_EQ(wall.kn, std::numbers::pi * 0.002 * 1e8);
 }
 
-TEST(LinearContact, SlidingSphereStartsRollingAtFiveSevenths) {
-    // A sphere launched sliding on a plane: friction μmg decelerates it and spins it up until
-    // v = ωR at t = 2v0/(7μg), after which it rolls at 5/7 v0 (rigid-body mechanics).
-    const double r = 0.01, rho = 2650.0, mu = 0.3, g = 9.81, v0 = 1.0, kn = 1e7;
-    LinearParams lin = LinearParams::from_stiffness(kn, kn, mu);
-    lin.damp_normal = 0.7; // removes the bounce of the initial placement
-    World w = make_world(lin, 0.2 * r, rho);
-    w.settings().gravity = {0, 0, -g};
-    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
-    w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
-    const double m = sphere_mass(r, rho);
-    w.add_sphere({0, 0, r - m * g / kn}, r, 0); // at its static overlap
-    w.particles().vel[0] = {v0, 0, 0};
-    const double dt = 2e-6;
-    use_fixed_step(w, dt);
-    w.prepare();
-    const double t_roll = 2.0 * v0 / (7.0 * mu * g);
-    double t_slip_end = -1.0;
-    while (w.time() < 2.0 * t_roll) {
-        w.step();
-        const auto& p = w.particles();
-        const double slip = p.vel[0].x - p.angvel[0].y * r; // contact-point speed
-        if (t_slip_end < 0.0 && slip < 1e-3 * v0) t_slip_end = w.time();
-    }
-    EXPECT_NEAR(t_slip_end / t_roll, 1.0, 0.01);
-    EXPECT_NEAR(w.particles().vel[0].x / (5.0 / 7.0 * v0), 1.0, 0.01);
-}
-
 namespace {
 /// Smallest normal force on the right-hand sphere during a damped head-on impact.
 double least_normal_force(DashpotMode mode) {

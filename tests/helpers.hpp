@@ -65,4 +65,15 @@ inline void use_fixed_step(World& w, double dt) {
     w.settings().timestep.fixed = dt;
 }
 
+/// A box of 4–6 mm lab sand compressed by its six servo walls to 100 kPa (friction 0.3 while
+/// compressing).
+inline prep::GeneratedSpecimen servo_box_sand(const Vec3& size, std::uint64_t seed) {
+    const prep::Gradation g({{4e-3, 6e-3, 1.0}}, prep::WithinRange::uniform_diameter);
+    prep::PrepSpec s;
+    s.method = prep::PrepMethod::servo;
+    s.stress = 100e3, s.seed = seed, s.porosity = 0.42, s.porosity_is_target = false;
+    s.friction = 0.3;
+    return prep::generate(g, prep::Container::box(size), lab_sand(), s);
+}
+
 } // namespace grainlab::test

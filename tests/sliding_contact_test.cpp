@@ -227,13 +227,16 @@ TEST(SlidingContact, LinearDashpotModesKeepOrBreakCoulomb) {
 
 TEST(SlidingContact, SphereWithShearDashpotsStartsRollingAtFiveSevenths) {
     // A sphere launched sliding on a plane rolls at 5/7 v0 from t = 2v0/(7μg): Hertz with e = 0.5
-    // and linear with a shear dashpot (slip-cut, the default) alike.
+    // and linear without and with a shear dashpot (slip-cut, the default) alike.
     const double r = 0.01, rho = 2650.0, mu_s = 0.3, g = 9.81, v0 = 1.0;
     LinearParams lin = LinearParams::from_stiffness(1e7, 1e7, mu_s);
     lin.damp_normal = 0.7, lin.damp_shear = 0.2;
     HertzParams h;
     h.youngs_modulus = 1e9, h.poisson = 0.25, h.restitution = 0.5, h.friction = mu_s;
-    for (const ContactModel& model : {ContactModel(lin), ContactModel::hertz_mindlin(h)}) {
+    LinearParams plain = lin; // and without a shear dashpot
+    plain.damp_shear = 0.0;
+    for (const ContactModel& model :
+         {ContactModel(plain), ContactModel(lin), ContactModel::hertz_mindlin(h)}) {
         World w = make_world(model, 0.2 * r, rho);
         w.settings().gravity = {0, 0, -g};
         w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));

@@ -93,12 +93,7 @@ TEST(AverageStress, SpecimenTensorAgreesWithItsWallsInEquilibrium) {
     // A servo-consolidated box specimen at 100 kPa: the Love–Weber tensor over the box equals
     // the walls' traction average −(1/V)Σ f ⊗ x_c up to the unbalanced forces, and its diagonal
     // the servo's 100 kPa.
-    const prep::Gradation g({{4e-3, 6e-3, 1.0}}, prep::WithinRange::uniform_diameter);
-    prep::PrepSpec s;
-    s.method = prep::PrepMethod::servo;
-    s.stress = 100e3, s.seed = 3, s.porosity = 0.42, s.porosity_is_target = false;
-    s.friction = 0.3;
-    auto sp = prep::generate(g, prep::Container::box({0.03, 0.03, 0.03}), lab_sand(), s);
+    auto sp = servo_box_sand({0.03, 0.03, 0.03}, 3);
     ASSERT_TRUE(sp.report.equilibrium);
     const double volume = sp.container.volume();
     const Tensor3 love = grainlab::measure::average_stress(sp.world, volume);

@@ -250,12 +250,7 @@ TEST(Triaxial, ResumeFromACheckpointReproducesAnUninterruptedRunBitwise) {
 TEST(Triaxial, BoxCellWithFourServoLateralWallsHoldsConfiningStress) {
     // The arrangement of YADE's TriaxialStressController: six rigid walls, the four lateral
     // ones each on its own servo.
-    const prep::Gradation g({{4e-3, 6e-3, 1.0}}, prep::WithinRange::uniform_diameter);
-    prep::PrepSpec s;
-    s.method = prep::PrepMethod::servo;
-    s.stress = 100e3, s.seed = 5, s.porosity = 0.42, s.porosity_is_target = false;
-    s.friction = 0.3;
-    auto sp = prep::generate(g, prep::Container::box({0.04, 0.04, 0.08}), test::lab_sand(), s);
+    auto sp = test::servo_box_sand({0.04, 0.04, 0.08}, 5);
     TriaxialSpec t;
     t.confining = 200e3;
     t.strain_rate = 0.5, t.final_strain = 0.04, t.record_strain = 0.0025;
