@@ -136,6 +136,7 @@ TEST(Energy, RollingResistanceDissipatesTheRollingSpheresEnergy) {
     LinearParams lin = LinearParams::from_stiffness(kn, kn, 0.5);
     lin.damp_normal = 0.3;
     World w = make_world(ContactModel::rolling_linear(lin, 0.1), 0.2 * r, rho);
+    w.settings().timestep.steps_per_contact = 0; // a lasting contact: the stability step
     w.settings().gravity = {0, 0, -g};
     w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
     w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));

@@ -20,8 +20,9 @@ World pouring_world() {
     World w = make_world(lin, 0.001);
     w.settings().gravity = {0, 0, -9.81};
     w.settings().local_damping = 0.2;
-    w.settings().reorder_interval = 2;       // re-sort often, to exercise it
-    w.settings().parallel_min_particles = 0; // threads even for this small set
+    w.settings().reorder_interval = 2;           // re-sort often, to exercise it
+    w.settings().parallel_min_particles = 0;     // threads even for this small set
+    w.settings().timestep.steps_per_contact = 0; // a pour: the stability step will do
     w.add_wall(Wall("floor", DiscWall{{0, 0, 0}, {0, 0, 1}, 0.03}, 1));
     w.add_wall(Wall("side", CylinderWall{{0, 0, 0}, {0, 0, 1}, 0.03, 0.3}, 1));
     grainlab::math::Random rng(11);

@@ -34,10 +34,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup, int threads,
-              const std::string& model, bool energy, int clumps, int facet_grid) {
+              const std::string& model, bool energy, int clumps, int facet_grid,
+              bool on_step_dashpots) {
     const io::Packing packing = io::read_packing(path);
     engine::World world;
     bench::setup_dense_packing(world, packing, model, clumps, facet_grid);
+    if (on_step_dashpots) world.settings().dashpot_velocity = engine::DashpotVelocity::on_step;
     world.prepare();
     const std::size_t bonds = world.contact_models().model(0, 0).is_bond()
                                   ? world.install_bonds("grain", "grain", 0.0)
@@ -58,13 +60,14 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
     fmt::print(
         "{{\"benchmark\": \"dense-packing\", \"packing\": \"{}\", \"model\": \"{}\", "
         "\"bonds\": {}, \"energy\": {}, \"clumps\": {}, \"pebbles\": {}, \"wall_facets\": {}, "
-        "\"particles\": {}, "
+        "\"dashpots\": \"{}\", \"particles\": {}, "
         "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
         "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
         "\"kinetic_energy_J\": {:.6e}, \"rotational_energy_J\": {:.6e}, "
         "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
         path, model, bonds, energy, world.clumps().size(), world.clumps().member.size(),
-        facet_grid > 0 ? 10 * facet_grid * facet_grid : 0, world.particles().size(), steps, secs,
+        facet_grid > 0 ? 10 * facet_grid * facet_grid : 0,
+        on_step_dashpots ? "on_step" : "half_step", world.particles().size(), steps, secs,
         n * static_cast<double>(steps) / secs, world.contact_count(), world.wall_contact_count(),
         world.rebuild_count() - rebuilds0, threads, ke.translational, ke.rotational,
         peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
@@ -128,6 +131,7 @@ int main(int argc, char** argv) {
     std::string model = "linear";
     bool energy = false;
     int clumps = 0, facet_grid = 0;
+    bool on_step_dashpots = false;
     app.add_option("--packing", packing, "sphere packing (x y z r per line, .gz allowed)")
         ->check(CLI::ExistingFile);
     app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
@@ -146,6 +150,9 @@ int main(int argc, char** argv) {
     app.add_option("--model", model, "contact model between the spheres")
         ->check(CLI::IsMember({"linear", "rrlinear", "hertz", "linearcbond", "linearpbond"}));
     app.add_flag("--energy", energy, "track the energy budget");
+    app.add_flag("--on-step-dashpots", on_step_dashpots,
+                 "the dashpots of grainlab's default (second order) instead of the peers' "
+                 "half-step ones");
     app.add_option("--clumps", clumps, "group the spheres into rigid clumps of this many pebbles")
         ->check(CLI::Range(2, 64));
     app.add_option("--facet-walls", facet_grid,
@@ -160,7 +167,8 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "grainlab-bench: give --packing FILE or --size-ratio R\n");
             return 2;
         }
-        return run_dense(packing, steps, warmup, threads, model, energy, clumps, facet_grid);
+        return run_dense(packing, steps, warmup, threads, model, energy, clumps, facet_grid,
+                         on_step_dashpots);
     } catch (const std::exception& e) {
         fmt::print(stderr, "grainlab-bench: error: {}\n", e.what());
         return 1;

@@ -127,6 +127,8 @@ void setup_dense_packing(engine::World& world, const io::Packing& packing, const
     s.gravity = {0.0, 0.0, -9.81};
     s.skin = 0.002;
     s.local_damping = 0.0;
+    // The peers' dashpot acts with the half-step velocity: the same physics, bit for bit.
+    s.dashpot_velocity = engine::DashpotVelocity::half_step;
     s.timestep.mode = engine::TimestepMode::fixed;
     s.timestep.fixed = 6e-6;
 

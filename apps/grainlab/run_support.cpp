@@ -11,6 +11,9 @@ engine::WorldSettings world_settings(const io::SpecimenData& s, double local_dam
     engine::WorldSettings ws;
     ws.local_damping = local_damping;
     ws.skin = 0.5 * *lo;
+    // Lab tests are quasi-static: dashpots there only dissipate, and the stability step will
+    // do (resolving each contact for an exact restitution would take some 20 times the steps).
+    ws.timestep.steps_per_contact = 0;
     const prep::Container& c = s.container;
     const double half = 0.5 * std::max(c.diameter, std::max(c.size.x, c.size.y));
     const double reach = c.smallest_dimension() + 2.0 * *hi;

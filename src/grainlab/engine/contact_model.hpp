@@ -105,6 +105,12 @@ struct ContactModel {
     static ContactModel linear_contact_bond(const LinearParams& p, const ContactBondParams& b);
     static ContactModel linear_parallel_bond(const LinearParams& p, const ParallelBondParams& b);
 
+    /// Whether a normal or shear dashpot acts (Hertz: e < 1, after HertzParams::derive).
+    bool has_dashpots() const {
+        if (kind == ModelKind::hertz_mindlin) return hertz.damping > 0.0;
+        return linear.damp_normal > 0.0 || linear.damp_shear > 0.0 || linear.visc_normal > 0.0 ||
+               linear.visc_shear > 0.0;
+    }
     bool is_bond() const {
         return kind == ModelKind::contact_bond || kind == ModelKind::parallel_bond;
     }

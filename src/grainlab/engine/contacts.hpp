@@ -44,13 +44,15 @@ struct PairContacts {
     std::vector<std::uint32_t> row_start; ///< size N+1
     std::vector<std::uint32_t> other;     ///< piece 2 of each pair (piece 1 is the row's particle)
     std::vector<Vec3> shear;              ///< history: shear spring force on piece 2 [N]
-    std::vector<std::uint8_t> touching;   ///< 1 if touching at the last evaluation (outputs valid)
-    std::vector<Vec3> roll;               ///< history: rolling moment on piece 2 [N m] (rrlinear)
-    std::vector<std::uint32_t> bond;      ///< index into the World's bonds, or no_bond
-    std::vector<ContactWork> work;        ///< energy history (energy tracking only)
-    std::vector<std::uint32_t> in_start;  ///< size N+1
-    std::vector<std::uint32_t> in_owner;  ///< piece 1 of each pair whose piece 2 is the row's
-    std::vector<std::uint32_t> in_slot;   ///< per pair: its position in the transposed rows
+    /// 1 if touching at the last evaluation (outputs valid); 2 if parted with an on-step
+    /// dashpot's separation force (World::compute_forces); else 0
+    std::vector<std::uint8_t> touching;
+    std::vector<Vec3> roll;              ///< history: rolling moment on piece 2 [N m] (rrlinear)
+    std::vector<std::uint32_t> bond;     ///< index into the World's bonds, or no_bond
+    std::vector<ContactWork> work;       ///< energy history (energy tracking only)
+    std::vector<std::uint32_t> in_start; ///< size N+1
+    std::vector<std::uint32_t> in_owner; ///< piece 1 of each pair whose piece 2 is the row's
+    std::vector<std::uint32_t> in_slot;  ///< per pair: its position in the transposed rows
     /// Output, in transposed order (slot in_slot[p]): the load of pair p on its piece 2, zero if
     /// the pair does not touch. Written scattered by the pair loop, summed sequentially per piece.
     std::vector<PairLoad> on_other;

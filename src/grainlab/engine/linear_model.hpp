@@ -127,6 +127,9 @@ struct ContactKinematics {
     double overlap; ///< δ > 0
     Vec3 vrel;      ///< velocity of the contact point on 2 relative to 1 [m/s]
     double dt;      ///< increment duration: Δδ = vrel·dt (0 on the very first evaluation)
+    /// The dashpots' velocity: vrel estimated at the step (DashpotVelocity::on_step; read only
+    /// by linear_force<·, true>).
+    Vec3 vrel_step{};
 };
 
 struct LinearForce {
@@ -153,7 +156,11 @@ struct ContactDissipation {
 /// c.shear_capped, a sliding contact's tangential force is the spring's, exactly μ times the
 /// limiting normal force, and no step's exceeds it. With `Energy`, also writes what the increment
 /// dissipated into `*diss`.
-template <bool Energy = false>
+/// With `OnStep` the dashpots act with k.vrel_step and over the part of the step in contact:
+/// from the touch, δ/|v_n| before the step, to half a step after it; and when the pieces part
+/// within half a step, from half a step before it to δ/v_n after (the rest of a separation is
+/// added by the first evaluation apart, separation_dashpot). Second order in the step.
+template <bool Energy = false, bool OnStep = false>
 inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs,
                                 ContactDissipation* diss = nullptr) {
     const double vn = math::dot(k.vrel, k.n);
@@ -164,8 +171,19 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     const bool new_contact = approach > k.overlap && c.bonded == 0.0;
     const double f = new_contact ? k.overlap / (new_contact ? approach : 1.0) : 1.0;
 
+    const Vec3 vd = OnStep ? k.vrel_step : k.vrel;
+    const double vn_d = OnStep ? math::dot(vd, k.n) : vn;
+    const Vec3 vs_d = OnStep ? vd - vn_d * k.n : vs;
+    double in_contact = 1.0; // the part of the step the dashpots act over
+    if constexpr (OnStep) {
+        const double parting = vn_d * k.dt;
+        const bool parts = c.bonded == 0.0 && parting > 2.0 * k.overlap;
+        in_contact =
+            new_contact ? 0.5 + f : (parts ? 0.5 + k.overlap / (parts ? parting : 1.0) : 1.0);
+    }
+
     const double fn_el = c.kn * k.overlap;
-    const double fn_visc0 = -c.cn * vn;
+    const double fn_visc0 = -(in_contact * c.cn) * vn_d;
     const double fn_visc = (c.no_tension != 0.0 && fn_el + fn_visc0 < 0.0) ? -fn_el : fn_visc0;
     const double fn = fn_el + fn_visc;
 
@@ -182,7 +200,7 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     // back onto it (the dashpot gives way, the spring keeps its value). Without a shear dashpot
     // the spring alone is the force, bit for bit.
     const bool capped = c.shear_capped != 0.0 && c.cs > 0.0 && c.bonded == 0.0;
-    Vec3 ft = fs - (capped && slip ? 0.0 : c.cs) * vs;
+    Vec3 ft = fs - (capped && slip ? 0.0 : in_contact * c.cs) * vs_d;
     const double ft2 = math::norm2(ft);
     const bool cap = capped && ft2 > limit * limit;
     ft *= cap ? limit / std::sqrt(cap ? ft2 : 1.0) : 1.0;
@@ -201,6 +219,17 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
         diss->elastic_force = elastic_force;
     }
     return {fn * k.n + ft, fn};
+}
+
+/// The normal dashpot's force on piece 2 in the first evaluation after the pieces parted at
+/// gap g > 0 with normal speed v_n > 0 (DashpotVelocity::on_step): what the dashpot did between
+/// the last evaluation's half step and the separation, c_n(½v_nΔt − g)/Δt, pulling the pieces
+/// together; zero where the separation came before that half step, and where the normal force
+/// may not pull (no_tension, both, bonds) or no dashpot acts.
+inline double separation_dashpot(const LinearConstants& c, double gap, double vn, double dt) {
+    const double rest = 0.5 * vn * dt - gap;
+    if (!(rest > 0.0) || !(dt > 0.0) || c.cn <= 0.0 || c.no_tension != 0.0) return 0.0;
+    return -c.cn * rest / dt;
 }
 
 } // namespace grainlab::engine

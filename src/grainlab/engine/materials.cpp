@@ -65,4 +65,10 @@ bool ContactModelTable::uses(ModelKind kind) const {
     return false;
 }
 
+bool ContactModelTable::uses_dashpots() const {
+    for (const ContactModel& m : models_)
+        if (m.has_dashpots()) return true;
+    return false;
+}
+
 } // namespace grainlab::engine

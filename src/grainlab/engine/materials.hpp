@@ -39,6 +39,8 @@ class ContactModelTable {
     const std::vector<ContactModel>& models() const { return models_; }
     /// Whether some assigned model is of `kind`.
     bool uses(ModelKind kind) const;
+    /// Whether some assigned model has a normal or shear dashpot.
+    bool uses_dashpots() const;
     bool has(MaterialIndex a, MaterialIndex b) const;
 
     /// Throws SetupError naming both materials if the pair has no model.

@@ -60,6 +60,12 @@ struct PairBatch {
     alignas(64) double pb_tensile[capacity], pb_cohesion[capacity], pb_tan_phi[capacity];
     alignas(64) double pb_beta[capacity], pb_failed[capacity];
 
+    // With on-step dashpots (DashpotVelocity::on_step): vj − vi, ωi and ωj estimated at the
+    // step (last, so that the other lanes keep their places in memory without them).
+    alignas(64) double svx[capacity], svy[capacity], svz[capacity];
+    alignas(64) double swix[capacity], swiy[capacity], swiz[capacity];
+    alignas(64) double swjx[capacity], swjy[capacity], swjz[capacity];
+
     // Lanes with a parallel bond or a broken contact bond: finished after the SIMD loop.
     std::size_t specials = 0;
     std::uint16_t special[capacity];

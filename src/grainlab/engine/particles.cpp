@@ -41,6 +41,7 @@ std::size_t ParticleStore::add(ParticleId pid, const Vec3& x, double r, double d
     if (!rotation.empty()) rotation.push_back({});
     if (!body.empty()) body.push_back(no_clump);
     if (!fixed.empty()) fixed.push_back(0);
+    if (!vel_step.empty()) vel_step.push_back({}), angvel_step.push_back({});
     return id.size() - 1;
 }
 
@@ -72,6 +73,8 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
     apply_order(rotation, order);
     apply_order(body, order);
     apply_order(fixed, order);
+    apply_order(vel_step, order);
+    apply_order(angvel_step, order);
     for (std::size_t k = 0; k < id.size(); ++k) index_[id[k]] = k;
 }
 

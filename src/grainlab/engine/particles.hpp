@@ -54,6 +54,9 @@ class ParticleStore {
     /// Components held by World::fix_velocity / fix_spin (PFC's `ball fix`): bits 0–2 the
     /// velocity's x, y, z, bits 3–5 the angular velocity's; empty until the first fix.
     std::vector<std::uint8_t> fixed;
+    /// The velocities the dashpots act with, estimated at the force's instant
+    /// (DashpotVelocity::on_step); rebuilt every step, empty while no dashpot uses them.
+    std::vector<Vec3> vel_step, angvel_step;
 
     std::size_t size() const { return id.size(); }
 

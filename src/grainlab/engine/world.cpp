@@ -202,6 +202,8 @@ void World::validate() const {
     if (ts.interval < 1) throw bad("timestep.interval", ts.interval, ">= 1");
     if (!(ts.kinematic > 0.0 && ts.kinematic <= 1.0))
         throw bad("timestep.kinematic", ts.kinematic, "(0, 1]");
+    if (!(ts.steps_per_contact >= 0.0 && std::isfinite(ts.steps_per_contact)))
+        throw bad("timestep.steps_per_contact", ts.steps_per_contact, ">= 0");
     if (ts.mode != TimestepMode::automatic && !(ts.fixed > 0.0 && std::isfinite(ts.fixed)))
         throw bad("timestep.fixed", ts.fixed, "> 0 s");
     if (s.reorder_interval < 0) throw bad("reorder_interval", s.reorder_interval, ">= 0");
@@ -249,6 +251,8 @@ void World::prepare() {
                        std::all_of(p_.material.begin(), p_.material.end(),
                                    [&](MaterialIndex m) { return m == p_.material.front(); });
     rolling_models_ = table_.uses(ModelKind::rolling_linear);
+    step_dashpots_ =
+        settings_.dashpot_velocity == DashpotVelocity::on_step && table_.uses_dashpots();
     rebuild(reorder_due());
     compute_forces(0.0); // no increment: the state is taken as given
     dt_free_ = free_flight_timestep();
@@ -292,6 +296,8 @@ void World::scale_radii(double factor) {
 
 void World::contact_models_changed() {
     if (!prepared_) return; // prepare() estimates it
+    step_dashpots_ =
+        settings_.dashpot_velocity == DashpotVelocity::on_step && table_.uses_dashpots();
     dt_free_ = free_flight_timestep();
     if (settings_.timestep.mode != TimestepMode::fixed) update_timestep(true);
 }
@@ -402,7 +408,9 @@ void World::run(std::uint64_t steps) {
 void World::step() {
     if (!prepared_) prepare();
     const double dt = dt_;
+    estimate_step_velocities(true);
     integrate(dt);
+    estimate_step_velocities(false);
     for (Wall& w : walls_) w.advance(dt);
     if (needs_rebuild_) rebuild(reorder_due());
     compute_forces(dt);
@@ -413,6 +421,29 @@ void World::step() {
         (step_ % static_cast<std::uint64_t>(settings_.timestep.interval) == 0 || needs_rebuild_))
         update_timestep(false);
     needs_rebuild_ = false;
+}
+
+void World::estimate_step_velocities(bool before_kick) {
+    if (!step_dashpots_) {
+        p_.vel_step.clear(), p_.angvel_step.clear();
+        return;
+    }
+    if (before_kick) {
+        p_.vel_step = p_.vel, p_.angvel_step = p_.angvel;
+        return;
+    }
+    // v(t + Δt) ≈ v(t + Δt/2) + ½Δt a(t), a(t) = (v(t + Δt/2) − v(t − Δt/2))/Δt: the kick just
+    // made, whatever its forces (contacts, gravity, loads, local damping, fixations, clumps).
+    const std::size_t n = p_.size();
+    Vec3* __restrict vs = p_.vel_step.data();
+    Vec3* __restrict ws = p_.angvel_step.data();
+    const Vec3* __restrict v = p_.vel.data();
+    const Vec3* __restrict w = p_.angvel.data();
+#pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)
+    for (std::size_t i = 0; i < n; ++i) {
+        vs[i] = v[i] + 0.5 * (v[i] - vs[i]);
+        ws[i] = w[i] + 0.5 * (w[i] - ws[i]);
+    }
 }
 
 namespace {
@@ -743,7 +774,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() con
     std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
     for (std::uint32_t i = 0; i < p_.size(); ++i)
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p)
-            if (pairs_.touching[p]) out.emplace_back(i, pairs_.other[p]);
+            if (pairs_.touching[p] == 1) out.emplace_back(i, pairs_.other[p]);
     return out;
 }
 
@@ -754,7 +785,7 @@ std::vector<ContactReport> World::contact_reports() const {
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
             const std::uint32_t b = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
             const BondState bond = b == no_bond ? BondState::never : bonds_[b].state;
-            if (!pairs_.touching[p] && bond != BondState::intact) continue;
+            if (pairs_.touching[p] != 1 && bond != BondState::intact) continue;
             const std::uint32_t j = pairs_.other[p];
             const Vec3 d = p_.pos[j] - p_.pos[i];
             const double dist = math::norm(d);
@@ -791,7 +822,7 @@ double World::unbalanced_force_ratio() const {
         if (!p_.ext_force.empty()) f += p_.ext_force[i];
         if (!p_.is_pebble(i)) unbalanced += math::norm(f);
         for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-            if (!pairs_.touching[p]) continue;
+            if (pairs_.touching[p] != 1) continue;
             contact += math::norm(pairs_.on_other[pairs_.in_slot[p]].force);
             ++n_contacts;
         }

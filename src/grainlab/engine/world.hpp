@@ -28,6 +28,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -49,6 +50,10 @@ struct TimestepSettings {
     double max_growth = 1.05; ///< largest step-to-step growth of an automatic step
     int interval = 10;        ///< steps between re-estimates (also after every rebuild)
     double kinematic = 0.1;   ///< a particle moves at most this fraction of the skin per step
+    /// Automatic step: a contact with a dashpot lasts at least this many steps (its undamped
+    /// duration π√(m_c/k_n)), so that the dashpot's restitution error, ≈ 2.6/N², stays below
+    /// 1e-3 (contact-models.md); 0: no such limit, as quasi-static tests need none.
+    double steps_per_contact = 60.0;
 };
 
 struct Box {
@@ -65,9 +70,16 @@ struct Axes {
 /// as rigid-body theories assume (contact-models.md).
 enum class Lever { contact_point, radius };
 
+/// The relative velocity the dashpots act with. On-step: the velocity at the force's instant,
+/// v(t − Δt/2) + ½Δt a(t − Δt), and the dashpot weighted by the part of the step in contact at
+/// first touch and separation: the restitution error is of second order in the step. Half-step:
+/// v(t − Δt/2) for whole steps, as PFC and LIGGGHTS: first order (contact-models.md).
+enum class DashpotVelocity { on_step, half_step };
+
 struct WorldSettings {
     Vec3 gravity{};
     Lever lever = Lever::contact_point;
+    DashpotVelocity dashpot_velocity = DashpotVelocity::on_step;
     double local_damping = 0.0; ///< PFC local damping coefficient α, [0, 1)
     double skin = 0.0;          ///< Verlet skin [m], > 0; half the smallest diameter is typical
     TimestepSettings timestep;
@@ -262,9 +274,23 @@ class World {
     /// moved onto a neighbouring facet takes over the history it left (physics.md §9.1).
     void settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius);
     void compute_forces(double dt_increment);
+    /// Fills the batch's on-step lanes from ParticleStore::vel_step and angvel_step (a pass
+    /// of its own, out of line: the pair loop stays as it is without on-step dashpots).
+    [[gnu::noinline]] void gather_step_velocities(PairBatch& batch) const;
+    /// Pair p of rows i, j has parted (or, touching 2, its separation pull has acted): resets
+    /// its springs, books the last forces' work; returns the pull on j. Out of line: the pair
+    /// loop meets it once per contact.
+    [[gnu::noinline]] Vec3 end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j,
+                                            double dt, bool on_step);
+    /// The on-step normal dashpot's force on j as the pair i, j parts (separation_dashpot).
+    Vec3 separation_pull(std::size_t i, std::size_t j, double dt) const;
+    /// The same for particle j parting from wall w at `hit`.
+    [[gnu::noinline]] Vec3 wall_separation_pull(std::size_t j, const Wall& w, const WallHit& hit,
+                                                double dt) const;
     /// One batch of touching pairs; the flags say whether the world tracks energy, has
-    /// rolling-resistance models, has bonds (a function per combination, chosen per batch).
-    template <bool Energy, bool Rolling, bool Bonds>
+    /// rolling-resistance models, has bonds, has on-step dashpots (a function per combination,
+    /// chosen per batch).
+    template <bool Energy, bool Rolling, bool Bonds, bool OnStep>
     void evaluate_batch(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     template <bool Energy>
     void evaluate_parallel_bonds(PairBatch& batch, double dt_increment);
@@ -306,8 +332,13 @@ class World {
     template <class F>
     void for_each_spring(F&& f);
     void balance_rows(int threads);
+    /// With step_dashpots_: keeps the half-step velocities before the kick (`before_kick`), or
+    /// turns them into the on-step estimate v⁺ + ½(v⁺ − v⁻) of the coming force evaluation.
+    void estimate_step_velocities(bool before_kick);
     void update_timestep(bool first);
-    double free_flight_timestep() const;
+    /// The critical step of a body meeting the stiffest contact it can; also sets
+    /// dashpot_period2_free_.
+    double free_flight_timestep();
     template <class IO, class W>
     static void wall_fields(IO& io, W& wall); ///< checkpoint fields (world_state.cpp)
     template <class IO, class Self>
@@ -345,9 +376,14 @@ class World {
     bool single_material_ = false; ///< all particles share one material (set by prepare)
     bool rolling_models_ = false;  ///< some model has a rolling moment (set by prepare)
     bool parallel_bonds_ = false;  ///< some bond is a parallel bond (install_bonds, load_state)
+    /// Dashpots act with on-step velocities (DashpotVelocity::on_step and some model has one;
+    /// set by prepare and contact_models_changed).
+    bool step_dashpots_ = false;
     bool needs_rebuild_ = false;
     double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
     double max_speed_ = 0.0;
+    /// (t_c/π)² = m_c/k_n of the shortest dashpot contact a body can meet (free_flight_timestep)
+    double dashpot_period2_free_ = std::numeric_limits<double>::infinity();
     double energy_initial_ = 0.0;     ///< energy held when tracking started
     double growth_since_build_ = 0.0; ///< largest radius increase since the contact-list build
     std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;

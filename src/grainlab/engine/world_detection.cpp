@@ -213,8 +213,10 @@ void World::build_pairs() {
                     if (carry_roll) pc.roll[p] = found ? -old.roll[q] : Vec3{};
                     if (carry_work) pc.work[p] = found ? reversed(old.work[q]) : ContactWork{};
                 }
-                // A carried spring is reset by the next evaluation if the pair no longer touches.
-                pc.touching[p] = (pc.shear[p] == Vec3{} && !bond) ? 0 : 1;
+                // A carried spring is reset by the next evaluation if the pair no longer touches;
+                // a carried dashpot force has its work booked there (compute_forces).
+                const bool springs = pc.shear[p] != Vec3{} || bond;
+                pc.touching[p] = springs ? 1 : carry_work && pc.work[p].dashpot != Vec3{} ? 2 : 0;
             }
         }
     }

@@ -6,8 +6,10 @@
 #include "grainlab/engine/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <omp.h>
+#include <utility>
 
 namespace grainlab::engine {
 
@@ -25,6 +27,16 @@ inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n
 } // namespace
 
 namespace {
+/// The linear law for a particle–wall contact, with energy when `diss` is given. Out of line:
+/// one copy for the four variants, apart from the pair loop's.
+[[gnu::noinline]] LinearForce wall_force(const LinearConstants& c, const ContactKinematics& k,
+                                         Vec3& fs, ContactDissipation* diss, bool on_step) {
+    if (diss)
+        return on_step ? linear_force<true, true>(c, k, fs, diss)
+                       : linear_force<true>(c, k, fs, diss);
+    return on_step ? linear_force<false, true>(c, k, fs) : linear_force(c, k, fs);
+}
+
 /// Geometry and relative motion of batch lane k (physics.md §3.4).
 struct LaneGeometry {
     Vec3 n;              ///< unit normal from piece 1 to piece 2
@@ -33,7 +45,9 @@ struct LaneGeometry {
     double arm_i, arm_j; ///< distances from the centres to the contact point
     Vec3 dv, wi, wj;     ///< vj − vi, ωi, ωj
     Vec3 vrel;           ///< velocity of the contact point on 2 relative to 1
+    Vec3 vrel_step;      ///< the same from the on-step lanes (OnStep only)
 };
+template <bool OnStep = false>
 inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k) {
     LaneGeometry g;
     const Vec3 d{bp->dx[k], bp->dy[k], bp->dz[k]};
@@ -50,17 +64,23 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
     g.arm_i = bp->ri[k] - bp->lever_overlap * g.overlap;
     g.arm_j = bp->rj[k] - bp->lever_overlap * g.overlap;
     g.vrel = g.dv - math::cross(g.arm_i * g.wi + g.arm_j * g.wj, g.n);
+    if constexpr (OnStep) {
+        const Vec3 dv{bp->svx[k], bp->svy[k], bp->svz[k]};
+        const Vec3 wi{bp->swix[k], bp->swiy[k], bp->swiz[k]};
+        const Vec3 wj{bp->swjx[k], bp->swjy[k], bp->swjz[k]};
+        g.vrel_step = dv - math::cross(g.arm_i * wi + g.arm_j * wj, g.n);
+    }
     return g;
 }
 } // namespace
 
-template <bool Energy, bool Rolling, bool Bonds>
+template <bool Energy, bool Rolling, bool Bonds, bool OnStep>
 void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) {
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;
 #pragma GCC ivdep // lanes are independent: lets the loop vectorise
     for (std::size_t k = 0; k < count; ++k) {
-        const LaneGeometry g = lane_geometry(bp, k);
+        const LaneGeometry g = lane_geometry<OnStep>(bp, k);
         const Vec3 &nrm = g.n, &wi = g.wi, &wj = g.wj, &vrel = g.vrel;
         const double overlap = g.overlap, arm_i = g.arm_i, arm_j = g.arm_j;
         // The branch vector d turned by n × Δd/|d| over the step, Δd = (vj − vi)Δt (a zero
@@ -77,7 +97,8 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             diss.elastic_force = {bp->elx[k], bp->ely[k], bp->elz[k]};
             diss.stored = bp->stored[k];
         }
-        const LinearForce lf = linear_force<Energy>(c, {nrm, overlap, vrel, dt}, fs, &diss);
+        const LinearForce lf =
+            linear_force<Energy, OnStep>(c, {nrm, overlap, vrel, dt, g.vrel_step}, fs, &diss);
         if constexpr (Energy) {
             bp->dfx[k] = diss.dashpot_force.x, bp->dfy[k] = diss.dashpot_force.y;
             bp->dfz[k] = diss.dashpot_force.z;
@@ -248,6 +269,66 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
     }
 }
 
+void World::gather_step_velocities(PairBatch& b) const {
+    const Vec3* __restrict v = p_.vel_step.data();
+    const Vec3* __restrict w = p_.angvel_step.data();
+    for (std::size_t k = 0; k < b.count; ++k) {
+        const std::uint32_t i = b.owner[k], j = pairs_.other[b.pair[k]];
+        const Vec3 dv = v[j] - v[i];
+        b.svx[k] = dv.x, b.svy[k] = dv.y, b.svz[k] = dv.z;
+        b.swix[k] = w[i].x, b.swiy[k] = w[i].y, b.swiz[k] = w[i].z;
+        b.swjx[k] = w[j].x, b.swjy[k] = w[j].y, b.swjz[k] = w[j].z;
+    }
+}
+
+Vec3 World::end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j, double dt,
+                             bool on_step) {
+    // Just separated (touching 1): the springs are gone, and an on-step normal dashpot adds
+    // what it did before the separation (touching 2 for one evaluation more, which books that
+    // force's work).
+    PairContacts& pc = pairs_;
+    const Vec3 pull = on_step && pc.touching[p] == 1 ? separation_pull(i, j, dt) : Vec3{};
+    pc.shear[p] = {};
+    if (!pc.roll.empty()) pc.roll[p] = {};
+    if (!p_.energy.empty()) { // the last forces over this step's separation; what the springs
+                              // still hold is lost with the contact
+        const ContactWork& cw = pc.work[p];
+        EnergyTally& t = p_.energy[i];
+        const Vec3 du = dt * (p_.vel[j] - p_.vel[i]);
+        t.dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
+        t.broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
+        t.rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, p_.angvel[j] - p_.angvel[i]);
+        pc.work[p] = {};
+        pc.work[p].dashpot = pull;
+    }
+    pc.touching[p] = pull != Vec3{} ? 2 : 0;
+    return pull;
+}
+
+Vec3 World::wall_separation_pull(std::size_t j, const Wall& w, const WallHit& hit,
+                                 double dt) const {
+    const ContactModel& model = table_.model(p_.material[j], w.material());
+    if (model.kind == ModelKind::hertz_mindlin) return {}; // its dashpot vanishes at δ = 0
+    const LinearConstants c = resolve(model.linear, p_.radius[j], 0.0, p_.inv_mass[j], 0.0);
+    const Vec3 v_wall = w.surface_velocity(hit.normal);
+    return separation_dashpot(c, hit.distance - p_.radius[j],
+                              math::dot(p_.vel[j] - v_wall, hit.normal), dt) *
+           hit.normal;
+}
+
+Vec3 World::separation_pull(std::size_t i, std::size_t j, double dt) const {
+    const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
+    if (model.kind == ModelKind::hertz_mindlin) return {}; // its dashpot vanishes at δ = 0
+    const Vec3 d = p_.pos[j] - p_.pos[i];
+    const double dist = math::norm(d);
+    const Vec3 n = d * (1.0 / dist);
+    const LinearConstants c =
+        resolve(model.linear, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j]);
+    return separation_dashpot(c, dist - p_.radius[i] - p_.radius[j],
+                              math::dot(p_.vel[j] - p_.vel[i], n), dt) *
+           n;
+}
+
 void World::balance_rows(int threads) {
     // Work of a particle's rows: its pairs as piece 1 and as piece 2, its wall contacts, and a
     // fixed share for the particle itself.
@@ -306,13 +387,17 @@ void World::compute_forces(double dt) {
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     // One instantiation per combination: each loop carries only what the world needs.
     using Evaluate = void (World::*)(PairBatch&, double, std::vector<Crack>&);
-    static constexpr Evaluate kernels[2][2][2] = {
-        {{&World::evaluate_batch<false, false, false>, &World::evaluate_batch<false, false, true>},
-         {&World::evaluate_batch<false, true, false>, &World::evaluate_batch<false, true, true>}},
-        {{&World::evaluate_batch<true, false, false>, &World::evaluate_batch<true, false, true>},
-         {&World::evaluate_batch<true, true, false>, &World::evaluate_batch<true, true, true>}}};
-    const Evaluate kernel = kernels[tally != nullptr][rolling][bonds];
+    static constexpr auto kernels = []<std::size_t... K>(std::index_sequence<K...>) {
+        return std::array<Evaluate, sizeof...(K)>{
+            &World::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0, (K & 8) != 0>...};
+    }
+    (std::make_index_sequence<16>{});
+    const bool on_step = step_dashpots_;
+    if (on_step && p_.vel_step.size() != n) p_.vel_step = p_.vel, p_.angvel_step = p_.angvel;
+    const Evaluate kernel =
+        kernels[(tally ? 1 : 0) | (rolling ? 2 : 0) | (bonds ? 4 : 0) | (on_step ? 8 : 0)];
     auto flush = [&](PairBatch& batch, std::vector<Crack>& cracks) {
+        if (on_step) gather_step_velocities(batch);
         (this->*kernel)(batch, dt, cracks);
     };
     std::size_t active = 0, active_w = 0;
@@ -351,21 +436,10 @@ void World::compute_forces(double dt) {
                 const std::uint32_t bond = bonds ? pc.bond[p] : no_bond;
                 const bool apart = dist2 >= rsum * rsum;
                 if (apart && bond == no_bond) { // a bonded pair acts whatever its gap
-                    if (touching[p]) {          // just separated: the springs are gone
-                        shear[p] = {};
-                        if (rolling) pc.roll[p] = {};
-                        if (tally) { // the last forces over this step's separation; what the
-                                     // springs still hold is lost with the contact
-                            const ContactWork& cw = pc.work[p];
-                            const Vec3 du = dt * (vel[j] - vi);
-                            tally[i].dashpot -= 0.5 * math::dot(cw.dashpot, du);
-                            tally[i].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
-                            tally[i].rolling_slip -=
-                                0.5 * dt * math::dot(cw.roll_damper, angvel[j] - wi);
-                            pc.work[p] = {};
-                        }
-                        touching[p] = 0;
-                        out[slot[p]] = {};
+                    if (touching[p]) {
+                        const Vec3 pull = end_pair_contact(p, i, j, dt, on_step);
+                        out[slot[p]] = {pull, {}};
+                        force[i] -= pull;
                     }
                     continue;
                 }
@@ -487,15 +561,22 @@ void World::compute_forces(double dt) {
                 const double overlap = radius[j] - hit.distance;
                 const std::uint32_t wbond = wall_bonds ? wc.bond[k] : no_bond;
                 if (overlap <= 0.0 && wbond == no_bond) { // a bonded contact acts at any gap
+                    // Just parted (a normal kept): an on-step normal dashpot adds what it did
+                    // before the separation, as between particles.
+                    const Vec3 pull = on_step && wc.normal[k] != Vec3{}
+                                          ? wall_separation_pull(j, w, hit, dt)
+                                          : Vec3{};
                     if (tally) { // the last forces' works over this step's motion
                         const ContactWork& cw = wc.work[k];
                         const Vec3 v_wall = w.surface_velocity(hit.normal);
                         const Vec3 du = dt * (vel[j] - v_wall);
-                        tally[j].boundary -= 0.5 * dt * math::dot(wc.force_on_wall[k], v_wall);
-                        tally[j].dashpot -= 0.5 * math::dot(cw.dashpot, du);
+                        tally[j].boundary +=
+                            0.5 * dt * math::dot(pull - wc.force_on_wall[k], v_wall);
+                        tally[j].dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
                         tally[j].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
                         tally[j].rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, angvel[j]);
                         wc.work[k] = {};
+                        wc.work[k].dashpot = pull;
                     }
                     wc.shear[k] = {};
                     wc.roll[k] = {};
@@ -504,6 +585,11 @@ void World::compute_forces(double dt) {
                     wc.moment_on_wall[k] = {};
                     wc.normal_force[k] = 0.0;
                     wc.stiffness[k] = 0.0;
+                    if (pull != Vec3{}) {
+                        wc.force_on_wall[k] = -pull;
+                        wc.moment_on_wall[k] = math::cross(hit.point, -pull);
+                        f += pull;
+                    }
                     continue;
                 }
                 ++active_w;
@@ -516,7 +602,10 @@ void World::compute_forces(double dt) {
                                               0.5 * dt * math::dot(angvel[j], nrm));
                 // From the centre to the contact point, R − δ; with Lever::radius, R.
                 const Vec3 arm = hit.point - pos[j] - ((1.0 - wall_lever) * overlap) * nrm;
-                const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - w.surface_velocity(nrm);
+                const Vec3 v_wall = w.surface_velocity(nrm);
+                const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - v_wall;
+                const Vec3 vrel_step =
+                    on_step ? p_.vel_step[j] + math::cross(p_.angvel_step[j], arm) - v_wall : vrel;
                 const ContactModel& model = table_.model(mat[j], w.material());
                 LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
                 Bond* bond = wbond != no_bond ? &bonds_[wbond] : nullptr;
@@ -534,8 +623,8 @@ void World::compute_forces(double dt) {
                     diss.elastic_force = wc.work[k].elastic;
                     diss.stored = wc.work[k].stored;
                 }
-                LinearForce lf = tally ? linear_force<true>(c, {nrm, overlap, vrel, dt}, fs, &diss)
-                                       : linear_force(c, {nrm, overlap, vrel, dt}, fs);
+                LinearForce lf = wall_force(c, {nrm, overlap, vrel, dt, vrel_step}, fs,
+                                            tally ? &diss : nullptr, on_step);
                 double stiffness = c.kn;
                 if (bond) { // the same laws as between particles, the wall as piece 1
                     double failed = bond_holds, released = 0.0;
@@ -582,7 +671,6 @@ void World::compute_forces(double dt) {
                 }
                 if (tally) {
                     // The wall's work on the particle over the step, trapezoidal in the force.
-                    const Vec3 v_wall = w.surface_velocity(nrm);
                     tally[j].boundary +=
                         0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
                     tally[j].slip += diss.slip, tally[j].dashpot += diss.dashpot;
@@ -645,7 +733,7 @@ void World::compute_forces(double dt) {
         w.moment_ += wc.moment_on_wall[k];
         w.normal_force_ += wc.normal_force[k];
         w.stiffness_ += wc.stiffness[k];
-        ++w.contacts_;
+        if (wc.normal[k] != Vec3{}) ++w.contacts_; // not a parted contact's dashpot pull
     }
     // Σ x × F about the origin, moved to the wall's reference point: M_ref = M_0 − x_ref × F.
     for (Wall& w : walls_) w.moment_ -= math::cross(w.reference_point(), w.force_);

@@ -101,6 +101,7 @@ void World::load_state(std::istream& is, const std::string& what) {
     particle_arrays(r, p_);
     clump_arrays(r, c_);
     p_.reindex();
+    p_.vel_step.clear(), p_.angvel_step.clear(); // estimated afresh (not state)
     for (Wall& wall : walls_) {
         if (r.str() != wall.name_) r.fail("the walls differ from this set-up's");
         if (r.pod<std::uint32_t>() != wall.shape_.index()) r.fail("a wall's shape differs");

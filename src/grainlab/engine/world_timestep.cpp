@@ -9,7 +9,9 @@
 #include "grainlab/engine/world.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace grainlab::engine {
 
@@ -43,9 +45,10 @@ double max3(const Vec3& v) {
 }
 } // namespace
 
-double World::free_flight_timestep() const {
+double World::free_flight_timestep() {
     // A body meeting one contact of the stiffest model it can meet (used when it has none).
     double dt2 = std::numeric_limits<double>::infinity();
+    dashpot_period2_free_ = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p_.size(); ++i) {
         const MaterialIndex mi = p_.material[i];
         const double r = p_.radius[i], m = 1.0 / p_.inv_mass[i], inertia = 1.0 / p_.inv_inertia[i];
@@ -60,6 +63,9 @@ double World::free_flight_timestep() const {
             const double kn = effective_stiffness(tangent_normal_stiffness(prm, c), c.cn, mc);
             const double ks = effective_stiffness(c.ks, c.cs, mc);
             dt2 = std::min(dt2, m / kn);
+            if (c.cn > 0.0 || c.cs > 0.0)
+                dashpot_period2_free_ =
+                    std::min(dashpot_period2_free_, mc / tangent_normal_stiffness(prm, c));
             const double k_rot = ks * arm * arm + rolling_stiffness(prm, c.ks, r, r2);
             if (k_rot > 0.0) dt2 = std::min(dt2, inertia / k_rot);
         };
@@ -77,12 +83,13 @@ void World::update_timestep(bool first) {
     const PairContacts& pc = pairs_;
     const WallContacts& wc = wall_contacts_;
     double dt2_min = std::numeric_limits<double>::infinity();
+    double period2_min = dashpot_period2_free_; // m_c/k_n of the shortest dashpot contact
     const bool clumps = c_.size() != 0;
     if (clumps) pebble_k_.resize(n);
 
 #pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
     reduction(min                                                                                  \
-              : dt2_min)
+              : dt2_min, period2_min)
     for (std::size_t b = 0; b < n; ++b) {
         Stiffness k;
         const Vec3 xb = p_.pos[b];
@@ -99,6 +106,8 @@ void World::update_timestep(bool first) {
             const LinearConstants c =
                 resolve(m, ri, rj, p_.inv_mass[i], p_.inv_mass[j],
                         std::max(rsum - std::sqrt(dist2), reference_overlap(ri, rj)));
+            if (c.cn > 0.0 || c.cs > 0.0)
+                period2_min = std::min(period2_min, mc / tangent_normal_stiffness(m, c));
             double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
             double ks = effective_stiffness(c.ks, c.cs, mc);
             double k_rot = rolling_stiffness(m, c.ks, ri, rj);
@@ -130,6 +139,8 @@ void World::update_timestep(bool first) {
             const LinearConstants c =
                 resolve(m, rb, 0.0, p_.inv_mass[b], 0.0,
                         std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
+            if (c.cn > 0.0 || c.cs > 0.0)
+                period2_min = std::min(period2_min, mc / tangent_normal_stiffness(m, c));
             double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
             double ks = effective_stiffness(c.ks, c.cs, mc);
             double k_rot = rolling_stiffness(m, c.ks, rb, 0.0);
@@ -173,6 +184,9 @@ void World::update_timestep(bool first) {
         break;
     case TimestepMode::automatic: {
         double dt = ts.safety * dt_critical_;
+        // The shortest dashpot contact, π√(m_c/k_n), resolved in steps_per_contact steps.
+        if (ts.steps_per_contact > 0.0 && std::isfinite(period2_min))
+            dt = std::min(dt, std::numbers::pi * std::sqrt(period2_min) / ts.steps_per_contact);
         if (max_speed_ > 0.0) dt = std::min(dt, ts.kinematic * settings_.skin / max_speed_);
         if (!first) dt = std::min(dt, dt_ * ts.max_growth);
         dt_ = dt;

@@ -378,7 +378,8 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
 
     WorldSettings ws;
     ws.local_damping = spec.local_damping;
-    ws.skin = 0.5 * r_min; // half the smallest final radius (a pebble's, with clumps)
+    ws.skin = 0.5 * r_min;             // half the smallest final radius (a pebble's, with clumps)
+    ws.timestep.steps_per_contact = 0; // quasi-static: dashpots only dissipate, e need not be exact
     const double reach = 2.0 * vessel.smallest_dimension() + 2.0 * r_max;
     const double half = 0.5 * std::fmax(vessel.diameter, std::fmax(vessel.size.x, vessel.size.y));
     ws.domain = Box{{-half - reach, -half - reach, vessel.bottom - reach},
