@@ -25,3 +25,8 @@ set_tests_properties(resume_snapshots PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM
 add_test(NAME report_shear_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_shear_page.sh
          $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/report-shear-page)
 set_tests_properties(report_shear_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# Golden outputs: short example runs and the benchmark reproduce their recorded bytes.
+add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
+         $<TARGET_FILE:grainlab> $<TARGET_FILE:grainlab-bench> ${CMAKE_BINARY_DIR}/golden)
+set_tests_properties(golden_outputs PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=2)
