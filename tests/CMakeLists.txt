@@ -29,4 +29,5 @@ set_tests_properties(report_shear_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NU
 # Golden outputs: short example runs and the benchmark reproduce their recorded bytes.
 add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
          $<TARGET_FILE:grainlab> $<TARGET_FILE:grainlab-bench> ${CMAKE_BINARY_DIR}/golden)
-set_tests_properties(golden_outputs PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=2)
+# (first: its four minutes then overlap the other tests)
+set_tests_properties(golden_outputs PROPERTIES TIMEOUT 900 COST 1000 ENVIRONMENT OMP_NUM_THREADS=2)

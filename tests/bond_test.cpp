@@ -2,8 +2,8 @@
 // (physics.md §4, §5). The spheres are made so heavy that contact forces do not change their
 // prescribed motion: the bond then sees an exactly known displacement history.
 
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/contact_laws.hpp"
-#include "grainlab/engine/errors.hpp"
 #include "helpers.hpp"
 
 #include <gtest/gtest.h>

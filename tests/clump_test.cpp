@@ -1,7 +1,7 @@
 // Rigid clumps (physics.md §8): mass properties of the union against exact values, torque-free
 // rotation of an asymmetric body, a clump resting on a plane, contact exclusion, determinism.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/random.hpp"
 #include "grainlab/shapes/union_properties.hpp"
 #include "helpers.hpp"

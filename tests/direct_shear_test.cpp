@@ -3,7 +3,7 @@
 // dilates, constant volume keeps the platen still, a checkpoint continues bit for bit (on two
 // threads), and the summary's figures follow from the history.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/lab/direct_shear.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "helpers.hpp"
@@ -243,9 +243,9 @@ TEST(DirectShear, BadSetUpsAreRejectedBeforeAnyStep) {
     ShearBox b = box_of(dense_specimen());
     DirectShearSpec t = spec(NormalControl::load);
     t.max_displacement = 0.01; // beyond the 8 mm baffles
-    EXPECT_THROW(DirectShearTest(w, b, t), engine::SetupError);
+    EXPECT_THROW(DirectShearTest(w, b, t), grainlab::SetupError);
     b.gap = 5e-3; // wider than the smallest sphere
-    EXPECT_THROW(b.validate(3e-3), engine::SetupError);
+    EXPECT_THROW(b.validate(3e-3), grainlab::SetupError);
 }
 
 TEST(DirectShear, SummaryAndEnvelopeFollowFromTheRows) {

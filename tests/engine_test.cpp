@@ -1,7 +1,7 @@
 // Engine mechanics: determinism across threads and runs, history across rebuilds and re-sorting,
 // the broad phase against brute force, the critical time step, density scaling, walls.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/random.hpp"
 #include "helpers.hpp"
 
@@ -75,7 +75,7 @@ TEST(Checkpoint, RestoredWorldContinuesBitForBitOnAnyThreadCount) {
     EXPECT_EQ(a.state_hash(), pour(1, 6000));
     std::stringstream wrong("not a checkpoint at all");
     World c = pouring_world();
-    EXPECT_THROW(c.load_state(wrong, "x"), grainlab::engine::SetupError);
+    EXPECT_THROW(c.load_state(wrong, "x"), grainlab::SetupError);
 }
 
 namespace {

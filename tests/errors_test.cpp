@@ -1,7 +1,7 @@
 // Bad input is refused at set-up with a message naming the parameter and the accepted range;
 // a blow-up stops the run naming the particle, its position, the step and the likely cause.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "helpers.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Every scenario in examples/ and bench/ is read and checked as the commands would (so that an
 // example never rots): preparation scenarios through their plan, run scenarios through the reader.
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/run_scenario.hpp"
 #include "grainlab/io/scenario.hpp"
 

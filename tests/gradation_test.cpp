@@ -1,5 +1,5 @@
 // Gradations and their scaling (physics.md §14.1, §14.3; seeds 000 and 004).
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/prep/packing_limits.hpp"
 #include "grainlab/prep/scaling.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // Small set-ups shared by the tests.
 
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/world.hpp"
 #include "grainlab/prep/generator.hpp"
 
@@ -10,6 +11,8 @@
 namespace grainlab::test {
 
 using namespace grainlab::engine;
+using grainlab::SetupError;
+using grainlab::SimulationError;
 using math::Vec3;
 
 inline double sphere_mass(double r, double rho) {

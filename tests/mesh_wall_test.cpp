@@ -2,7 +2,7 @@
 // across a shared edge, one contact per place on faces, edges and vertices, the broad phase,
 // a shaken closed box, moments, and checkpoints.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/mesh_wall.hpp"
 #include "grainlab/engine/world.hpp"
 #include "grainlab/math/random.hpp"
@@ -16,6 +16,7 @@
 #include <sstream>
 
 using namespace grainlab::engine;
+using grainlab::SetupError;
 using grainlab::math::Vec3;
 using grainlab::test::make_world;
 using grainlab::test::sphere_mass;

@@ -1,7 +1,7 @@
 // report.html from a run folder (docs/output.md): what it embeds, and its errors. The page
 // itself is checked in headless Chromium by the report_page test.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/report/report.hpp"
 
 #include <filesystem>
@@ -82,7 +82,7 @@ TEST(Report, ErrorsNameTheFolderAndTheFile) {
     try {
         report::report_html(d);
         ADD_FAILURE() << "no error";
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         EXPECT_NE(std::string(e.what()).find(d.string() + ": not a run folder (no history.csv"),
                   std::string::npos)
             << e.what();
@@ -92,7 +92,7 @@ TEST(Report, ErrorsNameTheFolderAndTheFile) {
     try {
         report::report_html(d);
         ADD_FAILURE() << "no error";
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         EXPECT_NE(std::string(e.what()).find("history.csv: not a triaxial history"),
                   std::string::npos)
             << e.what();

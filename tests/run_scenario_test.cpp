@@ -1,6 +1,6 @@
 // Every error of a run scenario names the file, the key and the accepted range, before any
 // computation; --set overrides are checked like the file.
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/run_scenario.hpp"
 
 #include <filesystem>
@@ -52,7 +52,7 @@ std::string write(const std::string& text) {
 std::string error_of(const std::string& text, const std::vector<std::string>& set = {}) {
     try {
         io::read_run_scenario(write(text), set);
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         return e.what();
     }
     return "(no error)";

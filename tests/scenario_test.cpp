@@ -1,5 +1,5 @@
 // Every scenario error names the file, the key and the accepted range, before any work.
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 
 #include <filesystem>
@@ -33,7 +33,7 @@ std::string write(const std::string& text) {
 std::string error_of(const std::string& text) {
     try {
         io::plan_prepare(io::read_prepare_scenario(write(text)));
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         return e.what();
     }
     return "(no error)";

@@ -1,7 +1,7 @@
 // Clump templates: STL import and its checks, sphere filling and its fidelity, polyhedral grains
 // and their shape statistics (physics.md §8, seeds 002 and 003).
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/triangle.hpp"
 #include "grainlab/shapes/polyhedra.hpp"
 #include "grainlab/shapes/sphere_fill.hpp"
@@ -91,7 +91,7 @@ void write_binary_stl(const TriangleMesh& m, const std::string& path) {
 std::string error_of(TriangleMesh m) {
     try {
         validate_solid(m, "stone.stl");
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         return e.what();
     }
     return "";
@@ -177,7 +177,7 @@ TEST(Stl, BadMeshesAreClearErrors) {
     try {
         read_stl(junk);
         ADD_FAILURE();
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         EXPECT_NE(std::string(e.what()).find(junk), std::string::npos);
     }
     std::filesystem::remove(junk);
@@ -214,7 +214,7 @@ TEST(SphereFill, BadSettingsNameTheSetting) {
     try {
         validate(s, "templates.stone");
         ADD_FAILURE();
-    } catch (const engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         EXPECT_NE(std::string(e.what()).find("distance"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("[0, 180)"), std::string::npos);
     }
@@ -242,7 +242,7 @@ TEST(Polyhedra, AngularitySetsTheRoundness) {
         EXPECT_NEAR(theta / (2 * std::sin(theta / 2)) - 1, ac, 1e-12);
     }
     EXPECT_NEAR(distance_for_angularity(0.026), 180.0 - 45.0, 1.0); // θ ≈ 45° for seed 002
-    EXPECT_THROW(distance_for_angularity(0.6), engine::SetupError);
+    EXPECT_THROW(distance_for_angularity(0.6), grainlab::SetupError);
 }
 
 TEST(Polyhedra, DrawnShapesFollowTheRequestedDistributions) {

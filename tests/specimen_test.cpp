@@ -1,5 +1,5 @@
 // Specimen preparation: gradation fidelity, porosity targets, dense vs loose (issue: specimens).
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/generator.hpp"
@@ -102,7 +102,7 @@ TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadC
     const std::string dir = ::testing::TempDir() + "grainlab-specimen-test";
     std::filesystem::remove_all(dir);
     io::save_specimen(data, dir, false);
-    EXPECT_THROW(io::save_specimen(data, dir, false), engine::SetupError); // no silent overwrite
+    EXPECT_THROW(io::save_specimen(data, dir, false), grainlab::SetupError); // no silent overwrite
     const auto back = io::load_specimen(dir);
     ASSERT_EQ(back.id.size(), data.id.size());
     for (std::size_t i = 0; i < data.id.size(); ++i) {

@@ -1,7 +1,7 @@
 // The triaxial test on small specimens (~1 000 spheres): the confining stress is held, dense is
 // stronger than loose, dense dilates, loose undrained builds pore pressure, and the friction
 // angles of frictional spheres fall in published ranges.
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/lab/summary.hpp"
 #include "grainlab/lab/triaxial.hpp"
 #include "grainlab/prep/generator.hpp"
@@ -271,7 +271,7 @@ TEST(Triaxial, MeasurementSphereOutsideTheSpecimenIsRefused) {
     try {
         TriaxialTest test(sp.world, sp.container, t);
         FAIL() << "accepted";
-    } catch (const grainlab::engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         EXPECT_NE(std::string(e.what()).find("test.measure_spheres[0]"), std::string::npos)
             << e.what();
     }

@@ -1,6 +1,6 @@
 #include "demo.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/world.hpp"
 #include "grainlab/math/random.hpp"
 

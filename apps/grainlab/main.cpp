@@ -3,7 +3,7 @@
 // `grainlab resume DIR`, `grainlab report DIR`.
 
 #include "demo.hpp"
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/report/report.hpp"
 #include "prepare.hpp"
 #include "run.hpp"
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
             omp_set_num_threads(prep.threads);
             return grainlab::app::run_prepare(prep);
         }
-    } catch (const grainlab::engine::SetupError& e) {
+    } catch (const grainlab::SetupError& e) {
         fmt::print(stderr, "grainlab: invalid set-up: {}\n", e.what());
         return 2;
     } catch (const std::exception& e) {

@@ -1,6 +1,6 @@
 #include "prepare.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/measure/porosity.hpp"

@@ -1,7 +1,8 @@
 #include "run.hpp"
 
-#include "grainlab/engine/binary_io.hpp"
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/atomic_file.hpp"
+#include "grainlab/base/binary_io.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/run_output.hpp"
 #include "grainlab/io/run_scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
@@ -111,10 +112,10 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
         auto last_write = Clock::now();
         const auto t0 = Clock::now();
         auto flush = [&] {
-            io::write_atomic((dir / "history.csv").string(), io::history_csv(running->history()));
+            write_atomic((dir / "history.csv").string(), io::history_csv(running->history()));
             if (s.particle_model.is_bond())
-                io::write_atomic((dir / "cracks.csv").string(),
-                                 io::cracks_csv(world.cracks(), running->history(), world.walls()));
+                write_atomic((dir / "cracks.csv").string(),
+                             io::cracks_csv(world.cracks(), running->history(), world.walls()));
             last_write = Clock::now();
         };
         lab::TriaxialObserver obs;
@@ -138,8 +139,8 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
                 100 * snapshot_seconds / std::chrono::duration<double>(Clock::now() - t0).count(),
                 std::chrono::duration<double>(Clock::now() - t0).count()));
         const lab::TriaxialSummary sum = lab::summarise(test.history(), spec, test.outcome());
-        io::write_atomic((dir / "summary.json").string(),
-                         io::summary_json(sum, test.outcome().warnings, interrupted));
+        write_atomic((dir / "summary.json").string(),
+                     io::summary_json(sum, test.outcome().warnings, interrupted));
         if (interrupted) {
             log.line(fmt::format("interrupted at step {}: the history so far, its summary and a "
                                  "checkpoint are in {}/; continue with: grainlab resume {}",
@@ -164,7 +165,7 @@ int execute(const io::RunScenario& s, const RunOptions& o, const fs::path& out, 
     }
     if (several) {
         const lab::MohrCoulomb mc = lab::fit_mohr_coulomb(summaries);
-        io::write_atomic((out / "summary.json").string(), io::combined_json(summaries, mc));
+        write_atomic((out / "summary.json").string(), io::combined_json(summaries, mc));
         log.line(fmt::format("Mohr–Coulomb envelope of the peaks: φ′ = {:.2f}°, c′ = {:.4g} kPa "
                              "(R² = {:.4f})",
                              mc.friction_deg, mc.cohesion / 1e3, mc.r2));
@@ -191,7 +192,7 @@ io::RunScenario read_scenario(const RunOptions& o) {
     io::RunScenario s = io::read_run_scenario(o.scenario, o.set);
     if (o.quick) {
         if (!s.prepare_file)
-            throw engine::SetupError(fmt::format(
+            throw SetupError(fmt::format(
                 "{}: --quick makes its own, coarser specimen and needs specimen.prepare (a "
                 "preparation scenario), not specimen.folder",
                 o.scenario));
@@ -209,7 +210,7 @@ int run_test(const RunOptions& o) {
     io::RunScenario s = read_scenario(o);
     const fs::path out(s.output);
     if (fs::exists(out) && !o.overwrite)
-        throw engine::SetupError(fmt::format(
+        throw SetupError(fmt::format(
             "{}: the run folder {} exists; give --overwrite to replace it, --out DIR, or "
             "continue an interrupted run with grainlab resume {}",
             o.scenario, s.output, s.output));
@@ -233,7 +234,7 @@ int run_test(const RunOptions& o) {
                    100 * s.test.strain_rate, s.specimen_folder, s.output);
     if (fs::exists(out)) fs::remove_all(out);
     fs::create_directories(out);
-    io::write_atomic((out / "scenario.toml").string(), io::resolved_toml(s));
+    write_atomic((out / "scenario.toml").string(), io::resolved_toml(s));
     return execute(s, o, out, false);
 }
 
@@ -241,7 +242,7 @@ int resume_test(const RunOptions& o) {
     const fs::path out(o.scenario);
     const fs::path scenario = out / "scenario.toml";
     if (!fs::exists(scenario))
-        throw engine::SetupError(
+        throw SetupError(
             fmt::format("{}: not a run folder (no scenario.toml in it)", out.string()));
     io::RunScenario s = io::read_run_scenario(scenario.string(), {});
     fmt::print("grainlab resume {}\n", out.string());

@@ -2,8 +2,9 @@
 // What the runs of every test share: the world's settings for a specimen, the log, and the
 // checkpoint file (the tests already done, the world, the running test).
 
-#include "grainlab/engine/binary_io.hpp"
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/atomic_file.hpp"
+#include "grainlab/base/binary_io.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/world.hpp"
 #include "grainlab/io/run_output.hpp"
 #include "grainlab/io/run_scenario.hpp"
@@ -69,7 +70,7 @@ template <class Row, class Outcome, class Test>
 void write_checkpoint(const std::filesystem::path& dir, const Completed<Row, Outcome>& done,
                       const engine::World& world, const Test& test) {
     std::ostringstream os;
-    engine::BinaryWriter w(os);
+    BinaryWriter w(os);
     w.pod(checkpoint_magic);
     w.pod(static_cast<std::uint64_t>(done.history.size()));
     for (std::size_t i = 0; i < done.history.size(); ++i)
@@ -77,7 +78,7 @@ void write_checkpoint(const std::filesystem::path& dir, const Completed<Row, Out
     world.save_state(os);
     test.save(os);
     std::filesystem::create_directories(dir / "checkpoint");
-    io::write_atomic((dir / "checkpoint" / "state.bin").string(), os.str());
+    write_atomic((dir / "checkpoint" / "state.bin").string(), os.str());
 }
 
 /// Reads the checkpoint of `out` into `saved` (positioned at the world's state) and the tests
@@ -87,10 +88,9 @@ void read_checkpoint(const std::filesystem::path& out, std::size_t tests, std::i
                      Completed<Row, Outcome>& done) {
     const std::filesystem::path ckpt = out / "checkpoint" / "state.bin";
     std::ifstream f(ckpt, std::ios::binary);
-    if (!f)
-        throw engine::SetupError(fmt::format("{}: no checkpoint to resume from", ckpt.string()));
+    if (!f) throw SetupError(fmt::format("{}: no checkpoint to resume from", ckpt.string()));
     saved.str(std::string(std::istreambuf_iterator<char>(f), {}));
-    engine::BinaryReader r(saved, ckpt.string());
+    BinaryReader r(saved, ckpt.string());
     if (r.pod<std::uint64_t>() != checkpoint_magic) r.fail("not a run checkpoint");
     const auto n = r.pod<std::uint64_t>();
     if (n >= tests) r.fail("more tests done than the scenario has");

@@ -1,6 +1,7 @@
 #include "shear_run.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/atomic_file.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/shear_output.hpp"
 #include "grainlab/lab/direct_shear.hpp"
 #include "grainlab/output/snapshot.hpp"
@@ -26,7 +27,7 @@ lab::ShearBox box_for(const io::RunScenario& s, const io::SpecimenData& specimen
                       const engine::World& world) {
     const prep::Container& c = specimen.container;
     if (c.shape != prep::ContainerShape::box)
-        throw engine::SetupError(fmt::format(
+        throw SetupError(fmt::format(
             "{}: the direct shear test needs a specimen made in a box (container.shape = "
             "\"box\"), and {} was made in a cylinder",
             s.file, s.specimen_folder));
@@ -116,8 +117,7 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
         auto last_write = Clock::now();
         const auto t0 = Clock::now();
         auto flush = [&] {
-            io::write_atomic((dir / "history.csv").string(),
-                             io::shear_history_csv(running->history()));
+            write_atomic((dir / "history.csv").string(), io::shear_history_csv(running->history()));
             last_write = Clock::now();
         };
         lab::TestObserver<lab::ShearRow> obs;
@@ -134,8 +134,8 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
             snapshots->write(world, label(test.history().back())); // the end of shearing
         flush();
         const lab::ShearSummary sum = lab::summarise(test.history(), spec, test.outcome());
-        io::write_atomic((dir / "summary.json").string(),
-                         io::shear_summary_json(sum, test.outcome().warnings, interrupted));
+        write_atomic((dir / "summary.json").string(),
+                     io::shear_summary_json(sum, test.outcome().warnings, interrupted));
         if (interrupted) {
             log.line(fmt::format("interrupted at step {}: the history so far, its summary and a "
                                  "checkpoint are in {}/; continue with: grainlab resume {}",
@@ -160,8 +160,8 @@ int execute_shear(const io::RunScenario& s, const RunOptions& o, const fs::path&
     if (several) {
         const lab::MohrCoulomb peak = lab::fit_shear_envelope(summaries, false);
         const lab::MohrCoulomb res = lab::fit_shear_envelope(summaries, true);
-        io::write_atomic((out / "summary.json").string(),
-                         io::shear_combined_json(summaries, peak, res));
+        write_atomic((out / "summary.json").string(),
+                     io::shear_combined_json(summaries, peak, res));
         log.line(
             fmt::format("Mohr–Coulomb lines τ = c + σ_n tan φ: peak φ = {:.2f}°, c = {:.4g} "
                         "kPa (R² = {:.4f}); residual φ = {:.2f}°, c = {:.4g} kPa (R² = {:.4f})",

@@ -1,6 +1,6 @@
 #include "grainlab/engine/contact_model.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

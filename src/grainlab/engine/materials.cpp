@@ -1,6 +1,6 @@
 #include "grainlab/engine/materials.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <fmt/format.h>
 

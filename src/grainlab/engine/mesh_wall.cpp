@@ -1,6 +1,6 @@
 #include "grainlab/engine/mesh_wall.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/triangle.hpp"
 
 #include <algorithm>

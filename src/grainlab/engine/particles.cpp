@@ -1,7 +1,7 @@
 #include "grainlab/engine/particles.hpp"
 
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/array_order.hpp"
-#include "grainlab/engine/errors.hpp"
 
 #include <fmt/format.h>
 #include <numbers>

@@ -1,6 +1,6 @@
 #include "grainlab/engine/walls.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #include "grainlab/engine/world.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/hash.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // Contact detection: the Verlet list of particle pairs and particle–wall contacts, rebuilt when
 // the skin is used up, with the contact history carried over (contacts.hpp).
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/engine/world.hpp"
 
 #include <algorithm>

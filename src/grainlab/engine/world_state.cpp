@@ -3,7 +3,7 @@
 // the same steps. Scratch buffers (the grid, per-thread build buffers, the old contact list the
 // next rebuild swaps in) are rebuilt when needed and not saved.
 
-#include "grainlab/engine/binary_io.hpp"
+#include "grainlab/base/binary_io.hpp"
 #include "grainlab/engine/world.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "grainlab/io/clump_scenario.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -99,7 +99,7 @@ ClumpScenario read_clump_scenario(const TomlReader& t, const std::string& scenar
             }
             try {
                 shapes::make_polyhedron(p); // checks the axes and angles now
-            } catch (const engine::SetupError& e) {
+            } catch (const SetupError& e) {
                 tt.fail("axes", e.what());
             }
             ts.polyhedron = p;

@@ -1,26 +1,12 @@
 #include "grainlab/io/run_output.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/text_format.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
-#include <unistd.h>
 
 namespace grainlab::io {
-
-void write_atomic(const std::string& path, const std::string& text) {
-    const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << text;
-        f.flush();
-        if (!f) throw std::runtime_error(fmt::format("{}: could not write", tmp));
-    }
-    std::filesystem::rename(tmp, path);
-}
 
 std::string history_csv(const std::vector<lab::HistoryRow>& rows) {
     std::string out =

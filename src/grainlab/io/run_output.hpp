@@ -12,9 +12,6 @@
 
 namespace grainlab::io {
 
-/// Writes `text` to `path` through a temporary file and a rename.
-void write_atomic(const std::string& path, const std::string& text);
-
 std::string history_csv(const std::vector<lab::HistoryRow>& rows);
 
 /// cracks.csv: one row per bond failure (physics.md §4), with the axial strain at its step

@@ -1,6 +1,6 @@
 #include "grainlab/io/run_scenario.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
@@ -99,7 +99,7 @@ void read_direct_shear(const TomlReader& tt, RunScenario& s) {
 } // namespace
 
 RunScenario read_run_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-    if (!fs::exists(path)) throw engine::SetupError(fmt::format("{}: no such file", path));
+    if (!fs::exists(path)) throw SetupError(fmt::format("{}: no such file", path));
     const TomlReader root(path, overrides);
     root.only({"specimen", "material", "test", "output"});
     RunScenario s;

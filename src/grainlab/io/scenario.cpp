@@ -1,6 +1,6 @@
 #include "grainlab/io/scenario.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
 #include <algorithm>
@@ -249,8 +249,7 @@ double read_bond_gap(const TomlReader& t) {
 }
 
 PrepareScenario read_prepare_scenario(const std::string& path) {
-    if (!std::filesystem::exists(path))
-        throw engine::SetupError(fmt::format("{}: no such file", path));
+    if (!std::filesystem::exists(path)) throw SetupError(fmt::format("{}: no such file", path));
     const TomlReader root(path);
     root.only(
         {"specimen", "container", "gradation", "scaling", "material", "preparation", "clumps"});
@@ -384,7 +383,7 @@ PreparePlan plan_prepare(const PrepareScenario& s) {
     }
     const Gradation& g = plan.scaling.gradation;
     if (g.d_max() >= c.smallest_dimension())
-        throw engine::SetupError(fmt::format(
+        throw SetupError(fmt::format(
             "{}: gradation: the largest particle ({:.4g} mm) does not fit the container (smallest "
             "dimension {:.4g} mm); accepted: below {:.4g} mm (max_size_ratio {} gives {:.4g} mm)",
             s.file, g.d_max() * 1e3, c.smallest_dimension() * 1e3, c.smallest_dimension() * 1e3,
@@ -392,7 +391,7 @@ PreparePlan plan_prepare(const PrepareScenario& s) {
     plan.limits = porosity_limits(g);
     const double n_t = s.prep.porosity;
     if (s.check_reachable && n_t < plan.limits.densest)
-        throw engine::SetupError(fmt::format(
+        throw SetupError(fmt::format(
             "{}: preparation.porosity = {}: spheres of this scaled gradation cannot pack that "
             "densely; reachable range about [{:.3f}, {:.3f}] (3-D random packings, "
             "Desmond & Weeks 2014 for the densest; walls only loosen a packing). A lower "
@@ -421,7 +420,7 @@ PreparePlan plan_prepare(const PrepareScenario& s) {
     }
     plan.expected_bytes = plan.expected_particles * bytes_per_particle;
     if (plan.expected_bytes > s.memory_budget)
-        throw engine::SetupError(fmt::format(
+        throw SetupError(fmt::format(
             "{}: specimen.memory_budget = {:.4g} GiB: the specimen needs about {:.0f} particles "
             "and {:.4g} GiB; raise the budget or the cut-off, or shrink the container",
             s.file, s.memory_budget / 1073741824.0, plan.expected_particles,

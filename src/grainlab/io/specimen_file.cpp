@@ -1,6 +1,6 @@
 #include "grainlab/io/specimen_file.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
@@ -15,7 +15,6 @@
 namespace grainlab::io {
 
 namespace fs = std::filesystem;
-using engine::SetupError;
 
 namespace {
 constexpr const char* format_tag = "grainlab-specimen 1";

@@ -1,6 +1,6 @@
 #include "grainlab/io/toml_reader.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,6 @@
 #include <vector>
 
 namespace grainlab::io {
-
-using engine::SetupError;
 
 namespace {
 struct Unit {

@@ -1,7 +1,7 @@
 #include "grainlab/lab/direct_shear.hpp"
 
-#include "grainlab/engine/binary_io.hpp"
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/binary_io.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/lab/line_fit.hpp"
 #include "grainlab/lab/progress.hpp"
 #include "grainlab/measure/porosity.hpp"

@@ -1,6 +1,6 @@
 #include "grainlab/lab/summary.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/lab/line_fit.hpp"
 
 #include <algorithm>
@@ -96,7 +96,7 @@ TriaxialSummary summarise(const std::vector<HistoryRow>& history, const Triaxial
 
 MohrCoulomb fit_mohr_coulomb(const std::vector<TriaxialSummary>& tests) {
     if (tests.size() < 2)
-        throw engine::SetupError("a Mohr–Coulomb envelope needs at least two confining pressures");
+        throw SetupError("a Mohr–Coulomb envelope needs at least two confining pressures");
     std::vector<std::pair<double, double>> pts;
     for (const auto& t : tests)
         pts.push_back(

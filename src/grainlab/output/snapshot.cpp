@@ -1,5 +1,6 @@
 #include "grainlab/output/snapshot.hpp"
 
+#include "grainlab/base/atomic_file.hpp"
 #include "grainlab/io/run_output.hpp"
 
 #include <algorithm>
@@ -271,12 +272,11 @@ void SnapshotSeries::write(const engine::World& w, double label) {
     entries_.push_back({label, fmt::format("particles_{:04d}.vtu", k)});
     for (std::size_t s = 0; s < std::size(snapshot_kinds); ++s) {
         const std::string name = snapshot_kinds[s];
-        io::write_atomic((dir_ / fmt::format("{}_{:04d}.vtu", name, k)).string(),
-                         vtu_text(grids[s]));
+        write_atomic((dir_ / fmt::format("{}_{:04d}.vtu", name, k)).string(), vtu_text(grids[s]));
         std::vector<PvdEntry> series;
         for (std::size_t e = 0; e < entries_.size(); ++e)
             series.push_back({entries_[e].time, fmt::format("{}_{:04d}.vtu", name, e)});
-        io::write_atomic((dir_ / (name + ".pvd")).string(), pvd_text(series));
+        write_atomic((dir_ / (name + ".pvd")).string(), pvd_text(series));
     }
 }
 

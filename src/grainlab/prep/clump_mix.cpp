@@ -1,6 +1,6 @@
 #include "grainlab/prep/clump_mix.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/shapes/union_properties.hpp"
 
 #include <algorithm>
@@ -58,7 +58,7 @@ GrainRecipe grain_recipe(const ClumpMix& mix, double d, math::Random& rng,
         return r;
     }
     if (mix.templates.empty())
-        throw engine::SetupError(
+        throw SetupError(
             fmt::format("{}: no shape class covers the size {:.4g} mm and there are no templates",
                         where, d * 1e3));
     double total = 0.0;

@@ -1,6 +1,6 @@
 #include "grainlab/prep/generator.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/cell.hpp"
 

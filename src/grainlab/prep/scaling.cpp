@@ -1,13 +1,11 @@
 #include "grainlab/prep/scaling.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 
 namespace grainlab::prep {
-
-using engine::SetupError;
 
 std::vector<double> weighted_numbers(const Gradation& g) {
     double sum_m = 0.0;

@@ -1,6 +1,7 @@
 #include "grainlab/report/report.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/atomic_file.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/io/run_output.hpp"
 #include "grainlab/output/vtk.hpp"
 
@@ -22,7 +23,7 @@ namespace {
 
 std::string read_text(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
-    if (!f) throw engine::SetupError(fmt::format("{}: cannot be read", p.string()));
+    if (!f) throw SetupError(fmt::format("{}: cannot be read", p.string()));
     return {std::istreambuf_iterator<char>(f), {}};
 }
 
@@ -90,7 +91,7 @@ std::string history_json(const fs::path& file) {
     for (std::stringstream h(line); std::getline(h, line, ',');)
         names.push_back(line.substr(0, line.find(" [")));
     if (names.empty() || names.front() != "stage")
-        throw engine::SetupError(fmt::format("{}: not a triaxial history", file.string()));
+        throw SetupError(fmt::format("{}: not a triaxial history", file.string()));
     std::vector<std::string> columns(names.size());
     std::size_t rows = 0;
     while (std::getline(in, line)) {
@@ -99,8 +100,8 @@ std::string history_json(const fs::path& file) {
         std::string cell;
         for (std::size_t k = 0; k < names.size(); ++k) {
             if (!std::getline(row, cell, ','))
-                throw engine::SetupError(fmt::format("{}: row {} has {} of {} columns",
-                                                     file.string(), rows + 2, k, names.size()));
+                throw SetupError(fmt::format("{}: row {} has {} of {} columns", file.string(),
+                                             rows + 2, k, names.size()));
             std::string& c = columns[k];
             if (rows) c += ',';
             if (k == 0) {
@@ -190,7 +191,7 @@ std::string report_html(const fs::path& run) {
         });
     }
     if (tests.empty())
-        throw engine::SetupError(fmt::format(
+        throw SetupError(fmt::format(
             "{}: not a run folder (no history.csv in it or in a sub-folder)", run.string()));
     std::string list;
     for (const auto& [dir, name] : tests) list += (list.empty() ? "" : ", ") + test_json(dir, name);
@@ -214,7 +215,7 @@ std::string report_html(const fs::path& run) {
 
 fs::path write_report(const fs::path& run) {
     const fs::path out = run / "report.html";
-    io::write_atomic(out.string(), report_html(run));
+    write_atomic(out.string(), report_html(run));
     return out;
 }
 

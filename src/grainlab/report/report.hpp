@@ -14,7 +14,7 @@ namespace grainlab::report {
 const std::string& page_script();
 
 /// The page of a run folder: one test (history.csv in it) or several (sub-folders with one,
-/// and a combined summary.json). Throws engine::SetupError naming the folder if it is neither.
+/// and a combined summary.json). Throws SetupError naming the folder if it is neither.
 std::string report_html(const std::filesystem::path& run);
 
 /// Writes run/report.html atomically; returns its path.

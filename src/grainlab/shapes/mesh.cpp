@@ -1,11 +1,11 @@
 #include "grainlab/shapes/mesh.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/atomic_file.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/triangle.hpp"
 
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <limits>
@@ -15,8 +15,6 @@
 #include <tuple>
 
 namespace grainlab::shapes {
-
-using engine::SetupError;
 
 double TriangleMesh::volume() const {
     double v = 0.0;
@@ -161,23 +159,18 @@ TriangleMesh read_stl(const std::string& path, double unit) {
 }
 
 void write_stl(const TriangleMesh& m, const std::string& path, const std::string& name) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << "solid " << name << "\n";
-        for (const auto& t : m.triangle) {
-            const Vec3 &a = m.vertex[t[0]], &b = m.vertex[t[1]], &c = m.vertex[t[2]];
-            Vec3 n = math::cross(b - a, c - a);
-            n = (1.0 / math::norm(n)) * n;
-            out << fmt::format("facet normal {} {} {}\n outer loop\n", n.x, n.y, n.z);
-            for (const Vec3* v : {&a, &b, &c})
-                out << fmt::format("  vertex {} {} {}\n", v->x, v->y, v->z);
-            out << " endloop\nendfacet\n";
-        }
-        out << "endsolid " << name << "\n";
-        if (!out) throw SetupError(fmt::format("{}: cannot write", path));
+    std::string out = "solid " + name + "\n";
+    for (const auto& t : m.triangle) {
+        const Vec3 &a = m.vertex[t[0]], &b = m.vertex[t[1]], &c = m.vertex[t[2]];
+        Vec3 n = math::cross(b - a, c - a);
+        n = (1.0 / math::norm(n)) * n;
+        out += fmt::format("facet normal {} {} {}\n outer loop\n", n.x, n.y, n.z);
+        for (const Vec3* v : {&a, &b, &c})
+            out += fmt::format("  vertex {} {} {}\n", v->x, v->y, v->z);
+        out += " endloop\nendfacet\n";
     }
-    std::filesystem::rename(tmp, path);
+    out += "endsolid " + name + "\n";
+    write_atomic(path, out);
 }
 
 void validate_solid(TriangleMesh& m, const std::string& what) {

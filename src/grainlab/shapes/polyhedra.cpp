@@ -1,6 +1,6 @@
 #include "grainlab/shapes/polyhedra.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,6 @@
 #include <numbers>
 
 namespace grainlab::shapes {
-
-using engine::SetupError;
 
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;

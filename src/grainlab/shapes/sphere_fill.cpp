@@ -1,6 +1,6 @@
 #include "grainlab/shapes/sphere_fill.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 #include "grainlab/math/random.hpp"
 #include "grainlab/shapes/union_properties.hpp"
 
@@ -10,8 +10,6 @@
 #include <numeric>
 
 namespace grainlab::shapes {
-
-using engine::SetupError;
 
 void validate(const FillSettings& s, const std::string& where) {
     auto bad = [&](const char* key, double v, const char* range) {

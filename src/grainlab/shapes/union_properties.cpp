@@ -1,6 +1,6 @@
 #include "grainlab/shapes/union_properties.hpp"
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -33,10 +33,10 @@ struct Cell {
 
 void check(const std::vector<Vec3>& centre, const std::vector<double>& radius) {
     if (centre.empty() || centre.size() != radius.size())
-        throw engine::SetupError("a clump needs at least one pebble, with one radius per centre");
+        throw SetupError("a clump needs at least one pebble, with one radius per centre");
     for (std::size_t k = 0; k < radius.size(); ++k)
         if (!(radius[k] > 0.0) || !std::isfinite(radius[k]) || !math::is_finite(centre[k]))
-            throw engine::SetupError(
+            throw SetupError(
                 fmt::format("clump pebble {}: radius {} m, or its centre, is not finite and > 0",
                             k + 1, radius[k]));
 }
@@ -145,7 +145,7 @@ PlacedClump disjoint_clump(const std::vector<Vec3>& centre, const std::vector<do
     for (std::size_t a = 0; a < centre.size(); ++a)
         for (std::size_t b = a + 1; b < centre.size(); ++b)
             if (math::norm(centre[a] - centre[b]) < radius[a] + radius[b])
-                throw engine::SetupError(fmt::format(
+                throw SetupError(fmt::format(
                     "pebbles {} and {} overlap: use clump_geometry (the union)", a + 1, b + 1));
     UnionProperties u;
     Vec3 first{};

@@ -1,11 +1,11 @@
 #pragma once
-// The two ways the engine refuses to go on. Both carry a complete, human-readable message;
-// the library never prints or exits by itself.
+// The two ways grainlab refuses to go on, for every layer. Both carry a complete, human-readable
+// message; the library never prints or exits by itself.
 
 #include <stdexcept>
 #include <string>
 
-namespace grainlab::engine {
+namespace grainlab {
 
 /// Invalid input found at set-up, before any step is taken: names the parameter, the value and
 /// the accepted range.
@@ -21,4 +21,4 @@ class SimulationError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-} // namespace grainlab::engine
+} // namespace grainlab

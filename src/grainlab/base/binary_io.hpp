@@ -3,7 +3,7 @@
 // checkpoints: exact bits, so that a resumed run continues bit for bit. The files are for the
 // same build on the same kind of machine (native byte order and layout), not an exchange format.
 
-#include "grainlab/engine/errors.hpp"
+#include "grainlab/base/errors.hpp"
 
 #include <cstdint>
 #include <istream>
@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace grainlab::engine {
+namespace grainlab {
 
 class BinaryWriter {
   public:
@@ -83,4 +83,4 @@ class BinaryReader {
     std::string what_;
 };
 
-} // namespace grainlab::engine
+} // namespace grainlab
