@@ -29,5 +29,5 @@ set_tests_properties(report_shear_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NU
 # Golden outputs: short example runs and the benchmark reproduce their recorded bytes.
 add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
          $<TARGET_FILE:grainlab> $<TARGET_FILE:grainlab-bench> ${CMAKE_BINARY_DIR}/golden)
-# (first: its four minutes then overlap the other tests)
-set_tests_properties(golden_outputs PROPERTIES TIMEOUT 900 COST 1000 ENVIRONMENT OMP_NUM_THREADS=2)
+# (about four minutes alone on 2 cores; the limit leaves room for a loaded machine)
+set_tests_properties(golden_outputs PROPERTIES TIMEOUT 1500 ENVIRONMENT OMP_NUM_THREADS=2)

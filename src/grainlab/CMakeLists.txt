@@ -58,4 +58,4 @@ target_link_libraries(grainlab_report PUBLIC grainlab_output PRIVATE grainlab_wa
 
 file(GLOB GRAINLAB_SHAPES_SOURCES CONFIGURE_DEPENDS shapes/*.cpp)
 add_library(grainlab_shapes STATIC ${GRAINLAB_SHAPES_SOURCES})
-target_link_libraries(grainlab_shapes PUBLIC grainlab_engine PRIVATE Eigen3::Eigen grainlab_warnings)
+target_link_libraries(grainlab_shapes PUBLIC grainlab_base PRIVATE Eigen3::Eigen grainlab_warnings)

@@ -7,12 +7,14 @@
 // pebbles' forces and moments, moves as one rigid body, and puts its pebbles back at
 // x_k = x_c + R(q) p_k with v_k = v_c + ω × (x_k − x_c), ω_k = ω.
 //
-// The mass and inertia are those of the *union* of the pebbles (shapes/mass_properties.hpp),
-// given in the principal frame, so the inertia tensor is diagonal in the body frame.
+// The mass and inertia are those of the *union* of the pebbles (shapes/union_properties.hpp),
+// given in the principal frame (shapes::ClumpGeometry), so the inertia tensor is diagonal in
+// the body frame.
 
 #include "grainlab/engine/particles.hpp"
 #include "grainlab/math/quat.hpp"
 #include "grainlab/math/vec3.hpp"
+#include "grainlab/shapes/clump_geometry.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -21,15 +23,7 @@ namespace grainlab::engine {
 
 using math::Quat;
 using math::Vec3;
-
-/// A clump's shape in its principal frame: pebble centres relative to the centroid, radii, and
-/// the union's volume and principal moments per unit density.
-struct ClumpGeometry {
-    std::vector<Vec3> centre;   ///< [m], body frame
-    std::vector<double> radius; ///< [m]
-    double volume = 0.0;        ///< of the union of the pebbles [m³]
-    Vec3 inertia_per_density;   ///< principal moments of the union / ρ [m⁵]
-};
+using shapes::ClumpGeometry;
 
 class ClumpStore {
   public:

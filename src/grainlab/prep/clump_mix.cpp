@@ -16,8 +16,8 @@ double equivalent_diameter(double volume) {
 }
 } // namespace
 
-engine::ClumpGeometry scaled(const engine::ClumpGeometry& g, double s) {
-    engine::ClumpGeometry out = g;
+shapes::ClumpGeometry scaled(const shapes::ClumpGeometry& g, double s) {
+    shapes::ClumpGeometry out = g;
     for (auto& c : out.centre) c = s * c;
     for (double& r : out.radius) r *= s;
     out.volume *= s * s * s;
@@ -25,7 +25,7 @@ engine::ClumpGeometry scaled(const engine::ClumpGeometry& g, double s) {
     return out;
 }
 
-double bounding_radius(const engine::ClumpGeometry& g) {
+double bounding_radius(const shapes::ClumpGeometry& g) {
     double r = 0.0;
     for (std::size_t k = 0; k < g.centre.size(); ++k)
         r = std::max(r, math::norm(g.centre[k]) + g.radius[k]);
@@ -38,7 +38,7 @@ ClumpTemplate make_template(const std::string& name, shapes::TriangleMesh surfac
     shapes::validate_solid(surface, where);
     shapes::validate(fill, where);
     const shapes::FilledShape f = shapes::fill_with_spheres(surface, fill);
-    const engine::ClumpGeometry g = shapes::clump_geometry(f.centre, f.radius);
+    const shapes::ClumpGeometry g = shapes::clump_geometry(f.centre, f.radius);
     ClumpTemplate t;
     t.name = name;
     t.unit = scaled(g, 1.0 / equivalent_diameter(g.volume));
@@ -75,18 +75,18 @@ GrainRecipe grain_recipe(const ClumpMix& mix, double d, math::Random& rng,
     return r;
 }
 
-engine::ClumpGeometry build_grain(const GrainRecipe& r) {
+shapes::ClumpGeometry build_grain(const GrainRecipe& r) {
     if (r.from_template) return scaled(r.from_template->unit, r.d);
     shapes::FillSettings fill = r.shape_class->fill;
     fill.distance = shapes::distance_for_angularity(r.draw.angularity);
     const shapes::FilledShape f =
         shapes::fill_with_spheres(shapes::make_polyhedron(r.draw.shape), fill, false);
     // A coarser octree than for templates: every grain is its own shape.
-    const engine::ClumpGeometry g = shapes::clump_geometry(f.centre, f.radius, 128);
+    const shapes::ClumpGeometry g = shapes::clump_geometry(f.centre, f.radius, 128);
     return scaled(g, r.d / equivalent_diameter(g.volume));
 }
 
-engine::Quat random_orientation(math::Random& rng) {
+math::Quat random_orientation(math::Random& rng) {
     const double u1 = rng.uniform(), u2 = 2 * std::numbers::pi * rng.uniform(),
                  u3 = 2 * std::numbers::pi * rng.uniform();
     const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);

@@ -5,8 +5,9 @@
 // drawn from that class's statistics. A grain's size is the diameter of the sphere of equal
 // volume (PFC's convention for clump templates), its orientation uniformly random.
 
-#include "grainlab/engine/clumps.hpp"
+#include "grainlab/math/quat.hpp"
 #include "grainlab/math/random.hpp"
+#include "grainlab/shapes/clump_geometry.hpp"
 #include "grainlab/shapes/polyhedra.hpp"
 #include "grainlab/shapes/sphere_fill.hpp"
 
@@ -17,7 +18,7 @@ namespace grainlab::prep {
 
 struct ClumpTemplate {
     std::string name;
-    engine::ClumpGeometry unit; ///< scaled to an equal-volume diameter of 1 m
+    shapes::ClumpGeometry unit; ///< scaled to an equal-volume diameter of 1 m
     double fraction = 1.0;      ///< share of the clumps' volume (normalised over templates)
     shapes::Fidelity fidelity;  ///< of the filling, at its own size
 };
@@ -46,7 +47,7 @@ ClumpTemplate make_template(const std::string& name, shapes::TriangleMesh surfac
                             const std::string& where);
 
 /// The geometry scaled by s: V ∝ s³, I ∝ s⁵ (physics.md §8.1).
-engine::ClumpGeometry scaled(const engine::ClumpGeometry& g, double s);
+shapes::ClumpGeometry scaled(const shapes::ClumpGeometry& g, double s);
 
 /// What a grain of equal-volume diameter d will be, drawn in sequence from `rng`: a shape from
 /// the class covering d, else a template drawn by fraction. Throws SetupError naming `where` if
@@ -62,12 +63,12 @@ GrainRecipe grain_recipe(const ClumpMix& mix, double d, math::Random& rng,
 
 /// The grain's geometry: a function of the recipe alone, so grains can be built in parallel
 /// (a class's grain is filled and integrated here: tens of milliseconds).
-engine::ClumpGeometry build_grain(const GrainRecipe& r);
+shapes::ClumpGeometry build_grain(const GrainRecipe& r);
 
 /// A uniformly random rotation (Shoemake 1992: a uniform point on the unit 3-sphere).
-engine::Quat random_orientation(math::Random& rng);
+math::Quat random_orientation(math::Random& rng);
 
 /// Largest distance from the centroid to a pebble's surface.
-double bounding_radius(const engine::ClumpGeometry& g);
+double bounding_radius(const shapes::ClumpGeometry& g);
 
 } // namespace grainlab::prep

@@ -121,7 +121,7 @@ PlacedClump principal(const UnionProperties& u, const std::vector<Vec3>& centre,
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
     Eigen::Matrix3d axes = eig.eigenvectors(); // columns: principal axes, moments ascending
     if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2); // a proper rotation
-    engine::ClumpGeometry g;
+    ClumpGeometry g;
     g.volume = u.volume;
     g.inertia_per_density = {eig.eigenvalues()(0), eig.eigenvalues()(1), eig.eigenvalues()(2)};
     for (std::size_t k = 0; k < centre.size(); ++k) {
@@ -135,8 +135,8 @@ PlacedClump principal(const UnionProperties& u, const std::vector<Vec3>& centre,
 }
 } // namespace
 
-engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
-                                     const std::vector<double>& radius, int resolution) {
+ClumpGeometry clump_geometry(const std::vector<Vec3>& centre, const std::vector<double>& radius,
+                             int resolution) {
     return principal(union_properties(centre, radius, resolution), centre, radius).geometry;
 }
 

@@ -8,14 +8,16 @@
 // where its centre decides. Each cell adds its exact cube moments, so the only error is in the
 // finest surface cells (relative volume error ≈ 1e-4 at the default resolution).
 
-#include "grainlab/engine/clumps.hpp"
+#include "grainlab/math/quat.hpp"
+#include "grainlab/math/vec3.hpp"
+#include "grainlab/shapes/clump_geometry.hpp"
 
 #include <array>
 #include <vector>
 
 namespace grainlab::shapes {
 
-using engine::Vec3;
+using math::Vec3;
 
 struct UnionProperties {
     double volume = 0.0;             ///< [m³]
@@ -30,14 +32,14 @@ UnionProperties union_properties(const std::vector<Vec3>& centre, const std::vec
 /// The clump geometry of pebbles given in any frame: centred on the union's centroid and turned
 /// into its principal frame (a proper rotation, moments ascending). Throws SetupError for an
 /// empty list or a non-positive radius.
-engine::ClumpGeometry clump_geometry(const std::vector<Vec3>& centre,
-                                     const std::vector<double>& radius, int resolution = 512);
+ClumpGeometry clump_geometry(const std::vector<Vec3>& centre, const std::vector<double>& radius,
+                             int resolution = 512);
 
 /// A clump geometry with the pose that puts its pebbles back where they were given.
 struct PlacedClump {
-    engine::ClumpGeometry geometry;
+    ClumpGeometry geometry;
     Vec3 centroid;
-    engine::Quat orientation; ///< body (principal) frame → the given frame
+    math::Quat orientation; ///< body (principal) frame → the given frame
 };
 
 /// The clump of pebbles that do not overlap, exactly: m = Σ m_k, I = Σ [I_k + m_k (|d|² 𝟙 −
