@@ -65,15 +65,17 @@ TEST(LinearContact, ImpactDurationAndRestitutionMatchSpringDashpot) {
 TEST(LinearContact, DashpotRestitutionErrorIsSecondOrderInTheStep) {
     // On-step dashpots (the velocity at the force's instant, and the part of the step in
     // contact at touch and separation): the leapfrog's error in e is that of a second-order
-    // scheme, about 2/N² for N steps per contact, wherever the touch falls between steps
+    // scheme, at most about 3/N² for N steps per contact, wherever the touch falls between steps
     // (contact-models.md tabulates it). A first-order error would be 0.1–0.4/N.
     for (double e : {0.2, 0.5, 0.9})
-        for (double steps : {30.0, 60.0, 120.0, 250.0, 1000.0})
+        // Not a whole number of steps per contact: the touch and the separation then fall at
+        // different places within their steps, and neither's error can cancel the other's.
+        for (double steps : {30.4, 60.4, 120.4, 250.4, 1000.4})
             for (double phase : {0.0, 0.3, 0.6, 0.9}) {
                 const double error =
                     head_on_impact(damping_ratio_of(e), 1e5, steps, phase).restitution - e;
                 if (phase == 0.0)
-                    std::printf("e = %.1f, %4.0f steps per contact: e_measured − e = %+.3e\n", e,
+                    std::printf("e = %.1f, %6.1f steps per contact: e_measured − e = %+.3e\n", e,
                                 steps, error);
                 EXPECT_LT(std::fabs(error) * steps * steps, 3.0)
                     << "e = " << e << ", " << steps << " steps, phase " << phase;
@@ -95,8 +97,8 @@ TEST(LinearContact, HalfStepDashpotRestitutionErrorIsFirstOrder) {
 
 TEST(LinearContact, AutomaticStepGivesTheRestitutionWithinOneThousandth) {
     // TimestepSettings::steps_per_contact (60 by default) resolves every dashpot contact well
-    // enough for e to within 1e-3 (2/60² = 6e-4), where the stability limit alone would give
-    // about two steps per contact.
+    // enough for e to within 1e-3, where the stability limit alone would give about two steps
+    // per contact.
     const double kn = 1e5, mc = 0.5 * sphere_mass(0.005, 2650.0);
     for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
         const Impact got = head_on_impact(damping_ratio_of(e), kn, 0.0);
@@ -113,7 +115,7 @@ TEST(LinearContact, WallImpactRestitutionIsSecondOrderInTheStep) {
     const double r = 0.005, rho = 2650.0, v0 = 0.1, kn = 1e5, e = 0.5;
     const double beta = damping_ratio_of(e), m = sphere_mass(r, rho);
     const double tc = std::numbers::pi / (std::sqrt(kn / m) * std::sqrt(1.0 - beta * beta));
-    for (double steps : {60.0, 250.0})
+    for (double steps : {60.4, 250.4})
         for (double phase : {0.0, 0.25, 0.5, 0.75}) {
             LinearParams lin = LinearParams::from_stiffness(kn, kn / 1.5, 0.5);
             lin.damp_normal = beta;

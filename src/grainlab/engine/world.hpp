@@ -51,8 +51,8 @@ struct TimestepSettings {
     int interval = 10;        ///< steps between re-estimates (also after every rebuild)
     double kinematic = 0.1;   ///< a particle moves at most this fraction of the skin per step
     /// Automatic step: a contact with a dashpot lasts at least this many steps (its undamped
-    /// duration π√(m_c/k_n)), so that the dashpot's restitution error, ≈ 2.6/N², stays below
-    /// 1e-3 (contact-models.md); 0: no such limit, as quasi-static tests need none.
+    /// duration π√(m_c/k_n)), so that the dashpot's restitution error, at most about 3/N², stays
+    /// below 1e-3 (contact-models.md); 0: no such limit, as quasi-static tests need none.
     double steps_per_contact = 60.0;
 };
 

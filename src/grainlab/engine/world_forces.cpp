@@ -305,28 +305,30 @@ Vec3 World::end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j, doub
     return pull;
 }
 
+namespace {
+/// separation_dashpot of a contact of `m` between radii r1, r2 (r2 = 0: a wall) along n.
+Vec3 pull_along(const ContactModel& m, double r1, double r2, double inv_m1, double inv_m2,
+                double gap, double vn, const Vec3& n, double dt) {
+    if (m.kind == ModelKind::hertz_mindlin) return {}; // its dashpot vanishes at δ = 0
+    return separation_dashpot(resolve(m.linear, r1, r2, inv_m1, inv_m2), gap, vn, dt) * n;
+}
+} // namespace
+
 Vec3 World::wall_separation_pull(std::size_t j, const Wall& w, const WallHit& hit,
                                  double dt) const {
-    const ContactModel& model = table_.model(p_.material[j], w.material());
-    if (model.kind == ModelKind::hertz_mindlin) return {}; // its dashpot vanishes at δ = 0
-    const LinearConstants c = resolve(model.linear, p_.radius[j], 0.0, p_.inv_mass[j], 0.0);
     const Vec3 v_wall = w.surface_velocity(hit.normal);
-    return separation_dashpot(c, hit.distance - p_.radius[j],
-                              math::dot(p_.vel[j] - v_wall, hit.normal), dt) *
-           hit.normal;
+    return pull_along(table_.model(p_.material[j], w.material()), p_.radius[j], 0.0, p_.inv_mass[j],
+                      0.0, hit.distance - p_.radius[j], math::dot(p_.vel[j] - v_wall, hit.normal),
+                      hit.normal, dt);
 }
 
 Vec3 World::separation_pull(std::size_t i, std::size_t j, double dt) const {
-    const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
-    if (model.kind == ModelKind::hertz_mindlin) return {}; // its dashpot vanishes at δ = 0
     const Vec3 d = p_.pos[j] - p_.pos[i];
     const double dist = math::norm(d);
     const Vec3 n = d * (1.0 / dist);
-    const LinearConstants c =
-        resolve(model.linear, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j]);
-    return separation_dashpot(c, dist - p_.radius[i] - p_.radius[j],
-                              math::dot(p_.vel[j] - p_.vel[i], n), dt) *
-           n;
+    return pull_along(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
+                      p_.inv_mass[i], p_.inv_mass[j], dist - p_.radius[i] - p_.radius[j],
+                      math::dot(p_.vel[j] - p_.vel[i], n), n, dt);
 }
 
 void World::balance_rows(int threads) {
