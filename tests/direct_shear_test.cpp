@@ -4,7 +4,7 @@
 // threads), and the summary's figures follow from the history.
 
 #include "grainlab/base/errors.hpp"
-#include "grainlab/lab/direct_shear.hpp"
+#include "grainlab/lab/direct_shear/summary.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "helpers.hpp"
 

@@ -1,8 +1,8 @@
 // Every scenario in examples/ and bench/ is read and checked as the commands would (so that an
 // example never rots): preparation scenarios through their plan, run scenarios through the reader.
 #include "grainlab/base/errors.hpp"
-#include "grainlab/io/run_scenario.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/registry.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -28,7 +28,7 @@ TEST(Examples, EveryScenarioIsValid) {
             EXPECT_NO_THROW(io::plan_prepare(io::read_prepare_scenario(path.string())));
             ++prepare;
         } else {
-            EXPECT_NO_THROW(io::read_run_scenario(path.string(), {}));
+            EXPECT_NO_THROW(lab::read_run_scenario(path.string(), {}));
             ++run;
         }
     }

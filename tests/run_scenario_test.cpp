@@ -1,7 +1,7 @@
 // Every error of a run scenario names the file, the key and the accepted range, before any
 // computation; --set overrides are checked like the file.
 #include "grainlab/base/errors.hpp"
-#include "grainlab/io/run_scenario.hpp"
+#include "grainlab/lab/registry.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -49,9 +49,16 @@ std::string write(const std::string& text) {
     return dir + "run.toml";
 }
 
+const lab::TriaxialScenario& triaxial(const lab::RunScenario& s) {
+    return s.as<lab::TriaxialScenario>();
+}
+const lab::DirectShearScenario& shear_of(const lab::RunScenario& s) {
+    return s.as<lab::DirectShearScenario>();
+}
+
 std::string error_of(const std::string& text, const std::vector<std::string>& set = {}) {
     try {
-        io::read_run_scenario(write(text), set);
+        lab::read_run_scenario(write(text), set);
     } catch (const grainlab::SetupError& e) {
         return e.what();
     }
@@ -60,10 +67,10 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 } // namespace
 
 TEST(RunScenario, ValidFileIsReadWithUnitsAndTheSpecimensMaterial) {
-    const io::RunScenario s = io::read_run_scenario(write(base), {});
-    EXPECT_DOUBLE_EQ(s.test.confining, 100e3);
-    EXPECT_DOUBLE_EQ(s.test.strain_rate, 0.5);
-    EXPECT_DOUBLE_EQ(s.test.final_strain, 0.15);
+    const lab::RunScenario s = lab::read_run_scenario(write(base), {});
+    EXPECT_DOUBLE_EQ(triaxial(s).confining.at(0), 100e3);
+    EXPECT_DOUBLE_EQ(triaxial(s).test.strain_rate, 0.5);
+    EXPECT_DOUBLE_EQ(triaxial(s).test.final_strain, 0.15);
     EXPECT_EQ(s.specimen_folder, "specimens/never-made");
     EXPECT_DOUBLE_EQ(s.material.particle_contact.friction, 0.5);
     EXPECT_FALSE(s.material_changed);
@@ -71,15 +78,15 @@ TEST(RunScenario, ValidFileIsReadWithUnitsAndTheSpecimensMaterial) {
 }
 
 TEST(RunScenario, SetOverridesAreAppliedAndChecked) {
-    const io::RunScenario s = io::read_run_scenario(
+    const lab::RunScenario s = lab::read_run_scenario(
         write(base), {"test.confining=[\"100 kPa\", \"200 kPa\"]", "material.friction=0.3",
                       "test.drainage=undrained", "test.strain_rate=0.5 %/min"});
-    ASSERT_EQ(s.confining.size(), 2u);
-    EXPECT_DOUBLE_EQ(s.confining[1], 200e3);
+    ASSERT_EQ(triaxial(s).confining.size(), 2u);
+    EXPECT_DOUBLE_EQ(triaxial(s).confining[1], 200e3);
     EXPECT_DOUBLE_EQ(s.material.particle_contact.friction, 0.3);
     EXPECT_TRUE(s.material_changed);
-    EXPECT_EQ(s.test.drainage, lab::Drainage::undrained);
-    EXPECT_NEAR(s.test.strain_rate, 0.005 / 60, 1e-15);
+    EXPECT_EQ(triaxial(s).test.drainage, lab::Drainage::undrained);
+    EXPECT_NEAR(triaxial(s).test.strain_rate, 0.005 / 60, 1e-15);
     EXPECT_NE(error_of(base, {"test.final_strain=80 %"}).find("test.final_strain"),
               std::string::npos);
     EXPECT_NE(error_of(base, {"confining"}).find("expected key=value"), std::string::npos);
@@ -154,14 +161,14 @@ confining = "100 kPa"
 }
 
 TEST(RunScenario, OutputKeysHaveDefaultsAndAreRead) {
-    const io::RunScenario d = io::read_run_scenario(write(base), {});
-    EXPECT_DOUBLE_EQ(d.snapshot_every, 0.02);
+    const lab::RunScenario d = lab::read_run_scenario(write(base), {});
+    EXPECT_DOUBLE_EQ(d.snapshot_every(), 0.02);
     EXPECT_TRUE(d.report);
-    const io::RunScenario s =
-        io::read_run_scenario(write(base), {"output.snapshot_every=0.5 %", "output.report=false"});
-    EXPECT_DOUBLE_EQ(s.snapshot_every, 0.005);
+    const lab::RunScenario s =
+        lab::read_run_scenario(write(base), {"output.snapshot_every=0.5 %", "output.report=false"});
+    EXPECT_DOUBLE_EQ(s.snapshot_every(), 0.005);
     EXPECT_FALSE(s.report);
-    EXPECT_NE(io::resolved_toml(s).find("snapshot_every = 0.005\nreport = false"),
+    EXPECT_NE(lab::resolved_toml(s).find("snapshot_every = 0.005\nreport = false"),
               std::string::npos);
 }
 
@@ -171,21 +178,21 @@ TEST(RunScenario, ContactModelsAndBondsAreRead) {
 model = "linearcbond"
 bond = { tensile = "150 kPa", shear = "500 kPa", gap = "0.1 mm" }
 )";
-    const io::RunScenario s = io::read_run_scenario(write(cb), {});
+    const lab::RunScenario s = lab::read_run_scenario(write(cb), {});
     EXPECT_EQ(s.particle_model.kind, engine::ModelKind::contact_bond);
     EXPECT_DOUBLE_EQ(s.particle_model.contact_bond.tensile, 150e3);
     EXPECT_EQ(s.particle_model.contact_bond.unit, engine::ContactBondParams::Unit::stress);
     EXPECT_DOUBLE_EQ(s.bond_gap, 1e-4);
     EXPECT_TRUE(s.material_changed);
 
-    const io::RunScenario f = io::read_run_scenario(
+    const lab::RunScenario f = lab::read_run_scenario(
         write(std::string(base) + "[material]\nmodel = \"linearcbond\"\n"
                                   "bond = { tensile = \"10 N\", shear = \"2 kN\" }\n"),
         {});
     EXPECT_EQ(f.particle_model.contact_bond.unit, engine::ContactBondParams::Unit::force);
     EXPECT_DOUBLE_EQ(f.particle_model.contact_bond.shear, 2e3);
 
-    const io::RunScenario pb = io::read_run_scenario(
+    const lab::RunScenario pb = lab::read_run_scenario(
         write(std::string(base) + "[material]\nmodel = \"linearpbond\"\n"
                                   "bond = { tensile = \"1 MPa\", cohesion = \"2 MPa\", "
                                   "friction_angle = 30 }\n"),
@@ -194,7 +201,7 @@ bond = { tensile = "150 kPa", shear = "500 kPa", gap = "0.1 mm" }
     EXPECT_DOUBLE_EQ(pb.particle_model.parallel_bond.emod, s.material.particle_contact.emod);
     EXPECT_DOUBLE_EQ(pb.particle_model.parallel_bond.cohesion, 2e6);
 
-    const io::RunScenario rr = io::read_run_scenario(
+    const lab::RunScenario rr = lab::read_run_scenario(
         write(std::string(base) + "[material]\nmodel = \"rrlinear\"\nrolling_friction = 0.2\n"),
         {"material.friction=0.4"});
     EXPECT_DOUBLE_EQ(rr.particle_model.rolling.friction, 0.2);
@@ -202,29 +209,29 @@ bond = { tensile = "150 kPa", shear = "500 kPa", gap = "0.1 mm" }
 }
 
 TEST(RunScenario, MeasurementSpheresRollingDampingAndHertzDampingAreRead) {
-    const io::RunScenario s = io::read_run_scenario(
+    const lab::RunScenario s = lab::read_run_scenario(
         write(std::string(base) + "measure_spheres = [[0, 0, \"-25 mm\", \"5 mm\"], "
                                   "[\"10 mm\", 0, 0, \"5 mm\"]]\n"
                                   "[material]\nmodel = \"rrlinear\"\nrolling_friction = 0.2\n"
                                   "rolling_damping = 0.3\n"),
         {});
-    ASSERT_EQ(s.test.measure_spheres.size(), 2u);
-    EXPECT_DOUBLE_EQ(s.test.measure_spheres[0].centre.z, -0.025);
-    EXPECT_DOUBLE_EQ(s.test.measure_spheres[1].centre.x, 0.01);
-    EXPECT_DOUBLE_EQ(s.test.measure_spheres[1].radius, 0.005);
+    ASSERT_EQ(triaxial(s).test.measure_spheres.size(), 2u);
+    EXPECT_DOUBLE_EQ(triaxial(s).test.measure_spheres[0].centre.z, -0.025);
+    EXPECT_DOUBLE_EQ(triaxial(s).test.measure_spheres[1].centre.x, 0.01);
+    EXPECT_DOUBLE_EQ(triaxial(s).test.measure_spheres[1].radius, 0.005);
     EXPECT_DOUBLE_EQ(s.particle_model.rolling.damping, 0.3);
-    const std::string resolved = io::resolved_toml(s);
+    const std::string resolved = lab::resolved_toml(s);
     EXPECT_NE(resolved.find("measure_spheres = [[0, 0, -0.025, 0.005], [0.01, 0, 0, 0.005]]"),
               std::string::npos)
         << resolved;
     EXPECT_NE(resolved.find("rolling_damping = 0.3"), std::string::npos) << resolved;
 
-    const io::RunScenario h = io::read_run_scenario(
+    const lab::RunScenario h = lab::read_run_scenario(
         write(std::string(base) + "[material]\nmodel = \"hertz\"\n"
                                   "hertz = { youngs_modulus = \"70 GPa\", damping_ratio = 0.2 }\n"),
         {});
     EXPECT_DOUBLE_EQ(h.particle_model.hertz.damping_ratio, 0.2);
-    EXPECT_NE(io::resolved_toml(h).find("damping_ratio = 0.2"), std::string::npos);
+    EXPECT_NE(lab::resolved_toml(h).find("damping_ratio = 0.2"), std::string::npos);
     EXPECT_NE(error_of(std::string(base) + "[material]\nmodel = \"hertz\"\nhertz = { "
                                            "youngs_modulus = \"70 GPa\", damping_ratio = 0.2, "
                                            "restitution = 0.5 }\n")
@@ -235,7 +242,7 @@ TEST(RunScenario, MeasurementSpheresRollingDampingAndHertzDampingAreRead) {
               std::string::npos);
 
     // The shear dashpot and PFC's dp_mode, read and written back.
-    const io::RunScenario d = io::read_run_scenario(
+    const lab::RunScenario d = lab::read_run_scenario(
         write(std::string(base) +
               "[material]\ndamp_normal = 0.1\ndamp_shear = 0.2\ndashpot_mode = \"both\"\n"),
         {});
@@ -243,9 +250,9 @@ TEST(RunScenario, MeasurementSpheresRollingDampingAndHertzDampingAreRead) {
     EXPECT_EQ(d.material.particle_contact.dashpot_mode, engine::DashpotMode::both);
     EXPECT_EQ(d.material.wall_contact.dashpot_mode, engine::DashpotMode::slip_cut);
     EXPECT_TRUE(d.material_changed);
-    EXPECT_NE(io::resolved_toml(d).find("damp_shear = 0.2\ndashpot_mode = \"both\""),
+    EXPECT_NE(lab::resolved_toml(d).find("damp_shear = 0.2\ndashpot_mode = \"both\""),
               std::string::npos)
-        << io::resolved_toml(d);
+        << lab::resolved_toml(d);
     EXPECT_NE(error_of(std::string(base) + "[material]\ndashpot_mode = \"slipcut\"\n")
                   .find("material.dashpot_mode"),
               std::string::npos);
@@ -260,7 +267,7 @@ model = "linearcbond"
 content = "7.8 %"
 table = [["6.9 %", "200 kPa", "400 kPa"], ["9.1 %", "90 kPa", "180 kPa"]]
 )";
-    const io::RunScenario s = io::read_run_scenario(write(text), {});
+    const lab::RunScenario s = lab::read_run_scenario(write(text), {});
     const double f = (7.8 - 6.9) / (9.1 - 6.9);
     EXPECT_NEAR(s.particle_model.contact_bond.tensile, 200e3 + f * (90e3 - 200e3), 1e-6);
     EXPECT_NEAR(s.particle_model.contact_bond.shear, 400e3 + f * (180e3 - 400e3), 1e-6);
@@ -306,20 +313,20 @@ baffle = "20 mm"
 } // namespace
 
 TEST(RunScenario, DirectShearKeysAreReadWithUnitsAndDefaults) {
-    const io::RunScenario s = io::read_run_scenario(write(shear), {});
-    EXPECT_EQ(s.kind, io::TestKind::direct_shear);
-    ASSERT_EQ(s.normal_stresses.size(), 2u);
-    EXPECT_DOUBLE_EQ(s.normal_stresses[1], 100e3);
+    const lab::RunScenario s = lab::read_run_scenario(write(shear), {});
+    EXPECT_TRUE(std::holds_alternative<lab::DirectShearScenario>(s.test));
+    ASSERT_EQ(shear_of(s).normal_stresses.size(), 2u);
+    EXPECT_DOUBLE_EQ(shear_of(s).normal_stresses[1], 100e3);
     EXPECT_EQ(s.test_count(), 2u);
-    EXPECT_DOUBLE_EQ(s.shear.speed, 2e-3);
-    EXPECT_DOUBLE_EQ(s.shear.max_displacement, 0.01);
-    EXPECT_DOUBLE_EQ(s.baffle, 0.02);
-    EXPECT_DOUBLE_EQ(s.gap, 0.0);
-    EXPECT_EQ(s.shear.control, lab::NormalControl::load);
-    EXPECT_DOUBLE_EQ(s.shear.normal_tolerance, 0.02);
-    EXPECT_DOUBLE_EQ(s.snapshot_every, 0.5);
+    EXPECT_DOUBLE_EQ(shear_of(s).test.speed, 2e-3);
+    EXPECT_DOUBLE_EQ(shear_of(s).test.max_displacement, 0.01);
+    EXPECT_DOUBLE_EQ(shear_of(s).baffle, 0.02);
+    EXPECT_DOUBLE_EQ(shear_of(s).gap, 0.0);
+    EXPECT_EQ(shear_of(s).test.control, lab::NormalControl::load);
+    EXPECT_DOUBLE_EQ(shear_of(s).test.normal_tolerance, 0.02);
+    EXPECT_DOUBLE_EQ(s.snapshot_every(), 0.5);
     // The resolved scenario spells out every key of the test.
-    const std::string r = io::resolved_toml(s);
+    const std::string r = lab::resolved_toml(s);
     for (const char* key : {"type = \"direct_shear\"", "normal_stress = [50000, 100000]",
                             "control = \"load\"", "speed = 0.002", "baffle = 0.02", "gap = 0",
                             "snapshot_every = 0.5", "[test.consolidation]"})

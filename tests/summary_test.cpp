@@ -1,5 +1,5 @@
 // The laboratory summary on synthetic curves whose answers are known in closed form.
-#include "grainlab/lab/summary.hpp"
+#include "grainlab/lab/triaxial/summary.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

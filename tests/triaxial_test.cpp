@@ -2,8 +2,7 @@
 // stronger than loose, dense dilates, loose undrained builds pore pressure, and the friction
 // angles of frictional spheres fall in published ranges.
 #include "grainlab/base/errors.hpp"
-#include "grainlab/lab/summary.hpp"
-#include "grainlab/lab/triaxial.hpp"
+#include "grainlab/lab/triaxial/summary.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "helpers.hpp"
 
@@ -59,7 +58,7 @@ Result triaxial(bool dense, Drainage drainage, double final_strain,
     t.record_strain = 0.0025;
     // Three measurement spheres on the axis: the centre and a quarter height above and below.
     t.measure_spheres = {{{0, 0, -0.025}, 0.012}, {{0, 0, 0}, 0.012}, {{0, 0, 0.025}, 0.012}};
-    TriaxialObserver obs;
+    TestObserver<HistoryRow> obs;
     obs.message = [](const std::string& m) { std::puts(m.c_str()); };
     TriaxialTest test(sp.world, sp.container, t, obs);
     test.run();
@@ -219,7 +218,7 @@ TEST(Triaxial, ResumeFromACheckpointReproducesAnUninterruptedRunBitwise) {
     std::stringstream world_state, test_state;
     std::atomic<bool> stop{false};
     auto first = make();
-    TriaxialObserver obs;
+    TestObserver<HistoryRow> obs;
     obs.stop = &stop;
     obs.row = [&](const HistoryRow& r) {
         if (r.stage == "shear" && r.axial_strain > 0.01) stop = true;

@@ -1,9 +1,9 @@
 // grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`,
-// `grainlab run scenario.toml`,
-// `grainlab resume DIR`, `grainlab report DIR`.
+// `grainlab run scenario.toml`, `grainlab resume DIR`, `grainlab report DIR`, `grainlab keys`.
 
 #include "demo.hpp"
 #include "grainlab/base/errors.hpp"
+#include "grainlab/lab/registry.hpp"
 #include "grainlab/report/report.hpp"
 #include "prepare.hpp"
 #include "run.hpp"
@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
     prep_cmd->add_flag("--dry-run", prep.dry_run,
                        "check the scenario and print the expected size, generate nothing");
     grainlab::app::RunOptions run;
-    auto* run_cmd = app.add_subcommand("run", "run the test of a scenario file (triaxial)");
+    auto* run_cmd =
+        app.add_subcommand("run", "run the test of a scenario file (triaxial, direct shear)");
     run_cmd->add_option("scenario", run.scenario, "scenario file (TOML)")
         ->required()
         ->check(CLI::ExistingFile);
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
     report_cmd->add_option("folder", report_folder, "run folder")
         ->required()
         ->check(CLI::ExistingDirectory);
+    auto* keys_cmd = app.add_subcommand(
+        "keys", "print the reference of every test's scenario keys (docs/scenario-keys.md)");
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
@@ -82,6 +85,10 @@ int main(int argc, char** argv) {
         if (*run_cmd) {
             omp_set_num_threads(run.threads);
             return grainlab::app::run_test(run);
+        }
+        if (*keys_cmd) {
+            fmt::print("{}", grainlab::lab::key_reference());
+            return 0;
         }
         if (*report_cmd) {
             fmt::print("report: {}\n", grainlab::report::write_report(report_folder).string());

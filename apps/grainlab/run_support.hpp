@@ -1,15 +1,13 @@
 #pragma once
-// What the runs of every test share: the world's settings for a specimen, the log, and the
-// checkpoint file (the tests already done, the world, the running test).
+// The pieces of the lab driver (lab_run.hpp): the log, and the checkpoint file (the tests
+// already done, the world, the running test).
 
 #include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/binary_io.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/engine/world.hpp"
-#include "grainlab/io/run_output.hpp"
-#include "grainlab/io/run_scenario.hpp"
-#include "grainlab/io/specimen_file.hpp"
-#include "grainlab/lab/triaxial.hpp"
+#include "grainlab/lab/observer.hpp"
+#include "grainlab/lab/results.hpp"
 #include "run.hpp"
 
 #include <atomic>
@@ -25,11 +23,6 @@
 #include <vector>
 
 namespace grainlab::app {
-
-/// Skin and domain for a specimen: half the smallest radius; the container with room to bulge
-/// (and, with `shear_length`, to slide along x by that much).
-engine::WorldSettings world_settings(const io::SpecimenData& s, double local_damping,
-                                     double shear_length = 0.0);
 
 /// The log: every line to the terminal and to log.txt.
 class Log {
@@ -51,11 +44,6 @@ class Log {
     std::FILE* f_;
 };
 
-/// After world.prepare(): bonds the specimen as it stands when the model is a bond model and
-/// `install_bonds` (not when a checkpoint will restore them), and applies density scaling.
-void set_up_test_world(engine::World& world, const io::RunScenario& s,
-                       const io::SpecimenData& specimen, bool install_bonds, Log& log);
-
 /// The tests of a run already done, as a checkpoint holds them.
 template <class Row, class Outcome>
 struct Completed {
@@ -63,7 +51,7 @@ struct Completed {
     std::vector<Outcome> outcome;
 };
 
-inline constexpr std::uint64_t checkpoint_magic = 0x31504b43524c47ull; // "GLRCKP1"
+inline constexpr std::uint64_t checkpoint_magic = 0x32504b43524c47ull; // "GLRCKP2"
 
 /// Writes dir/checkpoint/state.bin atomically: the tests done, the world, the running test.
 template <class Row, class Outcome, class Test>

@@ -11,7 +11,7 @@ target_link_libraries(grainlab_engine PUBLIC grainlab_base OpenMP::OpenMP_CXX fm
 
 file(GLOB GRAINLAB_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(grainlab_io STATIC ${GRAINLAB_IO_SOURCES})
-target_link_libraries(grainlab_io PUBLIC grainlab_engine grainlab_prep grainlab_lab tomlplusplus::tomlplusplus PRIVATE ZLIB::ZLIB grainlab_warnings)
+target_link_libraries(grainlab_io PUBLIC grainlab_engine grainlab_prep tomlplusplus::tomlplusplus PRIVATE ZLIB::ZLIB grainlab_warnings)
 
 file(GLOB GRAINLAB_MEASURE_SOURCES CONFIGURE_DEPENDS measure/*.cpp)
 add_library(grainlab_measure STATIC ${GRAINLAB_MEASURE_SOURCES})
@@ -21,13 +21,13 @@ file(GLOB GRAINLAB_PREP_SOURCES CONFIGURE_DEPENDS prep/*.cpp)
 add_library(grainlab_prep STATIC ${GRAINLAB_PREP_SOURCES})
 target_link_libraries(grainlab_prep PUBLIC grainlab_engine grainlab_shapes grainlab_measure PRIVATE grainlab_warnings)
 
-file(GLOB GRAINLAB_LAB_SOURCES CONFIGURE_DEPENDS lab/*.cpp)
+file(GLOB_RECURSE GRAINLAB_LAB_SOURCES CONFIGURE_DEPENDS lab/*.cpp)
 add_library(grainlab_lab STATIC ${GRAINLAB_LAB_SOURCES})
-target_link_libraries(grainlab_lab PUBLIC grainlab_prep grainlab_measure PRIVATE grainlab_warnings)
+target_link_libraries(grainlab_lab PUBLIC grainlab_prep grainlab_measure grainlab_io PRIVATE grainlab_warnings)
 
 file(GLOB GRAINLAB_OUTPUT_SOURCES CONFIGURE_DEPENDS output/*.cpp)
 add_library(grainlab_output STATIC ${GRAINLAB_OUTPUT_SOURCES})
-target_link_libraries(grainlab_output PUBLIC grainlab_engine grainlab_io PRIVATE ZLIB::ZLIB grainlab_warnings)
+target_link_libraries(grainlab_output PUBLIC grainlab_engine PRIVATE ZLIB::ZLIB grainlab_warnings)
 
 # The report page's script: web/report bundled by esbuild (from web/node_modules, which the
 # set-up installs with npm ci), then compiled in as text.

@@ -54,6 +54,12 @@ struct CylinderWall {
 /// its contacts are per facet.
 using WallShape = std::variant<PlaneWall, DiscWall, RectangleWall, CylinderWall, MeshWall>;
 
+/// A wall of a world by its index, resolved once from its name (World::wall_handle), for the
+/// code that reads or moves a wall every step.
+struct WallHandle {
+    std::size_t index = 0;
+};
+
 class Wall {
   public:
     Wall(std::string name, WallShape shape, MaterialIndex material)

@@ -177,13 +177,9 @@ std::size_t World::add_wall(Wall wall) {
     return walls_.size() - 1;
 }
 
-Wall& World::wall(const std::string& name) {
-    return const_cast<Wall&>(std::as_const(*this).wall(name));
-}
-
-const Wall& World::wall(const std::string& name) const {
-    for (const Wall& w : walls_)
-        if (w.name() == name) return w;
+WallHandle World::wall_handle(const std::string& name) const {
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+        if (walls_[k].name() == name) return {k};
     throw SetupError(fmt::format("no wall named '{}'", name));
 }
 

@@ -167,8 +167,13 @@ class World {
     std::size_t body_count() const { return p_.size() - c_.member.size() + c_.size(); }
     std::vector<Wall>& walls() { return walls_; }
     const std::vector<Wall>& walls() const { return walls_; }
-    Wall& wall(const std::string& name);
-    const Wall& wall(const std::string& name) const;
+    /// The wall of that name; throws SetupError naming it when there is none.
+    WallHandle wall_handle(const std::string& name) const;
+    Wall& wall(WallHandle h) { return walls_[h.index]; }
+    const Wall& wall(WallHandle h) const { return walls_[h.index]; }
+    /// By name, for set-up code (a search: resolve a handle once for every step).
+    Wall& wall(const std::string& name) { return wall(wall_handle(name)); }
+    const Wall& wall(const std::string& name) const { return wall(wall_handle(name)); }
 
     /// Validates the whole set-up (throws SetupError), builds the contact list, evaluates the
     /// first forces and the time step. Call again after adding particles or walls.

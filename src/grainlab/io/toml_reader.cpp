@@ -47,6 +47,22 @@ const std::vector<Unit>& units(Dimension d) {
     return none;
 }
 
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t prev = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t cur = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] != b[j - 1])});
+            prev = cur;
+        }
+    }
+    return row[b.size()];
+}
+} // namespace
+
 const char* si_name(Dimension d) {
     switch (d) {
     case Dimension::length:
@@ -71,21 +87,11 @@ const char* si_name(Dimension d) {
     return "";
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t prev = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t cur = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] != b[j - 1])});
-            prev = cur;
-        }
-    }
-    return row[b.size()];
+std::string unit_names(Dimension d) {
+    std::string out;
+    for (const Unit& u : units(d)) out += (out.empty() ? "" : ", ") + std::string(u.name);
+    return out;
 }
-} // namespace
 
 TomlReader::TomlReader(const std::string& path) : file_(path) {
     try {
@@ -215,16 +221,16 @@ std::string TomlReader::string(const std::string& key, std::optional<std::string
     return *v;
 }
 
-std::string TomlReader::choice(const std::string& key, std::initializer_list<const char*> options,
+std::string TomlReader::choice(const std::string& key, const std::vector<std::string>& options,
                                std::optional<std::string> fallback) const {
     std::string list;
-    for (const char* o : options) list += (list.empty() ? "" : ", ") + std::string(o);
+    for (const std::string& o : options) list += (list.empty() ? "" : ", ") + o;
     if (!has(key)) {
         if (!fallback) fail(key, fmt::format("is required; one of: {}", list));
         return *fallback;
     }
     const std::string v = string(key, std::nullopt);
-    for (const char* o : options)
+    for (const std::string& o : options)
         if (v == o) return v;
     fail(key, fmt::format("= \"{}\"; one of: {}", v, list));
 }
@@ -247,13 +253,13 @@ std::vector<std::vector<double>> TomlReader::rows(const std::string& key,
     return out;
 }
 
-void TomlReader::only(std::initializer_list<const char*> known) const {
+void TomlReader::only(const std::vector<std::string>& known) const {
     for (const auto& [k, v] : *table_) {
         const std::string key(k.str());
         bool ok = false;
         std::string best;
         std::size_t best_d = 1000;
-        for (const char* o : known) {
+        for (const std::string& o : known) {
             if (key == o) ok = true;
             const std::size_t d = edit_distance(key, o);
             if (d < best_d) best_d = d, best = o;

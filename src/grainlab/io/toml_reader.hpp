@@ -15,6 +15,10 @@ namespace grainlab::io {
 /// What a quantity measures; `fraction` accepts "%" ("20 %" = 0.2), `rate` is per second
 /// ("1/s", "%/s", "%/min").
 enum class Dimension { none, length, stress, density, memory, fraction, rate, force, speed };
+/// The SI unit of values of that dimension ("" for plain numbers and fractions).
+const char* si_name(Dimension d);
+/// The units a value of that dimension may be given in ("m, cm, mm, …"; "" for none).
+std::string unit_names(Dimension d);
 
 class TomlReader {
   public:
@@ -39,7 +43,7 @@ class TomlReader {
     std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback,
                          std::int64_t lo, std::int64_t hi) const;
     bool boolean(const std::string& key, bool fallback) const;
-    std::string choice(const std::string& key, std::initializer_list<const char*> options,
+    std::string choice(const std::string& key, const std::vector<std::string>& options,
                        std::optional<std::string> fallback) const;
     std::string string(const std::string& key, std::optional<std::string> fallback) const;
     /// An array of arrays of quantities (rows), one column per dimension given.
@@ -47,7 +51,7 @@ class TomlReader {
                                           std::initializer_list<Dimension> columns) const;
 
     /// Throws if the table holds a key not in `known`.
-    void only(std::initializer_list<const char*> known) const;
+    void only(const std::vector<std::string>& known) const;
 
     /// "file: key" for messages.
     std::string where(const std::string& key) const;

@@ -1,7 +1,6 @@
 #include "grainlab/output/snapshot.hpp"
 
 #include "grainlab/base/atomic_file.hpp"
-#include "grainlab/io/run_output.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

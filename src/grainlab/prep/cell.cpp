@@ -10,7 +10,6 @@ using namespace engine;
 
 namespace {
 constexpr double pi = std::numbers::pi;
-constexpr const char* box_sides[] = {"x-", "x+", "y-", "y+"};
 } // namespace
 
 double CellStresses::radial() const {
@@ -27,8 +26,8 @@ LateralValues values(std::initializer_list<double> x) {
 }
 } // namespace
 
-Cell::Cell(Container& container, control::ServoSettings servo, double max_step)
-    : c_(container), settings_(servo), max_step_(max_step) {}
+Cell::Cell(Container& container, const World& world, control::ServoSettings servo, double max_step)
+    : c_(container), walls_(container.walls_in(world)), settings_(servo), max_step_(max_step) {}
 
 std::size_t Cell::lateral_count() const {
     return c_.shape == ContainerShape::cylinder ? 1 : 4;
@@ -45,10 +44,6 @@ double Cell::end_area() const {
                                                 : c_.size.x * c_.size.y;
 }
 
-const char* Cell::lateral_name(std::size_t k) const {
-    return c_.shape == ContainerShape::cylinder ? "lateral" : box_sides[k];
-}
-
 control::ServoSettings Cell::settings(const World& w) const {
     control::ServoSettings s = settings_;
     if (s.max_speed <= 0.0) s.max_speed = max_step_ / w.timestep();
@@ -56,47 +51,47 @@ control::ServoSettings Cell::settings(const World& w) const {
 }
 
 CellStresses Cell::stresses(const World& w) {
-    c_.update_from_walls(w);
+    c_.update_from_walls(w, walls_);
     const double end = end_area();
     CellStresses s;
-    s.top = w.wall("top").normal_force() / end;
-    s.bottom = w.wall("bottom").normal_force() / end;
+    s.top = w.wall(walls_.top).normal_force() / end;
+    s.bottom = w.wall(walls_.bottom).normal_force() / end;
     const LateralValues areas = lateral_areas();
     s.lateral.n = areas.n;
     for (std::size_t k = 0; k < areas.n; ++k)
-        s.lateral[k] = w.wall(lateral_name(k)).normal_force() / areas[k];
+        s.lateral[k] = w.wall(walls_.lateral[k]).normal_force() / areas[k];
     return s;
 }
 
 void Cell::set_axial(World& w, double v_top, double v_bottom) {
     // Positive: outwards (the top up, the bottom down).
-    w.wall("top").set_velocity({0, 0, v_top});
-    w.wall("bottom").set_velocity({0, 0, -v_bottom});
+    w.wall(walls_.top).set_velocity({0, 0, v_top});
+    w.wall(walls_.bottom).set_velocity({0, 0, -v_bottom});
 }
 
 void Cell::set_lateral(World& w, const LateralValues& outward) {
     if (c_.shape == ContainerShape::cylinder) {
-        w.wall("lateral").set_radial_velocity(outward[0]);
+        w.wall(walls_.lateral[0]).set_radial_velocity(outward[0]);
         return;
     }
-    w.wall("x-").set_velocity({-outward[0], 0, 0});
-    w.wall("x+").set_velocity({outward[1], 0, 0});
-    w.wall("y-").set_velocity({0, -outward[2], 0});
-    w.wall("y+").set_velocity({0, outward[3], 0});
+    w.wall(walls_.lateral[0]).set_velocity({-outward[0], 0, 0});
+    w.wall(walls_.lateral[1]).set_velocity({outward[1], 0, 0});
+    w.wall(walls_.lateral[2]).set_velocity({0, -outward[2], 0});
+    w.wall(walls_.lateral[3]).set_velocity({0, outward[3], 0});
 }
 
 CellStresses Cell::servo_all(World& w, double target) {
     const CellStresses s = stresses(w);
     const control::ServoSettings set = settings(w);
-    auto speed = [&](std::size_t k, const char* name, double stress, double area) {
-        return servos_[k].speed(stress, target, area, w.wall(name).stiffness(), w.timestep(), set);
+    auto speed = [&](std::size_t k, WallHandle wall, double stress, double area) {
+        return servos_[k].speed(stress, target, area, w.wall(wall).stiffness(), w.timestep(), set);
     };
     const double end = end_area();
-    set_axial(w, speed(0, "top", s.top, end), speed(1, "bottom", s.bottom, end));
+    set_axial(w, speed(0, walls_.top, s.top, end), speed(1, walls_.bottom, s.bottom, end));
     const LateralValues areas = lateral_areas();
     LateralValues out = areas;
     for (std::size_t k = 0; k < areas.n; ++k)
-        out[k] = speed(2 + k, lateral_name(k), s.lateral[k], areas[k]);
+        out[k] = speed(2 + k, walls_.lateral[k], s.lateral[k], areas[k]);
     set_lateral(w, out);
     return s;
 }
@@ -109,7 +104,7 @@ CellStresses Cell::shear_drained(World& w, double strain_rate, double h0, double
     const LateralValues areas = lateral_areas();
     LateralValues out = areas;
     for (std::size_t k = 0; k < areas.n; ++k) {
-        const Wall& wall = w.wall(lateral_name(k));
+        const Wall& wall = w.wall(walls_.lateral[k]);
         out[k] = servos_[2 + k].speed(s.lateral[k], confining, areas[k], wall.stiffness(),
                                       w.timestep(), set);
     }

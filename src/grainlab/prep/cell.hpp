@@ -36,11 +36,13 @@ struct CellStresses {
 
 class Cell {
   public:
-    /// `container` is kept up to date from the walls by every call below. A servo speed cap of
-    /// 0 in `servo` means `max_step` [m] per time step.
-    Cell(Container& container, control::ServoSettings servo, double max_step);
+    /// `container` is kept up to date from its walls in `world` by every call below. A servo
+    /// speed cap of 0 in `servo` means `max_step` [m] per time step.
+    Cell(Container& container, const engine::World& world, control::ServoSettings servo,
+         double max_step);
 
     Container& container() { return c_; }
+    const ContainerWalls& walls() const { return walls_; }
     /// Reads the geometry back from the walls and measures their stresses.
     CellStresses stresses(const engine::World& w);
     /// Lateral stresses of a box, by wall: x-, x+, y-, y+ (cylinder: the one wall).
@@ -65,10 +67,10 @@ class Cell {
     void set_lateral(engine::World& w, const LateralValues& outward);
     LateralValues lateral_areas() const;
     double end_area() const;
-    const char* lateral_name(std::size_t k) const;
     control::ServoSettings settings(const engine::World& w) const;
 
     Container& c_;
+    ContainerWalls walls_;
     control::ServoSettings settings_;
     double max_step_;
     std::array<control::Servo, 6> servos_{}; ///< top, bottom, lateral walls

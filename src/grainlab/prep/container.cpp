@@ -86,24 +86,35 @@ void Container::add_walls(World& world, MaterialIndex material) const {
     plane("y+", {0, hy, bottom}, {0, -1, 0}, size.x * height);
 }
 
-void Container::update_from_walls(const World& world) {
-    const World& w = world;
-    auto z_of = [&](const char* name) {
-        const auto& s = w.wall(name).shape();
+ContainerWalls Container::walls_in(const World& world) const {
+    ContainerWalls c;
+    c.bottom = world.wall_handle("bottom");
+    c.top = world.wall_handle("top");
+    if (shape == ContainerShape::cylinder) {
+        c.lateral[c.lateral_count++] = world.wall_handle("lateral");
+        return c;
+    }
+    for (const char* side : {"x-", "x+", "y-", "y+"})
+        c.lateral[c.lateral_count++] = world.wall_handle(side);
+    return c;
+}
+
+void Container::update_from_walls(const World& w, const ContainerWalls& walls) {
+    auto z_of = [&](WallHandle h) {
+        const auto& s = w.wall(h).shape();
         if (const auto* d = std::get_if<DiscWall>(&s)) return d->centre.z;
         return std::get<PlaneWall>(s).point.z;
     };
-    bottom = z_of("bottom");
-    height = z_of("top") - bottom;
+    bottom = z_of(walls.bottom);
+    height = z_of(walls.top) - bottom;
     if (shape == ContainerShape::cylinder) {
-        diameter = 2.0 * std::get<CylinderWall>(w.wall("lateral").shape()).radius;
+        diameter = 2.0 * std::get<CylinderWall>(w.wall(walls.lateral[0]).shape()).radius;
         return;
     }
-    size = {std::get<PlaneWall>(w.wall("x+").shape()).point.x -
-                std::get<PlaneWall>(w.wall("x-").shape()).point.x,
-            std::get<PlaneWall>(w.wall("y+").shape()).point.y -
-                std::get<PlaneWall>(w.wall("y-").shape()).point.y,
-            height};
+    auto at = [&](std::size_t k) {
+        return std::get<PlaneWall>(w.wall(walls.lateral[k]).shape()).point;
+    };
+    size = {at(1).x - at(0).x, at(3).y - at(2).y, height};
 }
 
 const char* to_string(ContainerShape s) {

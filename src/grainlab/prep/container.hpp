@@ -6,11 +6,21 @@
 #include "grainlab/math/random.hpp"
 #include "grainlab/measure/volumes.hpp"
 
+#include <array>
+
 namespace grainlab::prep {
 
 using math::Vec3;
 
 enum class ContainerShape { cylinder, box };
+
+/// A container's walls in a world, resolved once: bottom, top and the lateral ones (cylinder:
+/// "lateral"; box: "x-", "x+", "y-", "y+").
+struct ContainerWalls {
+    engine::WallHandle bottom, top;
+    std::array<engine::WallHandle, 4> lateral{};
+    std::size_t lateral_count = 0;
+};
 
 struct Container {
     ContainerShape shape = ContainerShape::cylinder;
@@ -33,8 +43,13 @@ struct Container {
     /// Adds the walls: cylinder "bottom", "top" (discs) and "lateral"; box "bottom", "top",
     /// "x-", "x+", "y-", "y+" (planes, each with its face area as reference area).
     void add_walls(engine::World& world, engine::MaterialIndex material) const;
+    /// Its walls in `world` (throws SetupError when one is missing).
+    ContainerWalls walls_in(const engine::World& world) const;
     /// Reads the current geometry back from the walls (after they have moved).
-    void update_from_walls(const engine::World& world);
+    void update_from_walls(const engine::World& world, const ContainerWalls& walls);
+    void update_from_walls(const engine::World& world) {
+        update_from_walls(world, walls_in(world));
+    }
 };
 
 const char* to_string(ContainerShape s);

@@ -89,7 +89,7 @@ class Preparation {
     Preparation(World& w, Container& c, const ParticleMaterial& m, const PrepSpec& s,
                 const Progress& p, double r_min, double r_max)
         : w_(w), c_(c), mat_(m), spec_(s), progress_(p), r_min_(r_min), r_max_(r_max),
-          cell_(c, s.servo, 0.002 * r_min) {}
+          cell_(c, w, s.servo, 0.002 * r_min) {}
 
     /// Grows all radii by `total` (may be < 1: shrinks) at the spec's rate, cycling.
     void grow(double total, const std::string& stage) {
@@ -146,7 +146,7 @@ class Preparation {
     }
 
     double porosity() {
-        if (servo_) c_.update_from_walls(w_);
+        if (servo_) c_.update_from_walls(w_, cell_.walls());
         return measure::porosity(w_, c_.region()).porosity;
     }
 

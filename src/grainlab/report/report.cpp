@@ -2,7 +2,6 @@
 
 #include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/errors.hpp"
-#include "grainlab/io/run_output.hpp"
 #include "grainlab/output/vtk.hpp"
 
 #include <algorithm>

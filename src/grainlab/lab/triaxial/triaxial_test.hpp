@@ -7,41 +7,24 @@
 //                    constant-volume method; Δu = σ3,target − σ3,measured).
 // Strains and stresses are compression positive; a dry assembly's stresses are effective.
 
-#include "grainlab/control/servo.hpp"
 #include "grainlab/engine/world.hpp"
+#include "grainlab/lab/energy_columns.hpp"
+#include "grainlab/lab/staged_test.hpp"
 #include "grainlab/prep/cell.hpp"
 #include "grainlab/prep/container.hpp"
 
-#include <atomic>
 #include <cstdint>
-#include <functional>
 #include <istream>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace grainlab::lab {
 
 enum class Drainage { drained, undrained };
+const char* to_string(Drainage d);
 
-struct ConsolidationCriteria {
-    double stress_tolerance = 0.005;      ///< every wall, mean over the check interval
-    double unbalanced_force_ratio = 1e-3; ///< mean |resultant| / mean |contact force|
-    int check_interval = 100;             ///< steps
-    std::uint64_t max_steps = 500000;     ///< reaching it is a warning, not hidden
-};
-
-/// One check of a consolidation: when both criteria hold, sets `consolidated` and returns
-/// true; when they do not and `steps` reached max_steps, adds a warning naming `what` (the
-/// stress checked) and returns true too (the consolidation ends, not hidden); otherwise false.
-/// Reports the check through `say` when `report` or when it ends.
-bool consolidation_ends(const ConsolidationCriteria& cc, std::uint64_t steps, double stress_error,
-                        double unbalanced_force_ratio, std::uint64_t step, const char* what,
-                        bool report, const std::function<void(const std::string&)>& say,
-                        bool& consolidated, std::vector<std::string>& warnings);
-
-struct TriaxialSpec {
+struct TriaxialSpec : TestSettings {
     double confining = 100e3; ///< σ3 [Pa]
     Drainage drainage = Drainage::drained;
     double strain_rate = 0.5;     ///< axial, engineering [1/s]
@@ -50,49 +33,13 @@ struct TriaxialSpec {
     /// The platens accelerate linearly over this axial strain (a sudden start sends a stress
     /// wave through stiff specimens that the lateral servo cannot follow)
     double ramp_strain = 0.005;
-    int record_steps = 1000;    ///< one history row per this many steps while consolidating
-    double local_damping = 0.7; ///< PFC local damping during the test
     /// Shearing: the confining stress, averaged over each history row, within this fraction
     /// of its target (seed 001's criterion); drained only.
     double confining_tolerance = 0.01;
-    double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (§1.4)
-    /// Track the energy budget from the start of the test (physics.md §13).
-    bool energy = true;
-    ConsolidationCriteria consolidation;
     /// PFC measurement spheres (seed 004 uses five): centres from the specimen's centre at the
     /// start of the test, fixed in space; each row gives their porosity, coordination and stress.
     std::vector<measure::SphereRegion> measure_spheres;
-    /// max_speed 0: 0.002 of the smallest radius per step. A short integral time: shearing
-    /// a stiff specimen changes its lateral load within a few hundred steps.
-    control::ServoSettings servo{0.5, 0.0, 200};
 };
-
-/// Progress lines, recorded rows, a flag that stops the test between steps, and checkpoints:
-/// between two steps, `checkpoint_due` is asked and, when it says yes (and before stopping),
-/// `checkpoint` is called; it may save the world and the test (its save()).
-/// Thrown when TestObserver::stop became true (after a checkpoint; the history is kept).
-struct TestInterrupted : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-template <class Row>
-struct TestObserver {
-    std::function<void(const std::string&)> message;
-    std::function<void(const Row&)> row;
-    const std::atomic<bool>* stop = nullptr;
-    std::function<bool()> checkpoint_due;
-    std::function<void()> checkpoint;
-
-    /// Called by a test between two steps: checkpoints when due or before stopping, then
-    /// throws TestInterrupted if asked to stop.
-    void between_steps() const {
-        const bool stopping = stop && stop->load(std::memory_order_relaxed);
-        if ((stopping || (checkpoint_due && checkpoint_due())) && checkpoint) checkpoint();
-        if (stopping) throw TestInterrupted("test interrupted");
-    }
-};
-struct HistoryRow;
-using TriaxialObserver = TestObserver<HistoryRow>;
 
 /// What a measurement sphere holds at a row: porosity, coordination number, and the Love–Weber
 /// stress of its contacts, axial σ_zz and radial (σ_xx + σ_yy)/2 [Pa].
@@ -125,27 +72,69 @@ struct HistoryRow {
     double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
     engine::EnergyBudget energy;        ///< since the start of the test (zero unless tracked)
     std::vector<SphereMeasure> spheres; ///< one per TriaxialSpec::measure_spheres
+
+    /// The columns of history.csv, in order (columns.hpp).
+    template <class V, class Self>
+    static void columns(V& v, Self& r) {
+        v.text("stage", r.stage);
+        v.real("time", "s", r.time, 9);
+        v.count("step", "", r.step);
+        v.real("axial_strain", "-", r.axial_strain, 9);
+        v.real("radial_strain", "-", r.radial_strain, 9);
+        v.real("volumetric_strain", "-", r.volumetric_strain, 9);
+        v.real("sigma1", "Pa", r.sigma1, 9);
+        v.real("sigma3", "Pa", r.sigma3, 9);
+        v.real("q", "Pa", r.q, 9);
+        v.real("p", "Pa", r.p, 9);
+        v.real("p_eff", "Pa", r.p_eff, 9);
+        v.real("excess_pore_pressure", "Pa", r.excess_pore_pressure, 9);
+        v.real("porosity", "-", r.porosity, 9);
+        v.real("void_ratio", "-", r.void_ratio, 9);
+        v.real("coordination", "-", r.coordination, 6);
+        v.real("mechanical_coordination", "-", r.mechanical_coordination, 6);
+        v.real("unbalanced_force_ratio", "-", r.unbalanced_force_ratio, 6);
+        v.real("inertial_number", "-", r.inertial_number, 6);
+        v.real("force_top", "N", r.force_top, 9);
+        v.real("force_bottom", "N", r.force_bottom, 9);
+        v.real("force_lateral", "N", r.force_lateral, 9);
+        v.real("confining_error", "-", r.confining_error, 6);
+        v.count("bonds", "-", r.bonds);
+        v.count("cracks", "-", r.cracks);
+        v.count("cracks_tensile", "-", r.cracks_tensile);
+        v.count("cracks_shear", "-", r.cracks_shear);
+        v.count("contacts_sphere_sphere", "-", r.contacts_ss);
+        v.count("contacts_sphere_clump", "-", r.contacts_sc);
+        v.count("contacts_clump_clump", "-", r.contacts_cc);
+        v.real("fn_sphere_sphere", "N", r.fn_ss, 6);
+        v.real("fn_sphere_clump", "N", r.fn_sc, 6);
+        v.real("fn_clump_clump", "N", r.fn_cc, 6);
+        v.real("sigma1_contacts", "Pa", r.sigma1_contacts, 9);
+        v.real("sigma3_contacts", "Pa", r.sigma3_contacts, 9);
+        energy_columns(v, r.energy, EnergyColumns::all);
+        // The measurement spheres' columns, numbered from 1 as in the scenario's list.
+        v.list("sphere", r.spheres, [](auto& c, auto& m) {
+            c.real("porosity", "-", m.porosity, 6);
+            c.real("coordination", "-", m.coordination, 6);
+            c.real("sigma_axial", "Pa", m.sigma_axial, 9);
+            c.real("sigma_radial", "Pa", m.sigma_radial, 9);
+        });
+    }
 };
 
-struct TriaxialOutcome {
-    bool consolidated = false;
+struct TriaxialOutcome : TestOutcome {
     double porosity_consolidated = 0.0;
     double worst_confining_error = 0.0; ///< drained shearing, over all rows
-    double max_inertial_number = 0.0;
-    std::uint64_t steps = 0;
-    std::vector<std::string> warnings;
+    template <class IO, class Self>
+    static void fields(IO& io, Self& o) {
+        io.pod(o.porosity_consolidated), io.pod(o.worst_confining_error);
+    }
 };
 
-class TriaxialTest {
+class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
   public:
     /// `world` holds the specimen and the container's walls (prep::Container::add_walls).
     TriaxialTest(engine::World& world, prep::Container container, const TriaxialSpec& spec,
-                 TriaxialObserver observer = {});
-
-    /// Runs the stages from where the test stands (the start, or a restored checkpoint) to
-    /// the end.
-    void run();
-    bool finished() const { return stage_ == Stage::done; }
+                 TestObserver<HistoryRow> observer = {});
 
     /// Writes the test's own state (stage, counters, servo integrals, history, outcome); with
     /// World::save_state it makes a checkpoint. restore() reads it back into a test built the
@@ -153,37 +142,21 @@ class TriaxialTest {
     void save(std::ostream& os) const;
     void restore(std::istream& is, const std::string& what);
 
-    const TriaxialOutcome& outcome() const { return outcome_; }
-    const std::vector<HistoryRow>& history() const { return history_; }
-    double d50() const { return d50_; }
-    double grain_density() const { return density_; }
-
-    /// Inertial number I = γ̇ d50 √(ρ/p) (physics.md §1.4) of a strain rate at a stress.
-    double inertial_number(double shear_rate, double p) const;
-
   private:
-    enum class Stage : std::uint8_t { consolidation, shear, done };
-    void advance_consolidation();
-    void advance_shear();
+    void advance_consolidation() override;
+    void advance_shear() override;
     void start_shear();
-    void step();
     HistoryRow measure(const std::string& stage, const prep::CellStresses& s, double shear_rate);
-    void record(HistoryRow row);
-    void say(const std::string& s) const;
     /// ", about … left" from the wall time and strain since shearing started in this process.
     std::string eta(double strain) const;
     /// "; about N steps, T at the … steps/s of the consolidation" (its speed in this process).
     std::string shear_estimate() const;
 
-    engine::World& w_;
     prep::Container c_;
     TriaxialSpec spec_;
-    TriaxialObserver obs_;
     prep::Cell cell_;
-    double d50_ = 0.0, density_ = 0.0;
+    engine::WallHandle top_, bottom_;
     std::vector<measure::SphereRegion> spheres_; ///< the measurement spheres, placed
-    Stage stage_ = Stage::consolidation;
-    std::uint64_t k_ = 0; ///< steps taken in the current stage
     // consolidation: wall stresses summed over the check interval
     std::vector<double> sums_;
     int samples_ = 0;
@@ -193,21 +166,10 @@ class TriaxialTest {
     std::uint64_t ramp_steps_ = 1; ///< steps of the platens' acceleration
     std::uint64_t sigma3_samples_ = 0;
     HistoryRow prev_;
-    TriaxialOutcome outcome_;
-    std::vector<HistoryRow> history_;
-    std::int64_t last_tick_ = 0;
     std::int64_t started_ms_ = 0;     ///< wall time [ms] when this process built or restored it
     std::uint64_t started_steps_ = 0; ///< outcome_.steps then
     std::int64_t shear_clock_ = -1;   ///< wall time [ms] of the first shear step in this process
     double shear_clock_strain_ = 0.0;
 };
-
-const char* to_string(Drainage d);
-
-/// The results of a test (its history and outcome), for checkpoints of several tests.
-void save_results(std::ostream& os, const std::vector<HistoryRow>& history,
-                  const TriaxialOutcome& outcome);
-void load_results(std::istream& is, const std::string& what, std::vector<HistoryRow>& history,
-                  TriaxialOutcome& outcome);
 
 } // namespace grainlab::lab

@@ -9,7 +9,8 @@
 //   sin ψ = −(dε_v/dε_a)/(2 − dε_v/dε_a) (Vermeer & de Borst 1984, triaxial), with dε_v/dε_a
 //   the slope over ±`dilatancy_window` of axial strain.
 
-#include "grainlab/lab/triaxial.hpp"
+#include "grainlab/lab/mohr_coulomb.hpp"
+#include "grainlab/lab/triaxial/triaxial_test.hpp"
 
 #include <vector>
 
@@ -40,10 +41,6 @@ TriaxialSummary summarise(const std::vector<HistoryRow>& history, const Triaxial
 
 /// Mohr–Coulomb envelope through the peak states of several tests: the least-squares line
 /// t = a + s tan α with s = (σ1 + σ3)/2, t = (σ1 − σ3)/2; sin φ′ = tan α, c′ = a / cos φ′.
-struct MohrCoulomb {
-    double friction_deg = 0.0, cohesion = 0.0; ///< φ′ [°], c′ [Pa]
-    double r2 = 0.0;                           ///< of the fit
-};
 MohrCoulomb fit_mohr_coulomb(const std::vector<TriaxialSummary>& tests);
 
 } // namespace grainlab::lab

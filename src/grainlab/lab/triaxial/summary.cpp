@@ -1,4 +1,4 @@
-#include "grainlab/lab/summary.hpp"
+#include "grainlab/lab/triaxial/summary.hpp"
 
 #include "grainlab/base/errors.hpp"
 #include "grainlab/lab/line_fit.hpp"

@@ -1,12 +1,13 @@
-#include "run_support.hpp"
+#include "grainlab/lab/test_world.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
-namespace grainlab::app {
+namespace grainlab::lab {
 
-engine::WorldSettings world_settings(const io::SpecimenData& s, double local_damping,
-                                     double shear_length) {
+engine::WorldSettings test_world_settings(const io::SpecimenData& s, double local_damping,
+                                          double shear_length) {
     const auto [lo, hi] = std::minmax_element(s.radius.begin(), s.radius.end());
     engine::WorldSettings ws;
     ws.local_damping = local_damping;
@@ -23,28 +24,28 @@ engine::WorldSettings world_settings(const io::SpecimenData& s, double local_dam
     return ws;
 }
 
-void set_up_test_world(engine::World& world, const io::RunScenario& s,
-                       const io::SpecimenData& specimen, bool install_bonds, Log& log) {
-    if (s.particle_model.is_bond() && install_bonds) {
+void set_up_test_world(engine::World& world, const io::RunSettings& run, const TestSettings& test,
+                       const io::SpecimenData& specimen, bool install_bonds,
+                       const std::function<void(const std::string&)>& say) {
+    if (run.particle_model.is_bond() && install_bonds) {
         // End of preparation: bond the specimen as it stands, free of force (PFC `contact
         // method bond gap`).
         const std::size_t made =
-            world.install_bonds(specimen.material.name, specimen.material.name, s.bond_gap);
-        log.line(
-            fmt::format("  {}: {} bonds installed between pairs at most {:g} mm apart "
+            world.install_bonds(specimen.material.name, specimen.material.name, run.bond_gap);
+        say(fmt::format("  {}: {} bonds installed between pairs at most {:g} mm apart "
                         "({:.2f} per particle)",
-                        s.particle_model.name(), made, 1e3 * s.bond_gap,
+                        run.particle_model.name(), made, 1e3 * run.bond_gap,
                         static_cast<double>(made) / static_cast<double>(world.particles().size())));
     }
-    if (s.density_scaling > 1.0) {
+    if (test.density_scaling > 1.0) {
         auto& ts = world.settings().timestep;
         ts.mode = engine::TimestepMode::density_scaled;
-        ts.fixed = world.timestep() * std::sqrt(s.density_scaling);
+        ts.fixed = world.timestep() * std::sqrt(test.density_scaling);
         world.contact_models_changed(); // inertial masses for the new step
-        log.line(fmt::format("  density scaling: time step {:.3g} s, √{:g} times the automatic "
-                             "one; the inertial number uses the inertial masses",
-                             ts.fixed, s.density_scaling));
+        say(fmt::format("  density scaling: time step {:.3g} s, √{:g} times the automatic one; "
+                        "the inertial number uses the inertial masses",
+                        ts.fixed, test.density_scaling));
     }
 }
 
-} // namespace grainlab::app
+} // namespace grainlab::lab

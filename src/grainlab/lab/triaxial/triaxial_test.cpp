@@ -1,11 +1,9 @@
-#include "grainlab/lab/triaxial.hpp"
+#include "grainlab/lab/triaxial/triaxial_test.hpp"
 
 #include "grainlab/base/binary_io.hpp"
 #include "grainlab/base/errors.hpp"
-#include "grainlab/lab/progress.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/measure/stress.hpp"
-#include "grainlab/prep/gradation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,19 +22,11 @@ double smallest_radius(const World& w) {
 } // namespace
 
 TriaxialTest::TriaxialTest(World& world, prep::Container container, const TriaxialSpec& spec,
-                           TriaxialObserver observer)
-    : w_(world), c_(container), spec_(spec), obs_(std::move(observer)),
-      cell_(c_, spec.servo, 0.002 * smallest_radius(world)), last_tick_(now_ms()),
-      started_ms_(last_tick_) {
-    const auto& p = w_.particles();
-    if (p.size() == 0) throw SetupError("triaxial test: the specimen has no particles");
-    d50_ = prep::stats_of_sizes(measure::body_diameters(w_)).d50; // by mass, as a sieve analysis
-    // With density scaling the inertial number sees the inertial masses (physics.md §1.4).
-    const measure::BodyMasses m = measure::body_masses(w_);
-    density_ = w_.contact_models().material(p.material[0]).density * m.inertial / m.real;
-    w_.settings().local_damping = spec_.local_damping;
-    if (spec_.energy) w_.start_energy_tracking();
-    // The measurement spheres, from the specimen's centre; each must lie inside the specimen.
+                           TestObserver<HistoryRow> observer)
+    : StagedTest(world, std::move(observer), spec, "triaxial test"), c_(container), spec_(spec),
+      cell_(c_, world, spec.servo, 0.002 * smallest_radius(world)),
+      started_ms_(last_tick_) { // The measurement spheres, from the specimen's centre; each must
+                                // lie inside the specimen.
     const Vec3 centre{0.0, 0.0, c_.bottom + 0.5 * c_.height};
     for (std::size_t k = 0; k < spec_.measure_spheres.size(); ++k) {
         const measure::SphereRegion& m = spec_.measure_spheres[k];
@@ -58,14 +48,6 @@ TriaxialTest::TriaxialTest(World& world, prep::Container container, const Triaxi
     }
 }
 
-double TriaxialTest::inertial_number(double shear_rate, double p) const {
-    return p > 0.0 ? std::fabs(shear_rate) * d50_ * std::sqrt(density_ / p) : 0.0;
-}
-
-void TriaxialTest::say(const std::string& s) const {
-    if (obs_.message) obs_.message(s);
-}
-
 std::string TriaxialTest::shear_estimate() const {
     const double steps =
         static_cast<double>(ramp_steps_) +
@@ -83,11 +65,6 @@ std::string TriaxialTest::eta(double strain) const {
     if (!(done > 1e-3) || done >= 1.0) return {};
     const double left = 1e-3 * static_cast<double>(now_ms() - shear_clock_) * (1.0 - done) / done;
     return fmt::format(", about {} left", duration_text(left));
-}
-
-void TriaxialTest::step() {
-    w_.step();
-    ++outcome_.steps;
 }
 
 HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStresses& s,
@@ -122,8 +99,8 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     r.contacts_cc = cc.clump_clump.contacts, r.fn_cc = cc.clump_clump.mean_normal;
     r.unbalanced_force_ratio = w_.contact_count() ? w_.unbalanced_force_ratio() : 0.0;
     r.inertial_number = inertial_number(shear_rate, r.p_eff);
-    r.force_top = w_.wall("top").normal_force();
-    r.force_bottom = w_.wall("bottom").normal_force();
+    r.force_top = w_.wall(cell_.walls().top).normal_force();
+    r.force_bottom = w_.wall(cell_.walls().bottom).normal_force();
     for (std::size_t k = 0; k < cell_.lateral_count(); ++k)
         r.force_lateral += s.lateral[k] * (c_.shape == prep::ContainerShape::cylinder
                                                ? std::numbers::pi * c_.diameter * c_.height
@@ -144,21 +121,6 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     return r;
 }
 
-void TriaxialTest::record(HistoryRow row) {
-    if (obs_.row) obs_.row(row);
-    history_.push_back(std::move(row));
-}
-
-void TriaxialTest::run() {
-    while (stage_ != Stage::done) {
-        obs_.between_steps();
-        if (stage_ == Stage::consolidation)
-            advance_consolidation();
-        else
-            advance_shear();
-    }
-}
-
 void TriaxialTest::advance_consolidation() {
     const auto& cc = spec_.consolidation;
     const double target = spec_.confining;
@@ -171,7 +133,6 @@ void TriaxialTest::advance_consolidation() {
     for (std::size_t j = 0; j < s.wall_count(); ++j) sums_[j] += s.wall(j);
     ++samples_;
     step();
-    ++k_;
     if (k_ % static_cast<std::uint64_t>(spec_.record_steps) == 0)
         record(measure("consolidation", cell_.stresses(w_), 0.0));
     if (k_ % static_cast<std::uint64_t>(cc.check_interval) != 0) return;
@@ -181,41 +142,16 @@ void TriaxialTest::advance_consolidation() {
         x = 0.0;
     }
     samples_ = 0;
-    const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
-    if (!consolidation_ends(cc, k_, worst, ufr, w_.step_count(), "wall stress", tick(last_tick_),
-                            obs_.message, outcome_.consolidated, outcome_.warnings))
-        return;
+    if (!consolidation_checked(cc, worst, "wall stress")) return;
     cell_.stop(w_);
     const HistoryRow end = measure("consolidation", cell_.stresses(w_), 0.0);
     outcome_.porosity_consolidated = end.porosity;
     record(end);
-    stage_ = Stage::shear;
-    k_ = 0;
-}
-
-bool consolidation_ends(const ConsolidationCriteria& cc, std::uint64_t steps, double stress_error,
-                        double unbalanced_force_ratio, std::uint64_t step, const char* what,
-                        bool report, const std::function<void(const std::string&)>& say,
-                        bool& consolidated, std::vector<std::string>& warnings) {
-    const bool done =
-        stress_error <= cc.stress_tolerance && unbalanced_force_ratio <= cc.unbalanced_force_ratio;
-    const bool given_up = !done && steps >= cc.max_steps;
-    if ((report || done || given_up) && say)
-        say(fmt::format("consolidation: step {}, {} error {:.2f} %, unbalanced-force ratio {:.2e}",
-                        step, what, 100 * stress_error, unbalanced_force_ratio));
-    if (done) consolidated = true;
-    if (given_up) {
-        warnings.push_back(fmt::format("consolidation: the criteria were not met within {} steps "
-                                       "({} error {:.2f} %, unbalanced-force ratio {:.2e})",
-                                       cc.max_steps, what, 100 * stress_error,
-                                       unbalanced_force_ratio));
-        if (say) say("warning: " + warnings.back());
-    }
-    return done || given_up;
+    consolidated();
 }
 
 void TriaxialTest::start_shear() {
-    c_.update_from_walls(w_);
+    c_.update_from_walls(w_, cell_.walls());
     h0_ = c_.height;
     v0_ = c_.volume();
     const double i0 = inertial_number(1.5 * spec_.strain_rate, spec_.confining);
@@ -227,13 +163,8 @@ void TriaxialTest::start_shear() {
                     "{:.1e} at the start; quasi-static below {:.0e}){}",
                     to_string(spec_.drainage), 100 * spec_.strain_rate, 100 * spec_.final_strain,
                     i0, spec_.inertial_limit, shear_estimate()));
-    if (i0 > spec_.inertial_limit) {
-        outcome_.warnings.push_back(fmt::format(
-            "shearing at {:.3g} %/s gives an inertial number of {:.1e}, above the quasi-static "
-            "bound {:.0e}: lower test.strain_rate for results",
-            100 * spec_.strain_rate, i0, spec_.inertial_limit));
-        say("warning: " + outcome_.warnings.back());
-    }
+    check_quasi_static(i0, spec_.inertial_limit, fmt::format("{:.3g} %/s", 100 * spec_.strain_rate),
+                       "strain_rate");
     record(measure("shear", cell_.stresses(w_), 0.0));
     next_record_ = spec_.record_strain;
     sigma3_sum_ = 0.0;
@@ -251,8 +182,7 @@ void TriaxialTest::advance_shear() {
     sigma3_sum_ += s.radial();
     ++sigma3_samples_;
     step();
-    ++k_;
-    c_.update_from_walls(w_);
+    c_.update_from_walls(w_, cell_.walls());
     const double strain = (h0_ - c_.height) / h0_;
     if (shear_clock_ < 0) shear_clock_ = now_ms(), shear_clock_strain_ = strain;
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
@@ -295,86 +225,44 @@ void TriaxialTest::advance_shear() {
     record(std::move(r));
     if (prev_.axial_strain < spec_.final_strain - 1e-12) return;
     cell_.stop(w_);
-    if (drained && outcome_.worst_confining_error > spec_.confining_tolerance) {
-        outcome_.warnings.push_back(fmt::format(
+    if (drained && outcome_.worst_confining_error > spec_.confining_tolerance)
+        warn(fmt::format(
             "the confining stress left its tolerance: worst error {:.2f} % (tolerance {:.2g} %)",
             100 * outcome_.worst_confining_error, 100 * spec_.confining_tolerance));
-        say("warning: " + outcome_.warnings.back());
-    }
     stage_ = Stage::done;
 }
 
 namespace {
-// A row is its stage name and then plain numbers.
-template <class IO, class Row>
-void row_numbers(IO& io, Row& r) {
-    io.pod(r.time), io.pod(r.step), io.pod(r.axial_strain), io.pod(r.radial_strain);
-    io.pod(r.volumetric_strain), io.pod(r.sigma1), io.pod(r.sigma3), io.pod(r.sigma1_contacts);
-    io.pod(r.sigma3_contacts), io.pod(r.q), io.pod(r.p);
-    io.pod(r.p_eff), io.pod(r.excess_pore_pressure), io.pod(r.porosity), io.pod(r.void_ratio);
-    io.pod(r.coordination), io.pod(r.mechanical_coordination), io.pod(r.unbalanced_force_ratio);
-    io.pod(r.inertial_number), io.pod(r.force_top), io.pod(r.force_bottom);
-    io.pod(r.force_lateral), io.pod(r.confining_error), io.pod(r.bonds), io.pod(r.cracks);
-    io.pod(r.cracks_tensile), io.pod(r.cracks_shear), io.pod(r.contacts_ss), io.pod(r.contacts_sc);
-    io.pod(r.contacts_cc), io.pod(r.fn_ss), io.pod(r.fn_sc), io.pod(r.fn_cc), io.pod(r.energy);
-    io.vec(r.spheres);
-}
-constexpr std::uint64_t test_magic = 0x34584952544c47ull; // "GLTRIX4"
+constexpr std::uint64_t test_magic = 0x35584952544c47ull; // "GLTRIX5"
 } // namespace
-
-void save_results(std::ostream& os, const std::vector<HistoryRow>& history,
-                  const TriaxialOutcome& o) {
-    BinaryWriter w(os);
-    w.pod(static_cast<std::uint64_t>(history.size()));
-    for (const auto& r : history) {
-        w.str(r.stage);
-        row_numbers(w, r);
-    }
-    w.pod(o.consolidated), w.pod(o.porosity_consolidated), w.pod(o.worst_confining_error);
-    w.pod(o.max_inertial_number), w.pod(o.steps);
-    w.pod(static_cast<std::uint64_t>(o.warnings.size()));
-    for (const auto& x : o.warnings) w.str(x);
-}
-
-void load_results(std::istream& is, const std::string& what, std::vector<HistoryRow>& history,
-                  TriaxialOutcome& o) {
-    BinaryReader r(is, what);
-    history.resize(r.pod<std::uint64_t>());
-    for (auto& x : history) {
-        x.stage = r.str();
-        row_numbers(r, x);
-    }
-    r.pod(o.consolidated), r.pod(o.porosity_consolidated), r.pod(o.worst_confining_error);
-    r.pod(o.max_inertial_number), r.pod(o.steps);
-    o.warnings.resize(r.pod<std::uint64_t>());
-    for (auto& x : o.warnings) x = r.str();
-}
 
 void TriaxialTest::save(std::ostream& os) const {
     BinaryWriter w(os);
     w.pod(test_magic);
-    w.pod(stage_), w.pod(k_), w.vec(sums_), w.pod(samples_);
+    save_stage(w);
+    w.vec(sums_), w.pod(samples_);
     w.pod(h0_), w.pod(v0_), w.pod(next_record_), w.pod(sigma3_sum_), w.pod(sigma3_samples_);
     w.pod(ramp_steps_);
     w.vec(cell_.servo_state());
-    w.str(prev_.stage);
-    row_numbers(w, prev_);
+    SaveColumns row(w);
+    HistoryRow::columns(row, prev_);
     save_results(os, history_, outcome_);
 }
 
 void TriaxialTest::restore(std::istream& is, const std::string& what) {
     BinaryReader r(is, what);
     if (r.pod<std::uint64_t>() != test_magic) r.fail("not a triaxial test's state");
-    r.pod(stage_), r.pod(k_), r.vec(sums_), r.pod(samples_);
+    restore_stage(r);
+    r.vec(sums_), r.pod(samples_);
     r.pod(h0_), r.pod(v0_), r.pod(next_record_), r.pod(sigma3_sum_), r.pod(sigma3_samples_);
     r.pod(ramp_steps_);
     std::vector<double> servo;
     r.vec(servo);
     cell_.set_servo_state(servo);
-    prev_.stage = r.str();
-    row_numbers(r, prev_);
+    LoadColumns row(r);
+    HistoryRow::columns(row, prev_);
     load_results(is, what, history_, outcome_);
-    c_.update_from_walls(w_);
+    c_.update_from_walls(w_, cell_.walls());
     started_ms_ = now_ms(), started_steps_ = outcome_.steps; // speed from here on
 }
 

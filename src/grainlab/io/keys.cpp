@@ -1,0 +1,104 @@
+#include "grainlab/io/keys.hpp"
+
+namespace grainlab::io {
+
+namespace {
+constexpr const char* stress_range = "[1 Pa, 1 GPa]";
+
+std::string list_of(const std::vector<double>& v) {
+    std::string out;
+    for (double c : v) out += fmt::format("{}{}", out.empty() ? "" : ", ", c);
+    return out;
+}
+
+/// "quantity (m; also cm, mm, …)" for the reference's value column.
+std::string quantity_text(Dimension d) {
+    if (d == Dimension::fraction) return "number (or \"%\")";
+    if (*si_name(d) == '\0') return "number";
+    return fmt::format("quantity [{}] ({})", si_name(d), unit_names(d));
+}
+} // namespace
+
+void KeyReader::stresses(const char* name, std::vector<double>& out, const char*) {
+    names_.push_back(name);
+    const std::string key = name;
+    if (!t_.has(key)) t_.fail(key, fmt::format("is required; accepted: {}", stress_range));
+    out.clear();
+    auto check = [&](double v, const std::string& k) {
+        if (!(v >= 1.0 && v <= 1e9))
+            t_.fail(k, fmt::format("= {:.6g} Pa; accepted: {}", v, stress_range));
+        out.push_back(v);
+    };
+    if (const auto* a = t_.node(key).as_array()) {
+        if (a->empty()) t_.fail(key, "is an empty list");
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            const std::string k = fmt::format("{}[{}]", key, i);
+            check(t_.quantity(*a->get(i), Dimension::stress, k), k);
+        }
+    } else {
+        check(t_.quantity(t_.node(key), Dimension::stress, key), key);
+    }
+}
+
+void KeyReader::spheres(const char* name, std::vector<measure::SphereRegion>& out, const char*) {
+    names_.push_back(name);
+    if (!t_.has(name)) return;
+    out.clear();
+    for (const auto& row : t_.rows(
+             name, {Dimension::length, Dimension::length, Dimension::length, Dimension::length}))
+        out.push_back({{row[0], row[1], row[2]}, row[3]});
+}
+
+std::string KeyWriter::text() const {
+    return fmt::format("[{}]\n{}{}", prefix_, keys_, tables_);
+}
+
+void KeyWriter::number(const char* name, double v, Dimension d, double, double, const std::string&,
+                       const char*) {
+    const char* unit = si_name(d);
+    keys_ +=
+        *unit ? fmt::format("{} = {}  # {}\n", name, v, unit) : fmt::format("{} = {}\n", name, v);
+}
+
+void KeyWriter::stresses(const char* name, const std::vector<double>& v, const char*) {
+    keys_ += fmt::format("{} = [{}]  # Pa\n", name, list_of(v));
+}
+
+void KeyWriter::spheres(const char* name, const std::vector<measure::SphereRegion>& v,
+                        const char*) {
+    if (v.empty()) return;
+    std::string rows;
+    for (const auto& m : v)
+        rows += fmt::format("{}[{}, {}, {}, {}]", rows.empty() ? "" : ", ", m.centre.x, m.centre.y,
+                            m.centre.z, m.radius);
+    keys_ += fmt::format("{} = [{}]  # [x, y, z, radius] in m\n", name, rows);
+}
+
+std::string KeyReference::text() const {
+    return fmt::format("### {}\n\n| key | value | default | accepted | meaning |\n"
+                       "|---|---|---|---|---|\n{}{}",
+                       title_, rows_, tables_);
+}
+
+void KeyReference::row(const char* name, const std::string& value, const std::string& fallback,
+                       const std::string& range, const char* doc) {
+    rows_ += fmt::format("| `{}` | {} | {} | {} | {} |\n", name, value, fallback, range, doc);
+}
+
+void KeyReference::number(const char* name, double v, Dimension d, double, double,
+                          const std::string& range, const char* doc) {
+    const char* unit = si_name(d);
+    row(name, quantity_text(d), *unit ? fmt::format("{} {}", v, unit) : fmt::format("{}", v), range,
+        doc);
+}
+
+void KeyReference::stresses(const char* name, const std::vector<double>&, const char* doc) {
+    row(name, "stress or list of stresses [Pa] (Pa, kPa, MPa, GPa)", "required", stress_range, doc);
+}
+
+void KeyReference::spheres(const char* name, const std::vector<measure::SphereRegion>&,
+                           const char* doc) {
+    row(name, "list of [x, y, z, radius] lengths [m]", "none", "inside the specimen", doc);
+}
+
+} // namespace grainlab::io

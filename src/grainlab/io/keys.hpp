@@ -1,0 +1,191 @@
+#pragma once
+// A scenario table's keys, declared once. A table declares its keys, in order, in one function
+//   template <class K, class S> void keys(K& k, S& s)
+// by calling, for each key,
+//   k.number(name, field, dimension, lo, hi, range, doc)  a quantity in [lo, hi], units per
+//                                                         the dimension (toml_reader.hpp);
+//   k.integer(name, field, lo, hi, doc);
+//   k.boolean(name, field, doc);
+//   k.choice(name, field, {{"text", value}, …}, doc);
+//   k.text(name, field, doc)                        a string;
+//   k.text_choice(name, field, {"text", …}, doc)   a string among those given;
+//   k.stresses(name, field, doc)        one stress or a list of them, each in [1 Pa, 1 GPa]
+//                                       (required: the field's list starts empty);
+//   k.spheres(name, field, doc)         rows [x, y, z, radius] of lengths (optional);
+//   k.table(name, doc, [&](auto& sub) { keys(sub, s.part); })  a sub-table.
+// The field's value before reading is the default (the struct's own initialisers), and `range`
+// is the text of the accepted range that errors and the key reference quote. Three visitors
+// follow from one declaration: KeyReader (reads and checks a TOML table, unknown keys are
+// errors with the closest known one), KeyWriter (the resolved TOML of a run folder) and
+// KeyReference (the Markdown key reference of docs/scenario-keys.md).
+
+#include "grainlab/io/text_format.hpp"
+#include "grainlab/io/toml_reader.hpp"
+#include "grainlab/measure/volumes.hpp"
+
+#include <cstdint>
+#include <fmt/format.h>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace grainlab::io {
+
+template <class E>
+using Choices = std::initializer_list<std::pair<const char*, E>>;
+
+/// Reads the declared keys from a table; finish() (or the destructor's caller, table())
+/// rejects every key not declared.
+class KeyReader {
+  public:
+    explicit KeyReader(TomlReader t) : t_(std::move(t)) {}
+    const TomlReader& toml() const { return t_; }
+    /// Throws SetupError for a key of the table that was not declared.
+    void finish() const { t_.only(names_); }
+
+    void number(const char* name, double& v, Dimension d, double lo, double hi,
+                const std::string& range, const char*) {
+        names_.push_back(name);
+        v = t_.number(name, d, v, lo, hi, range.c_str());
+    }
+    template <class I>
+    void integer(const char* name, I& v, std::int64_t lo, std::int64_t hi, const char*) {
+        names_.push_back(name);
+        v = static_cast<I>(t_.integer(name, static_cast<std::int64_t>(v), lo, hi));
+    }
+    void boolean(const char* name, bool& v, const char*) {
+        names_.push_back(name);
+        v = t_.boolean(name, v);
+    }
+    template <class E>
+    void choice(const char* name, E& v, Choices<E> choices, const char*) {
+        names_.push_back(name);
+        std::vector<std::string> texts;
+        std::string current;
+        for (const auto& [text, value] : choices) {
+            texts.push_back(text);
+            if (value == v) current = text;
+        }
+        const std::string got = t_.choice(name, texts, current);
+        for (const auto& [text, value] : choices)
+            if (got == text) v = value;
+    }
+    void text(const char* name, std::string& v, const char*) {
+        names_.push_back(name);
+        v = t_.string(name, v);
+    }
+    void text_choice(const char* name, std::string& v, const std::vector<std::string>& options,
+                     const char*) {
+        names_.push_back(name);
+        v = t_.choice(name, options, v);
+    }
+    void stresses(const char* name, std::vector<double>& v, const char*);
+    void spheres(const char* name, std::vector<measure::SphereRegion>& v, const char*);
+    template <class F>
+    void table(const char* name, const char*, F&& keys) {
+        names_.push_back(name);
+        KeyReader sub(t_.table(name));
+        keys(sub);
+        sub.finish();
+    }
+
+  private:
+    TomlReader t_;
+    std::vector<std::string> names_;
+};
+
+/// The keys as TOML lines, every default spelled out; a quantity's line ends with its SI unit
+/// as a comment. Sub-tables follow as [prefix.name] sections.
+class KeyWriter {
+  public:
+    explicit KeyWriter(std::string prefix) : prefix_(std::move(prefix)) {}
+    /// "[prefix]\n" with the keys, then the sub-tables.
+    std::string text() const;
+
+    void number(const char* name, double v, Dimension d, double, double, const std::string&,
+                const char*);
+    template <class I>
+    void integer(const char* name, I v, std::int64_t, std::int64_t, const char*) {
+        keys_ += fmt::format("{} = {}\n", name, v);
+    }
+    void boolean(const char* name, bool v, const char*) {
+        keys_ += fmt::format("{} = {}\n", name, v);
+    }
+    template <class E>
+    void choice(const char* name, E v, Choices<E> choices, const char*) {
+        for (const auto& [text, value] : choices)
+            if (value == v) keys_ += fmt::format("{} = \"{}\"\n", name, text);
+    }
+    void text(const char* name, const std::string& v, const char*) {
+        keys_ += fmt::format("{} = {}\n", name, quoted(v));
+    }
+    void text_choice(const char* name, const std::string& v, const std::vector<std::string>&,
+                     const char*) {
+        keys_ += fmt::format("{} = \"{}\"\n", name, v);
+    }
+    void stresses(const char* name, const std::vector<double>& v, const char*);
+    void spheres(const char* name, const std::vector<measure::SphereRegion>& v, const char*);
+    template <class F>
+    void table(const char* name, const char*, F&& keys) {
+        KeyWriter sub(prefix_ + "." + name);
+        keys(sub);
+        tables_ += "\n" + sub.text();
+    }
+
+  private:
+    std::string prefix_, keys_, tables_;
+};
+
+/// One Markdown table per TOML table: key, value and unit, default, accepted range, meaning.
+class KeyReference {
+  public:
+    /// `title` heads the table (e.g. "`[test]` of a triaxial test").
+    KeyReference(std::string prefix, std::string title)
+        : prefix_(std::move(prefix)), title_(std::move(title)) {}
+    std::string text() const;
+
+    void number(const char* name, double v, Dimension d, double, double, const std::string& range,
+                const char* doc);
+    template <class I>
+    void integer(const char* name, I v, std::int64_t lo, std::int64_t hi, const char* doc) {
+        row(name, "integer", fmt::format("{}", v), fmt::format("[{}, {}]", lo, hi), doc);
+    }
+    void boolean(const char* name, bool v, const char* doc) {
+        row(name, "true or false", fmt::format("{}", v), "", doc);
+    }
+    template <class E>
+    void choice(const char* name, E v, Choices<E> choices, const char* doc) {
+        std::string texts, current;
+        for (const auto& [text, value] : choices) {
+            texts += fmt::format("{}\"{}\"", texts.empty() ? "" : ", ", text);
+            if (value == v) current = fmt::format("\"{}\"", text);
+        }
+        row(name, "one of " + texts, current, "", doc);
+    }
+    void text(const char* name, const std::string& v, const char* doc) {
+        row(name, "string", fmt::format("\"{}\"", v), "", doc);
+    }
+    void text_choice(const char* name, const std::string& v,
+                     const std::vector<std::string>& options, const char* doc) {
+        std::string texts;
+        for (const auto& o : options)
+            texts += fmt::format("{}\"{}\"", texts.empty() ? "" : ", ", o);
+        row(name, "one of " + texts, fmt::format("\"{}\"", v), "", doc);
+    }
+    void stresses(const char* name, const std::vector<double>& v, const char* doc);
+    void spheres(const char* name, const std::vector<measure::SphereRegion>& v, const char* doc);
+    template <class F>
+    void table(const char* name, const char* doc, F&& keys) {
+        KeyReference sub(prefix_ + "." + name, fmt::format("`[{}.{}]`: {}", prefix_, name, doc));
+        keys(sub);
+        tables_ += "\n" + sub.text();
+    }
+
+  private:
+    void row(const char* name, const std::string& value, const std::string& fallback,
+             const std::string& range, const char* doc);
+    std::string prefix_, title_, rows_, tables_;
+};
+
+} // namespace grainlab::io

@@ -1,0 +1,83 @@
+#include "grainlab/io/run_settings.hpp"
+
+#include "grainlab/base/errors.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/text_format.hpp"
+#include "grainlab/io/toml_reader.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+
+namespace grainlab::io {
+
+namespace fs = std::filesystem;
+
+RunSettings read_run_settings(const TomlReader& root, const std::string& path,
+                              const std::vector<std::string>& overrides) {
+    RunSettings s;
+    s.file = path;
+    s.overrides = overrides;
+
+    // The specimen: a saved folder, or a preparation scenario that makes it.
+    const TomlReader sp = root.table("specimen");
+    sp.only({"folder", "prepare"});
+    if (sp.has("folder") == sp.has("prepare"))
+        sp.fail("folder", "give exactly one of specimen.folder (a saved specimen) and "
+                          "specimen.prepare (a preparation scenario)");
+    if (sp.has("prepare")) {
+        const fs::path prep = fs::path(path).parent_path() / sp.string("prepare", {});
+        if (!fs::exists(prep))
+            sp.fail("prepare", fmt::format("no such file: {} (paths are relative to {})",
+                                           prep.string(), path));
+        s.prepare_file = prep.lexically_normal().string();
+        const PrepareScenario ps = read_prepare_scenario(*s.prepare_file);
+        s.specimen_folder = ps.output;
+        s.material = ps.material;
+    } else {
+        s.specimen_folder = sp.string("folder", {});
+        if (!fs::exists(fs::path(s.specimen_folder) / "specimen.toml"))
+            sp.fail("folder", fmt::format("no specimen in {} (make one with grainlab prepare, or "
+                                          "give specimen.prepare instead)",
+                                          s.specimen_folder));
+    }
+    if (fs::exists(fs::path(s.specimen_folder) / "specimen.toml"))
+        s.material = load_specimen(s.specimen_folder).material;
+
+    // The test's material: the specimen's unless overridden.
+    const TomlReader mt = root.table("material");
+    mt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode", "wall",
+             "model", "rolling_friction", "rolling_damping", "hertz", "bond"});
+    const TomlReader wt = mt.table("wall");
+    wt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"});
+    const prep::ParticleMaterial before = s.material;
+    s.material.particle_contact = read_contact(mt, before.particle_contact);
+    s.material.wall_contact = read_contact(wt, before.wall_contact);
+    s.particle_model = read_model(mt, s.material.particle_contact);
+    if (s.particle_model.is_bond()) s.bond_gap = read_bond_gap(mt);
+    auto contact_given = [](const TomlReader& t) {
+        for (const char* k :
+             {"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"})
+            if (t.has(k)) return true;
+        return false;
+    };
+    s.material_changed = contact_given(mt) || mt.has("model") || contact_given(wt);
+
+    return s;
+}
+
+std::string default_output(const std::string& path) {
+    return (fs::path("runs") / fs::path(path).stem()).string();
+}
+
+std::string run_settings_toml(const RunSettings& s) {
+    std::string overrides;
+    for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
+    return fmt::format(
+        "# The resolved scenario of this run: {}{}{}\n\n[specimen]\nfolder = {}\n\n"
+        "[material]  # {}\n{}{}\n[material.wall]\n{}",
+        s.file, s.overrides.empty() ? "" : "\n# with", overrides, quoted(s.specimen_folder),
+        s.material.name, contact_toml(s.material.particle_contact),
+        model_toml(s.particle_model, s.bond_gap), contact_toml(s.material.wall_contact));
+}
+
+} // namespace grainlab::io

@@ -1,0 +1,169 @@
+#pragma once
+// The columns of a test's history, declared once. A row type declares them, in order, in
+//   template <class V, class Self> static void columns(V& v, Self& row);
+// by calling
+//   v.text(name, field)                   the stage name (no unit);
+//   v.real(name, unit, field, digits)     a number, written with `digits` significant digits;
+//   v.count(name, unit, field)            an integer;
+//   v.derived(name, unit, value, digits)  written, computed from the row's fields, not saved;
+//   v.kept(field)                         saved in checkpoints, not written;
+//   v.list(prefix, items, columns)        one group of columns per item, named prefix1_…,
+//                                         prefix2_… (the count of the first row);
+// a unit "" writes no brackets. The CSV header, the CSV rows and the checkpointed rows are
+// the visitors below.
+
+#include "grainlab/base/binary_io.hpp"
+
+#include <cstdint>
+#include <fmt/format.h>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace grainlab::lab {
+
+/// "name [unit]," for every column.
+class CsvHeader {
+  public:
+    explicit CsvHeader(std::string& out) : out_(out) {}
+    void text(const char* name, const std::string&) { add(name, ""); }
+    template <class T>
+    void real(const char* name, const char* unit, const T&, int) {
+        add(name, unit);
+    }
+    template <class T>
+    void count(const char* name, const char* unit, const T&) {
+        add(name, unit);
+    }
+    void derived(const char* name, const char* unit, double, int) { add(name, unit); }
+    template <class T>
+    void kept(const T&) {}
+    template <class Item, class Columns>
+    void list(const char* prefix, const std::vector<Item>& items, Columns&& columns) {
+        const Item blank{};
+        for (std::size_t k = 1; k <= items.size(); ++k) {
+            prefix_ = fmt::format("{}{}_", prefix, k);
+            columns(*this, blank);
+        }
+        prefix_.clear();
+    }
+
+  private:
+    void add(const char* name, const char* unit) {
+        if (!out_.empty()) out_ += ',';
+        out_ += prefix_;
+        out_ += name;
+        if (*unit) fmt::format_to(std::back_inserter(out_), " [{}]", unit);
+    }
+    std::string& out_;
+    std::string prefix_;
+};
+
+/// One CSV line (without its newline).
+class CsvLine {
+  public:
+    explicit CsvLine(std::string& out) : out_(out) {}
+    void text(const char*, const std::string& v) { next(), out_ += v; }
+    template <class T>
+    void real(const char*, const char*, const T& v, int digits) {
+        next(), fmt::format_to(std::back_inserter(out_), "{:.{}g}", v, digits);
+    }
+    template <class T>
+    void count(const char*, const char*, const T& v) {
+        next(), fmt::format_to(std::back_inserter(out_), "{}", v);
+    }
+    void derived(const char* name, const char* unit, double v, int digits) {
+        real(name, unit, v, digits);
+    }
+    template <class T>
+    void kept(const T&) {}
+    template <class Item, class Columns>
+    void list(const char*, const std::vector<Item>& items, Columns&& columns) {
+        for (const Item& x : items) columns(*this, x);
+    }
+
+  private:
+    void next() {
+        if (!first_) out_ += ',';
+        first_ = false;
+    }
+    std::string& out_;
+    bool first_ = true;
+};
+
+/// A row into a checkpoint: every column but the derived ones, and the kept fields.
+class SaveColumns {
+  public:
+    explicit SaveColumns(BinaryWriter& w) : w_(w) {}
+    void text(const char*, const std::string& v) { w_.str(v); }
+    template <class T>
+    void real(const char*, const char*, const T& v, int) {
+        w_.pod(v);
+    }
+    template <class T>
+    void count(const char*, const char*, const T& v) {
+        w_.pod(v);
+    }
+    void derived(const char*, const char*, double, int) {}
+    template <class T>
+    void kept(const T& v) {
+        w_.pod(v);
+    }
+    template <class Item, class Columns>
+    void list(const char*, const std::vector<Item>& items, Columns&& columns) {
+        w_.pod(static_cast<std::uint64_t>(items.size()));
+        for (const Item& x : items) columns(*this, x);
+    }
+
+  private:
+    BinaryWriter& w_;
+};
+
+/// A row back from a checkpoint.
+class LoadColumns {
+  public:
+    explicit LoadColumns(BinaryReader& r) : r_(r) {}
+    void text(const char*, std::string& v) { v = r_.str(); }
+    template <class T>
+    void real(const char*, const char*, T& v, int) {
+        r_.pod(v);
+    }
+    template <class T>
+    void count(const char*, const char*, T& v) {
+        r_.pod(v);
+    }
+    void derived(const char*, const char*, double, int) {}
+    template <class T>
+    void kept(T& v) {
+        r_.pod(v);
+    }
+    template <class Item, class Columns>
+    void list(const char*, std::vector<Item>& items, Columns&& columns) {
+        const auto n = r_.pod<std::uint64_t>();
+        if (n > 100000) r_.fail("a row's list length is implausible");
+        items.resize(n);
+        for (Item& x : items) columns(*this, x);
+    }
+
+  private:
+    BinaryReader& r_;
+};
+
+/// history.csv of a test: the header, then one line per row.
+template <class Row>
+std::string history_csv(const std::vector<Row>& rows) {
+    std::string out;
+    const Row blank{};
+    CsvHeader header(out);
+    Row::columns(header, rows.empty() ? blank : rows.front());
+    out += '\n';
+    out.reserve(out.size() * (rows.size() + 1));
+    for (const Row& r : rows) {
+        CsvLine line(out);
+        Row::columns(line, r);
+        out += '\n';
+    }
+    return out;
+}
+
+} // namespace grainlab::lab

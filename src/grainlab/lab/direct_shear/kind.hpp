@@ -1,0 +1,40 @@
+#pragma once
+// The direct shear test as the lab driver runs it (lab_test.hpp).
+
+#include "grainlab/lab/direct_shear/direct_shear_test.hpp"
+#include "grainlab/lab/direct_shear/files.hpp"
+#include "grainlab/lab/direct_shear/scenario.hpp"
+#include "grainlab/lab/direct_shear/summary.hpp"
+#include "grainlab/lab/lab_test.hpp"
+
+namespace grainlab::lab {
+
+struct DirectShearKind {
+    static constexpr const char* name = "direct_shear";
+    static constexpr const char* level_noun = "normal stress";
+    using Scenario = DirectShearScenario;
+    using Spec = DirectShearSpec;
+    using Row = ShearRow;
+    using Outcome = ShearOutcome;
+    using Summary = ShearSummary;
+    using Test = DirectShearTest;
+    using Setup = ShearBox; ///< fitted to the specimen, checked against its smallest particle
+
+    static Setup setup(const io::RunSettings& run, const Scenario& s,
+                       const io::SpecimenData& specimen);
+    static engine::World world(const Setup& box, const Spec& spec, const io::SpecimenData& specimen,
+                               const io::RunSettings& run);
+    static double level(const Spec& spec) { return spec.normal_stress; }
+    static std::string title(const Spec& spec);
+    static std::string apparatus(const Setup& box);
+    static std::string shearing(const Spec& spec);
+    static double shear_steps(const Spec& spec, double dt);
+    /// The shear displacement in % of the maximum.
+    static std::optional<double> snapshot_label(const Row& row, const Spec& spec);
+    static std::string result(const Summary& s, const Spec& spec);
+    static Combined combine(const std::vector<Summary>& tests);
+    static void speed_up(Scenario& s, double factor) { s.test.speed *= factor; }
+    static std::string loading(const Scenario& s);
+};
+
+} // namespace grainlab::lab

@@ -1,0 +1,54 @@
+#pragma once
+// What every test keeps of itself: its history rows (columns.hpp) and its outcome, the flags
+// and worst values its summary reports. Saved in checkpoints of runs of several tests.
+
+#include "grainlab/base/binary_io.hpp"
+#include "grainlab/lab/columns.hpp"
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace grainlab::lab {
+
+/// The outcome every test has; a test's own outcome derives from it and declares its further
+/// fields in `template <class IO, class Self> static void fields(IO& io, Self& o)` (io.pod).
+struct TestOutcome {
+    bool consolidated = false;
+    double max_inertial_number = 0.0;
+    std::uint64_t steps = 0;
+    std::vector<std::string> warnings;
+};
+
+template <class Row, class Outcome>
+void save_results(std::ostream& os, const std::vector<Row>& history, const Outcome& o) {
+    BinaryWriter w(os);
+    w.pod(static_cast<std::uint64_t>(history.size()));
+    SaveColumns columns(w);
+    for (const Row& r : history) Row::columns(columns, r);
+    w.pod(o.consolidated), w.pod(o.max_inertial_number), w.pod(o.steps);
+    Outcome::fields(w, o);
+    w.pod(static_cast<std::uint64_t>(o.warnings.size()));
+    for (const auto& x : o.warnings) w.str(x);
+}
+
+template <class Row, class Outcome>
+void load_results(std::istream& is, const std::string& what, std::vector<Row>& history,
+                  Outcome& o) {
+    BinaryReader r(is, what);
+    const auto rows = r.pod<std::uint64_t>();
+    if (rows > (std::uint64_t{1} << 32)) r.fail("a history length is implausible");
+    history.resize(rows);
+    LoadColumns columns(r);
+    for (Row& x : history) Row::columns(columns, x);
+    r.pod(o.consolidated), r.pod(o.max_inertial_number), r.pod(o.steps);
+    Outcome::fields(r, o);
+    const auto warnings = r.pod<std::uint64_t>();
+    if (warnings > 100000) r.fail("a warning count is implausible");
+    o.warnings.resize(warnings);
+    for (auto& x : o.warnings) x = r.str();
+}
+
+} // namespace grainlab::lab

@@ -1,0 +1,124 @@
+#pragma once
+// What every lab test shares: its stages (consolidation, then shearing), its history and
+// outcome, its progress lines and warnings, and the grain scale of its inertial number. A test
+// derives from StagedTest<Row, Outcome> and advances its current stage by one step at a time;
+// run() goes from where the test stands (the start, or a restored checkpoint) to the end.
+
+#include "grainlab/base/binary_io.hpp"
+#include "grainlab/engine/world.hpp"
+#include "grainlab/lab/observer.hpp"
+#include "grainlab/lab/progress.hpp"
+#include "grainlab/lab/results.hpp"
+#include "grainlab/lab/test_settings.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grainlab::lab {
+
+/// d50 of the bodies (by mass, as a sieve analysis) and the grain density the inertial number
+/// sees: the inertial masses' under density scaling (physics.md §1.4).
+struct GrainScale {
+    double d50 = 0.0, density = 0.0;
+};
+/// Throws SetupError "`test`: the specimen has no particles" for an empty world.
+GrainScale grain_scale(const engine::World& world, const char* test);
+
+template <class Row, class Outcome>
+class StagedTest {
+  public:
+    virtual ~StagedTest() = default;
+    StagedTest(const StagedTest&) = delete;
+    StagedTest& operator=(const StagedTest&) = delete;
+
+    void run() {
+        while (stage_ != Stage::done) {
+            obs_.between_steps();
+            if (stage_ == Stage::consolidation)
+                advance_consolidation();
+            else
+                advance_shear();
+        }
+    }
+    bool finished() const { return stage_ == Stage::done; }
+    const Outcome& outcome() const { return outcome_; }
+    const std::vector<Row>& history() const { return history_; }
+    double d50() const { return grains_.d50; }
+    double grain_density() const { return grains_.density; }
+
+    /// Inertial number I = γ̇ d50 √(ρ/p) (physics.md §1.4) of a shear rate at a stress.
+    double inertial_number(double shear_rate, double p) const {
+        return p > 0.0 ? std::fabs(shear_rate) * grains_.d50 * std::sqrt(grains_.density / p) : 0.0;
+    }
+
+  protected:
+    enum class Stage : std::uint8_t { consolidation, shear, done };
+
+    /// Sets the test's local damping and starts the energy budget when asked.
+    StagedTest(engine::World& world, TestObserver<Row> observer, const TestSettings& settings,
+               const char* test)
+        : w_(world), obs_(std::move(observer)), grains_(grain_scale(world, test)),
+          last_tick_(now_ms()) {
+        w_.settings().local_damping = settings.local_damping;
+        if (settings.energy) w_.start_energy_tracking();
+    }
+
+    virtual void advance_consolidation() = 0;
+    virtual void advance_shear() = 0;
+
+    /// One step of the world, counted in the stage and in the outcome.
+    void step() {
+        w_.step();
+        ++outcome_.steps;
+        ++k_;
+    }
+    void record(Row row) {
+        if (obs_.row) obs_.row(row);
+        history_.push_back(std::move(row));
+    }
+    void say(const std::string& s) const {
+        if (obs_.message) obs_.message(s);
+    }
+    void warn(std::string w) {
+        outcome_.warnings.push_back(std::move(w));
+        say("warning: " + outcome_.warnings.back());
+    }
+    /// A consolidation check at the end of a check interval (consolidation.hpp), `error` the
+    /// worst relative error of the held stresses (named `what`) over the interval.
+    bool consolidation_checked(const ConsolidationCriteria& cc, double error, const char* what) {
+        const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
+        return consolidation_ends(cc, k_, error, ufr, w_.step_count(), what, tick(last_tick_),
+                                  obs_.message, outcome_.consolidated, outcome_.warnings);
+    }
+    /// The shearing stage begins (after the consolidation's last row).
+    void consolidated() {
+        stage_ = Stage::shear;
+        k_ = 0;
+    }
+    /// Warns when the inertial number `i0` of the shearing at `rate` (as text) is above the
+    /// quasi-static bound; `key` is the scenario key that sets the rate.
+    void check_quasi_static(double i0, double limit, const std::string& rate, const char* key) {
+        if (i0 <= limit) return;
+        warn(fmt::format("shearing at {} gives an inertial number of {:.1e}, above the "
+                         "quasi-static bound {:.0e}: lower test.{} for results",
+                         rate, i0, limit, key));
+    }
+    void save_stage(BinaryWriter& w) const { w.pod(stage_), w.pod(k_); }
+    void restore_stage(BinaryReader& r) {
+        r.pod(stage_), r.pod(k_);
+        if (static_cast<std::uint8_t>(stage_) > static_cast<std::uint8_t>(Stage::done))
+            r.fail("a test stage is out of range");
+    }
+
+    engine::World& w_;
+    TestObserver<Row> obs_;
+    GrainScale grains_;
+    Stage stage_ = Stage::consolidation;
+    std::uint64_t k_ = 0; ///< steps taken in the current stage
+    Outcome outcome_;
+    std::vector<Row> history_;
+    std::int64_t last_tick_ = 0;
+};
+
+} // namespace grainlab::lab

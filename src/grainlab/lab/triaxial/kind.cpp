@@ -1,0 +1,72 @@
+#include "grainlab/lab/triaxial/kind.hpp"
+
+#include "grainlab/base/atomic_file.hpp"
+#include "grainlab/lab/test_world.hpp"
+
+#include <fmt/format.h>
+
+namespace grainlab::lab {
+
+TriaxialKind::Setup TriaxialKind::setup(const io::RunSettings&, const Scenario&,
+                                        const io::SpecimenData& specimen) {
+    return specimen.container;
+}
+
+engine::World TriaxialKind::world(const Setup&, const Spec& spec, const io::SpecimenData& specimen,
+                                  const io::RunSettings& run) {
+    return io::make_world(specimen, test_world_settings(specimen, spec.local_damping),
+                          &run.particle_model);
+}
+
+std::string TriaxialKind::title(const Spec& spec) {
+    return fmt::format("triaxial test, {}, σ3 = {:.4g} kPa", to_string(spec.drainage),
+                       spec.confining / 1e3);
+}
+
+std::string TriaxialKind::shearing(const Spec& spec) {
+    return fmt::format("shearing to {:.3g} % at {:.3g} %/s", 100 * spec.final_strain,
+                       100 * spec.strain_rate);
+}
+
+double TriaxialKind::shear_steps(const Spec& spec, double dt) {
+    return spec.final_strain / spec.strain_rate / dt;
+}
+
+std::optional<double> TriaxialKind::snapshot_label(const Row& row, const Spec&) {
+    if (row.stage != "shear") return std::nullopt;
+    return 100 * row.axial_strain;
+}
+
+std::string TriaxialKind::result(const Summary& s, const Spec& spec) {
+    return fmt::format(
+        "porosity after consolidation {:.4f}; peak q {:.4g} kPa at {:.3g} % axial strain "
+        "(φ_peak {:.1f}°), residual q {:.4g} kPa (φ_res {:.1f}°), E50 {:.4g} MPa, max dilatancy "
+        "angle {:.1f}°{}; confining stress within {:.2f} % of its target",
+        s.porosity_consolidated, s.peak_q / 1e3, 100 * s.strain_at_peak, s.friction_peak_deg,
+        s.residual_q / 1e3, s.friction_residual_deg, s.e50 / 1e6, s.max_dilatancy_deg,
+        spec.drainage == Drainage::undrained
+            ? fmt::format(", final Δu {:.4g} kPa", s.final_excess_pore_pressure / 1e3)
+            : std::string(),
+        100 * s.worst_confining_error);
+}
+
+Combined TriaxialKind::combine(const std::vector<Summary>& tests) {
+    const MohrCoulomb mc = fit_mohr_coulomb(tests);
+    return {combined_json(tests, mc),
+            fmt::format("Mohr–Coulomb envelope of the peaks: φ′ = {:.2f}°, c′ = {:.4g} kPa "
+                        "(R² = {:.4f})",
+                        mc.friction_deg, mc.cohesion / 1e3, mc.r2)};
+}
+
+std::string TriaxialKind::loading(const Scenario& s) {
+    return fmt::format("{:.3g} %/s", 100 * s.test.strain_rate);
+}
+
+void TriaxialKind::write_files(const std::filesystem::path& dir, const Test& test,
+                               const engine::World& world, const io::RunSettings& run) {
+    if (run.particle_model.is_bond())
+        write_atomic((dir / "cracks.csv").string(),
+                     cracks_csv(world.cracks(), test.history(), world.walls()));
+}
+
+} // namespace grainlab::lab
