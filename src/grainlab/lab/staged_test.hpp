@@ -5,6 +5,7 @@
 // run() goes from where the test stands (the start, or a restored checkpoint) to the end.
 
 #include "grainlab/base/binary_io.hpp"
+#include "grainlab/control/boundary.hpp"
 #include "grainlab/engine/world.hpp"
 #include "grainlab/lab/observer.hpp"
 #include "grainlab/lab/progress.hpp"
@@ -66,6 +67,40 @@ class StagedTest {
 
     virtual void advance_consolidation() = 0;
     virtual void advance_shear() = 0;
+    /// A history row of the current state, in `stage`.
+    virtual Row measure_row(const std::string& stage) = 0;
+    /// The consolidation ended in the row `end` (recorded next): the outcome's fields of it.
+    virtual void consolidation_done(const Row& end) = 0;
+
+    /// One step of consolidation through `boundary` to the stress `target`, every loading
+    /// surface servo-held: a row every record_steps; every check_interval, the criteria on the
+    /// worst held stress, averaged over the interval (its errors named `what`). When they end
+    /// it, the boundary stops, the last row is recorded and shearing begins.
+    void consolidate(control::Boundary& boundary, double target, const TestSettings& s,
+                     const char* what) {
+        const control::HeldStresses held = boundary.hold(w_, target);
+        held_sums_.resize(held.n, 0.0);
+        for (std::size_t j = 0; j < held.n; ++j) held_sums_[j] += held[j];
+        ++held_samples_;
+        step();
+        if (k_ % static_cast<std::uint64_t>(s.record_steps) == 0)
+            record(measure_row("consolidation"));
+        if (k_ % static_cast<std::uint64_t>(s.consolidation.check_interval) != 0) return;
+        double worst = 0.0;
+        for (double& x : held_sums_) {
+            worst = std::fmax(worst,
+                              std::fabs(x / static_cast<double>(held_samples_) - target) / target);
+            x = 0.0;
+        }
+        held_samples_ = 0;
+        if (!consolidation_checked(s.consolidation, worst, what)) return;
+        boundary.stop(w_);
+        Row end = measure_row("consolidation");
+        consolidation_done(end);
+        record(std::move(end));
+        stage_ = Stage::shear;
+        k_ = 0;
+    }
 
     /// One step of the world, counted in the stage and in the outcome.
     void step() {
@@ -91,11 +126,6 @@ class StagedTest {
         return consolidation_ends(cc, k_, error, ufr, w_.step_count(), what, tick(last_tick_),
                                   obs_.message, outcome_.consolidated, outcome_.warnings);
     }
-    /// The shearing stage begins (after the consolidation's last row).
-    void consolidated() {
-        stage_ = Stage::shear;
-        k_ = 0;
-    }
     /// Warns when the inertial number `i0` of the shearing at `rate` (as text) is above the
     /// quasi-static bound; `key` is the scenario key that sets the rate.
     void check_quasi_static(double i0, double limit, const std::string& rate, const char* key) {
@@ -104,11 +134,26 @@ class StagedTest {
                          "quasi-static bound {:.0e}: lower test.{} for results",
                          rate, i0, limit, key));
     }
-    void save_stage(BinaryWriter& w) const { w.pod(stage_), w.pod(k_); }
-    void restore_stage(BinaryReader& r) {
-        r.pod(stage_), r.pod(k_);
+    /// The shearing ends; when `check` and the held stress (named `what`) left its tolerance
+    /// in some row (`worst` > `tolerance`, relative), a warning says so.
+    void shearing_done(bool check, const char* what, double worst, double tolerance) {
+        if (check && worst > tolerance)
+            warn(fmt::format("the {} left its tolerance: worst error {:.2f} % (tolerance {:.2g} %)",
+                             what, 100 * worst, 100 * tolerance));
+        stage_ = Stage::done;
+    }
+    /// The head of a test's checkpoint state: its `magic` (which test and which layout), the
+    /// stage and its step count. restore_stage refuses another test's state, naming `test`.
+    void save_stage(BinaryWriter& w, std::uint64_t magic) const {
+        w.pod(magic), w.pod(stage_), w.pod(k_), w.vec(held_sums_), w.pod(held_samples_);
+    }
+    void restore_stage(BinaryReader& r, std::uint64_t magic, const char* test) {
+        if (r.pod<std::uint64_t>() != magic) r.fail(fmt::format("not a {}'s state", test));
+        r.pod(stage_), r.pod(k_), r.vec(held_sums_), r.pod(held_samples_);
         if (static_cast<std::uint8_t>(stage_) > static_cast<std::uint8_t>(Stage::done))
             r.fail("a test stage is out of range");
+        if (held_sums_.size() > control::HeldStresses{}.v.size())
+            r.fail("more held stresses than a boundary has");
     }
 
     engine::World& w_;
@@ -119,6 +164,10 @@ class StagedTest {
     Outcome outcome_;
     std::vector<Row> history_;
     std::int64_t last_tick_ = 0;
+
+  private:
+    std::vector<double> held_sums_; ///< consolidation: each held stress summed over the interval
+    std::uint64_t held_samples_ = 0;
 };
 
 } // namespace grainlab::lab

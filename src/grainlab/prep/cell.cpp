@@ -96,6 +96,23 @@ CellStresses Cell::servo_all(World& w, double target) {
     return s;
 }
 
+control::HeldStresses Cell::hold(World& w, double target) {
+    const CellStresses s = servo_all(w, target);
+    control::HeldStresses h;
+    for (h.n = 0; h.n < s.wall_count(); ++h.n) h[h.n] = s.wall(h.n);
+    return h;
+}
+
+double Cell::volume(const World& w) {
+    c_.update_from_walls(w, walls_);
+    return c_.volume();
+}
+
+double Cell::height(const World& w) {
+    c_.update_from_walls(w, walls_);
+    return c_.height;
+}
+
 CellStresses Cell::shear_drained(World& w, double strain_rate, double h0, double confining) {
     const CellStresses s = stresses(w);
     const double v = 0.5 * strain_rate * h0;

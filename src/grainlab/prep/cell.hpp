@@ -5,6 +5,7 @@
 // container's walls ("bottom", "top", "lateral" or "x-" … "y+"); preparation and the lab tests
 // both drive their specimens through it.
 
+#include "grainlab/control/boundary.hpp"
 #include "grainlab/control/servo.hpp"
 #include "grainlab/engine/world.hpp"
 #include "grainlab/prep/container.hpp"
@@ -34,7 +35,8 @@ struct CellStresses {
     double wall(std::size_t k) const { return k == 0 ? top : k == 1 ? bottom : lateral[k - 2]; }
 };
 
-class Cell {
+/// The rigid cell of the boundary family (control/boundary.hpp).
+class Cell : public control::Boundary {
   public:
     /// `container` is kept up to date from its walls in `world` by every call below. A servo
     /// speed cap of 0 in `servo` means `max_step` [m] per time step.
@@ -51,16 +53,20 @@ class Cell {
     /// Every wall servo-controlled to `target` (isotropic compression). Returns the stresses
     /// the control used.
     CellStresses servo_all(engine::World& w, double target);
+    /// servo_all, the stresses of top, bottom and the lateral walls in that order.
+    control::HeldStresses hold(engine::World& w, double target) override;
+    double volume(const engine::World& w) override;
+    double height(const engine::World& w) override;
     /// Platens close at the speed of an engineering axial strain rate of the height h0, half
     /// each; the lateral walls are servo-controlled to `confining`.
     CellStresses shear_drained(engine::World& w, double strain_rate, double h0, double confining);
     /// Platens as above; the lateral walls move so that the volume stays `volume`.
     CellStresses shear_undrained(engine::World& w, double strain_rate, double h0, double volume);
     /// All walls at rest; the servos forget their integral terms.
-    void stop(engine::World& w);
+    void stop(engine::World& w) override;
     /// The servos' integral terms (checkpoints restore them).
-    std::vector<double> servo_state() const;
-    void set_servo_state(const std::vector<double>& s);
+    std::vector<double> servo_state() const override;
+    void set_servo_state(const std::vector<double>& s) override;
 
   private:
     void set_axial(engine::World& w, double v_top, double v_bottom);

@@ -90,7 +90,8 @@ std::string history_json(const fs::path& file) {
     for (std::stringstream h(line); std::getline(h, line, ',');)
         names.push_back(line.substr(0, line.find(" [")));
     if (names.empty() || names.front() != "stage")
-        throw SetupError(fmt::format("{}: not a triaxial history", file.string()));
+        throw SetupError(fmt::format("{}: not a lab test's history (its first column is not stage)",
+                                     file.string()));
     std::vector<std::string> columns(names.size());
     std::size_t rows = 0;
     while (std::getline(in, line)) {

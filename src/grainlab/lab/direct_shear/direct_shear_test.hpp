@@ -24,9 +24,6 @@
 
 namespace grainlab::lab {
 
-enum class NormalControl { load, stress, volume };
-const char* to_string(NormalControl c);
-
 struct DirectShearSpec : TestSettings {
     DirectShearSpec() { energy = false; }
     double normal_stress = 100e3; ///< σ_n [Pa]
@@ -119,21 +116,14 @@ class DirectShearTest : public StagedTest<ShearRow, ShearOutcome> {
   private:
     void advance_consolidation() override;
     void advance_shear() override;
+    ShearRow measure_row(const std::string& stage) override;
+    void consolidation_done(const ShearRow& end) override;
     void start_shear();
-    double platen_speed(double target_force);
-    ShearRow measure(const std::string& stage);
-    double displacement() const;
-    double area() const;
-    double target_force() const;
 
-    ShearBox box_;
     DirectShearSpec spec_;
-    ShearBoxWalls walls_;
-    double max_step_ = 0.0;
-    control::Servo servo_;
-    double stress_sum_ = 0.0;
+    ShearBoxLoading box_;
+    double stress_sum_ = 0.0; ///< shearing: the held stress summed over the row
     std::uint64_t samples_ = 0;
-    double x0_ = 0.0, z0_ = 0.0; ///< lower box and platen positions when shearing began
     double next_record_ = 0.0;
     std::uint64_t ramp_steps_ = 1;
 };

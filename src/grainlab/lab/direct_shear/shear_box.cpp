@@ -90,4 +90,90 @@ ShearBoxWalls ShearBoxWalls::in(const World& world) {
     return w;
 }
 
+const char* to_string(NormalControl c) {
+    switch (c) {
+    case NormalControl::load:
+        return "constant normal load";
+    case NormalControl::stress:
+        return "constant normal stress";
+    case NormalControl::volume:
+        return "constant volume";
+    }
+    return "";
+}
+
+namespace {
+Vec3 offset_of(const Wall& w) {
+    return std::get<MeshWall>(w.shape()).offset;
+}
+} // namespace
+
+ShearBoxLoading::ShearBoxLoading(const World& world, const ShearBox& box,
+                                 control::ServoSettings servo, double max_step)
+    : box_(box), walls_(ShearBoxWalls::in(world)), settings_(servo), max_step_(max_step) {}
+
+double ShearBoxLoading::displacement(const World& w) const {
+    return origin_.shearing ? offset_of(w.wall(walls_.lower[0])).x - origin_.x : 0.0;
+}
+
+double ShearBoxLoading::rise(const World& w) const {
+    return origin_.shearing ? offset_of(w.wall(walls_.top)).z - origin_.z : 0.0;
+}
+
+double ShearBoxLoading::area(const World& w) const {
+    return box_.width * (box_.length - std::fabs(displacement(w)));
+}
+
+double ShearBoxLoading::volume(const World& w) {
+    return box_.length * box_.width * height(w);
+}
+
+double ShearBoxLoading::height(const World& w) {
+    return box_.height + offset_of(w.wall(walls_.top)).z;
+}
+
+double ShearBoxLoading::platen_speed(const World& w, double target_force) {
+    const Wall& top = w.wall(walls_.top);
+    control::ServoSettings s = settings_;
+    if (s.max_speed <= 0.0) s.max_speed = max_step_ / w.timestep();
+    const double a0 = box_.length * box_.width;
+    // The servo's stress is the platen force over A0, its target the force over A0 likewise.
+    return servo_.speed(top.normal_force() / a0, target_force / a0, a0, top.stiffness(),
+                        w.timestep(), s);
+}
+
+control::HeldStresses ShearBoxLoading::hold(World& w, double target) {
+    Wall& top = w.wall(walls_.top);
+    top.set_velocity({0, 0, platen_speed(w, target * (box_.length * box_.width))});
+    control::HeldStresses h;
+    h[h.n++] = top.normal_force() / area(w);
+    return h;
+}
+
+void ShearBoxLoading::stop(World& w) {
+    for (WallHandle k : walls_.lower) w.wall(k).set_velocity({});
+    w.wall(walls_.top).set_velocity({});
+    servo_.reset();
+}
+
+void ShearBoxLoading::set_servo_state(const std::vector<double>& s) {
+    servo_.set_integral(s.empty() ? 0.0 : s.front());
+}
+
+void ShearBoxLoading::start_shear(const World& w) {
+    origin_ = {offset_of(w.wall(walls_.lower[0])).x, offset_of(w.wall(walls_.top)).z, true};
+    servo_.reset();
+}
+
+std::optional<double> ShearBoxLoading::shear(World& w, double speed, NormalControl control,
+                                             double target) {
+    for (WallHandle k : walls_.lower) w.wall(k).set_velocity({speed, 0, 0});
+    if (control == NormalControl::volume) return std::nullopt;
+    // The held quantity: the platen force over the area its target is set on.
+    const double held_area = control == NormalControl::stress ? area(w) : box_.length * box_.width;
+    Wall& top = w.wall(walls_.top);
+    top.set_velocity({0, 0, platen_speed(w, target * held_area)});
+    return top.normal_force() / held_area;
+}
+
 } // namespace grainlab::lab

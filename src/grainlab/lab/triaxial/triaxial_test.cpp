@@ -73,7 +73,7 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     r.stage = stage;
     r.time = w_.time();
     r.step = w_.step_count();
-    const double h = c_.height, v = c_.volume();
+    const double h = cell_.height(w_), v = cell_.volume(w_);
     const double h_ref = h0_ > 0.0 ? h0_ : h, v_ref = v0_ > 0.0 ? v0_ : v;
     r.axial_strain = (h_ref - h) / h_ref;
     r.volumetric_strain = (v_ref - v) / v_ref;
@@ -128,32 +128,20 @@ void TriaxialTest::advance_consolidation() {
         say(fmt::format("consolidation to {:.4g} kPa: every wall within {:.2g} % and an "
                         "unbalanced-force ratio below {:.1e}",
                         target / 1e3, 100 * cc.stress_tolerance, cc.unbalanced_force_ratio));
-    const prep::CellStresses s = cell_.servo_all(w_, target);
-    sums_.resize(s.wall_count(), 0.0);
-    for (std::size_t j = 0; j < s.wall_count(); ++j) sums_[j] += s.wall(j);
-    ++samples_;
-    step();
-    if (k_ % static_cast<std::uint64_t>(spec_.record_steps) == 0)
-        record(measure("consolidation", cell_.stresses(w_), 0.0));
-    if (k_ % static_cast<std::uint64_t>(cc.check_interval) != 0) return;
-    double worst = 0.0;
-    for (double& x : sums_) {
-        worst = std::fmax(worst, std::fabs(x / samples_ - target) / target);
-        x = 0.0;
-    }
-    samples_ = 0;
-    if (!consolidation_checked(cc, worst, "wall stress")) return;
-    cell_.stop(w_);
-    const HistoryRow end = measure("consolidation", cell_.stresses(w_), 0.0);
+    consolidate(cell_, target, spec_, "wall stress");
+}
+
+HistoryRow TriaxialTest::measure_row(const std::string& stage) {
+    return measure(stage, cell_.stresses(w_), 0.0);
+}
+
+void TriaxialTest::consolidation_done(const HistoryRow& end) {
     outcome_.porosity_consolidated = end.porosity;
-    record(end);
-    consolidated();
 }
 
 void TriaxialTest::start_shear() {
-    c_.update_from_walls(w_, cell_.walls());
-    h0_ = c_.height;
-    v0_ = c_.volume();
+    h0_ = cell_.height(w_);
+    v0_ = cell_.volume(w_);
     const double i0 = inertial_number(1.5 * spec_.strain_rate, spec_.confining);
     // A linear ramp covers ramp_strain in 2 ramp_strain / ε̇ of time.
     ramp_steps_ = std::max<std::uint64_t>(
@@ -182,8 +170,7 @@ void TriaxialTest::advance_shear() {
     sigma3_sum_ += s.radial();
     ++sigma3_samples_;
     step();
-    c_.update_from_walls(w_, cell_.walls());
-    const double strain = (h0_ - c_.height) / h0_;
+    const double strain = (h0_ - cell_.height(w_)) / h0_;
     if (shear_clock_ < 0) shear_clock_ = now_ms(), shear_clock_strain_ = strain;
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
         // Between history rows too (rows of a large specimen can be minutes apart).
@@ -225,22 +212,17 @@ void TriaxialTest::advance_shear() {
     record(std::move(r));
     if (prev_.axial_strain < spec_.final_strain - 1e-12) return;
     cell_.stop(w_);
-    if (drained && outcome_.worst_confining_error > spec_.confining_tolerance)
-        warn(fmt::format(
-            "the confining stress left its tolerance: worst error {:.2f} % (tolerance {:.2g} %)",
-            100 * outcome_.worst_confining_error, 100 * spec_.confining_tolerance));
-    stage_ = Stage::done;
+    shearing_done(drained, "confining stress", outcome_.worst_confining_error,
+                  spec_.confining_tolerance);
 }
 
 namespace {
-constexpr std::uint64_t test_magic = 0x35584952544c47ull; // "GLTRIX5"
+constexpr std::uint64_t test_magic = 0x36584952544c47ull; // "GLTRIX6"
 } // namespace
 
 void TriaxialTest::save(std::ostream& os) const {
     BinaryWriter w(os);
-    w.pod(test_magic);
-    save_stage(w);
-    w.vec(sums_), w.pod(samples_);
+    save_stage(w, test_magic);
     w.pod(h0_), w.pod(v0_), w.pod(next_record_), w.pod(sigma3_sum_), w.pod(sigma3_samples_);
     w.pod(ramp_steps_);
     w.vec(cell_.servo_state());
@@ -251,9 +233,7 @@ void TriaxialTest::save(std::ostream& os) const {
 
 void TriaxialTest::restore(std::istream& is, const std::string& what) {
     BinaryReader r(is, what);
-    if (r.pod<std::uint64_t>() != test_magic) r.fail("not a triaxial test's state");
-    restore_stage(r);
-    r.vec(sums_), r.pod(samples_);
+    restore_stage(r, test_magic, "triaxial test");
     r.pod(h0_), r.pod(v0_), r.pod(next_record_), r.pod(sigma3_sum_), r.pod(sigma3_samples_);
     r.pod(ramp_steps_);
     std::vector<double> servo;

@@ -145,6 +145,8 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
   private:
     void advance_consolidation() override;
     void advance_shear() override;
+    HistoryRow measure_row(const std::string& stage) override;
+    void consolidation_done(const HistoryRow& end) override;
     void start_shear();
     HistoryRow measure(const std::string& stage, const prep::CellStresses& s, double shear_rate);
     /// ", about … left" from the wall time and strain since shearing started in this process.
@@ -157,9 +159,6 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     prep::Cell cell_;
     engine::WallHandle top_, bottom_;
     std::vector<measure::SphereRegion> spheres_; ///< the measurement spheres, placed
-    // consolidation: wall stresses summed over the check interval
-    std::vector<double> sums_;
-    int samples_ = 0;
     // shearing
     double h0_ = 0.0, v0_ = 0.0; ///< height and volume at the start of shearing
     double next_record_ = 0.0, sigma3_sum_ = 0.0;

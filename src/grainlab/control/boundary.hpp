@@ -1,0 +1,42 @@
+#pragma once
+// The boundaries a specimen is loaded through, as one family: the rigid triaxial cell
+// (prep::Cell: platens and a cylinder or four side walls), the shear box (lab::ShearBoxLoading)
+// and, to come, deforming ones (a membrane of finite elements or of bonded particles). A test
+// consolidates any of them through this interface and shears through the calls of its own
+// boundary. Nothing here assumes rigid walls: the stresses are per loading surface, and the
+// specimen's volume and height come from the boundary, not from wall positions.
+
+#include "grainlab/engine/world.hpp"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace grainlab::control {
+
+/// The compressive stress on each surface a boundary loads its specimen through (a platen, a
+/// side wall, a membrane) [Pa]; fixed size, so the per-step control allocates nothing.
+struct HeldStresses {
+    std::array<double, 6> v{};
+    std::size_t n = 0;
+    double operator[](std::size_t k) const { return v[k]; }
+    double& operator[](std::size_t k) { return v[k]; }
+};
+
+class Boundary {
+  public:
+    virtual ~Boundary() = default;
+    /// Moves every loading surface, servo-controlled, towards the compressive stress `target`
+    /// [Pa] for the next step (consolidation); returns the stresses it measured to do so.
+    virtual HeldStresses hold(engine::World& w, double target) = 0;
+    /// Everything at rest; the servos forget their integral terms.
+    virtual void stop(engine::World& w) = 0;
+    /// The specimen's volume and height inside the boundary [m³, m].
+    virtual double volume(const engine::World& w) = 0;
+    virtual double height(const engine::World& w) = 0;
+    /// The servos' state, for checkpoints.
+    virtual std::vector<double> servo_state() const = 0;
+    virtual void set_servo_state(const std::vector<double>& s) = 0;
+};
+
+} // namespace grainlab::control
