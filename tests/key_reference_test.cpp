@@ -1,5 +1,6 @@
-// docs/scenario-keys.md is the reference that `grainlab keys` prints from the keys'
-// declarations: the file in the repository must match the code, key for key.
+// docs/scenario-keys.md and docs/history-columns.md are the references that `grainlab keys` and
+// `grainlab columns` print from the declarations: the files in the repository must match the
+// code, key for key and column for column.
 #include "grainlab/lab/registry.hpp"
 
 #include <fstream>
@@ -7,11 +8,21 @@
 #include <iterator>
 #include <string>
 
-TEST(KeyReference, DocsMatchTheDeclarations) {
-    const std::string path = std::string(GRAINLAB_SOURCE_DIR) + "/docs/scenario-keys.md";
+namespace {
+void expect_file_is(const char* doc, const std::string& text, const char* command) {
+    const std::string path = std::string(GRAINLAB_SOURCE_DIR) + "/docs/" + doc;
     std::ifstream f(path);
     ASSERT_TRUE(f) << path;
     const std::string file(std::istreambuf_iterator<char>(f), {});
-    EXPECT_EQ(file, grainlab::lab::key_reference())
-        << path << " is out of date: remake it with `build/release/grainlab keys > " << path << "`";
+    EXPECT_EQ(file, text) << "docs/" << doc << " is out of date: remake it with "
+                          << "`build/release/grainlab " << command << " > docs/" << doc << "`";
+}
+} // namespace
+
+TEST(KeyReference, ScenarioKeysMatchTheDeclarations) {
+    expect_file_is("scenario-keys.md", grainlab::lab::key_reference(), "keys");
+}
+
+TEST(KeyReference, HistoryColumnsMatchTheDeclarations) {
+    expect_file_is("history-columns.md", grainlab::lab::column_reference(), "columns");
 }

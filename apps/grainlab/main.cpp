@@ -1,5 +1,6 @@
 // grainlab: the command line: `grainlab demo`, `grainlab prepare scenario.toml`,
-// `grainlab run scenario.toml`, `grainlab resume DIR`, `grainlab report DIR`, `grainlab keys`.
+// `grainlab run scenario.toml`, `grainlab resume DIR`, `grainlab report DIR`, `grainlab keys`,
+// `grainlab columns`.
 
 #include "demo.hpp"
 #include "grainlab/base/errors.hpp"
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingDirectory);
     auto* keys_cmd = app.add_subcommand(
         "keys", "print the reference of every test's scenario keys (docs/scenario-keys.md)");
+    auto* columns_cmd = app.add_subcommand(
+        "columns", "print the reference of every test's history columns (docs/history-columns.md)");
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
@@ -85,6 +88,10 @@ int main(int argc, char** argv) {
         if (*run_cmd) {
             omp_set_num_threads(run.threads);
             return grainlab::app::run_test(run);
+        }
+        if (*columns_cmd) {
+            fmt::print("{}", grainlab::lab::column_reference());
+            return 0;
         }
         if (*keys_cmd) {
             fmt::print("{}", grainlab::lab::key_reference());

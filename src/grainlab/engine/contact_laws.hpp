@@ -12,6 +12,15 @@ namespace grainlab::engine {
 
 using math::Vec3;
 
+/// Carries the stored shear force into the current contact plane (physics.md §3.4): rotates it
+/// by the rotation vector `tilt` (n_prev × n, the turn of the normal over the step) plus the
+/// pair's twist about n, ½Δt(ω1+ω2)·n, as YADE's ScGeom::rotate does — but with the orthogonal
+/// Cayley transform, so the magnitude is kept exactly — then drops the round-off normal part.
+inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n, double twist) {
+    const Vec3 r = math::rotate_by(fs, tilt + twist * n);
+    return r - math::dot(r, n) * n;
+}
+
 /// PFC rrlinear (physics.md §6.1): M_r ← M_r − k_r Δθ_b, |M_r| ≤ `limit` = μ_r R̄ F_n. `mr` is the
 /// stored moment on piece 2, already carried into the current contact plane, `bend` the bending
 /// part of the relative rotation increment, `rate` that of the relative angular velocity; updated

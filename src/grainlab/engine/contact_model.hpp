@@ -134,6 +134,14 @@ struct ContactModel {
 LinearConstants resolve_hertz(const HertzParams& h, double r1, double r2, double inv_m1,
                               double inv_m2, double overlap);
 
+/// separation_dashpot (linear_model.hpp) of a contact of `m` between radii r1, r2 (r2 = 0: a
+/// wall) along n; none for Hertz–Mindlin, whose dashpot vanishes at δ = 0.
+inline Vec3 separation_pull_along(const ContactModel& m, double r1, double r2, double inv_m1,
+                                  double inv_m2, double gap, double vn, const Vec3& n, double dt) {
+    if (m.kind == ModelKind::hertz_mindlin) return {};
+    return separation_dashpot(resolve(m.linear, r1, r2, inv_m1, inv_m2), gap, vn, dt) * n;
+}
+
 /// The linear-law constants of one contact of `m` at overlap δ (δ matters for Hertz only).
 inline LinearConstants resolve(const ContactModel& m, double r1, double r2, double inv_m1,
                                double inv_m2, double overlap) {

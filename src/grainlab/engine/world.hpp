@@ -278,7 +278,58 @@ class World {
     /// per place (a candidate meeting another at the same point is dropped), and a contact that
     /// moved onto a neighbouring facet takes over the history it left (physics.md §9.1).
     void settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius);
+    /// The contact forces of one step, in passes (world_forces.cpp, world_wall_forces.cpp):
+    /// each thread's rows of particle pairs, then, after a barrier, each particle's sum of the
+    /// pairs where it is piece 2 and its wall contacts; then the walls' totals.
     void compute_forces(double dt_increment);
+    static constexpr std::uint32_t no_row = std::numeric_limits<std::uint32_t>::max();
+    /// What one force evaluation reads, resolved once per step for its passes.
+    struct ForcePass {
+        using Kernel = void (World::*)(PairBatch&, double, std::vector<Crack>&);
+        double dt = 0.0;
+        const ContactModel* uniform = nullptr; ///< the one particle–particle model, if one
+        bool plain = false; ///< `uniform` is linear and nothing is bonded: the linear law only
+        bool rolling = false, bonds = false, wall_bonds = false, meshes = false, on_step = false;
+        EnergyTally* tally = nullptr; ///< energy tracking
+        Kernel kernel = nullptr;      ///< evaluate_batch for these flags
+        double wall_lever = 0.0;      ///< 1: the wall force acts at the contact point
+    };
+    /// What one thread's pass counts: touching contacts, the first row overlapping too deep.
+    struct PassCount {
+        std::size_t active = 0;
+        std::uint32_t bad = no_row;
+    };
+    /// A touching pair's pieces, as model_lanes needs them.
+    struct PairPieces {
+        double ri, rj, inv_mi, inv_mj, rsum, dist2;
+        bool apart;
+    };
+    PassCount pair_rows(const ForcePass& pass, std::size_t first, std::size_t last,
+                        PairBatch& batch, std::vector<Crack>& cracks);
+    /// Batch lane k's model (linear constants, rolling and bond lanes) when it is not the plain
+    /// linear law; `fs` is cleared for a parallel bond apart.
+    [[gnu::always_inline]] inline LinearConstants
+    model_lanes(const ForcePass& pass, PairBatch& batch, std::size_t k, std::uint32_t p,
+                std::uint32_t bond, const ContactModel& model, const PairPieces& q, Vec3& fs);
+    PassCount particle_rows(const ForcePass& pass, std::size_t first, std::size_t last,
+                            std::vector<WallHit>& hits, std::vector<Crack>& cracks);
+    /// Wall contact k of particle j has parted: clears it; returns an on-step dashpot's pull.
+    Vec3 end_wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k,
+                          const WallHit& hit);
+    /// Wall contact k of particle j touches (or is bonded): adds its load to f and t.
+    void wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k, const WallHit& hit,
+                      double overlap, Vec3& f, Vec3& t, std::vector<Crack>& cracks);
+    /// The bond of wall contact k (§4, §5); returns the stiffness it adds.
+    double wall_bond(const ForcePass& pass, std::size_t j, std::uint32_t k, Bond& bond,
+                     const WallHit& hit, const LinearConstants& c, double overlap, const Vec3& vrel,
+                     Vec3& fs, LinearForce& lf, ContactDissipation& diss, Vec3& t,
+                     std::vector<Crack>& cracks);
+    /// The rolling-resistance moment of wall contact k (§6.1).
+    Vec3 wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint32_t k,
+                             const ContactModel& model, const LinearConstants& c, double overlap,
+                             const Vec3& nrm);
+    /// Each wall's force, moment, normal force, stiffness and contacts, in contact order.
+    void sum_wall_loads();
     /// Fills the batch's on-step lanes from ParticleStore::vel_step and angvel_step (a pass
     /// of its own, out of line: the pair loop stays as it is without on-step dashpots).
     [[gnu::noinline]] void gather_step_velocities(PairBatch& batch) const;

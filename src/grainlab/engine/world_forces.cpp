@@ -14,29 +14,6 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-
-/// Carries the stored shear force into the current contact plane (physics.md §3.4): rotates it
-/// by the rotation vector `tilt` (n_prev × n, the turn of the normal over the step) plus the
-/// pair's twist about n, ½Δt(ω1+ω2)·n, as YADE's ScGeom::rotate does — but with the orthogonal
-/// Cayley transform, so the magnitude is kept exactly — then drops the round-off normal part.
-inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n, double twist) {
-    const Vec3 r = math::rotate_by(fs, tilt + twist * n);
-    return r - math::dot(r, n) * n;
-}
-} // namespace
-
-namespace {
-/// The linear law for a particle–wall contact, with energy when `diss` is given. Out of line:
-/// one copy for the four variants, apart from the pair loop's.
-[[gnu::noinline]] LinearForce wall_force(const LinearConstants& c, const ContactKinematics& k,
-                                         Vec3& fs, ContactDissipation* diss, bool on_step) {
-    if (diss)
-        return on_step ? linear_force<true, true>(c, k, fs, diss)
-                       : linear_force<true>(c, k, fs, diss);
-    return on_step ? linear_force<false, true>(c, k, fs) : linear_force(c, k, fs);
-}
-
 /// Geometry and relative motion of batch lane k (physics.md §3.4).
 struct LaneGeometry {
     Vec3 n;              ///< unit normal from piece 1 to piece 2
@@ -305,30 +282,14 @@ Vec3 World::end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j, doub
     return pull;
 }
 
-namespace {
-/// separation_dashpot of a contact of `m` between radii r1, r2 (r2 = 0: a wall) along n.
-Vec3 pull_along(const ContactModel& m, double r1, double r2, double inv_m1, double inv_m2,
-                double gap, double vn, const Vec3& n, double dt) {
-    if (m.kind == ModelKind::hertz_mindlin) return {}; // its dashpot vanishes at δ = 0
-    return separation_dashpot(resolve(m.linear, r1, r2, inv_m1, inv_m2), gap, vn, dt) * n;
-}
-} // namespace
-
-Vec3 World::wall_separation_pull(std::size_t j, const Wall& w, const WallHit& hit,
-                                 double dt) const {
-    const Vec3 v_wall = w.surface_velocity(hit.normal);
-    return pull_along(table_.model(p_.material[j], w.material()), p_.radius[j], 0.0, p_.inv_mass[j],
-                      0.0, hit.distance - p_.radius[j], math::dot(p_.vel[j] - v_wall, hit.normal),
-                      hit.normal, dt);
-}
-
 Vec3 World::separation_pull(std::size_t i, std::size_t j, double dt) const {
     const Vec3 d = p_.pos[j] - p_.pos[i];
     const double dist = math::norm(d);
     const Vec3 n = d * (1.0 / dist);
-    return pull_along(table_.model(p_.material[i], p_.material[j]), p_.radius[i], p_.radius[j],
-                      p_.inv_mass[i], p_.inv_mass[j], dist - p_.radius[i] - p_.radius[j],
-                      math::dot(p_.vel[j] - p_.vel[i], n), n, dt);
+    return separation_pull_along(table_.model(p_.material[i], p_.material[j]), p_.radius[i],
+                                 p_.radius[j], p_.inv_mass[i], p_.inv_mass[j],
+                                 dist - p_.radius[i] - p_.radius[j],
+                                 math::dot(p_.vel[j] - p_.vel[i], n), n, dt);
 }
 
 void World::balance_rows(int threads) {
@@ -352,30 +313,30 @@ void World::balance_rows(int threads) {
 
 void World::compute_forces(double dt) {
     const std::size_t n = p_.size();
-    const Vec3* __restrict pos = p_.pos.data();
-    const Vec3* __restrict vel = p_.vel.data();
-    const Vec3* __restrict angvel = p_.angvel.data();
-    const double* __restrict radius = p_.radius.data();
-    const double* __restrict inv_mass = p_.inv_mass.data();
-    const MaterialIndex* __restrict mat = p_.material.data();
-    Vec3* __restrict force = p_.force.data();
-    Vec3* __restrict torque = p_.torque.data();
-    PairContacts& pc = pairs_;
-    WallContacts& wc = wall_contacts_;
-    const std::uint32_t* __restrict row_start = pc.row_start.data();
-    const std::uint32_t* __restrict other = pc.other.data();
-    Vec3* __restrict shear = pc.shear.data();
-    PairLoad* __restrict out = pc.on_other.data();
-    const std::uint32_t* __restrict slot = pc.in_slot.data();
-    std::uint8_t* __restrict touching = pc.touching.data();
-    const bool rolling = !pc.roll.empty(), bonds = !pc.bond.empty();
-    const bool wall_bonds = !wc.bond.empty();
+    const bool bonds = !pairs_.bond.empty();
+    ForcePass pass;
+    pass.dt = dt;
     // With one particle material (the common case) the model is fixed: skip the per-pair look-up.
-    const ContactModel* uniform =
-        single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
+    pass.uniform = single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
     // The common case: one linear model, no bonds; nothing but the linear law per pair.
-    const bool plain = uniform && uniform->kind == ModelKind::linear && !bonds;
-    constexpr double infinity = std::numeric_limits<double>::infinity();
+    pass.plain = pass.uniform && pass.uniform->kind == ModelKind::linear && !bonds;
+    pass.rolling = !pairs_.roll.empty();
+    pass.bonds = bonds;
+    pass.wall_bonds = !wall_contacts_.bond.empty();
+    pass.meshes =
+        std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.is_mesh(); });
+    pass.on_step = step_dashpots_;
+    pass.tally = p_.energy.empty() ? nullptr : p_.energy.data();
+    pass.wall_lever = settings_.lever == Lever::contact_point ? 1.0 : 0.0;
+    // One instantiation per combination: each loop carries only what the world needs.
+    static constexpr auto kernels = []<std::size_t... K>(std::index_sequence<K...>) {
+        return std::array<ForcePass::Kernel, sizeof...(K)>{
+            &World::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0, (K & 8) != 0>...};
+    }
+    (std::make_index_sequence<16>{});
+    pass.kernel = kernels[(pass.tally ? 1 : 0) | (pass.rolling ? 2 : 0) | (bonds ? 4 : 0) |
+                          (pass.on_step ? 8 : 0)];
+    if (pass.on_step && p_.vel_step.size() != n) p_.vel_step = p_.vel, p_.angvel_step = p_.angvel;
 
     const int threads = n >= settings_.parallel_min_particles ? omp_get_max_threads() : 1;
     if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
@@ -383,25 +344,7 @@ void World::compute_forces(double dt) {
     thread_cracks_.resize(static_cast<std::size_t>(threads));
     thread_wall_cracks_.resize(static_cast<std::size_t>(threads));
     thread_wall_hits_.resize(static_cast<std::size_t>(threads));
-    const bool meshes =
-        std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.is_mesh(); });
-    std::uint32_t bad_pair = none, bad_wall = none;
-    EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
-    // One instantiation per combination: each loop carries only what the world needs.
-    using Evaluate = void (World::*)(PairBatch&, double, std::vector<Crack>&);
-    static constexpr auto kernels = []<std::size_t... K>(std::index_sequence<K...>) {
-        return std::array<Evaluate, sizeof...(K)>{
-            &World::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0, (K & 8) != 0>...};
-    }
-    (std::make_index_sequence<16>{});
-    const bool on_step = step_dashpots_;
-    if (on_step && p_.vel_step.size() != n) p_.vel_step = p_.vel, p_.angvel_step = p_.angvel;
-    const Evaluate kernel =
-        kernels[(tally ? 1 : 0) | (rolling ? 2 : 0) | (bonds ? 4 : 0) | (on_step ? 8 : 0)];
-    auto flush = [&](PairBatch& batch, std::vector<Crack>& cracks) {
-        if (on_step) gather_step_velocities(batch);
-        (this->*kernel)(batch, dt, cracks);
-    };
+    std::uint32_t bad_pair = no_row, bad_wall = no_row;
     std::size_t active = 0, active_w = 0;
 
 #pragma omp parallel num_threads(threads) reduction(min : bad_pair, bad_wall) \
@@ -413,306 +356,12 @@ void World::compute_forces(double dt) {
         const bool as_planned = omp_get_num_threads() == threads;
         const std::size_t first = as_planned ? row_split_[t] : (t == 0 ? 0 : n);
         const std::size_t last = as_planned ? row_split_[t + 1] : n;
-        PairBatch& batch = batches_[t];
-        batch.count = 0;
-        batch.lever_overlap = settings_.lever == Lever::contact_point ? 0.5 : 0.0;
-        const double wall_lever = settings_.lever == Lever::contact_point ? 1.0 : 0.0;
-        std::vector<Crack>& cracks = thread_cracks_[t];
-        std::vector<Crack>& wall_cracks = thread_wall_cracks_[t];
-        std::vector<WallHit>& hits = thread_wall_hits_[t];
-        // 1. Pairs, by row: touching pairs are gathered into the batch, evaluated in SIMD lanes
-        //    and scattered: piece 1's share to the row's particle, piece 2's to its slot in the
-        //    transposed rows.
-        for (std::size_t i = first; i < last; ++i) {
-            const Vec3 xi = pos[i], vi = vel[i], wi = angvel[i];
-            const double ri = radius[i], inv_mi = inv_mass[i];
-            const MaterialIndex mi = mat[i];
-            force[i] = {};
-            torque[i] = {};
-            for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
-                const std::uint32_t j = other[p];
-                const Vec3 d = pos[j] - xi;
-                const double rj = radius[j];
-                const double rsum = ri + rj;
-                const double dist2 = math::norm2(d);
-                const std::uint32_t bond = bonds ? pc.bond[p] : no_bond;
-                const bool apart = dist2 >= rsum * rsum;
-                if (apart && bond == no_bond) { // a bonded pair acts whatever its gap
-                    if (touching[p]) {
-                        const Vec3 pull = end_pair_contact(p, i, j, dt, on_step);
-                        out[slot[p]] = {pull, {}};
-                        force[i] -= pull;
-                    }
-                    continue;
-                }
-                ++active;
-                touching[p] = 1;
-                // Overlap above half the smaller radius: |d| < rsum − rmin/2.
-                const double limit = rsum - 0.5 * (ri < rj ? ri : rj);
-                if (dist2 < limit * limit)
-                    bad_pair = std::min(bad_pair, static_cast<std::uint32_t>(i));
-                LinearConstants c;
-                Vec3 fs = shear[p];
-                const std::size_t k = batch.count++;
-                if (plain) {
-                    c = resolve(uniform->linear, ri, rj, inv_mi, inv_mass[j]);
-                } else {
-                    const ContactModel& model = uniform ? *uniform : table_.model(mi, mat[j]);
-                    c = model.kind == ModelKind::hertz_mindlin
-                            ? resolve_hertz(model.hertz, ri, rj, inv_mi, inv_mass[j],
-                                            rsum - std::sqrt(dist2))
-                            : resolve(model.linear, ri, rj, inv_mi, inv_mass[j]);
-                    if (rolling) {
-                        const Vec3 mr = pc.roll[p];
-                        batch.mrx[k] = mr.x, batch.mry[k] = mr.y, batch.mrz[k] = mr.z;
-                        const bool rr = model.kind == ModelKind::rolling_linear;
-                        batch.roll_mu[k] = rr ? model.rolling.friction : 0.0;
-                        const double rbar = ri * rj / (ri + rj);
-                        batch.roll_damper[k] =
-                            rr ? rolling_damper(model.rolling.damping, c.ks * rbar * rbar, ri,
-                                                inv_mi, rj, inv_mass[j])
-                               : 0.0;
-                    }
-                    if (bonds) {
-                        batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
-                        batch.parallel[k] = batch.pb_failed[k] = 0.0;
-                    }
-                    if (parallel_bonds_) { // neutral: no stiffness, unit geometry, no failure
-                        batch.pb_fn[k] = batch.pb_fsx[k] = batch.pb_fsy[k] = batch.pb_fsz[k] = 0.0;
-                        batch.pb_mx[k] = batch.pb_my[k] = batch.pb_mz[k] = 0.0;
-                        batch.pb_kn_a[k] = batch.pb_ks_a[k] = batch.pb_kn_i[k] = 0.0;
-                        batch.pb_ks_j[k] = batch.pb_radius[k] = batch.pb_beta[k] = 0.0;
-                        batch.pb_area[k] = batch.pb_inertia[k] = 1.0;
-                        batch.pb_tensile[k] = batch.pb_cohesion[k] = infinity;
-                        batch.pb_tan_phi[k] = 0.0;
-                    }
-                    if (bond != no_bond) {
-                        const Bond& bd = bonds_[bond];
-                        if (!bd.parallel) { // §4: tension carried, no slip
-                            c.bonded = 1.0;
-                            c.no_tension = 0.0;
-                            batch.bond_tensile[k] = bd.tensile_force;
-                            batch.bond_shear[k] = bd.shear_force;
-                        } else {
-                            batch.parallel[k] = 1.0;
-                            ++batch.parallel_count;
-                            batch.bond_index[k] = bond;
-                            batch.pb_fn[k] = bd.force_n;
-                            batch.pb_fsx[k] = bd.force_s.x, batch.pb_fsy[k] = bd.force_s.y;
-                            batch.pb_fsz[k] = bd.force_s.z;
-                            batch.pb_mx[k] = bd.moment.x, batch.pb_my[k] = bd.moment.y;
-                            batch.pb_mz[k] = bd.moment.z;
-                            batch.pb_kn_a[k] = bd.kn * bd.area, batch.pb_ks_a[k] = bd.ks * bd.area;
-                            batch.pb_kn_i[k] = bd.kn * bd.inertia;
-                            batch.pb_ks_j[k] = 2.0 * bd.ks * bd.inertia;
-                            batch.pb_area[k] = bd.area, batch.pb_inertia[k] = bd.inertia;
-                            batch.pb_radius[k] = bd.radius, batch.pb_beta[k] = bd.moment_factor;
-                            batch.pb_tensile[k] = bd.tensile, batch.pb_cohesion[k] = bd.cohesion;
-                            batch.pb_tan_phi[k] = bd.tan_friction;
-                            if (apart) { // §5: the linear part of a parallel bond needs contact
-                                c.kn = c.ks = c.cn = c.cs = 0.0;
-                                c.bonded = 1.0; // no first-touch fraction of a negative overlap
-                                fs = {};
-                            }
-                        }
-                    }
-                }
-                const Vec3 dv = vel[j] - vi, wj = angvel[j];
-                batch.pair[k] = p, batch.owner[k] = static_cast<std::uint32_t>(i);
-                batch.dx[k] = d.x, batch.dy[k] = d.y, batch.dz[k] = d.z, batch.dist2[k] = dist2;
-                batch.ri[k] = ri, batch.rj[k] = rj;
-                batch.vx[k] = dv.x, batch.vy[k] = dv.y, batch.vz[k] = dv.z;
-                batch.wix[k] = wi.x, batch.wiy[k] = wi.y, batch.wiz[k] = wi.z;
-                batch.wjx[k] = wj.x, batch.wjy[k] = wj.y, batch.wjz[k] = wj.z;
-                batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
-                batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
-                batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
-                batch.shear_capped[k] = c.shear_capped;
-                batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
-                if (tally) {
-                    const ContactWork& cw = pc.work[p];
-                    batch.dfx[k] = cw.dashpot.x, batch.dfy[k] = cw.dashpot.y;
-                    batch.dfz[k] = cw.dashpot.z;
-                    batch.elx[k] = cw.elastic.x, batch.ely[k] = cw.elastic.y;
-                    batch.elz[k] = cw.elastic.z, batch.stored[k] = cw.stored;
-                    batch.rdx[k] = cw.roll_damper.x, batch.rdy[k] = cw.roll_damper.y;
-                    batch.rdz[k] = cw.roll_damper.z;
-                }
-                if (batch.count == PairBatch::capacity) flush(batch, cracks);
-            }
-        }
-        flush(batch, cracks);
+        const PassCount pairs = pair_rows(pass, first, last, batches_[t], thread_cracks_[t]);
 #pragma omp barrier
-
-        // 2. Per particle: add the pairs where it is piece 2, in pair order; then its walls.
-        const std::uint32_t* __restrict in_start = pc.in_start.data();
-        for (std::size_t j = first; j < last; ++j) {
-            Vec3 f = force[j], t = torque[j];
-            for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
-                f += out[k].force;
-                t += out[k].moment;
-            }
-            const std::uint32_t k0 = wc.row_start[j], k1 = wc.row_start[j + 1];
-            hits.resize(k1 - k0); // within capacity after the first steps
-            for (std::uint32_t k = k0; k < k1; ++k)
-                hits[k - k0] = walls_[wc.wall[k]].hit(pos[j], wc.facet[k]);
-            if (meshes) settle_mesh_contacts(k0, k1, hits.data(), radius[j]);
-            for (std::uint32_t k = k0; k < k1; ++k) {
-                const Wall& w = walls_[wc.wall[k]];
-                const WallHit& hit = hits[k - k0];
-                const double overlap = radius[j] - hit.distance;
-                const std::uint32_t wbond = wall_bonds ? wc.bond[k] : no_bond;
-                if (overlap <= 0.0 && wbond == no_bond) { // a bonded contact acts at any gap
-                    // Just parted (a normal kept): an on-step normal dashpot adds what it did
-                    // before the separation, as between particles.
-                    const Vec3 pull = on_step && wc.normal[k] != Vec3{}
-                                          ? wall_separation_pull(j, w, hit, dt)
-                                          : Vec3{};
-                    if (tally) { // the last forces' works over this step's motion
-                        const ContactWork& cw = wc.work[k];
-                        const Vec3 v_wall = w.surface_velocity(hit.normal);
-                        const Vec3 du = dt * (vel[j] - v_wall);
-                        tally[j].boundary +=
-                            0.5 * dt * math::dot(pull - wc.force_on_wall[k], v_wall);
-                        tally[j].dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
-                        tally[j].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
-                        tally[j].rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, angvel[j]);
-                        wc.work[k] = {};
-                        wc.work[k].dashpot = pull;
-                    }
-                    wc.shear[k] = {};
-                    wc.roll[k] = {};
-                    wc.normal[k] = {};
-                    wc.force_on_wall[k] = {};
-                    wc.moment_on_wall[k] = {};
-                    wc.normal_force[k] = 0.0;
-                    wc.stiffness[k] = 0.0;
-                    if (pull != Vec3{}) {
-                        wc.force_on_wall[k] = -pull;
-                        wc.moment_on_wall[k] = math::cross(hit.point, -pull);
-                        f += pull;
-                    }
-                    continue;
-                }
-                ++active_w;
-                if (overlap > 0.5 * radius[j])
-                    bad_wall = std::min(bad_wall, static_cast<std::uint32_t>(j));
-                const Vec3 nrm = hit.normal; // from the wall (piece 1) to the particle (piece 2)
-                Vec3 fs = wc.shear[k];
-                if (fs.x != 0.0 || fs.y != 0.0 || fs.z != 0.0)
-                    fs = follow_contact_plane(fs, math::cross(wc.normal[k], nrm), nrm,
-                                              0.5 * dt * math::dot(angvel[j], nrm));
-                // From the centre to the contact point, R − δ; with Lever::radius, R.
-                const Vec3 arm = hit.point - pos[j] - ((1.0 - wall_lever) * overlap) * nrm;
-                const Vec3 v_wall = w.surface_velocity(nrm);
-                const Vec3 vrel = vel[j] + math::cross(angvel[j], arm) - v_wall;
-                const Vec3 vrel_step =
-                    on_step ? p_.vel_step[j] + math::cross(p_.angvel_step[j], arm) - v_wall : vrel;
-                const ContactModel& model = table_.model(mat[j], w.material());
-                LinearConstants c = resolve(model, radius[j], 0.0, inv_mass[j], 0.0, overlap);
-                Bond* bond = wbond != no_bond ? &bonds_[wbond] : nullptr;
-                if (bond && !bond->parallel) { // §4: tension carried, no slip
-                    c.bonded = 1.0;
-                    c.no_tension = 0.0;
-                } else if (bond && overlap <= 0.0) { // §5: the linear part needs contact
-                    c.kn = c.ks = c.cn = c.cs = 0.0;
-                    c.bonded = 1.0;
-                    fs = {};
-                }
-                ContactDissipation diss;
-                if (tally) {
-                    diss.dashpot_force = wc.work[k].dashpot;
-                    diss.elastic_force = wc.work[k].elastic;
-                    diss.stored = wc.work[k].stored;
-                }
-                LinearForce lf = wall_force(c, {nrm, overlap, vrel, dt, vrel_step}, fs,
-                                            tally ? &diss : nullptr, on_step);
-                double stiffness = c.kn;
-                if (bond) { // the same laws as between particles, the wall as piece 1
-                    double failed = bond_holds, released = 0.0;
-                    if (!bond->parallel) {
-                        failed = contact_bond_check(bond->tensile_force, bond->shear_force,
-                                                    c.kn * overlap, fs);
-                        if (failed == bond_fails_in_tension) { // both forces vanish
-                            released = diss.stored + 0.5 * dt * math::dot(diss.elastic_force, vrel);
-                            diss.stored = 0.0;
-                            diss.elastic_force = {};
-                            fs = {};
-                            lf = {};
-                        }
-                    } else {
-                        const Vec3 tilt = math::cross(wc.normal[k], nrm);
-                        const double twist = 0.5 * dt * math::dot(angvel[j], nrm);
-                        bond->force_s = follow_contact_plane(bond->force_s, tilt, nrm, twist);
-                        bond->moment = math::rotate_by(bond->moment, tilt + twist * nrm);
-                        const ParallelBondProps props = bond->props();
-                        released = parallel_bond_energy(bond->force_n, bond->force_s, bond->moment,
-                                                        props, nrm);
-                        failed = parallel_bond_update(bond->force_n, bond->force_s, bond->moment,
-                                                      props, nrm, dt * vrel, dt * angvel[j]);
-                        if (failed == bond_holds) {
-                            released = 0.0;
-                            lf.force += bond->force_n * nrm + bond->force_s;
-                            lf.fn += bond->force_n;
-                            stiffness += props.kn_a;
-                            t += bond->moment;
-                        } else {
-                            bond->force_n = 0.0;
-                            bond->force_s = bond->moment = {};
-                        }
-                    }
-                    if (failed != bond_holds) {
-                        const bool tensile = failed == bond_fails_in_tension;
-                        bond->state = tensile ? BondState::failed_tension : BondState::failed_shear;
-                        wc.bond[k] = no_bond;
-                        wall_cracks.push_back({time_ + dt, step_ + (dt > 0.0 ? 1 : 0), hit.point,
-                                               nrm, tensile, bond->parallel, bond->id1, 0,
-                                               bond->wall, bond->radius});
-                        if (tally) tally[j].broken += released;
-                    }
-                }
-                if (tally) {
-                    // The wall's work on the particle over the step, trapezoidal in the force.
-                    tally[j].boundary +=
-                        0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
-                    tally[j].slip += diss.slip, tally[j].dashpot += diss.dashpot;
-                    wc.work[k] = {diss.dashpot_force, diss.elastic_force, diss.stored,
-                                  wc.work[k].roll_damper};
-                }
-                if (model.kind == ModelKind::rolling_linear) { // §6.1, R̄ = R1 against a wall
-                    Vec3 mr = wc.roll[k];
-                    if (mr.x != 0.0 || mr.y != 0.0 || mr.z != 0.0)
-                        mr = follow_contact_plane(mr, math::cross(wc.normal[k], nrm), nrm,
-                                                  0.5 * dt * math::dot(angvel[j], nrm));
-                    const double kr = c.ks * radius[j] * radius[j];
-                    const Vec3 rate = angvel[j] - math::dot(angvel[j], nrm) * nrm;
-                    double slipped;
-                    Vec3 damper;
-                    const Vec3 moment = rolling_resistance(
-                        mr, kr, model.rolling.friction * radius[j] * c.kn * overlap, dt * rate,
-                        rolling_damper(model.rolling.damping, kr, radius[j], inv_mass[j], 0.0, 0.0),
-                        rate, slipped, damper);
-                    if (tally) {
-                        Vec3& before = wc.work[k].roll_damper;
-                        tally[j].rolling_slip +=
-                            slipped - 0.5 * dt * math::dot(before + damper, rate);
-                        before = damper;
-                    }
-                    wc.roll[k] = mr;
-                    t += moment;
-                }
-                wc.shear[k] = fs;
-                wc.normal[k] = nrm;
-                wc.force_on_wall[k] = -lf.force;
-                wc.moment_on_wall[k] = math::cross(hit.point, -lf.force); // about the origin
-                wc.normal_force[k] = lf.fn;
-                wc.stiffness[k] = stiffness;
-                f += lf.force;
-                t += math::cross(arm, lf.force);
-            }
-            force[j] = f;
-            torque[j] = t;
-        }
+        const PassCount walls =
+            particle_rows(pass, first, last, thread_wall_hits_[t], thread_wall_cracks_[t]);
+        active += pairs.active, active_w += walls.active;
+        bad_pair = std::min(bad_pair, pairs.bad), bad_wall = std::min(bad_wall, walls.bad);
     }
     active_pairs_ = active;
     active_walls_ = active_w;
@@ -722,55 +371,166 @@ void World::compute_forces(double dt) {
             cracks_.insert(cracks_.end(), c.begin(), c.end());
             c.clear();
         }
-    if (bad_pair != none) report_overlap(bad_pair, false);
-    if (bad_wall != none) report_overlap(bad_wall, true);
-
-    // 3. Wall totals, in contact order.
-    for (Wall& w : walls_)
-        w.force_ = w.moment_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
-    for (std::size_t k = 0; k < wc.size(); ++k) {
-        if (wc.normal_force[k] == 0.0 && wc.force_on_wall[k] == Vec3{}) continue;
-        Wall& w = walls_[wc.wall[k]];
-        w.force_ += wc.force_on_wall[k];
-        w.moment_ += wc.moment_on_wall[k];
-        w.normal_force_ += wc.normal_force[k];
-        w.stiffness_ += wc.stiffness[k];
-        if (wc.normal[k] != Vec3{}) ++w.contacts_; // not a parted contact's dashpot pull
-    }
-    // Σ x × F about the origin, moved to the wall's reference point: M_ref = M_0 − x_ref × F.
-    for (Wall& w : walls_) w.moment_ -= math::cross(w.reference_point(), w.force_);
+    if (bad_pair != no_row) report_overlap(bad_pair, false);
+    if (bad_wall != no_row) report_overlap(bad_wall, true);
+    sum_wall_loads();
 }
 
-void World::settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius) {
-    WallContacts& wc = wall_contacts_;
-    const double same2 = 1e-18 * radius * radius;
-    for (std::uint32_t k = k0; k < k1; ++k) {
-        if (!walls_[wc.wall[k]].is_mesh() || !std::isfinite(hits[k - k0].distance)) continue;
-        // Rounding can let two facets claim one point (a centre right above their common edge).
-        for (std::uint32_t q = k0; q < k; ++q)
-            if (wc.wall[q] == wc.wall[k] && std::isfinite(hits[q - k0].distance) &&
-                math::norm2(hits[q - k0].point - hits[k - k0].point) <= same2)
-                hits[k - k0].distance = std::numeric_limits<double>::infinity();
+LinearConstants World::model_lanes(const ForcePass& pass, PairBatch& batch, std::size_t k,
+                                   std::uint32_t p, std::uint32_t bond, const ContactModel& model,
+                                   const PairPieces& q, Vec3& fs) {
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    LinearConstants c = model.kind == ModelKind::hertz_mindlin
+                            ? resolve_hertz(model.hertz, q.ri, q.rj, q.inv_mi, q.inv_mj,
+                                            q.rsum - std::sqrt(q.dist2))
+                            : resolve(model.linear, q.ri, q.rj, q.inv_mi, q.inv_mj);
+    if (pass.rolling) {
+        const Vec3 mr = pairs_.roll[p];
+        batch.mrx[k] = mr.x, batch.mry[k] = mr.y, batch.mrz[k] = mr.z;
+        const bool rr = model.kind == ModelKind::rolling_linear;
+        batch.roll_mu[k] = rr ? model.rolling.friction : 0.0;
+        const double rbar = q.ri * q.rj / (q.ri + q.rj);
+        batch.roll_damper[k] = rr ? rolling_damper(model.rolling.damping, c.ks * rbar * rbar, q.ri,
+                                                   q.inv_mi, q.rj, q.inv_mj)
+                                  : 0.0;
     }
-    for (std::uint32_t k = k0; k < k1; ++k) {
-        const WallHit& h = hits[k - k0];
-        if (!walls_[wc.wall[k]].is_mesh() || !(h.distance < radius) || wc.normal[k] != Vec3{})
-            continue;
-        // A new contact: take the history of the same wall's contact that stopped counting
-        // this step (it moved here across an edge), the one whose normal is nearest.
-        std::uint32_t from = k1;
-        double best = -2.0;
-        for (std::uint32_t q = k0; q < k1; ++q)
-            if (q != k && wc.wall[q] == wc.wall[k] && wc.normal[q] != Vec3{} &&
-                !std::isfinite(hits[q - k0].distance) && math::dot(wc.normal[q], h.normal) > best)
-                best = math::dot(wc.normal[q], h.normal), from = q;
-        if (from == k1) continue;
-        std::swap(wc.shear[k], wc.shear[from]);
-        std::swap(wc.roll[k], wc.roll[from]);
-        std::swap(wc.normal[k], wc.normal[from]);
-        std::swap(wc.force_on_wall[k], wc.force_on_wall[from]);
-        if (!wc.work.empty()) std::swap(wc.work[k], wc.work[from]);
+    if (pass.bonds) {
+        batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
+        batch.parallel[k] = batch.pb_failed[k] = 0.0;
     }
+    if (parallel_bonds_) { // neutral: no stiffness, unit geometry, no failure
+        batch.pb_fn[k] = batch.pb_fsx[k] = batch.pb_fsy[k] = batch.pb_fsz[k] = 0.0;
+        batch.pb_mx[k] = batch.pb_my[k] = batch.pb_mz[k] = 0.0;
+        batch.pb_kn_a[k] = batch.pb_ks_a[k] = batch.pb_kn_i[k] = 0.0;
+        batch.pb_ks_j[k] = batch.pb_radius[k] = batch.pb_beta[k] = 0.0;
+        batch.pb_area[k] = batch.pb_inertia[k] = 1.0;
+        batch.pb_tensile[k] = batch.pb_cohesion[k] = infinity;
+        batch.pb_tan_phi[k] = 0.0;
+    }
+    if (bond == no_bond) return c;
+    const Bond& bd = bonds_[bond];
+    if (!bd.parallel) { // §4: tension carried, no slip
+        c.bonded = 1.0;
+        c.no_tension = 0.0;
+        batch.bond_tensile[k] = bd.tensile_force;
+        batch.bond_shear[k] = bd.shear_force;
+        return c;
+    }
+    batch.parallel[k] = 1.0;
+    ++batch.parallel_count;
+    batch.bond_index[k] = bond;
+    batch.pb_fn[k] = bd.force_n;
+    batch.pb_fsx[k] = bd.force_s.x, batch.pb_fsy[k] = bd.force_s.y;
+    batch.pb_fsz[k] = bd.force_s.z;
+    batch.pb_mx[k] = bd.moment.x, batch.pb_my[k] = bd.moment.y;
+    batch.pb_mz[k] = bd.moment.z;
+    batch.pb_kn_a[k] = bd.kn * bd.area, batch.pb_ks_a[k] = bd.ks * bd.area;
+    batch.pb_kn_i[k] = bd.kn * bd.inertia;
+    batch.pb_ks_j[k] = 2.0 * bd.ks * bd.inertia;
+    batch.pb_area[k] = bd.area, batch.pb_inertia[k] = bd.inertia;
+    batch.pb_radius[k] = bd.radius, batch.pb_beta[k] = bd.moment_factor;
+    batch.pb_tensile[k] = bd.tensile, batch.pb_cohesion[k] = bd.cohesion;
+    batch.pb_tan_phi[k] = bd.tan_friction;
+    if (q.apart) { // §5: the linear part of a parallel bond needs contact
+        c.kn = c.ks = c.cn = c.cs = 0.0;
+        c.bonded = 1.0; // no first-touch fraction of a negative overlap
+        fs = {};
+    }
+    return c;
+}
+
+World::PassCount World::pair_rows(const ForcePass& pass, std::size_t first, std::size_t last,
+                                  PairBatch& batch, std::vector<Crack>& cracks) {
+    const Vec3* __restrict pos = p_.pos.data();
+    const Vec3* __restrict vel = p_.vel.data();
+    const Vec3* __restrict angvel = p_.angvel.data();
+    const double* __restrict radius = p_.radius.data();
+    const double* __restrict inv_mass = p_.inv_mass.data();
+    const MaterialIndex* __restrict mat = p_.material.data();
+    Vec3* __restrict force = p_.force.data();
+    Vec3* __restrict torque = p_.torque.data();
+    PairContacts& pc = pairs_;
+    const std::uint32_t* __restrict row_start = pc.row_start.data();
+    const std::uint32_t* __restrict other = pc.other.data();
+    Vec3* __restrict shear = pc.shear.data();
+    PairLoad* __restrict out = pc.on_other.data();
+    const std::uint32_t* __restrict slot = pc.in_slot.data();
+    std::uint8_t* __restrict touching = pc.touching.data();
+    EnergyTally* __restrict tally = pass.tally;
+    const bool bonds = pass.bonds, on_step = pass.on_step;
+    const double dt = pass.dt;
+    auto flush = [&] {
+        if (on_step) gather_step_velocities(batch);
+        (this->*pass.kernel)(batch, dt, cracks);
+    };
+    batch.count = 0;
+    batch.lever_overlap = settings_.lever == Lever::contact_point ? 0.5 : 0.0;
+    PassCount count;
+    // Touching pairs are gathered into the batch, evaluated in SIMD lanes and scattered:
+    // piece 1's share to the row's particle, piece 2's to its slot in the transposed rows.
+    for (std::size_t i = first; i < last; ++i) {
+        const Vec3 xi = pos[i], vi = vel[i], wi = angvel[i];
+        const double ri = radius[i], inv_mi = inv_mass[i];
+        const MaterialIndex mi = mat[i];
+        force[i] = {};
+        torque[i] = {};
+        for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
+            const std::uint32_t j = other[p];
+            const Vec3 d = pos[j] - xi;
+            const double rj = radius[j];
+            const double rsum = ri + rj;
+            const double dist2 = math::norm2(d);
+            const std::uint32_t bond = bonds ? pc.bond[p] : no_bond;
+            const bool apart = dist2 >= rsum * rsum;
+            if (apart && bond == no_bond) { // a bonded pair acts whatever its gap
+                if (touching[p]) {
+                    const Vec3 pull = end_pair_contact(p, i, j, dt, on_step);
+                    out[slot[p]] = {pull, {}};
+                    force[i] -= pull;
+                }
+                continue;
+            }
+            ++count.active;
+            touching[p] = 1;
+            // Overlap above half the smaller radius: |d| < rsum − rmin/2.
+            const double limit = rsum - 0.5 * (ri < rj ? ri : rj);
+            if (dist2 < limit * limit)
+                count.bad = std::min(count.bad, static_cast<std::uint32_t>(i));
+            LinearConstants c;
+            Vec3 fs = shear[p];
+            const std::size_t k = batch.count++;
+            if (pass.plain)
+                c = resolve(pass.uniform->linear, ri, rj, inv_mi, inv_mass[j]);
+            else
+                c = model_lanes(pass, batch, k, p, bond,
+                                pass.uniform ? *pass.uniform : table_.model(mi, mat[j]),
+                                {ri, rj, inv_mi, inv_mass[j], rsum, dist2, apart}, fs);
+            const Vec3 dv = vel[j] - vi, wj = angvel[j];
+            batch.pair[k] = p, batch.owner[k] = static_cast<std::uint32_t>(i);
+            batch.dx[k] = d.x, batch.dy[k] = d.y, batch.dz[k] = d.z, batch.dist2[k] = dist2;
+            batch.ri[k] = ri, batch.rj[k] = rj;
+            batch.vx[k] = dv.x, batch.vy[k] = dv.y, batch.vz[k] = dv.z;
+            batch.wix[k] = wi.x, batch.wiy[k] = wi.y, batch.wiz[k] = wi.z;
+            batch.wjx[k] = wj.x, batch.wjy[k] = wj.y, batch.wjz[k] = wj.z;
+            batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
+            batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
+            batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
+            batch.shear_capped[k] = c.shear_capped;
+            batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
+            if (tally) {
+                const ContactWork& cw = pc.work[p];
+                batch.dfx[k] = cw.dashpot.x, batch.dfy[k] = cw.dashpot.y;
+                batch.dfz[k] = cw.dashpot.z;
+                batch.elx[k] = cw.elastic.x, batch.ely[k] = cw.elastic.y;
+                batch.elz[k] = cw.elastic.z, batch.stored[k] = cw.stored;
+                batch.rdx[k] = cw.roll_damper.x, batch.rdy[k] = cw.roll_damper.y;
+                batch.rdz[k] = cw.roll_damper.z;
+            }
+            if (batch.count == PairBatch::capacity) flush();
+        }
+    }
+    flush();
+    return count;
 }
 
 } // namespace grainlab::engine

@@ -2,15 +2,18 @@
 // The columns of a test's history, declared once. A row type declares them, in order, in
 //   template <class V, class Self> static void columns(V& v, Self& row);
 // by calling
-//   v.text(name, field)                   the stage name (no unit);
-//   v.real(name, unit, field, digits)     a number, written with `digits` significant digits;
-//   v.count(name, unit, field)            an integer;
-//   v.derived(name, unit, value, digits)  written, computed from the row's fields, not saved;
-//   v.kept(field)                         saved in checkpoints, not written;
-//   v.list(prefix, items, columns)        one group of columns per item, named prefix1_…,
-//                                         prefix2_… (the count of the first row);
-// a unit "" writes no brackets. The CSV header, the CSV rows and the checkpointed rows are
-// the visitors below.
+//   v.text(name, field, doc)                   the stage name (no unit);
+//   v.real(name, unit, field, digits, doc)     a number, written with `digits` significant
+//                                              digits;
+//   v.count(name, unit, field, doc)            an integer;
+//   v.derived(name, unit, value, digits, doc)  written, computed from the row's fields, not
+//                                              saved;
+//   v.kept(field)                              saved in checkpoints, not written;
+//   v.list(prefix, items, columns)             one group of columns per item, named prefix1_…,
+//                                              prefix2_… (the count of the first row);
+// a unit "" writes no brackets; `doc` says in one line how the value is computed. The CSV
+// header, the CSV rows, the checkpointed rows and the column reference of the docs are the
+// visitors below.
 
 #include "grainlab/base/binary_io.hpp"
 
@@ -26,16 +29,16 @@ namespace grainlab::lab {
 class CsvHeader {
   public:
     explicit CsvHeader(std::string& out) : out_(out) {}
-    void text(const char* name, const std::string&) { add(name, ""); }
+    void text(const char* name, const std::string&, const char*) { add(name, ""); }
     template <class T>
-    void real(const char* name, const char* unit, const T&, int) {
+    void real(const char* name, const char* unit, const T&, int, const char*) {
         add(name, unit);
     }
     template <class T>
-    void count(const char* name, const char* unit, const T&) {
+    void count(const char* name, const char* unit, const T&, const char*) {
         add(name, unit);
     }
-    void derived(const char* name, const char* unit, double, int) { add(name, unit); }
+    void derived(const char* name, const char* unit, double, int, const char*) { add(name, unit); }
     template <class T>
     void kept(const T&) {}
     template <class Item, class Columns>
@@ -63,17 +66,17 @@ class CsvHeader {
 class CsvLine {
   public:
     explicit CsvLine(std::string& out) : out_(out) {}
-    void text(const char*, const std::string& v) { next(), out_ += v; }
+    void text(const char*, const std::string& v, const char*) { next(), out_ += v; }
     template <class T>
-    void real(const char*, const char*, const T& v, int digits) {
+    void real(const char*, const char*, const T& v, int digits, const char*) {
         next(), fmt::format_to(std::back_inserter(out_), "{:.{}g}", v, digits);
     }
     template <class T>
-    void count(const char*, const char*, const T& v) {
+    void count(const char*, const char*, const T& v, const char*) {
         next(), fmt::format_to(std::back_inserter(out_), "{}", v);
     }
-    void derived(const char* name, const char* unit, double v, int digits) {
-        real(name, unit, v, digits);
+    void derived(const char* name, const char* unit, double v, int digits, const char* doc) {
+        real(name, unit, v, digits, doc);
     }
     template <class T>
     void kept(const T&) {}
@@ -95,16 +98,16 @@ class CsvLine {
 class SaveColumns {
   public:
     explicit SaveColumns(BinaryWriter& w) : w_(w) {}
-    void text(const char*, const std::string& v) { w_.str(v); }
+    void text(const char*, const std::string& v, const char*) { w_.str(v); }
     template <class T>
-    void real(const char*, const char*, const T& v, int) {
+    void real(const char*, const char*, const T& v, int, const char*) {
         w_.pod(v);
     }
     template <class T>
-    void count(const char*, const char*, const T& v) {
+    void count(const char*, const char*, const T& v, const char*) {
         w_.pod(v);
     }
-    void derived(const char*, const char*, double, int) {}
+    void derived(const char*, const char*, double, int, const char*) {}
     template <class T>
     void kept(const T& v) {
         w_.pod(v);
@@ -123,16 +126,16 @@ class SaveColumns {
 class LoadColumns {
   public:
     explicit LoadColumns(BinaryReader& r) : r_(r) {}
-    void text(const char*, std::string& v) { v = r_.str(); }
+    void text(const char*, std::string& v, const char*) { v = r_.str(); }
     template <class T>
-    void real(const char*, const char*, T& v, int) {
+    void real(const char*, const char*, T& v, int, const char*) {
         r_.pod(v);
     }
     template <class T>
-    void count(const char*, const char*, T& v) {
+    void count(const char*, const char*, T& v, const char*) {
         r_.pod(v);
     }
-    void derived(const char*, const char*, double, int) {}
+    void derived(const char*, const char*, double, int, const char*) {}
     template <class T>
     void kept(T& v) {
         r_.pod(v);
@@ -148,6 +151,55 @@ class LoadColumns {
   private:
     BinaryReader& r_;
 };
+
+/// The Markdown rows of the column reference: | column | unit | how it is computed |; a list's
+/// columns once, as prefixk_….
+class ColumnReference {
+  public:
+    explicit ColumnReference(std::string& out) : out_(out) {}
+    void text(const char* name, const std::string&, const char* doc) { add(name, "", doc); }
+    template <class T>
+    void real(const char* name, const char* unit, const T&, int, const char* doc) {
+        add(name, unit, doc);
+    }
+    template <class T>
+    void count(const char* name, const char* unit, const T&, const char* doc) {
+        add(name, unit, doc);
+    }
+    void derived(const char* name, const char* unit, double, int, const char* doc) {
+        add(name, unit, doc);
+    }
+    template <class T>
+    void kept(const T&) {}
+    template <class Item, class Columns>
+    void list(const char* prefix, const std::vector<Item>&, Columns&& columns) {
+        const Item blank{};
+        prefix_ = fmt::format("{}k_", prefix);
+        columns(*this, blank);
+        prefix_.clear();
+    }
+
+  private:
+    void add(const char* name, const char* unit, const char* doc) {
+        std::string text = doc; // a cell holds no bare |
+        for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2)
+            text.insert(at, "\\");
+        fmt::format_to(std::back_inserter(out_), "| `{}{}` | {} | {} |\n", prefix_, name,
+                       *unit ? unit : "", text);
+    }
+    std::string& out_;
+    std::string prefix_;
+};
+
+/// The column reference of a row type, as a Markdown table.
+template <class Row>
+std::string column_table() {
+    std::string out = "| column | unit | how it is computed |\n|---|---|---|\n";
+    ColumnReference ref(out);
+    const Row blank{};
+    Row::columns(ref, blank);
+    return out;
+}
 
 /// history.csv of a test: the header, then one line per row.
 template <class Row>

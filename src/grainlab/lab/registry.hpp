@@ -64,6 +64,9 @@ std::string resolved_toml(const RunScenario& s);
 /// docs/scenario-keys.md: every key of [test] and [output], by test, from their declarations.
 std::string key_reference();
 
+/// docs/history-columns.md: every column of each test's history.csv, from its declaration.
+std::string column_reference();
+
 /// Calls `f.template operator()<Kind>(scenario)` with the kind of the scenario's test.
 template <class F>
 decltype(auto) visit_test(const RunScenario& s, F&& f) {

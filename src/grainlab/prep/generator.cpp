@@ -276,6 +276,198 @@ std::vector<double> draw_diameters(const Gradation& g, double solid_volume, math
     return d;
 }
 
+namespace {
+/// The clumps' geometries, built in parallel in blocks between which progress is told. An error
+/// may not leave a parallel loop: the first grain's (in order) is rethrown after it.
+std::vector<ClumpGeometry> build_grains(const std::vector<GrainRecipe>& recipes,
+                                        const Progress& progress) {
+    std::vector<ClumpGeometry> grains(recipes.size());
+    const std::size_t block = 512;
+    auto last = std::chrono::steady_clock::now();
+    std::vector<std::exception_ptr> failed(grains.size());
+    for (std::size_t b = 0; b < grains.size(); b += block) {
+        const auto end = static_cast<std::ptrdiff_t>(std::min(grains.size(), b + block));
+#pragma omp parallel for schedule(dynamic, 4)
+        for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            try {
+                grains[i] = build_grain(recipes[i]);
+            } catch (...) {
+                failed[i] = std::current_exception();
+            }
+        }
+        for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k)
+            if (failed[static_cast<std::size_t>(k)])
+                std::rethrow_exception(failed[static_cast<std::size_t>(k)]);
+        if (progress.stop && progress.stop->load(std::memory_order_relaxed))
+            throw Interrupted("preparation interrupted");
+        const auto now = std::chrono::steady_clock::now();
+        if (progress.message && (now - last > std::chrono::seconds(2) ||
+                                 end == static_cast<std::ptrdiff_t>(grains.size()))) {
+            progress.message(fmt::format("clumps: {} of {} grains built", end, grains.size()));
+            last = now;
+        }
+    }
+    return grains;
+}
+
+/// Where the bodies go: indices largest first (below grains.size(): a clump, else a sphere),
+/// their positions, whether a sphere stays, the clumps' orientations.
+struct Insertion {
+    std::vector<std::size_t> order;
+    std::vector<Vec3> at;
+    std::vector<char> keep;
+    std::vector<Quat> turn;
+    std::size_t deleted = 0; ///< spheres that overlapped a clump
+};
+
+/// Insertion at the fraction f of the size, largest first: clumps by their bounding spheres
+/// `bound`.
+Insertion insert_bodies(const Container& vessel, const std::vector<ClumpGeometry>& grains,
+                        const std::vector<double>& bound, const std::vector<double>& sphere_r,
+                        double f, const ClumpMix& clumps, math::Random& rng) {
+    Insertion in;
+    std::vector<std::size_t>& order = in.order;
+    order.resize(grains.size() + sphere_r.size());
+    std::iota(order.begin(), order.end(), 0);
+    auto size_of = [&](std::size_t k) {
+        return k < grains.size() ? bound[k] : sphere_r[k - grains.size()];
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](auto a, auto b) { return size_of(a) > size_of(b); });
+    std::vector<Vec3>& at = in.at;
+    std::vector<char>& keep = in.keep;
+    at.resize(order.size());
+    keep.assign(order.size(), 1);
+    auto place = [&](const std::vector<std::size_t>& which) {
+        std::vector<double> r;
+        for (std::size_t k : which) r.push_back(f * size_of(k));
+        const std::vector<Vec3> x = insert(vessel, r, rng);
+        for (std::size_t i = 0; i < which.size(); ++i) at[which[i]] = x[i];
+    };
+    std::vector<Quat>& turn = in.turn;
+    turn.resize(grains.size());
+    if (!clumps.delete_overlapped_spheres) {
+        place(order);
+    } else { // seed 002: each kind on its own, then spheres that overlap a clump go
+        std::vector<std::size_t> first, second;
+        for (std::size_t k : order) (k < grains.size() ? first : second).push_back(k);
+        if (!first.empty()) place(first);
+        if (!second.empty()) place(second);
+    }
+    for (std::size_t k = 0; k < grains.size(); ++k) turn[k] = random_orientation(rng);
+    if (clumps.delete_overlapped_spheres)
+        for (std::size_t s = grains.size(); s < order.size(); ++s) {
+            const double rs = f * sphere_r[s - grains.size()];
+            for (std::size_t k = 0; k < grains.size() && keep[s]; ++k) {
+                if (math::norm(at[s] - at[k]) >= rs + f * bound[k]) continue;
+                for (std::size_t m = 0; m < grains[k].centre.size() && keep[s]; ++m) {
+                    const Vec3 c = at[k] + math::rotate(turn[k], f * grains[k].centre[m]);
+                    if (math::norm(at[s] - c) < rs + f * grains[k].radius[m]) keep[s] = 0;
+                }
+            }
+            in.deleted += keep[s] ? 0 : 1;
+        }
+
+    return in;
+}
+
+WorldSettings preparation_settings(const PrepSpec& spec, const Container& vessel, double r_min,
+                                   double r_max) {
+    WorldSettings ws;
+    ws.local_damping = spec.local_damping;
+    ws.skin = 0.5 * r_min;             // half the smallest final radius (a pebble's, with clumps)
+    ws.timestep.steps_per_contact = 0; // quasi-static: dashpots only dissipate, e need not be exact
+    const double reach = 2.0 * vessel.smallest_dimension() + 2.0 * r_max;
+    const double half = 0.5 * std::fmax(vessel.diameter, std::fmax(vessel.size.x, vessel.size.y));
+    ws.domain = Box{{-half - reach, -half - reach, vessel.bottom - reach},
+                    {half + reach, half + reach, vessel.bottom + vessel.height + reach}};
+    return ws;
+}
+
+/// The expansion method's end: the radii corrected to the target porosity (overlaps and wall
+/// caps count), a few times, then equilibrium with the test friction.
+bool correct_porosity(Preparation& prep, const PrepSpec& spec, const ParticleMaterial& material,
+                      std::uint64_t relax) {
+    for (int it = 0; it < 4; ++it) {
+        const double n = prep.porosity();
+        if (std::fabs(n - spec.porosity) <= 0.001) break;
+        prep.say(fmt::format("porosity {:.4f}, target {:.4f}: radii corrected", n, spec.porosity));
+        prep.grow(std::cbrt((1.0 - spec.porosity) / (1.0 - n)), "porosity correction");
+        prep.settle(
+            "relaxation", [] { return true; }, relax);
+    }
+    prep.set_friction(material.particle_contact.friction);
+    return prep.settle("equilibrium with the test friction", [] { return true; });
+}
+
+/// The servo method's end: compression to the stress (lowering the friction until the target
+/// porosity is reached, when it is the target), then equilibrium with the test's friction and
+/// stiffness.
+bool compress_by_servo(Preparation& prep, const PrepSpec& spec, const ParticleMaterial& material) {
+    prep.start_servo();
+    prep.set_contacts(spec.friction, spec.stiffness_factor);
+    const double tol = spec.equilibrium.stress_tolerance;
+    for (;;) {
+        bool reached = false;
+        const bool stable = prep.settle(
+            fmt::format("servo compression to {:.4g} kPa, friction {:.3g}", spec.stress / 1e3,
+                        prep.friction_now()),
+            [&] {
+                // Stop 0.002 early: the final equilibrium still densifies a little, unless
+                // softer contacts are used here (the unloading then dilates a little).
+                const double early = spec.stiffness_factor < 1.0 ? 0.0 : 0.002;
+                if (spec.porosity_is_target && prep.porosity() <= spec.porosity + early)
+                    return reached = true;
+                return prep.stress_error() <= tol;
+            },
+            0, spec.equilibrium.stage_unbalanced_force_ratio);
+        if (!spec.porosity_is_target || reached) break;
+        const double n = prep.porosity();
+        if (!stable || prep.friction_now() == 0.0) {
+            prep.report().warnings.push_back(fmt::format(
+                "the target porosity {:.4f} was not reached: {:.4f} at friction {:.3g} under "
+                "{:.4g} kPa",
+                spec.porosity, n, prep.friction_now(), spec.stress / 1e3));
+            prep.say("warning: " + prep.report().warnings.back());
+            break;
+        }
+        const double mu = prep.friction_now() * spec.friction_factor;
+        prep.say(fmt::format("porosity {:.4f} > target {:.4f}: friction lowered to {:.3g}", n,
+                             spec.porosity, mu < spec.friction_min ? 0.0 : mu));
+        prep.set_friction(mu < spec.friction_min ? 0.0 : mu);
+    }
+    prep.report().final_friction_prep = prep.friction_now();
+    // The final equilibrium is found with the softer contacts, where the packing settles in
+    // far fewer steps; restoring the stiffness scales every force alike, so the packing
+    // stays balanced and only the walls' elastic unloading remains.
+    prep.set_friction(material.particle_contact.friction);
+    bool eq = prep.settle("equilibrium with the test friction",
+                          [&] { return prep.stress_error() <= tol; });
+    if (spec.stiffness_factor != 1.0) {
+        prep.restore_stiffness(50 * static_cast<std::uint64_t>(spec.equilibrium.check_interval));
+        eq = prep.settle("equilibrium with the test stiffness",
+                         [&] { return prep.stress_error() <= tol; });
+    }
+    return eq;
+}
+
+/// The specimen is handed over at rest.
+void hand_over_at_rest(World& w) {
+    auto& p = w.particles();
+    std::fill(p.vel.begin(), p.vel.end(), Vec3{});
+    std::fill(p.angvel.begin(), p.angvel.end(), Vec3{});
+    auto& cl = w.clumps();
+    std::fill(cl.vel.begin(), cl.vel.end(), Vec3{});
+    std::fill(cl.angvel.begin(), cl.angvel.end(), Vec3{});
+    std::fill(cl.angmom.begin(), cl.angmom.end(), Vec3{});
+    for (Wall& wall : w.walls()) {
+        wall.set_velocity({});
+        if (std::holds_alternative<CylinderWall>(wall.shape())) wall.set_radial_velocity(0.0);
+    }
+}
+} // namespace
+
 GeneratedSpecimen generate(const Gradation& g, const Container& container,
                            const ParticleMaterial& material, const PrepSpec& spec,
                            const Progress& progress, const ClumpMix& clumps) {
@@ -297,37 +489,7 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
         else
             sphere_r.push_back(0.5 * d);
     }
-    std::vector<ClumpGeometry> grains(recipes.size());
-    {
-        // Built in parallel, in blocks between which progress is told. An error may not leave
-        // a parallel loop: the first grain's (in order) is rethrown after it.
-        const std::size_t block = 512;
-        auto last = std::chrono::steady_clock::now();
-        std::vector<std::exception_ptr> failed(grains.size());
-        for (std::size_t b = 0; b < grains.size(); b += block) {
-            const auto end = static_cast<std::ptrdiff_t>(std::min(grains.size(), b + block));
-#pragma omp parallel for schedule(dynamic, 4)
-            for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k) {
-                const auto i = static_cast<std::size_t>(k);
-                try {
-                    grains[i] = build_grain(recipes[i]);
-                } catch (...) {
-                    failed[i] = std::current_exception();
-                }
-            }
-            for (auto k = static_cast<std::ptrdiff_t>(b); k < end; ++k)
-                if (failed[static_cast<std::size_t>(k)])
-                    std::rethrow_exception(failed[static_cast<std::size_t>(k)]);
-            if (progress.stop && progress.stop->load(std::memory_order_relaxed))
-                throw Interrupted("preparation interrupted");
-            const auto now = std::chrono::steady_clock::now();
-            if (progress.message && (now - last > std::chrono::seconds(2) ||
-                                     end == static_cast<std::ptrdiff_t>(grains.size()))) {
-                progress.message(fmt::format("clumps: {} of {} grains built", end, grains.size()));
-                last = now;
-            }
-        }
-    }
+    const std::vector<ClumpGeometry> grains = build_grains(recipes, progress);
     double r_min = sphere_r.empty() ? std::numeric_limits<double>::infinity() : sphere_r.back();
     double r_max = sphere_r.empty() ? 0.0 : sphere_r.front();
     std::vector<double> bound(grains.size());
@@ -336,55 +498,11 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
         r_max = std::max(r_max, bound[k]);
         for (double r : grains[k].radius) r_min = std::min(r_min, r);
     }
-    // Insertion at a fraction of the size, largest first: clumps by their bounding spheres.
-    std::vector<std::size_t> order(grains.size() + sphere_r.size()); // < grains: a clump
-    std::iota(order.begin(), order.end(), 0);
-    auto size_of = [&](std::size_t k) {
-        return k < grains.size() ? bound[k] : sphere_r[k - grains.size()];
-    };
-    std::stable_sort(order.begin(), order.end(),
-                     [&](auto a, auto b) { return size_of(a) > size_of(b); });
-    std::vector<Vec3> at(order.size());
-    std::vector<char> keep(order.size(), 1);
-    std::size_t deleted = 0;
-    auto place = [&](const std::vector<std::size_t>& which) {
-        std::vector<double> r;
-        for (std::size_t k : which) r.push_back(f * size_of(k));
-        const std::vector<Vec3> x = insert(vessel, r, rng);
-        for (std::size_t i = 0; i < which.size(); ++i) at[which[i]] = x[i];
-    };
-    std::vector<Quat> turn(grains.size());
-    if (!clumps.delete_overlapped_spheres) {
-        place(order);
-    } else { // seed 002: each kind on its own, then spheres that overlap a clump go
-        std::vector<std::size_t> first, second;
-        for (std::size_t k : order) (k < grains.size() ? first : second).push_back(k);
-        if (!first.empty()) place(first);
-        if (!second.empty()) place(second);
-    }
-    for (std::size_t k = 0; k < grains.size(); ++k) turn[k] = random_orientation(rng);
-    if (clumps.delete_overlapped_spheres)
-        for (std::size_t s = grains.size(); s < order.size(); ++s) {
-            const double rs = f * sphere_r[s - grains.size()];
-            for (std::size_t k = 0; k < grains.size() && keep[s]; ++k) {
-                if (math::norm(at[s] - at[k]) >= rs + f * bound[k]) continue;
-                for (std::size_t m = 0; m < grains[k].centre.size() && keep[s]; ++m) {
-                    const Vec3 c = at[k] + math::rotate(turn[k], f * grains[k].centre[m]);
-                    if (math::norm(at[s] - c) < rs + f * grains[k].radius[m]) keep[s] = 0;
-                }
-            }
-            deleted += keep[s] ? 0 : 1;
-        }
+    const Insertion in = insert_bodies(vessel, grains, bound, sphere_r, f, clumps, rng);
+    const std::vector<std::size_t>& order = in.order;
+    const std::size_t deleted = in.deleted;
 
-    WorldSettings ws;
-    ws.local_damping = spec.local_damping;
-    ws.skin = 0.5 * r_min;             // half the smallest final radius (a pebble's, with clumps)
-    ws.timestep.steps_per_contact = 0; // quasi-static: dashpots only dissipate, e need not be exact
-    const double reach = 2.0 * vessel.smallest_dimension() + 2.0 * r_max;
-    const double half = 0.5 * std::fmax(vessel.diameter, std::fmax(vessel.size.x, vessel.size.y));
-    ws.domain = Box{{-half - reach, -half - reach, vessel.bottom - reach},
-                    {half + reach, half + reach, vessel.bottom + vessel.height + reach}};
-    GeneratedSpecimen out{World(ws), vessel, {}};
+    GeneratedSpecimen out{World(preparation_settings(spec, vessel, r_min, r_max)), vessel, {}};
     World& w = out.world;
     auto& table = w.contact_models();
     const auto soil = table.add_material(material.name, material.density);
@@ -393,9 +511,9 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     table.assign(material.name, "wall", material.wall_contact);
     for (std::size_t k : order) {
         if (k < grains.size())
-            w.add_clump(scaled(grains[k], f), at[k], turn[k], soil);
-        else if (keep[k])
-            w.add_sphere(at[k], f * sphere_r[k - grains.size()], soil);
+            w.add_clump(scaled(grains[k], f), in.at[k], in.turn[k], soil);
+        else if (in.keep[k])
+            w.add_sphere(in.at[k], f * sphere_r[k - grains.size()], soil);
     }
     vessel.add_walls(w, steel);
     w.prepare();
@@ -417,88 +535,18 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
     const std::uint64_t relax = 20 * static_cast<std::uint64_t>(spec.equilibrium.check_interval);
     prep.settle(
         "relaxation", [] { return true; }, relax);
-    bool eq = false;
-    if (!servo) {
-        // Correct the radii to the target porosity (overlaps and wall caps count), a few times.
-        for (int it = 0; it < 4; ++it) {
-            const double n = prep.porosity();
-            if (std::fabs(n - spec.porosity) <= 0.001) break;
-            prep.say(
-                fmt::format("porosity {:.4f}, target {:.4f}: radii corrected", n, spec.porosity));
-            prep.grow(std::cbrt((1.0 - spec.porosity) / (1.0 - n)), "porosity correction");
-            prep.settle(
-                "relaxation", [] { return true; }, relax);
-        }
-        prep.set_friction(material.particle_contact.friction);
-        eq = prep.settle("equilibrium with the test friction", [] { return true; });
-    } else {
-        prep.start_servo();
-        prep.set_contacts(spec.friction, spec.stiffness_factor);
-        const double tol = spec.equilibrium.stress_tolerance;
-        for (;;) {
-            bool reached = false;
-            const bool stable = prep.settle(
-                fmt::format("servo compression to {:.4g} kPa, friction {:.3g}", spec.stress / 1e3,
-                            prep.friction_now()),
-                [&] {
-                    // Stop 0.002 early: the final equilibrium still densifies a little, unless
-                    // softer contacts are used here (the unloading then dilates a little).
-                    const double early = spec.stiffness_factor < 1.0 ? 0.0 : 0.002;
-                    if (spec.porosity_is_target && prep.porosity() <= spec.porosity + early)
-                        return reached = true;
-                    return prep.stress_error() <= tol;
-                },
-                0, spec.equilibrium.stage_unbalanced_force_ratio);
-            if (!spec.porosity_is_target || reached) break;
-            const double n = prep.porosity();
-            if (!stable || prep.friction_now() == 0.0) {
-                prep.report().warnings.push_back(fmt::format(
-                    "the target porosity {:.4f} was not reached: {:.4f} at friction {:.3g} under "
-                    "{:.4g} kPa",
-                    spec.porosity, n, prep.friction_now(), spec.stress / 1e3));
-                prep.say("warning: " + prep.report().warnings.back());
-                break;
-            }
-            const double mu = prep.friction_now() * spec.friction_factor;
-            prep.say(fmt::format("porosity {:.4f} > target {:.4f}: friction lowered to {:.3g}", n,
-                                 spec.porosity, mu < spec.friction_min ? 0.0 : mu));
-            prep.set_friction(mu < spec.friction_min ? 0.0 : mu);
-        }
-        prep.report().final_friction_prep = prep.friction_now();
-        // The final equilibrium is found with the softer contacts, where the packing settles in
-        // far fewer steps; restoring the stiffness scales every force alike, so the packing
-        // stays balanced and only the walls' elastic unloading remains.
-        prep.set_friction(material.particle_contact.friction);
-        eq = prep.settle("equilibrium with the test friction",
-                         [&] { return prep.stress_error() <= tol; });
-        if (spec.stiffness_factor != 1.0) {
-            prep.restore_stiffness(50 *
-                                   static_cast<std::uint64_t>(spec.equilibrium.check_interval));
-            eq = prep.settle("equilibrium with the test stiffness",
-                             [&] { return prep.stress_error() <= tol; });
-        }
-    }
+    const bool eq = servo ? compress_by_servo(prep, spec, material)
+                          : correct_porosity(prep, spec, material, relax);
 
-    // The specimen is handed over at rest.
-    auto& p = w.particles();
-    std::fill(p.vel.begin(), p.vel.end(), Vec3{});
-    std::fill(p.angvel.begin(), p.angvel.end(), Vec3{});
-    auto& cl = w.clumps();
-    std::fill(cl.vel.begin(), cl.vel.end(), Vec3{});
-    std::fill(cl.angvel.begin(), cl.angvel.end(), Vec3{});
-    std::fill(cl.angmom.begin(), cl.angmom.end(), Vec3{});
-    for (Wall& wall : w.walls()) {
-        wall.set_velocity({});
-        if (std::holds_alternative<CylinderWall>(wall.shape())) wall.set_radial_velocity(0.0);
-    }
+    hand_over_at_rest(w);
 
     PrepReport& r = prep.report();
     const double n = prep.porosity();
     r.method = to_string(spec.method);
     r.seed = spec.seed;
     r.particles = w.body_count();
-    r.clumps = cl.size();
-    r.pebbles = cl.member.size();
+    r.clumps = w.clumps().size();
+    r.pebbles = w.clumps().member.size();
     r.deleted_spheres = deleted;
     r.porosity = n;
     r.void_ratio = n / (1 - n);

@@ -65,28 +65,41 @@ struct ShearRow {
     /// The columns of history.csv, in order (columns.hpp).
     template <class V, class Self>
     static void columns(V& v, Self& r) {
-        v.text("stage", r.stage);
-        v.real("time", "s", r.time, 9);
-        v.count("step", "", r.step);
-        v.real("shear_displacement", "m", r.displacement, 9);
-        v.real("vertical_displacement", "m", r.vertical_displacement, 9);
-        v.real("area", "m2", r.area, 9);
-        v.real("shear_force", "N", r.shear_force, 9);
-        v.real("normal_force", "N", r.normal_force, 9);
-        v.real("shear_stress", "Pa", r.shear_stress, 9);
-        v.real("normal_stress", "Pa", r.normal_stress, 9);
-        v.real("stress_ratio", "-", r.stress_ratio, 6);
-        v.real("normal_error", "-", r.normal_error, 6);
-        v.count("contacts", "-", r.contacts);
-        v.real("coordination", "-", r.coordination, 6);
-        v.real("sphere_porosity", "-", r.sphere_porosity, 6);
-        v.real("sphere_coordination", "-", r.sphere_coordination, 6);
-        v.real("sphere_normal_stress", "Pa", r.sphere_normal_stress, 9);
-        v.real("sphere_shear_stress", "Pa", r.sphere_shear_stress, 9);
-        v.real("specimen_normal_stress", "Pa", r.specimen_normal_stress, 9);
-        v.real("specimen_shear_stress", "Pa", r.specimen_shear_stress, 9);
-        v.real("unbalanced_force_ratio", "-", r.unbalanced_force_ratio, 6);
-        v.real("inertial_number", "-", r.inertial_number, 6);
+        v.text("stage", r.stage, "consolidation or shear");
+        v.real("time", "s", r.time, 9, "simulated time");
+        v.count("step", "", r.step, "time steps since the specimen was made");
+        v.real("shear_displacement", "m", r.displacement, 9,
+               "δh of the lower box since shearing began");
+        v.real("vertical_displacement", "m", r.vertical_displacement, 9,
+               "δv, the platen's rise since shearing began (dilation positive)");
+        v.real("area", "m2", r.area, 9, "A(d) = B (L − d), where the halves overlap");
+        v.real("shear_force", "N", r.shear_force, 9,
+               "x-force of the particles on the upper box's walls");
+        v.real("normal_force", "N", r.normal_force, 9, "normal force on the platen");
+        v.real("shear_stress", "Pa", r.shear_stress, 9, "τ = F_s / A(d)");
+        v.real("normal_stress", "Pa", r.normal_stress, 9, "σ_n = N / A(d)");
+        v.real("stress_ratio", "-", r.stress_ratio, 6, "τ / σ_n");
+        v.real("normal_error", "-", r.normal_error, 6,
+               "shearing: |row mean of the held stress − target| / target");
+        v.count("contacts", "-", r.contacts, "touching particle pairs");
+        v.real("coordination", "-", r.coordination, 6,
+               "Z = 2 Nc / N over bodies (a clump counts once)");
+        v.real("sphere_porosity", "-", r.sphere_porosity, 6,
+               "porosity in the measurement sphere at the box's centre");
+        v.real("sphere_coordination", "-", r.sphere_coordination, 6,
+               "coordination of the bodies whose centre is in it");
+        v.real("sphere_normal_stress", "Pa", r.sphere_normal_stress, 9,
+               "Love–Weber σ_zz of the contacts in it");
+        v.real("sphere_shear_stress", "Pa", r.sphere_shear_stress, 9,
+               "Love–Weber σ_xz of the contacts in it (the sign of τ)");
+        v.real("specimen_normal_stress", "Pa", r.specimen_normal_stress, 9,
+               "Love–Weber σ_zz of all contacts over L B H");
+        v.real("specimen_shear_stress", "Pa", r.specimen_shear_stress, 9,
+               "Love–Weber σ_xz of all contacts over L B H");
+        v.real("unbalanced_force_ratio", "-", r.unbalanced_force_ratio, 6,
+               "mean |resultant| over mean |contact force|");
+        v.real("inertial_number", "-", r.inertial_number, 6,
+               "I = γ̇ d50 √(ρ/p′), γ̇ = |ε̇1 − ε̇3| over the row");
         energy_columns(v, r.energy, EnergyColumns::unbonded);
     }
 };

@@ -76,47 +76,68 @@ struct HistoryRow {
     /// The columns of history.csv, in order (columns.hpp).
     template <class V, class Self>
     static void columns(V& v, Self& r) {
-        v.text("stage", r.stage);
-        v.real("time", "s", r.time, 9);
-        v.count("step", "", r.step);
-        v.real("axial_strain", "-", r.axial_strain, 9);
-        v.real("radial_strain", "-", r.radial_strain, 9);
-        v.real("volumetric_strain", "-", r.volumetric_strain, 9);
-        v.real("sigma1", "Pa", r.sigma1, 9);
-        v.real("sigma3", "Pa", r.sigma3, 9);
-        v.real("q", "Pa", r.q, 9);
-        v.real("p", "Pa", r.p, 9);
-        v.real("p_eff", "Pa", r.p_eff, 9);
-        v.real("excess_pore_pressure", "Pa", r.excess_pore_pressure, 9);
-        v.real("porosity", "-", r.porosity, 9);
-        v.real("void_ratio", "-", r.void_ratio, 9);
-        v.real("coordination", "-", r.coordination, 6);
-        v.real("mechanical_coordination", "-", r.mechanical_coordination, 6);
-        v.real("unbalanced_force_ratio", "-", r.unbalanced_force_ratio, 6);
-        v.real("inertial_number", "-", r.inertial_number, 6);
-        v.real("force_top", "N", r.force_top, 9);
-        v.real("force_bottom", "N", r.force_bottom, 9);
-        v.real("force_lateral", "N", r.force_lateral, 9);
-        v.real("confining_error", "-", r.confining_error, 6);
-        v.count("bonds", "-", r.bonds);
-        v.count("cracks", "-", r.cracks);
-        v.count("cracks_tensile", "-", r.cracks_tensile);
-        v.count("cracks_shear", "-", r.cracks_shear);
-        v.count("contacts_sphere_sphere", "-", r.contacts_ss);
-        v.count("contacts_sphere_clump", "-", r.contacts_sc);
-        v.count("contacts_clump_clump", "-", r.contacts_cc);
-        v.real("fn_sphere_sphere", "N", r.fn_ss, 6);
-        v.real("fn_sphere_clump", "N", r.fn_sc, 6);
-        v.real("fn_clump_clump", "N", r.fn_cc, 6);
-        v.real("sigma1_contacts", "Pa", r.sigma1_contacts, 9);
-        v.real("sigma3_contacts", "Pa", r.sigma3_contacts, 9);
+        v.text("stage", r.stage, "consolidation or shear");
+        v.real("time", "s", r.time, 9, "simulated time");
+        v.count("step", "", r.step, "time steps since the specimen was made");
+        v.real("axial_strain", "-", r.axial_strain, 9,
+               "ε_a = (H0 − H)/H0, from the start of shearing (compression positive)");
+        v.real("radial_strain", "-", r.radial_strain, 9, "ε_r = (ε_v − ε_a)/2");
+        v.real("volumetric_strain", "-", r.volumetric_strain, 9,
+               "ε_v = (V0 − V)/V0, V the volume inside the boundary");
+        v.real("sigma1", "Pa", r.sigma1, 9,
+               "axial stress on the platens (mean of top and bottom), effective");
+        v.real("sigma3", "Pa", r.sigma3, 9,
+               "radial stress on the lateral boundary (mean over its walls), effective");
+        v.real("q", "Pa", r.q, 9, "deviator stress σ1 − σ3");
+        v.real("p", "Pa", r.p, 9, "total mean stress p′ + Δu");
+        v.real("p_eff", "Pa", r.p_eff, 9, "effective mean stress p′ = (σ1 + 2σ3)/3");
+        v.real("excess_pore_pressure", "Pa", r.excess_pore_pressure, 9,
+               "undrained: Δu = σ3,target − σ3 (constant-volume method); drained: 0");
+        v.real("porosity", "-", r.porosity, 9,
+               "of the specimen inside the boundary (exact sphere–wall volumes)");
+        v.real("void_ratio", "-", r.void_ratio, 9, "e = n/(1 − n)");
+        v.real("coordination", "-", r.coordination, 6,
+               "Z = 2 Nc / N over bodies (a clump counts once)");
+        v.real("mechanical_coordination", "-", r.mechanical_coordination, 6,
+               "Z_m = (2Nc − N1)/(N − N0 − N1), without rattlers");
+        v.real("unbalanced_force_ratio", "-", r.unbalanced_force_ratio, 6,
+               "mean |resultant| over mean |contact force|");
+        v.real("inertial_number", "-", r.inertial_number, 6,
+               "I = γ̇ d50 √(ρ/p′), γ̇ = |ε̇1 − ε̇3| over the row");
+        v.real("force_top", "N", r.force_top, 9, "normal force on the top platen");
+        v.real("force_bottom", "N", r.force_bottom, 9, "normal force on the bottom platen");
+        v.real("force_lateral", "N", r.force_lateral, 9,
+               "normal force on the lateral boundary, summed");
+        v.real("confining_error", "-", r.confining_error, 6,
+               "drained shearing: |mean σ3 over the row − target| / target");
+        v.count("bonds", "-", r.bonds, "intact bonds");
+        v.count("cracks", "-", r.cracks, "bond failures so far");
+        v.count("cracks_tensile", "-", r.cracks_tensile, "of which in tension");
+        v.count("cracks_shear", "-", r.cracks_shear, "of which in shear");
+        v.count("contacts_sphere_sphere", "-", r.contacts_ss,
+                "touching sphere–sphere pairs (sand–sand)");
+        v.count("contacts_sphere_clump", "-", r.contacts_sc,
+                "touching sphere–clump pairs (sand–gravel)");
+        v.count("contacts_clump_clump", "-", r.contacts_cc,
+                "touching clump–clump pairs (gravel–gravel)");
+        v.real("fn_sphere_sphere", "N", r.fn_ss, 6,
+               "mean normal force of the sphere–sphere contacts");
+        v.real("fn_sphere_clump", "N", r.fn_sc, 6,
+               "mean normal force of the sphere–clump contacts");
+        v.real("fn_clump_clump", "N", r.fn_cc, 6, "mean normal force of the clump–clump contacts");
+        v.real("sigma1_contacts", "Pa", r.sigma1_contacts, 9,
+               "σ_zz of the contacts' Love–Weber stress over the specimen's volume");
+        v.real("sigma3_contacts", "Pa", r.sigma3_contacts, 9, "(σ_xx + σ_yy)/2 of the same");
         energy_columns(v, r.energy, EnergyColumns::all);
         // The measurement spheres' columns, numbered from 1 as in the scenario's list.
         v.list("sphere", r.spheres, [](auto& c, auto& m) {
-            c.real("porosity", "-", m.porosity, 6);
-            c.real("coordination", "-", m.coordination, 6);
-            c.real("sigma_axial", "Pa", m.sigma_axial, 9);
-            c.real("sigma_radial", "Pa", m.sigma_radial, 9);
+            c.real("porosity", "-", m.porosity, 6, "porosity of measurement sphere k");
+            c.real("coordination", "-", m.coordination, 6,
+                   "coordination of the bodies whose centre is in sphere k");
+            c.real("sigma_axial", "Pa", m.sigma_axial, 9,
+                   "Love–Weber σ_zz of the contacts in sphere k");
+            c.real("sigma_radial", "Pa", m.sigma_radial, 9,
+                   "Love–Weber (σ_xx + σ_yy)/2 of the contacts in sphere k");
         });
     }
 };
