@@ -132,6 +132,26 @@ TEST(Determinism, BondsCracksAndEnergyAreIdenticalForOneAndTwoThreadsAndAfterRes
     EXPECT_EQ(one.energy().imbalance(), r.energy().imbalance());
 }
 
+TEST(Checkpoint, AnotherContactModelIsRefusedNamingBoth) {
+    omp_set_num_threads(1);
+    World a = pouring_world();
+    a.prepare();
+    a.run(200);
+    std::stringstream saved;
+    a.save_state(saved);
+    World b = bonded_pouring_world(); // parallel bonds between the grains, rrlinear at the walls
+    try {
+        b.load_state(saved, "run/checkpoint/state.bin");
+        FAIL() << "a checkpoint of other contact models was accepted";
+    } catch (const grainlab::SetupError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("run/checkpoint/state.bin"), std::string::npos) << m;
+        EXPECT_NE(m.find("grain–grain: linear"), std::string::npos) << m;
+        EXPECT_NE(m.find("grain–grain: linearpbond"), std::string::npos) << m;
+        EXPECT_NE(m.find("grain–wall: rrlinear"), std::string::npos) << m;
+    }
+}
+
 TEST(History, ShearForceSurvivesRebuildAndReSorting) {
     // Heavy spheres, so that the pair stays in contact while it is sheared.
     World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 10.0), 0.001, 1e12);

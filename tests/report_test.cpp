@@ -93,7 +93,8 @@ TEST(Report, ErrorsNameTheFolderAndTheFile) {
         report::report_html(d);
         ADD_FAILURE() << "no error";
     } catch (const grainlab::SetupError& e) {
-        EXPECT_NE(std::string(e.what()).find("history.csv: not a triaxial history"),
+        EXPECT_NE(std::string(e.what()).find(
+                      "history.csv: not a lab test's history (its first column is not stage)"),
                   std::string::npos)
             << e.what();
     }

@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x36544b4843474c47ull; // "GLGCHKT6"
+constexpr std::uint64_t magic = 0x37544b4843474c47ull; // "GLGCHKT7"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -73,12 +73,29 @@ void World::lists_and_counters(IO& io, Self& w) {
     io.pod(w.settings_.local_damping);
 }
 
+namespace {
+/// "a–b: model" for every pair of materials with a model, in table order: what the state's
+/// springs, bonds and histories mean depends on them.
+std::vector<std::string> model_keywords(const ContactModelTable& t) {
+    std::vector<std::string> out;
+    for (MaterialIndex a = 0; a < t.material_count(); ++a)
+        for (MaterialIndex b = a; b < t.material_count(); ++b)
+            if (t.has(a, b))
+                out.push_back(fmt::format("{}–{}: {}", t.material(a).name, t.material(b).name,
+                                          t.model(a, b).name()));
+    return out;
+}
+} // namespace
+
 void World::save_state(std::ostream& os) const {
     BinaryWriter w(os);
     w.pod(magic);
     w.pod(static_cast<std::uint64_t>(p_.size()));
     w.pod(static_cast<std::uint64_t>(walls_.size()));
     w.pod(static_cast<std::uint64_t>(c_.size()));
+    const std::vector<std::string> models = model_keywords(table_);
+    w.pod(static_cast<std::uint64_t>(models.size()));
+    for (const std::string& m : models) w.str(m);
     particle_arrays(w, p_);
     clump_arrays(w, c_);
     for (const Wall& wall : walls_) {
@@ -98,6 +115,22 @@ void World::load_state(std::istream& is, const std::string& what) {
     if (n != p_.size() || nw != walls_.size() || nc != c_.size())
         r.fail(fmt::format("{} particles, {} walls and {} clumps, this set-up has {}, {} and {}", n,
                            nw, nc, p_.size(), walls_.size(), c_.size()));
+    const std::vector<std::string> now = model_keywords(table_);
+    const auto saved = r.pod<std::uint64_t>();
+    if (saved > 100000) r.fail("a model count is implausible");
+    std::vector<std::string> then(saved);
+    for (std::string& m : then) m = r.str();
+    if (then != now) {
+        auto list = [](const std::vector<std::string>& v) {
+            std::string s;
+            for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
+            return s;
+        };
+        throw SetupError(fmt::format("{}: the checkpoint was written with the contact models {}, "
+                                     "and this set-up has {}; resume with the scenario it was "
+                                     "written with",
+                                     what, list(then), list(now)));
+    }
     particle_arrays(r, p_);
     clump_arrays(r, c_);
     p_.reindex();
