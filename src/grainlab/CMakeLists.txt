@@ -4,7 +4,7 @@ add_library(grainlab_base STATIC ${GRAINLAB_BASE_SOURCES})
 target_include_directories(grainlab_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grainlab_base PUBLIC fmt::fmt PRIVATE grainlab_warnings)
 
-file(GLOB GRAINLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+file(GLOB_RECURSE GRAINLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
 add_library(grainlab_engine STATIC ${GRAINLAB_ENGINE_SOURCES})
 target_include_directories(grainlab_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grainlab_engine PUBLIC grainlab_base OpenMP::OpenMP_CXX fmt::fmt PRIVATE grainlab_warnings)

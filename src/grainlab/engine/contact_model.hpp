@@ -17,6 +17,10 @@
 // selected by a switch on `kind`, never by a virtual call.
 
 #include "grainlab/engine/linear_model.hpp"
+#include "grainlab/engine/models/contact_bond.hpp"
+#include "grainlab/engine/models/hertz_mindlin.hpp"
+#include "grainlab/engine/models/parallel_bond.hpp"
+#include "grainlab/engine/models/rolling_linear.hpp"
 
 #include <cstdint>
 #include <string>
@@ -30,64 +34,22 @@ enum class ModelKind : std::uint8_t {
     contact_bond,
     parallel_bond
 };
+inline constexpr std::size_t model_kinds = 5;
 
-/// PFC rrlinear: k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n (physics.md §6.1), optionally with the viscous
-/// rolling damper of Ai et al. (2011)'s type C (§6.2), a fraction η_r of its critical value.
-struct RollingParams {
-    double friction = 0.0; ///< rolling-resistance coefficient μ_r [-]
-    double damping = 0.0;  ///< rolling damping ratio η_r [-], [0, 1]: 0 is PFC's rrlinear
+struct ContactModel;
+
+/// One row per model: its keyword (PFC's name: the scenario's `material.model`, the resolved
+/// scenario, checkpoints), whether it has the linear springs (all but Hertz–Mindlin), and the
+/// check of its own parameters (models/). Reading and writing a model's keys is
+/// io/model_keys.cpp's table, row for row; the batch evaluation dispatches on `kind`.
+struct ModelRow {
+    ModelKind kind;
+    const char* keyword;
+    bool linear_springs;
+    /// Throws SetupError naming `where`, the parameter and its accepted range.
+    void (*validate)(const ContactModel& m, const std::string& where);
 };
-
-/// Hertz–Mindlin (physics.md §7). Each piece has its own elastic constants: the first are the
-/// particle's (of both particles unless `youngs_modulus_2` is given), the second the other
-/// particle's or the wall's; a wall without them is rigid. The damping is the Tsuji et al. (1992)
-/// dashpot γ = 2√(5/6)β√(S m*); `restitution` is the coefficient an impact then really has
-/// (β found from it, hertz_damping_ratio), or `damping_ratio` gives β directly.
-struct HertzParams {
-    double youngs_modulus = 0.0;   ///< E of the (first) particle [Pa]
-    double poisson = 0.0;          ///< ν of the (first) particle, [0, 0.5)
-    double restitution = 1.0;      ///< normal coefficient of restitution e, (0, 1]
-    double friction = 0.0;         ///< Coulomb μ
-    double youngs_modulus_2 = 0.0; ///< E of the other particle or of the wall [Pa]; 0: see above
-    double poisson_2 = 0.0;        ///< ν of the other particle or of the wall
-    double damping_ratio = -1.0;   ///< β of the dashpot, [0, 1); negative: from `restitution`
-
-    /// Derived by derive(), not inputs: the dashpot factor 2√(5/6)β and E*, G* of particle
-    /// pairs and of particle–wall contacts.
-    double damping = -1.0;
-    double e_star_pair = 0.0, g_star_pair = 0.0, e_star_wall = 0.0, g_star_wall = 0.0;
-    /// Sets the derived constants (the contact-model table calls it on assignment).
-    void derive();
-};
-
-/// β of the Tsuji dashpot for which a Hertz impact rebounds with restitution e. The impact with
-/// no tension is a one-parameter ODE once scaled (contact-models.md): e(β) is found by
-/// integrating it and inverted by bisection, to 1e-6 in e.
-double hertz_damping_ratio(double restitution);
-/// The restitution a Hertz impact with the Tsuji dashpot of ratio β really has.
-double hertz_restitution(double damping_ratio);
-
-/// Strengths of a contact bond: forces, or stresses on A = π r_min² (ball–wall π R1²), §4.
-struct ContactBondParams {
-    enum class Unit { force, stress };
-    double tensile = 0.0; ///< T_F [N] or σ_t [Pa]
-    double shear = 0.0;   ///< S_F [N] or τ_s [Pa]
-    Unit unit = Unit::force;
-};
-
-/// Potyondy & Cundall (2004) parallel bond, §5.1–5.2.
-struct ParallelBondParams {
-    double radius_multiplier = 1.0;                             ///< λ̄: R̄ = λ̄ min(R1, R2)
-    StiffnessMethod stiffness = StiffnessMethod::deformability; ///< k̄n, k̄s direct or from Ē*
-    double kn = 0.0;                                            ///< k̄n [Pa/m] (direct)
-    double ks = 0.0;                                            ///< k̄s [Pa/m] (direct)
-    double emod = 0.0;           ///< Ē* [Pa]: k̄n = Ē*/(R1 + R2) (deformability)
-    double kratio = 0.0;         ///< k̄n/k̄s (deformability)
-    double tensile = 0.0;        ///< σ̄c [Pa]
-    double cohesion = 0.0;       ///< c̄ [Pa]
-    double friction_angle = 0.0; ///< φ̄ [degrees]
-    double moment_factor = 1.0;  ///< β̄ ∈ [0, 1]
-};
+const ModelRow& model_row(ModelKind kind);
 
 struct ContactModel {
     ModelKind kind = ModelKind::linear;
@@ -127,12 +89,6 @@ struct ContactModel {
     /// Throws SetupError naming `where`, the parameter and its accepted range.
     void validate(const std::string& where) const;
 };
-
-/// Hertz–Mindlin constants at overlap δ (physics.md §7), cast into the linear law: secant
-/// k_n = (4/3)E*√(R*δ) so that k_n δ = (4/3)E*√R* δ^{3/2}; k_t = 8G*√(R*δ); dashpots
-/// γ = −2√(5/6) β √(S m*) with β = ln e/√(ln²e + π²). r2 = 0 stands for a rigid wall.
-LinearConstants resolve_hertz(const HertzParams& h, double r1, double r2, double inv_m1,
-                              double inv_m2, double overlap);
 
 /// separation_dashpot (linear_model.hpp) of a contact of `m` between radii r1, r2 (r2 = 0: a
 /// wall) along n; none for Hertz–Mindlin, whose dashpot vanishes at δ = 0.

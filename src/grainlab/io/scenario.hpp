@@ -4,6 +4,7 @@
 // accepted range. docs/specimens.md lists every key with its default.
 
 #include "grainlab/io/clump_scenario.hpp"
+#include "grainlab/io/model_keys.hpp"
 #include "grainlab/io/toml_reader.hpp"
 #include "grainlab/prep/container.hpp"
 #include "grainlab/prep/generator.hpp"
@@ -42,13 +43,6 @@ PrepareScenario read_prepare_scenario(const std::string& path);
 /// of a [material] table,
 /// each defaulting to `defaults`.
 engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& defaults);
-
-/// A contact model read from the keys of `t` beyond its linear part (docs/contact-models.md):
-/// `model` (linear, rrlinear, hertz, linearcbond, linearpbond), `rolling_friction`, and the
-/// tables `hertz` and `bond`; `linear` is the linear part, already read from t.
-engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear);
-/// The bond installation gap of `t` (its table `bond`, key `gap`; default 0).
-double read_bond_gap(const TomlReader& t);
 
 /// What a scenario will make, worked out before any simulation.
 struct PreparePlan {

@@ -17,8 +17,5 @@ std::string json_number_line(const char* indent, const char* key, double value, 
 /// The TOML lines of a linear contact: emod, kratio, friction, damp_normal, damp_shear,
 /// dashpot_mode.
 std::string contact_toml(const engine::LinearParams& p);
-/// The keys of a model beyond its linear part (scenario.hpp read_model), as TOML lines; the
-/// tables `hertz` and `bond` as inline tables.
-std::string model_toml(const engine::ContactModel& m, double bond_gap);
 
 } // namespace grainlab::io

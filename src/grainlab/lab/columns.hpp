@@ -181,9 +181,11 @@ class ColumnReference {
 
   private:
     void add(const char* name, const char* unit, const char* doc) {
-        std::string text = doc; // a cell holds no bare |
-        for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2)
-            text.insert(at, "\\");
+        std::string text; // a cell holds no bare |
+        for (const char* c = doc; *c; ++c) {
+            if (*c == '|') text += '\\';
+            text += *c;
+        }
         fmt::format_to(std::back_inserter(out_), "| `{}{}` | {} | {} |\n", prefix_, name,
                        *unit ? unit : "", text);
     }
