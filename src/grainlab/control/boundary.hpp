@@ -7,6 +7,7 @@
 // specimen's volume and height come from the boundary, not from wall positions.
 
 #include "grainlab/engine/world.hpp"
+#include "grainlab/measure/volumes.hpp"
 
 #include <array>
 #include <cstddef>
@@ -37,6 +38,31 @@ class Boundary {
     /// The servos' state, for checkpoints.
     virtual std::vector<double> servo_state() const = 0;
     virtual void set_servo_state(const std::vector<double>& s) = 0;
+};
+
+/// What a triaxial boundary measures over its current geometry, compression positive.
+struct TriaxialStresses {
+    double top = 0.0, bottom = 0.0; ///< on the platens [Pa]
+    double lateral = 0.0;           ///< mean over the lateral boundary [Pa]
+    double top_force = 0.0, bottom_force = 0.0, lateral_force = 0.0; ///< normal, summed [N]
+    double axial() const { return 0.5 * (top + bottom); }
+};
+
+/// The boundary of a triaxial test: rigid platens at both ends and a lateral boundary (rigid
+/// walls, or a membrane). The test consolidates it as a Boundary and shears it through these.
+class TriaxialBoundary : public Boundary {
+  public:
+    virtual TriaxialStresses stresses(const engine::World& w) = 0;
+    /// The platens close at the speed of an engineering axial strain rate of the height h0,
+    /// half each; the lateral boundary is servo-held at `confining` (drained) or moved so that
+    /// the volume stays `volume` (undrained, the constant-volume method). Return the stresses
+    /// measured to do so.
+    virtual TriaxialStresses shear_drained(engine::World& w, double strain_rate, double h0,
+                                           double confining) = 0;
+    virtual TriaxialStresses shear_undrained(engine::World& w, double strain_rate, double h0,
+                                             double volume) = 0;
+    /// The region the specimen fills, for its porosity.
+    virtual measure::Region region(const engine::World& w) = 0;
 };
 
 } // namespace grainlab::control

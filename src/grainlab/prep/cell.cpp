@@ -50,7 +50,7 @@ control::ServoSettings Cell::settings(const World& w) const {
     return s;
 }
 
-CellStresses Cell::stresses(const World& w) {
+CellStresses Cell::wall_stresses(const World& w) {
     c_.update_from_walls(w, walls_);
     const double end = end_area();
     CellStresses s;
@@ -81,7 +81,7 @@ void Cell::set_lateral(World& w, const LateralValues& outward) {
 }
 
 CellStresses Cell::servo_all(World& w, double target) {
-    const CellStresses s = stresses(w);
+    const CellStresses s = wall_stresses(w);
     const control::ServoSettings set = settings(w);
     auto speed = [&](std::size_t k, WallHandle wall, double stress, double area) {
         return servos_[k].speed(stress, target, area, w.wall(wall).stiffness(), w.timestep(), set);
@@ -103,6 +103,25 @@ control::HeldStresses Cell::hold(World& w, double target) {
     return h;
 }
 
+control::TriaxialStresses Cell::triaxial(const CellStresses& s, const World& w) const {
+    control::TriaxialStresses t;
+    t.top = s.top, t.bottom = s.bottom, t.lateral = s.radial();
+    t.top_force = w.wall(walls_.top).normal_force();
+    t.bottom_force = w.wall(walls_.bottom).normal_force();
+    const LateralValues areas = lateral_areas();
+    for (std::size_t k = 0; k < areas.n; ++k) t.lateral_force += s.lateral[k] * areas[k];
+    return t;
+}
+
+control::TriaxialStresses Cell::stresses(const World& w) {
+    return triaxial(wall_stresses(w), w);
+}
+
+measure::Region Cell::region(const World& w) {
+    c_.update_from_walls(w, walls_);
+    return c_.region();
+}
+
 double Cell::volume(const World& w) {
     c_.update_from_walls(w, walls_);
     return c_.volume();
@@ -113,8 +132,9 @@ double Cell::height(const World& w) {
     return c_.height;
 }
 
-CellStresses Cell::shear_drained(World& w, double strain_rate, double h0, double confining) {
-    const CellStresses s = stresses(w);
+control::TriaxialStresses Cell::shear_drained(World& w, double strain_rate, double h0,
+                                              double confining) {
+    const CellStresses s = wall_stresses(w);
     const double v = 0.5 * strain_rate * h0;
     set_axial(w, -v, -v);
     const control::ServoSettings set = settings(w);
@@ -126,11 +146,12 @@ CellStresses Cell::shear_drained(World& w, double strain_rate, double h0, double
                                       w.timestep(), set);
     }
     set_lateral(w, out);
-    return s;
+    return triaxial(s, w);
 }
 
-CellStresses Cell::shear_undrained(World& w, double strain_rate, double h0, double volume) {
-    const CellStresses s = stresses(w);
+control::TriaxialStresses Cell::shear_undrained(World& w, double strain_rate, double h0,
+                                                double volume) {
+    const CellStresses s = wall_stresses(w);
     const double v = 0.5 * strain_rate * h0, dt = w.timestep();
     set_axial(w, -v, -v);
     // The lateral size the volume needs at the end of this step, reached in this step: the
@@ -139,12 +160,12 @@ CellStresses Cell::shear_undrained(World& w, double strain_rate, double h0, doub
     if (c_.shape == ContainerShape::cylinder) {
         const double r_next = std::sqrt(volume / (pi * h_next));
         set_lateral(w, values({(r_next - 0.5 * c_.diameter) / dt}));
-        return s;
+        return triaxial(s, w);
     }
     const double f = std::sqrt(volume / (c_.size.x * c_.size.y * h_next)); // ε_x = ε_y
     const double vx = 0.5 * (f - 1.0) * c_.size.x / dt, vy = 0.5 * (f - 1.0) * c_.size.y / dt;
     set_lateral(w, values({vx, vx, vy, vy}));
-    return s;
+    return triaxial(s, w);
 }
 
 void Cell::stop(World& w) {

@@ -36,7 +36,7 @@ struct CellStresses {
 };
 
 /// The rigid cell of the boundary family (control/boundary.hpp).
-class Cell : public control::Boundary {
+class Cell : public control::TriaxialBoundary {
   public:
     /// `container` is kept up to date from its walls in `world` by every call below. A servo
     /// speed cap of 0 in `servo` means `max_step` [m] per time step.
@@ -45,8 +45,11 @@ class Cell : public control::Boundary {
 
     Container& container() { return c_; }
     const ContainerWalls& walls() const { return walls_; }
-    /// Reads the geometry back from the walls and measures their stresses.
-    CellStresses stresses(const engine::World& w);
+    /// Reads the geometry back from the walls and measures their stresses, wall by wall.
+    CellStresses wall_stresses(const engine::World& w);
+    /// The same for a triaxial test: platens, lateral mean, normal forces.
+    control::TriaxialStresses stresses(const engine::World& w) override;
+    measure::Region region(const engine::World& w) override;
     /// Lateral stresses of a box, by wall: x-, x+, y-, y+ (cylinder: the one wall).
     std::size_t lateral_count() const;
 
@@ -59,9 +62,11 @@ class Cell : public control::Boundary {
     double height(const engine::World& w) override;
     /// Platens close at the speed of an engineering axial strain rate of the height h0, half
     /// each; the lateral walls are servo-controlled to `confining`.
-    CellStresses shear_drained(engine::World& w, double strain_rate, double h0, double confining);
+    control::TriaxialStresses shear_drained(engine::World& w, double strain_rate, double h0,
+                                            double confining) override;
     /// Platens as above; the lateral walls move so that the volume stays `volume`.
-    CellStresses shear_undrained(engine::World& w, double strain_rate, double h0, double volume);
+    control::TriaxialStresses shear_undrained(engine::World& w, double strain_rate, double h0,
+                                              double volume) override;
     /// All walls at rest; the servos forget their integral terms.
     void stop(engine::World& w) override;
     /// The servos' integral terms (checkpoints restore them).
@@ -72,6 +77,7 @@ class Cell : public control::Boundary {
     void set_axial(engine::World& w, double v_top, double v_bottom);
     void set_lateral(engine::World& w, const LateralValues& outward);
     LateralValues lateral_areas() const;
+    control::TriaxialStresses triaxial(const CellStresses& s, const engine::World& w) const;
     double end_area() const;
     control::ServoSettings settings(const engine::World& w) const;
 

@@ -24,7 +24,8 @@ double smallest_radius(const World& w) {
 TriaxialTest::TriaxialTest(World& world, prep::Container container, const TriaxialSpec& spec,
                            TestObserver<HistoryRow> observer)
     : StagedTest(world, std::move(observer), spec, "triaxial test"), c_(container), spec_(spec),
-      cell_(c_, world, spec.servo, 0.002 * smallest_radius(world)),
+      boundary_(
+          std::make_unique<prep::Cell>(c_, world, spec.servo, 0.002 * smallest_radius(world))),
       started_ms_(last_tick_) { // The measurement spheres, from the specimen's centre; each must
                                 // lie inside the specimen.
     const Vec3 centre{0.0, 0.0, c_.bottom + 0.5 * c_.height};
@@ -67,19 +68,19 @@ std::string TriaxialTest::eta(double strain) const {
     return fmt::format(", about {} left", duration_text(left));
 }
 
-HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStresses& s,
+HistoryRow TriaxialTest::measure(const std::string& stage, const control::TriaxialStresses& s,
                                  double shear_rate) {
     HistoryRow r;
     r.stage = stage;
     r.time = w_.time();
     r.step = w_.step_count();
-    const double h = cell_.height(w_), v = cell_.volume(w_);
+    const double h = boundary_->height(w_), v = boundary_->volume(w_);
     const double h_ref = h0_ > 0.0 ? h0_ : h, v_ref = v0_ > 0.0 ? v0_ : v;
     r.axial_strain = (h_ref - h) / h_ref;
     r.volumetric_strain = (v_ref - v) / v_ref;
     r.radial_strain = 0.5 * (r.volumetric_strain - r.axial_strain); // physics.md §11.2
     r.sigma1 = s.axial();
-    r.sigma3 = s.radial();
+    r.sigma3 = s.lateral;
     r.q = r.sigma1 - r.sigma3;
     const measure::Tensor3 love = measure::average_stress(w_, v);
     r.sigma1_contacts = love(2, 2);
@@ -88,7 +89,7 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     r.excess_pore_pressure =
         spec_.drainage == Drainage::undrained && h0_ > 0.0 ? spec_.confining - r.sigma3 : 0.0;
     r.p = r.p_eff + r.excess_pore_pressure;
-    const auto n = measure::porosity(w_, c_.region());
+    const auto n = measure::porosity(w_, boundary_->region(w_));
     r.porosity = n.porosity;
     r.void_ratio = n.void_ratio;
     r.coordination = measure::coordination_number(w_);
@@ -99,12 +100,9 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const prep::CellStres
     r.contacts_cc = cc.clump_clump.contacts, r.fn_cc = cc.clump_clump.mean_normal;
     r.unbalanced_force_ratio = w_.contact_count() ? w_.unbalanced_force_ratio() : 0.0;
     r.inertial_number = inertial_number(shear_rate, r.p_eff);
-    r.force_top = w_.wall(cell_.walls().top).normal_force();
-    r.force_bottom = w_.wall(cell_.walls().bottom).normal_force();
-    for (std::size_t k = 0; k < cell_.lateral_count(); ++k)
-        r.force_lateral += s.lateral[k] * (c_.shape == prep::ContainerShape::cylinder
-                                               ? std::numbers::pi * c_.diameter * c_.height
-                                               : (k < 2 ? c_.size.y : c_.size.x) * c_.height);
+    r.force_top = s.top_force;
+    r.force_bottom = s.bottom_force;
+    r.force_lateral = s.lateral_force;
     r.bonds = w_.intact_bond_count();
     const auto& cracks = w_.cracks();
     r.cracks = cracks.size();
@@ -128,11 +126,11 @@ void TriaxialTest::advance_consolidation() {
         say(fmt::format("consolidation to {:.4g} kPa: every wall within {:.2g} % and an "
                         "unbalanced-force ratio below {:.1e}",
                         target / 1e3, 100 * cc.stress_tolerance, cc.unbalanced_force_ratio));
-    consolidate(cell_, target, spec_, "wall stress");
+    consolidate(*boundary_, target, spec_, "wall stress");
 }
 
 HistoryRow TriaxialTest::measure_row(const std::string& stage) {
-    return measure(stage, cell_.stresses(w_), 0.0);
+    return measure(stage, boundary_->stresses(w_), 0.0);
 }
 
 void TriaxialTest::consolidation_done(const HistoryRow& end) {
@@ -140,8 +138,8 @@ void TriaxialTest::consolidation_done(const HistoryRow& end) {
 }
 
 void TriaxialTest::start_shear() {
-    h0_ = cell_.height(w_);
-    v0_ = cell_.volume(w_);
+    h0_ = boundary_->height(w_);
+    v0_ = boundary_->volume(w_);
     const double i0 = inertial_number(1.5 * spec_.strain_rate, spec_.confining);
     // A linear ramp covers ramp_strain in 2 ramp_strain / ε̇ of time.
     ramp_steps_ = std::max<std::uint64_t>(
@@ -153,7 +151,7 @@ void TriaxialTest::start_shear() {
                     i0, spec_.inertial_limit, shear_estimate()));
     check_quasi_static(i0, spec_.inertial_limit, fmt::format("{:.3g} %/s", 100 * spec_.strain_rate),
                        "strain_rate");
-    record(measure("shear", cell_.stresses(w_), 0.0));
+    record(measure("shear", boundary_->stresses(w_), 0.0));
     next_record_ = spec_.record_strain;
     sigma3_sum_ = 0.0;
     sigma3_samples_ = 0;
@@ -165,12 +163,13 @@ void TriaxialTest::advance_shear() {
     if (k_ == 0) start_shear();
     const double rate =
         spec_.strain_rate * std::fmin(1.0, static_cast<double>(k_ + 1) / ramp_steps_);
-    const prep::CellStresses s = drained ? cell_.shear_drained(w_, rate, h0_, spec_.confining)
-                                         : cell_.shear_undrained(w_, rate, h0_, v0_);
-    sigma3_sum_ += s.radial();
+    const control::TriaxialStresses s =
+        drained ? boundary_->shear_drained(w_, rate, h0_, spec_.confining)
+                : boundary_->shear_undrained(w_, rate, h0_, v0_);
+    sigma3_sum_ += s.lateral;
     ++sigma3_samples_;
     step();
-    const double strain = (h0_ - cell_.height(w_)) / h0_;
+    const double strain = (h0_ - boundary_->height(w_)) / h0_;
     if (shear_clock_ < 0) shear_clock_ = now_ms(), shear_clock_strain_ = strain;
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
         // Between history rows too (rows of a large specimen can be minutes apart).
@@ -182,7 +181,7 @@ void TriaxialTest::advance_shear() {
         return;
     }
     next_record_ += spec_.record_strain;
-    HistoryRow r = measure("shear", cell_.stresses(w_), 0.0);
+    HistoryRow r = measure("shear", boundary_->stresses(w_), 0.0);
     // The strain increments of the row's interval give the shear rate |ε̇1 − ε̇3|.
     const double dt = r.time - prev_.time;
     const double shear_rate =
@@ -211,7 +210,7 @@ void TriaxialTest::advance_shear() {
     prev_ = r;
     record(std::move(r));
     if (prev_.axial_strain < spec_.final_strain - 1e-12) return;
-    cell_.stop(w_);
+    boundary_->stop(w_);
     shearing_done(drained, "confining stress", outcome_.worst_confining_error,
                   spec_.confining_tolerance);
 }
@@ -225,7 +224,7 @@ void TriaxialTest::save(std::ostream& os) const {
     save_stage(w, test_magic);
     w.pod(h0_), w.pod(v0_), w.pod(next_record_), w.pod(sigma3_sum_), w.pod(sigma3_samples_);
     w.pod(ramp_steps_);
-    w.vec(cell_.servo_state());
+    w.vec(boundary_->servo_state());
     SaveColumns row(w);
     HistoryRow::columns(row, prev_);
     save_results(os, history_, outcome_);
@@ -238,11 +237,11 @@ void TriaxialTest::restore(std::istream& is, const std::string& what) {
     r.pod(ramp_steps_);
     std::vector<double> servo;
     r.vec(servo);
-    cell_.set_servo_state(servo);
+    boundary_->set_servo_state(servo);
     LoadColumns row(r);
     HistoryRow::columns(row, prev_);
     load_results(is, what, history_, outcome_);
-    c_.update_from_walls(w_, cell_.walls());
+    boundary_->height(w_);                                   // the container follows the walls
     started_ms_ = now_ms(), started_steps_ = outcome_.steps; // speed from here on
 }
 

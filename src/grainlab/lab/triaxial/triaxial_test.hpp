@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -169,7 +170,8 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     HistoryRow measure_row(const std::string& stage) override;
     void consolidation_done(const HistoryRow& end) override;
     void start_shear();
-    HistoryRow measure(const std::string& stage, const prep::CellStresses& s, double shear_rate);
+    HistoryRow measure(const std::string& stage, const control::TriaxialStresses& s,
+                       double shear_rate);
     /// ", about … left" from the wall time and strain since shearing started in this process.
     std::string eta(double strain) const;
     /// "; about N steps, T at the … steps/s of the consolidation" (its speed in this process).
@@ -177,7 +179,9 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
 
     prep::Container c_;
     TriaxialSpec spec_;
-    prep::Cell cell_;
+    /// The rigid cell of the container's walls (control/boundary.hpp: a membrane would be
+    /// another TriaxialBoundary).
+    std::unique_ptr<control::TriaxialBoundary> boundary_;
     engine::WallHandle top_, bottom_;
     std::vector<measure::SphereRegion> spheres_; ///< the measurement spheres, placed
     // shearing
