@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <omp.h>
@@ -120,5 +121,21 @@ TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadC
     w.prepare();
     EXPECT_NEAR(measure::porosity(w, back.container.region()).porosity, data.report.porosity,
                 1e-12);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Specimen, ABoxWithoutItsSizeIsRefusedNamingTheKey) {
+    const std::string dir = ::testing::TempDir() + "grainlab-specimen-no-size";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/specimen.toml")
+        << "format = \"grainlab-specimen 1\"\n[container]\nshape = \"box\"\nbottom = 0\n";
+    try {
+        io::load_specimen(dir);
+        ADD_FAILURE() << "a box without a size was loaded";
+    } catch (const grainlab::SetupError& e) {
+        EXPECT_NE(std::string(e.what()).find("container.size: is required for a box"),
+                  std::string::npos)
+            << e.what();
+    }
     std::filesystem::remove_all(dir);
 }

@@ -192,36 +192,27 @@ engine::LinearParams read_params(const TomlReader& t) {
 }
 } // namespace
 
-SpecimenData load_specimen(const std::string& folder) {
-    const fs::path dir(folder);
-    const std::string meta = (dir / "specimen.toml").string();
-    if (!fs::exists(meta))
-        throw SetupError(fmt::format("{}: no such file (not a specimen folder)", meta));
-    const TomlReader root(meta);
-    if (root.string("format", {}) != format_tag)
-        root.fail("format", fmt::format("is not \"{}\"", format_tag));
-    SpecimenData s;
-    const TomlReader ct = root.table("container");
+namespace {
+prep::Container read_container(const TomlReader& ct) {
+    prep::Container c;
     const std::string shape = ct.choice("shape", {"cylinder", "box"}, {});
     if (shape == "cylinder") {
-        s.container =
-            prep::Container::cylinder(ct.number("diameter", Dimension::length, {}, 0, 1e9, "> 0"),
+        c = prep::Container::cylinder(ct.number("diameter", Dimension::length, {}, 0, 1e9, "> 0"),
                                       ct.number("height", Dimension::length, {}, 0, 1e9, "> 0"));
     } else {
+        if (!ct.has("size")) ct.fail("size", "is required for a box: [x, y, z]");
         const auto* a = ct.node("size").as_array();
         if (!a || a->size() != 3) ct.fail("size", "must be [x, y, z]");
-        s.container = prep::Container::box({ct.quantity(*a->get(0), Dimension::length, "size"),
-                                            ct.quantity(*a->get(1), Dimension::length, "size"),
-                                            ct.quantity(*a->get(2), Dimension::length, "size")});
+        c = prep::Container::box({ct.quantity(*a->get(0), Dimension::length, "size"),
+                                  ct.quantity(*a->get(1), Dimension::length, "size"),
+                                  ct.quantity(*a->get(2), Dimension::length, "size")});
     }
-    s.container.bottom = ct.number("bottom", Dimension::length, {}, -1e9, 1e9, "finite");
-    const TomlReader mt = root.table("material");
-    s.material.name = mt.string("name", {});
-    s.material.density = mt.number("density", Dimension::density, {}, 0, 1e9, "> 0");
-    s.material.particle_contact = read_params(mt);
-    s.material.wall_contact = read_params(mt.table("wall"));
-    const TomlReader rt = root.table("report");
-    auto& r = s.report;
+    c.bottom = ct.number("bottom", Dimension::length, {}, -1e9, 1e9, "finite");
+    return c;
+}
+
+prep::PrepReport read_report(const TomlReader& rt) {
+    prep::PrepReport r;
     r.method = rt.string("method", {});
     r.seed = static_cast<std::uint64_t>(
         rt.integer("seed", {}, 0, std::numeric_limits<std::int64_t>::max()));
@@ -249,10 +240,11 @@ SpecimenData load_specimen(const std::string& folder) {
     if (const auto* w = rt.has("warnings") ? rt.node("warnings").as_array() : nullptr)
         for (const auto& n : *w)
             if (auto v = n.value<std::string>()) r.warnings.push_back(*v);
-    const TomlReader gt = rt.table("gradation");
-    s.grading = {read_stats(gt, "input"), read_stats(gt, "scaled"), read_stats(gt, "generated")};
+    return r;
+}
 
-    const std::string csv_path = (dir / root.string("particles", "particles.csv")).string();
+/// particles.csv: id, position, radius and material of every sphere (pebbles are not in it).
+void read_particles(const std::string& csv_path, SpecimenData& s) {
     std::ifstream f(csv_path, std::ios::binary);
     if (!f) throw SetupError(fmt::format("{}: cannot be read", csv_path));
     std::string line;
@@ -286,36 +278,58 @@ SpecimenData load_specimen(const std::string& folder) {
         s.pos.push_back({v[0], v[1], v[2]});
         s.radius.push_back(v[3]);
     }
-    if (root.has("clumps")) {
-        const auto clumps = read_numbers((dir / root.string("clumps", {})).string(),
-                                         "clump,x,y,z,qw,qx,qy,qz,volume,i1,i2,i3");
-        for (std::size_t k = 0; k < clumps.size(); ++k) {
-            const auto& v = clumps[k];
-            if (v[0] != static_cast<double>(k))
-                throw SetupError(fmt::format("{}: clumps.csv:{}: clumps must be numbered 0, 1, 2, "
-                                             "… in order",
-                                             folder, k + 2));
-            s.clumps.push_back({{v[1], v[2], v[3]},
-                                {v[4], v[5], v[6], v[7]},
-                                v[8],
-                                {v[9], v[10], v[11]},
-                                {},
-                                {},
-                                {}});
-        }
-        const std::string pebbles = (dir / root.string("pebbles", "pebbles.csv")).string();
-        const auto rows = read_numbers(pebbles, "clump,id,bx,by,bz,radius");
-        for (std::size_t k = 0; k < rows.size(); ++k) {
-            const auto& v = rows[k];
-            const auto c = static_cast<std::size_t>(v[0]);
-            if (v[0] < 0 || c >= s.clumps.size() || static_cast<double>(c) != v[0])
-                throw SetupError(
-                    fmt::format("{}:{}: clump {} is not in clumps.csv", pebbles, k + 2, v[0]));
-            s.clumps[c].ids.push_back(static_cast<engine::ParticleId>(v[1]));
-            s.clumps[c].offset.push_back({v[2], v[3], v[4]});
-            s.clumps[c].radius.push_back(v[5]);
-        }
+}
+
+/// clumps.csv (centroid, orientation, volume, principal moments) and pebbles.csv.
+void read_clumps(const fs::path& dir, const TomlReader& root, const std::string& folder,
+                 SpecimenData& s) {
+    const auto clumps = read_numbers((dir / root.string("clumps", {})).string(),
+                                     "clump,x,y,z,qw,qx,qy,qz,volume,i1,i2,i3");
+    for (std::size_t k = 0; k < clumps.size(); ++k) {
+        const auto& v = clumps[k];
+        if (v[0] != static_cast<double>(k))
+            throw SetupError(fmt::format("{}: clumps.csv:{}: clumps must be numbered 0, 1, 2, "
+                                         "… in order",
+                                         folder, k + 2));
+        s.clumps.push_back(
+            {{v[1], v[2], v[3]}, {v[4], v[5], v[6], v[7]}, v[8], {v[9], v[10], v[11]}, {}, {}, {}});
     }
+    const std::string pebbles = (dir / root.string("pebbles", "pebbles.csv")).string();
+    const auto rows = read_numbers(pebbles, "clump,id,bx,by,bz,radius");
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& v = rows[k];
+        const auto c = static_cast<std::size_t>(v[0]);
+        if (v[0] < 0 || c >= s.clumps.size() || static_cast<double>(c) != v[0])
+            throw SetupError(
+                fmt::format("{}:{}: clump {} is not in clumps.csv", pebbles, k + 2, v[0]));
+        s.clumps[c].ids.push_back(static_cast<engine::ParticleId>(v[1]));
+        s.clumps[c].offset.push_back({v[2], v[3], v[4]});
+        s.clumps[c].radius.push_back(v[5]);
+    }
+}
+} // namespace
+
+SpecimenData load_specimen(const std::string& folder) {
+    const fs::path dir(folder);
+    const std::string meta = (dir / "specimen.toml").string();
+    if (!fs::exists(meta))
+        throw SetupError(fmt::format("{}: no such file (not a specimen folder)", meta));
+    const TomlReader root(meta);
+    if (root.string("format", {}) != format_tag)
+        root.fail("format", fmt::format("is not \"{}\"", format_tag));
+    SpecimenData s;
+    s.container = read_container(root.table("container"));
+    const TomlReader mt = root.table("material");
+    s.material.name = mt.string("name", {});
+    s.material.density = mt.number("density", Dimension::density, {}, 0, 1e9, "> 0");
+    s.material.particle_contact = read_params(mt);
+    s.material.wall_contact = read_params(mt.table("wall"));
+    const TomlReader rt = root.table("report");
+    s.report = read_report(rt);
+    const TomlReader gt = rt.table("gradation");
+    s.grading = {read_stats(gt, "input"), read_stats(gt, "scaled"), read_stats(gt, "generated")};
+    read_particles((dir / root.string("particles", "particles.csv")).string(), s);
+    if (root.has("clumps")) read_clumps(dir, root, folder, s);
     return s;
 }
 
