@@ -83,4 +83,15 @@ void ClumpStore::scale(double factor) {
     }
 }
 
+void ClumpStore::give_pebbles_masses(std::size_t c, ParticleStore& p) const {
+    const Vec3 moments = inertial_moments(c);
+    const double inv_i = 1.0 / std::min({moments.x, moments.y, moments.z});
+    for (std::uint32_t k = member_start[c]; k < member_start[c + 1]; ++k) {
+        const std::uint32_t i = member[k];
+        p.mass[i] = mass[c];
+        p.inv_mass[i] = inv_mass[c];
+        p.inv_inertia[i] = inv_i;
+    }
+}
+
 } // namespace grainlab::engine

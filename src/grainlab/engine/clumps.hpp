@@ -64,6 +64,9 @@ class ClumpStore {
     void scale(double factor);
     /// Inertial principal moments of clump c.
     Vec3 inertial_moments(std::size_t c) const { return inertia_scale[c] * inertia[c]; }
+    /// Gives clump c's pebbles its real and inertial mass and the inverse of its smallest
+    /// inertial moment (contact damping and the time step read them from the pebbles).
+    void give_pebbles_masses(std::size_t c, ParticleStore& p) const;
 };
 
 } // namespace grainlab::engine

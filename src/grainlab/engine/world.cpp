@@ -23,38 +23,6 @@ double sign(double x) {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
 
-/// A bond of model `m` between pieces of radii r1, r2 (r2 = 0: a wall), free of force, with its
-/// strengths and stiffnesses resolved (physics.md §4, §5.2).
-Bond make_bond(const ContactModel& m, double r1, double r2) {
-    Bond bond;
-    const double r_min = r2 > 0.0 && r2 < r1 ? r2 : r1;
-    if (m.kind == ModelKind::contact_bond) { // §4: A = π r_min² (ball–wall π R1²)
-        const ContactBondParams& cb = m.contact_bond;
-        const double area =
-            cb.unit == ContactBondParams::Unit::stress ? std::numbers::pi * r_min * r_min : 1.0;
-        bond.tensile_force = cb.tensile * area;
-        bond.shear_force = cb.shear * area;
-        bond.radius = r_min;
-        return bond;
-    }
-    const ParallelBondParams& pb = m.parallel_bond; // §5.2
-    bond.parallel = true;
-    bond.radius = pb.radius_multiplier * r_min;
-    bond.area = std::numbers::pi * bond.radius * bond.radius;
-    bond.inertia = 0.25 * bond.area * bond.radius * bond.radius;
-    if (pb.stiffness == StiffnessMethod::deformability) {
-        bond.kn = pb.emod / (r1 + r2); // L = R1 + R2 (ball–wall: R1)
-        bond.ks = bond.kn / pb.kratio;
-    } else {
-        bond.kn = pb.kn, bond.ks = pb.ks;
-    }
-    bond.tensile = pb.tensile;
-    bond.cohesion = pb.cohesion;
-    bond.tan_friction = std::tan(pb.friction_angle * std::numbers::pi / 180.0);
-    bond.moment_factor = pb.moment_factor;
-    return bond;
-}
-
 /// ½ ωᵀ I ω for a body of principal moments I and orientation q (ω global).
 double rotational_energy(const Quat& q, const Vec3& w, const Vec3& moments) {
     const Vec3 wb = math::rotate_inverse(q, w);
@@ -128,7 +96,7 @@ std::uint32_t World::add_clump(const ClumpGeometry& g, const Vec3& centroid, con
     }
     c_.add(g, centroid, qn, rho, first);
     place_pebbles(c);
-    pebble_masses(c);
+    c_.give_pebbles_masses(c, p_);
     prepared_ = false;
     return static_cast<std::uint32_t>(c);
 }
@@ -151,17 +119,6 @@ std::pair<double, double> World::place_pebbles(std::size_t c, const math::Rotati
         v2 = std::max(v2, math::norm2(v));
     }
     return {disp2, v2};
-}
-
-void World::pebble_masses(std::size_t c) {
-    const Vec3 moments = c_.inertial_moments(c);
-    const double inv_i = 1.0 / std::min({moments.x, moments.y, moments.z});
-    for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
-        const std::uint32_t i = c_.member[k];
-        p_.mass[i] = c_.mass[c];
-        p_.inv_mass[i] = c_.inv_mass[c];
-        p_.inv_inertia[i] = inv_i;
-    }
 }
 
 std::size_t World::add_wall(Wall wall) {
@@ -251,14 +208,15 @@ void World::prepare() {
         settings_.dashpot_velocity == DashpotVelocity::on_step && table_.uses_dashpots();
     rebuild(reorder_due());
     compute_forces(0.0); // no increment: the state is taken as given
-    dt_free_ = free_flight_timestep();
+    stepper_.estimate_free_flight(scene());
     update_timestep(true);
     const auto& ts = settings_.timestep;
-    if (ts.mode == TimestepMode::fixed && ts.fixed > dt_critical_)
+    const double dt_critical = stepper_.critical();
+    if (ts.mode == TimestepMode::fixed && ts.fixed > dt_critical)
         throw SetupError(fmt::format(
             "setting timestep.fixed = {:.4g} s is above the critical time step {:.4g} s of this "
             "set-up (from masses and contact stiffnesses); accepted range: (0, {:.4g}] s",
-            ts.fixed, dt_critical_, dt_critical_));
+            ts.fixed, dt_critical, dt_critical));
     prepared_ = true;
 }
 
@@ -281,12 +239,12 @@ void World::scale_radii(double factor) {
     double reach = r_max;
     for (std::size_t c = 0; c < c_.size(); ++c) {
         place_pebbles(c);
-        pebble_masses(c);
+        c_.give_pebbles_masses(c, p_);
         reach = std::max(reach, c_.lever[c]);
     }
     if (factor > 1.0) growth_since_build_ += reach * (1.0 - 1.0 / factor);
     // Stiffnesses (deformability method) and masses changed: estimate the step again.
-    if (prepared_) dt_free_ = free_flight_timestep();
+    if (prepared_) stepper_.estimate_free_flight(scene());
     if (prepared_ && settings_.timestep.mode != TimestepMode::fixed) update_timestep(false);
 }
 
@@ -294,7 +252,7 @@ void World::contact_models_changed() {
     if (!prepared_) return; // prepare() estimates it
     step_dashpots_ =
         settings_.dashpot_velocity == DashpotVelocity::on_step && table_.uses_dashpots();
-    dt_free_ = free_flight_timestep();
+    stepper_.estimate_free_flight(scene());
     if (settings_.timestep.mode != TimestepMode::fixed) update_timestep(true);
 }
 
@@ -307,56 +265,7 @@ void World::scale_shear_history(double factor) {
 
 std::size_t World::install_bonds(const std::string& a, const std::string& b, double gap) {
     if (!prepared_) prepare();
-    if (!(gap >= 0.0 && gap <= settings_.skin))
-        throw SetupError(fmt::format("install_bonds: gap = {} m; accepted range: [0, {}] m (the "
-                                     "Verlet skin: farther pairs are not in the contact list)",
-                                     gap, settings_.skin));
-    const bool any_a = a.empty(), any_b = b.empty();
-    const MaterialIndex ma = any_a ? 0 : table_.material_index(a);
-    const MaterialIndex mb = any_b ? 0 : table_.material_index(b);
-    auto selected = [&](MaterialIndex m1, MaterialIndex m2) {
-        return ((any_a || m1 == ma) && (any_b || m2 == mb)) ||
-               ((any_a || m2 == ma) && (any_b || m1 == mb));
-    };
-    PairContacts& pc = pairs_;
-    if (pc.bond.empty()) pc.bond.assign(pc.size(), no_bond);
-    std::size_t made = 0;
-    for (std::uint32_t i = 0; i < p_.size(); ++i) {
-        for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
-            const std::uint32_t j = pc.other[p];
-            const ContactModel& m = table_.model(p_.material[i], p_.material[j]);
-            if (!m.is_bond() || pc.bond[p] != no_bond || !selected(p_.material[i], p_.material[j]))
-                continue;
-            const double r1 = p_.radius[i], r2 = p_.radius[j];
-            if (math::norm(p_.pos[j] - p_.pos[i]) - r1 - r2 > gap) continue;
-            Bond bond = make_bond(m, r1, r2);
-            bond.id1 = p_.id[i], bond.id2 = p_.id[j];
-            pc.bond[p] = static_cast<std::uint32_t>(bonds_.size());
-            pc.touching[p] = 1;
-            parallel_bonds_ = parallel_bonds_ || bond.parallel;
-            bonds_.push_back(bond);
-            ++made;
-        }
-    }
-    // Particle–wall contacts (physics.md §4, §5.2: ball–wall R̄ = λ̄R1, L = R1, A = πR1²).
-    WallContacts& wc = wall_contacts_;
-    for (std::uint32_t i = 0; i < p_.size(); ++i) {
-        for (std::uint32_t k = wc.row_start[i]; k < wc.row_start[i + 1]; ++k) {
-            const Wall& w = walls_[wc.wall[k]];
-            const ContactModel& m = table_.model(p_.material[i], w.material());
-            if (!m.is_bond() || !selected(p_.material[i], w.material())) continue;
-            if (!wc.bond.empty() && wc.bond[k] != no_bond) continue;
-            const double r1 = p_.radius[i];
-            if (w.hit(p_.pos[i], wc.facet[k]).distance - r1 > gap) continue;
-            if (wc.bond.empty()) wc.bond.assign(wc.size(), no_bond);
-            Bond bond = make_bond(m, r1, 0.0);
-            bond.id1 = p_.id[i], bond.wall = wc.wall[k];
-            wc.bond[k] = static_cast<std::uint32_t>(bonds_.size());
-            parallel_bonds_ = parallel_bonds_ || bond.parallel;
-            bonds_.push_back(bond);
-            ++made;
-        }
-    }
+    const std::size_t made = bonds_.install(scene(), pairs_, wall_contacts_, a, b, gap);
     row_split_.clear();
     compute_forces(0.0);      // the bonded pairs' constants, no increment
     contact_models_changed(); // bond stiffness shortens the step
@@ -392,25 +301,20 @@ EnergyBudget World::energy() const {
     return e;
 }
 
-std::size_t World::intact_bond_count() const {
-    return static_cast<std::size_t>(std::count_if(
-        bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.state == BondState::intact; }));
-}
-
 void World::run(std::uint64_t steps) {
     for (std::uint64_t k = 0; k < steps; ++k) step();
 }
 
 void World::step() {
     if (!prepared_) prepare();
-    const double dt = dt_;
+    const double dt = stepper_.step();
     estimate_step_velocities(true);
     integrate(dt);
     estimate_step_velocities(false);
     for (Wall& w : walls_) w.advance(dt);
     if (needs_rebuild_) rebuild(reorder_due());
     compute_forces(dt);
-    dt_last_ = dt;
+    stepper_.took(dt);
     time_ += dt;
     ++step_;
     if (settings_.timestep.mode != TimestepMode::fixed &&
@@ -480,8 +384,8 @@ void World::set_velocity_on_step(ParticleId id, const Vec3& v, const Vec3& w) {
     const std::size_t i = p_.index_of(id);
     Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity, m = p_.torque[i];
     if (!p_.ext_force.empty()) f += p_.ext_force[i], m += p_.ext_torque[i];
-    p_.vel[i] = v - (0.5 * dt_ * p_.inv_mass[i]) * f;
-    p_.angvel[i] = w - (0.5 * dt_ * p_.inv_inertia[i]) * m;
+    p_.vel[i] = v - (0.5 * stepper_.step() * p_.inv_mass[i]) * f;
+    p_.angvel[i] = w - (0.5 * stepper_.step() * p_.inv_inertia[i]) * m;
 }
 
 void World::integrate(double dt) {
@@ -550,7 +454,7 @@ void World::integrate(double dt) {
         if (s.bad != none) bad = std::min(bad, c_.member[c_.member_start[s.bad]]);
     }
     if (bad != none) report_bad_particle(bad);
-    max_speed_ = std::sqrt(max_v2);
+    stepper_.set_max_speed(std::sqrt(max_v2));
 
     double wall_travel = 0.0;
     for (const Wall& w : walls_) wall_travel = std::max(wall_travel, w.travel_since_build_);
@@ -570,7 +474,8 @@ void World::report_bad_particle(std::uint32_t i) const {
         "step {}: particle ID {} {} at {} with velocity {} m/s. Likely cause: the time step "
         "({:.4g} s; critical estimate {:.4g} s) is too large for the contact stiffness, so "
         "overlaps grew and ejected it, or it escaped through a gap between walls.",
-        step_, p_.id[i], what, fmt_vec(x), fmt_vec(p_.vel[i]), dt_, dt_critical_));
+        step_, p_.id[i], what, fmt_vec(x), fmt_vec(p_.vel[i]), stepper_.step(),
+        stepper_.critical()));
 }
 
 void World::report_overlap(std::uint32_t row, bool wall) const {
@@ -590,8 +495,9 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
                     "estimate {:.4g} s) is too large for the contact stiffness.",
                     step_, p_.id[row], fmt_vec(x), w.name(), overlap, 100.0 * overlap / ri,
                     math::norm(w.velocity()) + std::fabs(w.radial_velocity()),
-                    (math::norm(w.velocity()) + std::fabs(w.radial_velocity())) * dt_ / ri, dt_,
-                    dt_critical_));
+                    (math::norm(w.velocity()) + std::fabs(w.radial_velocity())) * stepper_.step() /
+                        ri,
+                    stepper_.step(), stepper_.critical()));
         }
     }
     for (std::uint32_t p = pairs_.row_start[row]; p < pairs_.row_start[row + 1]; ++p) {
@@ -604,7 +510,8 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
         // A stable step and a wide gradation: the deformability method gives a small sphere
         // between large ones the stiffness π r_min² E*/(r1 + r2), which may be too soft for the
         // force the large ones pass through it.
-        const bool soft = dt_ <= dt_critical_ && std::max(ri, p_.radius[j]) > 3.0 * rmin;
+        const bool soft =
+            stepper_.step() <= stepper_.critical() && std::max(ri, p_.radius[j]) > 3.0 * rmin;
         throw SimulationError(fmt::format(
             "step {}: particles ID {} at {} and ID {} at {} (radii {:.4g} and {:.4g} m) overlap "
             "by {:.4g} m ({:.0f} % of the smaller radius; the limit is 50 %): a normal stiffness "
@@ -618,11 +525,11 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
                                          "its stiffness is π r_min² E*/(r1 + r2)): raise the "
                                          "modulus, lower the stress, or narrow the gradation. "
                                          "(The time step, {:.4g} s, is within the critical {:.4g} s.)",
-                                     dt_, dt_critical_)
+                                     stepper_.step(), stepper_.critical())
                        : fmt::format("the time step ({:.4g} s; critical estimate {:.4g} s) is too "
                                          "large for the contact stiffness, or a wall moving too fast is "
                                          "crushing them.",
-                                     dt_, dt_critical_)));
+                                     stepper_.step(), stepper_.critical())));
     }
     throw SimulationError(
         fmt::format("step {}: excessive overlap at particle ID {}", step_, p_.id[row]));
@@ -632,8 +539,8 @@ std::pair<Vec3, Vec3> World::on_step_velocity(std::size_t i) const {
     // Half-step velocities brought on step with the forces of the last evaluation.
     Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity, m = p_.torque[i];
     if (!p_.ext_force.empty()) f += p_.ext_force[i], m += p_.ext_torque[i];
-    return {p_.vel[i] + (0.5 * dt_last_ * p_.inv_mass[i]) * f,
-            p_.angvel[i] + (0.5 * dt_last_ * p_.inv_inertia[i]) * m};
+    return {p_.vel[i] + (0.5 * stepper_.last_step() * p_.inv_mass[i]) * f,
+            p_.angvel[i] + (0.5 * stepper_.last_step() * p_.inv_inertia[i]) * m};
 }
 
 KineticEnergy World::kinetic_energy_parts() const {

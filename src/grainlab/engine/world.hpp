@@ -17,14 +17,17 @@
 //   4. contact forces (particle pairs in parallel by row, then summed per particle in a fixed
 //   order, then particle–wall contacts);  5. the time step is re-estimated on its schedule.
 
-#include "grainlab/engine/bonds.hpp"
+#include "grainlab/engine/bond_set.hpp"
 #include "grainlab/engine/clumps.hpp"
 #include "grainlab/engine/contacts.hpp"
 #include "grainlab/engine/hierarchical_grid.hpp"
 #include "grainlab/engine/materials.hpp"
 #include "grainlab/engine/pair_batch.hpp"
 #include "grainlab/engine/particles.hpp"
+#include "grainlab/engine/scene.hpp"
+#include "grainlab/engine/time_stepper.hpp"
 #include "grainlab/engine/walls.hpp"
+#include "grainlab/engine/world_settings.hpp"
 
 #include <cstdint>
 #include <istream>
@@ -36,61 +39,6 @@
 #include <vector>
 
 namespace grainlab::engine {
-
-enum class TimestepMode {
-    fixed,         ///< the given step; an error at set-up if above the critical estimate
-    automatic,     ///< safety × critical estimate from masses and contact stiffnesses
-    density_scaled ///< the given step; inertial masses enlarged where it would be unstable
-};
-
-struct TimestepSettings {
-    TimestepMode mode = TimestepMode::automatic;
-    double fixed = 0.0;       ///< [s] for fixed and density_scaled
-    double safety = 0.8;      ///< safety factor on the critical step (YADE's default)
-    double max_growth = 1.05; ///< largest step-to-step growth of an automatic step
-    int interval = 10;        ///< steps between re-estimates (also after every rebuild)
-    double kinematic = 0.1;   ///< a particle moves at most this fraction of the skin per step
-    /// Automatic step: a contact with a dashpot lasts at least this many steps (its undamped
-    /// duration π√(m_c/k_n)), so that the dashpot's restitution error, at most about 3/N², stays
-    /// below 1e-3 (contact-models.md); 0: no such limit, as quasi-static tests need none.
-    double steps_per_contact = 60.0;
-};
-
-struct Box {
-    Vec3 lo, hi;
-};
-
-/// Which components World::fix_velocity and fix_spin hold.
-struct Axes {
-    bool x = true, y = true, z = true;
-};
-
-/// The lever arm of a contact force about a particle's centre. PFC's contact point: R − δ/2
-/// between particles (the middle of the overlap), R − δ against a wall (its surface). Radius: R,
-/// as rigid-body theories assume (contact-models.md).
-enum class Lever { contact_point, radius };
-
-/// The relative velocity the dashpots act with. On-step: the velocity at the force's instant,
-/// v(t − Δt/2) + ½Δt a(t − Δt), and the dashpot weighted by the part of the step in contact at
-/// first touch and separation: the restitution error is of second order in the step. Half-step:
-/// v(t − Δt/2) for whole steps, as PFC and LIGGGHTS: first order (contact-models.md).
-enum class DashpotVelocity { on_step, half_step };
-
-struct WorldSettings {
-    Vec3 gravity{};
-    Lever lever = Lever::contact_point;
-    DashpotVelocity dashpot_velocity = DashpotVelocity::on_step;
-    double local_damping = 0.0; ///< PFC local damping coefficient α, [0, 1)
-    double skin = 0.0;          ///< Verlet skin [m], > 0; half the smallest diameter is typical
-    TimestepSettings timestep;
-    /// A particle outside this box is a blow-up. Default: the bounding box of the particles at
-    /// prepare(), grown by its own size on each side.
-    std::optional<Box> domain;
-    int reorder_interval = 20; ///< contact-list rebuilds between re-sorts for locality (0: never)
-    /// Below this many particles the loops run on one thread: starting a parallel region costs
-    /// more than it saves. Results do not depend on it (every sum has a fixed order).
-    std::size_t parallel_min_particles = 2048;
-};
 
 /// A particle pair as outputs and users see it: touching, or held by an intact bond.
 struct ContactReport {
@@ -199,10 +147,10 @@ class World {
     /// prepared world, at the end of preparation.
     std::size_t install_bonds(const std::string& a, const std::string& b, double gap);
     /// Every bond installed, intact or failed, in the order of installation.
-    const std::vector<Bond>& bonds() const { return bonds_; }
-    std::size_t intact_bond_count() const;
+    const std::vector<Bond>& bonds() const { return bonds_.list(); }
+    std::size_t intact_bond_count() const { return bonds_.intact_count(); }
     /// Every bond failure so far, in the order they happened.
-    const std::vector<Crack>& cracks() const { return cracks_; }
+    const std::vector<Crack>& cracks() const { return bonds_.cracks(); }
 
     /// Starts the energy accounting (energy.hpp, physics.md §13) from the current state, or
     /// restarts it. It costs a little per contact and per particle, so it is off by default.
@@ -215,10 +163,10 @@ class World {
     void start_rotation_tracking() { p_.rotation.assign(p_.size(), Vec3{}); }
 
     double time() const { return time_; }
-    double timestep() const { return dt_; }
+    double timestep() const { return stepper_.step(); }
     std::uint64_t step_count() const { return step_; }
     /// Critical step of the last estimate, without the safety factor [s].
-    double critical_timestep() const { return dt_critical_; }
+    double critical_timestep() const { return stepper_.critical(); }
 
     std::size_t contact_count() const { return active_pairs_; }      ///< touching pairs
     std::size_t wall_contact_count() const { return active_walls_; } ///< touching particle–wall
@@ -372,13 +320,6 @@ class World {
     /// The same with R = R(q) of the clump; returns the largest squared displacement of a
     /// pebble since the last build and its largest squared speed.
     std::pair<double, double> place_pebbles(std::size_t c, const math::Rotation& R);
-    /// Gives clump c's pebbles its real and inertial mass (contact damping uses them).
-    void pebble_masses(std::size_t c);
-    /// Clump critical steps and density scaling from the pebbles' stiffness sums
-    /// (world_timestep.cpp); returns the smallest squared critical step over clumps.
-    double clump_timestep(bool scale, double f);
-    /// Δt²/(2 safety²) of the density-scaled step: inertial mass = stiffness × this.
-    double scaling_factor() const;
     /// Energy held now: kinetic (inertial masses), contact, bond and rolling strain.
     void held_energy(EnergyBudget& e) const;
     /// Calls f(work history, spring force on piece 2, ½F²/k strain energy) for every contact
@@ -391,10 +332,10 @@ class World {
     /// With step_dashpots_: keeps the half-step velocities before the kick (`before_kick`), or
     /// turns them into the on-step estimate v⁺ + ½(v⁺ − v⁻) of the coming force evaluation.
     void estimate_step_velocities(bool before_kick);
-    void update_timestep(bool first);
-    /// The critical step of a body meeting the stiffest contact it can; also sets
-    /// dashpot_period2_free_.
-    double free_flight_timestep();
+    void update_timestep(bool first) {
+        stepper_.update(scene(), pairs_, wall_contacts_, bonds_.list(), first);
+    }
+    Scene scene() { return {settings_, table_, p_, c_, walls_}; }
     template <class IO, class W>
     static void wall_fields(IO& io, W& wall); ///< checkpoint fields (world_state.cpp)
     template <class IO, class Self>
@@ -406,13 +347,6 @@ class World {
     ContactModelTable table_;
     ParticleStore p_;
     ClumpStore c_;
-    /// Per pebble, from the last time-step estimate: the translational stiffness diagonal, Σ kn,
-    /// Σ ks and the moment springs' Σ k_rot (world_timestep.cpp).
-    struct PebbleStiffness {
-        Vec3 trans;
-        double kn_sum = 0.0, ks_sum = 0.0, moment = 0.0;
-    };
-    std::vector<PebbleStiffness> pebble_k_;
     std::vector<Wall> walls_;
     HierarchicalGrid grid_;
     PairContacts pairs_, old_pairs_;
@@ -420,26 +354,20 @@ class World {
     std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
     std::vector<std::uint32_t> row_len_;
     std::vector<PairBatch> batches_;                     ///< one per thread
-    std::vector<std::vector<Crack>> thread_cracks_;      ///< one per thread, emptied every step
-    std::vector<std::vector<Crack>> thread_wall_cracks_; ///< of particle–wall bonds, likewise
     std::vector<std::vector<WallHit>> thread_wall_hits_; ///< one row's wall contacts, per thread
-    std::vector<Bond> bonds_;
-    std::vector<Crack> cracks_;
+    BondSet bonds_;
     std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds
 
     Box domain_{};
     bool prepared_ = false;
     bool single_material_ = false; ///< all particles share one material (set by prepare)
     bool rolling_models_ = false;  ///< some model has a rolling moment (set by prepare)
-    bool parallel_bonds_ = false;  ///< some bond is a parallel bond (install_bonds, load_state)
     /// Dashpots act with on-step velocities (DashpotVelocity::on_step and some model has one;
     /// set by prepare and contact_models_changed).
     bool step_dashpots_ = false;
     bool needs_rebuild_ = false;
-    double time_ = 0.0, dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;
-    double max_speed_ = 0.0;
-    /// (t_c/π)² = m_c/k_n of the shortest dashpot contact a body can meet (free_flight_timestep)
-    double dashpot_period2_free_ = std::numeric_limits<double>::infinity();
+    TimeStepper stepper_;
+    double time_ = 0.0;
     double energy_initial_ = 0.0;     ///< energy held when tracking started
     double growth_since_build_ = 0.0; ///< largest radius increase since the contact-list build
     std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;

@@ -45,9 +45,9 @@ std::pair<Vec3, Vec3> World::clump_load(std::size_t c) const {
 
 std::pair<Vec3, Vec3> World::clump_on_step_velocity(std::size_t c) const {
     const auto [f, t] = clump_load(c);
-    const Vec3 L = c_.angmom[c] + (0.5 * dt_last_) * t;
+    const Vec3 L = c_.angmom[c] + (0.5 * stepper_.last_step()) * t;
     const math::Rotation R = math::rotation_of(c_.orientation[c]);
-    return {c_.vel[c] + (0.5 * dt_last_ * c_.inv_mass[c]) * f,
+    return {c_.vel[c] + (0.5 * stepper_.last_step() * c_.inv_mass[c]) * f,
             R(body_angvel(R, L, inverse(c_.inertial_moments(c))))};
 }
 

@@ -341,8 +341,7 @@ void World::compute_forces(double dt) {
     const int threads = n >= settings_.parallel_min_particles ? omp_get_max_threads() : 1;
     if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
     batches_.resize(static_cast<std::size_t>(threads));
-    thread_cracks_.resize(static_cast<std::size_t>(threads));
-    thread_wall_cracks_.resize(static_cast<std::size_t>(threads));
+    bonds_.size_threads(static_cast<std::size_t>(threads));
     thread_wall_hits_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = no_row, bad_wall = no_row;
     std::size_t active = 0, active_w = 0;
@@ -356,21 +355,16 @@ void World::compute_forces(double dt) {
         const bool as_planned = omp_get_num_threads() == threads;
         const std::size_t first = as_planned ? row_split_[t] : (t == 0 ? 0 : n);
         const std::size_t last = as_planned ? row_split_[t + 1] : n;
-        const PassCount pairs = pair_rows(pass, first, last, batches_[t], thread_cracks_[t]);
+        const PassCount pairs = pair_rows(pass, first, last, batches_[t], bonds_.pair_cracks(t));
 #pragma omp barrier
         const PassCount walls =
-            particle_rows(pass, first, last, thread_wall_hits_[t], thread_wall_cracks_[t]);
+            particle_rows(pass, first, last, thread_wall_hits_[t], bonds_.wall_cracks(t));
         active += pairs.active, active_w += walls.active;
         bad_pair = std::min(bad_pair, pairs.bad), bad_wall = std::min(bad_wall, walls.bad);
     }
     active_pairs_ = active;
     active_walls_ = active_w;
-    // Cracks in row order (the threads' rows are consecutive): particle pairs, then walls.
-    for (auto* lists : {&thread_cracks_, &thread_wall_cracks_})
-        for (std::vector<Crack>& c : *lists) {
-            cracks_.insert(cracks_.end(), c.begin(), c.end());
-            c.clear();
-        }
+    bonds_.collect_cracks();
     if (bad_pair != no_row) report_overlap(bad_pair, false);
     if (bad_wall != no_row) report_overlap(bad_wall, true);
     sum_wall_loads();
@@ -398,7 +392,7 @@ LinearConstants World::model_lanes(const ForcePass& pass, PairBatch& batch, std:
         batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
         batch.parallel[k] = batch.pb_failed[k] = 0.0;
     }
-    if (parallel_bonds_) { // neutral: no stiffness, unit geometry, no failure
+    if (bonds_.any_parallel()) { // neutral: no stiffness, unit geometry, no failure
         batch.pb_fn[k] = batch.pb_fsx[k] = batch.pb_fsy[k] = batch.pb_fsz[k] = 0.0;
         batch.pb_mx[k] = batch.pb_my[k] = batch.pb_mz[k] = 0.0;
         batch.pb_kn_a[k] = batch.pb_ks_a[k] = batch.pb_kn_i[k] = 0.0;

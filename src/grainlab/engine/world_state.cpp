@@ -66,9 +66,11 @@ template <class IO, class Self>
 void World::lists_and_counters(IO& io, Self& w) {
     pair_arrays(io, w.pairs_);
     wall_contact_arrays(io, w.wall_contacts_);
-    io.vec(w.bonds_), io.vec(w.cracks_), io.pod(w.energy_initial_);
-    io.pod(w.time_), io.pod(w.dt_), io.pod(w.dt_last_), io.pod(w.dt_critical_), io.pod(w.dt_free_);
-    io.pod(w.max_speed_), io.pod(w.growth_since_build_), io.pod(w.step_), io.pod(w.rebuilds_);
+    io.vec(w.bonds_.bonds_), io.vec(w.bonds_.cracks_), io.pod(w.energy_initial_);
+    auto& step = w.stepper_;
+    io.pod(w.time_), io.pod(step.dt_), io.pod(step.dt_last_), io.pod(step.dt_critical_);
+    io.pod(step.dt_free_), io.pod(step.max_speed_), io.pod(w.growth_since_build_), io.pod(w.step_),
+        io.pod(w.rebuilds_);
     io.pod(w.next_id_), io.pod(w.active_pairs_), io.pod(w.active_walls_);
     io.pod(w.settings_.local_damping);
 }
@@ -141,8 +143,8 @@ void World::load_state(std::istream& is, const std::string& what) {
         wall_fields(r, wall);
     }
     lists_and_counters(r, *this);
-    parallel_bonds_ =
-        std::any_of(bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.parallel; });
+    bonds_.parallel_ = std::any_of(bonds_.bonds_.begin(), bonds_.bonds_.end(),
+                                   [](const Bond& b) { return b.parallel; });
     row_split_.clear(); // rebalanced by the next force evaluation
     needs_rebuild_ = false;
 }

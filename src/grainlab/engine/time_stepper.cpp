@@ -6,7 +6,7 @@
 // tangent stiffness; an intact parallel bond adds k̄nĀ, k̄sĀ and its bending and twisting
 // stiffnesses k̄nĪ, k̄sJ̄; a rolling-resistance contact adds k_r = k_s R̄².
 
-#include "grainlab/engine/world.hpp"
+#include "grainlab/engine/time_stepper.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,19 +45,20 @@ double max3(const Vec3& v) {
 }
 } // namespace
 
-double World::free_flight_timestep() {
-    // A body meeting one contact of the stiffest model it can meet (used when it has none).
+void TimeStepper::estimate_free_flight(const Scene& scene) {
+    const ParticleStore& particles = scene.particles;
     double dt2 = std::numeric_limits<double>::infinity();
     dashpot_period2_free_ = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-        const MaterialIndex mi = p_.material[i];
-        const double r = p_.radius[i], m = 1.0 / p_.inv_mass[i], inertia = 1.0 / p_.inv_inertia[i];
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const MaterialIndex mi = particles.material[i];
+        const double r = particles.radius[i], m = 1.0 / particles.inv_mass[i],
+                     inertia = 1.0 / particles.inv_inertia[i];
         // A pebble turns its clump about the centroid: the lever is up to the clump's reach
         // (its inv_inertia is the clump's smallest principal moment).
-        const double arm = p_.is_pebble(i) ? c_.lever[p_.body[i]] : r;
+        const double arm = particles.is_pebble(i) ? scene.clumps.lever[particles.body[i]] : r;
         auto consider = [&](MaterialIndex other, double r2) {
-            if (!table_.has(mi, other)) return;
-            const ContactModel& prm = table_.model(mi, other);
+            if (!scene.table.has(mi, other)) return;
+            const ContactModel& prm = scene.table.model(mi, other);
             const double mc = r2 > 0.0 ? 0.5 * m : m;
             const LinearConstants c = resolve(prm, r, r2, 1.0 / mc, 0.0, reference_overlap(r, r2));
             const double kn = effective_stiffness(tangent_normal_stiffness(prm, c), c.cn, mc);
@@ -70,49 +71,54 @@ double World::free_flight_timestep() {
             if (k_rot > 0.0) dt2 = std::min(dt2, inertia / k_rot);
         };
         consider(mi, r);
-        for (const Wall& w : walls_) consider(w.material(), 0.0);
+        for (const Wall& w : scene.walls) consider(w.material(), 0.0);
     }
-    return std::sqrt(2.0 * dt2);
+    dt_free_ = std::sqrt(2.0 * dt2);
 }
 
-void World::update_timestep(bool first) {
-    const std::size_t n = p_.size();
-    const auto& ts = settings_.timestep;
+void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
+                         const WallContacts& wall_contacts, const std::vector<Bond>& bonds,
+                         bool first) {
+    ParticleStore& particles = scene.particles;
+    const std::size_t n = particles.size();
+    const auto& ts = scene.settings.timestep;
     const bool scale = ts.mode == TimestepMode::density_scaled;
     const double target = ts.fixed;
-    const PairContacts& pc = pairs_;
-    const WallContacts& wc = wall_contacts_;
+    // Δt²/(2 safety²) of the density-scaled step: inertial mass = stiffness × this.
+    const double f = ts.fixed * ts.fixed / (2.0 * ts.safety * ts.safety);
+    const PairContacts& pc = pairs;
+    const WallContacts& wc = wall_contacts;
     double dt2_min = std::numeric_limits<double>::infinity();
     double period2_min = dashpot_period2_free_; // m_c/k_n of the shortest dashpot contact
-    const bool clumps = c_.size() != 0;
+    const bool clumps = scene.clumps.size() != 0;
     if (clumps) pebble_k_.resize(n);
 
-#pragma omp parallel for schedule(static) if (n >= settings_.parallel_min_particles)               \
+#pragma omp parallel for schedule(static) if (n >= scene.settings.parallel_min_particles)          \
     reduction(min                                                                                  \
               : dt2_min, period2_min)
     for (std::size_t b = 0; b < n; ++b) {
         Stiffness k;
-        const Vec3 xb = p_.pos[b];
-        const double rb = p_.radius[b];
+        const Vec3 xb = particles.pos[b];
+        const double rb = particles.radius[b];
         auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t p) {
-            const Vec3 d = p_.pos[j] - p_.pos[i];
-            const double ri = p_.radius[i], rj = p_.radius[j];
+            const Vec3 d = particles.pos[j] - particles.pos[i];
+            const double ri = particles.radius[i], rj = particles.radius[j];
             const double rsum = ri + rj;
             const double dist2 = math::norm2(d);
             const std::uint32_t bi = pc.bond.empty() ? no_bond : pc.bond[p];
             if (dist2 >= rsum * rsum && bi == no_bond) return;
-            const double mc = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-            const ContactModel& m = table_.model(p_.material[i], p_.material[j]);
+            const double mc = 1.0 / (particles.inv_mass[i] + particles.inv_mass[j]);
+            const ContactModel& m = scene.table.model(particles.material[i], particles.material[j]);
             const LinearConstants c =
-                resolve(m, ri, rj, p_.inv_mass[i], p_.inv_mass[j],
+                resolve(m, ri, rj, particles.inv_mass[i], particles.inv_mass[j],
                         std::max(rsum - std::sqrt(dist2), reference_overlap(ri, rj)));
             if (c.cn > 0.0 || c.cs > 0.0)
                 period2_min = std::min(period2_min, mc / tangent_normal_stiffness(m, c));
             double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
             double ks = effective_stiffness(c.ks, c.cs, mc);
             double k_rot = rolling_stiffness(m, c.ks, ri, rj);
-            if (bi != no_bond && bonds_[bi].parallel) {
-                const Bond& bd = bonds_[bi];
+            if (bi != no_bond && bonds[bi].parallel) {
+                const Bond& bd = bonds[bi];
                 kn += bd.kn * bd.area, ks += bd.ks * bd.area;
                 k_rot += std::max(bd.kn * bd.inertia, 2.0 * bd.ks * bd.inertia);
             }
@@ -129,15 +135,15 @@ void World::update_timestep(bool first) {
             pair(i, static_cast<std::uint32_t>(b), p);
         }
         for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
-            const Wall& w = walls_[wc.wall[q]];
+            const Wall& w = scene.walls[wc.wall[q]];
             const WallHit hit = w.hit(xb, wc.facet[q]);
             const Bond* bond =
-                wc.bond.empty() || wc.bond[q] == no_bond ? nullptr : &bonds_[wc.bond[q]];
+                wc.bond.empty() || wc.bond[q] == no_bond ? nullptr : &bonds[wc.bond[q]];
             if (hit.distance >= rb && !bond) continue;
-            const double mc = 1.0 / p_.inv_mass[b];
-            const ContactModel& m = table_.model(p_.material[b], w.material());
+            const double mc = 1.0 / particles.inv_mass[b];
+            const ContactModel& m = scene.table.model(particles.material[b], w.material());
             const LinearConstants c =
-                resolve(m, rb, 0.0, p_.inv_mass[b], 0.0,
+                resolve(m, rb, 0.0, particles.inv_mass[b], 0.0,
                         std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
             if (c.cn > 0.0 || c.cs > 0.0)
                 period2_min = std::min(period2_min, mc / tangent_normal_stiffness(m, c));
@@ -150,7 +156,7 @@ void World::update_timestep(bool first) {
             }
             k.add(hit.normal, kn, ks, rb, k_rot);
         }
-        if (clumps && p_.is_pebble(b)) { // summed on its clump below
+        if (clumps && particles.is_pebble(b)) { // summed on its clump below
             pebble_k_[b] = {k.trans, k.kn_sum, k.ks_sum, k.moment};
             continue;
         }
@@ -158,23 +164,22 @@ void World::update_timestep(bool first) {
         if (scale) {
             // At least one contact's worth of stiffness: a particle without contacts now may
             // meet one before the next estimate, and its inertial mass must already hold it.
-            const MaterialIndex mi = p_.material[b];
-            if (table_.has(mi, mi)) {
-                const ContactModel& m = table_.model(mi, mi);
-                const LinearConstants c =
-                    resolve(m, rb, rb, p_.inv_mass[b], p_.inv_mass[b], reference_overlap(rb, rb));
+            const MaterialIndex mi = particles.material[b];
+            if (scene.table.has(mi, mi)) {
+                const ContactModel& m = scene.table.model(mi, mi);
+                const LinearConstants c = resolve(m, rb, rb, particles.inv_mass[b],
+                                                  particles.inv_mass[b], reference_overlap(rb, rb));
                 kt = std::max(kt, tangent_normal_stiffness(m, c));
                 kr = std::max(kr, c.ks * rb * rb + rolling_stiffness(m, c.ks, rb, rb));
             }
             // Inertial mass just large enough for the target step (never below the real mass).
-            const double f = scaling_factor();
-            p_.inv_mass[b] = 1.0 / std::max(p_.mass[b], kt * f);
-            p_.inv_inertia[b] = 1.0 / std::max(p_.real_inertia(b), kr * f);
+            particles.inv_mass[b] = 1.0 / std::max(particles.mass[b], kt * f);
+            particles.inv_inertia[b] = 1.0 / std::max(particles.real_inertia(b), kr * f);
         }
-        if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (p_.inv_mass[b] * kt));
-        if (kr > 0.0) dt2_min = std::min(dt2_min, 1.0 / (p_.inv_inertia[b] * kr));
+        if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (particles.inv_mass[b] * kt));
+        if (kr > 0.0) dt2_min = std::min(dt2_min, 1.0 / (particles.inv_inertia[b] * kr));
     }
-    if (clumps) dt2_min = std::min(dt2_min, clump_timestep(scale, scaling_factor()));
+    if (clumps) dt2_min = std::min(dt2_min, clump_timestep(scene, scale, f));
     dt_critical_ = std::min(std::sqrt(2.0 * dt2_min), dt_free_);
 
     switch (ts.mode) {
@@ -187,7 +192,7 @@ void World::update_timestep(bool first) {
         // The shortest dashpot contact, π√(m_c/k_n), resolved in steps_per_contact steps.
         if (ts.steps_per_contact > 0.0 && std::isfinite(period2_min))
             dt = std::min(dt, std::numbers::pi * std::sqrt(period2_min) / ts.steps_per_contact);
-        if (max_speed_ > 0.0) dt = std::min(dt, ts.kinematic * settings_.skin / max_speed_);
+        if (max_speed_ > 0.0) dt = std::min(dt, ts.kinematic * scene.settings.skin / max_speed_);
         if (!first) dt = std::min(dt, dt_ * ts.max_growth);
         dt_ = dt;
         break;
@@ -195,31 +200,24 @@ void World::update_timestep(bool first) {
     }
 }
 
-} // namespace grainlab::engine
-
-namespace grainlab::engine {
-
-double World::scaling_factor() const {
-    const auto& ts = settings_.timestep;
-    return ts.fixed * ts.fixed / (2.0 * ts.safety * ts.safety);
-}
-
-double World::clump_timestep(bool scale, double f) {
+double TimeStepper::clump_timestep(const Scene& scene, bool scale, double f) {
+    const ParticleStore& particles = scene.particles;
+    ClumpStore& clumps = scene.clumps;
     // A clump's translational stiffness is the sum of its pebbles' (physics.md §8.3). About
     // its principal axis j, a pebble at distance ρ from the axis turns the clump through its
     // contacts' normal springs at lever ≤ ρ and their shear springs at lever ≤ ρ + r:
     // K_j = Σ_k [Σkn ρ² + Σks (ρ + r)²] + the moment springs (for a sphere, ρ = 0: ks r²).
     double dt2_min = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0; c < c_.size(); ++c) {
+    for (std::size_t c = 0; c < clumps.size(); ++c) {
         Vec3 trans{}, kr{};
         double r_max = 0.0;
         MaterialIndex mat = 0;
-        for (std::uint32_t k = c_.member_start[c]; k < c_.member_start[c + 1]; ++k) {
-            const std::uint32_t i = c_.member[k];
+        for (std::uint32_t k = clumps.member_start[c]; k < clumps.member_start[c + 1]; ++k) {
+            const std::uint32_t i = clumps.member[k];
             const PebbleStiffness& s = pebble_k_[i];
             trans += s.trans;
-            const Vec3 p = c_.offset[k];
-            const double r = p_.radius[i];
+            const Vec3 p = clumps.offset[k];
+            const double r = particles.radius[i];
             const Vec3 rho{std::sqrt(p.y * p.y + p.z * p.z), std::sqrt(p.z * p.z + p.x * p.x),
                            std::sqrt(p.x * p.x + p.y * p.y)};
             auto about = [&](double d) {
@@ -227,31 +225,32 @@ double World::clump_timestep(bool scale, double f) {
             };
             kr += Vec3{about(rho.x), about(rho.y), about(rho.z)};
             r_max = std::max(r_max, r);
-            mat = p_.material[i];
+            mat = particles.material[i];
         }
         double kt = max3(trans);
-        const Vec3 real = c_.inertia[c];
+        const Vec3 real = clumps.inertia[c];
         if (scale) {
             double k1 = 0.0; // one contact's worth, as for spheres
-            if (table_.has(mat, mat)) {
-                const ContactModel& m = table_.model(mat, mat);
-                const LinearConstants lc = resolve(m, r_max, r_max, c_.inv_mass[c], c_.inv_mass[c],
-                                                   reference_overlap(r_max, r_max));
+            if (scene.table.has(mat, mat)) {
+                const ContactModel& m = scene.table.model(mat, mat);
+                const LinearConstants lc =
+                    resolve(m, r_max, r_max, clumps.inv_mass[c], clumps.inv_mass[c],
+                            reference_overlap(r_max, r_max));
                 k1 = tangent_normal_stiffness(m, lc);
                 kt = std::max(kt, k1);
             }
-            const double one = k1 * c_.lever[c] * c_.lever[c];
-            c_.inv_mass[c] = 1.0 / std::max(c_.mass[c], kt * f);
+            const double one = k1 * clumps.lever[c] * clumps.lever[c];
+            clumps.inv_mass[c] = 1.0 / std::max(clumps.mass[c], kt * f);
             // One factor for the three moments keeps the body's shape of inertia.
             const double s =
                 std::max({1.0, std::max(kr.x, one) * f / real.x, std::max(kr.y, one) * f / real.y,
                           std::max(kr.z, one) * f / real.z});
-            c_.angmom[c] = (s / c_.inertia_scale[c]) * c_.angmom[c]; // ω is kept
-            c_.inertia_scale[c] = s;
-            pebble_masses(c);
+            clumps.angmom[c] = (s / clumps.inertia_scale[c]) * clumps.angmom[c]; // ω is kept
+            clumps.inertia_scale[c] = s;
+            clumps.give_pebbles_masses(c, scene.particles);
         }
-        const Vec3 moments = c_.inertial_moments(c);
-        if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (c_.inv_mass[c] * kt));
+        const Vec3 moments = clumps.inertial_moments(c);
+        if (kt > 0.0) dt2_min = std::min(dt2_min, 1.0 / (clumps.inv_mass[c] * kt));
         if (kr.x > 0.0) dt2_min = std::min(dt2_min, moments.x / kr.x);
         if (kr.y > 0.0) dt2_min = std::min(dt2_min, moments.y / kr.y);
         if (kr.z > 0.0) dt2_min = std::min(dt2_min, moments.z / kr.z);
