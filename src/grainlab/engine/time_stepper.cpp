@@ -43,6 +43,70 @@ double rolling_stiffness(const ContactModel& m, double ks, double r1, double r2)
 double max3(const Vec3& v) {
     return std::max({v.x, v.y, v.z});
 }
+/// The stiffness of body b's contacts, particle pairs and walls, at the lever arm of its radius;
+/// lowers `period2` to m_c/k_n of its shortest dashpot contact.
+Stiffness contact_stiffness(const Scene& scene, const PairContacts& pc, const WallContacts& wc,
+                            const std::vector<Bond>& bonds, std::size_t b, double& period2) {
+    const ParticleStore& particles = scene.particles;
+    Stiffness k;
+    const Vec3 xb = particles.pos[b];
+    const double rb = particles.radius[b];
+    auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t p) {
+        const Vec3 d = particles.pos[j] - particles.pos[i];
+        const double ri = particles.radius[i], rj = particles.radius[j];
+        const double rsum = ri + rj;
+        const double dist2 = math::norm2(d);
+        const std::uint32_t bi = pc.bond.empty() ? no_bond : pc.bond[p];
+        if (dist2 >= rsum * rsum && bi == no_bond) return;
+        const double mc = 1.0 / (particles.inv_mass[i] + particles.inv_mass[j]);
+        const ContactModel& m = scene.table.model(particles.material[i], particles.material[j]);
+        const LinearConstants c =
+            resolve(m, ri, rj, particles.inv_mass[i], particles.inv_mass[j],
+                    std::max(rsum - std::sqrt(dist2), reference_overlap(ri, rj)));
+        if (c.cn > 0.0 || c.cs > 0.0)
+            period2 = std::min(period2, mc / tangent_normal_stiffness(m, c));
+        double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
+        double ks = effective_stiffness(c.ks, c.cs, mc);
+        double k_rot = rolling_stiffness(m, c.ks, ri, rj);
+        if (bi != no_bond && bonds[bi].parallel) {
+            const Bond& bd = bonds[bi];
+            kn += bd.kn * bd.area, ks += bd.ks * bd.area;
+            k_rot += std::max(bd.kn * bd.inertia, 2.0 * bd.ks * bd.inertia);
+        }
+        k.add(d * (1.0 / std::sqrt(dist2)), kn, ks, rb, k_rot);
+    };
+    for (std::uint32_t p = pc.row_start[b]; p < pc.row_start[b + 1]; ++p)
+        pair(static_cast<std::uint32_t>(b), pc.other[p], p);
+    for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q) {
+        const std::uint32_t i = pc.in_owner[q];
+        const std::uint32_t p = pc.bond.empty()
+                                    ? 0
+                                    : find_sorted(pc.other, pc.row_start[i], pc.row_start[i + 1],
+                                                  static_cast<std::uint32_t>(b));
+        pair(i, static_cast<std::uint32_t>(b), p);
+    }
+    for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
+        const Wall& w = scene.walls[wc.wall[q]];
+        const WallHit hit = w.hit(xb, wc.facet[q]);
+        const Bond* bond = wc.bond.empty() || wc.bond[q] == no_bond ? nullptr : &bonds[wc.bond[q]];
+        if (hit.distance >= rb && !bond) continue;
+        const double mc = 1.0 / particles.inv_mass[b];
+        const ContactModel& m = scene.table.model(particles.material[b], w.material());
+        const LinearConstants c = resolve(m, rb, 0.0, particles.inv_mass[b], 0.0,
+                                          std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
+        if (c.cn > 0.0 || c.cs > 0.0)
+            period2 = std::min(period2, mc / tangent_normal_stiffness(m, c));
+        double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
+        double ks = effective_stiffness(c.ks, c.cs, mc);
+        double k_rot = rolling_stiffness(m, c.ks, rb, 0.0);
+        if (bond && bond->parallel) {
+            kn += bond->kn * bond->area, ks += bond->ks * bond->area;
+            k_rot += std::max(bond->kn * bond->inertia, 2.0 * bond->ks * bond->inertia);
+        }
+        k.add(hit.normal, kn, ks, rb, k_rot);
+    }
+    return k;
+}
 } // namespace
 
 void TimeStepper::estimate_free_flight(const Scene& scene) {
@@ -86,8 +150,6 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
     const double target = ts.fixed;
     // Δt²/(2 safety²) of the density-scaled step: inertial mass = stiffness × this.
     const double f = ts.fixed * ts.fixed / (2.0 * ts.safety * ts.safety);
-    const PairContacts& pc = pairs;
-    const WallContacts& wc = wall_contacts;
     double dt2_min = std::numeric_limits<double>::infinity();
     double period2_min = dashpot_period2_free_; // m_c/k_n of the shortest dashpot contact
     const bool clumps = scene.clumps.size() != 0;
@@ -97,65 +159,8 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
     reduction(min                                                                                  \
               : dt2_min, period2_min)
     for (std::size_t b = 0; b < n; ++b) {
-        Stiffness k;
-        const Vec3 xb = particles.pos[b];
+        const Stiffness k = contact_stiffness(scene, pairs, wall_contacts, bonds, b, period2_min);
         const double rb = particles.radius[b];
-        auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t p) {
-            const Vec3 d = particles.pos[j] - particles.pos[i];
-            const double ri = particles.radius[i], rj = particles.radius[j];
-            const double rsum = ri + rj;
-            const double dist2 = math::norm2(d);
-            const std::uint32_t bi = pc.bond.empty() ? no_bond : pc.bond[p];
-            if (dist2 >= rsum * rsum && bi == no_bond) return;
-            const double mc = 1.0 / (particles.inv_mass[i] + particles.inv_mass[j]);
-            const ContactModel& m = scene.table.model(particles.material[i], particles.material[j]);
-            const LinearConstants c =
-                resolve(m, ri, rj, particles.inv_mass[i], particles.inv_mass[j],
-                        std::max(rsum - std::sqrt(dist2), reference_overlap(ri, rj)));
-            if (c.cn > 0.0 || c.cs > 0.0)
-                period2_min = std::min(period2_min, mc / tangent_normal_stiffness(m, c));
-            double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
-            double ks = effective_stiffness(c.ks, c.cs, mc);
-            double k_rot = rolling_stiffness(m, c.ks, ri, rj);
-            if (bi != no_bond && bonds[bi].parallel) {
-                const Bond& bd = bonds[bi];
-                kn += bd.kn * bd.area, ks += bd.ks * bd.area;
-                k_rot += std::max(bd.kn * bd.inertia, 2.0 * bd.ks * bd.inertia);
-            }
-            k.add(d * (1.0 / std::sqrt(dist2)), kn, ks, rb, k_rot);
-        };
-        for (std::uint32_t p = pc.row_start[b]; p < pc.row_start[b + 1]; ++p)
-            pair(static_cast<std::uint32_t>(b), pc.other[p], p);
-        for (std::uint32_t q = pc.in_start[b]; q < pc.in_start[b + 1]; ++q) {
-            const std::uint32_t i = pc.in_owner[q];
-            const std::uint32_t p =
-                pc.bond.empty() ? 0
-                                : find_sorted(pc.other, pc.row_start[i], pc.row_start[i + 1],
-                                              static_cast<std::uint32_t>(b));
-            pair(i, static_cast<std::uint32_t>(b), p);
-        }
-        for (std::uint32_t q = wc.row_start[b]; q < wc.row_start[b + 1]; ++q) {
-            const Wall& w = scene.walls[wc.wall[q]];
-            const WallHit hit = w.hit(xb, wc.facet[q]);
-            const Bond* bond =
-                wc.bond.empty() || wc.bond[q] == no_bond ? nullptr : &bonds[wc.bond[q]];
-            if (hit.distance >= rb && !bond) continue;
-            const double mc = 1.0 / particles.inv_mass[b];
-            const ContactModel& m = scene.table.model(particles.material[b], w.material());
-            const LinearConstants c =
-                resolve(m, rb, 0.0, particles.inv_mass[b], 0.0,
-                        std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
-            if (c.cn > 0.0 || c.cs > 0.0)
-                period2_min = std::min(period2_min, mc / tangent_normal_stiffness(m, c));
-            double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
-            double ks = effective_stiffness(c.ks, c.cs, mc);
-            double k_rot = rolling_stiffness(m, c.ks, rb, 0.0);
-            if (bond && bond->parallel) {
-                kn += bond->kn * bond->area, ks += bond->ks * bond->area;
-                k_rot += std::max(bond->kn * bond->inertia, 2.0 * bond->ks * bond->inertia);
-            }
-            k.add(hit.normal, kn, ks, rb, k_rot);
-        }
         if (clumps && particles.is_pebble(b)) { // summed on its clump below
             pebble_k_[b] = {k.trans, k.kn_sum, k.ks_sum, k.moment};
             continue;

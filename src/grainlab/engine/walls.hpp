@@ -119,6 +119,7 @@ class Wall {
 
   private:
     friend class World;
+    friend class ContactNetwork; // sums the walls' loads
     std::string name_;
     WallShape shape_;
     MaterialIndex material_;

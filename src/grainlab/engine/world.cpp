@@ -257,16 +257,17 @@ void World::contact_models_changed() {
 }
 
 void World::scale_shear_history(double factor) {
-    for (Vec3& f : pairs_.shear) f = factor * f;
-    for (Vec3& f : wall_contacts_.shear) f = factor * f;
-    for (Vec3& m : pairs_.roll) m = factor * m; // k_r = k_s R̄² scales with k_s
-    for (Vec3& m : wall_contacts_.roll) m = factor * m;
+    for (Vec3& f : contacts_.pairs().shear) f = factor * f;
+    for (Vec3& f : contacts_.wall_contacts().shear) f = factor * f;
+    for (Vec3& m : contacts_.pairs().roll) m = factor * m; // k_r = k_s R̄² scales with k_s
+    for (Vec3& m : contacts_.wall_contacts().roll) m = factor * m;
 }
 
 std::size_t World::install_bonds(const std::string& a, const std::string& b, double gap) {
     if (!prepared_) prepare();
-    const std::size_t made = bonds_.install(scene(), pairs_, wall_contacts_, a, b, gap);
-    row_split_.clear();
+    const std::size_t made =
+        bonds_.install(scene(), contacts_.pairs(), contacts_.wall_contacts(), a, b, gap);
+    contacts_.rebalance();
     compute_forces(0.0);      // the bonded pairs' constants, no increment
     contact_models_changed(); // bond stiffness shortens the step
     return made;
@@ -277,8 +278,8 @@ void World::start_energy_tracking() {
     p_.energy.assign(p_.size(), EnergyTally{});
     // Each contact starts holding its current strain energy, with the spring force of the last
     // evaluation (the dashpots' taken as zero).
-    pairs_.work.assign(pairs_.size(), ContactWork{});
-    wall_contacts_.work.assign(wall_contacts_.size(), ContactWork{});
+    contacts_.pairs().work.assign(contacts_.pairs().size(), ContactWork{});
+    contacts_.wall_contacts().work.assign(contacts_.wall_contacts().size(), ContactWork{});
     for_each_spring([&](ContactWork& w, const Vec3& elastic, double energy) {
         w.elastic = elastic;
         w.stored = energy;
@@ -299,6 +300,32 @@ EnergyBudget World::energy() const {
     held_energy(e);
     e.initial = energy_initial_;
     return e;
+}
+
+void World::rebuild_contacts(bool reorder) {
+    rebuild(reorder);
+    compute_forces(0.0);
+}
+
+bool World::reorder_due() const {
+    const int every = settings_.reorder_interval;
+    return every > 0 && rebuilds_ % static_cast<std::uint64_t>(every) == 0;
+}
+
+void World::rebuild(bool reorder) {
+    contacts_.rebuild(scene(), bonds_, reorder, rolling_models_);
+    p_.pos_at_build = p_.pos;
+    for (Wall& w : walls_) w.travel_since_build_ = 0.0;
+    growth_since_build_ = 0.0;
+    ++rebuilds_;
+}
+
+void World::compute_forces(double dt) {
+    const ContactNetwork::Overlaps bad = contacts_.compute_forces(
+        scene(), bonds_,
+        {dt, time_ + dt, step_ + (dt > 0.0 ? 1 : 0), single_material_, step_dashpots_});
+    if (bad.pair != ContactNetwork::no_row) report_overlap(bad.pair, false);
+    if (bad.wall != ContactNetwork::no_row) report_overlap(bad.wall, true);
 }
 
 void World::run(std::uint64_t steps) {
@@ -483,10 +510,10 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
     const Vec3& x = p_.pos[row];
     const double ri = p_.radius[row];
     if (wall) {
-        for (std::uint32_t k = wall_contacts_.row_start[row]; k < wall_contacts_.row_start[row + 1];
-             ++k) {
-            const Wall& w = walls_[wall_contacts_.wall[k]];
-            const double overlap = ri - w.hit(x, wall_contacts_.facet[k]).distance;
+        for (std::uint32_t k = contacts_.wall_contacts().row_start[row];
+             k < contacts_.wall_contacts().row_start[row + 1]; ++k) {
+            const Wall& w = walls_[contacts_.wall_contacts().wall[k]];
+            const double overlap = ri - w.hit(x, contacts_.wall_contacts().facet[k]).distance;
             if (overlap > 0.5 * ri)
                 throw SimulationError(fmt::format(
                     "step {}: particle ID {} at {} overlaps wall '{}' by {:.4g} m ({:.0f} % of its "
@@ -500,8 +527,9 @@ void World::report_overlap(std::uint32_t row, bool wall) const {
                     stepper_.step(), stepper_.critical()));
         }
     }
-    for (std::uint32_t p = pairs_.row_start[row]; p < pairs_.row_start[row + 1]; ++p) {
-        const std::uint32_t j = pairs_.other[p];
+    for (std::uint32_t p = contacts_.pairs().row_start[row];
+         p < contacts_.pairs().row_start[row + 1]; ++p) {
+        const std::uint32_t j = contacts_.pairs().other[p];
         const double overlap = ri + p_.radius[j] - math::norm(p_.pos[j] - x);
         const double rmin = std::min(ri, p_.radius[j]);
         if (overlap <= 0.5 * rmin) continue;
@@ -590,33 +618,38 @@ void World::for_each_spring(F&& f) const {
         return m.kind == ModelKind::hertz_mindlin ? 0.4 : 0.5;
     };
     for (std::size_t i = 0; i < p_.size(); ++i) {
-        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-            const std::uint32_t j = pairs_.other[p];
+        for (std::uint32_t p = contacts_.pairs().row_start[i];
+             p < contacts_.pairs().row_start[i + 1]; ++p) {
+            const std::uint32_t j = contacts_.pairs().other[p];
             const Vec3 d = p_.pos[j] - p_.pos[i];
             const double overlap = p_.radius[i] + p_.radius[j] - math::norm(d);
-            const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+            const std::uint32_t bi =
+                contacts_.pairs().bond.empty() ? no_bond : contacts_.pairs().bond[p];
             if (overlap <= 0.0 && (bi == no_bond || bonds_[bi].parallel)) continue;
             const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
             const LinearConstants c =
                 resolve(model, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], overlap);
             const Vec3 n = d * (1.0 / math::norm(d));
-            const Vec3& fs = pairs_.shear[p];
-            f(pairs_.work.empty() ? none : pairs_.work[p], c.kn * overlap * n + fs,
+            const Vec3& fs = contacts_.pairs().shear[p];
+            f(contacts_.pairs().work.empty() ? none : contacts_.pairs().work[p],
+              c.kn * overlap * n + fs,
               normal_factor(model) * c.kn * overlap * overlap +
                   (c.ks > 0.0 ? 0.5 * math::norm2(fs) / c.ks : 0.0));
         }
-        for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
-             ++k) {
-            const Wall& w = walls_[wall_contacts_.wall[k]];
-            const WallHit hit = w.hit(p_.pos[i], wall_contacts_.facet[k]);
+        for (std::uint32_t k = contacts_.wall_contacts().row_start[i];
+             k < contacts_.wall_contacts().row_start[i + 1]; ++k) {
+            const Wall& w = walls_[contacts_.wall_contacts().wall[k]];
+            const WallHit hit = w.hit(p_.pos[i], contacts_.wall_contacts().facet[k]);
             const double overlap = p_.radius[i] - hit.distance;
-            const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
+            const std::uint32_t bi = contacts_.wall_contacts().bond.empty()
+                                         ? no_bond
+                                         : contacts_.wall_contacts().bond[k];
             if (overlap <= 0.0 && (bi == no_bond || bonds_[bi].parallel)) continue;
             const ContactModel& model = table_.model(p_.material[i], w.material());
             const LinearConstants c =
                 resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, overlap);
-            const Vec3& fs = wall_contacts_.shear[k];
-            f(wall_contacts_.work.empty() ? none : wall_contacts_.work[k],
+            const Vec3& fs = contacts_.wall_contacts().shear[k];
+            f(contacts_.wall_contacts().work.empty() ? none : contacts_.wall_contacts().work[k],
               c.kn * overlap * hit.normal + fs,
               normal_factor(model) * c.kn * overlap * overlap +
                   (c.ks > 0.0 ? 0.5 * math::norm2(fs) / c.ks : 0.0));
@@ -633,32 +666,36 @@ void World::held_energy(EnergyBudget& e) const {
             e.kinetic +=
                 0.5 * math::norm2(v) / p_.inv_mass[i] + 0.5 * math::norm2(w) / p_.inv_inertia[i];
         }
-        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-            const std::uint32_t j = pairs_.other[p];
-            const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+        for (std::uint32_t p = contacts_.pairs().row_start[i];
+             p < contacts_.pairs().row_start[i + 1]; ++p) {
+            const std::uint32_t j = contacts_.pairs().other[p];
+            const std::uint32_t bi =
+                contacts_.pairs().bond.empty() ? no_bond : contacts_.pairs().bond[p];
             if (bi != no_bond) {
                 const Vec3 d = p_.pos[j] - p_.pos[i];
                 e.bond_strain += bonds_[bi].strain_energy(d * (1.0 / math::norm(d)));
             }
             const ContactModel& model = table_.model(p_.material[i], p_.material[j]);
-            if (pairs_.roll.empty() || model.kind != ModelKind::rolling_linear) continue;
+            if (contacts_.pairs().roll.empty() || model.kind != ModelKind::rolling_linear) continue;
             const double rbar = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
             const LinearConstants c =
                 resolve(model, p_.radius[i], p_.radius[j], p_.inv_mass[i], p_.inv_mass[j], 0.0);
-            e.rolling_strain += 0.5 * math::norm2(pairs_.roll[p]) / (c.ks * rbar * rbar);
+            e.rolling_strain += 0.5 * math::norm2(contacts_.pairs().roll[p]) / (c.ks * rbar * rbar);
         }
-        for (std::uint32_t k = wall_contacts_.row_start[i]; k < wall_contacts_.row_start[i + 1];
-             ++k) {
-            const Wall& w = walls_[wall_contacts_.wall[k]];
-            const WallHit hit = w.hit(p_.pos[i], wall_contacts_.facet[k]);
-            const std::uint32_t bi = wall_contacts_.bond.empty() ? no_bond : wall_contacts_.bond[k];
+        for (std::uint32_t k = contacts_.wall_contacts().row_start[i];
+             k < contacts_.wall_contacts().row_start[i + 1]; ++k) {
+            const Wall& w = walls_[contacts_.wall_contacts().wall[k]];
+            const WallHit hit = w.hit(p_.pos[i], contacts_.wall_contacts().facet[k]);
+            const std::uint32_t bi = contacts_.wall_contacts().bond.empty()
+                                         ? no_bond
+                                         : contacts_.wall_contacts().bond[k];
             if (bi != no_bond) e.bond_strain += bonds_[bi].strain_energy(hit.normal);
             const ContactModel& model = table_.model(p_.material[i], w.material());
             if (model.kind != ModelKind::rolling_linear || hit.distance >= p_.radius[i]) continue;
             const LinearConstants c =
                 resolve(model, p_.radius[i], 0.0, p_.inv_mass[i], 0.0, p_.radius[i] - hit.distance);
-            e.rolling_strain +=
-                0.5 * math::norm2(wall_contacts_.roll[k]) / (c.ks * p_.radius[i] * p_.radius[i]);
+            e.rolling_strain += 0.5 * math::norm2(contacts_.wall_contacts().roll[k]) /
+                                (c.ks * p_.radius[i] * p_.radius[i]);
         }
     }
     for (std::size_t c = 0; c < c_.size(); ++c) {
@@ -676,34 +713,37 @@ void World::held_energy(EnergyBudget& e) const {
 std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() const {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
     for (std::uint32_t i = 0; i < p_.size(); ++i)
-        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p)
-            if (pairs_.touching[p] == 1) out.emplace_back(i, pairs_.other[p]);
+        for (std::uint32_t p = contacts_.pairs().row_start[i];
+             p < contacts_.pairs().row_start[i + 1]; ++p)
+            if (contacts_.pairs().touching[p] == 1) out.emplace_back(i, contacts_.pairs().other[p]);
     return out;
 }
 
 std::vector<ContactReport> World::contact_reports() const {
     std::vector<ContactReport> out;
-    out.reserve(active_pairs_);
+    out.reserve(contacts_.active_pairs());
     for (std::uint32_t i = 0; i < p_.size(); ++i)
-        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-            const std::uint32_t b = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
+        for (std::uint32_t p = contacts_.pairs().row_start[i];
+             p < contacts_.pairs().row_start[i + 1]; ++p) {
+            const std::uint32_t b =
+                contacts_.pairs().bond.empty() ? no_bond : contacts_.pairs().bond[p];
             const BondState bond = b == no_bond ? BondState::never : bonds_[b].state;
-            if (pairs_.touching[p] != 1 && bond != BondState::intact) continue;
-            const std::uint32_t j = pairs_.other[p];
+            if (contacts_.pairs().touching[p] != 1 && bond != BondState::intact) continue;
+            const std::uint32_t j = contacts_.pairs().other[p];
             const Vec3 d = p_.pos[j] - p_.pos[i];
             const double dist = math::norm(d);
             const Vec3 n = (1.0 / dist) * d;
             const double overlap = p_.radius[i] + p_.radius[j] - dist;
-            out.push_back({i, j, pairs_.on_other[pairs_.in_slot[p]].force, bond, n, overlap,
-                           p_.pos[i] + (p_.radius[i] - 0.5 * overlap) * n});
+            out.push_back({i, j, contacts_.pairs().on_other[contacts_.pairs().in_slot[p]].force,
+                           bond, n, overlap, p_.pos[i] + (p_.radius[i] - 0.5 * overlap) * n});
         }
     return out;
 }
 
 std::vector<WallContactReport> World::wall_contact_reports() const {
     std::vector<WallContactReport> out;
-    out.reserve(active_walls_);
-    const WallContacts& wc = wall_contacts_;
+    out.reserve(contacts_.active_walls());
+    const WallContacts& wc = contacts_.wall_contacts();
     for (std::uint32_t i = 0; i < p_.size(); ++i)
         for (std::uint32_t k = wc.row_start[i]; k < wc.row_start[i + 1]; ++k) {
             const std::uint32_t b = wc.bond.empty() ? no_bond : wc.bond[k];
@@ -724,14 +764,15 @@ double World::unbalanced_force_ratio() const {
         Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity;
         if (!p_.ext_force.empty()) f += p_.ext_force[i];
         if (!p_.is_pebble(i)) unbalanced += math::norm(f);
-        for (std::uint32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-            if (pairs_.touching[p] != 1) continue;
-            contact += math::norm(pairs_.on_other[pairs_.in_slot[p]].force);
+        for (std::uint32_t p = contacts_.pairs().row_start[i];
+             p < contacts_.pairs().row_start[i + 1]; ++p) {
+            if (contacts_.pairs().touching[p] != 1) continue;
+            contact += math::norm(contacts_.pairs().on_other[contacts_.pairs().in_slot[p]].force);
             ++n_contacts;
         }
     }
-    for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
-        const double fc = math::norm(wall_contacts_.force_on_wall[k]);
+    for (std::size_t k = 0; k < contacts_.wall_contacts().size(); ++k) {
+        const double fc = math::norm(contacts_.wall_contacts().force_on_wall[k]);
         if (fc > 0.0) contact += fc, ++n_contacts;
     }
     if (n_contacts == 0 || p_.size() == 0) return std::numeric_limits<double>::infinity();
@@ -742,11 +783,11 @@ double World::unbalanced_force_ratio() const {
 Vec3 World::shear_force(ParticleId a, ParticleId b) const {
     const auto ia = static_cast<std::uint32_t>(p_.index_of(a));
     const auto ib = static_cast<std::uint32_t>(p_.index_of(b));
-    const auto& rs = pairs_.row_start;
-    std::uint32_t q = find_sorted(pairs_.other, rs[ia], rs[ia + 1], ib);
-    if (q != rs[ia + 1]) return pairs_.shear[q];
-    q = find_sorted(pairs_.other, rs[ib], rs[ib + 1], ia);
-    if (q != rs[ib + 1]) return -pairs_.shear[q];
+    const auto& rs = contacts_.pairs().row_start;
+    std::uint32_t q = find_sorted(contacts_.pairs().other, rs[ia], rs[ia + 1], ib);
+    if (q != rs[ia + 1]) return contacts_.pairs().shear[q];
+    q = find_sorted(contacts_.pairs().other, rs[ib], rs[ib + 1], ia);
+    if (q != rs[ib + 1]) return -contacts_.pairs().shear[q];
     return {};
 }
 

@@ -19,6 +19,7 @@
 
 #include "grainlab/engine/bond_set.hpp"
 #include "grainlab/engine/clumps.hpp"
+#include "grainlab/engine/contact_network.hpp"
 #include "grainlab/engine/contacts.hpp"
 #include "grainlab/engine/hierarchical_grid.hpp"
 #include "grainlab/engine/materials.hpp"
@@ -168,11 +169,12 @@ class World {
     /// Critical step of the last estimate, without the safety factor [s].
     double critical_timestep() const { return stepper_.critical(); }
 
-    std::size_t contact_count() const { return active_pairs_; }      ///< touching pairs
-    std::size_t wall_contact_count() const { return active_walls_; } ///< touching particle–wall
-    std::size_t candidate_pair_count() const { return pairs_.size(); }
+    std::size_t contact_count() const { return contacts_.active_pairs(); } ///< touching pairs
+    /// Touching particle–wall contacts.
+    std::size_t wall_contact_count() const { return contacts_.active_walls(); }
+    std::size_t candidate_pair_count() const { return contacts_.pairs().size(); }
     std::uint64_t rebuild_count() const { return rebuilds_; }
-    const HierarchicalGrid& grid() const { return grid_; }
+    const HierarchicalGrid& grid() const { return contacts_.grid(); }
 
     /// Rebuilds the contact list now (tests use it to prove that history survives); `reorder`
     /// re-sorts the particle arrays for locality first.
@@ -217,89 +219,11 @@ class World {
     void integrate(double dt);
     void rebuild(bool reorder);
     bool reorder_due() const;
-    void reorder_particles();
-    void build_pairs();
-    void build_wall_contacts();
     /// fix_velocity (first_bit 0) and fix_spin (3).
     void fix_motion(ParticleId id, int first_bit, const Vec3& value, Axes axes);
-    /// Mesh candidates of particle j's row (slots k0…k1, hits their contacts): one contact
-    /// per place (a candidate meeting another at the same point is dropped), and a contact that
-    /// moved onto a neighbouring facet takes over the history it left (physics.md §9.1).
-    void settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius);
-    /// The contact forces of one step, in passes (world_forces.cpp, world_wall_forces.cpp):
-    /// each thread's rows of particle pairs, then, after a barrier, each particle's sum of the
-    /// pairs where it is piece 2 and its wall contacts; then the walls' totals.
+    /// The contact forces of one step (ContactNetwork::compute_forces); a pair or wall contact
+    /// overlapping too deep is reported (SetupError).
     void compute_forces(double dt_increment);
-    static constexpr std::uint32_t no_row = std::numeric_limits<std::uint32_t>::max();
-    /// What one force evaluation reads, resolved once per step for its passes.
-    struct ForcePass {
-        using Kernel = void (World::*)(PairBatch&, double, std::vector<Crack>&);
-        double dt = 0.0;
-        const ContactModel* uniform = nullptr; ///< the one particle–particle model, if one
-        bool plain = false; ///< `uniform` is linear and nothing is bonded: the linear law only
-        bool rolling = false, bonds = false, wall_bonds = false, meshes = false, on_step = false;
-        EnergyTally* tally = nullptr; ///< energy tracking
-        Kernel kernel = nullptr;      ///< evaluate_batch for these flags
-        double wall_lever = 0.0;      ///< 1: the wall force acts at the contact point
-    };
-    /// What one thread's pass counts: touching contacts, the first row overlapping too deep.
-    struct PassCount {
-        std::size_t active = 0;
-        std::uint32_t bad = no_row;
-    };
-    /// A touching pair's pieces, as model_lanes needs them.
-    struct PairPieces {
-        double ri, rj, inv_mi, inv_mj, rsum, dist2;
-        bool apart;
-    };
-    PassCount pair_rows(const ForcePass& pass, std::size_t first, std::size_t last,
-                        PairBatch& batch, std::vector<Crack>& cracks);
-    /// Batch lane k's model (linear constants, rolling and bond lanes) when it is not the plain
-    /// linear law; `fs` is cleared for a parallel bond apart.
-    [[gnu::always_inline]] inline LinearConstants
-    model_lanes(const ForcePass& pass, PairBatch& batch, std::size_t k, std::uint32_t p,
-                std::uint32_t bond, const ContactModel& model, const PairPieces& q, Vec3& fs);
-    PassCount particle_rows(const ForcePass& pass, std::size_t first, std::size_t last,
-                            std::vector<WallHit>& hits, std::vector<Crack>& cracks);
-    /// Wall contact k of particle j has parted: clears it; returns an on-step dashpot's pull.
-    Vec3 end_wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k,
-                          const WallHit& hit);
-    /// Wall contact k of particle j touches (or is bonded): adds its load to f and t.
-    void wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k, const WallHit& hit,
-                      double overlap, Vec3& f, Vec3& t, std::vector<Crack>& cracks);
-    /// The bond of wall contact k (§4, §5); returns the stiffness it adds.
-    double wall_bond(const ForcePass& pass, std::size_t j, std::uint32_t k, Bond& bond,
-                     const WallHit& hit, const LinearConstants& c, double overlap, const Vec3& vrel,
-                     Vec3& fs, LinearForce& lf, ContactDissipation& diss, Vec3& t,
-                     std::vector<Crack>& cracks);
-    /// The rolling-resistance moment of wall contact k (§6.1).
-    Vec3 wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint32_t k,
-                             const ContactModel& model, const LinearConstants& c, double overlap,
-                             const Vec3& nrm);
-    /// Each wall's force, moment, normal force, stiffness and contacts, in contact order.
-    void sum_wall_loads();
-    /// Fills the batch's on-step lanes from ParticleStore::vel_step and angvel_step (a pass
-    /// of its own, out of line: the pair loop stays as it is without on-step dashpots).
-    [[gnu::noinline]] void gather_step_velocities(PairBatch& batch) const;
-    /// Pair p of rows i, j has parted (or, touching 2, its separation pull has acted): resets
-    /// its springs, books the last forces' work; returns the pull on j. Out of line: the pair
-    /// loop meets it once per contact.
-    [[gnu::noinline]] Vec3 end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j,
-                                            double dt, bool on_step);
-    /// The on-step normal dashpot's force on j as the pair i, j parts (separation_dashpot).
-    Vec3 separation_pull(std::size_t i, std::size_t j, double dt) const;
-    /// The same for particle j parting from wall w at `hit`.
-    [[gnu::noinline]] Vec3 wall_separation_pull(std::size_t j, const Wall& w, const WallHit& hit,
-                                                double dt) const;
-    /// One batch of touching pairs; the flags say whether the world tracks energy, has
-    /// rolling-resistance models, has bonds, has on-step dashpots (a function per combination,
-    /// chosen per batch).
-    template <bool Energy, bool Rolling, bool Bonds, bool OnStep>
-    void evaluate_batch(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
-    template <bool Energy>
-    void evaluate_parallel_bonds(PairBatch& batch, double dt_increment);
-    template <bool Energy>
-    void evaluate_bonds(PairBatch& batch, double dt_increment, std::vector<Crack>& cracks);
     /// Velocity and angular velocity of particle i at the step (not the half step).
     std::pair<Vec3, Vec3> on_step_velocity(std::size_t i) const;
     /// Resultant force and moment (about the centroid) on clump c: its pebbles' contact forces,
@@ -328,12 +252,12 @@ class World {
     void for_each_spring(F&& f) const;
     template <class F>
     void for_each_spring(F&& f);
-    void balance_rows(int threads);
     /// With step_dashpots_: keeps the half-step velocities before the kick (`before_kick`), or
     /// turns them into the on-step estimate v⁺ + ½(v⁺ − v⁻) of the coming force evaluation.
     void estimate_step_velocities(bool before_kick);
     void update_timestep(bool first) {
-        stepper_.update(scene(), pairs_, wall_contacts_, bonds_.list(), first);
+        stepper_.update(scene(), contacts_.pairs(), contacts_.wall_contacts(), bonds_.list(),
+                        first);
     }
     Scene scene() { return {settings_, table_, p_, c_, walls_}; }
     template <class IO, class W>
@@ -348,15 +272,8 @@ class World {
     ParticleStore p_;
     ClumpStore c_;
     std::vector<Wall> walls_;
-    HierarchicalGrid grid_;
-    PairContacts pairs_, old_pairs_;
-    WallContacts wall_contacts_, old_wall_contacts_;
-    std::vector<std::vector<std::uint32_t>> thread_rows_; ///< per-thread build buffers
-    std::vector<std::uint32_t> row_len_;
-    std::vector<PairBatch> batches_;                     ///< one per thread
-    std::vector<std::vector<WallHit>> thread_wall_hits_; ///< one row's wall contacts, per thread
+    ContactNetwork contacts_;
     BondSet bonds_;
-    std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds
 
     Box domain_{};
     bool prepared_ = false;
@@ -371,7 +288,6 @@ class World {
     double energy_initial_ = 0.0;     ///< energy held when tracking started
     double growth_since_build_ = 0.0; ///< largest radius increase since the contact-list build
     std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;
-    std::size_t active_pairs_ = 0, active_walls_ = 0;
 };
 
 } // namespace grainlab::engine

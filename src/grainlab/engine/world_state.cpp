@@ -64,14 +64,14 @@ void World::wall_fields(IO& io, W& wall) {
 /// Everything after the walls: the contact lists and the counters (both directions).
 template <class IO, class Self>
 void World::lists_and_counters(IO& io, Self& w) {
-    pair_arrays(io, w.pairs_);
-    wall_contact_arrays(io, w.wall_contacts_);
+    pair_arrays(io, w.contacts_.pairs_);
+    wall_contact_arrays(io, w.contacts_.wall_contacts_);
     io.vec(w.bonds_.bonds_), io.vec(w.bonds_.cracks_), io.pod(w.energy_initial_);
     auto& step = w.stepper_;
     io.pod(w.time_), io.pod(step.dt_), io.pod(step.dt_last_), io.pod(step.dt_critical_);
     io.pod(step.dt_free_), io.pod(step.max_speed_), io.pod(w.growth_since_build_), io.pod(w.step_),
         io.pod(w.rebuilds_);
-    io.pod(w.next_id_), io.pod(w.active_pairs_), io.pod(w.active_walls_);
+    io.pod(w.next_id_), io.pod(w.contacts_.active_pairs_), io.pod(w.contacts_.active_walls_);
     io.pod(w.settings_.local_damping);
 }
 
@@ -145,7 +145,7 @@ void World::load_state(std::istream& is, const std::string& what) {
     lists_and_counters(r, *this);
     bonds_.parallel_ = std::any_of(bonds_.bonds_.begin(), bonds_.bonds_.end(),
                                    [](const Bond& b) { return b.parallel; });
-    row_split_.clear(); // rebalanced by the next force evaluation
+    contacts_.rebalance();
     needs_rebuild_ = false;
 }
 

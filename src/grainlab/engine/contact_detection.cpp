@@ -2,7 +2,7 @@
 // the skin is used up, with the contact history carried over (contacts.hpp).
 
 #include "grainlab/base/errors.hpp"
-#include "grainlab/engine/world.hpp"
+#include "grainlab/engine/contact_network.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -53,62 +53,52 @@ void gather(std::vector<T>& v, const std::vector<std::uint32_t>& from) {
 
 } // namespace
 
-void World::rebuild_contacts(bool reorder) {
-    rebuild(reorder);
-    compute_forces(0.0);
-}
-
-bool World::reorder_due() const {
-    const int every = settings_.reorder_interval;
-    return every > 0 && rebuilds_ % static_cast<std::uint64_t>(every) == 0;
-}
-
-void World::rebuild(bool reorder) {
+void ContactNetwork::rebuild(const Scene& s, const BondSet& bonds, bool reorder, bool rolling) {
+    ParticleStore& particles = s.particles;
+    const WorldSettings& settings = s.settings;
     std::swap(pairs_, old_pairs_);
     std::swap(wall_contacts_, old_wall_contacts_);
-    if (old_pairs_.row_start.size() != p_.size() + 1) { // particles were added: no history
-        if (!bonds_.empty())
+    if (old_pairs_.row_start.size() != particles.size() + 1) { // particles were added: no history
+        if (!bonds.empty())
             throw SetupError("particles were added or removed after bonds were installed; "
                              "install the bonds once the specimen is complete");
         old_pairs_ = {};
-        old_pairs_.row_start.assign(p_.size() + 1, 0);
+        old_pairs_.row_start.assign(particles.size() + 1, 0);
         old_wall_contacts_ = {};
-        old_wall_contacts_.row_start.assign(p_.size() + 1, 0);
+        old_wall_contacts_.row_start.assign(particles.size() + 1, 0);
     }
-    grid_.build(p_.pos, p_.radius, settings_.skin);
+    grid_.build(particles.pos, particles.radius, settings.skin);
     if (reorder) {
-        reorder_particles();
-        grid_.build(p_.pos, p_.radius, settings_.skin);
+        reorder_particles(s);
+        grid_.build(particles.pos, particles.radius, settings.skin);
     }
-    build_pairs();
-    build_wall_contacts();
+    build_pairs(s, bonds, rolling);
+    build_wall_contacts(s);
     row_split_.clear(); // rebalanced by the next force evaluation
-    p_.pos_at_build = p_.pos;
-    for (Wall& w : walls_) w.travel_since_build_ = 0.0;
-    growth_since_build_ = 0.0;
-    ++rebuilds_;
 }
 
-void World::reorder_particles() {
-    const std::size_t n = p_.size();
+void ContactNetwork::reorder_particles(const Scene& s) {
+    ParticleStore& particles = s.particles;
+    ClumpStore& clumps = s.clumps;
+    const std::size_t n = particles.size();
     // A clump's pebbles share its centroid's key and stay together (then in member order), so
     // the clump loop reads and writes the particle arrays in one sweep.
     std::vector<std::uint64_t> key(n);
     std::vector<std::uint32_t> group(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const bool pebble = p_.is_pebble(i);
-        key[i] = grid_.locality_key(pebble ? c_.pos[p_.body[i]] : p_.pos[i]);
-        group[i] = pebble ? p_.body[i] : no_clump;
+        const bool pebble = particles.is_pebble(i);
+        key[i] = grid_.locality_key(pebble ? clumps.pos[particles.body[i]] : particles.pos[i]);
+        group[i] = pebble ? particles.body[i] : no_clump;
     }
     std::vector<std::uint32_t> order(n);
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) {
         return key[a] != key[b] ? key[a] < key[b] : group[a] < group[b];
     });
-    p_.permute(order);
+    particles.permute(order);
     std::vector<std::uint32_t> inv(n);
     for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
-    c_.remap(inv, p_.body);
+    clumps.remap(inv, particles.body);
 
     const auto from = remap_rows(old_pairs_.row_start, &old_pairs_.other, inv);
     gather(old_pairs_.shear, from);
@@ -125,22 +115,24 @@ void World::reorder_particles() {
     if (!old_wall_contacts_.bond.empty()) gather(old_wall_contacts_.bond, wfrom);
 }
 
-void World::build_pairs() {
-    const std::size_t n = p_.size();
-    const double skin = settings_.skin;
+void ContactNetwork::build_pairs(const Scene& s, const BondSet& bonds, bool rolling) {
+    ParticleStore& particles = s.particles;
+    const WorldSettings& settings = s.settings;
+    const std::size_t n = particles.size();
+    const double skin = settings.skin;
     thread_rows_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     row_len_.resize(n);
     PairContacts& pc = pairs_;
     const PairContacts& old = old_pairs_;
     pc.row_start.resize(n + 1);
-    const bool keep_bonds = !bonds_.empty() && !old.bond.empty();
+    const bool keep_bonds = !bonds.empty() && !old.bond.empty();
     // Whether the old list bonds the pair (i, j) in this orientation.
     auto bonded = [&](std::uint32_t i, std::uint32_t j) {
         const std::uint32_t q = find_sorted(old.other, old.row_start[i], old.row_start[i + 1], j);
         return q != old.row_start[i + 1] && old.bond[q] != no_bond;
     };
 
-#pragma omp parallel if (n >= settings_.parallel_min_particles)
+#pragma omp parallel if (n >= settings.parallel_min_particles)
     {
         std::vector<std::uint32_t>& buf =
             thread_rows_[static_cast<std::size_t>(omp_get_thread_num())];
@@ -150,15 +142,15 @@ void World::build_pairs() {
         for (std::size_t i = 0; i < n; ++i) {
             if (first_row == n) first_row = i;
             const std::size_t begin = buf.size();
-            const Vec3 xi = p_.pos[i];
-            const double ri = p_.radius[i] + skin;
+            const Vec3 xi = particles.pos[i];
+            const double ri = particles.radius[i] + skin;
             // Pebbles of one clump never touch each other (physics.md §8.3).
-            const std::uint32_t own = p_.body.empty() ? no_clump : p_.body[i];
-            grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, p_.radius[i],
+            const std::uint32_t own = particles.body.empty() ? no_clump : particles.body[i];
+            grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, particles.radius[i],
                                      [&](std::uint32_t j) {
-                                         const double reach = ri + p_.radius[j];
-                                         if (math::norm2(p_.pos[j] - xi) < reach * reach &&
-                                             (own == no_clump || p_.body[j] != own))
+                                         const double reach = ri + particles.radius[j];
+                                         if (math::norm2(particles.pos[j] - xi) < reach * reach &&
+                                             (own == no_clump || particles.body[j] != own))
                                              buf.push_back(j);
                                      });
             if (keep_bonds) { // bonded pairs stay, in the orientation they were bonded in
@@ -184,9 +176,9 @@ void World::build_pairs() {
             pc.other.resize(m);
             pc.shear.resize(m);
             pc.touching.resize(m);
-            pc.roll.assign(rolling_models_ ? m : 0, Vec3{});
+            pc.roll.assign(rolling ? m : 0, Vec3{});
             pc.bond.assign(keep_bonds ? m : 0, no_bond);
-            pc.work.assign(p_.energy.empty() ? 0 : m, ContactWork{});
+            pc.work.assign(particles.energy.empty() ? 0 : m, ContactWork{});
         }
         if (first_row < n)
             std::copy(buf.begin(), buf.end(), pc.other.begin() + pc.row_start[first_row]);
@@ -238,8 +230,11 @@ void World::build_pairs() {
     pc.on_other.assign(pc.other.size(), PairLoad{});
 }
 
-void World::build_wall_contacts() {
-    const std::size_t n = p_.size();
+void ContactNetwork::build_wall_contacts(const Scene& s) {
+    ParticleStore& particles = s.particles;
+    std::vector<Wall>& walls = s.walls;
+    const WorldSettings& settings = s.settings;
+    const std::size_t n = particles.size();
     WallContacts& wc = wall_contacts_;
     const WallContacts& old = old_wall_contacts_;
     wc.row_start.assign(n + 1, 0);
@@ -250,9 +245,9 @@ void World::build_wall_contacts() {
     wc.roll.clear();
     wc.work.clear();
     wc.bond.clear();
-    const bool dashpots = !p_.energy.empty(), bonds = !old.bond.empty();
+    const bool dashpots = !particles.energy.empty(), bonds = !old.bond.empty();
     std::vector<std::uint32_t> near; // facets of a mesh near the particle
-    if (!walls_.empty()) {
+    if (!walls.empty()) {
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint32_t lo = old.row_start[i], hi = old.row_start[i + 1];
             // A candidate (wall, facet): kept within the skin, or bonded at any gap, with the
@@ -263,7 +258,7 @@ void World::build_wall_contacts() {
                     if (old.wall[q] == wi && old.facet[q] == facet) from = q;
                 const bool carried = from != hi;
                 const std::uint32_t bond = carried && bonds ? old.bond[from] : no_bond;
-                if (gap >= settings_.skin && bond == no_bond) return;
+                if (gap >= settings.skin && bond == no_bond) return;
                 wc.wall.push_back(wi);
                 wc.facet.push_back(facet);
                 Vec3 shear{}, normal{}, roll{};
@@ -278,13 +273,13 @@ void World::build_wall_contacts() {
                 wc.roll.push_back(roll);
                 if (dashpots) wc.work.push_back(work);
             };
-            const Vec3& x = p_.pos[i];
-            const double r = p_.radius[i];
-            for (std::size_t w = 0; w < walls_.size(); ++w) {
+            const Vec3& x = particles.pos[i];
+            const double r = particles.radius[i];
+            for (std::size_t w = 0; w < walls.size(); ++w) {
                 const auto wi = static_cast<std::uint16_t>(w);
-                if (const auto* m = std::get_if<MeshWall>(&walls_[w].shape())) {
+                if (const auto* m = std::get_if<MeshWall>(&walls[w].shape())) {
                     near.clear();
-                    m->mesh->facets_near(x - m->offset, r + settings_.skin, near);
+                    m->mesh->facets_near(x - m->offset, r + settings.skin, near);
                     // Bonded candidates stay even beyond the skin.
                     for (std::uint32_t q = lo; q < hi && bonds; ++q)
                         if (old.wall[q] == wi && old.bond[q] != no_bond)
@@ -293,7 +288,7 @@ void World::build_wall_contacts() {
                     near.erase(std::unique(near.begin(), near.end()), near.end());
                     for (std::uint32_t f : near) add(wi, f, 0.0);
                 } else {
-                    add(wi, 0, walls_[w].hit(x).distance - r);
+                    add(wi, 0, walls[w].hit(x).distance - r);
                 }
             }
             wc.row_start[i + 1] = static_cast<std::uint32_t>(wc.wall.size());

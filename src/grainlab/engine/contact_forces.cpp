@@ -3,7 +3,7 @@
 // point, relative motion, rotation of the shear spring into the current contact plane).
 
 #include "grainlab/engine/contact_laws.hpp"
-#include "grainlab/engine/world.hpp"
+#include "grainlab/engine/contact_network.hpp"
 
 #include <algorithm>
 #include <array>
@@ -52,7 +52,11 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
 } // namespace
 
 template <bool Energy, bool Rolling, bool Bonds, bool OnStep>
-void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) {
+void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
+                                    std::vector<Crack>& cracks) {
+    ParticleStore& particles = pass.scene->particles;
+    BondSet& bond_set = *pass.bond_set;
+    const double dt = pass.dt;
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;
 #pragma GCC ivdep // lanes are independent: lets the loop vectorise
@@ -127,11 +131,11 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
             if (b.broke[k] != 0.0 || b.pb_failed[k] != 0.0)
                 b.special[b.specials++] = static_cast<std::uint16_t>(k);
         }
-        if (b.specials != 0) evaluate_bonds<Energy>(b, dt, cracks);
+        if (b.specials != 0) evaluate_bonds<Energy>(pass, b, cracks);
     }
     // Scatter in batch order = pair order.
-    Vec3* __restrict force = p_.force.data();
-    Vec3* __restrict torque = p_.torque.data();
+    Vec3* __restrict force = particles.force.data();
+    Vec3* __restrict torque = particles.torque.data();
     PairContacts& pc = pairs_;
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = b.pair[k], i = b.owner[k];
@@ -143,7 +147,7 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         if constexpr (Rolling) pc.roll[p] = {b.mrx[k], b.mry[k], b.mrz[k]};
         if constexpr (Bonds)
             if (b.parallel[k] != 0.0) {
-                Bond& bond = bonds_[b.bond_index[k]];
+                Bond& bond = bond_set[b.bond_index[k]];
                 bond.force_n = b.pb_fn[k];
                 bond.force_s = {b.pb_fsx[k], b.pb_fsy[k], b.pb_fsz[k]};
                 bond.moment = {b.pb_mx[k], b.pb_my[k], b.pb_mz[k]};
@@ -153,7 +157,7 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                           {b.elx[k], b.ely[k], b.elz[k]},
                           b.stored[k],
                           Rolling ? Vec3{b.rdx[k], b.rdy[k], b.rdz[k]} : Vec3{}};
-            EnergyTally& t = p_.energy[i];
+            EnergyTally& t = particles.energy[i];
             t.slip += b.e_slip[k], t.dashpot += b.e_dashpot[k];
             if constexpr (Rolling) t.rolling_slip += b.e_rolling[k];
             if constexpr (Bonds) t.broken += b.e_broken[k];
@@ -164,7 +168,7 @@ void World::evaluate_batch(PairBatch& b, double dt, std::vector<Crack>& cracks) 
 }
 
 template <bool Energy>
-void World::evaluate_parallel_bonds(PairBatch& b, double dt) {
+void ContactNetwork::evaluate_parallel_bonds(PairBatch& b, double dt) {
     // physics.md §5.3–5.4 for every lane, branch-free: lanes without a parallel bond carry zero
     // stiffness, unit geometry and infinite strengths, and add nothing.
     PairBatch* __restrict bp = &b;
@@ -208,7 +212,11 @@ void World::evaluate_parallel_bonds(PairBatch& b, double dt) {
 }
 
 template <bool Energy>
-void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) {
+void ContactNetwork::evaluate_bonds(const ForcePass& pass, PairBatch& b,
+                                    std::vector<Crack>& cracks) {
+    ParticleStore& particles = pass.scene->particles;
+    BondSet& bond_set = *pass.bond_set;
+    const double dt = pass.dt;
     // The lanes listed: bonds that failed in this evaluation.
     const PairBatch* __restrict bp = &b;
     const std::size_t listed = b.specials;
@@ -219,7 +227,7 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
         const LaneGeometry g = lane_geometry(bp, k);
         const std::uint32_t bi = pairs_.bond.empty() ? no_bond : pairs_.bond[p];
         if (bi != no_bond) {
-            Bond& bond = bonds_[bi];
+            Bond& bond = bond_set[bi];
             // The failure code of the batch loop: a contact bond's in `broke`, a parallel
             // bond's in `pb_failed` (which already removed its force).
             const double check = bond.parallel ? b.pb_failed[k] : b.broke[k];
@@ -238,17 +246,18 @@ void World::evaluate_bonds(PairBatch& b, double dt, std::vector<Crack>& cracks) 
                 const bool tensile = check == bond_fails_in_tension;
                 bond.state = tensile ? BondState::failed_tension : BondState::failed_shear;
                 pairs_.bond[p] = no_bond;
-                const Vec3 x1 = p_.pos[b.owner[k]];
-                cracks.push_back({time_ + dt, step_ + (dt > 0.0 ? 1 : 0), x1 + g.arm_i * g.n, g.n,
-                                  tensile, bond.parallel, bond.id1, bond.id2, -1, bond.radius});
+                const Vec3 x1 = particles.pos[b.owner[k]];
+                cracks.push_back({pass.time, pass.step, x1 + g.arm_i * g.n, g.n, tensile,
+                                  bond.parallel, bond.id1, bond.id2, -1, bond.radius});
             }
         }
     }
 }
 
-void World::gather_step_velocities(PairBatch& b) const {
-    const Vec3* __restrict v = p_.vel_step.data();
-    const Vec3* __restrict w = p_.angvel_step.data();
+void ContactNetwork::gather_step_velocities(const ForcePass& pass, PairBatch& b) const {
+    ParticleStore& particles = pass.scene->particles;
+    const Vec3* __restrict v = particles.vel_step.data();
+    const Vec3* __restrict w = particles.angvel_step.data();
     for (std::size_t k = 0; k < b.count; ++k) {
         const std::uint32_t i = b.owner[k], j = pairs_.other[b.pair[k]];
         const Vec3 dv = v[j] - v[i];
@@ -258,23 +267,27 @@ void World::gather_step_velocities(PairBatch& b) const {
     }
 }
 
-Vec3 World::end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j, double dt,
-                             bool on_step) {
+Vec3 ContactNetwork::end_pair_contact(const ForcePass& pass, std::uint32_t p, std::size_t i,
+                                      std::size_t j) {
+    ParticleStore& particles = pass.scene->particles;
+    const double dt = pass.dt;
     // Just separated (touching 1): the springs are gone, and an on-step normal dashpot adds
     // what it did before the separation (touching 2 for one evaluation more, which books that
     // force's work).
     PairContacts& pc = pairs_;
-    const Vec3 pull = on_step && pc.touching[p] == 1 ? separation_pull(i, j, dt) : Vec3{};
+    const Vec3 pull = pass.on_step && pc.touching[p] == 1 ? separation_pull(pass, i, j) : Vec3{};
     pc.shear[p] = {};
     if (!pc.roll.empty()) pc.roll[p] = {};
-    if (!p_.energy.empty()) { // the last forces over this step's separation; what the springs
-                              // still hold is lost with the contact
+    if (!particles.energy
+             .empty()) { // the last forces over this step's separation; what the springs
+                         // still hold is lost with the contact
         const ContactWork& cw = pc.work[p];
-        EnergyTally& t = p_.energy[i];
-        const Vec3 du = dt * (p_.vel[j] - p_.vel[i]);
+        EnergyTally& t = particles.energy[i];
+        const Vec3 du = dt * (particles.vel[j] - particles.vel[i]);
         t.dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
         t.broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
-        t.rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, p_.angvel[j] - p_.angvel[i]);
+        t.rolling_slip -=
+            0.5 * dt * math::dot(cw.roll_damper, particles.angvel[j] - particles.angvel[i]);
         pc.work[p] = {};
         pc.work[p].dashpot = pull;
     }
@@ -282,20 +295,23 @@ Vec3 World::end_pair_contact(std::uint32_t p, std::size_t i, std::size_t j, doub
     return pull;
 }
 
-Vec3 World::separation_pull(std::size_t i, std::size_t j, double dt) const {
-    const Vec3 d = p_.pos[j] - p_.pos[i];
+Vec3 ContactNetwork::separation_pull(const ForcePass& pass, std::size_t i, std::size_t j) const {
+    ParticleStore& particles = pass.scene->particles;
+    const ContactModelTable& table = pass.scene->table;
+    const double dt = pass.dt;
+    const Vec3 d = particles.pos[j] - particles.pos[i];
     const double dist = math::norm(d);
     const Vec3 n = d * (1.0 / dist);
-    return separation_pull_along(table_.model(p_.material[i], p_.material[j]), p_.radius[i],
-                                 p_.radius[j], p_.inv_mass[i], p_.inv_mass[j],
-                                 dist - p_.radius[i] - p_.radius[j],
-                                 math::dot(p_.vel[j] - p_.vel[i], n), n, dt);
+    return separation_pull_along(table.model(particles.material[i], particles.material[j]),
+                                 particles.radius[i], particles.radius[j], particles.inv_mass[i],
+                                 particles.inv_mass[j],
+                                 dist - particles.radius[i] - particles.radius[j],
+                                 math::dot(particles.vel[j] - particles.vel[i], n), n, dt);
 }
 
-void World::balance_rows(int threads) {
+void ContactNetwork::balance_rows(std::size_t n, int threads) {
     // Work of a particle's rows: its pairs as piece 1 and as piece 2, its wall contacts, and a
     // fixed share for the particle itself.
-    const std::size_t n = p_.size();
     std::vector<std::size_t> work(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         work[i + 1] = work[i] + 4 + (pairs_.row_start[i + 1] - pairs_.row_start[i]) +
@@ -311,37 +327,44 @@ void World::balance_rows(int threads) {
     }
 }
 
-void World::compute_forces(double dt) {
-    const std::size_t n = p_.size();
-    const bool bonds = !pairs_.bond.empty();
+ContactNetwork::Overlaps ContactNetwork::compute_forces(const Scene& s, BondSet& bonds,
+                                                        const ForceInputs& in) {
+    ParticleStore& particles = s.particles;
+    const std::size_t n = particles.size();
+    const bool bonded = !pairs_.bond.empty();
     ForcePass pass;
-    pass.dt = dt;
+    pass.scene = &s;
+    pass.bond_set = &bonds;
+    pass.dt = in.dt, pass.time = in.time, pass.step = in.step;
     // With one particle material (the common case) the model is fixed: skip the per-pair look-up.
-    pass.uniform = single_material_ ? &table_.model(p_.material[0], p_.material[0]) : nullptr;
+    pass.uniform =
+        in.single_material ? &s.table.model(particles.material[0], particles.material[0]) : nullptr;
     // The common case: one linear model, no bonds; nothing but the linear law per pair.
-    pass.plain = pass.uniform && pass.uniform->kind == ModelKind::linear && !bonds;
+    pass.plain = pass.uniform && pass.uniform->kind == ModelKind::linear && !bonded;
     pass.rolling = !pairs_.roll.empty();
-    pass.bonds = bonds;
+    pass.bonds = bonded;
     pass.wall_bonds = !wall_contacts_.bond.empty();
     pass.meshes =
-        std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.is_mesh(); });
-    pass.on_step = step_dashpots_;
-    pass.tally = p_.energy.empty() ? nullptr : p_.energy.data();
-    pass.wall_lever = settings_.lever == Lever::contact_point ? 1.0 : 0.0;
+        std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.is_mesh(); });
+    pass.on_step = in.on_step;
+    pass.tally = particles.energy.empty() ? nullptr : particles.energy.data();
+    pass.wall_lever = s.settings.lever == Lever::contact_point ? 1.0 : 0.0;
     // One instantiation per combination: each loop carries only what the world needs.
     static constexpr auto kernels = []<std::size_t... K>(std::index_sequence<K...>) {
         return std::array<ForcePass::Kernel, sizeof...(K)>{
-            &World::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0, (K & 8) != 0>...};
+            &ContactNetwork::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0,
+                                            (K & 8) != 0>...};
     }
     (std::make_index_sequence<16>{});
-    pass.kernel = kernels[(pass.tally ? 1 : 0) | (pass.rolling ? 2 : 0) | (bonds ? 4 : 0) |
+    pass.kernel = kernels[(pass.tally ? 1 : 0) | (pass.rolling ? 2 : 0) | (bonded ? 4 : 0) |
                           (pass.on_step ? 8 : 0)];
-    if (pass.on_step && p_.vel_step.size() != n) p_.vel_step = p_.vel, p_.angvel_step = p_.angvel;
+    if (pass.on_step && particles.vel_step.size() != n)
+        particles.vel_step = particles.vel, particles.angvel_step = particles.angvel;
 
-    const int threads = n >= settings_.parallel_min_particles ? omp_get_max_threads() : 1;
-    if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(threads);
+    const int threads = n >= s.settings.parallel_min_particles ? omp_get_max_threads() : 1;
+    if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(n, threads);
     batches_.resize(static_cast<std::size_t>(threads));
-    bonds_.size_threads(static_cast<std::size_t>(threads));
+    bonds.size_threads(static_cast<std::size_t>(threads));
     thread_wall_hits_.resize(static_cast<std::size_t>(threads));
     std::uint32_t bad_pair = no_row, bad_wall = no_row;
     std::size_t active = 0, active_w = 0;
@@ -355,24 +378,25 @@ void World::compute_forces(double dt) {
         const bool as_planned = omp_get_num_threads() == threads;
         const std::size_t first = as_planned ? row_split_[t] : (t == 0 ? 0 : n);
         const std::size_t last = as_planned ? row_split_[t + 1] : n;
-        const PassCount pairs = pair_rows(pass, first, last, batches_[t], bonds_.pair_cracks(t));
+        const PassCount pairs = pair_rows(pass, first, last, batches_[t], bonds.pair_cracks(t));
 #pragma omp barrier
         const PassCount walls =
-            particle_rows(pass, first, last, thread_wall_hits_[t], bonds_.wall_cracks(t));
+            particle_rows(pass, first, last, thread_wall_hits_[t], bonds.wall_cracks(t));
         active += pairs.active, active_w += walls.active;
         bad_pair = std::min(bad_pair, pairs.bad), bad_wall = std::min(bad_wall, walls.bad);
     }
     active_pairs_ = active;
     active_walls_ = active_w;
-    bonds_.collect_cracks();
-    if (bad_pair != no_row) report_overlap(bad_pair, false);
-    if (bad_wall != no_row) report_overlap(bad_wall, true);
-    sum_wall_loads();
+    bonds.collect_cracks();
+    sum_wall_loads(s.walls);
+    return {bad_pair, bad_wall};
 }
 
-LinearConstants World::model_lanes(const ForcePass& pass, PairBatch& batch, std::size_t k,
-                                   std::uint32_t p, std::uint32_t bond, const ContactModel& model,
-                                   const PairPieces& q, Vec3& fs) {
+LinearConstants ContactNetwork::model_lanes(const ForcePass& pass, PairBatch& batch, std::size_t k,
+                                            std::uint32_t p, std::uint32_t bond,
+                                            const ContactModel& model, const PairPieces& q,
+                                            Vec3& fs) {
+    BondSet& bond_set = *pass.bond_set;
     constexpr double infinity = std::numeric_limits<double>::infinity();
     LinearConstants c = model.kind == ModelKind::hertz_mindlin
                             ? resolve_hertz(model.hertz, q.ri, q.rj, q.inv_mi, q.inv_mj,
@@ -392,7 +416,7 @@ LinearConstants World::model_lanes(const ForcePass& pass, PairBatch& batch, std:
         batch.bond_tensile[k] = batch.bond_shear[k] = infinity;
         batch.parallel[k] = batch.pb_failed[k] = 0.0;
     }
-    if (bonds_.any_parallel()) { // neutral: no stiffness, unit geometry, no failure
+    if (bond_set.any_parallel()) { // neutral: no stiffness, unit geometry, no failure
         batch.pb_fn[k] = batch.pb_fsx[k] = batch.pb_fsy[k] = batch.pb_fsz[k] = 0.0;
         batch.pb_mx[k] = batch.pb_my[k] = batch.pb_mz[k] = 0.0;
         batch.pb_kn_a[k] = batch.pb_ks_a[k] = batch.pb_kn_i[k] = 0.0;
@@ -402,7 +426,7 @@ LinearConstants World::model_lanes(const ForcePass& pass, PairBatch& batch, std:
         batch.pb_tan_phi[k] = 0.0;
     }
     if (bond == no_bond) return c;
-    const Bond& bd = bonds_[bond];
+    const Bond& bd = bond_set[bond];
     if (!bd.parallel) { // §4: tension carried, no slip
         c.bonded = 1.0;
         c.no_tension = 0.0;
@@ -433,16 +457,20 @@ LinearConstants World::model_lanes(const ForcePass& pass, PairBatch& batch, std:
     return c;
 }
 
-World::PassCount World::pair_rows(const ForcePass& pass, std::size_t first, std::size_t last,
-                                  PairBatch& batch, std::vector<Crack>& cracks) {
-    const Vec3* __restrict pos = p_.pos.data();
-    const Vec3* __restrict vel = p_.vel.data();
-    const Vec3* __restrict angvel = p_.angvel.data();
-    const double* __restrict radius = p_.radius.data();
-    const double* __restrict inv_mass = p_.inv_mass.data();
-    const MaterialIndex* __restrict mat = p_.material.data();
-    Vec3* __restrict force = p_.force.data();
-    Vec3* __restrict torque = p_.torque.data();
+ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::size_t first,
+                                                    std::size_t last, PairBatch& batch,
+                                                    std::vector<Crack>& cracks) {
+    ParticleStore& particles = pass.scene->particles;
+    const ContactModelTable& table = pass.scene->table;
+    const WorldSettings& settings = pass.scene->settings;
+    const Vec3* __restrict pos = particles.pos.data();
+    const Vec3* __restrict vel = particles.vel.data();
+    const Vec3* __restrict angvel = particles.angvel.data();
+    const double* __restrict radius = particles.radius.data();
+    const double* __restrict inv_mass = particles.inv_mass.data();
+    const MaterialIndex* __restrict mat = particles.material.data();
+    Vec3* __restrict force = particles.force.data();
+    Vec3* __restrict torque = particles.torque.data();
     PairContacts& pc = pairs_;
     const std::uint32_t* __restrict row_start = pc.row_start.data();
     const std::uint32_t* __restrict other = pc.other.data();
@@ -454,11 +482,11 @@ World::PassCount World::pair_rows(const ForcePass& pass, std::size_t first, std:
     const bool bonds = pass.bonds, on_step = pass.on_step;
     const double dt = pass.dt;
     auto flush = [&] {
-        if (on_step) gather_step_velocities(batch);
-        (this->*pass.kernel)(batch, dt, cracks);
+        if (on_step) gather_step_velocities(pass, batch);
+        (this->*pass.kernel)(pass, batch, cracks);
     };
     batch.count = 0;
-    batch.lever_overlap = settings_.lever == Lever::contact_point ? 0.5 : 0.0;
+    batch.lever_overlap = settings.lever == Lever::contact_point ? 0.5 : 0.0;
     PassCount count;
     // Touching pairs are gathered into the batch, evaluated in SIMD lanes and scattered:
     // piece 1's share to the row's particle, piece 2's to its slot in the transposed rows.
@@ -478,7 +506,7 @@ World::PassCount World::pair_rows(const ForcePass& pass, std::size_t first, std:
             const bool apart = dist2 >= rsum * rsum;
             if (apart && bond == no_bond) { // a bonded pair acts whatever its gap
                 if (touching[p]) {
-                    const Vec3 pull = end_pair_contact(p, i, j, dt, on_step);
+                    const Vec3 pull = end_pair_contact(pass, p, i, j);
                     out[slot[p]] = {pull, {}};
                     force[i] -= pull;
                 }
@@ -497,7 +525,7 @@ World::PassCount World::pair_rows(const ForcePass& pass, std::size_t first, std:
                 c = resolve(pass.uniform->linear, ri, rj, inv_mi, inv_mass[j]);
             else
                 c = model_lanes(pass, batch, k, p, bond,
-                                pass.uniform ? *pass.uniform : table_.model(mi, mat[j]),
+                                pass.uniform ? *pass.uniform : table.model(mi, mat[j]),
                                 {ri, rj, inv_mi, inv_mass[j], rsum, dist2, apart}, fs);
             const Vec3 dv = vel[j] - vi, wj = angvel[j];
             batch.pair[k] = p, batch.owner[k] = static_cast<std::uint32_t>(i);

@@ -2,7 +2,7 @@
 // the pairs where it is piece 2 and its wall contacts, in a fixed order; then the walls' totals.
 
 #include "grainlab/engine/contact_laws.hpp"
-#include "grainlab/engine/world.hpp"
+#include "grainlab/engine/contact_network.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -21,12 +21,16 @@ namespace {
 }
 } // namespace
 
-World::PassCount World::particle_rows(const ForcePass& pass, std::size_t first, std::size_t last,
-                                      std::vector<WallHit>& hits, std::vector<Crack>& cracks) {
-    const Vec3* __restrict pos = p_.pos.data();
-    const double* __restrict radius = p_.radius.data();
-    Vec3* __restrict force = p_.force.data();
-    Vec3* __restrict torque = p_.torque.data();
+ContactNetwork::PassCount ContactNetwork::particle_rows(const ForcePass& pass, std::size_t first,
+                                                        std::size_t last,
+                                                        std::vector<WallHit>& hits,
+                                                        std::vector<Crack>& cracks) {
+    ParticleStore& particles = pass.scene->particles;
+    std::vector<Wall>& walls = pass.scene->walls;
+    const Vec3* __restrict pos = particles.pos.data();
+    const double* __restrict radius = particles.radius.data();
+    Vec3* __restrict force = particles.force.data();
+    Vec3* __restrict torque = particles.torque.data();
     const PairLoad* __restrict out = pairs_.on_other.data();
     const std::uint32_t* __restrict in_start = pairs_.in_start.data();
     const WallContacts& wc = wall_contacts_;
@@ -40,8 +44,8 @@ World::PassCount World::particle_rows(const ForcePass& pass, std::size_t first, 
         const std::uint32_t k0 = wc.row_start[j], k1 = wc.row_start[j + 1];
         hits.resize(k1 - k0); // within capacity after the first steps
         for (std::uint32_t k = k0; k < k1; ++k)
-            hits[k - k0] = walls_[wc.wall[k]].hit(pos[j], wc.facet[k]);
-        if (pass.meshes) settle_mesh_contacts(k0, k1, hits.data(), radius[j]);
+            hits[k - k0] = walls[wc.wall[k]].hit(pos[j], wc.facet[k]);
+        if (pass.meshes) settle_mesh_contacts(pass, k0, k1, hits.data(), radius[j]);
         for (std::uint32_t k = k0; k < k1; ++k) {
             const WallHit& hit = hits[k - k0];
             const double overlap = radius[j] - hit.distance;
@@ -61,23 +65,25 @@ World::PassCount World::particle_rows(const ForcePass& pass, std::size_t first, 
     return count;
 }
 
-Vec3 World::end_wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k,
-                             const WallHit& hit) {
+Vec3 ContactNetwork::end_wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k,
+                                      const WallHit& hit) {
+    ParticleStore& particles = pass.scene->particles;
+    std::vector<Wall>& walls = pass.scene->walls;
     WallContacts& wc = wall_contacts_;
-    const Wall& w = walls_[wc.wall[k]];
+    const Wall& w = walls[wc.wall[k]];
     const double dt = pass.dt;
     // Just parted (a normal kept): an on-step normal dashpot adds what it did before the
     // separation, as between particles.
     const Vec3 pull =
-        pass.on_step && wc.normal[k] != Vec3{} ? wall_separation_pull(j, w, hit, dt) : Vec3{};
+        pass.on_step && wc.normal[k] != Vec3{} ? wall_separation_pull(pass, j, w, hit) : Vec3{};
     if (EnergyTally* tally = pass.tally) { // the last forces' works over this step's motion
         const ContactWork& cw = wc.work[k];
         const Vec3 v_wall = w.surface_velocity(hit.normal);
-        const Vec3 du = dt * (p_.vel[j] - v_wall);
+        const Vec3 du = dt * (particles.vel[j] - v_wall);
         tally[j].boundary += 0.5 * dt * math::dot(pull - wc.force_on_wall[k], v_wall);
         tally[j].dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
         tally[j].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
-        tally[j].rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, p_.angvel[j]);
+        tally[j].rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, particles.angvel[j]);
         wc.work[k] = {};
         wc.work[k].dashpot = pull;
     }
@@ -95,12 +101,17 @@ Vec3 World::end_wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t
     return pull;
 }
 
-void World::wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k, const WallHit& hit,
-                         double overlap, Vec3& f, Vec3& t, std::vector<Crack>& cracks) {
+void ContactNetwork::wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k,
+                                  const WallHit& hit, double overlap, Vec3& f, Vec3& t,
+                                  std::vector<Crack>& cracks) {
+    ParticleStore& particles = pass.scene->particles;
+    const ContactModelTable& table = pass.scene->table;
+    std::vector<Wall>& walls = pass.scene->walls;
+    BondSet& bond_set = *pass.bond_set;
     WallContacts& wc = wall_contacts_;
-    const Wall& w = walls_[wc.wall[k]];
-    const double dt = pass.dt, r = p_.radius[j];
-    const Vec3 omega = p_.angvel[j];
+    const Wall& w = walls[wc.wall[k]];
+    const double dt = pass.dt, r = particles.radius[j];
+    const Vec3 omega = particles.angvel[j];
     EnergyTally* tally = pass.tally;
     const Vec3 nrm = hit.normal; // from the wall (piece 1) to the particle (piece 2)
     Vec3 fs = wc.shear[k];
@@ -108,15 +119,16 @@ void World::wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k, 
         fs = follow_contact_plane(fs, math::cross(wc.normal[k], nrm), nrm,
                                   0.5 * dt * math::dot(omega, nrm));
     // From the centre to the contact point, R − δ; with Lever::radius, R.
-    const Vec3 arm = hit.point - p_.pos[j] - ((1.0 - pass.wall_lever) * overlap) * nrm;
+    const Vec3 arm = hit.point - particles.pos[j] - ((1.0 - pass.wall_lever) * overlap) * nrm;
     const Vec3 v_wall = w.surface_velocity(nrm);
-    const Vec3 vrel = p_.vel[j] + math::cross(omega, arm) - v_wall;
+    const Vec3 vrel = particles.vel[j] + math::cross(omega, arm) - v_wall;
     const Vec3 vrel_step =
-        pass.on_step ? p_.vel_step[j] + math::cross(p_.angvel_step[j], arm) - v_wall : vrel;
-    const ContactModel& model = table_.model(p_.material[j], w.material());
-    LinearConstants c = resolve(model, r, 0.0, p_.inv_mass[j], 0.0, overlap);
+        pass.on_step ? particles.vel_step[j] + math::cross(particles.angvel_step[j], arm) - v_wall
+                     : vrel;
+    const ContactModel& model = table.model(particles.material[j], w.material());
+    LinearConstants c = resolve(model, r, 0.0, particles.inv_mass[j], 0.0, overlap);
     const std::uint32_t wbond = pass.wall_bonds ? wc.bond[k] : no_bond;
-    Bond* bond = wbond != no_bond ? &bonds_[wbond] : nullptr;
+    Bond* bond = wbond != no_bond ? &bond_set[wbond] : nullptr;
     if (bond && !bond->parallel) { // §4: tension carried, no slip
         c.bonded = 1.0;
         c.no_tension = 0.0;
@@ -154,14 +166,15 @@ void World::wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k, 
     t += math::cross(arm, lf.force);
 }
 
-double World::wall_bond(const ForcePass& pass, std::size_t j, std::uint32_t k, Bond& bond,
-                        const WallHit& hit, const LinearConstants& c, double overlap,
-                        const Vec3& vrel, Vec3& fs, LinearForce& lf, ContactDissipation& diss,
-                        Vec3& t, std::vector<Crack>& cracks) {
+double ContactNetwork::wall_bond(const ForcePass& pass, std::size_t j, std::uint32_t k, Bond& bond,
+                                 const WallHit& hit, const LinearConstants& c, double overlap,
+                                 const Vec3& vrel, Vec3& fs, LinearForce& lf,
+                                 ContactDissipation& diss, Vec3& t, std::vector<Crack>& cracks) {
+    ParticleStore& particles = pass.scene->particles;
     // The same laws as between particles, the wall as piece 1.
     WallContacts& wc = wall_contacts_;
     const double dt = pass.dt;
-    const Vec3 nrm = hit.normal, omega = p_.angvel[j];
+    const Vec3 nrm = hit.normal, omega = particles.angvel[j];
     double failed = bond_holds, released = 0.0, stiffness = 0.0;
     if (!bond.parallel) {
         failed = contact_bond_check(bond.tensile_force, bond.shear_force, c.kn * overlap, fs);
@@ -196,20 +209,21 @@ double World::wall_bond(const ForcePass& pass, std::size_t j, std::uint32_t k, B
         const bool tensile = failed == bond_fails_in_tension;
         bond.state = tensile ? BondState::failed_tension : BondState::failed_shear;
         wc.bond[k] = no_bond;
-        cracks.push_back({time_ + dt, step_ + (dt > 0.0 ? 1 : 0), hit.point, nrm, tensile,
-                          bond.parallel, bond.id1, 0, bond.wall, bond.radius});
+        cracks.push_back({pass.time, pass.step, hit.point, nrm, tensile, bond.parallel, bond.id1, 0,
+                          bond.wall, bond.radius});
         if (pass.tally) pass.tally[j].broken += released;
     }
     return stiffness;
 }
 
-Vec3 World::wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint32_t k,
-                                const ContactModel& model, const LinearConstants& c, double overlap,
-                                const Vec3& nrm) {
+Vec3 ContactNetwork::wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint32_t k,
+                                         const ContactModel& model, const LinearConstants& c,
+                                         double overlap, const Vec3& nrm) {
+    ParticleStore& particles = pass.scene->particles;
     // §6.1, R̄ = R1 against a wall.
     WallContacts& wc = wall_contacts_;
-    const double dt = pass.dt, r = p_.radius[j];
-    const Vec3 omega = p_.angvel[j];
+    const double dt = pass.dt, r = particles.radius[j];
+    const Vec3 omega = particles.angvel[j];
     Vec3 mr = wc.roll[k];
     if (mr.x != 0.0 || mr.y != 0.0 || mr.z != 0.0)
         mr = follow_contact_plane(mr, math::cross(wc.normal[k], nrm), nrm,
@@ -218,10 +232,10 @@ Vec3 World::wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint3
     const Vec3 rate = omega - math::dot(omega, nrm) * nrm;
     double slipped;
     Vec3 damper;
-    const Vec3 moment =
-        rolling_resistance(mr, kr, model.rolling.friction * r * c.kn * overlap, dt * rate,
-                           rolling_damper(model.rolling.damping, kr, r, p_.inv_mass[j], 0.0, 0.0),
-                           rate, slipped, damper);
+    const Vec3 moment = rolling_resistance(
+        mr, kr, model.rolling.friction * r * c.kn * overlap, dt * rate,
+        rolling_damper(model.rolling.damping, kr, r, particles.inv_mass[j], 0.0, 0.0), rate,
+        slipped, damper);
     if (pass.tally) {
         Vec3& before = wc.work[k].roll_damper;
         pass.tally[j].rolling_slip += slipped - 0.5 * dt * math::dot(before + damper, rate);
@@ -231,13 +245,13 @@ Vec3 World::wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint3
     return moment;
 }
 
-void World::sum_wall_loads() {
+void ContactNetwork::sum_wall_loads(std::vector<Wall>& walls) const {
     const WallContacts& wc = wall_contacts_;
-    for (Wall& w : walls_)
+    for (Wall& w : walls)
         w.force_ = w.moment_ = {}, w.normal_force_ = 0.0, w.stiffness_ = 0.0, w.contacts_ = 0;
     for (std::size_t k = 0; k < wc.size(); ++k) {
         if (wc.normal_force[k] == 0.0 && wc.force_on_wall[k] == Vec3{}) continue;
-        Wall& w = walls_[wc.wall[k]];
+        Wall& w = walls[wc.wall[k]];
         w.force_ += wc.force_on_wall[k];
         w.moment_ += wc.moment_on_wall[k];
         w.normal_force_ += wc.normal_force[k];
@@ -245,22 +259,28 @@ void World::sum_wall_loads() {
         if (wc.normal[k] != Vec3{}) ++w.contacts_; // not a parted contact's dashpot pull
     }
     // Σ x × F about the origin, moved to the wall's reference point: M_ref = M_0 − x_ref × F.
-    for (Wall& w : walls_) w.moment_ -= math::cross(w.reference_point(), w.force_);
+    for (Wall& w : walls) w.moment_ -= math::cross(w.reference_point(), w.force_);
 }
 
-Vec3 World::wall_separation_pull(std::size_t j, const Wall& w, const WallHit& hit,
-                                 double dt) const {
+Vec3 ContactNetwork::wall_separation_pull(const ForcePass& pass, std::size_t j, const Wall& w,
+                                          const WallHit& hit) const {
+    ParticleStore& particles = pass.scene->particles;
+    const ContactModelTable& table = pass.scene->table;
+    const double dt = pass.dt;
     const Vec3 v_wall = w.surface_velocity(hit.normal);
-    return separation_pull_along(table_.model(p_.material[j], w.material()), p_.radius[j], 0.0,
-                                 p_.inv_mass[j], 0.0, hit.distance - p_.radius[j],
-                                 math::dot(p_.vel[j] - v_wall, hit.normal), hit.normal, dt);
+    return separation_pull_along(table.model(particles.material[j], w.material()),
+                                 particles.radius[j], 0.0, particles.inv_mass[j], 0.0,
+                                 hit.distance - particles.radius[j],
+                                 math::dot(particles.vel[j] - v_wall, hit.normal), hit.normal, dt);
 }
 
-void World::settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hits, double radius) {
+void ContactNetwork::settle_mesh_contacts(const ForcePass& pass, std::uint32_t k0, std::uint32_t k1,
+                                          WallHit* hits, double radius) {
+    std::vector<Wall>& walls = pass.scene->walls;
     WallContacts& wc = wall_contacts_;
     const double same2 = 1e-18 * radius * radius;
     for (std::uint32_t k = k0; k < k1; ++k) {
-        if (!walls_[wc.wall[k]].is_mesh() || !std::isfinite(hits[k - k0].distance)) continue;
+        if (!walls[wc.wall[k]].is_mesh() || !std::isfinite(hits[k - k0].distance)) continue;
         // Rounding can let two facets claim one point (a centre right above their common edge).
         for (std::uint32_t q = k0; q < k; ++q)
             if (wc.wall[q] == wc.wall[k] && std::isfinite(hits[q - k0].distance) &&
@@ -269,7 +289,7 @@ void World::settle_mesh_contacts(std::uint32_t k0, std::uint32_t k1, WallHit* hi
     }
     for (std::uint32_t k = k0; k < k1; ++k) {
         const WallHit& h = hits[k - k0];
-        if (!walls_[wc.wall[k]].is_mesh() || !(h.distance < radius) || wc.normal[k] != Vec3{})
+        if (!walls[wc.wall[k]].is_mesh() || !(h.distance < radius) || wc.normal[k] != Vec3{})
             continue;
         // A new contact: take the history of the same wall's contact that stopped counting
         // this step (it moved here across an edge), the one whose normal is nearest.
