@@ -4,11 +4,13 @@
 
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
+#include "grainlab/lab/test_world.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/shapes/union_properties.hpp"
 #include "helpers.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -176,4 +178,40 @@ TEST(ClumpSpecimen, ThePlanCountsTheClumpsPebbles) {
     EXPECT_NEAR(plan.expected_clumps, 486, 0.1 * 486);
     const double spheres = plan.expected_particles - 12 * plan.expected_clumps;
     EXPECT_NEAR(spheres, 1158 + 245, 0.1 * (1158 + 245)); // before the deletion of 245
+}
+
+TEST(ClumpSpecimen, AClumpOnlySpecimenLoadsAndSizesItsTestWorldByThePebbles) {
+    io::SpecimenData data = io::specimen_from(small_mixture(false), soil(), {});
+    data.id.clear(), data.pos.clear(), data.radius.clear(); // every grain a clump
+    ASSERT_FALSE(data.clumps.empty());
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "grainlab_clump_only_specimen").string();
+    io::save_specimen(data, dir, true);
+    const io::SpecimenData back = io::load_specimen(dir);
+    double r_min = 1.0;
+    for (const io::SpecimenClump& c : back.clumps)
+        r_min = std::min(r_min, *std::min_element(c.radius.begin(), c.radius.end()));
+    const engine::WorldSettings ws = lab::test_world_settings(back, 0.0);
+    EXPECT_EQ(ws.skin, 0.5 * r_min);
+    World w = io::make_world(back, ws);
+    w.run(10);
+    EXPECT_EQ(w.body_count(), back.clumps.size());
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ClumpSpecimen, ASpecimenWithoutParticlesIsRefusedNamingItsFolder) {
+    io::SpecimenData data = io::specimen_from(small_mixture(false), soil(), {});
+    data.id.clear(), data.pos.clear(), data.radius.clear(), data.clumps.clear();
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "grainlab_empty_specimen").string();
+    io::save_specimen(data, dir, true);
+    try {
+        io::load_specimen(dir);
+        ADD_FAILURE() << "a specimen without particles was loaded";
+    } catch (const grainlab::SetupError& e) {
+        EXPECT_NE(std::string(e.what()).find(dir + ": the specimen holds no particles"),
+                  std::string::npos)
+            << e.what();
+    }
+    std::filesystem::remove_all(dir);
 }

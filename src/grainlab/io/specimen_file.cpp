@@ -330,6 +330,10 @@ SpecimenData load_specimen(const std::string& folder) {
     s.grading = {read_stats(gt, "input"), read_stats(gt, "scaled"), read_stats(gt, "generated")};
     read_particles((dir / root.string("particles", "particles.csv")).string(), s);
     if (root.has("clumps")) read_clumps(dir, root, folder, s);
+    if (s.radius.empty() && s.clumps.empty())
+        throw SetupError(fmt::format("{}: the specimen holds no particles (no rows in its "
+                                     "particles and no clumps)",
+                                     folder));
     return s;
 }
 

@@ -1,16 +1,32 @@
 #include "grainlab/lab/test_world.hpp"
 
+#include "grainlab/base/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
 namespace grainlab::lab {
 
+namespace {
+/// The spheres' radii or, in a specimen of clumps only, the pebbles'.
+std::vector<double> sizing_radii(const io::SpecimenData& s) {
+    if (!s.radius.empty()) return s.radius;
+    std::vector<double> r;
+    for (const io::SpecimenClump& c : s.clumps) r.insert(r.end(), c.radius.begin(), c.radius.end());
+    if (r.empty()) throw SetupError("the specimen holds no particles");
+    return r;
+}
+} // namespace
+
 engine::WorldSettings test_world_settings(const io::SpecimenData& s, double local_damping,
                                           double shear_length) {
-    const auto [lo, hi] = std::minmax_element(s.radius.begin(), s.radius.end());
+    const std::vector<double> radii = sizing_radii(s);
+    const auto [lo, hi] = std::minmax_element(radii.begin(), radii.end());
     engine::WorldSettings ws;
     ws.local_damping = local_damping;
+    // Any skin gives the same results (the lists are rebuilt before it is used up); half the
+    // smallest sphere's radius keeps the rebuilds rare and the lists short.
     ws.skin = 0.5 * *lo;
     // Lab tests are quasi-static: dashpots there only dissipate, and the stability step will
     // do (resolving each contact for an exact restitution would take some 20 times the steps).

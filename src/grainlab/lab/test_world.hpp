@@ -13,8 +13,9 @@
 
 namespace grainlab::lab {
 
-/// Skin and domain for a specimen: half the smallest radius; the container with room to bulge
-/// (and, with `shear_length`, to slide along x by that much).
+/// Skin and domain for a specimen: half the smallest sphere radius (pebble radius in a specimen
+/// of clumps only); the container with room to bulge (and, with `shear_length`, to slide along
+/// x by that much). Throws SetupError for a specimen without particles.
 engine::WorldSettings test_world_settings(const io::SpecimenData& s, double local_damping,
                                           double shear_length = 0.0);
 

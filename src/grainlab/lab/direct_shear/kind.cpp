@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <limits>
 
 namespace grainlab::lab {
 
@@ -20,7 +21,8 @@ DirectShearKind::Setup DirectShearKind::setup(const io::RunSettings& run, const 
         io::make_world(specimen, test_world_settings(specimen, 0.0), nullptr, false);
     ShearBox b = ShearBox::around(bare, c.bottom, c.height);
     b.gap = s.gap, b.baffle = s.baffle;
-    double d_min = 2.0 * *std::min_element(specimen.radius.begin(), specimen.radius.end());
+    double d_min = std::numeric_limits<double>::infinity();
+    for (double r : specimen.radius) d_min = std::min(d_min, 2.0 * r);
     for (const auto& cl : specimen.clumps)
         for (double r : cl.radius) d_min = std::min(d_min, 2.0 * r);
     b.validate(d_min);
