@@ -95,3 +95,30 @@ TEST(Scenario, ParticleLargerThanContainerAndMemoryBudget) {
     EXPECT_NE(m.find("specimen.memory_budget"), std::string::npos) << m;
     EXPECT_NE(m.find("particles"), std::string::npos) << m;
 }
+
+TEST(Scenario, NestingDeeperThanAnyScenarioNeedsIsRefusedBeforeParsing) {
+    // Deep enough to overflow the parser's stack if it were parsed.
+    std::string header = "[a";
+    for (int k = 0; k < 50000; ++k) header += ".a";
+    std::string e = error_of(std::string(base) + header + "]\n");
+    EXPECT_NE(e.find(":10: nested more than 64 levels deep"), std::string::npos) << e;
+    e = error_of(std::string(base) + "x = " + std::string(50000, '[') + std::string(50000, ']'));
+    EXPECT_NE(e.find(":10: nested more than 64 levels deep"), std::string::npos) << e;
+    // Strings, comments and decimal points do not count.
+    e = error_of(std::string(base) + "# " + std::string(100, '[') + "\n[specimen]\noutput = \"" +
+                 std::string(100, '.') + "\"\n");
+    EXPECT_EQ(e.find("nested"), std::string::npos) << e;
+}
+
+TEST(Scenario, AFolderOrAMissingFileIsRefusedNamingIt) {
+    const std::string dir = ::testing::TempDir() + "grainlab-scenario-folder.toml";
+    std::filesystem::create_directories(dir);
+    try {
+        io::read_prepare_scenario(dir);
+        ADD_FAILURE() << "a folder was read as a scenario";
+    } catch (const grainlab::SetupError& e) {
+        EXPECT_NE(std::string(e.what()).find(dir + ": not a regular file"), std::string::npos)
+            << e.what();
+    }
+    std::filesystem::remove_all(dir);
+}

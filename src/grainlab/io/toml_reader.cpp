@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace grainlab::io {
@@ -93,9 +96,61 @@ std::string unit_names(Dimension d) {
     return out;
 }
 
+namespace {
+/// Deeper nesting than any scenario needs; the parser recurses per level, so a file nested
+/// thousands deep would overflow the stack before it could say what is wrong.
+constexpr int max_nesting = 64;
+
+/// Throws SetupError naming `where` if `text` nests arrays, inline tables or dotted keys more
+/// than max_nesting deep (strings and comments are skipped; a key's depth is its dots).
+void check_nesting(const std::string& text, const std::string& where) {
+    int depth = 0, dots = 0, line = 1;
+    bool in_value = false; // after a key's '=' on this line: dots are decimal points
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '"' || c == '\'') { // skip the string, triple-quoted or not
+            const bool triple = text.compare(i, 3, std::string(3, c)) == 0;
+            const std::string end = triple ? std::string(3, c) : std::string(1, c);
+            std::size_t j = i + end.size();
+            while (j < text.size() && text.compare(j, end.size(), end) != 0)
+                j += (c == '"' && text[j] == '\\') ? 2 : 1;
+            line += static_cast<int>(std::count(
+                text.begin() + static_cast<std::ptrdiff_t>(i),
+                text.begin() + static_cast<std::ptrdiff_t>(std::min(j, text.size())), '\n'));
+            i = j + end.size() - 1;
+            continue;
+        }
+        if (c == '#') {
+            while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+            continue;
+        }
+        if (c == '\n') ++line, dots = 0, in_value = in_value && depth > 0;
+        if (c == '=') in_value = true;
+        if (c == '.' && !in_value) ++dots;
+        if (c == '[' || c == '{') ++depth;
+        if (c == ']' || c == '}') --depth;
+        if (depth > max_nesting || dots > max_nesting)
+            throw SetupError(fmt::format("{}:{}: nested more than {} levels deep (arrays, inline "
+                                         "tables or dotted keys); a scenario needs a few",
+                                         where, line, max_nesting));
+    }
+}
+} // namespace
+
 TomlReader::TomlReader(const std::string& path) : file_(path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw SetupError(fmt::format("{}: {}", path,
+                                     fs::exists(path, ec) ? "not a regular file (a TOML file "
+                                                            "is expected)"
+                                                          : "no such file"));
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw SetupError(fmt::format("{}: cannot be read", path));
+    const std::string text{std::istreambuf_iterator<char>(f), {}};
+    check_nesting(text, path);
     try {
-        root_ = std::make_shared<toml::table>(toml::parse_file(path));
+        root_ = std::make_shared<toml::table>(toml::parse(text, path));
     } catch (const toml::parse_error& e) {
         const auto& src = e.source();
         throw SetupError(
@@ -122,6 +177,7 @@ TomlReader::TomlReader(const std::string& path, const std::vector<std::string>& 
         }
         const std::string leaf = key.substr(start);
         try {
+            check_nesting(text, "--set " + o);
             toml::table parsed = toml::parse("v = " + text);
             t->insert_or_assign(leaf, *parsed.get("v"));
         } catch (const toml::parse_error&) {
@@ -236,7 +292,7 @@ std::string TomlReader::choice(const std::string& key, const std::vector<std::st
 }
 
 std::vector<std::vector<double>> TomlReader::rows(const std::string& key,
-                                                  std::initializer_list<Dimension> columns) const {
+                                                  const std::vector<Dimension>& columns) const {
     const toml::array* a = table_->get(key) ? table_->get(key)->as_array() : nullptr;
     if (!a || a->empty()) fail(key, "must be a non-empty array of rows");
     std::vector<std::vector<double>> out;

@@ -48,7 +48,7 @@ class TomlReader {
     std::string string(const std::string& key, std::optional<std::string> fallback) const;
     /// An array of arrays of quantities (rows), one column per dimension given.
     std::vector<std::vector<double>> rows(const std::string& key,
-                                          std::initializer_list<Dimension> columns) const;
+                                          const std::vector<Dimension>& columns) const;
 
     /// Throws if the table holds a key not in `known`.
     void only(const std::vector<std::string>& known) const;
