@@ -35,10 +35,23 @@ function el(tag, attrs = {}, ...children) {
 
 const palette = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"];
 
+/// A column of a history ({column: values}), by the name its declaration gives it
+/// (docs/history-columns.md; a test checks every name this page asks for against the
+/// declarations). A missing column is an error, never an empty chart.
+function col(history, name) {
+  const values = history[name];
+  if (!values) throw new Error(`the history has no column ${name}`);
+  return values;
+}
+
+/// History column names listed for a loop over them (the test of the page's columns reads them
+/// here, as it reads the names given to col).
+const columns = (...names) => names;
+
 /// The shearing rows of a test's history as {column: values}.
 function shearing(test) {
   const h = test.history;
-  const keep = h.stage.map((s) => s === "shear");
+  const keep = col(h, "stage").map((s) => s === "shear");
   const out = {};
   for (const [k, v] of Object.entries(h)) out[k] = v.filter((_, i) => keep[i]);
   return out;
@@ -104,23 +117,24 @@ function shearCharts(tests) {
   const kpa = (v) => v.map((x) => x / 1e3);
   const dh = "shear displacement δh [mm]";
   chart("tau", "Shear stress (on the overlap area)", dh, "τ [kPa]",
-        per((h) => ({ x: mm(h.shear_displacement), y: kpa(h.shear_stress) })));
+        per((h) => ({ x: mm(col(h, "shear_displacement")), y: kpa(col(h, "shear_stress")) })));
   chart("dv", "Vertical displacement of the platen (dilation positive)", dh, "δv [mm]",
-        per((h) => ({ x: mm(h.shear_displacement), y: mm(h.vertical_displacement) })));
+        per((h) => ({ x: mm(col(h, "shear_displacement")),
+                      y: mm(col(h, "vertical_displacement")) })));
   chart("ratio", "Stress ratio", dh, "τ / σ_n",
-        per((h) => ({ x: mm(h.shear_displacement), y: h.stress_ratio })));
+        per((h) => ({ x: mm(col(h, "shear_displacement")), y: col(h, "stress_ratio") })));
   chart("sn", "Normal stress (on the overlap area)", dh, "σ_n [kPa]",
-        per((h) => ({ x: mm(h.shear_displacement), y: kpa(h.normal_stress) })));
+        per((h) => ({ x: mm(col(h, "shear_displacement")), y: kpa(col(h, "normal_stress")) })));
   chart("cn", "Coordination number (solid: measurement sphere, dashed: whole specimen)", dh,
         "contacts per body",
         tests.flatMap((t, k) => [
-          { label: `${t.name} sphere`, x: mm(sheared[k].shear_displacement),
-            y: sheared[k].sphere_coordination, colour: palette[k % palette.length] },
-          { label: `${t.name} specimen`, x: mm(sheared[k].shear_displacement),
-            y: sheared[k].coordination, colour: palette[k % palette.length], dash: [5, 4] },
+          { label: `${t.name} sphere`, x: mm(col(sheared[k], "shear_displacement")),
+            y: col(sheared[k], "sphere_coordination"), colour: palette[k % palette.length] },
+          { label: `${t.name} specimen`, x: mm(col(sheared[k], "shear_displacement")),
+            y: col(sheared[k], "coordination"), colour: palette[k % palette.length], dash: [5, 4] },
         ]));
   chart("n", "Porosity in the measurement sphere", dh, "n",
-        per((h) => ({ x: mm(h.shear_displacement), y: h.sphere_porosity })));
+        per((h) => ({ x: mm(col(h, "shear_displacement")), y: col(h, "sphere_porosity") })));
   const peak = data.summary.mohr_coulomb_peak, res = data.summary.mohr_coulomb_residual;
   if (tests.length > 1 && peak) {
     const pts = (label, sigma, tau) => ({ label, line: false,
@@ -147,55 +161,60 @@ function charts(tests) {
   const pct = (v) => v.map((x) => 100 * x);
   const kpa = (v) => v.map((x) => x / 1e3);
   chart("q", "Deviator stress", "axial strain ε_a [%]", "q [kPa]",
-        per((h) => ({ x: pct(h.axial_strain), y: kpa(h.q) })));
+        per((h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "q")) })));
   chart("ev", "Volumetric strain (compression positive)", "axial strain ε_a [%]", "ε_v [%]",
-        per((h) => ({ x: pct(h.axial_strain), y: pct(h.volumetric_strain) })));
+        per((h) => ({ x: pct(col(h, "axial_strain")), y: pct(col(h, "volumetric_strain")) })));
   chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
-        per((h) => ({ x: kpa(h.p_eff), y: kpa(h.q) })));
+        per((h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
   if (tests.some((t) => t.summary.drainage === "undrained"))
     chart("du", "Excess pore pressure", "axial strain ε_a [%]", "Δu [kPa]",
-          per((h) => ({ x: pct(h.axial_strain), y: kpa(h.excess_pore_pressure) })));
+          per((h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "excess_pore_pressure")) })));
   chart("cn", "Coordination number (solid: all, dashed: mechanical)", "axial strain ε_a [%]",
         "contacts per particle",
         tests.flatMap((t, k) => [
-          { label: `${t.name} Z`, x: pct(sheared[k].axial_strain), y: sheared[k].coordination,
+          { label: `${t.name} Z`, x: pct(col(sheared[k], "axial_strain")),
+            y: col(sheared[k], "coordination"),
             colour: palette[k % palette.length] },
-          { label: `${t.name} Zm`, x: pct(sheared[k].axial_strain),
-            y: sheared[k].mechanical_coordination, colour: palette[k % palette.length],
+          { label: `${t.name} Zm`, x: pct(col(sheared[k], "axial_strain")),
+            y: col(sheared[k], "mechanical_coordination"), colour: palette[k % palette.length],
             dash: [5, 4] },
         ]));
-  if (tests.some((t) => Math.max(...t.history.bonds, 0) > 0))
+  if (tests.some((t) => Math.max(...col(t.history, "bonds"), 0) > 0))
     chart("cracks", "Bond failures (solid: total, dashed: tensile, dotted: shear)",
           "axial strain ε_a [%]", "cracks",
           tests.flatMap((t, k) => {
-            const h = sheared[k], c = palette[k % palette.length], x = pct(h.axial_strain);
-            return [{ label: `${t.name} total`, x, y: h.cracks, colour: c },
-                    { label: `${t.name} tensile`, x, y: h.cracks_tensile, colour: c, dash: [6, 3] },
-                    { label: `${t.name} shear`, x, y: h.cracks_shear, colour: c, dash: [2, 2] }];
+            const h = sheared[k], c = palette[k % palette.length], x = pct(col(h, "axial_strain"));
+            return [{ label: `${t.name} total`, x, y: col(h, "cracks"), colour: c },
+                    { label: `${t.name} tensile`, x, y: col(h, "cracks_tensile"), colour: c,
+                      dash: [6, 3] },
+                    { label: `${t.name} shear`, x, y: col(h, "cracks_shear"), colour: c,
+                      dash: [2, 2] }];
           }));
   // Seed 002's Figure 13: with clumps (gravel) among spheres (sand), the contact forces by class.
-  const clumped = (t) => ["contacts_sphere_clump", "contacts_clump_clump"]
-    .some((c) => (t.history[c] || []).some((v) => v > 0));
+  const clumped = (t) => columns("contacts_sphere_clump", "contacts_clump_clump")
+    .some((c) => col(t.history, c).some((v) => v > 0));
   if (tests.some(clumped))
     chart("classes", "Mean normal contact force by class (solid: clump–clump, dashed: sphere–clump, dotted: sphere–sphere)",
           "axial strain ε_a [%]", "mean normal force [N]",
           tests.flatMap((t, k) => {
-            const h = sheared[k], c = palette[k % palette.length], x = pct(h.axial_strain);
-            return [{ label: `${t.name} clump–clump`, x, y: h.fn_clump_clump, colour: c },
-                    { label: `${t.name} sphere–clump`, x, y: h.fn_sphere_clump, colour: c,
+            const h = sheared[k], c = palette[k % palette.length], x = pct(col(h, "axial_strain"));
+            return [{ label: `${t.name} clump–clump`, x, y: col(h, "fn_clump_clump"), colour: c },
+                    { label: `${t.name} sphere–clump`, x, y: col(h, "fn_sphere_clump"), colour: c,
                       dash: [6, 3] },
-                    { label: `${t.name} sphere–sphere`, x, y: h.fn_sphere_sphere, colour: c,
+                    { label: `${t.name} sphere–sphere`, x, y: col(h, "fn_sphere_sphere"),
+                      colour: c,
                       dash: [2, 2] }];
           }));
-  const energy = ["boundary", "strain", "bond_strain", "kinetic", "slip", "dashpot", "damping",
-                  "rolling_slip", "broken"];
+  const energy = columns("energy_boundary", "energy_strain", "energy_bond_strain",
+                         "energy_kinetic", "energy_slip", "energy_dashpot", "energy_damping",
+                         "energy_rolling_slip", "energy_broken");
   const first = sheared[0];
-  if (first.energy_boundary && first.energy_boundary.some((e) => e !== 0))
+  if (col(first, "energy_boundary").some((e) => e !== 0))
     chart("energy", `Energy partition${tests.length > 1 ? ` (${tests[0].name})` : ""}`,
           "axial strain ε_a [%]", "energy [J]",
-          energy.filter((e) => first[`energy_${e}`].some((v) => v !== 0))
-                .map((e) => ({ label: e.replace("_", " "), x: pct(first.axial_strain),
-                               y: first[`energy_${e}`] })));
+          energy.filter((e) => col(first, e).some((v) => v !== 0))
+                .map((e) => ({ label: e.slice("energy_".length).replace("_", " "),
+                               x: pct(col(first, "axial_strain")), y: col(first, e) })));
   if (tests.length > 1 && data.summary.mohr_coulomb_peak) mohr(tests);
 }
 

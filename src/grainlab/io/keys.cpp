@@ -20,7 +20,7 @@ std::string quantity_text(Dimension d) {
 } // namespace
 
 void KeyReader::stresses(const char* name, std::vector<double>& out, const char*) {
-    names_.push_back(name);
+    if (declare(name)) return;
     const std::string key = name;
     if (!t_.has(key)) t_.fail(key, fmt::format("is required; accepted: {}", stress_range));
     out.clear();
@@ -41,12 +41,27 @@ void KeyReader::stresses(const char* name, std::vector<double>& out, const char*
 }
 
 void KeyReader::spheres(const char* name, std::vector<measure::SphereRegion>& out, const char*) {
-    names_.push_back(name);
+    if (declare(name)) return;
     if (!t_.has(name)) return;
     out.clear();
     for (const auto& row : t_.rows(
              name, {Dimension::length, Dimension::length, Dimension::length, Dimension::length}))
         out.push_back({{row[0], row[1], row[2]}, row[3]});
+}
+
+void KeyReader::lengths(const char* name, math::Vec3& v, double lo, double hi,
+                        const std::string& range, const char*) {
+    if (declare(name)) return;
+    const toml::array* a = t_.has(name) ? t_.node(name).as_array() : nullptr;
+    if (!a || a->size() != 3)
+        t_.fail(name, "is required: [x, y, z], e.g. [\"200 mm\", \"200 mm\", \"100 mm\"]");
+    double e[3];
+    for (std::size_t i = 0; i < 3; ++i) {
+        e[i] = t_.quantity(*a->get(i), Dimension::length, name);
+        if (!(e[i] >= lo && e[i] <= hi))
+            t_.fail(name, fmt::format("edge {} = {} m; accepted range: {}", i, e[i], range));
+    }
+    v = {e[0], e[1], e[2]};
 }
 
 std::string KeyWriter::text() const {
@@ -82,7 +97,37 @@ std::string KeyReference::text() const {
 
 void KeyReference::row(const char* name, const std::string& value, const std::string& fallback,
                        const std::string& range, const char* doc) {
-    rows_ += fmt::format("| `{}` | {} | {} | {} | {} |\n", name, value, fallback, range, doc);
+    const std::string only = condition_.empty() ? "" : fmt::format(" (with {} only)", condition_);
+    rows_ +=
+        fmt::format("| `{}` | {} | {} | {} | {}{} |\n", name, value, fallback, range, doc, only);
+}
+
+void KeyReference::required(const char* name, double, Dimension d, double, double,
+                            const std::string& range, const char* doc) {
+    row(name, quantity_text(d), "required", range, doc);
+}
+
+void KeyReference::optional(const char* name, const std::optional<double>&, Dimension d, double,
+                            double, const std::string& range, const char* doc) {
+    row(name, quantity_text(d), "none", range, doc);
+}
+
+void KeyReference::computed(const char* name, double, Dimension d, double, double,
+                            const std::string& range, const char* default_text, const char* doc) {
+    row(name, quantity_text(d), default_text, range, doc);
+}
+
+void KeyReference::rows(const char* name, const std::vector<std::vector<double>>&,
+                        const std::vector<Dimension>& dims, const char* doc) {
+    std::string columns;
+    for (Dimension d : dims)
+        columns += fmt::format("{}{}", columns.empty() ? "" : ", ", *si_name(d) ? si_name(d) : "-");
+    row(name, fmt::format("list of rows [{}]", columns), "none", "", doc);
+}
+
+void KeyReference::lengths(const char* name, const math::Vec3&, double, double,
+                           const std::string& range, const char* doc) {
+    row(name, "[x, y, z] lengths [m]", "required", range, doc);
 }
 
 void KeyReference::number(const char* name, double v, Dimension d, double, double,

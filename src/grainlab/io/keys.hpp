@@ -12,7 +12,18 @@
 //   k.stresses(name, field, doc)        one stress or a list of them, each in [1 Pa, 1 GPa]
 //                                       (required: the field's list starts empty);
 //   k.spheres(name, field, doc)         rows [x, y, z, radius] of lengths (optional);
-//   k.table(name, doc, [&](auto& sub) { keys(sub, s.part); })  a sub-table.
+//   k.table(name, doc, [&](auto& sub) { keys(sub, s.part); })  a sub-table;
+//   k.required(name, field, dimension, lo, hi, range, doc)   a quantity without a default;
+//   k.optional(name, optional_field, dimension, lo, hi, range, doc)  one that may be absent;
+//   k.computed(name, field, dimension, lo, hi, range, default_text, doc)  one whose default
+//                                       the declaration sets from keys read before it;
+//   k.rows(name, field, {dimension, …}, doc)   rows of quantities (optional), checked by the
+//                                              caller;
+//   k.lengths(name, field, lo, hi, range, doc)   [x, y, z] lengths (required);
+//   k.when(condition, active, [&](auto& sub) { … })   keys that only `condition` uses
+//                                       (the reader refuses them when it does not hold);
+//   k.external(name, doc)               a sub-table read by its own reader.
+// K::reading is true for the reader only: a declaration sets computed defaults only then.
 // The field's value before reading is the default (the struct's own initialisers), and `range`
 // is the text of the accepted range that errors and the key reference quote. Three visitors
 // follow from one declaration: KeyReader (reads and checks a TOML table, unknown keys are
@@ -21,11 +32,13 @@
 
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
+#include "grainlab/math/vec3.hpp"
 #include "grainlab/measure/volumes.hpp"
 
 #include <cstdint>
 #include <fmt/format.h>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,28 +52,36 @@ using Choices = std::initializer_list<std::pair<const char*, E>>;
 /// rejects every key not declared.
 class KeyReader {
   public:
+    static constexpr bool reading = true;
     explicit KeyReader(TomlReader t) : t_(std::move(t)) {}
+    /// A reader that only collects the names declared (reads nothing, refuses nothing).
+    static KeyReader names_of(TomlReader t) {
+        KeyReader k(std::move(t));
+        k.collect_ = true;
+        return k;
+    }
+    const std::vector<std::string>& names() const { return names_; }
     const TomlReader& toml() const { return t_; }
     /// Throws SetupError for a key of the table that was not declared.
     void finish() const { t_.only(names_); }
 
     void number(const char* name, double& v, Dimension d, double lo, double hi,
                 const std::string& range, const char*) {
-        names_.push_back(name);
+        if (declare(name)) return;
         v = t_.number(name, d, v, lo, hi, range.c_str());
     }
     template <class I>
     void integer(const char* name, I& v, std::int64_t lo, std::int64_t hi, const char*) {
-        names_.push_back(name);
+        if (declare(name)) return;
         v = static_cast<I>(t_.integer(name, static_cast<std::int64_t>(v), lo, hi));
     }
     void boolean(const char* name, bool& v, const char*) {
-        names_.push_back(name);
+        if (declare(name)) return;
         v = t_.boolean(name, v);
     }
     template <class E>
     void choice(const char* name, E& v, Choices<E> choices, const char*) {
-        names_.push_back(name);
+        if (declare(name)) return;
         std::vector<std::string> texts;
         std::string current;
         for (const auto& [text, value] : choices) {
@@ -72,36 +93,80 @@ class KeyReader {
             if (got == text) v = value;
     }
     void text(const char* name, std::string& v, const char*) {
-        names_.push_back(name);
+        if (declare(name)) return;
         v = t_.string(name, v);
     }
     void text_choice(const char* name, std::string& v, const std::vector<std::string>& options,
                      const char*) {
-        names_.push_back(name);
+        if (declare(name)) return;
         v = t_.choice(name, options, v);
     }
     void stresses(const char* name, std::vector<double>& v, const char*);
     void spheres(const char* name, std::vector<measure::SphereRegion>& v, const char*);
     template <class F>
     void table(const char* name, const char*, F&& keys) {
-        names_.push_back(name);
+        if (declare(name)) return;
         KeyReader sub(t_.table(name));
+        KeyReader known = names_of(sub.t_); // an unknown key first, with the closest known one
+        keys(known);
+        sub.t_.only(known.names_);
         keys(sub);
         sub.finish();
     }
+    void required(const char* name, double& v, Dimension d, double lo, double hi,
+                  const std::string& range, const char*) {
+        if (declare(name)) return;
+        v = t_.number(name, d, {}, lo, hi, range.c_str());
+    }
+    void optional(const char* name, std::optional<double>& v, Dimension d, double lo, double hi,
+                  const std::string& range, const char*) {
+        if (declare(name)) return;
+        if (t_.has(name)) v = t_.number(name, d, {}, lo, hi, range.c_str());
+    }
+    void computed(const char* name, double& v, Dimension d, double lo, double hi,
+                  const std::string& range, const char*, const char*) {
+        if (declare(name)) return;
+        v = t_.number(name, d, v, lo, hi, range.c_str());
+    }
+    void rows(const char* name, std::vector<std::vector<double>>& v,
+              const std::vector<Dimension>& dims, const char*) {
+        if (declare(name)) return;
+        if (t_.has(name)) v = t_.rows(name, dims);
+    }
+    void lengths(const char* name, math::Vec3& v, double lo, double hi, const std::string& range,
+                 const char*);
+    template <class F>
+    void when(const char* condition, bool active, F&& keys) {
+        if (active || collect_) return keys(*this);
+        KeyReader group = names_of(t_);
+        keys(group);
+        for (const std::string& n : group.names_)
+            if (t_.has(n)) t_.fail(n, fmt::format("is used with {} only", condition));
+        names_.insert(names_.end(), group.names_.begin(), group.names_.end());
+    }
+    void external(const char* name, const char*) { declare(name); }
 
   private:
+    /// Records a declared name; true when only collecting names.
+    bool declare(const char* name) {
+        names_.push_back(name);
+        return collect_;
+    }
     TomlReader t_;
     std::vector<std::string> names_;
+    bool collect_ = false;
 };
 
 /// The keys as TOML lines, every default spelled out; a quantity's line ends with its SI unit
 /// as a comment. Sub-tables follow as [prefix.name] sections.
 class KeyWriter {
   public:
+    static constexpr bool reading = false;
     explicit KeyWriter(std::string prefix) : prefix_(std::move(prefix)) {}
     /// "[prefix]\n" with the keys, then the sub-tables.
     std::string text() const;
+    /// The keys' lines alone.
+    const std::string& lines() const { return keys_; }
 
     void number(const char* name, double v, Dimension d, double, double, const std::string&,
                 const char*);
@@ -140,6 +205,7 @@ class KeyWriter {
 /// One Markdown table per TOML table: key, value and unit, default, accepted range, meaning.
 class KeyReference {
   public:
+    static constexpr bool reading = false;
     /// `title` heads the table (e.g. "`[test]` of a triaxial test").
     KeyReference(std::string prefix, std::string title)
         : prefix_(std::move(prefix)), title_(std::move(title)) {}
@@ -181,11 +247,29 @@ class KeyReference {
         keys(sub);
         tables_ += "\n" + sub.text();
     }
+    void required(const char* name, double, Dimension d, double, double, const std::string& range,
+                  const char* doc);
+    void optional(const char* name, const std::optional<double>&, Dimension d, double, double,
+                  const std::string& range, const char* doc);
+    void computed(const char* name, double, Dimension d, double, double, const std::string& range,
+                  const char* default_text, const char* doc);
+    void rows(const char* name, const std::vector<std::vector<double>>&,
+              const std::vector<Dimension>& dims, const char* doc);
+    void lengths(const char* name, const math::Vec3&, double, double, const std::string& range,
+                 const char* doc);
+    template <class F>
+    void when(const char* condition, bool, F&& keys) {
+        condition_ = condition;
+        keys(*this);
+        condition_.clear();
+    }
+    void external(const char* name, const char* doc) { row(name, "table", "none", "", doc); }
 
   private:
     void row(const char* name, const std::string& value, const std::string& fallback,
              const std::string& range, const char* doc);
     std::string prefix_, title_, rows_, tables_;
+    std::string condition_; ///< of the `when` being listed
 };
 
 } // namespace grainlab::io

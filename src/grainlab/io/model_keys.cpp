@@ -170,6 +170,14 @@ const ModelKeys& keys_of(ModelKind kind) {
 }
 } // namespace
 
+std::vector<std::string> model_key_names() {
+    std::vector<std::string> out{"model"};
+    for (const ModelKeys& row : model_keys())
+        for (const char* key : row.keys)
+            if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+    return out;
+}
+
 ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear) {
     std::vector<std::string> keywords;
     for (const ModelKeys& row : model_keys())

@@ -4,17 +4,44 @@
 // back into a resolved scenario.
 
 #include "grainlab/engine/contact_model.hpp"
+#include "grainlab/io/keys.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
 #include <string>
 
 namespace grainlab::io {
 
+/// The keys of the linear part of a contact model (keys.hpp), by PFC's deformability method
+/// (docs/contact-models.md).
+template <class K, class P>
+void linear_contact_keys(K& k, P& p) {
+    using engine::DashpotMode;
+    const auto& names = engine::dashpot_mode_names;
+    k.number("emod", p.emod, Dimension::stress, 1.0, 1e13, "(0, 1e13] Pa",
+             "effective modulus E*: k_n = π r_min² E*/(R1 + R2) (a wall: R2 = 0)");
+    k.number("kratio", p.kratio, Dimension::none, 1e-3, 1e3, "[0.001, 1000]", "k_n/k_s");
+    k.number("friction", p.friction, Dimension::none, 0.0, 10.0, "[0, 10]",
+             "friction coefficient μ");
+    k.number("damp_normal", p.damp_normal, Dimension::none, 0.0, 1.0, "[0, 1]",
+             "critical-damping ratio of the normal dashpot (PFC's dp_nratio)");
+    k.number("damp_shear", p.damp_shear, Dimension::none, 0.0, 1.0, "[0, 1]",
+             "critical-damping ratio of the shear dashpot (PFC's dp_sratio)");
+    k.choice("dashpot_mode", p.dashpot_mode,
+             {{names[0], DashpotMode::full},
+              {names[1], DashpotMode::no_tension},
+              {names[2], DashpotMode::slip_cut},
+              {names[3], DashpotMode::both}},
+             "PFC's dp_mode 0–3: whether the normal dashpot may pull and the shear dashpot "
+             "gives way to friction");
+}
+
 /// A contact model read from the keys of `t` beyond its linear part: `model` (a keyword of
 /// engine::model_row), and the keys of that model (`rolling_friction`, `rolling_damping`; the
 /// tables `hertz` and `bond`); a key of another model is an error. `linear` is the linear
 /// part, already read from t.
 engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear);
+/// `model` and every key a model reads beyond its linear part, each once.
+std::vector<std::string> model_key_names();
 /// The bond installation gap of `t` (its table `bond`, key `gap`; default 0).
 double read_bond_gap(const TomlReader& t);
 /// Contact-bond strengths from a moisture content: `content` and a `table` of

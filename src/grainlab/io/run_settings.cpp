@@ -5,6 +5,7 @@
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -45,20 +46,22 @@ RunSettings read_run_settings(const TomlReader& root, const std::string& path,
 
     // The test's material: the specimen's unless overridden.
     const TomlReader mt = root.table("material");
-    mt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode", "wall",
-             "model", "rolling_friction", "rolling_damping", "hertz", "bond"});
+    KeyReader linear = KeyReader::names_of(mt); // the linear part's keys (model_keys.hpp)
+    linear_contact_keys(linear, s.material.particle_contact);
+    std::vector<std::string> material_keys = linear.names(), model_keys = model_key_names();
+    material_keys.push_back("wall");
+    material_keys.insert(material_keys.end(), model_keys.begin(), model_keys.end());
+    mt.only(material_keys);
     const TomlReader wt = mt.table("wall");
-    wt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"});
+    wt.only(linear.names());
     const prep::ParticleMaterial before = s.material;
     s.material.particle_contact = read_contact(mt, before.particle_contact);
     s.material.wall_contact = read_contact(wt, before.wall_contact);
     s.particle_model = read_model(mt, s.material.particle_contact);
     if (s.particle_model.is_bond()) s.bond_gap = read_bond_gap(mt);
-    auto contact_given = [](const TomlReader& t) {
-        for (const char* k :
-             {"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"})
-            if (t.has(k)) return true;
-        return false;
+    auto contact_given = [&](const TomlReader& t) {
+        return std::any_of(linear.names().begin(), linear.names().end(),
+                           [&](const std::string& k) { return t.has(k); });
     };
     s.material_changed = contact_given(mt) || mt.has("model") || contact_given(wt);
 

@@ -14,48 +14,176 @@ using namespace prep;
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-Container read_container(const TomlReader& t) {
-    t.only({"shape", "diameter", "height", "size"});
-    const std::string shape = t.choice("shape", {"cylinder", "box"}, "cylinder");
-    if (shape == "cylinder") {
-        if (t.has("size"))
-            t.fail("size", "belongs to shape = \"box\"; a cylinder has diameter and height");
-        return Container::cylinder(
-            t.number("diameter", Dimension::length, {}, 1e-6, 1e3, "(0, 1000] m"),
-            t.number("height", Dimension::length, {}, 1e-6, 1e3, "(0, 1000] m"));
-    }
-    if (t.has("diameter") || t.has("height"))
-        t.fail(t.has("diameter") ? "diameter" : "height",
-               "belongs to shape = \"cylinder\"; a box has size = [x, y, z]");
-    const toml::array* a = nullptr;
-    if (!t.has("size") || !(a = t.node("size").as_array()) || a->size() != 3)
-        t.fail("size",
-               "is required for a box: [x, y, z], e.g. [\"200 mm\", \"200 mm\", \"100 mm\"]");
-    double e[3];
-    for (std::size_t i = 0; i < 3; ++i) {
-        e[i] = t.quantity(*a->get(i), Dimension::length, "size");
-        if (!(e[i] > 0.0 && e[i] <= 1e3))
-            t.fail("size", fmt::format("edge {} = {} m; accepted range: (0, 1000] m", i, e[i]));
-    }
-    return Container::box({e[0], e[1], e[2]});
+constexpr const char* clumps_doc =
+    "grains from a size up as rigid clumps: templates (STL, polyhedra) by volume fraction or "
+    "shape classes from statistics (docs/clumps.md lists its keys); none: spheres only";
+
+/// The tables of a preparation scenario and their keys, declared once: calls
+/// table(name, title, keys) for each, `keys` declaring its keys on a visitor (keys.hpp).
+template <class Table>
+void prepare_tables(PrepareKeys& in, Table&& table) {
+    PrepareScenario& s = in.scenario;
+    prep::ParticleMaterial& m = s.material;
+    prep::PrepSpec& p = s.prep;
+    table("specimen", "the specimen made", [&](auto& k) {
+        k.integer("seed", p.seed, 0, std::numeric_limits<std::int64_t>::max(),
+                  "random seed; one seed gives one specimen on any thread count");
+        k.text("output", s.output,
+               "folder written (relative to the working directory); never overwritten without "
+               "--overwrite");
+        k.number("memory_budget", s.memory_budget, Dimension::memory, 1e6, 1e15,
+                 "[1 MB, 1 PB] (e.g. \"8 GiB\")", "a larger expected specimen is an error");
+    });
+    table("container", "the vessel the specimen is made in", [&](auto& k) {
+        ContainerKeys& c = in.container;
+        k.choice("shape", c.shape,
+                 {{"cylinder", ContainerShape::cylinder}, {"box", ContainerShape::box}},
+                 "a cylinder (diameter, height) or a box (size)");
+        k.when("shape = \"cylinder\"", c.shape == ContainerShape::cylinder, [&](auto& w) {
+            w.required("diameter", c.diameter, Dimension::length, 1e-6, 1e3, "(0, 1000] m",
+                       "inner diameter");
+            w.required("height", c.height, Dimension::length, 1e-6, 1e3, "(0, 1000] m",
+                       "inner height");
+        });
+        k.when("shape = \"box\"", c.shape == ContainerShape::box, [&](auto& w) {
+            w.lengths("size", c.size, std::numeric_limits<double>::min(), 1e3, "(0, 1000] m",
+                      "inner edges along x, y and z");
+        });
+    });
+    table("gradation", "the soil's grading, as given", [&](auto& k) {
+        GradationKeys& g = in.gradation;
+        k.rows("ranges", g.ranges, {Dimension::length, Dimension::length, Dimension::none},
+               "[[coarse, fine, mass %], …], the percentages summing to 100 ± 0.5 (give ranges "
+               "or curve)");
+        k.rows("curve", g.curve, {Dimension::length, Dimension::none},
+               "[[size, % passing], …], finest first, from 0 % to 100 %");
+        k.choice("within", g.within,
+                 {{"uniform_diameter", WithinRange::uniform_diameter},
+                  {"uniform_volume", WithinRange::uniform_volume},
+                  {"gaussian", WithinRange::gaussian}},
+                 "sizes inside a range: uniform in diameter (PFC's), in volume (a straight "
+                 "cumulative curve), or gaussian");
+        k.number("gauss_sigma", g.gauss_sigma, Dimension::none, 1e-3, 10.0,
+                 "(0, 10] (standard deviation / range width)",
+                 "gaussian: standard deviation over the range width (truncated to the range)");
+        k.boolean("normalise", g.normalise,
+                  "accept percentages that do not sum to 100, and rescale them");
+    });
+    table("scaling", "making the grading fit the specimen (docs/specimens.md)", [&](auto& k) {
+        k.choice("method", s.scaling.method,
+                 {{"none", ScalingMethod::none},
+                  {"scalp", ScalingMethod::scalp},
+                  {"equal_amount", ScalingMethod::equal_amount},
+                  {"weighted_average", ScalingMethod::weighted_average},
+                  {"parallel_shift", ScalingMethod::parallel_shift}},
+                 "how the fines below the cut-off are treated, or every size shifted");
+        const ScalingMethod sm = s.scaling.method;
+        k.when("method = \"scalp\", \"equal_amount\" or \"weighted_average\"",
+               sm == ScalingMethod::scalp || sm == ScalingMethod::equal_amount ||
+                   sm == ScalingMethod::weighted_average,
+               [&](auto& w) {
+                   w.required("cutoff", s.scaling.cutoff, Dimension::length, 1e-9, inf, "> 0 m",
+                              "smallest size kept");
+               });
+        k.number("replace_up_to", s.scaling.replace_up_to, Dimension::length, 0.0, inf, ">= 0 m",
+                 "equal_amount: the sizes that take over the fines' mass (0: the upper edge of "
+                 "the first range above the cut-off)");
+        k.number("shift_ratio", s.scaling.shift_ratio, Dimension::none, 0.0, 1e6,
+                 "[0, 1e6] (0: from the maximum-size rule)",
+                 "parallel_shift: every size divided by it");
+        k.number("max_size_ratio", s.max_size_ratio, Dimension::none, 1.0, 1e4, "[1, 1e4]",
+                 "the largest particle should not exceed the smallest dimension / this");
+    });
+    table("material", "the particles' material and contacts", [&](auto& k) {
+        k.text("name", m.name, "the material's name (\"wall\" is the walls')");
+        k.number("density", m.density, Dimension::density, 1.0, 1e5, "[1, 1e5] kg/m3",
+                 "particle density");
+        linear_contact_keys(k, m.particle_contact);
+        if constexpr (std::decay_t<decltype(k)>::reading) { // the walls' defaults follow
+            m.wall_contact = m.particle_contact;
+            m.wall_contact.friction = 0.0, m.wall_contact.damp_normal = 0.0;
+        }
+        k.table("wall",
+                "particle–wall contacts (default: the particles', without friction and "
+                "normal damping)",
+                [&](auto& w) { linear_contact_keys(w, m.wall_contact); });
+    });
+    table("preparation", "how the specimen is made (docs/specimens.md)", [&](auto& k) {
+        constexpr bool reading = std::decay_t<decltype(k)>::reading;
+        k.choice("method", p.method,
+                 {{"expansion", PrepMethod::expansion}, {"servo", PrepMethod::servo}},
+                 "radius expansion to the target porosity, or servo compression to a stress");
+        k.required("porosity", p.porosity, Dimension::none, 0.01, 0.99, "(0, 1)",
+                   "target porosity");
+        k.number("insert_radius_fraction", p.insert_radius_fraction, Dimension::none, 0.05, 1.0,
+                 "[0.05, 1]", "particles are inserted at this fraction of their final radii");
+        k.number("growth_per_step", p.growth_per_step, Dimension::none, 1e-6, 1e-2, "[1e-6, 1e-2]",
+                 "per step, the largest particle grows by this times the smallest radius");
+        k.number("local_damping", p.local_damping, Dimension::none, 0.0, 0.99, "[0, 0.99]",
+                 "local damping while preparing");
+        k.when("method = \"servo\"", p.method == PrepMethod::servo, [&](auto& w) {
+            w.required("stress", p.stress, Dimension::stress, 1.0, 1e9, "[1 Pa, 1 GPa]",
+                       "isotropic target stress");
+            if constexpr (reading) p.friction = m.particle_contact.friction;
+            w.computed("friction", p.friction, Dimension::none, 0.0, 10.0, "[0, 10]",
+                       "material.friction",
+                       "friction while compressing, times friction_factor while the specimen "
+                       "is looser than the target");
+            w.number("friction_factor", p.friction_factor, Dimension::none, 0.1, 0.99,
+                     "[0.1, 0.99]", "see friction");
+            w.number("initial_porosity", p.initial_porosity, Dimension::none, p.porosity, 0.9,
+                     reading ? fmt::format("[porosity = {}, 0.9]", p.porosity)
+                             : std::string("[porosity, 0.9]"),
+                     "porosity of the enlarged vessel the particles grow in");
+            // Soft enough that the mean overlap is about σ/E* = 1/3000 of a diameter while
+            // compressing (the test's stiffness is restored afterwards; docs/specimens.md).
+            if constexpr (reading)
+                p.stiffness_factor = std::fmin(1.0, 3000.0 * p.stress / m.particle_contact.emod);
+            w.computed("stiffness_factor", p.stiffness_factor, Dimension::none, 1e-6, 1.0,
+                       "[1e-6, 1]", "min(1, 3000 stress/emod)",
+                       "contact stiffnesses while compressing, as a fraction of the test's");
+        });
+        k.boolean("check_reachable", s.check_reachable,
+                  "refuse a porosity below the densest random packing of the grading");
+        k.optional("emin", s.e_min, Dimension::none, 0.0, 10.0, "[0, 10]",
+                   "minimum void ratio (with emax: the relative density is reported)");
+        k.optional("emax", s.e_max, Dimension::none, s.e_min.value_or(0.0), 10.0, "(emin, 10]",
+                   "maximum void ratio");
+        k.table("equilibrium", "when a stage of the preparation is in equilibrium", [&](auto& e) {
+            EquilibriumCriteria& q = p.equilibrium;
+            e.number("unbalanced_force_ratio", q.unbalanced_force_ratio, Dimension::none, 1e-9, 1.0,
+                     "[1e-9, 1]", "mean resultant force / mean contact force");
+            if constexpr (reading)
+                q.stage_unbalanced_force_ratio = std::fmax(1e-2, q.unbalanced_force_ratio);
+            e.computed(
+                "stage_unbalanced_force_ratio", q.stage_unbalanced_force_ratio, Dimension::none,
+                q.unbalanced_force_ratio, 1.0,
+                reading ? fmt::format("[unbalanced_force_ratio = {}, 1]", q.unbalanced_force_ratio)
+                        : std::string("[unbalanced_force_ratio, 1]"),
+                "max(1e-2, unbalanced_force_ratio)",
+                "servo: ends each intermediate friction stage");
+            e.number("stress_tolerance", q.stress_tolerance, Dimension::none, 1e-6, 0.5,
+                     "[1e-6, 0.5]",
+                     "servo: every wall's stress, averaged over the check interval, within this "
+                     "fraction of the target");
+            e.integer("max_steps", q.max_steps, 100, 1'000'000'000,
+                      "steps per stage; running out is reported as \"equilibrium NOT reached\"");
+            e.integer("check_interval", q.check_interval, 1, 100000,
+                      "steps between equilibrium checks");
+        });
+    });
 }
 
-Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
-    t.only({"ranges", "curve", "within", "gauss_sigma", "normalise"});
-    const bool normalise = t.boolean("normalise", false);
-    const std::string within =
-        t.choice("within", {"uniform_diameter", "uniform_volume", "gaussian"}, "uniform_diameter");
-    const WithinRange w = within == "gaussian"         ? WithinRange::gaussian
-                          : within == "uniform_volume" ? WithinRange::uniform_volume
-                                                       : WithinRange::uniform_diameter;
-    const double sigma = t.number("gauss_sigma", Dimension::none, 1.0 / 6.0, 1e-3, 10.0,
-                                  "(0, 10] (standard deviation / range width)");
+/// The gradation of the keys read: its ranges or curve checked (errors through `t`).
+Gradation gradation_of(const GradationKeys& in, const TomlReader& t,
+                       std::vector<std::string>& notes) {
+    const bool normalise = in.normalise;
     if (t.has("ranges") == t.has("curve"))
         t.fail("ranges", "give either ranges = [[coarse, fine, mass %], ...] or curve = [[size, % "
                          "passing], ...], not both and not neither");
     std::vector<SizeRange> ranges;
     if (t.has("ranges")) {
-        const auto rows = t.rows("ranges", {Dimension::length, Dimension::length, Dimension::none});
+        const auto& rows = in.ranges;
         double sum = 0.0;
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const std::string key = fmt::format("ranges[{}]", i);
@@ -91,7 +219,7 @@ Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
                                              ranges[i - 1].d_hi * 1e3, ranges[i - 1].d_lo * 1e3,
                                              ranges[i].d_hi * 1e3, ranges[i].d_lo * 1e3));
     } else {
-        const auto rows = t.rows("curve", {Dimension::length, Dimension::none});
+        const auto& rows = in.curve;
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const std::string key = fmt::format("curve[{}]", i);
             if (!(rows[i][0] > 0.0)) t.fail(key, "size must be > 0");
@@ -114,142 +242,73 @@ Gradation read_gradation(const TomlReader& t, std::vector<std::string>& notes) {
                 ranges.push_back(
                     {rows[i - 1][0], rows[i][0], (rows[i][1] - rows[i - 1][1]) / rows.back()[1]});
     }
-    return Gradation(std::move(ranges), w, sigma);
+    return Gradation(std::move(ranges), in.within, in.gauss_sigma);
 }
 
 } // namespace
 
-engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& d) {
-    engine::LinearParams p = engine::LinearParams::from_modulus(
-        t.number("emod", Dimension::stress, d.emod, 1.0, 1e13, "(0, 1e13] Pa"),
-        t.number("kratio", Dimension::none, d.kratio, 1e-3, 1e3, "[0.001, 1000]"),
-        t.number("friction", Dimension::none, d.friction, 0.0, 10.0, "[0, 10]"));
-    p.damp_normal = t.number("damp_normal", Dimension::none, d.damp_normal, 0.0, 1.0, "[0, 1]");
-    p.damp_shear = t.number("damp_shear", Dimension::none, d.damp_shear, 0.0, 1.0, "[0, 1]");
-    const auto& names = engine::dashpot_mode_names;
-    const std::string mode = t.choice("dashpot_mode", {names[0], names[1], names[2], names[3]},
-                                      names[static_cast<int>(d.dashpot_mode)]);
-    p.dashpot_mode = engine::dashpot_mode_named(mode);
+engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& defaults) {
+    KeyReader k(t);
+    engine::LinearParams p = defaults;
+    linear_contact_keys(k, p);
+    p.stiffness = engine::StiffnessMethod::deformability;
     return p;
+}
+
+PrepareKeys prepare_defaults(const std::string& path) {
+    PrepareKeys in;
+    PrepareScenario& s = in.scenario;
+    s.file = path;
+    const std::filesystem::path file(path);
+    s.output = (file.parent_path() / (file.stem().string() + "-specimen")).string();
+    s.memory_budget = 8.0 * 1073741824.0;
+    s.material.particle_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
+    s.material.wall_contact = s.material.particle_contact;
+    s.material.wall_contact.friction = 0.0;
+    return in;
 }
 
 PrepareScenario read_prepare_scenario(const std::string& path) {
     if (!std::filesystem::exists(path)) throw SetupError(fmt::format("{}: no such file", path));
-    const TomlReader root(path);
-    root.only(
-        {"specimen", "container", "gradation", "scaling", "material", "preparation", "clumps"});
-    PrepareScenario s;
-    s.file = path;
-
-    const TomlReader sp = root.table("specimen");
-    sp.only({"seed", "output", "memory_budget"});
-    s.prep.seed = static_cast<std::uint64_t>(
-        sp.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-    const auto stem = std::filesystem::path(path).stem().string();
-    s.output = sp.string(
-        "output", (std::filesystem::path(path).parent_path() / (stem + "-specimen")).string());
-    s.memory_budget = sp.number("memory_budget", Dimension::memory, 8.0 * 1073741824.0, 1e6, 1e15,
-                                "[1 MB, 1 PB] (e.g. \"8 GiB\")");
-
-    const TomlReader ct = root.table("container");
-    s.container = read_container(ct);
-
-    s.gradation = read_gradation(root.table("gradation"), s.notes);
-
-    const TomlReader sc = root.table("scaling");
-    sc.only({"method", "cutoff", "replace_up_to", "shift_ratio", "max_size_ratio"});
-    const std::string method = sc.choice(
-        "method", {"none", "scalp", "equal_amount", "weighted_average", "parallel_shift"}, "none");
-    s.scaling.method = method == "scalp"              ? ScalingMethod::scalp
-                       : method == "equal_amount"     ? ScalingMethod::equal_amount
-                       : method == "weighted_average" ? ScalingMethod::weighted_average
-                       : method == "parallel_shift"   ? ScalingMethod::parallel_shift
-                                                      : ScalingMethod::none;
-    const bool cuts = s.scaling.method == ScalingMethod::scalp ||
-                      s.scaling.method == ScalingMethod::equal_amount ||
-                      s.scaling.method == ScalingMethod::weighted_average;
-    if (cuts)
-        s.scaling.cutoff = sc.number("cutoff", Dimension::length, {}, 1e-9, inf, "> 0 m");
-    else if (sc.has("cutoff"))
-        sc.fail("cutoff", fmt::format("is not used by method = \"{}\"", method));
-    s.scaling.replace_up_to =
-        sc.number("replace_up_to", Dimension::length, 0.0, 0.0, inf, ">= 0 m");
-    s.scaling.shift_ratio = sc.number("shift_ratio", Dimension::none, 0.0, 0.0, 1e6,
-                                      "[0, 1e6] (0: from the maximum-size rule)");
-    s.max_size_ratio = sc.number("max_size_ratio", Dimension::none, 5.0, 1.0, 1e4, "[1, 1e4]");
-
-    const TomlReader mt = root.table("material");
-    mt.only({"name", "density", "emod", "kratio", "friction", "damp_normal", "damp_shear",
-             "dashpot_mode", "wall"});
-    s.material.name = mt.string("name", "soil");
-    if (s.material.name == "wall") mt.fail("name", "\"wall\" is reserved for the walls' material");
-    s.material.density =
-        mt.number("density", Dimension::density, 2650.0, 1.0, 1e5, "[1, 1e5] kg/m3");
-    s.material.particle_contact =
-        read_contact(mt, engine::LinearParams::from_modulus(1e8, 1.5, 0.5));
-    const TomlReader wt = mt.table("wall");
-    wt.only({"emod", "kratio", "friction", "damp_normal", "damp_shear", "dashpot_mode"});
-    engine::LinearParams wall_default = s.material.particle_contact;
-    wall_default.friction = 0.0, wall_default.damp_normal = 0.0;
-    s.material.wall_contact = read_contact(wt, wall_default);
-
-    const TomlReader pt = root.table("preparation");
-    pt.only({"method", "porosity", "insert_radius_fraction", "growth_per_step", "local_damping",
-             "stress", "friction", "friction_factor", "initial_porosity", "stiffness_factor",
-             "check_reachable", "emin", "emax", "equilibrium"});
-    auto& p = s.prep;
-    p.method = pt.choice("method", {"expansion", "servo"}, "expansion") == "servo"
-                   ? PrepMethod::servo
-                   : PrepMethod::expansion;
-    p.porosity = pt.number("porosity", Dimension::none, {}, 0.01, 0.99, "(0, 1)");
-    p.insert_radius_fraction =
-        pt.number("insert_radius_fraction", Dimension::none, 0.5, 0.05, 1.0, "[0.05, 1]");
-    p.growth_per_step =
-        pt.number("growth_per_step", Dimension::none, 2e-4, 1e-6, 1e-2, "[1e-6, 1e-2]");
-    p.local_damping = pt.number("local_damping", Dimension::none, 0.7, 0.0, 0.99, "[0, 0.99]");
-    if (p.method == PrepMethod::servo) {
-        p.stress = pt.number("stress", Dimension::stress, {}, 1.0, 1e9, "[1 Pa, 1 GPa]");
-        p.friction = pt.number("friction", Dimension::none, s.material.particle_contact.friction,
-                               0.0, 10.0, "[0, 10]");
-        p.friction_factor =
-            pt.number("friction_factor", Dimension::none, 0.8, 0.1, 0.99, "[0.1, 0.99]");
-        p.initial_porosity = pt.number("initial_porosity", Dimension::none, 0.55, p.porosity, 0.9,
-                                       fmt::format("[porosity = {}, 0.9]", p.porosity).c_str());
-        // Default: contacts soft enough that the mean overlap is ~σ/E* = 1/3000 of a diameter
-        // while compressing (stiffer grains are restored afterwards; docs/specimens.md).
-        const double soft = std::fmin(1.0, 3000.0 * p.stress / s.material.particle_contact.emod);
-        p.stiffness_factor =
-            pt.number("stiffness_factor", Dimension::none, soft, 1e-6, 1.0, "[1e-6, 1]");
-    } else {
-        for (const char* k :
-             {"stress", "friction", "friction_factor", "initial_porosity", "stiffness_factor"})
-            if (pt.has(k)) pt.fail(k, "is used by method = \"servo\" only");
-    }
-    s.check_reachable = pt.boolean("check_reachable", true);
+    PrepareKeys in = prepare_defaults(path);
+    auto declare = [&](auto& k) {
+        prepare_tables(in, [&](const char* name, const char* title, auto&& keys) {
+            k.table(name, title, keys);
+        });
+        k.external("clumps", clumps_doc);
+    };
+    KeyReader root{TomlReader(path)};
+    KeyReader tables = KeyReader::names_of(root.toml()); // an unknown table first
+    declare(tables);
+    root.toml().only(tables.names());
+    declare(root);
+    root.finish();
+    PrepareScenario& s = in.scenario;
+    const TomlReader& t = root.toml();
+    if (s.material.name == "wall")
+        t.table("material").fail("name", "\"wall\" is reserved for the walls' material");
+    const ContainerKeys& c = in.container;
+    s.container = c.shape == ContainerShape::cylinder ? Container::cylinder(c.diameter, c.height)
+                                                      : Container::box(c.size);
+    s.gradation = gradation_of(in.gradation, t.table("gradation"), s.notes);
+    const TomlReader pt = t.table("preparation");
     if (pt.has("emin") != pt.has("emax"))
         pt.fail(pt.has("emin") ? "emax" : "emin", "emin and emax come together");
-    if (pt.has("emin")) {
-        s.e_min = pt.number("emin", Dimension::none, {}, 0.0, 10.0, "[0, 10]");
-        s.e_max = pt.number("emax", Dimension::none, {}, *s.e_min, 10.0, "(emin, 10]");
-    }
-    const TomlReader eq = pt.table("equilibrium");
-    eq.only({"unbalanced_force_ratio", "stage_unbalanced_force_ratio", "stress_tolerance",
-             "max_steps", "check_interval"});
-    p.equilibrium.unbalanced_force_ratio =
-        eq.number("unbalanced_force_ratio", Dimension::none, 1e-3, 1e-9, 1.0, "[1e-9, 1]");
-    p.equilibrium.stage_unbalanced_force_ratio = eq.number(
-        "stage_unbalanced_force_ratio", Dimension::none,
-        std::fmax(1e-2, p.equilibrium.unbalanced_force_ratio), p.equilibrium.unbalanced_force_ratio,
-        1.0,
-        fmt::format("[unbalanced_force_ratio = {}, 1]", p.equilibrium.unbalanced_force_ratio)
-            .c_str());
-    p.equilibrium.stress_tolerance =
-        eq.number("stress_tolerance", Dimension::none, 0.01, 1e-6, 0.5, "[1e-6, 0.5]");
-    p.equilibrium.max_steps =
-        static_cast<std::uint64_t>(eq.integer("max_steps", 500000, 100, 1'000'000'000));
-    p.equilibrium.check_interval = static_cast<int>(eq.integer("check_interval", 100, 1, 100000));
-    s.clumps = read_clump_scenario(root.table("clumps"), path);
-    return s;
+    s.clumps = read_clump_scenario(t.table("clumps"), path);
+    return std::move(s);
+}
+
+std::string prepare_key_reference() {
+    PrepareKeys in = prepare_defaults("<scenario>.toml");
+    in.scenario.output = "<scenario>-specimen";
+    std::string out;
+    auto table = [&](const char* name, const char* title, auto&& keys) {
+        KeyReference r(name, fmt::format("`[{}]` of a preparation scenario: {}", name, title));
+        keys(r);
+        out += "\n" + r.text();
+    };
+    prepare_tables(in, table);
+    return out + fmt::format("\n`[clumps]` of a preparation scenario: {}.\n", clumps_doc);
 }
 
 PreparePlan plan_prepare(const PrepareScenario& s) {

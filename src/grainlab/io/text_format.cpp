@@ -1,5 +1,8 @@
 #include "grainlab/io/text_format.hpp"
 
+#include "grainlab/io/keys.hpp"
+#include "grainlab/io/model_keys.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 
@@ -21,10 +24,9 @@ std::string json_number_line(const char* indent, const char* key, double value, 
 }
 
 std::string contact_toml(const engine::LinearParams& p) {
-    return fmt::format("emod = {}\nkratio = {}\nfriction = {}\ndamp_normal = {}\n"
-                       "damp_shear = {}\ndashpot_mode = {}\n",
-                       p.emod, p.kratio, p.friction, p.damp_normal, p.damp_shear,
-                       quoted(engine::dashpot_mode_names[static_cast<int>(p.dashpot_mode)]));
+    KeyWriter w("");
+    linear_contact_keys(w, p);
+    return w.lines();
 }
 
 } // namespace grainlab::io

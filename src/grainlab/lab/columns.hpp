@@ -203,6 +203,16 @@ std::string column_table() {
     return out;
 }
 
+/// The header of a test's history.csv (names with their units).
+template <class Row>
+std::string history_header() {
+    std::string out;
+    CsvHeader header(out);
+    const Row blank{};
+    Row::columns(header, blank);
+    return out;
+}
+
 /// history.csv of a test: the header, then one line per row.
 template <class Row>
 std::string history_csv(const std::vector<Row>& rows) {

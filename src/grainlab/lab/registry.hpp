@@ -66,6 +66,8 @@ std::string key_reference();
 
 /// docs/history-columns.md: every column of each test's history.csv, from its declaration.
 std::string column_reference();
+/// The name of every column of each test's history (without its unit), test after test.
+std::vector<std::string> column_names();
 
 /// Calls `f.template operator()<Kind>(scenario)` with the kind of the scenario's test.
 template <class F>
