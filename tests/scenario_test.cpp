@@ -122,3 +122,19 @@ TEST(Scenario, AFolderOrAMissingFileIsRefusedNamingIt) {
     }
     std::filesystem::remove_all(dir);
 }
+
+TEST(Scenario, ClumpKeysAreCheckedLikeEveryOther) {
+    const std::string clumps =
+        std::string(base) + "[clumps]\nfrom = \"10 mm\"\n[[clumps.template]]\n";
+    const std::string axes = "axes = [\"30 mm\", \"20 mm\", \"12 mm\"]\n";
+    std::string e = error_of(clumps + "polyhedron = \"hexahedron\"\n" + axes + "fracton = 1\n");
+    EXPECT_NE(e.find("clumps.template[0].fracton"), std::string::npos) << e;
+    EXPECT_NE(e.find("did you mean 'fraction'"), std::string::npos) << e;
+    e = error_of(clumps + "polyhedron = \"hexahedron\"\n");
+    EXPECT_NE(e.find("clumps.template[0].axes: is required"), std::string::npos) << e;
+    e = error_of(clumps + "stl = \"stone.stl\"\n" + axes);
+    EXPECT_NE(e.find("clumps.template[0].axes: is used with a polyhedron only"), std::string::npos)
+        << e;
+    e = error_of(clumps + axes);
+    EXPECT_NE(e.find("clumps.template[0].stl: give either stl"), std::string::npos) << e;
+}

@@ -1,6 +1,7 @@
 #include "grainlab/io/clump_scenario.hpp"
 
 #include "grainlab/base/errors.hpp"
+#include "grainlab/io/keys.hpp"
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -8,131 +9,149 @@
 namespace grainlab::io {
 
 namespace {
-shapes::FillSettings read_fill(const TomlReader& t, const shapes::FillSettings& d) {
-    shapes::FillSettings f;
-    f.distance =
-        t.number("distance", Dimension::none, d.distance, 0.0, 179.999, "[0, 180) degrees");
-    f.ratio = t.number("ratio", Dimension::none, d.ratio, 1e-3, 1.0, "(0, 1]");
-    f.max_pebbles = static_cast<int>(t.integer("max_pebbles", d.max_pebbles, 1, 10000));
-    f.resolution = static_cast<int>(t.integer("resolution", d.resolution, 8, 200));
-    return f;
+/// The keys of a sphere fill, each defaulting to the field's value (the [clumps.fill] table's
+/// for a template or a class).
+template <class K, class F>
+void fill_keys(K& k, F& f) {
+    k.number("distance", f.distance, Dimension::none, 0.0, 179.999, "[0, 180) degrees",
+             "roundness: the angle at which neighbouring pebbles' surfaces cross, from 180°");
+    k.number("ratio", f.ratio, Dimension::none, 1e-3, 1.0, "(0, 1]",
+             "smallest over largest pebble radius");
+    k.integer("max_pebbles", f.max_pebbles, 1, 10000, "pebbles per grain at most");
+    k.integer("resolution", f.resolution, 8, 200,
+              "candidate grid nodes along the longest edge of the grain's box");
 }
 
-/// A [mean, standard deviation] pair.
-shapes::Spread read_spread(const TomlReader& t, const std::string& key, Dimension dim) {
-    const toml::array* a = t.has(key) ? t.node(key).as_array() : nullptr;
-    if (!a || a->size() != 2)
-        t.fail(key, "is required: [mean, standard deviation], e.g. [\"25.5 mm\", \"6.8 mm\"]");
-    const shapes::Spread s{t.quantity(*a->get(0), dim, key), t.quantity(*a->get(1), dim, key)};
-    if (!(s.mean > 0.0) || !(s.sd >= 0.0))
-        t.fail(key, fmt::format("mean {} and deviation {}; accepted: mean > 0, deviation ≥ 0",
-                                s.mean, s.sd));
-    return s;
-}
+/// What the keys of [clumps] hold: the scenario and the fill every template and class starts
+/// from.
+struct ClumpKeys {
+    ClumpScenario scenario;
+    shapes::FillSettings fill;
+    std::filesystem::path base; ///< the scenario's folder (STL paths are relative to it)
+};
 
-std::vector<double> read_list(const TomlReader& t, const std::string& key, std::size_t n,
-                              Dimension dim, const char* example) {
-    const toml::array* a = t.node(key).as_array();
-    if (!a || a->size() != n) t.fail(key, fmt::format("must hold {} values, e.g. {}", n, example));
-    std::vector<double> v;
-    for (std::size_t i = 0; i < n; ++i) v.push_back(t.quantity(*a->get(i), dim, key));
-    return v;
-}
-
-std::vector<TomlReader> tables(const TomlReader& t, const std::string& key) {
-    std::vector<TomlReader> out;
-    if (!t.has(key)) return out;
-    const toml::array* a = t.node(key).as_array();
-    if (!a) t.fail(key, fmt::format("must be an array of tables: [[clumps.{}]]", key));
-    for (std::size_t i = 0; i < a->size(); ++i) {
-        const toml::table* tab = a->get(i)->as_table();
-        if (!tab) t.fail(key, "must be an array of tables");
-        out.emplace_back(t.file(), *tab, fmt::format("{}.{}[{}]", t.prefix(), key, i));
-    }
-    return out;
+/// The keys of [clumps], declared once (keys.hpp).
+template <class K>
+void clump_keys(K& k, ClumpKeys& in) {
+    constexpr bool reading = std::decay_t<decltype(k)>::reading;
+    ClumpScenario& s = in.scenario;
+    k.number("from", s.from_size, Dimension::length, 0.0, 1e3, "[0, 1000] m",
+             "grains of this size and larger are clumps (required with a template or a class)");
+    k.boolean("delete_overlapped_spheres", s.delete_overlapped_spheres,
+              "spheres overlapping a clump once it is placed are deleted");
+    k.table("fill", "how every template and class is filled with pebbles (each may override it)",
+            [&](auto& f) { fill_keys(f, in.fill); });
+    TemplateSpec first_template;
+    first_template.name = "template <n>";
+    first_template.unit = 1e-3;
+    first_template.fill = in.fill;
+    k.each("template", s.templates, first_template,
+           "a grain shape (an STL surface or a polyhedron) and its share of the clumps' volume",
+           [&](auto& t, TemplateSpec& ts, std::size_t i) {
+               constexpr bool item_reading = std::decay_t<decltype(t)>::reading;
+               if constexpr (item_reading) ts.name = fmt::format("template {}", i + 1);
+               t.text("name", ts.name, "the template's name in the log and the report");
+               t.number("fraction", ts.fraction, Dimension::none, 1e-9, 1e9, "> 0",
+                        "its share of the clumps' volume (the shares are normalised)");
+               fill_keys(t, ts.fill);
+               t.one_of("stl", "polyhedron",
+                        "give either stl = \"file.stl\" or polyhedron = \"hexahedron\" "
+                        "(tetrahedron, pentahedron) with axes = [L, W, t]");
+               t.text("stl", ts.stl, "STL file of the surface, relative to the scenario");
+               t.when("an stl", !ts.stl.empty(), [&](auto& w) {
+                   w.choice("unit", ts.unit, {{"m", 1.0}, {"cm", 1e-2}, {"mm", 1e-3}},
+                            "unit of the STL's coordinates");
+               });
+               shapes::PolyhedronSpec p = ts.polyhedron.value_or(shapes::PolyhedronSpec{});
+               std::vector<double> axes{p.L, p.W, p.t};
+               std::vector<double> angles{p.angle_abc, p.angle_abf, p.angle_adh};
+               t.when("a polyhedron", ts.stl.empty(), [&](auto& w) {
+                   w.choice("polyhedron", p.kind,
+                            {{"tetrahedron", shapes::PolyhedronKind::tetrahedron},
+                             {"pentahedron", shapes::PolyhedronKind::pentahedron},
+                             {"hexahedron", shapes::PolyhedronKind::hexahedron}},
+                            "a polyhedron of these axes and corner angles instead of an STL");
+                   w.values("axes", axes, 3, Dimension::length, "[\"30 mm\", \"20 mm\", \"12 mm\"]",
+                            true, "long, middle and short axes L ≥ W ≥ t");
+                   w.values("angles", angles, 3, Dimension::none, "[80, 75, 70]", false,
+                            "corner angles [°] in (45, 90]");
+               });
+               if constexpr (item_reading) {
+                   if (t.collecting()) return;
+                   if (!ts.stl.empty()) {
+                       ts.stl = (in.base / ts.stl).string();
+                       if (!std::filesystem::exists(ts.stl))
+                           t.toml().fail("stl", fmt::format("{}: no such file", ts.stl));
+                   } else {
+                       p.L = axes[0], p.W = axes[1], p.t = axes[2];
+                       p.angle_abc = angles[0], p.angle_abf = angles[1], p.angle_adh = angles[2];
+                       try {
+                           shapes::make_polyhedron(p); // checks the axes and angles now
+                       } catch (const SetupError& e) {
+                           t.toml().fail("axes", e.what());
+                       }
+                       ts.polyhedron = p;
+                   }
+               }
+           });
+    prep::ShapeClass first_class;
+    first_class.fill = in.fill;
+    k.each("class", s.classes, first_class,
+           "a size range whose grains draw their shapes from statistics (docs/clumps.md)",
+           [&](auto& t, prep::ShapeClass& c, std::size_t) {
+               constexpr bool item_reading = std::decay_t<decltype(t)>::reading;
+               shapes::ShapeStatistics& st = c.stats;
+               std::vector<double> range{c.d_hi, c.d_lo};
+               t.values("range", range, 2, Dimension::length, "[\"50 mm\", \"20 mm\"]", true,
+                        "[coarse, fine]: the sizes of the class");
+               t.spread("L", st.L, Dimension::length, false,
+                        "long axis; informative, as the grains take L = t · aspect");
+               t.spread("W", st.W, Dimension::length, true, "middle axis");
+               t.spread("t", st.t, Dimension::length, true, "short axis");
+               t.spread("aspect", st.aspect, Dimension::none, true, "L/t");
+               t.spread("angularity", st.angularity, Dimension::none, true,
+                        "angularity coefficient (contour excess over the convex contour)");
+               std::vector<double> shares{st.hexahedra, st.pentahedra, st.tetrahedra};
+               t.values("shares", shares, 3, Dimension::none, "[1, 1, 1]", false,
+                        "hexahedra, pentahedra and tetrahedra among the grains");
+               t.number("angle_min", st.angle_min, Dimension::none, 45.001, 90.0,
+                        "(45, 90] degrees", "corner angles are uniform in [angle_min, 90]°");
+               fill_keys(t, c.fill);
+               if constexpr (item_reading) {
+                   if (t.collecting()) return;
+                   c.d_hi = range[0], c.d_lo = range[1];
+                   if (!(c.d_hi > c.d_lo && c.d_lo >= 0.0))
+                       t.toml().fail("range", "write it as [coarse, fine] with coarse > fine ≥ 0");
+                   st.hexahedra = shares[0], st.pentahedra = shares[1], st.tetrahedra = shares[2];
+                   shapes::validate(st,
+                                    fmt::format("{}: [{}]", t.toml().file(), t.toml().prefix()));
+               }
+           });
 }
 } // namespace
 
 ClumpScenario read_clump_scenario(const TomlReader& t, const std::string& scenario) {
-    ClumpScenario s;
-    t.only({"from", "delete_overlapped_spheres", "fill", "template", "class"});
-    if (!t.has("template") && !t.has("class")) {
+    ClumpKeys in;
+    in.base = std::filesystem::path(scenario).parent_path();
+    if (!t.has("template") && !t.has("class")) { // spheres only
+        KeyReader known = KeyReader::names_of(t);
+        clump_keys(known, in);
+        t.only(known.names());
         if (t.has("from")) t.fail("from", "needs [[clumps.template]] or [[clumps.class]] tables");
-        return s;
+        return in.scenario;
     }
-    s.from_size = t.number("from", Dimension::length, {}, 0.0, 1e3, "[0, 1000] m");
-    s.delete_overlapped_spheres = t.boolean("delete_overlapped_spheres", false);
-    const TomlReader ft = t.table("fill");
-    ft.only({"distance", "ratio", "max_pebbles", "resolution"});
-    const shapes::FillSettings fill = read_fill(ft, {});
-    const std::filesystem::path base = std::filesystem::path(scenario).parent_path();
-    for (const TomlReader& tt : tables(t, "template")) {
-        tt.only({"name", "stl", "unit", "polyhedron", "axes", "angles", "fraction", "distance",
-                 "ratio", "max_pebbles", "resolution"});
-        TemplateSpec ts;
-        ts.name = tt.string("name", fmt::format("template {}", s.templates.size() + 1));
-        ts.fraction = tt.number("fraction", Dimension::none, 1.0, 1e-9, 1e9, "> 0");
-        ts.fill = read_fill(tt, fill);
-        if (tt.has("stl") == tt.has("polyhedron"))
-            tt.fail("stl", "give either stl = \"file.stl\" or polyhedron = \"hexahedron\" "
-                           "(tetrahedron, pentahedron) with axes = [L, W, t]");
-        if (tt.has("stl")) {
-            ts.stl = (base / tt.string("stl", {})).string();
-            if (!std::filesystem::exists(ts.stl))
-                tt.fail("stl", fmt::format("{}: no such file", ts.stl));
-            const std::string unit = tt.choice("unit", {"m", "cm", "mm"}, "mm");
-            ts.unit = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : 1e-3;
-        } else {
-            const std::string kind =
-                tt.choice("polyhedron", {"tetrahedron", "pentahedron", "hexahedron"}, {});
-            shapes::PolyhedronSpec p;
-            p.kind = kind == "tetrahedron"   ? shapes::PolyhedronKind::tetrahedron
-                     : kind == "pentahedron" ? shapes::PolyhedronKind::pentahedron
-                                             : shapes::PolyhedronKind::hexahedron;
-            if (!tt.has("axes")) tt.fail("axes", "is required with polyhedron: [L, W, t]");
-            const auto ax =
-                read_list(tt, "axes", 3, Dimension::length, "[\"30 mm\", \"20 mm\", \"12 mm\"]");
-            p.L = ax[0], p.W = ax[1], p.t = ax[2];
-            if (tt.has("angles")) {
-                const auto an = read_list(tt, "angles", 3, Dimension::none, "[80, 75, 70]");
-                p.angle_abc = an[0], p.angle_abf = an[1], p.angle_adh = an[2];
-            }
-            try {
-                shapes::make_polyhedron(p); // checks the axes and angles now
-            } catch (const SetupError& e) {
-                tt.fail("axes", e.what());
-            }
-            ts.polyhedron = p;
-        }
-        s.templates.push_back(ts);
-    }
-    for (const TomlReader& ct : tables(t, "class")) {
-        ct.only({"range", "L", "W", "t", "aspect", "angularity", "shares", "angle_min", "distance",
-                 "ratio", "max_pebbles", "resolution"});
-        prep::ShapeClass c;
-        if (!ct.has("range"))
-            ct.fail("range", "is required: [coarse, fine], e.g. [\"50 mm\", \"20 mm\"]");
-        const auto r = read_list(ct, "range", 2, Dimension::length, "[\"50 mm\", \"20 mm\"]");
-        c.d_hi = r[0], c.d_lo = r[1];
-        if (!(c.d_hi > c.d_lo && c.d_lo >= 0.0))
-            ct.fail("range", "write it as [coarse, fine] with coarse > fine ≥ 0");
-        auto& st = c.stats;
-        if (ct.has("L")) st.L = read_spread(ct, "L", Dimension::length);
-        st.W = read_spread(ct, "W", Dimension::length);
-        st.t = read_spread(ct, "t", Dimension::length);
-        st.aspect = read_spread(ct, "aspect", Dimension::none);
-        st.angularity = read_spread(ct, "angularity", Dimension::none);
-        if (ct.has("shares")) {
-            const auto sh = read_list(ct, "shares", 3, Dimension::none, "[1, 1, 1]");
-            st.hexahedra = sh[0], st.pentahedra = sh[1], st.tetrahedra = sh[2];
-        }
-        st.angle_min =
-            ct.number("angle_min", Dimension::none, 60.0, 45.001, 90.0, "(45, 90] degrees");
-        shapes::validate(st, fmt::format("{}: [{}]", ct.file(), ct.prefix()));
-        c.fill = read_fill(ct, fill);
-        s.classes.push_back(c);
-    }
-    return s;
+    if (!t.has("from"))
+        t.fail("from", "is required with templates or classes; accepted: [0, 1000] m");
+    KeyReader::read(t, [&](KeyReader& k) { clump_keys(k, in); });
+    return in.scenario;
+}
+
+std::string clump_key_reference() {
+    ClumpKeys in;
+    KeyReference r("clumps", "`[clumps]` of a preparation scenario: grains from a size up as "
+                             "rigid clumps (none: spheres only)");
+    clump_keys(r, in);
+    return r.text();
 }
 
 prep::ClumpMix build_clump_mix(const ClumpScenario& s,

@@ -33,6 +33,8 @@ struct ClumpScenario {
 
 /// Reads the [clumps] table (absent: inactive). `scenario` is the file's path.
 ClumpScenario read_clump_scenario(const TomlReader& t, const std::string& scenario);
+/// The Markdown reference of the [clumps] keys (docs/scenario-keys.md).
+std::string clump_key_reference();
 
 /// Builds the templates; `say` receives one line per template with its fidelity.
 prep::ClumpMix build_clump_mix(const ClumpScenario& s,

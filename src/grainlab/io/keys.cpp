@@ -64,6 +64,33 @@ void KeyReader::lengths(const char* name, math::Vec3& v, double lo, double hi,
     v = {e[0], e[1], e[2]};
 }
 
+void KeyReader::values(const char* name, std::vector<double>& v, std::size_t n, Dimension d,
+                       const char* example, bool required, const char*) {
+    if (declare(name)) return;
+    if (!t_.has(name)) {
+        if (required) t_.fail(name, fmt::format("is required: {} values, e.g. {}", n, example));
+        return;
+    }
+    const toml::array* a = t_.node(name).as_array();
+    if (!a || a->size() != n)
+        t_.fail(name, fmt::format("must hold {} values, e.g. {}", n, example));
+    v.clear();
+    for (std::size_t i = 0; i < n; ++i) v.push_back(t_.quantity(*a->get(i), d, name));
+}
+
+void KeyReader::spread(const char* name, shapes::Spread& v, Dimension d, bool required,
+                       const char*) {
+    if (declare(name)) return;
+    if (!t_.has(name) && !required) return;
+    const toml::array* a = t_.has(name) ? t_.node(name).as_array() : nullptr;
+    if (!a || a->size() != 2)
+        t_.fail(name, "is required: [mean, standard deviation], e.g. [\"25.5 mm\", \"6.8 mm\"]");
+    v = {t_.quantity(*a->get(0), d, name), t_.quantity(*a->get(1), d, name)};
+    if (!(v.mean > 0.0) || !(v.sd >= 0.0))
+        t_.fail(name, fmt::format("mean {} and deviation {}; accepted: mean > 0, deviation ≥ 0",
+                                  v.mean, v.sd));
+}
+
 std::string KeyWriter::text() const {
     return fmt::format("[{}]\n{}{}", prefix_, keys_, tables_);
 }
@@ -91,8 +118,20 @@ void KeyWriter::spheres(const char* name, const std::vector<measure::SphereRegio
 
 std::string KeyReference::text() const {
     return fmt::format("### {}\n\n| key | value | default | accepted | meaning |\n"
-                       "|---|---|---|---|---|\n{}{}",
-                       title_, rows_, tables_);
+                       "|---|---|---|---|---|\n{}{}{}",
+                       title_, rows_, notes_.empty() ? "" : "\n" + notes_ + "\n", tables_);
+}
+
+void KeyReference::values(const char* name, const std::vector<double>& v, std::size_t n,
+                          Dimension d, const char* example, bool required, const char* doc) {
+    row(name, fmt::format("{} {} (e.g. {})", n, quantity_text(d), example),
+        required ? std::string("required") : fmt::format("[{}]", list_of(v)), "", doc);
+}
+
+void KeyReference::spread(const char* name, const shapes::Spread&, Dimension d, bool required,
+                          const char* doc) {
+    row(name, fmt::format("[mean, standard deviation], {}", quantity_text(d)),
+        required ? "required" : "none", "mean > 0, deviation ≥ 0", doc);
 }
 
 void KeyReference::row(const char* name, const std::string& value, const std::string& fallback,

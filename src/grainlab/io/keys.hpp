@@ -22,7 +22,13 @@
 //   k.lengths(name, field, lo, hi, range, doc)   [x, y, z] lengths (required);
 //   k.when(condition, active, [&](auto& sub) { … })   keys that only `condition` uses
 //                                       (the reader refuses them when it does not hold);
-//   k.external(name, doc)               a sub-table read by its own reader.
+//   k.external(name, doc)               a sub-table read by its own reader;
+//   k.values(name, field, n, dimension, example, required, doc)  a list of n quantities;
+//   k.spread(name, field, dimension, required, doc)   [mean, standard deviation];
+//   k.one_of(a, b, message)             exactly one of the keys a and b is given;
+//   k.each(name, items, prototype, doc, [&](auto& sub, T& item, std::size_t i) { … })
+//                                       an array of tables [[name]], each read into a copy
+//                                       of the prototype.
 // K::reading is true for the reader only: a declaration sets computed defaults only then.
 // The field's value before reading is the default (the struct's own initialisers), and `range`
 // is the text of the accepted range that errors and the key reference quote. Three visitors
@@ -34,6 +40,7 @@
 #include "grainlab/io/toml_reader.hpp"
 #include "grainlab/math/vec3.hpp"
 #include "grainlab/measure/volumes.hpp"
+#include "grainlab/shapes/polyhedra.hpp"
 
 #include <cstdint>
 #include <fmt/format.h>
@@ -61,6 +68,19 @@ class KeyReader {
         return k;
     }
     const std::vector<std::string>& names() const { return names_; }
+    /// Reads what keys(reader) declares from `t`, refusing an unknown key (with the closest
+    /// known one) before reading any.
+    template <class F>
+    static void read(const TomlReader& t, F&& keys) {
+        KeyReader known = names_of(t);
+        keys(known);
+        t.only(known.names_);
+        KeyReader k(t);
+        keys(k);
+        k.finish();
+    }
+    /// Only collecting names (names_of): a declaration's checks of the values read wait.
+    bool collecting() const { return collect_; }
     const TomlReader& toml() const { return t_; }
     /// Throws SetupError for a key of the table that was not declared.
     void finish() const { t_.only(names_); }
@@ -106,12 +126,7 @@ class KeyReader {
     template <class F>
     void table(const char* name, const char*, F&& keys) {
         if (declare(name)) return;
-        KeyReader sub(t_.table(name));
-        KeyReader known = names_of(sub.t_); // an unknown key first, with the closest known one
-        keys(known);
-        sub.t_.only(known.names_);
-        keys(sub);
-        sub.finish();
+        read(t_.table(name), keys);
     }
     void required(const char* name, double& v, Dimension d, double lo, double hi,
                   const std::string& range, const char*) {
@@ -145,6 +160,21 @@ class KeyReader {
         names_.insert(names_.end(), group.names_.begin(), group.names_.end());
     }
     void external(const char* name, const char*) { declare(name); }
+    void values(const char* name, std::vector<double>& v, std::size_t n, Dimension d,
+                const char* example, bool required, const char*);
+    void spread(const char* name, shapes::Spread& v, Dimension d, bool required, const char*);
+    void one_of(const char* a, const char* b, const char* message) const {
+        if (!collect_ && t_.has(a) == t_.has(b)) t_.fail(a, message);
+    }
+    template <class T, class F>
+    void each(const char* name, std::vector<T>& items, const T& prototype, const char*, F&& keys) {
+        if (declare(name)) return;
+        for (const TomlReader& sub : t_.tables(name)) {
+            T item = prototype;
+            read(sub, [&](KeyReader& k) { keys(k, item, items.size()); });
+            items.push_back(std::move(item));
+        }
+    }
 
   private:
     /// Records a declared name; true when only collecting names.
@@ -264,12 +294,29 @@ class KeyReference {
         condition_.clear();
     }
     void external(const char* name, const char* doc) { row(name, "table", "none", "", doc); }
+    void values(const char* name, const std::vector<double>& v, std::size_t n, Dimension d,
+                const char* example, bool required, const char* doc);
+    void spread(const char* name, const shapes::Spread& v, Dimension d, bool required,
+                const char* doc);
+    void one_of(const char* a, const char* b, const char* message) {
+        notes_ += fmt::format("`{}` or `{}`: {}. ", a, b, message);
+    }
+    template <class T, class F>
+    void each(const char* name, const std::vector<T>&, const T& prototype, const char* doc,
+              F&& keys) {
+        KeyReference sub(prefix_ + "." + name,
+                         fmt::format("`[[{}.{}]]`, one table each: {}", prefix_, name, doc));
+        T item = prototype;
+        keys(sub, item, 0);
+        tables_ += "\n" + sub.text();
+    }
 
   private:
     void row(const char* name, const std::string& value, const std::string& fallback,
              const std::string& range, const char* doc);
     std::string prefix_, title_, rows_, tables_;
     std::string condition_; ///< of the `when` being listed
+    std::string notes_;     ///< printed under the table
 };
 
 } // namespace grainlab::io

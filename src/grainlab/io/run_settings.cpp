@@ -21,12 +21,10 @@ RunSettings read_run_settings(const TomlReader& root, const std::string& path,
 
     // The specimen: a saved folder, or a preparation scenario that makes it.
     const TomlReader sp = root.table("specimen");
-    sp.only({"folder", "prepare"});
-    if (sp.has("folder") == sp.has("prepare"))
-        sp.fail("folder", "give exactly one of specimen.folder (a saved specimen) and "
-                          "specimen.prepare (a preparation scenario)");
-    if (sp.has("prepare")) {
-        const fs::path prep = fs::path(path).parent_path() / sp.string("prepare", {});
+    std::string folder, prepare;
+    KeyReader::read(sp, [&](KeyReader& k) { specimen_keys(k, folder, prepare); });
+    if (!prepare.empty()) {
+        const fs::path prep = fs::path(path).parent_path() / prepare;
         if (!fs::exists(prep))
             sp.fail("prepare", fmt::format("no such file: {} (paths are relative to {})",
                                            prep.string(), path));
@@ -35,7 +33,7 @@ RunSettings read_run_settings(const TomlReader& root, const std::string& path,
         s.specimen_folder = ps.output;
         s.material = ps.material;
     } else {
-        s.specimen_folder = sp.string("folder", {});
+        s.specimen_folder = folder;
         if (!fs::exists(fs::path(s.specimen_folder) / "specimen.toml"))
             sp.fail("folder", fmt::format("no specimen in {} (make one with grainlab prepare, or "
                                           "give specimen.prepare instead)",

@@ -4,6 +4,7 @@
 // ([test], output.snapshot_every) are its own (lab/registry.hpp reads the whole file). Errors
 // name the file, the key and the range.
 
+#include "grainlab/io/keys.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
@@ -28,6 +29,19 @@ struct RunSettings {
     bool report = true;                 ///< write report.html at the end
     std::vector<std::string> overrides; ///< --set, as given
 };
+
+/// The keys of a run's [specimen] (keys.hpp): the saved specimen's folder, or the preparation
+/// scenario that makes it.
+template <class K>
+void specimen_keys(K& k, std::string& folder, std::string& prepare) {
+    k.one_of("folder", "prepare",
+             "give exactly one of specimen.folder (a saved specimen) and specimen.prepare (a "
+             "preparation scenario)");
+    k.text("folder", folder, "a saved specimen's folder (grainlab prepare writes one)");
+    k.text("prepare", prepare,
+           "a preparation scenario, relative to this file; its specimen is made first when "
+           "missing");
+}
 
 /// Reads and checks [specimen] and [material] of the scenario `path` (its root table `root`).
 /// The defaults of [material] are the material the specimen was made with (read from its

@@ -277,14 +277,9 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
         });
         k.external("clumps", clumps_doc);
     };
-    KeyReader root{TomlReader(path)};
-    KeyReader tables = KeyReader::names_of(root.toml()); // an unknown table first
-    declare(tables);
-    root.toml().only(tables.names());
-    declare(root);
-    root.finish();
+    const TomlReader t(path);
+    KeyReader::read(t, declare);
     PrepareScenario& s = in.scenario;
-    const TomlReader& t = root.toml();
     if (s.material.name == "wall")
         t.table("material").fail("name", "\"wall\" is reserved for the walls' material");
     const ContainerKeys& c = in.container;
@@ -308,7 +303,7 @@ std::string prepare_key_reference() {
         out += "\n" + r.text();
     };
     prepare_tables(in, table);
-    return out + fmt::format("\n`[clumps]` of a preparation scenario: {}.\n", clumps_doc);
+    return out + "\n" + clump_key_reference();
 }
 
 PreparePlan plan_prepare(const PrepareScenario& s) {

@@ -309,6 +309,20 @@ std::vector<std::vector<double>> TomlReader::rows(const std::string& key,
     return out;
 }
 
+std::vector<TomlReader> TomlReader::tables(const std::string& key) const {
+    std::vector<TomlReader> out;
+    if (!has(key)) return out;
+    const toml::array* a = node(key).as_array();
+    const std::string full = prefix_.empty() ? key : prefix_ + "." + key;
+    if (!a) fail(key, fmt::format("must be an array of tables: [[{}]]", full));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::table* t = a->get(i)->as_table();
+        if (!t) fail(key, fmt::format("must be an array of tables: [[{}]]", full));
+        out.emplace_back(file_, *t, fmt::format("{}[{}]", full, i));
+    }
+    return out;
+}
+
 void TomlReader::only(const std::vector<std::string>& known) const {
     for (const auto& [k, v] : *table_) {
         const std::string key(k.str());

@@ -36,6 +36,8 @@ class TomlReader {
     /// The node at key (which must exist: check has() first).
     const toml::node& node(const std::string& key) const { return *table_->get(key); }
     /// Sub-table (empty if absent, an error if the key holds something else).
+    /// The tables of the array of tables `key` ([[prefix.key]] in the file); none if absent.
+    std::vector<TomlReader> tables(const std::string& key) const;
     TomlReader table(const std::string& key) const;
 
     double number(const std::string& key, Dimension dim, std::optional<double> fallback, double lo,
