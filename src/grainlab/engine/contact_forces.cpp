@@ -480,7 +480,6 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
     std::uint8_t* __restrict touching = pc.touching.data();
     EnergyTally* __restrict tally = pass.tally;
     const bool bonds = pass.bonds, on_step = pass.on_step;
-    const double dt = pass.dt;
     auto flush = [&] {
         if (on_step) gather_step_velocities(pass, batch);
         (this->*pass.kernel)(pass, batch, cracks);
