@@ -33,7 +33,6 @@ struct ClumpKeys {
 /// The keys of [clumps], declared once (keys.hpp).
 template <class K>
 void clump_keys(K& k, ClumpKeys& in) {
-    constexpr bool reading = std::decay_t<decltype(k)>::reading;
     ClumpScenario& s = in.scenario;
     k.number("from", s.from_size, Dimension::length, 0.0, 1e3, "[0, 1000] m",
              "grains of this size and larger are clumps (required with a template or a class)");
