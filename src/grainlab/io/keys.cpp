@@ -91,6 +91,20 @@ void KeyReader::spread(const char* name, shapes::Spread& v, Dimension d, bool re
                                   v.mean, v.sd));
 }
 
+void KeyReader::strength(const char* name, double& v, bool& as_force, const char*) {
+    if (declare(name)) return;
+    if (!t_.has(name)) t_.fail(name, "is required: a force (\"10 N\") or a stress (\"150 kPa\")");
+    const auto* text = t_.node(name).as_string();
+    as_force = text && text->get().size() > 1 && text->get().back() == 'N';
+    v = t_.number(name, as_force ? Dimension::force : Dimension::stress, {}, 1e-12, 1e12,
+                  as_force ? "(0, 1e12] N" : "(0, 1e12] Pa");
+}
+
+void KeyWriter::strength(const char* name, double v, bool as_force, const char*) {
+    keys_ += as_force ? fmt::format("{} = \"{} N\"\n", name, v)
+                      : fmt::format("{} = {}  # Pa\n", name, v);
+}
+
 std::string KeyWriter::text() const {
     return fmt::format("[{}]\n{}{}", prefix_, keys_, tables_);
 }
@@ -117,6 +131,7 @@ void KeyWriter::spheres(const char* name, const std::vector<measure::SphereRegio
 }
 
 std::string KeyReference::text() const {
+    if (rows_.empty()) return notes_ + tables_; // only sub-tables: their titles say it all
     return fmt::format("### {}\n\n| key | value | default | accepted | meaning |\n"
                        "|---|---|---|---|---|\n{}{}{}",
                        title_, rows_, notes_.empty() ? "" : "\n" + notes_ + "\n", tables_);
@@ -126,6 +141,11 @@ void KeyReference::values(const char* name, const std::vector<double>& v, std::s
                           Dimension d, const char* example, bool required, const char* doc) {
     row(name, fmt::format("{} {} (e.g. {})", n, quantity_text(d), example),
         required ? std::string("required") : fmt::format("[{}]", list_of(v)), "", doc);
+}
+
+void KeyReference::strength(const char* name, double, bool, const char* doc) {
+    row(name, "force [N] as a string (N, kN, MN), or stress [Pa] (Pa, kPa, MPa, GPa)", "required",
+        "(0, 1e12]", doc);
 }
 
 void KeyReference::spread(const char* name, const shapes::Spread&, Dimension d, bool required,

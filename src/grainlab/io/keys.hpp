@@ -26,6 +26,8 @@
 //   k.values(name, field, n, dimension, example, required, doc)  a list of n quantities;
 //   k.spread(name, field, dimension, required, doc)   [mean, standard deviation];
 //   k.one_of(a, b, message)             exactly one of the keys a and b is given;
+//   k.strength(name, field, as_force, doc)  a force ("10 N") or a stress (a number in Pa, or
+//                                       "150 kPa"); `as_force` says which;
 //   k.each(name, items, prototype, doc, [&](auto& sub, T& item, std::size_t i) { … })
 //                                       an array of tables [[name]], each read into a copy
 //                                       of the prototype.
@@ -163,6 +165,7 @@ class KeyReader {
     void values(const char* name, std::vector<double>& v, std::size_t n, Dimension d,
                 const char* example, bool required, const char*);
     void spread(const char* name, shapes::Spread& v, Dimension d, bool required, const char*);
+    void strength(const char* name, double& v, bool& as_force, const char*);
     void one_of(const char* a, const char* b, const char* message) const {
         if (!collect_ && t_.has(a) == t_.has(b)) t_.fail(a, message);
     }
@@ -197,6 +200,8 @@ class KeyWriter {
     std::string text() const;
     /// The keys' lines alone.
     const std::string& lines() const { return keys_; }
+    /// The sub-tables' sections alone.
+    const std::string& tables() const { return tables_; }
 
     void number(const char* name, double v, Dimension d, double, double, const std::string&,
                 const char*);
@@ -227,6 +232,25 @@ class KeyWriter {
         keys(sub);
         tables_ += "\n" + sub.text();
     }
+    void required(const char* name, double v, Dimension d, double lo, double hi,
+                  const std::string& range, const char* doc) {
+        number(name, v, d, lo, hi, range, doc);
+    }
+    void optional(const char* name, const std::optional<double>& v, Dimension d, double lo,
+                  double hi, const std::string& range, const char* doc) {
+        if (v) number(name, *v, d, lo, hi, range, doc);
+    }
+    void computed(const char* name, double v, Dimension d, double lo, double hi,
+                  const std::string& range, const char*, const char* doc) {
+        number(name, v, d, lo, hi, range, doc);
+    }
+    void strength(const char* name, double v, bool as_force, const char*);
+    template <class F>
+    void when(const char*, bool active, F&& keys) {
+        if (active) keys(*this);
+    }
+    void one_of(const char*, const char*, const char*) {}
+    void external(const char*, const char*) {}
 
   private:
     std::string prefix_, keys_, tables_;
@@ -298,6 +322,7 @@ class KeyReference {
                 const char* example, bool required, const char* doc);
     void spread(const char* name, const shapes::Spread& v, Dimension d, bool required,
                 const char* doc);
+    void strength(const char* name, double, bool, const char* doc);
     void one_of(const char* a, const char* b, const char* message) {
         notes_ += fmt::format("`{}` or `{}`: {}. ", a, b, message);
     }

@@ -36,132 +36,214 @@ engine::ContactBondParams moisture_strengths(const TomlReader& t) {
 }
 
 namespace {
-/// What a model reads beyond its linear part, and writes back into the resolved scenario.
-struct ModelKeys {
-    ModelKind kind;                ///< its row of engine::model_row (the keyword)
-    std::vector<const char*> keys; ///< the keys of [material] only it reads
-    ContactModel (*read)(const TomlReader& t, const engine::LinearParams& linear);
-    std::string (*write)(const ContactModel& m, double bond_gap);
+/// The installation gap of a bond model's [material.bond] table.
+template <class K>
+void bond_gap_key(K& k, double& gap) {
+    k.number("gap", gap, Dimension::length, 0.0, 1.0, "[0, 1] m",
+             "pairs (and particle–wall contacts) at most this far apart are bonded (PFC's bond "
+             "gap)");
+}
+
+// Each model's keys beyond its linear part, declared once (keys.hpp): `Params` holds them,
+// start() gives their defaults, make() the model, params() a model's values to write back.
+
+struct LinearKeys {
+    static constexpr ModelKind kind = ModelKind::linear;
+    struct Params {};
+    static Params start(const engine::LinearParams&) { return {}; }
+    template <class K, class P>
+    static void keys(K&, P&, double&) {}
+    static ContactModel make(const engine::LinearParams& l, const Params&) { return l; }
+    static Params params(const ContactModel&) { return {}; }
 };
 
-ContactModel read_linear(const TomlReader&, const engine::LinearParams& linear) {
-    return linear;
-}
-
-ContactModel read_rolling(const TomlReader& t, const engine::LinearParams& linear) {
-    ContactModel m = ContactModel::rolling_linear(
-        linear, t.number("rolling_friction", Dimension::none, {}, 0.0, 10.0, "[0, 10]"));
-    m.rolling.damping = t.number("rolling_damping", Dimension::none, 0.0, 0.0, 1.0, "[0, 1]");
-    return m;
-}
-
-ContactModel read_hertz(const TomlReader& t, const engine::LinearParams& linear) {
-    const TomlReader ht = t.table("hertz");
-    ht.only({"youngs_modulus", "poisson", "restitution", "damping_ratio"});
-    engine::HertzParams h;
-    h.youngs_modulus =
-        ht.number("youngs_modulus", Dimension::stress, {}, 1.0, 1e13, "(0, 1e13] Pa");
-    h.poisson = ht.number("poisson", Dimension::none, 0.25, 0.0, 0.499, "[0, 0.499]");
-    // The restitution an impact really has; or the dashpot's ratio β itself (physics.md §7).
-    if (ht.has("damping_ratio") && ht.has("restitution"))
-        ht.fail("damping_ratio", "sets the damping that restitution gives: give one of them");
-    h.restitution = ht.number("restitution", Dimension::none, 0.5, 1e-3, 1.0, "[0.001, 1]");
-    if (ht.has("damping_ratio"))
-        h.damping_ratio = ht.number("damping_ratio", Dimension::none, {}, 0.0, 0.999, "[0, 0.999]");
-    h.friction = linear.friction;
-    return ContactModel::hertz_mindlin(h);
-}
-
-ContactModel read_contact_bond(const TomlReader& t, const engine::LinearParams& linear) {
-    const TomlReader bt = t.table("bond");
-    bt.only({"tensile", "shear", "gap", "moisture"});
-    engine::ContactBondParams b;
-    if (bt.has("moisture")) {
-        if (bt.has("tensile") || bt.has("shear"))
-            bt.fail("moisture", "gives the strengths: leave out tensile and shear");
-        b = moisture_strengths(bt.table("moisture"));
-    } else {
-        // Strengths as forces ("10 N") or as stresses on π r_min² ("150 kPa", numbers).
-        auto is_force = [&](const char* key) {
-            if (!bt.has(key)) return false;
-            const auto* str = bt.node(key).as_string();
-            return str && str->get().size() > 1 && str->get().back() == 'N';
-        };
-        const bool force = is_force("tensile");
-        if (is_force("shear") != force)
-            bt.fail("shear", "give tensile and shear both as forces (N) or both as stresses (Pa)");
-        const Dimension dim = force ? Dimension::force : Dimension::stress;
-        const char* range = force ? "(0, 1e12] N" : "(0, 1e12] Pa";
-        b.unit = force ? engine::ContactBondParams::Unit::force
-                       : engine::ContactBondParams::Unit::stress;
-        b.tensile = bt.number("tensile", dim, {}, 1e-12, 1e12, range);
-        b.shear = bt.number("shear", dim, {}, 1e-12, 1e12, range);
+struct RollingKeys {
+    static constexpr ModelKind kind = ModelKind::rolling_linear;
+    using Params = engine::RollingParams;
+    static Params start(const engine::LinearParams&) { return {}; }
+    template <class K, class P>
+    static void keys(K& k, P& r, double&) {
+        k.required("rolling_friction", r.friction, Dimension::none, 0.0, 10.0, "[0, 10]",
+                   "rolling-resistance coefficient μ_r: |M_r| ≤ μ_r R̄ F_n");
+        k.number("rolling_damping", r.damping, Dimension::none, 0.0, 1.0, "[0, 1]",
+                 "critical-damping ratio of the rolling dashpot (0: PFC's rrlinear)");
     }
-    return ContactModel::linear_contact_bond(linear, b);
-}
+    static ContactModel make(const engine::LinearParams& l, const Params& r) {
+        ContactModel m = ContactModel::rolling_linear(l, r.friction);
+        m.rolling.damping = r.damping;
+        return m;
+    }
+    static Params params(const ContactModel& m) { return m.rolling; }
+};
 
-ContactModel read_parallel_bond(const TomlReader& t, const engine::LinearParams& linear) {
-    const TomlReader bt = t.table("bond");
-    bt.only({"radius_multiplier", "emod", "kratio", "tensile", "cohesion", "friction_angle",
-             "moment_factor", "gap"});
-    engine::ParallelBondParams b;
-    b.radius_multiplier =
-        bt.number("radius_multiplier", Dimension::none, 1.0, 1e-3, 10.0, "[0.001, 10]");
-    b.emod = bt.number("emod", Dimension::stress, linear.emod, 1.0, 1e13, "(0, 1e13] Pa");
-    b.kratio = bt.number("kratio", Dimension::none, linear.kratio, 1e-3, 1e3, "[0.001, 1000]");
-    b.tensile = bt.number("tensile", Dimension::stress, {}, 1e-6, 1e13, "(0, 1e13] Pa");
-    b.cohesion = bt.number("cohesion", Dimension::stress, {}, 1e-6, 1e13, "(0, 1e13] Pa");
-    b.friction_angle =
-        bt.number("friction_angle", Dimension::none, 0.0, 0.0, 89.9, "[0, 89.9] degrees");
-    b.moment_factor = bt.number("moment_factor", Dimension::none, 1.0, 0.0, 1.0, "[0, 1]");
-    return ContactModel::linear_parallel_bond(linear, b);
-}
+struct HertzKeys {
+    static constexpr ModelKind kind = ModelKind::hertz_mindlin;
+    using Params = engine::HertzParams;
+    static Params start(const engine::LinearParams&) {
+        Params h;
+        h.poisson = 0.25, h.restitution = 0.5;
+        return h;
+    }
+    template <class K, class P>
+    static void keys(K& k, P& h, double&) {
+        k.table("hertz", "Hertz–Mindlin contacts (their friction is material.friction)",
+                [&](auto& t) {
+                    t.required("youngs_modulus", h.youngs_modulus, Dimension::stress, 1.0, 1e13,
+                               "(0, 1e13] Pa", "Young's modulus E of the grains");
+                    t.number("poisson", h.poisson, Dimension::none, 0.0, 0.499, "[0, 0.499]",
+                             "Poisson's ratio ν of the grains");
+                    // The restitution an impact really has, or the dashpot's ratio β itself.
+                    if constexpr (std::decay_t<decltype(t)>::reading)
+                        if (!t.collecting() && t.toml().has("damping_ratio") &&
+                            t.toml().has("restitution"))
+                            t.toml().fail("damping_ratio", "sets the damping that restitution "
+                                                           "gives: give one of them");
+                    std::optional<double> beta;
+                    if (h.damping_ratio >= 0.0) beta = h.damping_ratio;
+                    t.optional("damping_ratio", beta, Dimension::none, 0.0, 0.999, "[0, 0.999]",
+                               "critical-damping ratio β of the normal dashpot itself");
+                    if constexpr (std::decay_t<decltype(t)>::reading)
+                        h.damping_ratio = beta.value_or(-1.0);
+                    t.when("no damping_ratio", !beta, [&](auto& w) {
+                        w.number("restitution", h.restitution, Dimension::none, 1e-3, 1.0,
+                                 "[0.001, 1]", "normal coefficient of restitution e of an impact");
+                    });
+                });
+    }
+    static ContactModel make(const engine::LinearParams& l, Params h) {
+        h.friction = l.friction;
+        return ContactModel::hertz_mindlin(h);
+    }
+    static Params params(const ContactModel& m) { return m.hertz; }
+};
 
-std::string write_nothing(const ContactModel&, double) {
-    return {};
-}
+struct ContactBondKeys {
+    static constexpr ModelKind kind = ModelKind::contact_bond;
+    using Params = engine::ContactBondParams;
+    static Params start(const engine::LinearParams&) { return {}; }
+    template <class K, class P>
+    static void keys(K& k, P& cb, double& gap) {
+        using Unit = engine::ContactBondParams::Unit;
+        k.table("bond", "contact bonds (PFC's linearcbond)", [&](auto& b) {
+            constexpr bool reading = std::decay_t<decltype(b)>::reading;
+            bool moisture = false;
+            if constexpr (reading)
+                if (!b.collecting()) {
+                    moisture = b.toml().has("moisture");
+                    if (moisture && (b.toml().has("tensile") || b.toml().has("shear")))
+                        b.toml().fail("moisture",
+                                      "gives the strengths: leave out tensile and shear");
+                }
+            b.when("no moisture", !moisture, [&](auto& w) {
+                bool tensile_force = cb.unit == Unit::force, shear_force = tensile_force;
+                w.strength("tensile", cb.tensile, tensile_force,
+                           "tensile strength: a force, or a stress on π r_min²");
+                w.strength("shear", cb.shear, shear_force,
+                           "shear strength, a force or a stress as tensile");
+                if constexpr (reading)
+                    if (!w.collecting()) {
+                        if (tensile_force != shear_force)
+                            w.toml().fail("shear", "give tensile and shear both as forces (N) or "
+                                                   "both as stresses (Pa)");
+                        cb.unit = tensile_force ? Unit::force : Unit::stress;
+                    }
+            });
+            b.external("moisture", "strengths from a moisture content: `content` and a `table` "
+                                   "of [moisture, tensile, shear] rows (docs/contact-models.md)");
+            if constexpr (reading)
+                if (!b.collecting() && moisture)
+                    cb = moisture_strengths(b.toml().table("moisture"));
+            bond_gap_key(b, gap);
+        });
+    }
+    static ContactModel make(const engine::LinearParams& l, const Params& cb) {
+        return ContactModel::linear_contact_bond(l, cb);
+    }
+    static Params params(const ContactModel& m) { return m.contact_bond; }
+};
 
-std::string write_rolling(const ContactModel& m, double) {
-    return fmt::format("rolling_friction = {}\nrolling_damping = {}\n", m.rolling.friction,
-                       m.rolling.damping);
-}
+struct ParallelBondKeys {
+    static constexpr ModelKind kind = ModelKind::parallel_bond;
+    using Params = engine::ParallelBondParams;
+    static Params start(const engine::LinearParams& l) {
+        Params b;
+        b.emod = l.emod, b.kratio = l.kratio;
+        return b;
+    }
+    template <class K, class P>
+    static void keys(K& k, P& p, double& gap) {
+        k.table("bond", "parallel bonds (PFC's linearpbond)", [&](auto& b) {
+            b.number("radius_multiplier", p.radius_multiplier, Dimension::none, 1e-3, 10.0,
+                     "[0.001, 10]", "λ̄: the bond's radius is λ̄ min(R1, R2)");
+            b.computed("emod", p.emod, Dimension::stress, 1.0, 1e13, "(0, 1e13] Pa",
+                       "material.emod", "the bond's modulus Ē*: k̄n = Ē*/(R1 + R2)");
+            b.computed("kratio", p.kratio, Dimension::none, 1e-3, 1e3, "[0.001, 1000]",
+                       "material.kratio", "k̄n/k̄s");
+            b.required("tensile", p.tensile, Dimension::stress, 1e-6, 1e13, "(0, 1e13] Pa",
+                       "tensile strength σ̄c");
+            b.required("cohesion", p.cohesion, Dimension::stress, 1e-6, 1e13, "(0, 1e13] Pa",
+                       "cohesion c̄ of the shear strength");
+            b.number("friction_angle", p.friction_angle, Dimension::none, 0.0, 89.9,
+                     "[0, 89.9] degrees", "friction angle φ̄ of the shear strength");
+            b.number("moment_factor", p.moment_factor, Dimension::none, 0.0, 1.0, "[0, 1]",
+                     "β̄: the share of the moment the bond's stresses count");
+            bond_gap_key(b, gap);
+        });
+    }
+    static ContactModel make(const engine::LinearParams& l, const Params& p) {
+        return ContactModel::linear_parallel_bond(l, p);
+    }
+    static Params params(const ContactModel& m) { return m.parallel_bond; }
+};
 
-std::string write_hertz(const ContactModel& m, double) {
-    return fmt::format("hertz = {{ youngs_modulus = {}, poisson = {}, {} = {} }}\n",
-                       m.hertz.youngs_modulus, m.hertz.poisson,
-                       m.hertz.damping_ratio >= 0.0 ? "damping_ratio" : "restitution",
-                       m.hertz.damping_ratio >= 0.0 ? m.hertz.damping_ratio : m.hertz.restitution);
-}
+/// What a model reads beyond its linear part, writes back and lists, from its declaration.
+struct ModelKeys {
+    ModelKind kind;                 ///< its row of engine::model_row (the keyword)
+    std::vector<std::string> names; ///< the keys of [material] only it reads
+    ContactModel (*read)(const TomlReader& t, const engine::LinearParams& linear);
+    std::string (*write)(const ContactModel& m, double bond_gap);
+    std::string (*reference)();
+};
 
-std::string write_contact_bond(const ContactModel& m, double bond_gap) {
-    const bool force = m.contact_bond.unit == engine::ContactBondParams::Unit::force;
-    auto strength = [force](double v) {
-        return force ? quoted(fmt::format("{} N", v)) : fmt::format("{}", v);
-    };
-    return fmt::format("bond = {{ tensile = {}, shear = {}, gap = {} }}\n",
-                       strength(m.contact_bond.tensile), strength(m.contact_bond.shear), bond_gap);
-}
-
-std::string write_parallel_bond(const ContactModel& m, double bond_gap) {
-    const engine::ParallelBondParams& b = m.parallel_bond;
-    return fmt::format("bond = {{ radius_multiplier = {}, emod = {}, kratio = {}, tensile = {}, "
-                       "cohesion = {}, friction_angle = {}, moment_factor = {}, gap = {} }}\n",
-                       b.radius_multiplier, b.emod, b.kratio, b.tensile, b.cohesion,
-                       b.friction_angle, b.moment_factor, bond_gap);
+template <class M>
+ModelKeys row_of() {
+    static const toml::table none;
+    KeyReader known = KeyReader::names_of(TomlReader("", none, ""));
+    auto p = M::start({});
+    double gap = 0.0;
+    M::keys(known, p, gap);
+    return {M::kind, known.names(),
+            [](const TomlReader& t, const engine::LinearParams& linear) {
+                auto params = M::start(linear);
+                double g = 0.0;
+                KeyReader k(t);
+                M::keys(k, params, g);
+                return M::make(linear, params);
+            },
+            [](const ContactModel& m, double bond_gap) {
+                KeyWriter w("material");
+                auto params = M::params(m);
+                M::keys(w, params, bond_gap);
+                return w.lines() + w.tables();
+            },
+            [] {
+                KeyReference r("material",
+                               fmt::format("`[material]` of a run scenario with `model = \"{}\"`",
+                                           engine::model_row(M::kind).keyword));
+                const engine::LinearParams linear =
+                    engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
+                auto params = M::start(linear);
+                double g = 0.0;
+                M::keys(r, params, g);
+                return r.text();
+            }};
 }
 
 /// One row per model, in engine::ModelKind order.
 const std::vector<ModelKeys>& model_keys() {
-    static const std::vector<ModelKeys> rows = {
-        {ModelKind::linear, {}, read_linear, write_nothing},
-        {ModelKind::rolling_linear,
-         {"rolling_friction", "rolling_damping"},
-         read_rolling,
-         write_rolling},
-        {ModelKind::hertz_mindlin, {"hertz"}, read_hertz, write_hertz},
-        {ModelKind::contact_bond, {"bond"}, read_contact_bond, write_contact_bond},
-        {ModelKind::parallel_bond, {"bond"}, read_parallel_bond, write_parallel_bond},
-    };
+    static const std::vector<ModelKeys> rows = {row_of<LinearKeys>(), row_of<RollingKeys>(),
+                                                row_of<HertzKeys>(), row_of<ContactBondKeys>(),
+                                                row_of<ParallelBondKeys>()};
     return rows;
 }
 
@@ -173,8 +255,15 @@ const ModelKeys& keys_of(ModelKind kind) {
 std::vector<std::string> model_key_names() {
     std::vector<std::string> out{"model"};
     for (const ModelKeys& row : model_keys())
-        for (const char* key : row.keys)
+        for (const std::string& key : row.names)
             if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+    return out;
+}
+
+std::string model_key_reference() {
+    std::string out;
+    for (const ModelKeys& row : model_keys())
+        if (!row.names.empty()) out += fmt::format("\n{}", row.reference());
     return out;
 }
 
@@ -188,18 +277,14 @@ ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear)
         if (keyword == engine::model_row(row.kind).keyword) chosen = &row;
     // A key of another model is an error naming the models that read it.
     for (const ModelKeys& row : model_keys())
-        for (const char* key : row.keys) {
-            const auto& mine = chosen->keys;
-            if (!t.has(key) || std::find_if(mine.begin(), mine.end(), [&](const char* k) {
-                                   return std::string(k) == key;
-                               }) != mine.end())
-                continue;
+        for (const std::string& key : row.names) {
+            const auto& mine = chosen->names;
+            if (!t.has(key) || std::find(mine.begin(), mine.end(), key) != mine.end()) continue;
             std::string by;
             for (const ModelKeys& other : model_keys())
-                for (const char* k : other.keys)
-                    if (std::string(k) == key)
-                        by += fmt::format("{}\"{}\"", by.empty() ? "" : " or ",
-                                          engine::model_row(other.kind).keyword);
+                if (std::find(other.names.begin(), other.names.end(), key) != other.names.end())
+                    by += fmt::format("{}\"{}\"", by.empty() ? "" : " or ",
+                                      engine::model_row(other.kind).keyword);
             t.fail(key, fmt::format("is used by model = {} only", by));
         }
     ContactModel m = chosen->read(t, linear);
@@ -208,7 +293,10 @@ ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear)
 }
 
 double read_bond_gap(const TomlReader& t) {
-    return t.table("bond").number("gap", Dimension::length, 0.0, 0.0, 1.0, "[0, 1] m");
+    double gap = 0.0;
+    KeyReader k(t.table("bond"));
+    bond_gap_key(k, gap);
+    return gap;
 }
 
 std::string model_toml(const ContactModel& m, double bond_gap) {

@@ -42,6 +42,8 @@ void linear_contact_keys(K& k, P& p) {
 engine::ContactModel read_model(const TomlReader& t, const engine::LinearParams& linear);
 /// `model` and every key a model reads beyond its linear part, each once.
 std::vector<std::string> model_key_names();
+/// The Markdown reference of each model's own keys (docs/scenario-keys.md).
+std::string model_key_reference();
 /// The bond installation gap of `t` (its table `bond`, key `gap`; default 0).
 double read_bond_gap(const TomlReader& t);
 /// Contact-bond strengths from a moisture content: `content` and a `table` of

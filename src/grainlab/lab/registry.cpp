@@ -110,6 +110,17 @@ std::string references(KindList<K...>*) {
 }
 } // namespace
 
+namespace {
+/// The models' keywords, as `a`, `b`, ….
+std::string model_keywords() {
+    std::string out;
+    for (std::size_t k = 0; k < engine::model_kinds; ++k)
+        out += fmt::format("{}`{}`", out.empty() ? "" : ", ",
+                           engine::model_row(static_cast<engine::ModelKind>(k)).keyword);
+    return out;
+}
+} // namespace
+
 std::string key_reference() {
     std::string types;
     for (const auto& n : test_types()) types += fmt::format("{}`{}`", types.empty() ? "" : ", ", n);
@@ -129,11 +140,11 @@ std::string key_reference() {
         "`\"20 %\"`); a bare number is SI.\n\n"
         "## `grainlab run`\n\n"
         "`[test].type` is one of {} (default `{}`).\n\n{}{}\n{}"
-        "\nIn a run the defaults are the specimen's. `model` chooses the contact model and its "
-        "own keys (docs/contact-models.md).\n\n"
+        "\nIn a run the defaults are the specimen's. `model` chooses the contact model (one of "
+        "{}; default `linear`; docs/contact-models.md); each model's own keys follow.\n{}\n"
         "## `grainlab prepare`\n{}",
         types, test_types().front(), specimen.text(), references(static_cast<LabTests*>(nullptr)),
-        material.text(), io::prepare_key_reference());
+        material.text(), model_keywords(), io::model_key_reference(), io::prepare_key_reference());
 }
 
 namespace {
