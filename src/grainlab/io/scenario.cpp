@@ -18,6 +18,72 @@ constexpr const char* clumps_doc =
     "grains from a size up as rigid clumps: templates (STL, polyhedra) by volume fraction or "
     "shape classes from statistics (docs/clumps.md lists its keys); none: spheres only";
 
+/// The keys of [preparation] (method, porosity, the servo's keys, equilibrium).
+template <class K>
+void preparation_keys(K& k, PrepareScenario& s) {
+    const prep::ParticleMaterial& m = s.material;
+    prep::PrepSpec& p = s.prep;
+    constexpr bool reading = std::decay_t<decltype(k)>::reading;
+    k.choice("method", p.method,
+             {{"expansion", PrepMethod::expansion}, {"servo", PrepMethod::servo}},
+             "radius expansion to the target porosity, or servo compression to a stress");
+    k.required("porosity", p.porosity, Dimension::none, 0.01, 0.99, "(0, 1)", "target porosity");
+    k.number("insert_radius_fraction", p.insert_radius_fraction, Dimension::none, 0.05, 1.0,
+             "[0.05, 1]", "particles are inserted at this fraction of their final radii");
+    k.number("growth_per_step", p.growth_per_step, Dimension::none, 1e-6, 1e-2, "[1e-6, 1e-2]",
+             "per step, the largest particle grows by this times the smallest radius");
+    k.number("local_damping", p.local_damping, Dimension::none, 0.0, 0.99, "[0, 0.99]",
+             "local damping while preparing");
+    k.when("method = \"servo\"", p.method == PrepMethod::servo, [&](auto& w) {
+        w.required("stress", p.stress, Dimension::stress, 1.0, 1e9, "[1 Pa, 1 GPa]",
+                   "isotropic target stress");
+        if constexpr (reading) p.friction = m.particle_contact.friction;
+        w.computed("friction", p.friction, Dimension::none, 0.0, 10.0, "[0, 10]",
+                   "material.friction",
+                   "friction while compressing, times friction_factor while the specimen "
+                   "is looser than the target");
+        w.number("friction_factor", p.friction_factor, Dimension::none, 0.1, 0.99, "[0.1, 0.99]",
+                 "see friction");
+        w.number("initial_porosity", p.initial_porosity, Dimension::none, p.porosity, 0.9,
+                 reading ? fmt::format("[porosity = {}, 0.9]", p.porosity)
+                         : std::string("[porosity, 0.9]"),
+                 "porosity of the enlarged vessel the particles grow in");
+        // Soft enough that the mean overlap is about σ/E* = 1/3000 of a diameter while
+        // compressing (the test's stiffness is restored afterwards; docs/specimens.md).
+        if constexpr (reading)
+            p.stiffness_factor = std::fmin(1.0, 3000.0 * p.stress / m.particle_contact.emod);
+        w.computed("stiffness_factor", p.stiffness_factor, Dimension::none, 1e-6, 1.0, "[1e-6, 1]",
+                   "min(1, 3000 stress/emod)",
+                   "contact stiffnesses while compressing, as a fraction of the test's");
+    });
+    k.boolean("check_reachable", s.check_reachable,
+              "refuse a porosity below the densest random packing of the grading");
+    k.optional("emin", s.e_min, Dimension::none, 0.0, 10.0, "[0, 10]",
+               "minimum void ratio (with emax: the relative density is reported)");
+    k.optional("emax", s.e_max, Dimension::none, s.e_min.value_or(0.0), 10.0, "(emin, 10]",
+               "maximum void ratio");
+    k.table("equilibrium", "when a stage of the preparation is in equilibrium", [&](auto& e) {
+        EquilibriumCriteria& q = p.equilibrium;
+        e.number("unbalanced_force_ratio", q.unbalanced_force_ratio, Dimension::none, 1e-9, 1.0,
+                 "[1e-9, 1]", "mean resultant force / mean contact force");
+        if constexpr (reading)
+            q.stage_unbalanced_force_ratio = std::fmax(1e-2, q.unbalanced_force_ratio);
+        e.computed(
+            "stage_unbalanced_force_ratio", q.stage_unbalanced_force_ratio, Dimension::none,
+            q.unbalanced_force_ratio, 1.0,
+            reading ? fmt::format("[unbalanced_force_ratio = {}, 1]", q.unbalanced_force_ratio)
+                    : std::string("[unbalanced_force_ratio, 1]"),
+            "max(1e-2, unbalanced_force_ratio)", "servo: ends each intermediate friction stage");
+        e.number("stress_tolerance", q.stress_tolerance, Dimension::none, 1e-6, 0.5, "[1e-6, 0.5]",
+                 "servo: every wall's stress, averaged over the check interval, within this "
+                 "fraction of the target");
+        e.integer("max_steps", q.max_steps, 100, 1'000'000'000,
+                  "steps per stage; running out is reported as \"equilibrium NOT reached\"");
+        e.integer("check_interval", q.check_interval, 1, 100000,
+                  "steps between equilibrium checks");
+    });
+}
+
 /// The tables of a preparation scenario and their keys, declared once: calls
 /// table(name, title, keys) for each, `keys` declaring its keys on a visitor (keys.hpp).
 template <class Table>
@@ -108,70 +174,8 @@ void prepare_tables(PrepareKeys& in, Table&& table) {
                 "normal damping)",
                 [&](auto& w) { linear_contact_keys(w, m.wall_contact); });
     });
-    table("preparation", "how the specimen is made (docs/specimens.md)", [&](auto& k) {
-        constexpr bool reading = std::decay_t<decltype(k)>::reading;
-        k.choice("method", p.method,
-                 {{"expansion", PrepMethod::expansion}, {"servo", PrepMethod::servo}},
-                 "radius expansion to the target porosity, or servo compression to a stress");
-        k.required("porosity", p.porosity, Dimension::none, 0.01, 0.99, "(0, 1)",
-                   "target porosity");
-        k.number("insert_radius_fraction", p.insert_radius_fraction, Dimension::none, 0.05, 1.0,
-                 "[0.05, 1]", "particles are inserted at this fraction of their final radii");
-        k.number("growth_per_step", p.growth_per_step, Dimension::none, 1e-6, 1e-2, "[1e-6, 1e-2]",
-                 "per step, the largest particle grows by this times the smallest radius");
-        k.number("local_damping", p.local_damping, Dimension::none, 0.0, 0.99, "[0, 0.99]",
-                 "local damping while preparing");
-        k.when("method = \"servo\"", p.method == PrepMethod::servo, [&](auto& w) {
-            w.required("stress", p.stress, Dimension::stress, 1.0, 1e9, "[1 Pa, 1 GPa]",
-                       "isotropic target stress");
-            if constexpr (reading) p.friction = m.particle_contact.friction;
-            w.computed("friction", p.friction, Dimension::none, 0.0, 10.0, "[0, 10]",
-                       "material.friction",
-                       "friction while compressing, times friction_factor while the specimen "
-                       "is looser than the target");
-            w.number("friction_factor", p.friction_factor, Dimension::none, 0.1, 0.99,
-                     "[0.1, 0.99]", "see friction");
-            w.number("initial_porosity", p.initial_porosity, Dimension::none, p.porosity, 0.9,
-                     reading ? fmt::format("[porosity = {}, 0.9]", p.porosity)
-                             : std::string("[porosity, 0.9]"),
-                     "porosity of the enlarged vessel the particles grow in");
-            // Soft enough that the mean overlap is about σ/E* = 1/3000 of a diameter while
-            // compressing (the test's stiffness is restored afterwards; docs/specimens.md).
-            if constexpr (reading)
-                p.stiffness_factor = std::fmin(1.0, 3000.0 * p.stress / m.particle_contact.emod);
-            w.computed("stiffness_factor", p.stiffness_factor, Dimension::none, 1e-6, 1.0,
-                       "[1e-6, 1]", "min(1, 3000 stress/emod)",
-                       "contact stiffnesses while compressing, as a fraction of the test's");
-        });
-        k.boolean("check_reachable", s.check_reachable,
-                  "refuse a porosity below the densest random packing of the grading");
-        k.optional("emin", s.e_min, Dimension::none, 0.0, 10.0, "[0, 10]",
-                   "minimum void ratio (with emax: the relative density is reported)");
-        k.optional("emax", s.e_max, Dimension::none, s.e_min.value_or(0.0), 10.0, "(emin, 10]",
-                   "maximum void ratio");
-        k.table("equilibrium", "when a stage of the preparation is in equilibrium", [&](auto& e) {
-            EquilibriumCriteria& q = p.equilibrium;
-            e.number("unbalanced_force_ratio", q.unbalanced_force_ratio, Dimension::none, 1e-9, 1.0,
-                     "[1e-9, 1]", "mean resultant force / mean contact force");
-            if constexpr (reading)
-                q.stage_unbalanced_force_ratio = std::fmax(1e-2, q.unbalanced_force_ratio);
-            e.computed(
-                "stage_unbalanced_force_ratio", q.stage_unbalanced_force_ratio, Dimension::none,
-                q.unbalanced_force_ratio, 1.0,
-                reading ? fmt::format("[unbalanced_force_ratio = {}, 1]", q.unbalanced_force_ratio)
-                        : std::string("[unbalanced_force_ratio, 1]"),
-                "max(1e-2, unbalanced_force_ratio)",
-                "servo: ends each intermediate friction stage");
-            e.number("stress_tolerance", q.stress_tolerance, Dimension::none, 1e-6, 0.5,
-                     "[1e-6, 0.5]",
-                     "servo: every wall's stress, averaged over the check interval, within this "
-                     "fraction of the target");
-            e.integer("max_steps", q.max_steps, 100, 1'000'000'000,
-                      "steps per stage; running out is reported as \"equilibrium NOT reached\"");
-            e.integer("check_interval", q.check_interval, 1, 100000,
-                      "steps between equilibrium checks");
-        });
-    });
+    table("preparation", "how the specimen is made (docs/specimens.md)",
+          [&](auto& k) { preparation_keys(k, s); });
 }
 
 /// The gradation of the keys read: its ranges or curve checked (errors through `t`).
