@@ -1,0 +1,265 @@
+// The membrane's elements, loads and integration (membrane.hpp; docs/membrane.md).
+
+#include "grainlab/engine/membrane/membrane.hpp"
+
+#include "grainlab/base/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+namespace grainlab::engine {
+
+namespace {
+/// Area ratios beyond which an element is taken as collapsed or torn rather than deformed.
+constexpr double collapsed_ratio = 0.05, torn_ratio = 20.0;
+
+/// Spectral norm of the 2×2 matrix [[a, b], [c, d]].
+double norm2x2(double a, double b, double c, double d) {
+    return 0.5 * (std::hypot(a + d, c - b) + std::hypot(a - d, b + c));
+}
+
+void check_material(const std::string& name, const MembraneMaterial& m) {
+    auto refuse = [&](const char* key, double v, const char* range) {
+        throw SetupError(fmt::format("membrane '{}': {} = {} is outside {}", name, key, v, range));
+    };
+    if (!(m.young > 0.0) || !std::isfinite(m.young)) refuse("young", m.young, "(0, ∞) Pa");
+    if (!(m.poisson >= 0.0 && m.poisson < 0.5)) refuse("poisson", m.poisson, "[0, 0.5)");
+    if (!(m.thickness > 0.0) || !std::isfinite(m.thickness))
+        refuse("thickness", m.thickness, "(0, ∞) m");
+    if (!(m.density > 0.0) || !std::isfinite(m.density))
+        refuse("density", m.density, "(0, ∞) kg/m³");
+    if (!(m.damping >= 0.0 && m.damping < 1.0)) refuse("damping", m.damping, "[0, 1)");
+}
+} // namespace
+
+Membrane::Membrane(std::string name, std::vector<Vec3> nodes, std::vector<Triangle> triangles,
+                   const MembraneMaterial& material)
+    : pos(std::move(nodes)), name_(std::move(name)), material_(material),
+      triangles_(std::move(triangles)) {
+    check_material(name_, material_);
+    if (triangles_.empty()) throw SetupError(fmt::format("membrane '{}' has no elements", name_));
+    const std::size_t n = pos.size();
+    vel.assign(n, {});
+    force.assign(n, {});
+    fixed.assign(n, 0);
+    contact_k.assign(n, 0.0);
+    mass_.assign(n, 0.0);
+    elastic_k_.assign(n, 0.0);
+    const double E = material_.young, nu = material_.poisson, t = material_.thickness;
+    const double k = E / (1.0 - nu * nu), c = 0.5 * (1.0 - nu);
+    for (std::size_t e = 0; e < triangles_.size(); ++e) {
+        const Triangle& tri = triangles_[e];
+        for (std::uint32_t v : tri)
+            if (v >= n)
+                throw SetupError(
+                    fmt::format("membrane '{}': element {} names node {} of {}", name_, e, v, n));
+        const Vec3 d2 = pos[tri[1]] - pos[tri[0]], d3 = pos[tri[2]] - pos[tri[0]];
+        const double twice_area = math::norm(math::cross(d2, d3));
+        const double l2 = math::norm(d2);
+        if (!(twice_area > 1e-12 * (math::norm2(d2) + math::norm2(d3))))
+            throw SetupError(fmt::format(
+                "membrane '{}': element {} (nodes {}, {}, {}) is degenerate (zero area)", name_, e,
+                tri[0], tri[1], tri[2]));
+        // Reference frame: X₁ at the origin, X₂ on the first axis, X₃ above it.
+        const Vec3 e1 = d2 * (1.0 / l2);
+        const double x3 = math::dot(d3, e1), y3 = twice_area / l2;
+        // Dm = [[l2, x3], [0, y3]], so Dm⁻¹ = [[1/l2, −x3/(l2 y3)], [0, 1/y3]].
+        dm_inv_.push_back({1.0 / l2, -x3 / (l2 * y3), 0.0, 1.0 / y3});
+        const double a0 = 0.5 * twice_area;
+        area0_.push_back(a0);
+        const std::array<double, 4>& m = dm_inv_.back();
+        const double ga[3] = {-(m[0] + m[2]), m[0], m[2]}; // ∂N_i/∂X
+        const double gb[3] = {-(m[1] + m[3]), m[1], m[3]}; // ∂N_i/∂Y
+        const double s = t * a0 * k;
+        for (int i = 0; i < 3; ++i) {
+            mass_[tri[i]] += material_.density * t * a0 / 3.0;
+            double row = 0.0;
+            for (int j = 0; j < 3; ++j)
+                row += s * norm2x2(ga[i] * ga[j] + c * gb[i] * gb[j],
+                                   nu * ga[i] * gb[j] + c * gb[i] * ga[j],
+                                   nu * gb[i] * ga[j] + c * ga[i] * gb[j],
+                                   gb[i] * gb[j] + c * ga[i] * ga[j]);
+            elastic_k_[tri[i]] += row;
+        }
+    }
+    damping_c_.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (mass_[i] == 0.0)
+            throw SetupError(fmt::format("membrane '{}': node {} belongs to no element", name_, i));
+        // The node's own stiffness is half the row sum (exactly so for a chain of springs).
+        damping_c_[i] = 2.0 * material_.damping * std::sqrt(mass_[i] * 0.5 * elastic_k_[i]);
+    }
+}
+
+double Membrane::total_mass() const {
+    double m = 0.0;
+    for (double mi : mass_) m += mi;
+    return m;
+}
+
+void Membrane::clear_forces() {
+    std::fill(force.begin(), force.end(), Vec3{});
+    std::fill(contact_k.begin(), contact_k.end(), 0.0);
+}
+
+Membrane::Deformation Membrane::deform(std::size_t e) const {
+    const Triangle& tri = triangles_[e];
+    const std::array<double, 4>& m = dm_inv_[e];
+    const Vec3 d2 = pos[tri[1]] - pos[tri[0]], d3 = pos[tri[2]] - pos[tri[0]];
+    // F = [d2, d3] Dm⁻¹, column by column.
+    const Vec3 f1 = m[0] * d2 + m[2] * d3, f2 = m[1] * d2 + m[3] * d3;
+    const double c11 = math::dot(f1, f1), c12 = math::dot(f1, f2), c22 = math::dot(f2, f2);
+    // U = √C = (C + J I)/√(tr C + 2J) with J = √det C, the area ratio.
+    const double J = math::norm(math::cross(f1, f2));
+    const double tau = std::sqrt(c11 + c22 + 2.0 * J);
+    const double u11 = (c11 + J) / tau, u12 = c12 / tau, u22 = (c22 + J) / tau;
+    Deformation d;
+    d.area_ratio = J;
+    // R = F U⁻¹, U⁻¹ = [[u22, −u12], [−u12, u11]] / J.
+    d.r1 = (u22 / J) * f1 - (u12 / J) * f2;
+    d.r2 = (u11 / J) * f2 - (u12 / J) * f1;
+    d.e11 = u11 - 1.0, d.e22 = u22 - 1.0, d.e12 = u12;
+    const double nu = material_.poisson, k = material_.young / (1.0 - nu * nu);
+    d.s11 = k * (d.e11 + nu * d.e22);
+    d.s22 = k * (d.e22 + nu * d.e11);
+    d.s12 = k * (1.0 - nu) * d.e12;
+    return d;
+}
+
+void Membrane::check_element(std::size_t e, double area_ratio, std::uint64_t step) const {
+    if (area_ratio > collapsed_ratio && area_ratio < torn_ratio) return;
+    const Triangle& tri = triangles_[e];
+    throw SimulationError(fmt::format(
+        "membrane '{}': element {} (nodes {}, {}, {}) has {} to {:.3g} of its area at step {}; "
+        "likely causes: a time step too large for the membrane, a pressure far beyond its "
+        "stiffness, or particles pushing through it (mesh coarser than the grains)",
+        name_, e, tri[0], tri[1], tri[2], area_ratio < 1.0 ? "collapsed" : "stretched", area_ratio,
+        step));
+}
+
+void Membrane::add_elastic_forces(std::uint64_t step) {
+    const double t = material_.thickness;
+    for (std::size_t e = 0; e < triangles_.size(); ++e) {
+        const Deformation d = deform(e);
+        if (!(d.area_ratio > collapsed_ratio && d.area_ratio < torn_ratio))
+            check_element(e, d.area_ratio, step);
+        // First Piola stress P = R σ, columns; f_i = −A₀ t P ∇N_i.
+        const Vec3 p1 = d.s11 * d.r1 + d.s12 * d.r2, p2 = d.s12 * d.r1 + d.s22 * d.r2;
+        const std::array<double, 4>& m = dm_inv_[e];
+        const double w = area0_[e] * t;
+        const Vec3 f2 = -w * (m[0] * p1 + m[1] * p2), f3 = -w * (m[2] * p1 + m[3] * p2);
+        const Triangle& tri = triangles_[e];
+        force[tri[0]] -= f2 + f3;
+        force[tri[1]] += f2;
+        force[tri[2]] += f3;
+    }
+}
+
+void Membrane::add_pressure(double p) {
+    for (const Triangle& tri : triangles_) {
+        // (x₂ − x₁) × (x₃ − x₁) is twice the area along the normal: a third of −p A n each.
+        const Vec3 twice = math::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]);
+        const Vec3 f = (-p / 6.0) * twice;
+        for (std::uint32_t v : tri) force[v] += f;
+    }
+}
+
+void Membrane::add_gravity(const Vec3& g) {
+    for (std::size_t i = 0; i < pos.size(); ++i) force[i] += mass_[i] * g;
+}
+
+double Membrane::advance(double dt) {
+    double largest2 = 0.0;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        const double h = 0.5 * damping_c_[i] * dt / mass_[i];
+        const Vec3 a = force[i] * (dt / mass_[i]);
+        Vec3 v = vel[i];
+        const std::uint8_t fx = fixed[i];
+        const double old[3] = {v.x, v.y, v.z};
+        if (!(fx & fix_x)) v.x = ((1.0 - h) * v.x + a.x) / (1.0 + h);
+        if (!(fx & fix_y)) v.y = ((1.0 - h) * v.y + a.y) / (1.0 + h);
+        if (!(fx & fix_z)) v.z = ((1.0 - h) * v.z + a.z) / (1.0 + h);
+        if (damping_c_[i] > 0.0) {
+            const Vec3 mid{0.5 * (old[0] + v.x), 0.5 * (old[1] + v.y), 0.5 * (old[2] + v.z)};
+            const Vec3 damped{fx & fix_x ? 0.0 : mid.x, fx & fix_y ? 0.0 : mid.y,
+                              fx & fix_z ? 0.0 : mid.z};
+            damped_ += damping_c_[i] * dt * math::norm2(damped);
+        }
+        vel[i] = v;
+        const Vec3 dx = dt * v;
+        pos[i] += dx;
+        largest2 = std::max(largest2, math::norm2(dx));
+    }
+    return std::sqrt(largest2);
+}
+
+double Membrane::strain_energy() const {
+    double w = 0.0;
+    for (std::size_t e = 0; e < triangles_.size(); ++e) {
+        const Deformation d = deform(e);
+        w += area0_[e] * 0.5 * (d.s11 * d.e11 + d.s22 * d.e22 + 2.0 * d.s12 * d.e12);
+    }
+    return w * material_.thickness;
+}
+
+double Membrane::kinetic_energy() const {
+    double k = 0.0;
+    for (std::size_t i = 0; i < pos.size(); ++i) k += 0.5 * mass_[i] * math::norm2(vel[i]);
+    return k;
+}
+
+double Membrane::critical_step() const {
+    double dt = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < pos.size(); ++i)
+        dt = std::min(dt, 2.0 * std::sqrt(mass_[i] / elastic_k_[i]));
+    return dt;
+}
+
+double Membrane::critical_step_with_contacts() const {
+    // A contact spring adds k to the node's diagonal and k to its coupling with the particle.
+    double dt = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < pos.size(); ++i)
+        dt = std::min(dt, 2.0 * std::sqrt(mass_[i] / (elastic_k_[i] + 2.0 * contact_k[i])));
+    return dt;
+}
+
+Vec3 Membrane::normal(std::size_t e) const {
+    const Triangle& tri = triangles_[e];
+    const Vec3 n = math::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]);
+    return n * (1.0 / math::norm(n));
+}
+
+double Membrane::area(std::size_t e) const {
+    const Triangle& tri = triangles_[e];
+    return 0.5 * math::norm(math::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]));
+}
+
+MembraneElementState Membrane::state(std::size_t e, const Vec3& a, const Vec3& b) const {
+    const Deformation d = deform(e);
+    // The tensors act in the reference frame; R carries them to the current plane, so a
+    // current direction a has reference components (r1·a, r2·a).
+    const double a1 = math::dot(d.r1, a), a2 = math::dot(d.r2, a);
+    const double b1 = math::dot(d.r1, b), b2 = math::dot(d.r2, b);
+    auto along = [](double t11, double t22, double t12, double x1, double x2, double y1,
+                    double y2) { return x1 * (t11 * y1 + t12 * y2) + x2 * (t12 * y1 + t22 * y2); };
+    MembraneElementState s;
+    s.strain_aa = along(d.e11, d.e22, d.e12, a1, a2, a1, a2);
+    s.strain_bb = along(d.e11, d.e22, d.e12, b1, b2, b1, b2);
+    s.strain_ab = along(d.e11, d.e22, d.e12, a1, a2, b1, b2);
+    s.stress_aa = along(d.s11, d.s22, d.s12, a1, a2, a1, a2);
+    s.stress_bb = along(d.s11, d.s22, d.s12, b1, b2, b1, b2);
+    s.stress_ab = along(d.s11, d.s22, d.s12, a1, a2, b1, b2);
+    s.area_ratio = d.area_ratio;
+    return s;
+}
+
+double Membrane::volume_term() const {
+    double v = 0.0;
+    for (const Triangle& tri : triangles_)
+        v += math::dot(pos[tri[0]], math::cross(pos[tri[1]], pos[tri[2]]));
+    return v / 6.0;
+}
+
+} // namespace grainlab::engine

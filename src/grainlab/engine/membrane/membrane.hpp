@@ -1,0 +1,130 @@
+#pragma once
+// A membrane of constant-strain triangles in plane stress (docs/membrane.md): nodes with lumped
+// masses, moved by the particles' explicit scheme; elastic forces from a co-rotational strain
+// that leaves any rigid motion, however large, without stress; a follower pressure on the
+// current facets; light viscous damping.
+//
+// Each triangle keeps its reference shape in a 2D frame of its own. The current edges over the
+// reference ones give the in-plane deformation gradient F (3×2), whose polar decomposition
+// F = R U (R: 3×2 with orthonormal columns, U: 2×2 symmetric positive) gives the rotation-free
+// Biot strain ε = U − I and the plane-stress σ = D ε. For an isotropic D, σ commutes with U, so
+// the nodal forces −A₀ t (R σ) ∇N are exactly the gradient of the strain energy A₀ t ½ σ:ε: the
+// membrane is hyperelastic, and undamped it conserves energy.
+
+#include "grainlab/math/vec3.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grainlab::engine {
+
+using math::Vec3;
+
+struct MembraneMaterial {
+    double young = 0.0;     ///< E [Pa]
+    double poisson = 0.0;   ///< ν, in [0, 0.5)
+    double thickness = 0.0; ///< t [m]
+    double density = 0.0;   ///< ρ [kg/m³]
+    /// ζ: viscous damping as a fraction of critical for a node on its own elements, in [0, 1).
+    double damping = 0.0;
+};
+
+/// The Biot strain and stress of one element in its current plane: components along two unit
+/// directions a, b of that plane (a·ε·b), for the caller's choice of directions (hoop, axial).
+struct MembraneElementState {
+    double strain_aa = 0.0, strain_bb = 0.0, strain_ab = 0.0;
+    double stress_aa = 0.0, stress_bb = 0.0, stress_ab = 0.0; ///< [Pa]
+    double area_ratio = 1.0;                                  ///< current area over reference
+};
+
+class Membrane {
+  public:
+    using Triangle = std::array<std::uint32_t, 3>;
+    /// Bits of `fixed`: a fixed component of a node keeps the velocity it is given.
+    static constexpr std::uint8_t fix_x = 1, fix_y = 2, fix_z = 4, fix_all = 7;
+
+    /// The nodes in their reference (stress-free) places. Throws SetupError naming `name` for
+    /// a material value out of range, a node index out of range or a degenerate triangle.
+    Membrane(std::string name, std::vector<Vec3> nodes, std::vector<Triangle> triangles,
+             const MembraneMaterial& material);
+
+    // --- per-node arrays, all of node_count() ---
+    std::vector<Vec3> pos;           ///< [m]
+    std::vector<Vec3> vel;           ///< at the half step [m/s]
+    std::vector<Vec3> force;         ///< of the current evaluation [N]
+    std::vector<std::uint8_t> fixed; ///< fix_* bits
+    std::vector<double> contact_k;   ///< Σ contact stiffness at the node [N/m], for the step
+
+    const std::string& name() const { return name_; }
+    const MembraneMaterial& material() const { return material_; }
+    std::size_t node_count() const { return pos.size(); }
+    std::size_t element_count() const { return triangles_.size(); }
+    const std::vector<Triangle>& triangles() const { return triangles_; }
+    double mass(std::size_t node) const { return mass_[node]; }
+    double total_mass() const;
+
+    /// Zeroes `force` and `contact_k`.
+    void clear_forces();
+    /// Adds the elastic forces. Throws SimulationError naming the element, its nodes, `step`
+    /// and the likely cause where an element has collapsed or stretched beyond reason.
+    void add_elastic_forces(std::uint64_t step);
+    /// Adds a pressure p [Pa] on the facets' front side (where the right-hand rule's normals
+    /// point), pushing them back, on each facet's current area and normal: a closed surface
+    /// oriented outward is compressed by p > 0.
+    void add_pressure(double p);
+    /// Adds the weight m g of every node.
+    void add_gravity(const Vec3& g);
+
+    /// Advances the nodes over dt: damped leapfrog on the free components, the fixed ones at
+    /// their given velocity. Returns the largest node displacement [m].
+    double advance(double dt);
+
+    /// Σ A₀ t ½ σ:ε [J].
+    double strain_energy() const;
+    /// Σ ½ m v² of the half-step velocities [J].
+    double kinetic_energy() const;
+    /// Energy the dampers have taken since construction [J].
+    double damped_energy() const { return damped_; }
+    /// Critical step of the elastic membrane alone: 2/ω_max with ω_max bounded by a block
+    /// row-sum norm of M⁻¹K (exact for a chain of springs) [s].
+    double critical_step() const;
+    /// The critical step with each node's contact stiffness added (Σ contact_k).
+    double critical_step_with_contacts() const;
+
+    /// Facet normal by the right-hand rule (unit) and area [m²] of element e now.
+    Vec3 normal(std::size_t e) const;
+    double area(std::size_t e) const;
+    double reference_area(std::size_t e) const { return area0_[e]; }
+    /// Element e's strain and stress along the unit directions a and b (projected onto its
+    /// current plane).
+    MembraneElementState state(std::size_t e, const Vec3& a, const Vec3& b) const;
+    /// (1/6) Σ x₁·(x₂ × x₃) over the facets: the volume the membrane encloses with the origin,
+    /// its part of a closed surface's volume by the divergence theorem [m³].
+    double volume_term() const;
+
+  private:
+    /// The polar decomposition of element e's deformation gradient and its Biot stress.
+    struct Deformation {
+        Vec3 r1, r2;          ///< columns of R
+        double e11, e22, e12; ///< ε = U − I
+        double s11, s22, s12; ///< σ = D ε [Pa]
+        double area_ratio;    ///< J = det U
+    };
+    Deformation deform(std::size_t e) const;
+    void check_element(std::size_t e, double area_ratio, std::uint64_t step) const;
+
+    std::string name_;
+    MembraneMaterial material_;
+    std::vector<Triangle> triangles_;
+    /// Per element: the inverse of the reference edge matrix [X₂ − X₁, X₃ − X₁] (row-major).
+    std::vector<std::array<double, 4>> dm_inv_;
+    std::vector<double> area0_;
+    std::vector<double> mass_;      ///< lumped ρ t ΣA₀/3 [kg]
+    std::vector<double> elastic_k_; ///< Σ_j ‖K_ij‖ over the node's elements [N/m]
+    std::vector<double> damping_c_; ///< viscous coefficient [N s/m]
+    double damped_ = 0.0;
+};
+
+} // namespace grainlab::engine
