@@ -277,7 +277,7 @@ TEST(Walls, PlatenStressAndCylinderGeometry) {
     // A growing cylinder's surface moves outward, against its inward normal.
     Wall cyl("c", c, 1);
     cyl.set_radial_velocity(0.1);
-    EXPECT_DOUBLE_EQ(cyl.surface_velocity(h.normal).x, 0.1);
+    EXPECT_DOUBLE_EQ(cyl.surface_velocity(h, 0).x, 0.1);
     cyl.advance(0.5);
     EXPECT_DOUBLE_EQ(std::get<CylinderWall>(cyl.shape()).radius, 0.1);
 }

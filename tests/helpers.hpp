@@ -63,6 +63,23 @@ inline prep::ParticleMaterial lab_sand() {
     return m;
 }
 
+/// A membrane on the square [0, L]² of the xy plane, n × n cells of two triangles each (normals
+/// up), node (i, j) at index j (n + 1) + i.
+inline Membrane square_membrane(const std::string& name, double L, int n,
+                                const MembraneMaterial& m) {
+    std::vector<Vec3> nodes;
+    std::vector<Membrane::Triangle> tris;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) nodes.push_back({L * i / n, L * j / n, 0.0});
+    auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    return Membrane(name, std::move(nodes), std::move(tris), m);
+}
+
 inline void use_fixed_step(World& w, double dt) {
     w.settings().timestep.mode = TimestepMode::fixed;
     w.settings().timestep.fixed = dt;

@@ -6,6 +6,7 @@
 #include "grainlab/engine/membrane/membrane.hpp"
 #include "grainlab/engine/membrane/sleeve_mesh.hpp"
 #include "grainlab/math/random.hpp"
+#include "helpers.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -22,19 +23,8 @@ namespace {
 constexpr double E = 2.0e6, nu = 0.3, t = 1.0e-3, rho = 1000.0;
 const MembraneMaterial rubber{E, nu, t, rho, 0.0};
 
-/// A square patch [0, L]² in the xy plane, n × n cells of two triangles each.
 Membrane square_patch(double L, int n, const MembraneMaterial& m = rubber) {
-    std::vector<Vec3> nodes;
-    std::vector<Membrane::Triangle> tris;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) nodes.push_back({L * i / n, L * j / n, 0.0});
-    auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-            tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-        }
-    return Membrane("patch", std::move(nodes), std::move(tris), m);
+    return grainlab::test::square_membrane("patch", L, n, m);
 }
 
 /// Rotation of v by angle a about the unit axis u (Rodrigues).

@@ -277,9 +277,10 @@ void ContactNetwork::build_wall_contacts(const Scene& s) {
             const double r = particles.radius[i];
             for (std::size_t w = 0; w < walls.size(); ++w) {
                 const auto wi = static_cast<std::uint16_t>(w);
-                if (const auto* m = std::get_if<MeshWall>(&walls[w].shape())) {
+                Vec3 offset;
+                if (const FacetMesh* mesh = walls[w].facets(offset)) {
                     near.clear();
-                    m->mesh->facets_near(x - m->offset, r + settings.skin, near);
+                    mesh->facets_near(x - offset, r + settings.skin, near);
                     // Bonded candidates stay even beyond the skin.
                     for (std::uint32_t q = lo; q < hi && bonds; ++q)
                         if (old.wall[q] == wi && old.bond[q] != no_bond)
@@ -298,6 +299,7 @@ void ContactNetwork::build_wall_contacts(const Scene& s) {
     wc.moment_on_wall.assign(wc.wall.size(), {});
     wc.normal_force.assign(wc.wall.size(), 0.0);
     wc.stiffness.assign(wc.wall.size(), 0.0);
+    wc.point.assign(wc.wall.size(), {});
 }
 
 } // namespace grainlab::engine

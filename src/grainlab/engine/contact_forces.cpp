@@ -278,9 +278,8 @@ Vec3 ContactNetwork::end_pair_contact(const ForcePass& pass, std::uint32_t p, st
     const Vec3 pull = pass.on_step && pc.touching[p] == 1 ? separation_pull(pass, i, j) : Vec3{};
     pc.shear[p] = {};
     if (!pc.roll.empty()) pc.roll[p] = {};
-    if (!particles.energy
-             .empty()) { // the last forces over this step's separation; what the springs
-                         // still hold is lost with the contact
+    if (!particles.energy.empty()) { // the last forces over this step's separation; what the
+                                     // springs still hold is lost with the contact
         const ContactWork& cw = pc.work[p];
         EnergyTally& t = particles.energy[i];
         const Vec3 du = dt * (particles.vel[j] - particles.vel[i]);

@@ -132,7 +132,7 @@ class ContactNetwork {
     Vec3 separation_pull(const ForcePass& pass, std::size_t i, std::size_t j) const;
     /// The same for particle j parting from wall w at `hit`.
     [[gnu::noinline]] Vec3 wall_separation_pull(const ForcePass& pass, std::size_t j, const Wall& w,
-                                                const WallHit& hit) const;
+                                                const WallHit& hit, std::uint32_t facet) const;
     /// One batch of touching pairs; the flags say whether the world tracks energy, has
     /// rolling-resistance models, has bonds, has on-step dashpots (a function per combination,
     /// chosen per batch).

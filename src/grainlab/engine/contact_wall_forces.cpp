@@ -74,11 +74,12 @@ Vec3 ContactNetwork::end_wall_contact(const ForcePass& pass, std::size_t j, std:
     const double dt = pass.dt;
     // Just parted (a normal kept): an on-step normal dashpot adds what it did before the
     // separation, as between particles.
-    const Vec3 pull =
-        pass.on_step && wc.normal[k] != Vec3{} ? wall_separation_pull(pass, j, w, hit) : Vec3{};
+    const Vec3 pull = pass.on_step && wc.normal[k] != Vec3{}
+                          ? wall_separation_pull(pass, j, w, hit, wc.facet[k])
+                          : Vec3{};
     if (EnergyTally* tally = pass.tally) { // the last forces' works over this step's motion
         const ContactWork& cw = wc.work[k];
-        const Vec3 v_wall = w.surface_velocity(hit.normal);
+        const Vec3 v_wall = w.surface_velocity(hit, wc.facet[k]);
         const Vec3 du = dt * (particles.vel[j] - v_wall);
         tally[j].boundary += 0.5 * dt * math::dot(pull - wc.force_on_wall[k], v_wall);
         tally[j].dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
@@ -94,6 +95,7 @@ Vec3 ContactNetwork::end_wall_contact(const ForcePass& pass, std::size_t j, std:
     wc.moment_on_wall[k] = {};
     wc.normal_force[k] = 0.0;
     wc.stiffness[k] = 0.0;
+    wc.point[k] = hit.point;
     if (pull != Vec3{}) {
         wc.force_on_wall[k] = -pull;
         wc.moment_on_wall[k] = math::cross(hit.point, -pull);
@@ -120,7 +122,7 @@ void ContactNetwork::wall_contact(const ForcePass& pass, std::size_t j, std::uin
                                   0.5 * dt * math::dot(omega, nrm));
     // From the centre to the contact point, R − δ; with Lever::radius, R.
     const Vec3 arm = hit.point - particles.pos[j] - ((1.0 - pass.wall_lever) * overlap) * nrm;
-    const Vec3 v_wall = w.surface_velocity(nrm);
+    const Vec3 v_wall = w.surface_velocity(hit, wc.facet[k]);
     const Vec3 vrel = particles.vel[j] + math::cross(omega, arm) - v_wall;
     const Vec3 vrel_step =
         pass.on_step ? particles.vel_step[j] + math::cross(particles.angvel_step[j], arm) - v_wall
@@ -162,6 +164,7 @@ void ContactNetwork::wall_contact(const ForcePass& pass, std::size_t j, std::uin
     wc.moment_on_wall[k] = math::cross(hit.point, -lf.force); // about the origin
     wc.normal_force[k] = lf.fn;
     wc.stiffness[k] = stiffness;
+    wc.point[k] = hit.point;
     f += lf.force;
     t += math::cross(arm, lf.force);
 }
@@ -263,11 +266,11 @@ void ContactNetwork::sum_wall_loads(std::vector<Wall>& walls) const {
 }
 
 Vec3 ContactNetwork::wall_separation_pull(const ForcePass& pass, std::size_t j, const Wall& w,
-                                          const WallHit& hit) const {
+                                          const WallHit& hit, std::uint32_t facet) const {
     ParticleStore& particles = pass.scene->particles;
     const ContactModelTable& table = pass.scene->table;
     const double dt = pass.dt;
-    const Vec3 v_wall = w.surface_velocity(hit.normal);
+    const Vec3 v_wall = w.surface_velocity(hit, facet);
     return separation_pull_along(table.model(particles.material[j], w.material()),
                                  particles.radius[j], 0.0, particles.inv_mass[j], 0.0,
                                  hit.distance - particles.radius[j],

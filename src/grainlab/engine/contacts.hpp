@@ -75,6 +75,7 @@ struct WallContacts {
     std::vector<Vec3> moment_on_wall; ///< output: about the world's origin [N·m]
     std::vector<double> normal_force; ///< output: compressive normal force [N]
     std::vector<double> stiffness;    ///< output: normal stiffness kn while touching, else 0 [N/m]
+    std::vector<Vec3> point;          ///< output: contact point while force acts [m]
 
     std::size_t size() const { return wall.size(); }
 };

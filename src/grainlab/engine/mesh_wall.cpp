@@ -33,17 +33,9 @@ FacetMesh::FacetMesh(std::vector<Vec3> vertex, std::vector<std::array<std::uint3
                      const std::string& what)
     : vertex_(std::move(vertex)), facet_(std::move(facet)) {
     if (facet_.empty()) throw SetupError(fmt::format("{}: the mesh has no facets", what));
-    lower_ = upper_ = vertex_.empty() ? Vec3{} : vertex_[0];
-    for (const Vec3& v : vertex_) {
+    for (const Vec3& v : vertex_)
         if (!math::is_finite(v))
             throw SetupError(fmt::format("{}: a vertex is not a finite point", what));
-        lower_ = math::min(lower_, v), upper_ = math::max(upper_, v);
-    }
-    // Facet normals, areas, and edges keyed by their vertex pair.
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::uint32_t, int>>>
-        edges;
-    normal_.resize(facet_.size());
-    double edge_sum = 0.0;
     for (std::uint32_t f = 0; f < facet_.size(); ++f) {
         const auto& t = facet_[f];
         for (int k = 0; k < 3; ++k)
@@ -51,20 +43,25 @@ FacetMesh::FacetMesh(std::vector<Vec3> vertex, std::vector<std::array<std::uint3
                 throw SetupError(fmt::format("{}: facet {} names vertex {}, of {}", what, f, t[k],
                                              vertex_.size()));
         const Vec3 &a = vertex_[t[0]], &b = vertex_[t[1]], &c = vertex_[t[2]];
-        const Vec3 n = math::cross(b - a, c - b); // physics.md §9.1: E1 × E2
-        const double twice = math::norm(n);
         const double scale = std::max({math::norm2(b - a), math::norm2(c - b), math::norm2(a - c)});
-        if (!(twice > 1e-12 * scale))
+        if (!(math::norm(math::cross(b - a, c - b)) > 1e-12 * scale))
             throw SetupError(fmt::format("{}: facet {} is degenerate (zero area)", what, f));
-        normal_[f] = n * (1.0 / twice);
-        area_ += 0.5 * twice;
-        edge_sum += std::sqrt(math::norm2(b - a)) + std::sqrt(math::norm2(c - b)) +
-                    std::sqrt(math::norm2(a - c));
+    }
+    connect(what);
+    normal_.resize(facet_.size());
+    place();
+    index_facets();
+}
+
+void FacetMesh::connect(const std::string& what) {
+    // Edges keyed by their vertex pair.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::uint32_t, int>>>
+        edges;
+    for (std::uint32_t f = 0; f < facet_.size(); ++f)
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t u = t[k], v = t[(k + 1) % 3];
+            const std::uint32_t u = facet_[f][k], v = facet_[f][(k + 1) % 3];
             edges[{std::min(u, v), std::max(u, v)}].push_back({f, k});
         }
-    }
     across_.assign(facet_.size(), {no_facet, no_facet, no_facet});
     for (const auto& [key, sides] : edges) {
         if (sides.size() > 2)
@@ -84,8 +81,36 @@ FacetMesh::FacetMesh(std::vector<Vec3> vertex, std::vector<std::array<std::uint3
     std::vector<std::uint32_t> fill(around_start_.begin(), around_start_.end() - 1);
     for (std::uint32_t f = 0; f < facet_.size(); ++f)
         for (std::uint32_t v : facet_[f]) around_[fill[v]++] = f; // ascending per vertex
+}
 
-    // Broad phase: cells about the mean edge length, at most max_cells_per_axis per axis.
+void FacetMesh::place() {
+    lower_ = upper_ = vertex_.empty() ? Vec3{} : vertex_[0];
+    for (const Vec3& v : vertex_) lower_ = math::min(lower_, v), upper_ = math::max(upper_, v);
+    area_ = 0.0;
+    for (std::uint32_t f = 0; f < facet_.size(); ++f) {
+        const auto& t = facet_[f];
+        const Vec3 &a = vertex_[t[0]], &b = vertex_[t[1]], &c = vertex_[t[2]];
+        const Vec3 n = math::cross(b - a, c - b); // physics.md §9.1: E1 × E2
+        const double twice = math::norm(n);
+        normal_[f] = n * (1.0 / twice);
+        area_ += 0.5 * twice;
+    }
+}
+
+void FacetMesh::move_to(const std::vector<Vec3>& vertices) {
+    std::copy(vertices.begin(), vertices.end(), vertex_.begin());
+    place();
+}
+
+void FacetMesh::index_facets() {
+    // Cells about the mean edge length, at most max_cells_per_axis per axis, over the bounds
+    // now; a counting sort into the kept arrays.
+    double edge_sum = 0.0;
+    for (const auto& t : facet_)
+        edge_sum += math::norm(vertex_[t[1]] - vertex_[t[0]]) +
+                    math::norm(vertex_[t[2]] - vertex_[t[1]]) +
+                    math::norm(vertex_[t[0]] - vertex_[t[2]]);
+    grid_lower_ = lower_, grid_upper_ = upper_;
     const Vec3 ext = upper_ - lower_;
     const double longest = std::max({ext.x, ext.y, ext.z});
     cell_ = std::max(edge_sum / (3.0 * static_cast<double>(facet_.size())),
@@ -93,26 +118,27 @@ FacetMesh::FacetMesh(std::vector<Vec3> vertex, std::vector<std::array<std::uint3
     const double e[3] = {ext.x, ext.y, ext.z};
     for (int a = 0; a < 3; ++a) cells_[a] = std::max(1, static_cast<int>(std::ceil(e[a] / cell_)));
     const std::size_t n_cells = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
-    std::vector<std::vector<std::uint32_t>> lists(n_cells);
-    for (std::uint32_t f = 0; f < facet_.size(); ++f) {
+    const auto for_cells = [&](std::uint32_t f, auto&& visit) {
         const auto& t = facet_[f];
         const Vec3 lo = math::min(math::min(vertex_[t[0]], vertex_[t[1]]), vertex_[t[2]]);
         const Vec3 hi = math::max(math::max(vertex_[t[0]], vertex_[t[1]]), vertex_[t[2]]);
         for (int i = cell_index(lo.x, 0); i <= cell_index(hi.x, 0); ++i)
             for (int j = cell_index(lo.y, 1); j <= cell_index(hi.y, 1); ++j)
                 for (int k = cell_index(lo.z, 2); k <= cell_index(hi.z, 2); ++k)
-                    lists[(static_cast<std::size_t>(k) * cells_[1] + j) * cells_[0] + i].push_back(
-                        f);
-    }
+                    visit((static_cast<std::size_t>(k) * cells_[1] + j) * cells_[0] + i);
+    };
     cell_start_.assign(n_cells + 1, 0);
-    for (std::size_t c = 0; c < n_cells; ++c)
-        cell_start_[c + 1] = cell_start_[c] + static_cast<std::uint32_t>(lists[c].size());
-    cell_facet_.reserve(cell_start_.back());
-    for (const auto& l : lists) cell_facet_.insert(cell_facet_.end(), l.begin(), l.end());
+    for (std::uint32_t f = 0; f < facet_.size(); ++f)
+        for_cells(f, [&](std::size_t c) { ++cell_start_[c + 1]; });
+    for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_facet_.resize(cell_start_.back());
+    fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::uint32_t f = 0; f < facet_.size(); ++f) // ascending per cell
+        for_cells(f, [&](std::size_t c) { cell_facet_[fill_[c]++] = f; });
 }
 
 int FacetMesh::cell_index(double x, int axis) const {
-    const double lo = axis == 0 ? lower_.x : axis == 1 ? lower_.y : lower_.z;
+    const double lo = axis == 0 ? grid_lower_.x : axis == 1 ? grid_lower_.y : grid_lower_.z;
     const int c = static_cast<int>(std::floor((x - lo) / cell_));
     return std::clamp(c, 0, cells_[axis] - 1);
 }
@@ -120,8 +146,8 @@ int FacetMesh::cell_index(double x, int axis) const {
 void FacetMesh::facets_near(const Vec3& x, double reach, std::vector<std::uint32_t>& out) const {
     const Vec3 r{reach, reach, reach};
     const Vec3 lo = x - r, hi = x + r;
-    if (lo.x > upper_.x || lo.y > upper_.y || lo.z > upper_.z || hi.x < lower_.x ||
-        hi.y < lower_.y || hi.z < lower_.z)
+    if (lo.x > grid_upper_.x || lo.y > grid_upper_.y || lo.z > grid_upper_.z ||
+        hi.x < grid_lower_.x || hi.y < grid_lower_.y || hi.z < grid_lower_.z)
         return;
     const std::size_t first = out.size();
     for (int k = cell_index(lo.z, 2); k <= cell_index(hi.z, 2); ++k)

@@ -57,10 +57,22 @@ class FacetMesh {
     /// distance where f's closest point is not a local minimum of the mesh's distance.
     WallHit hit(std::uint32_t f, const Vec3& x) const;
 
-    /// Appends to `out` the facets within `reach` of x (mesh frame), each once, ascending.
+    /// Appends to `out` the facets within `reach` of x (mesh frame), each once, ascending, as
+    /// the facets were placed at the last index_facets().
     void facets_near(const Vec3& x, double reach, std::vector<std::uint32_t>& out) const;
 
+    /// For a deforming surface (a membrane): moves the vertices (the same count, the same
+    /// facets) and updates normals, area and bounds; facets_near keeps the last index.
+    void move_to(const std::vector<Vec3>& vertices);
+    /// Indexes the facets where they are now for facets_near (allocates only to grow).
+    void index_facets();
+
   private:
+    /// Facets across each edge and around each vertex; throws for an edge of three facets.
+    void connect(const std::string& what);
+    /// Normals, area and bounds from the vertices.
+    void place();
+
     std::vector<Vec3> vertex_;
     std::vector<std::array<std::uint32_t, 3>> facet_;
     std::vector<Vec3> normal_;
@@ -70,9 +82,10 @@ class FacetMesh {
     double area_ = 0.0;
     Vec3 lower_{}, upper_{};
     // broad phase
+    Vec3 grid_lower_{}, grid_upper_{};
     std::array<int, 3> cells_{};
     double cell_ = 0.0;
-    std::vector<std::uint32_t> cell_start_, cell_facet_;
+    std::vector<std::uint32_t> cell_start_, cell_facet_, fill_;
     int cell_index(double x, int axis) const;
 };
 

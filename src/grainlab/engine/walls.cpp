@@ -1,12 +1,35 @@
 #include "grainlab/engine/walls.hpp"
 
 #include "grainlab/base/errors.hpp"
+#include "grainlab/math/triangle.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
 #include <numbers>
 
 namespace grainlab::engine {
+
+static_assert(std::is_same_v<std::variant_alternative_t<4, WallShape>, MeshWall> &&
+              std::is_same_v<std::variant_alternative_t<5, WallShape>, MembraneWall>);
+
+MembraneWall::MembraneWall(Membrane m)
+    : membrane(std::move(m)),
+      surface(membrane.pos, membrane.triangles(), fmt::format("membrane '{}'", membrane.name())) {}
+
+Vec3 MembraneWall::velocity_at(std::uint32_t f, const Vec3& point) const {
+    const auto& tri = membrane.triangles()[f];
+    const auto w =
+        math::barycentric(point, membrane.pos[tri[0]], membrane.pos[tri[1]], membrane.pos[tri[2]]);
+    return w[0] * membrane.vel[tri[0]] + w[1] * membrane.vel[tri[1]] + w[2] * membrane.vel[tri[2]];
+}
+
+void MembraneWall::tie(std::uint32_t node, WallHandle wall) {
+    if (node >= membrane.node_count())
+        throw SetupError(fmt::format("membrane '{}': no node {} to tie (it has {})",
+                                     membrane.name(), node, membrane.node_count()));
+    membrane.fixed[node] = Membrane::fix_all;
+    ties.push_back({node, wall});
+}
 
 namespace {
 WallHit hit_from_point(const Vec3& x, const Vec3& cp, const Vec3& face_normal) {
@@ -85,6 +108,12 @@ void Wall::validate() const {
                 if (!s.mesh) throw SetupError(fmt::format("wall '{}': the mesh is missing", name_));
                 if (!math::is_finite(s.offset))
                     throw SetupError(fmt::format("wall '{}': the offset is not finite", name_));
+            } else if constexpr (std::is_same_v<S, MembraneWall>) {
+                if (velocity_ != Vec3{})
+                    throw SetupError(fmt::format(
+                        "wall '{}': a membrane moves by its nodes, not by a wall velocity", name_));
+                if (!std::isfinite(s.pressure))
+                    throw SetupError(fmt::format("wall '{}': the pressure is not finite", name_));
             } else {
                 require_unit(name_, "axis", s.axis);
                 require_positive(name_, "radius", s.radius);
@@ -106,9 +135,23 @@ double Wall::area() const {
     if (const auto* r = std::get_if<RectangleWall>(&shape_)) return 4.0 * r->half_u * r->half_v;
     if (const auto* c = std::get_if<CylinderWall>(&shape_))
         if (std::isfinite(c->height)) return 2.0 * std::numbers::pi * c->radius * c->height;
-    if (const auto* m = std::get_if<MeshWall>(&shape_))
-        if (std::isnan(reference_area_)) return m->mesh->area();
+    if (std::isnan(reference_area_)) {
+        if (const auto* m = std::get_if<MeshWall>(&shape_)) return m->mesh->area();
+        if (const auto* m = std::get_if<MembraneWall>(&shape_)) return m->surface.area();
+    }
     return reference_area_;
+}
+
+const FacetMesh* Wall::facets(Vec3& offset) const {
+    if (const auto* m = std::get_if<MeshWall>(&shape_)) {
+        offset = m->offset;
+        return m->mesh.get();
+    }
+    if (const auto* m = std::get_if<MembraneWall>(&shape_)) {
+        offset = {};
+        return &m->surface;
+    }
+    return nullptr;
 }
 
 Vec3 Wall::reference_point() const {
@@ -121,15 +164,12 @@ Vec3 Wall::reference_point() const {
                 return s.base;
             else if constexpr (std::is_same_v<S, MeshWall>)
                 return 0.5 * (s.mesh->lower() + s.mesh->upper()) + s.offset;
+            else if constexpr (std::is_same_v<S, MembraneWall>)
+                return 0.5 * (s.surface.lower() + s.surface.upper());
             else
                 return s.centre;
         },
         shape_);
-}
-
-Vec3 Wall::surface_velocity(const Vec3& n) const {
-    // A growing cylinder moves its surface outward, i.e. against the inward normal n.
-    return velocity_ - radial_velocity_ * n;
 }
 
 void Wall::advance(double dt) {
@@ -140,7 +180,10 @@ void Wall::advance(double dt) {
                 s.point += dt * velocity_;
             else if constexpr (std::is_same_v<S, MeshWall>)
                 s.offset += dt * velocity_;
-            else if constexpr (std::is_same_v<S, CylinderWall>) {
+            else if constexpr (std::is_same_v<S, MembraneWall>) {
+                travel_since_build_ += s.membrane.advance(dt);
+                s.surface.move_to(s.membrane.pos);
+            } else if constexpr (std::is_same_v<S, CylinderWall>) {
                 s.base += dt * velocity_;
                 s.radius += dt * radial_velocity_;
             } else

@@ -4,6 +4,7 @@
 // evaluation, the total force the particles exert on it and the average normal stress.
 
 #include "grainlab/engine/materials.hpp"
+#include "grainlab/engine/membrane/membrane.hpp"
 #include "grainlab/engine/mesh_wall.hpp"
 #include "grainlab/engine/wall_hit.hpp"
 #include "grainlab/math/vec3.hpp"
@@ -50,15 +51,38 @@ struct CylinderWall {
     WallHit hit(const Vec3& x) const;
 };
 
-/// A facet mesh (mesh_wall.hpp): the only shape a particle can touch at several places, so
-/// its contacts are per facet.
-using WallShape = std::variant<PlaneWall, DiscWall, RectangleWall, CylinderWall, MeshWall>;
-
 /// A wall of a world by its index, resolved once from its name (World::wall_handle), for the
 /// code that reads or moves a wall every step.
 struct WallHandle {
     std::size_t index = 0;
 };
+
+/// A membrane node that moves with another wall (a sleeve's end ring on its platen).
+struct MembraneTie {
+    std::uint32_t node;
+    WallHandle wall;
+};
+
+/// A deforming membrane (membrane/membrane.hpp) as a wall: its facets follow its nodes, which
+/// the World moves with the particles, loading them with the particles' contact reactions
+/// (barycentric shares of each contact point), the pressure, gravity and their elastic forces.
+struct MembraneWall {
+    explicit MembraneWall(Membrane m);
+    Membrane membrane;
+    FacetMesh surface;             ///< the nodes' facets where they are now
+    std::vector<MembraneTie> ties; ///< nodes held at their wall's velocity
+    double pressure = 0.0;         ///< on the facets' front side [Pa] (Membrane::add_pressure)
+    WallHit hit(const Vec3& x, std::uint32_t f) const { return surface.hit(f, x); }
+    /// The velocity of facet f's surface at `point`, interpolated from its nodes' velocities.
+    Vec3 velocity_at(std::uint32_t f, const Vec3& point) const;
+    /// Holds `node` at the velocity of `wall` (SetupError for a node out of range).
+    void tie(std::uint32_t node, WallHandle wall);
+};
+
+/// A facet mesh (mesh_wall.hpp) and a membrane: the shapes a particle can touch at several
+/// places, so their contacts are per facet.
+using WallShape =
+    std::variant<PlaneWall, DiscWall, RectangleWall, CylinderWall, MeshWall, MembraneWall>;
 
 class Wall {
   public:
@@ -84,14 +108,23 @@ class Wall {
     /// Throws SetupError naming the wall and the offending dimension or direction.
     void validate() const;
 
-    bool is_mesh() const { return std::holds_alternative<MeshWall>(shape_); }
+    /// A facet mesh or a membrane: contacts per facet.
+    bool is_mesh() const { return shape_.index() >= mesh_index; }
+    /// The facets of a mesh or a membrane and the displacement they are seen with (null for
+    /// the other shapes).
+    const FacetMesh* facets(Vec3& offset) const;
+    /// The membrane of a membrane wall, else null.
+    MembraneWall* membrane() { return std::get_if<MembraneWall>(&shape_); }
+    const MembraneWall* membrane() const { return std::get_if<MembraneWall>(&shape_); }
     /// The contact with a sphere centred at x; `facet` names the facet of a mesh (a contact
     /// that does not count is at infinite distance) and is ignored by the other shapes.
     WallHit hit(const Vec3& x, std::uint32_t facet = 0) const {
         if (const auto* m = std::get_if<MeshWall>(&shape_)) return m->hit(x, facet);
+        if (const auto* m = std::get_if<MembraneWall>(&shape_)) return m->hit(x, facet);
         return std::visit(
             [&](const auto& s) {
-                if constexpr (std::is_same_v<std::decay_t<decltype(s)>, MeshWall>)
+                using S = std::decay_t<decltype(s)>;
+                if constexpr (std::is_same_v<S, MeshWall> || std::is_same_v<S, MembraneWall>)
                     return WallHit{}; // handled above
                 else
                     return s.hit(x);
@@ -101,10 +134,15 @@ class Wall {
     /// The point the wall's moment is taken about: a plane's point, the centre of a disc or a
     /// rectangle, a cylinder's base, the centre of a mesh's bounding box; it moves with the wall.
     Vec3 reference_point() const;
-    /// Velocity of the wall's surface at a contact point with outward normal `n` (wall→ball).
-    Vec3 surface_velocity(const Vec3& n) const;
+    /// Velocity of the wall's surface at a contact `hit` on `facet` (the normal wall→ball).
+    Vec3 surface_velocity(const WallHit& hit, std::uint32_t facet) const {
+        if (const auto* m = std::get_if<MembraneWall>(&shape_))
+            return m->velocity_at(facet, hit.point);
+        // A growing cylinder moves its surface outward, i.e. against the inward normal.
+        return velocity_ - radial_velocity_ * hit.normal;
+    }
 
-    /// Moves the wall over dt with its velocities.
+    /// Moves the wall over dt with its velocities; a membrane's nodes over dt with theirs.
     void advance(double dt);
 
     // --- outputs of the last force evaluation ---
@@ -118,6 +156,7 @@ class Wall {
     double stiffness() const { return stiffness_; }
 
   private:
+    static constexpr std::size_t mesh_index = 4; ///< of MeshWall in WallShape; MembraneWall after
     friend class World;
     friend class ContactNetwork; // sums the walls' loads
     std::string name_;

@@ -2,6 +2,7 @@
 
 #include "grainlab/base/errors.hpp"
 #include "grainlab/math/hash.hpp"
+#include "grainlab/math/triangle.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -171,6 +172,12 @@ void World::validate() const {
                 table_.require(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
         for (const Wall& w : walls_) table_.require(static_cast<MaterialIndex>(a), w.material());
     }
+    for (const Wall& w : walls_)
+        if (const MembraneWall* m = w.membrane())
+            for (const MembraneTie& t : m->ties)
+                if (t.wall.index >= walls_.size() || walls_[t.wall.index].membrane())
+                    throw SetupError(fmt::format("membrane '{}': node {} is tied to no rigid wall",
+                                                 w.name(), t.node));
     for (const Wall& w : walls_) w.validate();
 }
 
@@ -204,6 +211,8 @@ void World::prepare() {
                        std::all_of(p_.material.begin(), p_.material.end(),
                                    [&](MaterialIndex m) { return m == p_.material.front(); });
     rolling_models_ = table_.uses(ModelKind::rolling_linear);
+    membranes_ = std::any_of(walls_.begin(), walls_.end(),
+                             [](const Wall& w) { return w.membrane() != nullptr; });
     step_dashpots_ =
         settings_.dashpot_velocity == DashpotVelocity::on_step && table_.uses_dashpots();
     rebuild(reorder_due());
@@ -313,6 +322,8 @@ bool World::reorder_due() const {
 }
 
 void World::rebuild(bool reorder) {
+    for (Wall& w : walls_)
+        if (MembraneWall* m = w.membrane()) m->surface.index_facets();
     contacts_.rebuild(scene(), bonds_, reorder, rolling_models_);
     p_.pos_at_build = p_.pos;
     for (Wall& w : walls_) w.travel_since_build_ = 0.0;
@@ -326,6 +337,40 @@ void World::compute_forces(double dt) {
         {dt, time_ + dt, step_ + (dt > 0.0 ? 1 : 0), single_material_, step_dashpots_});
     if (bad.pair != ContactNetwork::no_row) report_overlap(bad.pair, false);
     if (bad.wall != ContactNetwork::no_row) report_overlap(bad.wall, true);
+    if (membranes_) load_membranes(step_ + (dt > 0.0 ? 1 : 0));
+}
+
+void World::load_membranes(std::uint64_t step) {
+    for (Wall& w : walls_)
+        if (MembraneWall* mw = w.membrane()) {
+            Membrane& m = mw->membrane;
+            m.clear_forces();
+            m.add_elastic_forces(step);
+            m.add_pressure(mw->pressure);
+            m.add_gravity(settings_.gravity);
+        }
+    // Each contact's reaction and stiffness to its facet's nodes by the barycentric weights of
+    // its point, in contact order (the same sums on any thread count).
+    const WallContacts& wc = contacts_.wall_contacts();
+    for (std::size_t k = 0; k < wc.size(); ++k) {
+        if (wc.force_on_wall[k] == Vec3{} && wc.stiffness[k] == 0.0) continue;
+        MembraneWall* mw = walls_[wc.wall[k]].membrane();
+        if (!mw) continue;
+        Membrane& m = mw->membrane;
+        const auto& tri = m.triangles()[wc.facet[k]];
+        const auto w = math::barycentric(wc.point[k], m.pos[tri[0]], m.pos[tri[1]], m.pos[tri[2]]);
+        for (int i = 0; i < 3; ++i) {
+            m.force[tri[i]] += w[i] * wc.force_on_wall[k];
+            m.contact_k[tri[i]] += w[i] * wc.stiffness[k];
+        }
+    }
+}
+
+void World::hold_membrane_ties() {
+    for (Wall& w : walls_)
+        if (MembraneWall* m = w.membrane())
+            for (const MembraneTie& t : m->ties)
+                m->membrane.vel[t.node] = walls_[t.wall.index].velocity();
 }
 
 void World::run(std::uint64_t steps) {
@@ -338,6 +383,7 @@ void World::step() {
     estimate_step_velocities(true);
     integrate(dt);
     estimate_step_velocities(false);
+    if (membranes_) hold_membrane_ties();
     for (Wall& w : walls_) w.advance(dt);
     if (needs_rebuild_) rebuild(reorder_due());
     compute_forces(dt);

@@ -224,6 +224,11 @@ class World {
     /// The contact forces of one step (ContactNetwork::compute_forces); a pair or wall contact
     /// overlapping too deep is reported (SetupError).
     void compute_forces(double dt_increment);
+    /// Every membrane's nodal loads of this force evaluation: elastic forces, pressure,
+    /// gravity and the particles' contact reactions (with their stiffness, for the step).
+    void load_membranes(std::uint64_t step);
+    /// Gives each tied membrane node its wall's velocity for the coming step.
+    void hold_membrane_ties();
     /// Velocity and angular velocity of particle i at the step (not the half step).
     std::pair<Vec3, Vec3> on_step_velocity(std::size_t i) const;
     /// Resultant force and moment (about the centroid) on clump c: its pebbles' contact forces,
@@ -279,6 +284,7 @@ class World {
     bool prepared_ = false;
     bool single_material_ = false; ///< all particles share one material (set by prepare)
     bool rolling_models_ = false;  ///< some model has a rolling moment (set by prepare)
+    bool membranes_ = false;       ///< some wall is a membrane (set by prepare)
     /// Dashpots act with on-step velocities (DashpotVelocity::on_step and some model has one;
     /// set by prepare and contact_models_changed).
     bool step_dashpots_ = false;

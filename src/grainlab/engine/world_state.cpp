@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x37544b4843474c47ull; // "GLGCHKT7"
+constexpr std::uint64_t magic = 0x38544b4843474c47ull; // "GLGCHKT8"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -41,6 +41,7 @@ void wall_contact_arrays(IO& io, Walls& c) {
     io.vec(c.row_start), io.vec(c.wall), io.vec(c.facet), io.vec(c.shear), io.vec(c.normal);
     io.vec(c.roll), io.vec(c.work), io.vec(c.bond);
     io.vec(c.force_on_wall), io.vec(c.moment_on_wall), io.vec(c.normal_force), io.vec(c.stiffness);
+    io.vec(c.point);
 }
 } // namespace
 
@@ -50,10 +51,23 @@ template <class IO, class W>
 void World::wall_fields(IO& io, W& wall) {
     std::visit(
         [&](auto& shape) {
-            if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, MeshWall>)
+            using S = std::decay_t<decltype(shape)>;
+            if constexpr (std::is_same_v<S, MeshWall>) {
                 io.pod(shape.offset); // the geometry is the set-up's
-            else
+            } else if constexpr (std::is_same_v<S, MembraneWall>) {
+                auto& m = shape.membrane; // the mesh and the ties are the set-up's
+                const std::size_t nodes = m.mass_.size();
+                io.vec(m.pos), io.vec(m.vel), io.vec(m.force), io.vec(m.contact_k);
+                io.pod(shape.pressure), io.pod(m.damped_);
+                if constexpr (!std::is_const_v<W>) { // reading
+                    if (m.pos.size() != nodes || m.vel.size() != nodes || m.force.size() != nodes ||
+                        m.contact_k.size() != nodes)
+                        io.fail(fmt::format("membrane '{}' has another node count", m.name()));
+                    shape.surface.move_to(m.pos);
+                }
+            } else {
                 io.pod(shape);
+            }
         },
         wall.shape_);
     io.pod(wall.velocity_), io.pod(wall.radial_velocity_), io.pod(wall.travel_since_build_);

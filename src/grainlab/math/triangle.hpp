@@ -5,6 +5,7 @@
 
 #include "grainlab/math/vec3.hpp"
 
+#include <array>
 #include <cstdint>
 
 namespace grainlab::math {
@@ -46,6 +47,18 @@ inline ClosestOnTriangle closest_on_triangle(const Vec3& p, const Vec3& a, const
         return {b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b), TriangleRegion::edge_bc};
     const double denom = 1.0 / (va + vb + vc);
     return {a + (vb * denom) * ab + (vc * denom) * ac, TriangleRegion::face};
+}
+
+/// Barycentric weights (w_a, w_b, w_c) of a point p of triangle (a, b, c)'s plane: p =
+/// w_a a + w_b b + w_c c with Σ w = 1 (Ericson 2005, §3.4).
+inline std::array<double, 3> barycentric(const Vec3& p, const Vec3& a, const Vec3& b,
+                                         const Vec3& c) {
+    const Vec3 v0 = b - a, v1 = c - a, v2 = p - a;
+    const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1);
+    const double d20 = dot(v2, v0), d21 = dot(v2, v1);
+    const double inv = 1.0 / (d00 * d11 - d01 * d01);
+    const double wb = (d11 * d20 - d01 * d21) * inv, wc = (d00 * d21 - d01 * d20) * inv;
+    return {1.0 - wb - wc, wb, wc};
 }
 
 /// Solid angle of triangle (a, b, c) seen from p, signed by its orientation (Van Oosterom and

@@ -89,12 +89,15 @@ int add_wall(VtkGrid& g, const engine::Wall& wall, const engine::Box& extent) {
             } else if constexpr (std::is_same_v<S, engine::RectangleWall>) {
                 add_quad(g, s.centre, s.axis_u, s.axis_v, s.half_u, s.half_v);
                 return 1;
-            } else if constexpr (std::is_same_v<S, engine::MeshWall>) {
+            } else if constexpr (std::is_same_v<S, engine::MeshWall> ||
+                                 std::is_same_v<S, engine::MembraneWall>) {
+                Vec3 offset;
+                const engine::FacetMesh& mesh = *wall.facets(offset);
                 const auto first = static_cast<std::int64_t>(g.point_count());
-                for (const Vec3& x : s.mesh->vertices()) push(g.points, x + s.offset);
-                for (const auto& t : s.mesh->facets())
+                for (const Vec3& x : mesh.vertices()) push(g.points, x + offset);
+                for (const auto& t : mesh.facets())
                     g.add_cell(CellType::polygon, {first + t[0], first + t[1], first + t[2]});
-                return static_cast<int>(s.mesh->size());
+                return static_cast<int>(mesh.size());
             } else {
                 const auto [u, v] = basis(s.axis);
                 double lo = 0.0, hi = s.height;

@@ -21,6 +21,7 @@
 namespace grainlab::engine {
 
 using math::Vec3;
+class World;
 
 struct MembraneMaterial {
     double young = 0.0;     ///< E [Pa]
@@ -125,6 +126,8 @@ class Membrane {
     std::vector<double> elastic_k_; ///< Σ_j ‖K_ij‖ over the node's elements [N/m]
     std::vector<double> damping_c_; ///< viscous coefficient [N s/m]
     double damped_ = 0.0;
+
+    friend class World; // its checkpoints hold the state
 };
 
 } // namespace grainlab::engine

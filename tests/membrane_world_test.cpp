@@ -1,0 +1,176 @@
+// A membrane as a wall of the World (docs/membrane.md): particles touching its deforming
+// facets load its nodes, its nodes move the facets they touch; statics, energy, ties,
+// determinism and checkpoints.
+
+#include "grainlab/engine/membrane/sleeve_mesh.hpp"
+#include "grainlab/engine/world.hpp"
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <sstream>
+
+using namespace grainlab::engine;
+using grainlab::math::Vec3;
+using grainlab::test::make_world;
+using grainlab::test::sphere_mass;
+using grainlab::test::square_membrane;
+using grainlab::test::use_fixed_step;
+namespace math = grainlab::math;
+
+namespace {
+
+constexpr double L = 0.1, r = 4e-3, g = 9.81;
+constexpr int cells = 20;
+
+/// A square drum of side L at z = 0, stretched 1 % beyond its reference and clamped at its
+/// edge; contacts of kn 1e4 N/m.
+World drum_world(double membrane_damping, double contact_damping) {
+    LinearParams lin = LinearParams::from_stiffness(1e4, 1e4 / 1.5, 0.3);
+    lin.damp_normal = lin.damp_shear = contact_damping;
+    World w = make_world(lin, 0.5 * r);
+    w.settings().gravity = {0, 0, -g};
+    Membrane m = square_membrane("drum", L, cells, {2e6, 0.3, 1e-3, 1000.0, membrane_damping});
+    const Vec3 c{0.5 * L, 0.5 * L, 0.0};
+    for (std::size_t i = 0; i < m.node_count(); ++i) {
+        const Vec3 x = m.pos[i];
+        if (x.x < 1e-9 || x.y < 1e-9 || x.x > L - 1e-9 || x.y > L - 1e-9)
+            m.fixed[i] = Membrane::fix_all;
+        m.pos[i] = c + 1.01 * (x - c);
+    }
+    w.add_wall(Wall("drum", MembraneWall(std::move(m)), 1));
+    return w;
+}
+
+const Membrane& membrane_of(const World& w, const char* name) {
+    return w.wall(name).membrane()->membrane;
+}
+
+/// Σ of the loads on the clamped nodes: what the supports carry.
+Vec3 support_load(const Membrane& m) {
+    Vec3 s{};
+    for (std::size_t i = 0; i < m.node_count(); ++i)
+        if (m.fixed[i]) s += m.force[i];
+    return s;
+}
+
+TEST(MembraneWorld, TheClampedEdgeOfADrumCarriesTheBallsWeight) {
+    // The ball is held horizontally (a rolling ball in its own dimple has no unique rest) and
+    // free to sink; at rest the supports carry the ball and the membrane, and the membrane's
+    // pull on the ball's holder.
+    World w = drum_world(0.01, 0.3);
+    w.settings().local_damping = 0.7;
+    const double h = L / cells;
+    w.add_sphere({0.5 * L + 0.3 * h, 0.6 * L + 0.2 * h, r}, r, 0);
+    w.fix_velocity(w.particles().id[0], {}, {true, true, false});
+    w.fix_spin(w.particles().id[0], {});
+    w.prepare();
+    w.run(40000);
+    const Membrane& m = membrane_of(w, "drum");
+    const double weight = (sphere_mass(r, 2650.0) + m.total_mass()) * g;
+    const Vec3 load = support_load(m), on_drum = w.wall("drum").force();
+    EXPECT_NEAR(load.z, -weight, 1e-6 * weight);
+    EXPECT_NEAR(load.x, on_drum.x, 1e-6 * weight);
+    EXPECT_NEAR(load.y, on_drum.y, 1e-6 * weight);
+    // The ball sits in a dimple of the drum, carried by it alone.
+    EXPECT_NEAR(on_drum.z, -sphere_mass(r, 2650.0) * g, 1e-6 * weight);
+    EXPECT_LT(w.particles().pos[0].z, r);
+}
+
+/// Ball kinetic and potential energy, contact springs, membrane strain, kinetic and potential.
+double total_energy(const World& w) {
+    const Membrane& m = membrane_of(w, "drum");
+    double membrane_potential = 0.0;
+    for (std::size_t i = 0; i < m.node_count(); ++i)
+        membrane_potential += m.mass(i) * g * m.pos[i].z;
+    return w.kinetic_energy() + w.gravitational_energy() + w.strain_energy() + m.strain_energy() +
+           m.kinetic_energy() + membrane_potential;
+}
+
+TEST(MembraneWorld, ABallBouncingOnAnUndampedDrumKeepsTheEnergy) {
+    // Everything elastic and undamped: the ball's energy goes into the drum and back.
+    World w = drum_world(0.0, 0.0);
+    use_fixed_step(w, 2e-6);
+    w.add_sphere({0.43 * L, 0.52 * L, 3.0 * r}, r, 0);
+    w.set_velocity_on_step(w.particles().id[0], {0.05, 0.0, -0.5});
+    w.prepare();
+    const double e0 = total_energy(w);
+    double worst = 0.0;
+    std::uint64_t touching = 0;
+    for (int n = 0; n < 20000; ++n) {
+        w.step();
+        touching += w.wall_contact_count();
+        worst = std::max(worst, std::abs(total_energy(w) - e0));
+    }
+    EXPECT_GT(touching, 400u); // it did land
+    EXPECT_LT(worst, 5e-4 * e0);
+}
+
+/// A drum with a heap of balls dropped on it.
+World heap_on_drum() {
+    World w = drum_world(0.02, 0.2);
+    w.settings().local_damping = 0.1;
+    for (int layer = 0; layer < 2; ++layer)
+        for (int i = 0; i < 5; ++i)
+            for (int j = 0; j < 5; ++j)
+                w.add_sphere({0.5 * L + 2.5 * r * (i - 2) + 0.3 * r * layer,
+                              0.5 * L + 2.5 * r * (j - 2) + 0.2 * r * layer,
+                              1.2 * r + 2.3 * r * layer},
+                             r * (0.8 + 0.04 * i + 0.01 * j), 0);
+    return w;
+}
+
+std::uint64_t drum_hash(const World& w) {
+    const Membrane& m = membrane_of(w, "drum");
+    std::uint64_t h = w.state_hash();
+    for (const Vec3& x : m.pos) h = h * 1000003u ^ std::hash<double>{}(x.x + 3 * x.y + 7 * x.z);
+    return h;
+}
+
+TEST(MembraneWorld, BitwiseOnAnyThreadCountAndAcrossACheckpoint) {
+    omp_set_num_threads(1);
+    World a = heap_on_drum();
+    a.prepare();
+    a.run(3000);
+    std::stringstream saved;
+    a.save_state(saved);
+    a.run(3000);
+    omp_set_num_threads(2);
+    World b = heap_on_drum();
+    b.prepare();
+    b.run(6000);
+    World c = heap_on_drum();
+    c.load_state(saved, "drum checkpoint");
+    c.run(3000);
+    omp_set_num_threads(1);
+    EXPECT_GT(a.wall_contact_count(), 10u);
+    EXPECT_EQ(drum_hash(a), drum_hash(b));
+    EXPECT_EQ(drum_hash(a), drum_hash(c));
+    EXPECT_EQ(a.wall("drum").force(), c.wall("drum").force());
+}
+
+TEST(MembraneWorld, TiedNodesMoveWithTheirWall) {
+    // A sleeve whose top ring is tied to a rising disc: the ring rises with it, exactly.
+    LinearParams lin = LinearParams::from_stiffness(1e4, 1e4 / 1.5, 0.3);
+    World w = make_world(lin, 1e-3);
+    SleeveMesh s = sleeve_mesh({0, 0, 0}, {0, 0, 1}, 0.02, 0.04, 16, 4);
+    MembraneWall sleeve(Membrane("sleeve", s.nodes, s.triangles, {1e6, 0.3, 1e-3, 1000, 0.1}));
+    const std::size_t cap = w.add_wall(Wall("cap", DiscWall{{0, 0, 0.04}, {0, 0, 1}, 0.02}, 1));
+    const std::size_t base = w.add_wall(Wall("base", DiscWall{{0, 0, 0}, {0, 0, 1}, 0.02}, 1));
+    for (std::uint32_t i : s.top) sleeve.tie(i, {cap});
+    for (std::uint32_t i : s.bottom) sleeve.tie(i, {base});
+    w.add_wall(Wall("sleeve", std::move(sleeve), 1));
+    w.add_sphere({0, 0, 0.02}, 0.005, 0);
+    w.wall("cap").set_velocity({0, 0, 0.01});
+    w.prepare();
+    w.run(1000);
+    const Membrane& m = membrane_of(w, "sleeve");
+    const double rise = std::get<DiscWall>(w.wall("cap").shape()).centre.z - 0.04;
+    EXPECT_GT(rise, 0.0);
+    for (std::uint32_t i : s.top) EXPECT_NEAR(m.pos[i].z - s.nodes[i].z, rise, 1e-15);
+    for (std::uint32_t i : s.bottom) EXPECT_EQ(m.pos[i], s.nodes[i]);
+    // Stretched axially, the sleeve pulls the cap back.
+    EXPECT_GT(m.strain_energy(), 0.0);
+}
+
+} // namespace
