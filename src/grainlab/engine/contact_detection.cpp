@@ -278,7 +278,9 @@ void ContactNetwork::build_wall_contacts(const Scene& s) {
             for (std::size_t w = 0; w < walls.size(); ++w) {
                 const auto wi = static_cast<std::uint16_t>(w);
                 Vec3 offset;
-                if (const FacetMesh* mesh = walls[w].facets(offset)) {
+                if (walls[w].is_mesh()) {
+                    const FacetMesh* mesh = walls[w].facets(offset);
+                    if (!mesh) continue; // a parked membrane
                     near.clear();
                     mesh->facets_near(x - offset, r + settings.skin, near);
                     // Bonded candidates stay even beyond the skin.

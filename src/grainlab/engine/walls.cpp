@@ -149,7 +149,7 @@ const FacetMesh* Wall::facets(Vec3& offset) const {
     }
     if (const auto* m = std::get_if<MembraneWall>(&shape_)) {
         offset = {};
-        return &m->surface;
+        return m->engaged ? &m->surface : nullptr;
     }
     return nullptr;
 }
@@ -181,6 +181,7 @@ void Wall::advance(double dt) {
             else if constexpr (std::is_same_v<S, MeshWall>)
                 s.offset += dt * velocity_;
             else if constexpr (std::is_same_v<S, MembraneWall>) {
+                if (!s.engaged) return;
                 travel_since_build_ += s.membrane.advance(dt);
                 s.surface.move_to(s.membrane.pos);
             } else if constexpr (std::is_same_v<S, CylinderWall>) {

@@ -72,6 +72,9 @@ struct MembraneWall {
     FacetMesh surface;             ///< the nodes' facets where they are now
     std::vector<MembraneTie> ties; ///< nodes held at their wall's velocity
     double pressure = 0.0;         ///< on the facets' front side [Pa] (Membrane::add_pressure)
+    /// False while parked: not yet placed on its specimen, it touches nothing, carries nothing
+    /// and does not move (a sleeve waiting for the end of consolidation).
+    bool engaged = true;
     WallHit hit(const Vec3& x, std::uint32_t f) const { return surface.hit(f, x); }
     /// The velocity of facet f's surface at `point`, interpolated from its nodes' velocities.
     Vec3 velocity_at(std::uint32_t f, const Vec3& point) const;
@@ -110,8 +113,8 @@ class Wall {
 
     /// A facet mesh or a membrane: contacts per facet.
     bool is_mesh() const { return shape_.index() >= mesh_index; }
-    /// The facets of a mesh or a membrane and the displacement they are seen with (null for
-    /// the other shapes).
+    /// The facets of a mesh or an engaged membrane and the displacement they are seen with
+    /// (null for the other shapes).
     const FacetMesh* facets(Vec3& offset) const;
     /// The membrane of a membrane wall, else null.
     MembraneWall* membrane() { return std::get_if<MembraneWall>(&shape_); }

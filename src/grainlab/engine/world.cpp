@@ -323,7 +323,7 @@ bool World::reorder_due() const {
 
 void World::rebuild(bool reorder) {
     for (Wall& w : walls_)
-        if (MembraneWall* m = w.membrane()) m->surface.index_facets();
+        if (MembraneWall* m = w.membrane(); m && m->engaged) m->surface.index_facets();
     contacts_.rebuild(scene(), bonds_, reorder, rolling_models_);
     p_.pos_at_build = p_.pos;
     for (Wall& w : walls_) w.travel_since_build_ = 0.0;
@@ -342,7 +342,7 @@ void World::compute_forces(double dt) {
 
 void World::load_membranes(std::uint64_t step) {
     for (Wall& w : walls_)
-        if (MembraneWall* mw = w.membrane()) {
+        if (MembraneWall* mw = w.membrane(); mw && mw->engaged) {
             Membrane& m = mw->membrane;
             m.clear_forces();
             m.add_elastic_forces(step);
@@ -368,7 +368,7 @@ void World::load_membranes(std::uint64_t step) {
 
 void World::hold_membrane_ties() {
     for (Wall& w : walls_)
-        if (MembraneWall* m = w.membrane())
+        if (MembraneWall* m = w.membrane(); m && m->engaged)
             for (const MembraneTie& t : m->ties)
                 m->membrane.vel[t.node] = walls_[t.wall.index].velocity();
 }

@@ -57,9 +57,16 @@ void World::wall_fields(IO& io, W& wall) {
             } else if constexpr (std::is_same_v<S, MembraneWall>) {
                 auto& m = shape.membrane; // the mesh and the ties are the set-up's
                 const std::size_t nodes = m.mass_.size();
+                std::vector<Vec3> reference = m.reference_;
+                io.vec(reference), io.pod(shape.engaged);
+                if constexpr (!std::is_const_v<W>) { // reading: the reference first
+                    if (reference.size() != nodes)
+                        io.fail(fmt::format("membrane '{}' has another node count", m.name()));
+                    m.set_reference(reference);
+                }
                 io.vec(m.pos), io.vec(m.vel), io.vec(m.force), io.vec(m.contact_k);
                 io.pod(shape.pressure), io.pod(m.damped_);
-                if constexpr (!std::is_const_v<W>) { // reading
+                if constexpr (!std::is_const_v<W>) {
                     if (m.pos.size() != nodes || m.vel.size() != nodes || m.force.size() != nodes ||
                         m.contact_k.size() != nodes)
                         io.fail(fmt::format("membrane '{}' has another node count", m.name()));

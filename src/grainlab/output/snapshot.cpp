@@ -92,7 +92,9 @@ int add_wall(VtkGrid& g, const engine::Wall& wall, const engine::Box& extent) {
             } else if constexpr (std::is_same_v<S, engine::MeshWall> ||
                                  std::is_same_v<S, engine::MembraneWall>) {
                 Vec3 offset;
-                const engine::FacetMesh& mesh = *wall.facets(offset);
+                const engine::FacetMesh* facets = wall.facets(offset);
+                if (!facets) return 0; // a parked membrane
+                const engine::FacetMesh& mesh = *facets;
                 const auto first = static_cast<std::int64_t>(g.point_count());
                 for (const Vec3& x : mesh.vertices()) push(g.points, x + offset);
                 for (const auto& t : mesh.facets())

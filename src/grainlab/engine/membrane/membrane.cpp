@@ -40,21 +40,33 @@ Membrane::Membrane(std::string name, std::vector<Vec3> nodes, std::vector<Triang
       triangles_(std::move(triangles)) {
     check_material(name_, material_);
     if (triangles_.empty()) throw SetupError(fmt::format("membrane '{}' has no elements", name_));
-    const std::size_t n = pos.size();
+    for (const Triangle& tri : triangles_)
+        for (std::uint32_t v : tri)
+            if (v >= pos.size())
+                throw SetupError(fmt::format("membrane '{}': an element names node {} of {}", name_,
+                                             v, pos.size()));
+    const std::vector<Vec3> placed = pos;
+    set_reference(placed);
+}
+
+void Membrane::set_reference(const std::vector<Vec3>& nodes) {
+    const std::size_t n = nodes.size();
+    if (!reference_.empty() && n != reference_.size())
+        throw SetupError(fmt::format("membrane '{}': {} reference places for {} nodes", name_, n,
+                                     reference_.size()));
+    reference_ = pos = nodes;
     vel.assign(n, {});
     force.assign(n, {});
-    fixed.assign(n, 0);
+    fixed.resize(n, 0);
     contact_k.assign(n, 0.0);
     mass_.assign(n, 0.0);
     elastic_k_.assign(n, 0.0);
+    dm_inv_.clear();
+    area0_.clear();
     const double E = material_.young, nu = material_.poisson, t = material_.thickness;
     const double k = E / (1.0 - nu * nu), c = 0.5 * (1.0 - nu);
     for (std::size_t e = 0; e < triangles_.size(); ++e) {
         const Triangle& tri = triangles_[e];
-        for (std::uint32_t v : tri)
-            if (v >= n)
-                throw SetupError(
-                    fmt::format("membrane '{}': element {} names node {} of {}", name_, e, v, n));
         const Vec3 d2 = pos[tri[1]] - pos[tri[0]], d3 = pos[tri[2]] - pos[tri[0]];
         const double twice_area = math::norm(math::cross(d2, d3));
         const double l2 = math::norm(d2);

@@ -51,6 +51,11 @@ class Membrane {
     Membrane(std::string name, std::vector<Vec3> nodes, std::vector<Triangle> triangles,
              const MembraneMaterial& material);
 
+    /// Makes `nodes` (one per node) the stress-free shape and puts the nodes there, at rest:
+    /// masses, element frames and stiffness follow (SetupError for a degenerate triangle).
+    void set_reference(const std::vector<Vec3>& nodes);
+    const std::vector<Vec3>& reference() const { return reference_; }
+
     // --- per-node arrays, all of node_count() ---
     std::vector<Vec3> pos;           ///< [m]
     std::vector<Vec3> vel;           ///< at the half step [m/s]
@@ -119,6 +124,7 @@ class Membrane {
     std::string name_;
     MembraneMaterial material_;
     std::vector<Triangle> triangles_;
+    std::vector<Vec3> reference_; ///< the stress-free node positions
     /// Per element: the inverse of the reference edge matrix [X₂ − X₁, X₃ − X₁] (row-major).
     std::vector<std::array<double, 4>> dm_inv_;
     std::vector<double> area0_;
