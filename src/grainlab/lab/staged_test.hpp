@@ -70,7 +70,9 @@ class StagedTest {
     /// A history row of the current state, in `stage`.
     virtual Row measure_row(const std::string& stage) = 0;
     /// The consolidation ended in the row `end` (recorded next): the outcome's fields of it.
-    virtual void consolidation_done(const Row& end) = 0;
+    /// Returns whether shearing begins (false: the boundary changed, and the consolidation
+    /// goes on through the new one).
+    virtual bool consolidation_done(const Row& end) = 0;
 
     /// One step of consolidation through `boundary` to the stress `target`, every loading
     /// surface servo-held: a row every record_steps; every check_interval, the criteria on the
@@ -96,9 +98,9 @@ class StagedTest {
         if (!consolidation_checked(s.consolidation, worst, what)) return;
         boundary.stop(w_);
         Row end = measure_row("consolidation");
-        consolidation_done(end);
+        const bool shear = consolidation_done(end);
         record(std::move(end));
-        stage_ = Stage::shear;
+        if (shear) stage_ = Stage::shear;
         k_ = 0;
     }
 

@@ -40,6 +40,7 @@ LateralValues Cell::lateral_areas() const {
 }
 
 double Cell::end_area() const {
+    if (end_area_ > 0.0) return end_area_;
     return c_.shape == ContainerShape::cylinder ? 0.25 * pi * c_.diameter * c_.diameter
                                                 : c_.size.x * c_.size.y;
 }
@@ -81,19 +82,39 @@ void Cell::set_lateral(World& w, const LateralValues& outward) {
 }
 
 CellStresses Cell::servo_all(World& w, double target) {
-    const CellStresses s = wall_stresses(w);
+    const CellStresses s = hold_platens(w, target);
     const control::ServoSettings set = settings(w);
-    auto speed = [&](std::size_t k, WallHandle wall, double stress, double area) {
-        return servos_[k].speed(stress, target, area, w.wall(wall).stiffness(), w.timestep(), set);
-    };
-    const double end = end_area();
-    set_axial(w, speed(0, walls_.top, s.top, end), speed(1, walls_.bottom, s.bottom, end));
     const LateralValues areas = lateral_areas();
     LateralValues out = areas;
     for (std::size_t k = 0; k < areas.n; ++k)
-        out[k] = speed(2 + k, walls_.lateral[k], s.lateral[k], areas[k]);
+        out[k] = servos_[2 + k].speed(s.lateral[k], target, areas[k],
+                                      w.wall(walls_.lateral[k]).stiffness(), w.timestep(), set);
     set_lateral(w, out);
     return s;
+}
+
+CellStresses Cell::hold_platens(World& w, double target) {
+    const CellStresses s = wall_stresses(w);
+    const control::ServoSettings set = settings(w);
+    const double end = end_area();
+    set_axial(
+        w, servos_[0].speed(s.top, target, end, w.wall(walls_.top).stiffness(), w.timestep(), set),
+        servos_[1].speed(s.bottom, target, end, w.wall(walls_.bottom).stiffness(), w.timestep(),
+                         set));
+    return s;
+}
+
+void Cell::close_platens(World& w, double strain_rate, double h0) {
+    const double v = 0.5 * strain_rate * h0;
+    set_axial(w, -v, -v);
+}
+
+void Cell::move_lateral_out(World& w, double distance) {
+    const bool cylinder = lateral_count() == 1;
+    set_lateral(w, cylinder ? values({1.0}) : values({1.0, 1.0, 1.0, 1.0})); // 1 m/s …
+    for (std::size_t k = 0; k < lateral_count(); ++k) // … for `distance` seconds
+        w.wall(walls_.lateral[k]).advance(distance);
+    set_lateral(w, cylinder ? values({0.0}) : values({0.0, 0.0, 0.0, 0.0}));
 }
 
 control::HeldStresses Cell::hold(World& w, double target) {
@@ -135,8 +156,7 @@ double Cell::height(const World& w) {
 control::TriaxialStresses Cell::shear_drained(World& w, double strain_rate, double h0,
                                               double confining) {
     const CellStresses s = wall_stresses(w);
-    const double v = 0.5 * strain_rate * h0;
-    set_axial(w, -v, -v);
+    close_platens(w, strain_rate, h0);
     const control::ServoSettings set = settings(w);
     const LateralValues areas = lateral_areas();
     LateralValues out = areas;

@@ -69,6 +69,19 @@ class Cell : public control::TriaxialBoundary {
                                               double volume) override;
     /// All walls at rest; the servos forget their integral terms.
     void stop(engine::World& w) override;
+
+    // For a boundary that replaces the lateral walls (a membrane) and keeps the platens:
+    /// The platens servo-controlled to `target`; the stresses read to do so.
+    CellStresses hold_platens(engine::World& w, double target);
+    /// The platens close at the speed of an engineering axial strain rate of the height h0,
+    /// half each.
+    void close_platens(engine::World& w, double strain_rate, double h0);
+    /// Moves the lateral walls outward by `distance` now (out of reach of the particles) and
+    /// leaves every lateral wall at rest.
+    void move_lateral_out(engine::World& w, double distance);
+    /// The area the platens' stresses are taken over, once the lateral walls no longer
+    /// bound the specimen [m²].
+    void set_end_area(double a) { end_area_ = a; }
     /// The servos' integral terms (checkpoints restore them).
     std::vector<double> servo_state() const override;
     void set_servo_state(const std::vector<double>& s) override;
@@ -85,6 +98,7 @@ class Cell : public control::TriaxialBoundary {
     ContainerWalls walls_;
     control::ServoSettings settings_;
     double max_step_;
+    double end_area_ = 0.0;                  ///< 0: the container's
     std::array<control::Servo, 6> servos_{}; ///< top, bottom, lateral walls
 };
 

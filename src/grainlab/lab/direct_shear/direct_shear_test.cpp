@@ -84,9 +84,10 @@ void DirectShearTest::advance_consolidation() {
     consolidate(box_, spec_.normal_stress, spec_, "normal stress");
 }
 
-void DirectShearTest::consolidation_done(const ShearRow& end) {
+bool DirectShearTest::consolidation_done(const ShearRow& end) {
     outcome_.sphere_porosity_consolidated = end.sphere_porosity;
     outcome_.contacts_consolidated = end.contacts;
+    return true;
 }
 
 void DirectShearTest::start_shear() {

@@ -130,7 +130,7 @@ class DirectShearTest : public StagedTest<ShearRow, ShearOutcome> {
     void advance_consolidation() override;
     void advance_shear() override;
     ShearRow measure_row(const std::string& stage) override;
-    void consolidation_done(const ShearRow& end) override;
+    bool consolidation_done(const ShearRow& end) override;
     void start_shear();
 
     DirectShearSpec spec_;

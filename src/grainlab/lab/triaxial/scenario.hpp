@@ -47,6 +47,17 @@ struct TriaxialScenario {
                  "drained shearing: σ3, averaged over each row, within this of its target");
         k.spheres("measure_spheres", t.measure_spheres,
                   "measurement spheres, centres from the specimen's centre, each inside it");
+        k.choice("boundary", t.boundary,
+                 io::Choices<LateralBoundary>{{"rigid", LateralBoundary::rigid},
+                                              {"membrane", LateralBoundary::membrane}},
+                 "the lateral boundary while shearing: rigid, the cylinder of the "
+                 "consolidation; membrane, a sleeve of finite elements placed on the "
+                 "consolidated specimen ([test.membrane])");
+        k.when("test.boundary = \"membrane\"", t.boundary == LateralBoundary::membrane,
+               [&](auto& m) {
+                   m.table("membrane", "the sleeve (test.boundary = \"membrane\")",
+                           [&](auto& sleeve) { SleeveSpec::keys(sleeve, t.sleeve); });
+               });
         test_settings_keys(k, t);
     }
     template <class K, class Self>

@@ -24,10 +24,16 @@ double smallest_radius(const World& w) {
 TriaxialTest::TriaxialTest(World& world, prep::Container container, const TriaxialSpec& spec,
                            TestObserver<HistoryRow> observer)
     : StagedTest(world, std::move(observer), spec, "triaxial test"), c_(container), spec_(spec),
-      boundary_(
-          std::make_unique<prep::Cell>(c_, world, spec.servo, 0.002 * smallest_radius(world))),
-      started_ms_(last_tick_) { // The measurement spheres, from the specimen's centre; each must
-                                // lie inside the specimen.
+      started_ms_(last_tick_) {
+    const double max_step = 0.002 * smallest_radius(world);
+    if (spec.boundary == LateralBoundary::membrane) {
+        auto sleeve = std::make_unique<MembraneCell>(c_, world, spec.servo, max_step, spec.sleeve);
+        sleeve_ = sleeve.get();
+        boundary_ = std::move(sleeve);
+    } else {
+        boundary_ = std::make_unique<prep::Cell>(c_, world, spec.servo, max_step);
+    } // The measurement spheres, from the specimen's centre; each must
+      // lie inside the specimen.
     const Vec3 centre{0.0, 0.0, c_.bottom + 0.5 * c_.height};
     for (std::size_t k = 0; k < spec_.measure_spheres.size(); ++k) {
         const measure::SphereRegion& m = spec_.measure_spheres[k];
@@ -110,6 +116,15 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const control::Triaxi
         cracks.begin(), cracks.end(), [](const engine::Crack& c) { return c.tensile; }));
     r.cracks_shear = r.cracks - r.cracks_tensile;
     r.energy = w_.energy();
+    if (sleeve_ && sleeve_->placed(w_)) {
+        const SleeveMeasures m = sleeve_->measures(w_);
+        r.cell_pressure = m.pressure;
+        r.sleeve_hoop_stress = m.hoop_stress, r.sleeve_axial_stress = m.axial_stress;
+        r.q_load_cell = r.q + m.axial_force / m.end_area;
+        r.radial_displacement_max =
+            *std::max_element(m.radial_displacement.begin(), m.radial_displacement.end());
+        r.radial_displacement_mid = m.radial_displacement[m.radial_displacement.size() / 2];
+    }
     for (const measure::SphereRegion& sphere : spheres_) {
         const measure::Tensor3 t = measure::average_stress(w_, sphere);
         r.spheres.push_back({measure::porosity(w_, sphere).porosity,
@@ -133,8 +148,13 @@ HistoryRow TriaxialTest::measure_row(const std::string& stage) {
     return measure(stage, boundary_->stresses(w_), 0.0);
 }
 
-void TriaxialTest::consolidation_done(const HistoryRow& end) {
+bool TriaxialTest::consolidation_done(const HistoryRow& end) {
     outcome_.porosity_consolidated = end.porosity;
+    if (!sleeve_ || !sleeve_->take_placement()) return true;
+    say(fmt::format("the sleeve is placed on the specimen ({} nodes, {} kPa): consolidation "
+                    "goes on through it",
+                    sleeve_->node_count(w_), sleeve_->measures(w_).pressure / 1e3));
+    return false;
 }
 
 void TriaxialTest::start_shear() {

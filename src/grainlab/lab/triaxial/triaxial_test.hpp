@@ -9,6 +9,7 @@
 
 #include "grainlab/engine/world.hpp"
 #include "grainlab/lab/energy_columns.hpp"
+#include "grainlab/lab/membrane/membrane_cell.hpp"
 #include "grainlab/lab/staged_test.hpp"
 #include "grainlab/prep/cell.hpp"
 #include "grainlab/prep/container.hpp"
@@ -25,6 +26,10 @@ namespace grainlab::lab {
 enum class Drainage { drained, undrained };
 const char* to_string(Drainage d);
 
+/// The lateral boundary while shearing: the rigid cylinder (or box) of the consolidation, or
+/// a sleeve of finite elements placed on the consolidated specimen (lab/membrane/).
+enum class LateralBoundary { rigid, membrane };
+
 struct TriaxialSpec : TestSettings {
     double confining = 100e3; ///< σ3 [Pa]
     Drainage drainage = Drainage::drained;
@@ -40,6 +45,8 @@ struct TriaxialSpec : TestSettings {
     /// PFC measurement spheres (seed 004 uses five): centres from the specimen's centre at the
     /// start of the test, fixed in space; each row gives their porosity, coordination and stress.
     std::vector<measure::SphereRegion> measure_spheres;
+    LateralBoundary boundary = LateralBoundary::rigid;
+    SleeveSpec sleeve; ///< with boundary = membrane
 };
 
 /// What a measurement sphere holds at a row: porosity, coordination number, and the Love–Weber
@@ -71,6 +78,11 @@ struct HistoryRow {
     /// sphere–clump and clump–clump (sand–sand, sand–gravel, gravel–gravel).
     std::uint64_t contacts_ss = 0, contacts_sc = 0, contacts_cc = 0;
     double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
+    /// With a sleeve (zero without): its pressure, mean stresses, the deviator a load cell
+    /// reads (the sleeve's axial push included) and its bulging.
+    double cell_pressure = 0.0, sleeve_hoop_stress = 0.0, sleeve_axial_stress = 0.0;
+    double q_load_cell = 0.0;
+    double radial_displacement_max = 0.0, radial_displacement_mid = 0.0;
     engine::EnergyBudget energy;        ///< since the start of the test (zero unless tracked)
     std::vector<SphereMeasure> spheres; ///< one per TriaxialSpec::measure_spheres
 
@@ -129,6 +141,19 @@ struct HistoryRow {
         v.real("sigma1_contacts", "Pa", r.sigma1_contacts, 9,
                "σ_zz of the contacts' Love–Weber stress over the specimen's volume");
         v.real("sigma3_contacts", "Pa", r.sigma3_contacts, 9, "(σ_xx + σ_yy)/2 of the same");
+        v.real("cell_pressure", "Pa", r.cell_pressure, 9,
+               "membrane: the pressure on the sleeve's outside; rigid: 0");
+        v.real("sleeve_hoop_stress", "Pa", r.sleeve_hoop_stress, 9,
+               "membrane: the sleeve's mean hoop stress σ_θθ (tension positive)");
+        v.real("sleeve_axial_stress", "Pa", r.sleeve_axial_stress, 9,
+               "membrane: the sleeve's mean axial stress σ_zz (tension positive)");
+        v.real("q_load_cell", "Pa", r.q_load_cell, 9,
+               "membrane: q with the sleeve's axial push on the top platen, as a load cell "
+               "reads it (q is without: membrane-corrected)");
+        v.real("radial_displacement_max", "m", r.radial_displacement_max, 9,
+               "membrane: the largest mean radial displacement of a node ring since placement");
+        v.real("radial_displacement_mid", "m", r.radial_displacement_mid, 9,
+               "membrane: the mean radial displacement of the ring nearest mid-height");
         energy_columns(v, r.energy, EnergyColumns::all);
         // The measurement spheres' columns, numbered from 1 as in the scenario's list.
         v.list("sphere", r.spheres, [](auto& c, auto& m) {
@@ -168,7 +193,7 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     void advance_consolidation() override;
     void advance_shear() override;
     HistoryRow measure_row(const std::string& stage) override;
-    void consolidation_done(const HistoryRow& end) override;
+    bool consolidation_done(const HistoryRow& end) override;
     void start_shear();
     HistoryRow measure(const std::string& stage, const control::TriaxialStresses& s,
                        double shear_rate);
@@ -182,6 +207,7 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     /// The rigid cell of the container's walls (control/boundary.hpp: a membrane would be
     /// another TriaxialBoundary).
     std::unique_ptr<control::TriaxialBoundary> boundary_;
+    MembraneCell* sleeve_ = nullptr; ///< boundary_ when it is a sleeve
     engine::WallHandle top_, bottom_;
     std::vector<measure::SphereRegion> spheres_; ///< the measurement spheres, placed
     // shearing

@@ -1,0 +1,60 @@
+#pragma once
+// The triaxial test's flexible sleeve of finite elements (docs/membrane.md): its settings and
+// scenario keys, and the parked membrane wall a test's world is built with.
+
+#include "grainlab/engine/membrane/membrane.hpp"
+#include "grainlab/engine/world.hpp"
+#include "grainlab/io/keys.hpp"
+#include "grainlab/prep/container.hpp"
+
+namespace grainlab::lab {
+
+/// How the sleeve's pressure is set while it holds the specimen: the cell pressure itself, as
+/// in a lab cell, or servo-adjusted so that the particles' normal stress on the sleeve is the
+/// target (the rule of a PFC–FLAC sleeve held within 1 %).
+enum class SleeveControl { pressure, servo };
+
+struct SleeveSpec {
+    /// A latex-like sleeve: E 1.4 MPa, ν 0.49, 0.5 mm thick, 930 kg/m³; damping 0.5 so that
+    /// its light nodes come to rest with the specimen (docs/membrane.md).
+    engine::MembraneMaterial material{1.4e6, 0.49, 0.5e-3, 930.0, 0.5};
+    double mesh_size = 0.0; ///< target element edge [m]; 0: the particles' mean diameter
+    SleeveControl control = SleeveControl::servo;
+    /// The fraction of the stress error the pressure servo corrects per step.
+    double servo_gain = 0.01;
+
+    template <class K, class Self>
+    static void keys(K& k, Self& s) {
+        using io::Dimension;
+        auto& m = s.material;
+        k.number("young", m.young, Dimension::stress, 1e3, 1e12, "[1 kPa, 1e12 Pa]",
+                 "the sleeve's Young's modulus E");
+        k.number("poisson", m.poisson, Dimension::none, 0.0, 0.499, "[0, 0.499]",
+                 "the sleeve's Poisson's ratio ν");
+        k.number("thickness", m.thickness, Dimension::length, 1e-6, 1.0, "[1 µm, 1 m]",
+                 "the sleeve's thickness t");
+        k.number("density", m.density, Dimension::density, 1.0, 1e9, "[1, 1e9] kg/m3",
+                 "the sleeve's density (its nodes' lumped masses)");
+        k.number("damping", m.damping, Dimension::none, 0.0, 0.99, "[0, 0.99]",
+                 "viscous damping, a fraction of critical for a node on its own elements");
+        k.number("mesh_size", s.mesh_size, Dimension::length, 0.0, 10.0, "0 (auto) or (0, 10] m",
+                 "target element edge; 0: the particles' mean diameter");
+        k.choice("control", s.control,
+                 io::Choices<SleeveControl>{{"servo", SleeveControl::servo},
+                                            {"pressure", SleeveControl::pressure}},
+                 "servo: the pressure adjusted so that the particles' stress on the sleeve is "
+                 "σ3; pressure: the pressure is σ3, as in a lab cell");
+        k.number("servo_gain", s.servo_gain, Dimension::none, 1e-5, 0.5, "[1e-5, 0.5]",
+                 "the fraction of the stress error the pressure servo corrects per step");
+    }
+};
+
+/// The name of the sleeve's wall in a test's world.
+inline constexpr const char* sleeve_wall = "membrane";
+
+/// Adds the sleeve of `container` (a cylinder whose walls `world` holds) as a parked membrane
+/// wall of the lateral wall's material, its end rings tied to the platens; MembraneCell places
+/// it on the specimen at the end of the consolidation. Throws SetupError for a box.
+void add_sleeve(engine::World& world, const prep::Container& container, const SleeveSpec& spec);
+
+} // namespace grainlab::lab
