@@ -236,6 +236,19 @@ TEST(Membrane, CriticalStepIsStableAndDampingDissipates) {
     EXPECT_NEAR(d.damped_energy(), d0, 0.01 * d0);
 }
 
+TEST(Membrane, ScaledInertiaMakesEveryNodeStableAtTheGivenStep) {
+    Membrane m = square_patch(0.1, 6);
+    for (double& k : m.contact_k) k = 1e4; // as if each node carried a contact
+    const double dt = 10.0 * m.critical_step_with_contacts();
+    m.scale_inertia(dt);
+    EXPECT_GE(m.critical_step_with_contacts(), std::sqrt(2.0) * dt * (1.0 - 1e-12));
+    for (std::size_t i = 0; i < m.node_count(); ++i) EXPECT_GT(m.inertia(i), m.mass(i));
+    // A step it allows already keeps the real masses.
+    Membrane heavy = square_patch(0.1, 6);
+    heavy.scale_inertia(0.1 * heavy.critical_step());
+    for (std::size_t i = 0; i < heavy.node_count(); ++i) EXPECT_EQ(heavy.inertia(i), heavy.mass(i));
+}
+
 TEST(Membrane, CollapsedElementStopsTheRunNamingIt) {
     Membrane m = square_patch(0.1, 1);
     m.pos[3] = 0.5 * (m.pos[0] + m.pos[1]) + Vec3{0.0, 1e-6, 0.0}; // element 0 flattened

@@ -25,12 +25,12 @@ constexpr int cells = 20;
 
 /// A square drum of side L at z = 0, stretched 1 % beyond its reference and clamped at its
 /// edge; contacts of kn 1e4 N/m.
-World drum_world(double membrane_damping, double contact_damping) {
+World drum_world(double membrane_damping, double contact_damping, double density = 1000.0) {
     LinearParams lin = LinearParams::from_stiffness(1e4, 1e4 / 1.5, 0.3);
     lin.damp_normal = lin.damp_shear = contact_damping;
     World w = make_world(lin, 0.5 * r);
     w.settings().gravity = {0, 0, -g};
-    Membrane m = square_membrane("drum", L, cells, {2e6, 0.3, 1e-3, 1000.0, membrane_damping});
+    Membrane m = square_membrane("drum", L, cells, {2e6, 0.3, 1e-3, density, membrane_damping});
     const Vec3 c{0.5 * L, 0.5 * L, 0.0};
     for (std::size_t i = 0; i < m.node_count(); ++i) {
         const Vec3 x = m.pos[i];
@@ -54,18 +54,25 @@ Vec3 support_load(const Membrane& m) {
     return s;
 }
 
-TEST(MembraneWorld, TheClampedEdgeOfADrumCarriesTheBallsWeight) {
-    // The ball is held horizontally (a rolling ball in its own dimple has no unique rest) and
-    // free to sink; at rest the supports carry the ball and the membrane, and the membrane's
-    // pull on the ball's holder.
-    World w = drum_world(0.01, 0.3);
+/// The drum with a ball at rest on it, held horizontally (a rolling ball in its own dimple has
+/// no unique rest) and free to sink, after `steps` steps.
+World ball_on_drum(bool scaled_inertia, int steps, double density = 1000.0) {
+    World w = drum_world(0.01, 0.3, density);
     w.settings().local_damping = 0.7;
+    w.wall("drum").membrane()->scaled_inertia = scaled_inertia;
     const double h = L / cells;
     w.add_sphere({0.5 * L + 0.3 * h, 0.6 * L + 0.2 * h, r}, r, 0);
     w.fix_velocity(w.particles().id[0], {}, {true, true, false});
     w.fix_spin(w.particles().id[0], {});
     w.prepare();
-    w.run(40000);
+    w.run(static_cast<std::uint64_t>(steps));
+    return w;
+}
+
+TEST(MembraneWorld, TheClampedEdgeOfADrumCarriesTheBallsWeight) {
+    // At rest the supports carry the ball and the membrane, and the membrane's pull on the
+    // ball's holder.
+    const World w = ball_on_drum(false, 40000);
     const Membrane& m = membrane_of(w, "drum");
     const double weight = (sphere_mass(r, 2650.0) + m.total_mass()) * g;
     const Vec3 load = support_load(m), on_drum = w.wall("drum").force();
@@ -75,6 +82,20 @@ TEST(MembraneWorld, TheClampedEdgeOfADrumCarriesTheBallsWeight) {
     // The ball sits in a dimple of the drum, carried by it alone.
     EXPECT_NEAR(on_drum.z, -sphere_mass(r, 2650.0) * g, 1e-6 * weight);
     EXPECT_LT(w.particles().pos[0].z, r);
+}
+
+TEST(MembraneWorld, ScaledInertiaLetsTheParticlesSetTheStepAndKeepsTheStatics) {
+    // A drum of 1 kg/m³ (1 g/m²): its nodes set a step well below the ball's. With their
+    // inertia scaled they do not, and the state of rest is the same (gravity keeps the real
+    // masses): the supports carry the weights within 1e-6.
+    const World real = ball_on_drum(false, 2000, 1.0);
+    const World scaled = ball_on_drum(true, 40000, 1.0);
+    EXPECT_GT(scaled.timestep(), 2.0 * real.timestep());
+    const Membrane& m = membrane_of(scaled, "drum");
+    const double weight = (sphere_mass(r, 2650.0) + m.total_mass()) * g;
+    EXPECT_NEAR(support_load(m).z, -weight, 1e-6 * weight);
+    EXPECT_NEAR(scaled.wall("drum").force().z, -sphere_mass(r, 2650.0) * g, 1e-6 * weight);
+    EXPECT_GT(m.inertia(m.node_count() / 2), 10.0 * m.mass(m.node_count() / 2));
 }
 
 /// Ball kinetic and potential energy, contact springs, membrane strain, kinetic and potential.

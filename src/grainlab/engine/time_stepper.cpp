@@ -186,9 +186,12 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
     }
     if (clumps) dt2_min = std::min(dt2_min, clump_timestep(scene, scale, f));
     dt_critical_ = std::min(std::sqrt(2.0 * dt2_min), dt_free_);
-    for (const Wall& w : scene.walls)
-        if (const MembraneWall* m = w.membrane(); m && m->engaged)
+    const double particles_critical = dt_critical_;
+    for (Wall& w : scene.walls)
+        if (MembraneWall* m = w.membrane(); m && m->engaged) {
+            if (m->scaled_inertia) m->membrane.scale_inertia(particles_critical);
             dt_critical_ = std::min(dt_critical_, m->membrane.critical_step_with_contacts());
+        }
 
     switch (ts.mode) {
     case TimestepMode::fixed:

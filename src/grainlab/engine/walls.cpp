@@ -182,7 +182,9 @@ void Wall::advance(double dt) {
                 s.offset += dt * velocity_;
             else if constexpr (std::is_same_v<S, MembraneWall>) {
                 if (!s.engaged) return;
-                travel_since_build_ += s.membrane.advance(dt);
+                // The nodes' largest displacement since the build (not a sum over steps:
+                // they vibrate about their places).
+                travel_since_build_ = s.membrane.advance(dt);
                 s.surface.move_to(s.membrane.pos);
             } else if constexpr (std::is_same_v<S, CylinderWall>) {
                 s.base += dt * velocity_;

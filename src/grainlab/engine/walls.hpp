@@ -75,6 +75,9 @@ struct MembraneWall {
     /// False while parked: not yet placed on its specimen, it touches nothing, carries nothing
     /// and does not move (a sleeve waiting for the end of consolidation).
     bool engaged = true;
+    /// Quasi-static tests: the nodes' inertial masses raised at every time-step estimate so
+    /// that they never set the step (Membrane::scale_inertia).
+    bool scaled_inertia = false;
     WallHit hit(const Vec3& x, std::uint32_t f) const { return surface.hit(f, x); }
     /// The velocity of facet f's surface at `point`, interpolated from its nodes' velocities.
     Vec3 velocity_at(std::uint32_t f, const Vec3& point) const;

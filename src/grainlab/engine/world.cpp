@@ -323,7 +323,10 @@ bool World::reorder_due() const {
 
 void World::rebuild(bool reorder) {
     for (Wall& w : walls_)
-        if (MembraneWall* m = w.membrane(); m && m->engaged) m->surface.index_facets();
+        if (MembraneWall* m = w.membrane(); m && m->engaged) {
+            m->surface.index_facets();
+            m->membrane.mark_places();
+        }
     contacts_.rebuild(scene(), bonds_, reorder, rolling_models_);
     p_.pos_at_build = p_.pos;
     for (Wall& w : walls_) w.travel_since_build_ = 0.0;

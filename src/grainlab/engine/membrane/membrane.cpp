@@ -54,7 +54,7 @@ void Membrane::set_reference(const std::vector<Vec3>& nodes) {
     if (!reference_.empty() && n != reference_.size())
         throw SetupError(fmt::format("membrane '{}': {} reference places for {} nodes", name_, n,
                                      reference_.size()));
-    reference_ = pos = nodes;
+    reference_ = pos = pos_at_mark_ = nodes;
     vel.assign(n, {});
     force.assign(n, {});
     fixed.resize(n, 0);
@@ -96,13 +96,26 @@ void Membrane::set_reference(const std::vector<Vec3>& nodes) {
             elastic_k_[tri[i]] += row;
         }
     }
-    damping_c_.assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
         if (mass_[i] == 0.0)
             throw SetupError(fmt::format("membrane '{}': node {} belongs to no element", name_, i));
-        // The node's own stiffness is half the row sum (exactly so for a chain of springs).
-        damping_c_[i] = 2.0 * material_.damping * std::sqrt(mass_[i] * 0.5 * elastic_k_[i]);
-    }
+    inertia_ = mass_;
+    update_damping();
+}
+
+void Membrane::update_damping() {
+    damping_c_.resize(inertia_.size());
+    // The node's own stiffness is half the row sum (exactly so for a chain of springs).
+    for (std::size_t i = 0; i < inertia_.size(); ++i)
+        damping_c_[i] = 2.0 * material_.damping * std::sqrt(inertia_[i] * 0.5 * elastic_k_[i]);
+}
+
+void Membrane::scale_inertia(double dt) {
+    // 2√(m/(k_el + 2k_c)) ≥ √2 dt: stable at dt with room for contacts that double k_c before
+    // the next estimate.
+    for (std::size_t i = 0; i < inertia_.size(); ++i)
+        inertia_[i] = std::max(mass_[i], 0.5 * dt * dt * (elastic_k_[i] + 2.0 * contact_k[i]));
+    update_damping();
 }
 
 double Membrane::total_mass() const {
@@ -185,8 +198,8 @@ void Membrane::add_gravity(const Vec3& g) {
 double Membrane::advance(double dt) {
     double largest2 = 0.0;
     for (std::size_t i = 0; i < pos.size(); ++i) {
-        const double h = 0.5 * damping_c_[i] * dt / mass_[i];
-        const Vec3 a = force[i] * (dt / mass_[i]);
+        const double h = 0.5 * damping_c_[i] * dt / inertia_[i];
+        const Vec3 a = force[i] * (dt / inertia_[i]);
         Vec3 v = vel[i];
         const std::uint8_t fx = fixed[i];
         const double old[3] = {v.x, v.y, v.z};
@@ -200,9 +213,8 @@ double Membrane::advance(double dt) {
             damped_ += damping_c_[i] * dt * math::norm2(damped);
         }
         vel[i] = v;
-        const Vec3 dx = dt * v;
-        pos[i] += dx;
-        largest2 = std::max(largest2, math::norm2(dx));
+        pos[i] += dt * v;
+        largest2 = std::max(largest2, math::norm2(pos[i] - pos_at_mark_[i]));
     }
     return std::sqrt(largest2);
 }
@@ -218,14 +230,14 @@ double Membrane::strain_energy() const {
 
 double Membrane::kinetic_energy() const {
     double k = 0.0;
-    for (std::size_t i = 0; i < pos.size(); ++i) k += 0.5 * mass_[i] * math::norm2(vel[i]);
+    for (std::size_t i = 0; i < pos.size(); ++i) k += 0.5 * inertia_[i] * math::norm2(vel[i]);
     return k;
 }
 
 double Membrane::critical_step() const {
     double dt = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < pos.size(); ++i)
-        dt = std::min(dt, 2.0 * std::sqrt(mass_[i] / elastic_k_[i]));
+        dt = std::min(dt, 2.0 * std::sqrt(inertia_[i] / elastic_k_[i]));
     return dt;
 }
 
@@ -233,7 +245,7 @@ double Membrane::critical_step_with_contacts() const {
     // A contact spring adds k to the node's diagonal and k to its coupling with the particle.
     double dt = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < pos.size(); ++i)
-        dt = std::min(dt, 2.0 * std::sqrt(mass_[i] / (elastic_k_[i] + 2.0 * contact_k[i])));
+        dt = std::min(dt, 2.0 * std::sqrt(inertia_[i] / (elastic_k_[i] + 2.0 * contact_k[i])));
     return dt;
 }
 

@@ -68,7 +68,9 @@ class Membrane {
     std::size_t node_count() const { return pos.size(); }
     std::size_t element_count() const { return triangles_.size(); }
     const std::vector<Triangle>& triangles() const { return triangles_; }
-    double mass(std::size_t node) const { return mass_[node]; }
+    double mass(std::size_t node) const { return mass_[node]; } ///< real, lumped [kg]
+    /// The mass the node moves with: its real mass, or more after scale_inertia [kg].
+    double inertia(std::size_t node) const { return inertia_[node]; }
     double total_mass() const;
 
     /// Zeroes `force` and `contact_k`.
@@ -84,12 +86,19 @@ class Membrane {
     void add_gravity(const Vec3& g);
 
     /// Advances the nodes over dt: damped leapfrog on the free components, the fixed ones at
-    /// their given velocity. Returns the largest node displacement [m].
+    /// their given velocity. Returns the largest node displacement since mark_places [m].
     double advance(double dt);
+    /// Keeps the nodes' places now (at a contact-list rebuild) for advance's displacement.
+    void mark_places() { pos_at_mark_ = pos; }
+    /// Raises each node's inertial mass (never below its real mass) so that its step with its
+    /// present contact stiffness is at least √2 dt: a sleeve whose light nodes would otherwise
+    /// set the step of a quasi-static test (density scaling of the membrane alone). Gravity
+    /// keeps the real masses.
+    void scale_inertia(double dt);
 
     /// Σ A₀ t ½ σ:ε [J].
     double strain_energy() const;
-    /// Σ ½ m v² of the half-step velocities [J].
+    /// Σ ½ m v² of the half-step velocities, inertial masses [J].
     double kinetic_energy() const;
     /// Energy the dampers have taken since construction [J].
     double damped_energy() const { return damped_; }
@@ -120,15 +129,19 @@ class Membrane {
     };
     Deformation deform(std::size_t e) const;
     void check_element(std::size_t e, double area_ratio, std::uint64_t step) const;
+    /// The dampers' coefficients from the inertial masses.
+    void update_damping();
 
     std::string name_;
     MembraneMaterial material_;
     std::vector<Triangle> triangles_;
-    std::vector<Vec3> reference_; ///< the stress-free node positions
+    std::vector<Vec3> reference_;   ///< the stress-free node positions
+    std::vector<Vec3> pos_at_mark_; ///< the node positions at the last mark_places
     /// Per element: the inverse of the reference edge matrix [X₂ − X₁, X₃ − X₁] (row-major).
     std::vector<std::array<double, 4>> dm_inv_;
     std::vector<double> area0_;
     std::vector<double> mass_;      ///< lumped ρ t ΣA₀/3 [kg]
+    std::vector<double> inertia_;   ///< the masses the nodes move with [kg]
     std::vector<double> elastic_k_; ///< Σ_j ‖K_ij‖ over the node's elements [N/m]
     std::vector<double> damping_c_; ///< viscous coefficient [N s/m]
     double damped_ = 0.0;

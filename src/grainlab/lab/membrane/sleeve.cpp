@@ -31,6 +31,7 @@ void add_sleeve(World& world, const prep::Container& c, const SleeveSpec& spec) 
         sleeve_mesh({0, 0, c.bottom}, {0, 0, 1}, 0.5 * c.diameter, c.height, around, along);
     MembraneWall sleeve(Membrane(sleeve_wall, s.nodes, s.triangles, spec.material));
     sleeve.engaged = false;
+    sleeve.scaled_inertia = spec.scaled_inertia;
     const WallHandle bottom = world.wall_handle("bottom"), top = world.wall_handle("top");
     for (std::uint32_t i : s.bottom) sleeve.tie(i, bottom);
     for (std::uint32_t i : s.top) sleeve.tie(i, top);

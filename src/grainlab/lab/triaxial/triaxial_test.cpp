@@ -151,7 +151,7 @@ HistoryRow TriaxialTest::measure_row(const std::string& stage) {
 bool TriaxialTest::consolidation_done(const HistoryRow& end) {
     outcome_.porosity_consolidated = end.porosity;
     if (!sleeve_ || !sleeve_->take_placement()) return true;
-    say(fmt::format("the sleeve is placed on the specimen ({} nodes, {} kPa): consolidation "
+    say(fmt::format("the sleeve is placed on the specimen ({} nodes, {:.4g} kPa): consolidation "
                     "goes on through it",
                     sleeve_->node_count(w_), sleeve_->measures(w_).pressure / 1e3));
     return false;
