@@ -160,16 +160,13 @@ SleeveMeasures MembraneCell::measures(const World& w) const {
     for (std::uint32_t i : top_) s.axial_force += m.force[i].z;
     s.end_area = end_area(w);
     const std::size_t around = bottom_.size(), rings = m.node_count() / around;
-    const double z_bottom = m.pos[bottom_[0]].z;
     for (std::size_t j = 0; j < rings; ++j) {
-        double u = 0.0, z = 0.0;
+        double u = 0.0;
         for (std::size_t k = 0; k < around; ++k) {
             const Vec3 &x = m.pos[j * around + k], &x0 = m.reference()[j * around + k];
             u += std::hypot(x.x, x.y) - std::hypot(x0.x, x0.y);
-            z += x.z;
         }
         s.radial_displacement.push_back(u / static_cast<double>(around));
-        s.ring_height.push_back(z / static_cast<double>(around) - z_bottom);
     }
     return s;
 }

@@ -23,7 +23,6 @@ struct SleeveMeasures {
     double end_area = 0.0;     ///< inside its top ring [m²]
     /// Mean radial displacement of each node ring since placement, bottom to top [m].
     std::vector<double> radial_displacement;
-    std::vector<double> ring_height; ///< of each ring above the bottom platen [m]
 };
 
 class MembraneCell : public control::TriaxialBoundary {
