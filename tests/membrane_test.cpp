@@ -233,7 +233,7 @@ TEST(Membrane, CriticalStepIsStableAndDampingDissipates) {
         d.advance(ddt);
     }
     EXPECT_LT(d.strain_energy() + d.kinetic_energy(), 1e-6 * d0);
-    EXPECT_NEAR(d.damped_energy(), d0, 0.01 * d0);
+    EXPECT_NEAR(d.work().damping, d0, 0.01 * d0);
 }
 
 TEST(Membrane, ScaledInertiaMakesEveryNodeStableAtTheGivenStep) {

@@ -84,6 +84,20 @@ TEST(MembraneTriaxial, TheSleeveHoldsSigma3AndTheGrippedSpecimenBulges) {
     EXPECT_NEAR(end.radial_displacement_mid, mid, 1e-12);
     // The volume is the sleeve's: ε_r = (ε_v − ε_a)/2 shows the lateral expansion.
     EXPECT_LT(end.radial_strain, 0.0);
+    // The energy budget of particles and sleeve closes within 1 % of the work done on them:
+    // the platens', the cell pressure's (negative: the specimen dilates against it), gravity's.
+    const engine::EnergyBudget& e = end.energy;
+    std::printf("energy: boundary %.5g pressure %.5g body %.5g coupling %.3g scaling %.3g | "
+                "strain %.4g sleeve %.4g | slip %.5g dashpot %.4g damping %.4g sleeve damping "
+                "%.4g broken %.3g | imbalance %.3g J\n",
+                e.boundary, e.pressure, e.body, e.coupling, e.membrane_scaling, e.strain,
+                e.membrane_strain, e.slip, e.dashpot, e.damping, e.membrane_damping, e.broken,
+                e.imbalance());
+    EXPECT_LT(e.pressure, 0.0);
+    EXPECT_GT(e.membrane_strain, 0.0);
+    const double work = std::abs(e.boundary) + std::abs(e.pressure) + std::abs(e.body);
+    EXPECT_LT(std::abs(e.imbalance()), 0.01 * work);
+    EXPECT_LT(std::abs(e.coupling), 0.01 * work);
 }
 
 TEST(MembraneTriaxial, ResumesBitwiseOnAnotherThreadCount) {

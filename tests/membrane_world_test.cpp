@@ -6,6 +6,7 @@
 #include "grainlab/engine/world.hpp"
 #include "helpers.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <sstream>
@@ -148,6 +149,36 @@ std::uint64_t drum_hash(const World& w) {
     return h;
 }
 
+/// The budget's terms, for a failure's message.
+std::string budget(const EnergyBudget& e) {
+    return fmt::format("body {:.6g} pressure {:.6g} boundary {:.6g} coupling {:.6g} scaling "
+                       "{:.6g} | kinetic {:.6g} strain {:.6g} membrane strain {:.6g} membrane "
+                       "kinetic {:.6g} | slip {:.6g} dashpot {:.6g} damping {:.6g} membrane "
+                       "damping {:.6g} broken {:.6g} | imbalance {:.3g}",
+                       e.body, e.pressure, e.boundary, e.coupling, e.membrane_scaling, e.kinetic,
+                       e.strain, e.membrane_strain, e.membrane_kinetic, e.slip, e.dashpot,
+                       e.damping, e.membrane_damping, e.broken, e.imbalance());
+}
+
+TEST(MembraneWorld, TheEnergyBudgetOfAHeapFallingOnAPressedDrumCloses) {
+    // Gravity and a pressure on the drum do work; the balls' and the drum's kinetic and strain
+    // energies, slip, dashpots, local damping and the drum's dampers take it. The coupling's
+    // residue is a small part of what the contacts carry, and the whole budget closes.
+    World w = heap_on_drum();
+    w.wall("drum").membrane()->pressure = 50.0;
+    w.prepare();
+    w.start_energy_tracking();
+    w.run(8000);
+    const EnergyBudget e = w.energy();
+    EXPECT_GT(w.wall_contact_count(), 10u);
+    EXPECT_GT(e.pressure, 0.0);
+    EXPECT_GT(e.membrane_strain, 0.0);
+    EXPECT_GT(e.membrane_damping, 0.0);
+    const double scale = e.body + e.pressure;
+    EXPECT_LT(std::abs(e.coupling), 1e-3 * scale) << budget(e);
+    EXPECT_LT(std::abs(e.imbalance()), 1e-3 * scale) << budget(e);
+}
+
 TEST(MembraneWorld, BitwiseOnAnyThreadCountAndAcrossACheckpoint) {
     omp_set_num_threads(1);
     World a = heap_on_drum();
@@ -183,9 +214,17 @@ TEST(MembraneWorld, TiedNodesMoveWithTheirWall) {
     w.add_wall(Wall("sleeve", std::move(sleeve), 1));
     w.add_sphere({0, 0, 0.02}, 0.005, 0);
     w.wall("cap").set_velocity({0, 0, 0.01});
+    w.wall("sleeve").membrane()->pressure = 1e3;
     w.prepare();
+    w.start_energy_tracking();
     w.run(1000);
     const Membrane& m = membrane_of(w, "sleeve");
+    // The cap's work through the ring and the pressure's go into the sleeve's strain, its
+    // motion and its dampers.
+    const EnergyBudget e = w.energy();
+    EXPECT_GT(e.boundary, 0.0);
+    EXPECT_GT(e.pressure, 0.0);
+    EXPECT_LT(std::abs(e.imbalance()), 1e-3 * (e.boundary + e.pressure)) << budget(e);
     const double rise = std::get<DiscWall>(w.wall("cap").shape()).centre.z - 0.04;
     EXPECT_GT(rise, 0.0);
     for (std::uint32_t i : s.top) EXPECT_NEAR(m.pos[i].z - s.nodes[i].z, rise, 1e-15);

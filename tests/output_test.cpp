@@ -108,6 +108,46 @@ TEST(Snapshot, OwnReaderReadsBackEveryArrayBitForBit) {
     fs::remove_all(dir);
 }
 
+TEST(Snapshot, AMembraneWallCarriesItsDisplacementsStrainsAndStresses) {
+    // A square membrane stretched by 1 % along x and rotated a quarter turn about z, beside a
+    // rigid floor: its points carry their displacement from the reference, its cells the
+    // plane-stress state of the stretch turned with it, ε_yy = 0.01, σ_yy = E ε/(1 − ν²),
+    // σ_xx = ν σ_yy; the floor's point and cell values are zero.
+    constexpr double E = 2e6, nu = 0.3, L = 0.1;
+    World w = make_world(LinearParams::from_stiffness(1e4, 1e4, 0.3), 1e-3);
+    w.add_wall(Wall("floor", DiscWall{{0, 0, -0.01}, {0, 0, 1}, 0.05}, 1));
+    Membrane m = square_membrane("patch", L, 4, {E, nu, 1e-3, 1000.0, 0.0});
+    for (Vec3& x : m.pos) x = {-x.y, 1.01 * x.x, x.z}; // stretch along x, then turn
+    w.add_wall(Wall("patch", MembraneWall(std::move(m)), 1));
+    const out::VtkGrid g = out::wall_grid(w);
+    const auto disp = g.point_array("displacement", "walls").values<double>();
+    const auto strain = g.cell_array("membrane_strain", "walls").values<double>();
+    const auto stress = g.cell_array("membrane_stress", "walls").values<double>();
+    const Membrane& patch = w.wall("patch").membrane()->membrane;
+    const std::size_t floor_points = g.point_count() - patch.node_count(), floor_cells = 1;
+    ASSERT_EQ(g.cell_count(), floor_cells + patch.element_count());
+    for (std::size_t i = 0; i < 3 * floor_points; ++i) EXPECT_EQ(disp[i], 0.0);
+    for (std::size_t i = 0; i < patch.node_count(); ++i) {
+        const Vec3 u = patch.pos[i] - patch.reference()[i];
+        EXPECT_EQ(disp[3 * (floor_points + i)], u.x);
+        EXPECT_EQ(disp[3 * (floor_points + i) + 1], u.y);
+    }
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(strain[k], 0.0);
+    const double sigma = E * 0.01 / (1.0 - nu * nu);
+    for (std::size_t c = floor_cells; c < g.cell_count(); ++c) {
+        const double* e = &strain[9 * c];
+        const double* s = &stress[9 * c];
+        EXPECT_NEAR(e[4], 0.01, 1e-12); // yy
+        EXPECT_NEAR(e[0], 0.0, 1e-12);
+        EXPECT_NEAR(e[1], 0.0, 1e-12);
+        EXPECT_NEAR(e[8], 0.0, 1e-12);
+        EXPECT_NEAR(s[4], sigma, 1e-9 * sigma);
+        EXPECT_NEAR(s[0], nu * sigma, 1e-9 * sigma);
+        EXPECT_NEAR(s[1], 0.0, 1e-9 * sigma);
+        EXPECT_EQ(s[3], s[1]); // symmetric
+    }
+}
+
 TEST(Snapshot, IndependentReaderFindsTheEngineState) {
     World w = bonded_lattice();
     const fs::path dir = temp_dir("grainlab-snapshot-meshio");

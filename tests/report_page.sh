@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The report end to end: a quick triaxial run at two confining pressures writes its snapshots and
 # report.html; `grainlab report` remakes it; headless Chromium checks the page
-# (web/test/report_page.mjs).
+# (web/test/report_page.mjs); then the same for a short test in a sleeve.
 #   report_page.sh GRAINLAB WORK_DIR
 set -euo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,3 +13,7 @@ test -s run/report.html
 rm run/report.html
 "$grainlab" report run
 node "$source/web/test/report_page.mjs" run
+# A short test in a sleeve: its bulging chart and the sleeve in the 3D view.
+"$grainlab" run "$source/examples/quick/triaxial-membrane.toml" --out sleeve --overwrite \
+  --set 'test.final_strain="1.5 %"' --set 'output.snapshot_every="0.5 %"'
+node "$source/web/test/report_page.mjs" sleeve

@@ -9,8 +9,9 @@ function bytes(b64) {
 }
 
 /// A snapshot as typed arrays: position (x, y, z per particle), radius, displacement (x, y, z),
-/// and the force chains: their end particles a, b and their normal force (compression > 0),
-/// strongest first.
+/// the force chains: their end particles a, b and their normal force (compression > 0),
+/// strongest first; and a sleeve's surface (null without): its points, triangles (three point
+/// indices each) and each point's displacement.
 export function decode(s) {
   return {
     label: s.label,
@@ -24,6 +25,12 @@ export function decode(s) {
       a: new Uint32Array(bytes(s.chains.a)),
       b: new Uint32Array(bytes(s.chains.b)),
       force: new Float32Array(bytes(s.chains.force)),
+    },
+    sleeve: s.sleeve && {
+      triangles: s.sleeve.triangles,
+      position: new Float32Array(bytes(s.sleeve.position)),
+      index: new Uint32Array(bytes(s.sleeve.index)),
+      displacement: new Float32Array(bytes(s.sleeve.displacement)),
     },
   };
 }

@@ -205,17 +205,38 @@ function charts(tests) {
                       colour: c,
                       dash: [2, 2] }];
           }));
-  const energy = columns("energy_boundary", "energy_strain", "energy_bond_strain",
-                         "energy_kinetic", "energy_slip", "energy_dashpot", "energy_damping",
-                         "energy_rolling_slip", "energy_broken");
+  bulging(tests[0], sheared[0]);
+  const energy = columns("energy_boundary", "energy_pressure", "energy_strain",
+                         "energy_bond_strain", "energy_membrane_strain", "energy_kinetic",
+                         "energy_slip", "energy_dashpot", "energy_damping",
+                         "energy_membrane_damping", "energy_rolling_slip", "energy_broken");
   const first = sheared[0];
   if (col(first, "energy_boundary").some((e) => e !== 0))
     chart("energy", `Energy partition${tests.length > 1 ? ` (${tests[0].name})` : ""}`,
           "axial strain ε_a [%]", "energy [J]",
           energy.filter((e) => col(first, e).some((v) => v !== 0))
-                .map((e) => ({ label: e.slice("energy_".length).replace("_", " "),
+                .map((e) => ({ label: e.slice("energy_".length).replaceAll("_", " "),
                                x: pct(col(first, "axial_strain")), y: col(first, e) })));
   if (tests.length > 1 && data.summary.mohr_coulomb_peak) mohr(tests);
+}
+
+/// With a sleeve: its node rings' radial displacement since the start of shearing against
+/// their height, at five axial strains through the shearing (the bulging profile).
+function bulging(test, h) {
+  const rings = [];
+  for (let k = 1; h[`ring${k}_height`]; ++k) rings.push(k);
+  const rows = col(h, "axial_strain").length;
+  if (rings.length === 0 || rows < 2) return;
+  const picked = [...new Set([1, 2, 3, 4, 5].map((f) => Math.round(f * (rows - 1) / 5)))];
+  const u = (k, i) => col(h, `ring${k}_radial_displacement`)[i] -
+                      col(h, `ring${k}_radial_displacement`)[0];
+  chart("bulging", `Sleeve bulging since the start of shearing${test.name ? ` (${test.name})` : ""}`,
+        "radial displacement of a node ring [mm]", "height above the bottom platen [mm]",
+        picked.map((i) => ({
+          label: `ε_a = ${(100 * col(h, "axial_strain")[i]).toFixed(1)} %`,
+          x: rings.map((k) => 1e3 * u(k, i)),
+          y: rings.map((k) => 1e3 * col(h, `ring${k}_height`)[i]),
+        })));
 }
 
 /// Mohr circles at the peak of each test, with the fitted envelope τ = c′ + σ′ tan φ′.
@@ -275,6 +296,11 @@ function summaryTable(tests) {
     ["final Δu [kPa]", (s) => s.final_excess_pore_pressure_Pa / 1e3],
     ["worst σ3 error [%]", (s) => 100 * s.worst_confining_error],
     ["max inertial number", (s) => s.max_inertial_number],
+    ["lateral boundary", (s) => s.lateral_boundary],
+    ...(tests.some((t) => t.summary.lateral_boundary === "membrane") ? [
+      ["peak q with the sleeve's load (load cell) [kPa]", (s) => s.peak_q_load_cell_Pa / 1e3],
+      ["max radial displacement of the sleeve [mm]", (s) => 1e3 * s.max_radial_displacement_m],
+    ] : []),
   ];
   const fmt = (v) => (typeof v === "number" ? Number(v.toPrecision(4)).toString() : String(v));
   const table = el("table", { id: "summary" },
@@ -319,10 +345,12 @@ function snapshotViews(tests) {
                         el("option", { value: "none" }, "grey"),
                         el("option", { value: "translucent" }, "translucent"),
                         el("option", { value: "hidden" }, "hidden"));
+  const sleeveShown = el("input", { id: "sleeve-shown", type: "checkbox", checked: "" });
+  const sleeveControl = el("span", {}, "; sleeve ", sleeveShown);
   const controls = el("div", { class: "controls" });
   if (withSnapshot.length > 1) controls.append("test ", pick, " ");
   controls.append("particles ", colourPick, "; force chains above ", threshold,
-                  thresholdLabel, " × the mean normal force");
+                  thresholdLabel, " × the mean normal force", sleeveControl);
   const sliceCanvas = el("canvas", { id: "slice", width: "640", height: "640" });
   const viewBox = el("div", { id: "view3d" });
   const legend = el("div", { class: "legend" });
@@ -335,7 +363,8 @@ function snapshotViews(tests) {
                               el("figure", {}, viewBox, legend, el("figcaption", {},
                                  "3D view: drag to turn, wheel to zoom, right-drag to pan. Force " +
                                  "chains: thickness by normal force, red compression, blue " +
-                                 "tension."))));
+                                 "tension. A sleeve: its surface, see-through, and its " +
+                                 "elements."))));
   let view = null;
   const show = () => {
     const t = withSnapshot[Number(pick.value) || 0];
@@ -344,13 +373,16 @@ function snapshotViews(tests) {
     if (view) view.dispose();
     view = particleView(viewBox, s, legend);
     api.views.view3d = view;
+    sleeveControl.hidden = !s.sleeve;
     const update = () => {
       thresholdLabel.textContent = ` ${Number(threshold.value).toFixed(1)}`;
       view.setChainThreshold(Number(threshold.value));
       view.setColouring(colourPick.value);
+      view.setSleeve(sleeveShown.checked);
     };
     threshold.oninput = update;
     colourPick.onchange = update;
+    sleeveShown.onchange = update;
     update();
   };
   pick.onchange = show;

@@ -1,8 +1,9 @@
 // The 3D view: every particle as a sphere impostor (a shaded point sprite of its radius)
 // coloured by its displacement since the start of shearing, and the force chains above a
 // threshold as instanced cylinders between the centres, as thick as their normal force (red
-// compression, blue tension). One draw call per kind keeps it responsive for tens of thousands
-// of particles; it renders on demand.
+// compression, blue tension), and a sleeve as a see-through surface with its element edges.
+// One draw call per kind keeps it responsive for tens of thousands of particles; it renders on
+// demand.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
@@ -100,6 +101,21 @@ export function particleView(box, s, legend) {
   chains.count = 0;
   scene.add(chains);
 
+  // A sleeve: its surface see-through, light blue, with its element edges.
+  const sleeve = new THREE.Group();
+  if (s.sleeve) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(s.sleeve.position, 3));
+    g.setIndex(new THREE.BufferAttribute(s.sleeve.index, 1));
+    g.computeVertexNormals();
+    sleeve.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({
+      color: 0x6fa8dc, transparent: true, opacity: 0.35, side: THREE.DoubleSide,
+      depthWrite: false })));
+    sleeve.add(new THREE.LineSegments(new THREE.WireframeGeometry(g),
+                                      new THREE.LineBasicMaterial({ color: 0x2b5d8a })));
+  }
+  scene.add(sleeve);
+
   const camera = new THREE.PerspectiveCamera(35, width / height, size / 100, size * 20);
   camera.up.set(0, 0, 1);
   camera.position.copy(centre).add(new THREE.Vector3(0.2, -1.6, 0.5).multiplyScalar(size));
@@ -125,6 +141,11 @@ export function particleView(box, s, legend) {
   return {
     particles: n,
     chainCount: c.count,
+    sleeveTriangles: s.sleeve ? s.sleeve.triangles : 0,
+    setSleeve(shown) {
+      sleeve.visible = shown;
+      render();
+    },
     shownChains: () => shownChains,
     /// Shows the chains whose normal force is at least `t` times the mean.
     setChainThreshold(t) {

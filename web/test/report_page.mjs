@@ -1,6 +1,7 @@
 // Loads a run's report.html in headless Chromium (Debian's chromium, driven by playwright-core)
 // and checks it: no console error, every chart holds the run's data points, the 3D view and the
-// slice show the particles, and a screenshot is not blank.
+// slice show the particles, and a screenshot is not blank; with a sleeve, its bulging chart and
+// its surface in the 3D view are drawn.
 //
 //   node report_page.mjs RUN_FOLDER [SCREENSHOT.png]      (exit status 0: every check held)
 
@@ -45,10 +46,27 @@ try {
       charts[id] = c.data.datasets.map((d) => d.data.length);
     const v = g.views.view3d;
     return { charts, particles: v?.particles, chains: v?.chainCount, shown: v?.shownChains(),
+             sleeve: v?.sleeveTriangles,
              frame: v?.frameTime(5),
              cut: g.views.slice?.cut, table: document.querySelectorAll("#summary tr").length };
   });
   check(`console errors: ${errors.join(" | ")}`, errors.length === 0);
+  /// Pixels of an element's screenshot within 24 of the colour rgb on every channel.
+  const inkOf = async (selector, rgb) => {
+    const p = PNG.sync.read(await page.locator(selector).screenshot());
+    let n = 0;
+    for (let i = 0; i < p.data.length; i += 4)
+      if (rgb.every((c, k) => Math.abs(p.data[i + k] - c) <= 24)) ++n;
+    return n;
+  };
+  /// The fraction of an element's screenshot that is not white.
+  const drawnIn = async (selector) => {
+    const p = PNG.sync.read(await page.locator(selector).screenshot());
+    let n = 0;
+    for (let i = 0; i < p.data.length; i += 4)
+      if (p.data[i] < 235 || p.data[i + 1] < 235 || p.data[i + 2] < 235) ++n;
+    return n / (p.width * p.height);
+  };
   const shear = JSON.parse(readFileSync(`${tests[0]}/summary.json`, "utf8")).test === "direct_shear";
   for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "path"])
     check(`chart ${id}: ${state.charts[id]} points, want ${shearRows}`,
@@ -86,6 +104,30 @@ try {
   let drawn = 0;
   for (let i = 0; i < v.data.length; i += 4) if (v.data[i + 1] < 200) ++drawn;
   check(`3D canvas: ${drawn} drawn pixels`, drawn > 0.05 * v.width * v.height);
+  // A sleeve: the bulging chart has a profile per picked strain, one point per node ring, and
+  // draws them; the 3D view draws the sleeve (its pixels go when it is hidden, particles and
+  // chains hidden too).
+  const walls = readFileSync(`${tests[0]}/snapshots/walls_0000.vtu`, "latin1");
+  const rings = readFileSync(`${tests[0]}/history.csv`, "utf8").split("\n")[0].split(",")
+    .filter((c) => /^ring\d+_height/.test(c)).length;
+  if (rings > 0) {
+    check(`bulging chart: ${state.charts.bulging} points, want ${rings} per profile`,
+          state.charts.bulging?.length >= 2 && state.charts.bulging.every((n) => n === rings));
+    const blue = await inkOf("#chart-bulging", [0x1f, 0x77, 0xb4]);
+    check(`bulging chart: ${blue} pixels of its first profile`, blue > 100);
+    check(`3D view: ${state.sleeve} sleeve triangles`, state.sleeve > 0 && walls.includes('Name="membrane"'));
+    await page.evaluate(() => {
+      const v = window.grainlab.views.view3d;
+      v.setColouring("hidden");
+      v.setChainThreshold(1e9);
+      v.setSleeve(true);
+    });
+    const withSleeve = await drawnIn("#view3d canvas");
+    await page.evaluate(() => window.grainlab.views.view3d.setSleeve(false));
+    const without = await drawnIn("#view3d canvas");
+    check(`3D sleeve: ${withSleeve} pixels drawn, ${without} once hidden`,
+          withSleeve > 0.05 && without < 0.01);
+  }
   console.log(`report page: ${Object.keys(state.charts).length} charts of ${shearRows} points, ` +
               `${state.particles} particles, ${state.shown} force chains shown, ` +
               `${state.cut} particles in the slice, ${(100 * fraction).toFixed(1)} % of the ` +

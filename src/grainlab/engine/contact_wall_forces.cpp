@@ -81,7 +81,8 @@ Vec3 ContactNetwork::end_wall_contact(const ForcePass& pass, std::size_t j, std:
         const ContactWork& cw = wc.work[k];
         const Vec3 v_wall = w.surface_velocity(hit, wc.facet[k]);
         const Vec3 du = dt * (particles.vel[j] - v_wall);
-        tally[j].boundary += 0.5 * dt * math::dot(pull - wc.force_on_wall[k], v_wall);
+        (w.membrane() ? tally[j].membrane : tally[j].boundary) +=
+            0.5 * dt * math::dot(pull - wc.force_on_wall[k], v_wall);
         tally[j].dashpot -= 0.5 * math::dot(cw.dashpot + pull, du);
         tally[j].broken += cw.stored - 0.5 * math::dot(cw.elastic, du);
         tally[j].rolling_slip -= 0.5 * dt * math::dot(cw.roll_damper, particles.angvel[j]);
@@ -152,7 +153,8 @@ void ContactNetwork::wall_contact(const ForcePass& pass, std::size_t j, std::uin
         stiffness += wall_bond(pass, j, k, *bond, hit, c, overlap, vrel, fs, lf, diss, t, cracks);
     if (tally) {
         // The wall's work on the particle over the step, trapezoidal in the force.
-        tally[j].boundary += 0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
+        (w.membrane() ? tally[j].membrane : tally[j].boundary) +=
+            0.5 * dt * math::dot(lf.force - wc.force_on_wall[k], v_wall);
         tally[j].slip += diss.slip, tally[j].dashpot += diss.dashpot;
         wc.work[k] = {diss.dashpot_force, diss.elastic_force, diss.stored, wc.work[k].roll_damper};
     }

@@ -13,7 +13,8 @@ namespace grainlab::engine {
 
 /// Cumulative works and dissipations of one particle [J].
 struct EnergyTally {
-    double boundary = 0.0;     ///< work of moving walls on it, ½(F_old + F_new)·v_wall Δt
+    double boundary = 0.0;     ///< work of moving rigid walls on it, ½(F_old + F_new)·v_wall Δt
+    double membrane = 0.0;     ///< work of membranes on it, the same way
     double body = 0.0;         ///< work of gravity and applied loads, F·½(v⁻ + v⁺)Δt
     double damping = 0.0;      ///< dissipated by local damping, −F_d·½(v⁻ + v⁺)Δt
     double slip = 0.0;         ///< dissipated by friction slip (PFC energy-slip, §3.3)
@@ -24,23 +25,38 @@ struct EnergyTally {
     double broken = 0.0;
 };
 
-/// The energy budget of the whole assembly since tracking started [J].
+/// The energy budget of the whole assembly, particles and membranes, since tracking started
+/// [J].
 struct EnergyBudget {
-    // work done on the particles
-    double boundary = 0.0, body = 0.0;
+    // work done on the assembly
+    double boundary = 0.0; ///< by moving rigid walls, on particles and on tied membrane nodes
+    double body = 0.0;     ///< by gravity and applied loads
+    double pressure = 0.0; ///< by a membrane's pressure
+    /// The particle–membrane contacts' work on both sides together: zero for an exact
+    /// coupling, a residue of the interpolation and discretisation.
+    double coupling = 0.0;
+    /// Kinetic energy that raising a membrane's inertial masses (scaled inertia) adds.
+    double membrane_scaling = 0.0;
     // held now
     double kinetic = 0.0;     ///< ½ m v² + ½ I ω² with the inertial masses, on-step velocities
     double strain = 0.0;      ///< contact springs (linear, Hertz)
     double bond_strain = 0.0; ///< parallel bonds
-    double rolling_strain = 0.0; ///< rolling-resistance springs, ½|M_r|²/k_r
+    double rolling_strain = 0.0;   ///< rolling-resistance springs, ½|M_r|²/k_r
+    double membrane_strain = 0.0;  ///< membranes' elements, Σ A₀ t ½ σ:ε
+    double membrane_kinetic = 0.0; ///< membranes' nodes, inertial masses, half-step velocities
     // dissipated
     double slip = 0.0, dashpot = 0.0, damping = 0.0, rolling_slip = 0.0, broken = 0.0;
+    double membrane_damping = 0.0; ///< by the membranes' viscous dampers
     // held when tracking started
     double initial = 0.0;
 
-    double work_in() const { return boundary + body; }
-    double held() const { return kinetic + strain + bond_strain + rolling_strain; }
-    double dissipated() const { return slip + dashpot + damping + rolling_slip + broken; }
+    double work_in() const { return boundary + body + pressure + coupling + membrane_scaling; }
+    double held() const {
+        return kinetic + strain + bond_strain + rolling_strain + membrane_strain + membrane_kinetic;
+    }
+    double dissipated() const {
+        return slip + dashpot + damping + rolling_slip + broken + membrane_damping;
+    }
     /// work in − (change of what is held + dissipated); zero for an exact balance.
     double imbalance() const { return work_in() - (held() - initial + dissipated()); }
 };

@@ -293,6 +293,8 @@ void World::start_energy_tracking() {
         w.elastic = elastic;
         w.stored = energy;
     });
+    for (Wall& w : walls_)
+        if (MembraneWall* m = w.membrane()) m->membrane.reset_work();
     EnergyBudget now;
     held_energy(now);
     energy_initial_ = now.held();
@@ -304,8 +306,17 @@ EnergyBudget World::energy() const {
     for (const EnergyTally& t : p_.energy) {
         e.boundary += t.boundary, e.body += t.body, e.damping += t.damping;
         e.slip += t.slip, e.dashpot += t.dashpot, e.rolling_slip += t.rolling_slip;
-        e.broken += t.broken;
+        e.broken += t.broken, e.coupling += t.membrane;
     }
+    // The membranes: their own works, and the contacts' work on them, which with the
+    // particles' `membrane` share is the coupling's residue.
+    for (const Wall& w : walls_)
+        if (const MembraneWall* m = w.membrane()) {
+            const MembraneWork& mw = m->membrane.work();
+            e.pressure += mw.pressure, e.body += mw.gravity, e.boundary += mw.ties;
+            e.coupling += mw.contacts, e.membrane_scaling += mw.rescaled;
+            e.membrane_damping += mw.damping;
+        }
     held_energy(e);
     e.initial = energy_initial_;
     return e;
@@ -362,10 +373,8 @@ void World::load_membranes(std::uint64_t step) {
         Membrane& m = mw->membrane;
         const auto& tri = m.triangles()[wc.facet[k]];
         const auto w = math::barycentric(wc.point[k], m.pos[tri[0]], m.pos[tri[1]], m.pos[tri[2]]);
-        for (int i = 0; i < 3; ++i) {
-            m.force[tri[i]] += w[i] * wc.force_on_wall[k];
-            m.contact_k[tri[i]] += w[i] * wc.stiffness[k];
-        }
+        for (int i = 0; i < 3; ++i)
+            m.add_contact(tri[i], w[i] * wc.force_on_wall[k], w[i] * wc.stiffness[k]);
     }
 }
 
@@ -373,7 +382,7 @@ void World::hold_membrane_ties() {
     for (Wall& w : walls_)
         if (MembraneWall* m = w.membrane(); m && m->engaged)
             for (const MembraneTie& t : m->ties)
-                m->membrane.vel[t.node] = walls_[t.wall.index].velocity();
+                m->membrane.give_velocity(t.node, walls_[t.wall.index].velocity());
 }
 
 void World::run(std::uint64_t steps) {
@@ -757,6 +766,12 @@ void World::held_energy(EnergyBudget& e) const {
     for_each_spring([&](const ContactWork& w, const Vec3&, double energy) {
         e.strain += tracked ? w.stored : energy;
     });
+    e.membrane_strain = e.membrane_kinetic = 0.0;
+    for (const Wall& w : walls_)
+        if (const MembraneWall* m = w.membrane(); m && m->engaged) {
+            e.membrane_strain += m->membrane.strain_energy();
+            e.membrane_kinetic += m->membrane.kinetic_energy();
+        }
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() const {

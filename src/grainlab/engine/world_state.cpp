@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x38544b4843474c47ull; // "GLGCHKT8"
+constexpr std::uint64_t magic = 0x39544b4843474c47ull; // "GLGCHKT9"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -65,12 +65,14 @@ void World::wall_fields(IO& io, W& wall) {
                     m.set_reference(reference);
                 }
                 io.vec(m.pos), io.vec(m.vel), io.vec(m.force), io.vec(m.contact_k);
-                io.vec(m.inertia_), io.vec(m.pos_at_mark_), io.pod(shape.pressure),
-                    io.pod(m.damped_);
+                io.vec(m.inertia_), io.vec(m.pos_at_mark_), io.pod(shape.pressure);
+                io.vec(m.pressure_force_), io.vec(m.contact_force_), io.pod(m.gravity_),
+                    io.pod(m.work_);
                 if constexpr (!std::is_const_v<W>) {
                     if (m.pos.size() != nodes || m.vel.size() != nodes || m.force.size() != nodes ||
                         m.contact_k.size() != nodes || m.inertia_.size() != nodes ||
-                        m.pos_at_mark_.size() != nodes)
+                        m.pos_at_mark_.size() != nodes || m.pressure_force_.size() != nodes ||
+                        m.contact_force_.size() != nodes)
                         io.fail(fmt::format("membrane '{}' has another node count", m.name()));
                     m.update_damping();
                     shape.surface.move_to(m.pos);

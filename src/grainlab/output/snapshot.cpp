@@ -205,9 +205,11 @@ VtkGrid wall_grid(const engine::World& w) {
     VtkGrid g;
     const engine::Box extent = particle_box(w);
     std::vector<std::int32_t> index;
-    std::vector<double> stress, force;
+    std::vector<double> stress, force, displacement, membrane_strain, membrane_stress;
+    std::vector<std::uint8_t> is_membrane;
     for (std::size_t k = 0; k < w.walls().size(); ++k) {
         const engine::Wall& wall = w.walls()[k];
+        const std::size_t first_point = g.point_count();
         const int cells = add_wall(g, wall, extent);
         const double s = wall.normal_stress();
         for (int c = 0; c < cells; ++c) {
@@ -215,10 +217,26 @@ VtkGrid wall_grid(const engine::World& w) {
             stress.push_back(std::isfinite(s) ? s : 0.0);
             force.insert(force.end(), {wall.force().x, wall.force().y, wall.force().z});
         }
+        // A membrane's nodes are its points and its elements its cells, in order.
+        const engine::MembraneWall* mw = wall.membrane();
+        const engine::Membrane* m = mw && cells > 0 ? &mw->membrane : nullptr;
+        for (std::size_t i = 0; i < g.point_count() - first_point; ++i)
+            push(displacement, m ? m->pos[i] - m->reference()[i] : Vec3{});
+        is_membrane.insert(is_membrane.end(), static_cast<std::size_t>(cells), m ? 1 : 0);
+        for (int c = 0; c < cells; ++c) {
+            const engine::MembraneElementTensors t =
+                m ? m->tensors(static_cast<std::size_t>(c)) : engine::MembraneElementTensors{};
+            membrane_strain.insert(membrane_strain.end(), t.strain.begin(), t.strain.end());
+            membrane_stress.insert(membrane_stress.end(), t.stress.begin(), t.stress.end());
+        }
     }
     g.cell_data.push_back(make_array("wall", index));
     g.cell_data.push_back(make_array("normal_stress", stress));
     g.cell_data.push_back(make_array("force", force, 3));
+    g.cell_data.push_back(make_array("membrane", is_membrane));
+    g.cell_data.push_back(make_array("membrane_strain", membrane_strain, 9));
+    g.cell_data.push_back(make_array("membrane_stress", membrane_stress, 9));
+    g.point_data.push_back(make_array("displacement", displacement, 3));
     return g;
 }
 

@@ -6,7 +6,8 @@
 //   contacts:  touching or bonded pairs as segments between the centres, with the normal force
 //              (compression positive, tension negative), the shear force, the force vector and
 //              the bond state;
-//   walls:     every wall as a surface, with its normal stress and force;
+//   walls:     every wall as a surface, with its normal stress and force; a membrane's nodes
+//              and elements with their displacement, strain and stress;
 //   cracks:    every bond failure so far, as points.
 // The pvd "timestep" of a snapshot is the label its writer gives (the triaxial test gives the
 // axial strain in percent). A series reopened on a folder that has one continues it (resume).

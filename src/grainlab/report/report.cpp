@@ -119,6 +119,43 @@ std::string history_json(const fs::path& file) {
     return out + "}";
 }
 
+/// The name of the walls' file of a snapshot, from its particles' one.
+std::string wall_file(std::string particles) {
+    return particles.replace(0, std::string("particles").size(), "walls");
+}
+
+/// A snapshot's membrane surfaces (null when it has none): the points of their elements, the
+/// triangles on them and each point's displacement from the stress-free shape [m].
+std::string sleeve_json(const fs::path& wf) {
+    if (!fs::exists(wf)) return "null";
+    const output::VtkGrid g = output::read_vtu(read_text(wf), wf.string());
+    if (std::none_of(g.cell_data.begin(), g.cell_data.end(),
+                     [](const output::VtkArray& a) { return a.name == "membrane"; }))
+        return "null"; // written before snapshots held membranes
+    const auto flag = g.cell_array("membrane", wf.string()).values<std::uint8_t>();
+    const auto disp = g.point_array("displacement", wf.string()).values<double>();
+    std::vector<std::int64_t> index(g.point_count(), -1);
+    std::vector<float> pos, u;
+    std::vector<std::uint32_t> tri;
+    for (std::size_t c = 0; c < g.cell_count(); ++c) {
+        if (!flag[c]) continue;
+        const std::int64_t begin = c ? g.offsets[c - 1] : 0;
+        for (std::int64_t k = begin; k < g.offsets[c]; ++k) {
+            const auto v = static_cast<std::size_t>(g.connectivity[static_cast<std::size_t>(k)]);
+            if (index[v] < 0) {
+                index[v] = static_cast<std::int64_t>(pos.size() / 3);
+                pos.insert(pos.end(), &g.points[3 * v], &g.points[3 * v] + 3);
+                u.insert(u.end(), &disp[3 * v], &disp[3 * v] + 3);
+            }
+            tri.push_back(static_cast<std::uint32_t>(index[v]));
+        }
+    }
+    if (tri.empty()) return "null";
+    return fmt::format("{{\"triangles\": {}, \"position\": {}, \"index\": {}, "
+                       "\"displacement\": {}}}",
+                       tri.size() / 3, base64(pos), base64(tri), base64(u));
+}
+
 /// The last snapshot of a test folder (null when it has none): positions, radii and
 /// displacements of the particles, and the strong force network — the contacts whose normal
 /// force is at least the mean (Radjai et al. 1998), strongest first.
@@ -157,9 +194,10 @@ std::string snapshot_json(const fs::path& dir) {
     }
     return fmt::format("{{\"label\": {:.9g}, \"count\": {}, \"position\": {}, \"radius\": {}, "
                        "\"displacement\": {}, \"chains\": {{\"count\": {}, \"mean\": {:.9g}, "
-                       "\"a\": {}, \"b\": {}, \"force\": {}}}}}",
+                       "\"a\": {}, \"b\": {}, \"force\": {}}}, \"sleeve\": {}}}",
                        entries.back().time, p.point_count(), base64(pos), base64(r), base64(disp),
-                       strong.size(), mean, base64(a), base64(b), base64(force));
+                       strong.size(), mean, base64(a), base64(b), base64(force),
+                       sleeve_json(pvd.parent_path() / wall_file(entries.back().file)));
 }
 
 std::string test_json(const fs::path& dir, const std::string& name) {

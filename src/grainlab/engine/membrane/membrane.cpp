@@ -57,6 +57,8 @@ void Membrane::set_reference(const std::vector<Vec3>& nodes) {
     reference_ = pos = pos_at_mark_ = nodes;
     vel.assign(n, {});
     force.assign(n, {});
+    pressure_force_.assign(n, {});
+    contact_force_.assign(n, {});
     fixed.resize(n, 0);
     contact_k.assign(n, 0.0);
     mass_.assign(n, 0.0);
@@ -113,8 +115,11 @@ void Membrane::update_damping() {
 void Membrane::scale_inertia(double dt) {
     // 2√(m/(k_el + 2k_c)) ≥ √2 dt: stable at dt with room for contacts that double k_c before
     // the next estimate.
-    for (std::size_t i = 0; i < inertia_.size(); ++i)
-        inertia_[i] = std::max(mass_[i], 0.5 * dt * dt * (elastic_k_[i] + 2.0 * contact_k[i]));
+    for (std::size_t i = 0; i < inertia_.size(); ++i) {
+        const double m = std::max(mass_[i], 0.5 * dt * dt * (elastic_k_[i] + 2.0 * contact_k[i]));
+        work_.rescaled += 0.5 * (m - inertia_[i]) * math::norm2(vel[i]);
+        inertia_[i] = m;
+    }
     update_damping();
 }
 
@@ -126,7 +131,10 @@ double Membrane::total_mass() const {
 
 void Membrane::clear_forces() {
     std::fill(force.begin(), force.end(), Vec3{});
+    std::fill(pressure_force_.begin(), pressure_force_.end(), Vec3{});
+    std::fill(contact_force_.begin(), contact_force_.end(), Vec3{});
     std::fill(contact_k.begin(), contact_k.end(), 0.0);
+    gravity_ = {};
 }
 
 Membrane::Deformation Membrane::deform(std::size_t e) const {
@@ -187,12 +195,21 @@ void Membrane::add_pressure(double p) {
         // (x₂ − x₁) × (x₃ − x₁) is twice the area along the normal: a third of −p A n each.
         const Vec3 twice = math::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]);
         const Vec3 f = (-p / 6.0) * twice;
-        for (std::uint32_t v : tri) force[v] += f;
+        for (std::uint32_t v : tri) force[v] += f, pressure_force_[v] += f;
     }
 }
 
 void Membrane::add_gravity(const Vec3& g) {
+    gravity_ += g;
     for (std::size_t i = 0; i < pos.size(); ++i) force[i] += mass_[i] * g;
+}
+
+void Membrane::give_velocity(std::size_t node, const Vec3& v) {
+    const std::uint8_t fx = fixed[node];
+    const Vec3 old = vel[node];
+    const Vec3 given{fx & fix_x ? v.x : old.x, fx & fix_y ? v.y : old.y, fx & fix_z ? v.z : old.z};
+    work_.ties += 0.5 * inertia_[node] * (math::norm2(given) - math::norm2(old));
+    vel[node] = given;
 }
 
 double Membrane::advance(double dt) {
@@ -200,17 +217,26 @@ double Membrane::advance(double dt) {
     for (std::size_t i = 0; i < pos.size(); ++i) {
         const double h = 0.5 * damping_c_[i] * dt / inertia_[i];
         const Vec3 a = force[i] * (dt / inertia_[i]);
-        Vec3 v = vel[i];
+        const Vec3 old = vel[i];
+        Vec3 v = old;
         const std::uint8_t fx = fixed[i];
-        const double old[3] = {v.x, v.y, v.z};
         if (!(fx & fix_x)) v.x = ((1.0 - h) * v.x + a.x) / (1.0 + h);
         if (!(fx & fix_y)) v.y = ((1.0 - h) * v.y + a.y) / (1.0 + h);
         if (!(fx & fix_z)) v.z = ((1.0 - h) * v.z + a.z) / (1.0 + h);
+        // Each load's work over the step, F·½(v⁻ + v⁺)Δt. A fixed component keeps its velocity
+        // against the force on it, so what fixes it works −F·v Δt; with the dampers' share this
+        // balances the change of ½mv² exactly.
+        const Vec3 mid = 0.5 * dt * (old + v);
+        const Vec3 on_fixed{fx & fix_x ? force[i].x : 0.0, fx & fix_y ? force[i].y : 0.0,
+                            fx & fix_z ? force[i].z : 0.0};
+        work_.pressure += math::dot(pressure_force_[i], mid);
+        work_.contacts += math::dot(contact_force_[i], mid);
+        work_.gravity += mass_[i] * math::dot(gravity_, mid);
+        work_.ties -= math::dot(on_fixed, mid);
         if (damping_c_[i] > 0.0) {
-            const Vec3 mid{0.5 * (old[0] + v.x), 0.5 * (old[1] + v.y), 0.5 * (old[2] + v.z)};
-            const Vec3 damped{fx & fix_x ? 0.0 : mid.x, fx & fix_y ? 0.0 : mid.y,
-                              fx & fix_z ? 0.0 : mid.z};
-            damped_ += damping_c_[i] * dt * math::norm2(damped);
+            const Vec3 free{fx & fix_x ? 0.0 : mid.x, fx & fix_y ? 0.0 : mid.y,
+                            fx & fix_z ? 0.0 : mid.z};
+            work_.damping += damping_c_[i] * math::norm2(free) / dt;
         }
         vel[i] = v;
         pos[i] += dt * v;
@@ -277,6 +303,25 @@ MembraneElementState Membrane::state(std::size_t e, const Vec3& a, const Vec3& b
     s.stress_ab = along(d.s11, d.s22, d.s12, a1, a2, b1, b2);
     s.area_ratio = d.area_ratio;
     return s;
+}
+
+MembraneElementTensors Membrane::tensors(std::size_t e) const {
+    const Deformation d = deform(e);
+    const double r[2][3] = {{d.r1.x, d.r1.y, d.r1.z}, {d.r2.x, d.r2.y, d.r2.z}};
+    const double strain[2][2] = {{d.e11, d.e12}, {d.e12, d.e22}};
+    const double stress[2][2] = {{d.s11, d.s12}, {d.s12, d.s22}};
+    MembraneElementTensors t;
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) { // the upper triangle, mirrored: exactly symmetric
+            for (int i = 0; i < 2; ++i)
+                for (int j = 0; j < 2; ++j) {
+                    t.strain[3 * a + b] += strain[i][j] * r[i][a] * r[j][b];
+                    t.stress[3 * a + b] += stress[i][j] * r[i][a] * r[j][b];
+                }
+            t.strain[3 * b + a] = t.strain[3 * a + b];
+            t.stress[3 * b + a] = t.stress[3 * a + b];
+        }
+    return t;
 }
 
 double Membrane::volume_term() const {

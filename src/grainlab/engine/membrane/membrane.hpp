@@ -40,6 +40,23 @@ struct MembraneElementState {
     double area_ratio = 1.0;                                  ///< current area over reference
 };
 
+/// Works done on a membrane's nodes since Membrane::reset_work, and what its dampers took [J]:
+/// with the changes of its strain and kinetic energies, its own energy balance.
+struct MembraneWork {
+    double pressure = 0.0; ///< by the pressure
+    double gravity = 0.0;  ///< by gravity on the real masses
+    double contacts = 0.0; ///< by the particles, through add_contact
+    double ties = 0.0;     ///< by what gives the fixed components their velocities
+    double rescaled = 0.0; ///< kinetic energy that scale_inertia added (raised masses)
+    double damping = 0.0;  ///< taken by the dampers
+};
+
+/// An element's Biot strain and stress as 3×3 tensors of the world frame (row-major), lying
+/// in its current plane: Σ T_ij r_i ⊗ r_j over the columns r_i of its rotation.
+struct MembraneElementTensors {
+    std::array<double, 9> strain{}, stress{}; ///< [-], [Pa]
+};
+
 class Membrane {
   public:
     using Triangle = std::array<std::uint32_t, 3>;
@@ -84,6 +101,15 @@ class Membrane {
     void add_pressure(double p);
     /// Adds the weight m g of every node.
     void add_gravity(const Vec3& g);
+    /// Adds a particle contact's force f [N] and stiffness k [N/m] to a node.
+    void add_contact(std::size_t node, const Vec3& f, double k) {
+        force[node] += f;
+        contact_force_[node] += f;
+        contact_k[node] += k;
+    }
+    /// Gives a node's fixed components the velocity v, counting the kinetic energy this adds
+    /// as the ties' work.
+    void give_velocity(std::size_t node, const Vec3& v);
 
     /// Advances the nodes over dt: damped leapfrog on the free components, the fixed ones at
     /// their given velocity. Returns the largest node displacement since mark_places [m].
@@ -100,8 +126,9 @@ class Membrane {
     double strain_energy() const;
     /// Σ ½ m v² of the half-step velocities, inertial masses [J].
     double kinetic_energy() const;
-    /// Energy the dampers have taken since construction [J].
-    double damped_energy() const { return damped_; }
+    /// The works and damping since construction or reset_work.
+    const MembraneWork& work() const { return work_; }
+    void reset_work() { work_ = {}; }
     /// Critical step of the elastic membrane alone: 2/ω_max with ω_max bounded by a block
     /// row-sum norm of M⁻¹K (exact for a chain of springs) [s].
     double critical_step() const;
@@ -115,6 +142,7 @@ class Membrane {
     /// Element e's strain and stress along the unit directions a and b (projected onto its
     /// current plane).
     MembraneElementState state(std::size_t e, const Vec3& a, const Vec3& b) const;
+    MembraneElementTensors tensors(std::size_t e) const;
     /// (1/6) Σ x₁·(x₂ × x₃) over the facets: the volume the membrane encloses with the origin,
     /// its part of a closed surface's volume by the divergence theorem [m³].
     double volume_term() const;
@@ -144,7 +172,10 @@ class Membrane {
     std::vector<double> inertia_;   ///< the masses the nodes move with [kg]
     std::vector<double> elastic_k_; ///< Σ_j ‖K_ij‖ over the node's elements [N/m]
     std::vector<double> damping_c_; ///< viscous coefficient [N s/m]
-    double damped_ = 0.0;
+    // The loads of the current evaluation by kind, for their works in advance.
+    std::vector<Vec3> pressure_force_, contact_force_;
+    Vec3 gravity_;
+    MembraneWork work_;
 
     friend class World; // its checkpoints hold the state
 };

@@ -100,7 +100,7 @@ struct ShearRow {
                "mean |resultant| over mean |contact force|");
         v.real("inertial_number", "-", r.inertial_number, 6,
                "I = γ̇ d50 √(ρ/p′), γ̇ = |ε̇1 − ε̇3| over the row");
-        energy_columns(v, r.energy, EnergyColumns::unbonded);
+        energy_columns(v, r.energy, {.bonds = false, .membrane = false});
     }
 };
 

@@ -159,15 +159,19 @@ SleeveMeasures MembraneCell::measures(const World& w) const {
     s.hoop_stress /= area, s.axial_stress /= area;
     for (std::uint32_t i : top_) s.axial_force += m.force[i].z;
     s.end_area = end_area(w);
-    const std::size_t around = bottom_.size(), rings = m.node_count() / around;
+    const std::size_t around = bottom_.size(), rings = ring_count(w);
+    const double n = static_cast<double>(around);
     for (std::size_t j = 0; j < rings; ++j) {
-        double u = 0.0;
+        double u = 0.0, z = 0.0;
         for (std::size_t k = 0; k < around; ++k) {
             const Vec3 &x = m.pos[j * around + k], &x0 = m.reference()[j * around + k];
             u += std::hypot(x.x, x.y) - std::hypot(x0.x, x0.y);
+            z += x.z;
         }
-        s.radial_displacement.push_back(u / static_cast<double>(around));
+        s.radial_displacement.push_back(u / n);
+        s.ring_height.push_back(z / n);
     }
+    for (double& z : s.ring_height) z -= s.ring_height.front();
     return s;
 }
 

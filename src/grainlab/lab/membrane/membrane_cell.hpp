@@ -23,6 +23,8 @@ struct SleeveMeasures {
     double end_area = 0.0;     ///< inside its top ring [m²]
     /// Mean radial displacement of each node ring since placement, bottom to top [m].
     std::vector<double> radial_displacement;
+    /// Mean height of each node ring above the bottom one (on the bottom platen) [m].
+    std::vector<double> ring_height;
 };
 
 class MembraneCell : public control::TriaxialBoundary {
@@ -58,6 +60,8 @@ class MembraneCell : public control::TriaxialBoundary {
 
     SleeveMeasures measures(const engine::World& w) const;
     std::size_t node_count(const engine::World& w) const;
+    /// Node rings from platen to platen.
+    std::size_t ring_count(const engine::World& w) const { return node_count(w) / bottom_.size(); }
 
   private:
     void place(engine::World& w);

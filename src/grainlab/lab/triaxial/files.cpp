@@ -44,8 +44,10 @@ std::string summary_fields(const TriaxialSummary& s, const char* indent) {
     auto f = [&](const char* k, double v, bool last = false) {
         return io::json_number_line(indent, k, v, last);
     };
-    return fmt::format("{}\"drainage\": {},\n{}\"consolidated\": {},\n", indent,
-                       io::quoted(s.drainage), indent, s.consolidated) +
+    return fmt::format("{}\"drainage\": {},\n{}\"lateral_boundary\": {},\n{}\"consolidated\": "
+                       "{},\n",
+                       indent, io::quoted(s.drainage), indent, io::quoted(s.lateral_boundary),
+                       indent, s.consolidated) +
            f("confining_Pa", s.confining) +
            f("porosity_after_consolidation", s.porosity_consolidated) + f("peak_q_Pa", s.peak_q) +
            f("axial_strain_at_peak", s.strain_at_peak) + f("sigma1_at_peak_Pa", s.sigma1_peak) +
@@ -58,6 +60,8 @@ std::string summary_fields(const TriaxialSummary& s, const char* indent) {
            f("max_excess_pore_pressure_Pa", s.max_excess_pore_pressure) +
            f("final_excess_pore_pressure_Pa", s.final_excess_pore_pressure) +
            f("worst_confining_error", s.worst_confining_error) +
+           f("peak_q_load_cell_Pa", s.peak_q_load_cell) +
+           f("max_radial_displacement_m", s.max_radial_displacement) +
            f("max_inertial_number", s.max_inertial_number, true);
 }
 } // namespace

@@ -30,6 +30,12 @@ TriaxialSummary summarise(const std::vector<HistoryRow>& history, const Triaxial
     s.consolidated = outcome.consolidated;
     s.worst_confining_error = outcome.worst_confining_error;
     s.max_inertial_number = outcome.max_inertial_number;
+    s.lateral_boundary = to_string(spec.boundary);
+    for (const auto* r : rows) {
+        s.peak_q_load_cell = std::fmax(s.peak_q_load_cell, r->q_load_cell);
+        s.max_radial_displacement =
+            std::fmax(s.max_radial_displacement, r->radial_displacement_max);
+    }
     if (rows.size() < 2) return s;
 
     const HistoryRow* peak = *std::max_element(

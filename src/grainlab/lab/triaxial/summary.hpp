@@ -29,6 +29,11 @@ struct TriaxialSummary {
     double max_excess_pore_pressure = 0.0, final_excess_pore_pressure = 0.0; ///< undrained
     double worst_confining_error = 0.0, max_inertial_number = 0.0;
     bool consolidated = false;
+    /// "rigid" or "membrane"; with a sleeve, the peak of q as a load cell reads it (the
+    /// sleeve's axial push included: peak_q is membrane-corrected) and the largest mean radial
+    /// displacement of a node ring while shearing [Pa, m].
+    std::string lateral_boundary;
+    double peak_q_load_cell = 0.0, max_radial_displacement = 0.0;
 };
 
 struct SummaryWindows {

@@ -124,6 +124,10 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const control::Triaxi
         r.radial_displacement_max =
             *std::max_element(m.radial_displacement.begin(), m.radial_displacement.end());
         r.radial_displacement_mid = m.radial_displacement[m.radial_displacement.size() / 2];
+        for (std::size_t j = 0; j < m.ring_height.size(); ++j)
+            r.rings.push_back({m.ring_height[j], m.radial_displacement[j]});
+    } else if (sleeve_) { // the same columns in every row
+        r.rings.assign(sleeve_->ring_count(w_), {});
     }
     for (const measure::SphereRegion& sphere : spheres_) {
         const measure::Tensor3 t = measure::average_stress(w_, sphere);
@@ -267,6 +271,10 @@ void TriaxialTest::restore(std::istream& is, const std::string& what) {
 
 const char* to_string(Drainage d) {
     return d == Drainage::drained ? "drained" : "undrained";
+}
+
+const char* to_string(LateralBoundary b) {
+    return b == LateralBoundary::rigid ? "rigid" : "membrane";
 }
 
 } // namespace grainlab::lab

@@ -29,6 +29,7 @@ const char* to_string(Drainage d);
 /// The lateral boundary while shearing: the rigid cylinder (or box) of the consolidation, or
 /// a sleeve of finite elements placed on the consolidated specimen (lab/membrane/).
 enum class LateralBoundary { rigid, membrane };
+const char* to_string(LateralBoundary b);
 
 struct TriaxialSpec : TestSettings {
     double confining = 100e3; ///< σ3 [Pa]
@@ -53,6 +54,12 @@ struct TriaxialSpec : TestSettings {
 /// stress of its contacts, axial σ_zz and radial (σ_xx + σ_yy)/2 [Pa].
 struct SphereMeasure {
     double porosity = 0.0, coordination = 0.0, sigma_axial = 0.0, sigma_radial = 0.0;
+};
+
+/// A node ring of the sleeve at a row: its height above the bottom ring and its mean radial
+/// displacement since placement [m] (zero before placement).
+struct RingMeasure {
+    double height = 0.0, radial_displacement = 0.0;
 };
 
 /// One row of history.csv.
@@ -85,6 +92,7 @@ struct HistoryRow {
     double radial_displacement_max = 0.0, radial_displacement_mid = 0.0;
     engine::EnergyBudget energy;        ///< since the start of the test (zero unless tracked)
     std::vector<SphereMeasure> spheres; ///< one per TriaxialSpec::measure_spheres
+    std::vector<RingMeasure> rings;     ///< with a sleeve: its node rings, bottom to top
 
     /// The columns of history.csv, in order (columns.hpp).
     template <class V, class Self>
@@ -154,7 +162,7 @@ struct HistoryRow {
                "membrane: the largest mean radial displacement of a node ring since placement");
         v.real("radial_displacement_mid", "m", r.radial_displacement_mid, 9,
                "membrane: the mean radial displacement of the ring nearest mid-height");
-        energy_columns(v, r.energy, EnergyColumns::all);
+        energy_columns(v, r.energy, {.bonds = true, .membrane = true});
         // The measurement spheres' columns, numbered from 1 as in the scenario's list.
         v.list("sphere", r.spheres, [](auto& c, auto& m) {
             c.real("porosity", "-", m.porosity, 6, "porosity of measurement sphere k");
@@ -164,6 +172,13 @@ struct HistoryRow {
                    "Love–Weber σ_zz of the contacts in sphere k");
             c.real("sigma_radial", "Pa", m.sigma_radial, 9,
                    "Love–Weber (σ_xx + σ_yy)/2 of the contacts in sphere k");
+        });
+        // The sleeve's bulging profile, its node rings numbered from 1 at the bottom platen.
+        v.list("ring", r.rings, [](auto& c, auto& m) {
+            c.real("height", "m", m.height, 6,
+                   "membrane: height of the sleeve's node ring k above its bottom ring");
+            c.real("radial_displacement", "m", m.radial_displacement, 6,
+                   "membrane: mean radial displacement of node ring k since placement");
         });
     }
 };
