@@ -43,8 +43,16 @@ ContactNetwork::PassCount ContactNetwork::particle_rows(const ForcePass& pass, s
         }
         const std::uint32_t k0 = wc.row_start[j], k1 = wc.row_start[j + 1];
         hits.resize(k1 - k0); // within capacity after the first steps
-        for (std::uint32_t k = k0; k < k1; ++k)
-            hits[k - k0] = walls[wc.wall[k]].hit(pos[j], wc.facet[k]);
+        for (std::uint32_t k = k0; k < k1; ++k) {
+            // A facet candidate with nothing carried over (no contact last step, no bond, no
+            // work to book) that is a radius or more from its facet's plane cannot touch: it
+            // needs no closest point.
+            const bool fresh = pass.meshes && wc.normal[k] == Vec3{} &&
+                               (!pass.wall_bonds || wc.bond[k] == no_bond) &&
+                               (!pass.tally || idle(wc.work[k]));
+            hits[k - k0] = fresh ? walls[wc.wall[k]].hit_within(pos[j], wc.facet[k], radius[j])
+                                 : walls[wc.wall[k]].hit(pos[j], wc.facet[k]);
+        }
         if (pass.meshes) settle_mesh_contacts(pass, k0, k1, hits.data(), radius[j]);
         for (std::uint32_t k = k0; k < k1; ++k) {
             const WallHit& hit = hits[k - k0];
@@ -77,7 +85,10 @@ Vec3 ContactNetwork::end_wall_contact(const ForcePass& pass, std::size_t j, std:
     const Vec3 pull = pass.on_step && wc.normal[k] != Vec3{}
                           ? wall_separation_pull(pass, j, w, hit, wc.facet[k])
                           : Vec3{};
-    if (EnergyTally* tally = pass.tally) { // the last forces' works over this step's motion
+    EnergyTally* tally = pass.tally;
+    if (tally && (pull != Vec3{} || wc.force_on_wall[k] != Vec3{} || !idle(wc.work[k]))) {
+        // The last forces' works over this step's motion (nothing to book for a candidate
+        // that was not touching).
         const ContactWork& cw = wc.work[k];
         const Vec3 v_wall = w.surface_velocity(hit, wc.facet[k]);
         const Vec3 du = dt * (particles.vel[j] - v_wall);

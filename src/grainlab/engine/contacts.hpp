@@ -30,6 +30,11 @@ struct ContactWork {
     double stored = 0.0; ///< [J]
     Vec3 roll_damper{};  ///< the rolling damper's moment on piece 2 (rrlinear) [N m]
 };
+/// Nothing carried: all its works zero.
+inline bool idle(const ContactWork& w) {
+    return w.dashpot == Vec3{} && w.elastic == Vec3{} && w.stored == 0.0 &&
+           w.roll_damper == Vec3{};
+}
 inline ContactWork reversed(const ContactWork& w) {
     return {-w.dashpot, -w.elastic, w.stored, -w.roll_damper};
 }

@@ -25,6 +25,7 @@
 #include "grainlab/math/vec3.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -56,6 +57,11 @@ class FacetMesh {
     /// The contact of facet f with a sphere centred at x (mesh frame), or a hit at infinite
     /// distance where f's closest point is not a local minimum of the mesh's distance.
     WallHit hit(std::uint32_t f, const Vec3& x) const;
+    /// Whether x is at least `reach` from facet f's plane, and so from the facet: a cheap
+    /// test before hit() for a candidate that cannot be touching.
+    bool beyond(std::uint32_t f, const Vec3& x, double reach) const {
+        return std::abs(math::dot(x - vertex_[facet_[f][0]], normal_[f])) >= reach;
+    }
 
     /// Appends to `out` the facets within `reach` of x (mesh frame), each once, ascending, as
     /// the facets were placed at the last index_facets().

@@ -137,6 +137,15 @@ class Wall {
             },
             shape_);
     }
+    /// hit() where x may touch facet `facet` of a mesh (within `reach` of its plane);
+    /// otherwise a hit at infinite distance, at x, found without the facet's closest point.
+    WallHit hit_within(const Vec3& x, std::uint32_t facet, double reach) const {
+        Vec3 offset;
+        const FacetMesh* mesh = facets(offset);
+        if (mesh && mesh->beyond(facet, x - offset, reach))
+            return {std::numeric_limits<double>::infinity(), mesh->normal(facet), x};
+        return hit(x, facet);
+    }
     /// The point the wall's moment is taken about: a plane's point, the centre of a disc or a
     /// rectangle, a cylinder's base, the centre of a mesh's bounding box; it moves with the wall.
     Vec3 reference_point() const;
