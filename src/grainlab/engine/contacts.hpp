@@ -32,8 +32,7 @@ struct ContactWork {
 };
 /// Nothing carried: all its works zero.
 inline bool idle(const ContactWork& w) {
-    return w.dashpot == Vec3{} && w.elastic == Vec3{} && w.stored == 0.0 &&
-           w.roll_damper == Vec3{};
+    return w.dashpot == Vec3{} && w.elastic == Vec3{} && w.stored == 0.0 && w.roll_damper == Vec3{};
 }
 inline ContactWork reversed(const ContactWork& w) {
     return {-w.dashpot, -w.elastic, w.stored, -w.roll_damper};
