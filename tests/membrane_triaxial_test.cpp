@@ -1,7 +1,7 @@
 // The triaxial test with a flexible sleeve (docs/membrane.md) on a small specimen: the sleeve
 // takes over from the rigid cylinder, holds σ3 within 1 % while the specimen is sheared, lets
-// it bulge between platens that grip it, and a checkpoint resumes bitwise on another thread
-// count.
+// it bulge between platens that grip it, holds the volume undrained, and a checkpoint resumes
+// bitwise on another thread count.
 
 #include "grainlab/lab/membrane/sleeve.hpp"
 #include "grainlab/lab/triaxial/triaxial_test.hpp"
@@ -98,6 +98,35 @@ TEST(MembraneTriaxial, TheSleeveHoldsSigma3AndTheGrippedSpecimenBulges) {
     const double work = std::abs(e.boundary) + std::abs(e.pressure) + std::abs(e.body);
     EXPECT_LT(std::abs(e.imbalance()), 0.01 * work);
     EXPECT_LT(std::abs(e.coupling), 0.01 * work);
+}
+
+TEST(MembraneTriaxial, UndrainedTheSleeveHoldsTheVolumeAndThePorePressureMoves) {
+    // Undrained in a sleeve: its pressure servo-held so that the enclosed volume stays the one
+    // at the start of shearing, ε_v within 2e-4 at every row (the rigid cylinder holds it
+    // exactly); what σ3 gives up or gains is the excess pore pressure, Δu = σ3,target − σ3′.
+    auto sp = gripped_specimen();
+    TriaxialSpec t = sleeve_spec(0.015);
+    t.drainage = Drainage::undrained;
+    add_sleeve(sp.world, sp.container, t.sleeve);
+    TriaxialTest test(sp.world, sp.container, t, {});
+    test.run();
+    std::size_t rows = 0;
+    double worst = 0.0, moved = 0.0;
+    for (const HistoryRow& r : test.history())
+        if (r.stage == "shear") {
+            ++rows;
+            worst = std::max(worst, std::abs(r.volumetric_strain));
+            moved = std::max(moved, std::abs(r.excess_pore_pressure));
+            EXPECT_LT(std::abs(r.volumetric_strain), 2e-4) << "at ε_a = " << r.axial_strain;
+            EXPECT_NEAR(r.excess_pore_pressure, 100e3 - r.sigma3, 1e-6);
+        }
+    EXPECT_GT(rows, 5u);
+    const HistoryRow& end = test.history().back();
+    std::printf("undrained: largest |ε_v| %.3g, largest |Δu| %.4g kPa, final q %.4g kPa\n", worst,
+                moved / 1e3, end.q / 1e3);
+    EXPECT_GT(end.cell_pressure, 0.0);
+    // σ3′ leaves the band a drained sleeve holds it in (1 %) by more than twice its width.
+    EXPECT_GT(moved, 2e3);
 }
 
 TEST(MembraneTriaxial, ResumesBitwiseOnAnotherThreadCount) {

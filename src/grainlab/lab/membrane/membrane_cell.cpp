@@ -128,8 +128,24 @@ control::TriaxialStresses MembraneCell::shear_drained(World& w, double strain_ra
     return t;
 }
 
-control::TriaxialStresses MembraneCell::shear_undrained(World&, double, double, double) {
-    throw SetupError("undrained shearing with a membrane is not available yet");
+control::TriaxialStresses MembraneCell::shear_undrained(World& w, double strain_rate, double h0,
+                                                        double volume) {
+    if (!placed(w)) return cell_.shear_undrained(w, strain_rate, h0, volume);
+    const control::TriaxialStresses t = stresses(w);
+    cell_.close_platens(w, strain_rate, h0);
+    // Constant volume through the pressure: the volume the platens leave at the end of this
+    // step, less the one to hold, is made up by the sleeve moving out by ΔV/A; against its
+    // contacts (stiffness Σk on area A) that takes Δp = Σk ΔV / A², of which the servo
+    // corrects the fraction volume_gain per step.
+    MembraneWall& mw = *w.wall(sleeve_).membrane();
+    const Membrane& m = mw.membrane;
+    double k = 0.0;
+    for (double ki : m.contact_k) k += ki;
+    const double area = w.wall(sleeve_).area();
+    const double closing = strain_rate * h0 * end_area(w) * w.timestep();
+    const double excess = volume - (closed_volume(m, bottom_, top_) - closing);
+    mw.pressure = std::max(0.0, mw.pressure - spec_.volume_gain * k * excess / (area * area));
+    return t;
 }
 
 measure::Region MembraneCell::region(const World& w) {

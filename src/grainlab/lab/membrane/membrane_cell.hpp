@@ -52,7 +52,8 @@ class MembraneCell : public control::TriaxialBoundary {
     control::TriaxialStresses stresses(const engine::World& w) override;
     control::TriaxialStresses shear_drained(engine::World& w, double strain_rate, double h0,
                                             double confining) override;
-    /// Not available with a sleeve yet (SetupError at set-up: check_drainage).
+    /// The platens close at the strain rate; the sleeve's pressure is servo-adjusted so that
+    /// the enclosed volume stays `volume` (the constant-volume method with a membrane).
     control::TriaxialStresses shear_undrained(engine::World& w, double strain_rate, double h0,
                                               double volume) override;
     /// The cylinder of the sleeve's enclosed volume between the platens.

@@ -22,6 +22,8 @@ struct SleeveSpec {
     SleeveControl control = SleeveControl::servo;
     /// The fraction of the stress error the pressure servo corrects per step.
     double servo_gain = 0.01;
+    /// Undrained: the fraction of the volume error the pressure servo corrects per step.
+    double volume_gain = 5e-4;
     /// The nodes' inertial masses raised so that the sleeve never sets the time step
     /// (engine::Membrane::scale_inertia); false: real masses.
     bool scaled_inertia = true;
@@ -49,6 +51,9 @@ struct SleeveSpec {
                  "σ3; pressure: the pressure is σ3, as in a lab cell");
         k.number("servo_gain", s.servo_gain, Dimension::none, 1e-5, 0.5, "[1e-5, 0.5]",
                  "the fraction of the stress error the pressure servo corrects per step");
+        k.number("volume_gain", s.volume_gain, Dimension::none, 1e-4, 1.0, "[1e-4, 1]",
+                 "undrained: the fraction of the volume error the pressure servo corrects per "
+                 "step (the pressure for it from the sleeve's contact stiffness)");
         k.boolean("scaled_inertia", s.scaled_inertia,
                   "the nodes' inertial masses raised so that the sleeve never sets the time "
                   "step (quasi-static tests); false: its real masses");

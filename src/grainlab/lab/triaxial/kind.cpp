@@ -14,10 +14,6 @@ TriaxialKind::Setup TriaxialKind::setup(const io::RunSettings&, const Scenario& 
         if (specimen.container.shape != prep::ContainerShape::cylinder)
             throw SetupError("test.boundary = \"membrane\" needs a cylindrical specimen; this "
                              "one was made in a box");
-        if (s.test.drainage == Drainage::undrained)
-            throw SetupError("test.boundary = \"membrane\" shears drained only for now (the "
-                             "sleeve's volume servo is to come): use test.drainage = "
-                             "\"drained\", or test.boundary = \"rigid\" for undrained tests");
         if (s.test.density_scaling != 1.0)
             throw SetupError("test.density_scaling must be 1 with test.boundary = \"membrane\" "
                              "(the sleeve's nodes keep their real masses, and a scaled step "
