@@ -80,6 +80,17 @@ inline Membrane square_membrane(const std::string& name, double L, int n,
     return Membrane(name, std::move(nodes), std::move(tris), m);
 }
 
+/// Steps a membrane without loads but its own elastic forces; returns its strain plus kinetic
+/// energy at the end.
+inline double free_membrane_energy(Membrane& m, double dt, int steps) {
+    for (int n = 0; n < steps; ++n) {
+        m.clear_forces();
+        m.add_elastic_forces(0);
+        m.advance(dt);
+    }
+    return m.strain_energy() + m.kinetic_energy();
+}
+
 inline void use_fixed_step(World& w, double dt) {
     w.settings().timestep.mode = TimestepMode::fixed;
     w.settings().timestep.fixed = dt;

@@ -211,13 +211,8 @@ TEST(Membrane, CriticalStepIsStableAndDampingDissipates) {
         else
             m.pos[i] += 1e-5 * Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, 0.0};
     }
-    const double e0 = m.strain_energy(), dt = 0.99 * m.critical_step();
-    for (int n = 0; n < 20000; ++n) {
-        m.clear_forces();
-        m.add_elastic_forces(0);
-        m.advance(dt);
-    }
-    EXPECT_LT(m.strain_energy() + m.kinetic_energy(), 2.0 * e0);
+    const double e0 = m.strain_energy();
+    EXPECT_LT(grainlab::test::free_membrane_energy(m, 0.99 * m.critical_step(), 20000), 2.0 * e0);
     // The same membrane, damped: the dampers take the energy (to leapfrog accuracy).
     MembraneMaterial damped = rubber;
     damped.damping = 0.2;
@@ -226,13 +221,8 @@ TEST(Membrane, CriticalStepIsStableAndDampingDissipates) {
     math::Random rng2(7);
     for (std::size_t i = 0; i < d.node_count(); ++i)
         if (!d.fixed[i]) d.pos[i] += 1e-5 * Vec3{rng2.uniform() - 0.5, rng2.uniform() - 0.5, 0.0};
-    const double d0 = d.strain_energy(), ddt = 0.1 * d.critical_step();
-    for (int n = 0; n < 20000; ++n) {
-        d.clear_forces();
-        d.add_elastic_forces(0);
-        d.advance(ddt);
-    }
-    EXPECT_LT(d.strain_energy() + d.kinetic_energy(), 1e-6 * d0);
+    const double d0 = d.strain_energy();
+    EXPECT_LT(grainlab::test::free_membrane_energy(d, 0.1 * d.critical_step(), 20000), 1e-6 * d0);
     EXPECT_NEAR(d.work().damping, d0, 0.01 * d0);
 }
 

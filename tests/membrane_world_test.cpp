@@ -25,13 +25,16 @@ constexpr double L = 0.1, r = 4e-3, g = 9.81;
 constexpr int cells = 20;
 
 /// A square drum of side L at z = 0, stretched 1 % beyond its reference and clamped at its
-/// edge; contacts of kn 1e4 N/m.
-World drum_world(double membrane_damping, double contact_damping, double density = 1000.0) {
+/// edge; contacts of kn 1e4 N/m; a membrane, or with `bending` a plate 1 mm thick.
+World drum_world(double membrane_damping, double contact_damping, double density = 1000.0,
+                 bool bending = false) {
     LinearParams lin = LinearParams::from_stiffness(1e4, 1e4 / 1.5, 0.3);
     lin.damp_normal = lin.damp_shear = contact_damping;
     World w = make_world(lin, 0.5 * r);
     w.settings().gravity = {0, 0, -g};
-    Membrane m = square_membrane("drum", L, cells, {2e6, 0.3, 1e-3, density, membrane_damping});
+    MembraneMaterial material{2e6, 0.3, 1e-3, density, membrane_damping};
+    material.bending = bending;
+    Membrane m = square_membrane("drum", L, cells, material);
     const Vec3 c{0.5 * L, 0.5 * L, 0.0};
     for (std::size_t i = 0; i < m.node_count(); ++i) {
         const Vec3 x = m.pos[i];
@@ -129,8 +132,8 @@ TEST(MembraneWorld, ABallBouncingOnAnUndampedDrumKeepsTheEnergy) {
 }
 
 /// A drum with a heap of balls dropped on it.
-World heap_on_drum() {
-    World w = drum_world(0.02, 0.2);
+World heap_on_drum(bool bending = false) {
+    World w = drum_world(0.02, 0.2, 1000.0, bending);
     w.settings().local_damping = 0.1;
     for (int layer = 0; layer < 2; ++layer)
         for (int i = 0; i < 5; ++i)
@@ -146,6 +149,8 @@ std::uint64_t drum_hash(const World& w) {
     const Membrane& m = membrane_of(w, "drum");
     std::uint64_t h = w.state_hash();
     for (const Vec3& x : m.pos) h = h * 1000003u ^ std::hash<double>{}(x.x + 3 * x.y + 7 * x.z);
+    for (const math::Quat& q : m.orientation)
+        h = h * 1000003u ^ std::hash<double>{}(q.w + 3 * q.x + 7 * q.y + 11 * q.z);
     return h;
 }
 
@@ -163,42 +168,49 @@ std::string budget(const EnergyBudget& e) {
 TEST(MembraneWorld, TheEnergyBudgetOfAHeapFallingOnAPressedDrumCloses) {
     // Gravity and a pressure on the drum do work; the balls' and the drum's kinetic and strain
     // energies, slip, dashpots, local damping and the drum's dampers take it. The coupling's
-    // residue is a small part of what the contacts carry, and the whole budget closes.
-    World w = heap_on_drum();
-    w.wall("drum").membrane()->pressure = 50.0;
-    w.prepare();
-    w.start_energy_tracking();
-    w.run(8000);
-    const EnergyBudget e = w.energy();
-    EXPECT_GT(w.wall_contact_count(), 10u);
-    EXPECT_GT(e.pressure, 0.0);
-    EXPECT_GT(e.membrane_strain, 0.0);
-    EXPECT_GT(e.membrane_damping, 0.0);
-    const double scale = e.body + e.pressure;
-    EXPECT_LT(std::abs(e.coupling), 1e-3 * scale) << budget(e);
-    EXPECT_LT(std::abs(e.imbalance()), 1e-3 * scale) << budget(e);
+    // residue is a small part of what the contacts carry, and the whole budget closes; with
+    // bending, its energy and the nodes' turning are in the drum's terms.
+    for (bool bending : {false, true}) {
+        SCOPED_TRACE(bending ? "plate" : "membrane");
+        World w = heap_on_drum(bending);
+        w.wall("drum").membrane()->pressure = 50.0;
+        w.prepare();
+        w.start_energy_tracking();
+        w.run(8000);
+        const EnergyBudget e = w.energy();
+        EXPECT_GT(w.wall_contact_count(), 10u);
+        EXPECT_GT(e.pressure, 0.0);
+        EXPECT_GT(e.membrane_strain, 0.0);
+        EXPECT_GT(e.membrane_damping, 0.0);
+        const double scale = e.body + e.pressure;
+        EXPECT_LT(std::abs(e.coupling), 1e-3 * scale) << budget(e);
+        EXPECT_LT(std::abs(e.imbalance()), 1e-3 * scale) << budget(e);
+    }
 }
 
 TEST(MembraneWorld, BitwiseOnAnyThreadCountAndAcrossACheckpoint) {
-    omp_set_num_threads(1);
-    World a = heap_on_drum();
-    a.prepare();
-    a.run(3000);
-    std::stringstream saved;
-    a.save_state(saved);
-    a.run(3000);
-    omp_set_num_threads(2);
-    World b = heap_on_drum();
-    b.prepare();
-    b.run(6000);
-    World c = heap_on_drum();
-    c.load_state(saved, "drum checkpoint");
-    c.run(3000);
-    omp_set_num_threads(1);
-    EXPECT_GT(a.wall_contact_count(), 10u);
-    EXPECT_EQ(drum_hash(a), drum_hash(b));
-    EXPECT_EQ(drum_hash(a), drum_hash(c));
-    EXPECT_EQ(a.wall("drum").force(), c.wall("drum").force());
+    for (bool bending : {false, true}) {
+        SCOPED_TRACE(bending ? "plate" : "membrane");
+        omp_set_num_threads(1);
+        World a = heap_on_drum(bending);
+        a.prepare();
+        a.run(3000);
+        std::stringstream saved;
+        a.save_state(saved);
+        a.run(3000);
+        omp_set_num_threads(2);
+        World b = heap_on_drum(bending);
+        b.prepare();
+        b.run(6000);
+        World c = heap_on_drum(bending);
+        c.load_state(saved, "drum checkpoint");
+        c.run(3000);
+        omp_set_num_threads(1);
+        EXPECT_GT(a.wall_contact_count(), 10u);
+        EXPECT_EQ(drum_hash(a), drum_hash(b));
+        EXPECT_EQ(drum_hash(a), drum_hash(c));
+        EXPECT_EQ(a.wall("drum").force(), c.wall("drum").force());
+    }
 }
 
 TEST(MembraneWorld, TiedNodesMoveWithTheirWall) {

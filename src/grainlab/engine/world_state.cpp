@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x39544b4843474c47ull; // "GLGCHKT9"
+constexpr std::uint64_t magic = 0x41544b4843474c47ull; // "GLGCHKTA"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -68,11 +68,13 @@ void World::wall_fields(IO& io, W& wall) {
                 io.vec(m.inertia_), io.vec(m.pos_at_mark_), io.pod(shape.pressure);
                 io.vec(m.pressure_force_), io.vec(m.contact_force_), io.pod(m.gravity_),
                     io.pod(m.work_);
+                io.vec(m.orientation), io.vec(m.angular_velocity), io.vec(m.torque);
                 if constexpr (!std::is_const_v<W>) {
                     if (m.pos.size() != nodes || m.vel.size() != nodes || m.force.size() != nodes ||
                         m.contact_k.size() != nodes || m.inertia_.size() != nodes ||
                         m.pos_at_mark_.size() != nodes || m.pressure_force_.size() != nodes ||
-                        m.contact_force_.size() != nodes)
+                        m.contact_force_.size() != nodes || m.orientation.size() != nodes ||
+                        m.angular_velocity.size() != nodes || m.torque.size() != nodes)
                         io.fail(fmt::format("membrane '{}' has another node count", m.name()));
                     m.update_damping();
                     shape.surface.move_to(m.pos);

@@ -3,6 +3,7 @@
 #include "grainlab/engine/membrane/membrane.hpp"
 
 #include "grainlab/base/errors.hpp"
+#include "grainlab/engine/membrane/dkt.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,8 +102,66 @@ void Membrane::set_reference(const std::vector<Vec3>& nodes) {
     for (std::size_t i = 0; i < n; ++i)
         if (mass_[i] == 0.0)
             throw SetupError(fmt::format("membrane '{}': node {} belongs to no element", name_, i));
+    orientation.assign(n, {});
+    angular_velocity.assign(n, {});
+    torque.assign(n, {});
+    rotary_.assign(n, t * t / 12.0);
+    if (material_.bending) set_bending();
     inertia_ = mass_;
     update_damping();
+}
+
+void Membrane::set_bending() {
+    const double E = material_.young, nu = material_.poisson, t = material_.thickness;
+    const double rigidity = E * t * t * t / (12.0 * (1.0 - nu * nu));
+    const std::size_t n = pos.size();
+    bending_k_.clear();
+    normal0_.clear();
+    // A rotation's stiffness over its node's mass goes as D over the element's height squared,
+    // a deflection's as D over the height to the fourth: rotary inertias of m h² keep the
+    // rotations' frequencies with the deflections' (the plate's own m t²/12 is far smaller).
+    std::vector<double> h2(n, std::numeric_limits<double>::infinity());
+    std::vector<std::array<double, 81>> full;
+    for (const Triangle& tri : triangles_) {
+        const Vec3 d2 = pos[tri[1]] - pos[tri[0]], d3 = pos[tri[2]] - pos[tri[0]];
+        const Vec3 normal = math::cross(d2, d3);
+        const double twice_area = math::norm(normal), l2 = math::norm(d2);
+        const Vec3 e1 = d2 * (1.0 / l2);
+        normal0_.push_back(normal * (1.0 / twice_area));
+        full.push_back(dkt_stiffness(l2, math::dot(d3, e1), twice_area / l2, rigidity, nu));
+        std::array<double, 36>& k = bending_k_.emplace_back();
+        for (int r = 0; r < 6; ++r)
+            for (int c = 0; c < 6; ++c)
+                k[6 * r + c] = full.back()[9 * (3 * (r / 2) + 1 + r % 2) + 3 * (c / 2) + 1 + c % 2];
+        const double longest =
+            std::max({l2, math::norm(d3), math::norm(pos[tri[2]] - pos[tri[1]])});
+        for (std::uint32_t v : tri) h2[v] = std::min(h2[v], std::pow(twice_area / longest, 2));
+    }
+    for (std::size_t i = 0; i < n; ++i) rotary_[i] = std::max(rotary_[i], h2[i]);
+    // Gershgorin rows of M⁻¹K over translations and rotations (masses of one node's size), in
+    // N/m: the deflection's with the element's normal, the larger rotation's.
+    std::vector<double> kt(n, 0.0), kr(n, 0.0);
+    for (std::size_t e = 0; e < triangles_.size(); ++e) {
+        const Triangle& tri = triangles_[e];
+        const std::array<double, 81>& k = full[e];
+        for (int a = 0; a < 3; ++a) {
+            const double ra = std::sqrt(rotary_[tri[a]]);
+            double row_w = 0.0, row_x = 0.0, row_y = 0.0;
+            for (int b = 0; b < 3; ++b) {
+                const double rb = std::sqrt(rotary_[tri[b]]);
+                auto sum = [&](int r) {
+                    return std::fabs(k[9 * r + 3 * b]) +
+                           (std::fabs(k[9 * r + 3 * b + 1]) + std::fabs(k[9 * r + 3 * b + 2])) / rb;
+                };
+                row_w += sum(3 * a);
+                row_x += sum(3 * a + 1) / ra;
+                row_y += sum(3 * a + 2) / ra;
+            }
+            kt[tri[a]] += row_w;
+            kr[tri[a]] += std::max(row_x, row_y);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) elastic_k_[i] = std::max(elastic_k_[i] + kt[i], kr[i]);
 }
 
 void Membrane::update_damping() {
@@ -117,7 +176,8 @@ void Membrane::scale_inertia(double dt) {
     // the next estimate.
     for (std::size_t i = 0; i < inertia_.size(); ++i) {
         const double m = std::max(mass_[i], 0.5 * dt * dt * (elastic_k_[i] + 2.0 * contact_k[i]));
-        work_.rescaled += 0.5 * (m - inertia_[i]) * math::norm2(vel[i]);
+        work_.rescaled += 0.5 * (m - inertia_[i]) *
+                          (math::norm2(vel[i]) + rotary_[i] * math::norm2(angular_velocity[i]));
         inertia_[i] = m;
     }
     update_damping();
@@ -133,6 +193,7 @@ void Membrane::clear_forces() {
     std::fill(force.begin(), force.end(), Vec3{});
     std::fill(pressure_force_.begin(), pressure_force_.end(), Vec3{});
     std::fill(contact_force_.begin(), contact_force_.end(), Vec3{});
+    std::fill(torque.begin(), torque.end(), Vec3{});
     std::fill(contact_k.begin(), contact_k.end(), 0.0);
     gravity_ = {};
 }
@@ -187,6 +248,57 @@ void Membrane::add_elastic_forces(std::uint64_t step) {
         force[tri[0]] -= f2 + f3;
         force[tri[1]] += f2;
         force[tri[2]] += f3;
+        if (material_.bending) add_bending(e, d);
+    }
+}
+
+Membrane::Bending Membrane::bending_rotations(std::size_t e, const Deformation& d) const {
+    // Each corner's director, the reference normal turned with its node, tilts from the
+    // element's normal n by θx about r1 (towards −r2) and θy about r2 (towards r1). Measured so,
+    // the node's free turn about its own normal (which nothing holds) does not count.
+    const Triangle& tri = triangles_[e];
+    Bending b;
+    for (int a = 0; a < 3; ++a) {
+        const Vec3 director = math::rotate(orientation[tri[a]], normal0_[e]);
+        b.theta[2 * a] = -math::dot(director, d.r2);
+        b.theta[2 * a + 1] = math::dot(director, d.r1);
+        b.director[a] = director;
+    }
+    return b;
+}
+
+void Membrane::add_bending(std::size_t e, const Deformation& d) {
+    // E = ½ θᵀ K θ with θ = (−d·r2, d·r1) at each corner; the forces are its gradient. A turn
+    // δφ of a node moves its director by δφ × d; moving the nodes tilts the facet's normal n by
+    // δn and turns r1, r2 about it by δα, so that δθx = (d·n)(r2·δn) + θy δα and
+    // δθy = −(d·n)(r1·δn) − θx δα, with r·δn = r·(e_a × δx_a)/|c| for node a (e_a its opposite
+    // edge, c the facet's area vector) and α = ½(∂u₂/∂X − ∂u₁/∂Y) to first order.
+    const Bending b = bending_rotations(e, d);
+    const std::array<double, 36>& k = bending_k_[e];
+    const Triangle& tri = triangles_[e];
+    const Vec3 n = math::cross(d.r1, d.r2);
+    double g[6]; // ∂E/∂θ
+    for (int r = 0; r < 6; ++r) {
+        g[r] = 0.0;
+        for (int c = 0; c < 6; ++c) g[r] += k[6 * r + c] * b.theta[c];
+    }
+    double gx = 0.0, gy = 0.0, turn = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        const Vec3& dir = b.director[a];
+        torque[tri[a]] += g[2 * a] * math::cross(dir, d.r2) - g[2 * a + 1] * math::cross(dir, d.r1);
+        const double dn = math::dot(dir, n);
+        gx += g[2 * a] * dn, gy += g[2 * a + 1] * dn;
+        turn += g[2 * a] * b.theta[2 * a + 1] - g[2 * a + 1] * b.theta[2 * a];
+    }
+    const double twice_area =
+        math::norm(math::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]));
+    const std::array<double, 4>& m = dm_inv_[e];
+    const double ga[3] = {-(m[0] + m[2]), m[0], m[2]}, gb[3] = {-(m[1] + m[3]), m[1], m[3]};
+    for (int a = 0; a < 3; ++a) {
+        const Vec3 edge = pos[tri[(a + 2) % 3]] - pos[tri[(a + 1) % 3]];
+        const Vec3 tilt = (gx / twice_area) * math::cross(d.r2, edge) -
+                          (gy / twice_area) * math::cross(d.r1, edge);
+        force[tri[a]] -= tilt + (0.5 * turn) * (ga[a] * d.r2 - gb[a] * d.r1);
     }
 }
 
@@ -242,21 +354,44 @@ double Membrane::advance(double dt) {
         pos[i] += dt * v;
         largest2 = std::max(largest2, math::norm2(pos[i] - pos_at_mark_[i]));
     }
+    if (material_.bending) advance_rotations(dt);
     return std::sqrt(largest2);
 }
 
+void Membrane::advance_rotations(double dt) {
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        if (fixed[i] & fix_rotation) continue; // held at its angular velocity: no work
+        // The rotations' damping and inertia are the translations' times rotary_ (the same h).
+        const double h = 0.5 * damping_c_[i] * dt / inertia_[i];
+        const Vec3 old = angular_velocity[i];
+        const Vec3 w = ((1.0 - h) * old + torque[i] * (dt / rotary_inertia(i))) * (1.0 / (1.0 + h));
+        if (damping_c_[i] > 0.0)
+            work_.damping += rotary_[i] * damping_c_[i] * math::norm2(0.5 * dt * (old + w)) / dt;
+        angular_velocity[i] = w;
+        orientation[i] = math::normalized(
+            math::advance(orientation[i], math::rotate_inverse(orientation[i], w), dt));
+    }
+}
+
 double Membrane::strain_energy() const {
-    double w = 0.0;
+    double w = 0.0, bent = 0.0;
     for (std::size_t e = 0; e < triangles_.size(); ++e) {
         const Deformation d = deform(e);
         w += area0_[e] * 0.5 * (d.s11 * d.e11 + d.s22 * d.e22 + 2.0 * d.s12 * d.e12);
+        if (!material_.bending) continue;
+        const std::array<double, 6> theta = bending_rotations(e, d).theta;
+        const std::array<double, 36>& k = bending_k_[e];
+        for (int r = 0; r < 6; ++r)
+            for (int c = 0; c < 6; ++c) bent += 0.5 * theta[r] * k[6 * r + c] * theta[c];
     }
-    return w * material_.thickness;
+    return w * material_.thickness + bent;
 }
 
 double Membrane::kinetic_energy() const {
     double k = 0.0;
-    for (std::size_t i = 0; i < pos.size(); ++i) k += 0.5 * inertia_[i] * math::norm2(vel[i]);
+    for (std::size_t i = 0; i < pos.size(); ++i)
+        k += 0.5 * inertia_[i] *
+             (math::norm2(vel[i]) + rotary_[i] * math::norm2(angular_velocity[i]));
     return k;
 }
 

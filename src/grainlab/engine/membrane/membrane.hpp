@@ -10,7 +10,14 @@
 // Biot strain ε = U − I and the plane-stress σ = D ε. For an isotropic D, σ commutes with U, so
 // the nodal forces −A₀ t (R σ) ∇N are exactly the gradient of the strain energy A₀ t ½ σ:ε: the
 // membrane is hyperelastic, and undamped it conserves energy.
+//
+// With `bending`, each node also carries a rotation, and each triangle the bending stiffness of
+// a Discrete Kirchhoff Triangle (dkt.hpp), built once on its reference shape. The element's
+// frame is the one of its polar decomposition, through its three nodes, so the deflections in it
+// are zero and the bending strain is the nodes' rotations relative to that frame (a shell of
+// the kind of PFC's `dkt-cst`; the rotations about the normal carry no stiffness).
 
+#include "grainlab/math/quat.hpp"
 #include "grainlab/math/vec3.hpp"
 
 #include <array>
@@ -30,6 +37,9 @@ struct MembraneMaterial {
     double density = 0.0;   ///< ρ [kg/m³]
     /// ζ: viscous damping as a fraction of critical for a node on its own elements, in [0, 1).
     double damping = 0.0;
+    /// Bending stiffness D = E t³ / (12 (1 − ν²)) with rotations at the nodes; false: a pure
+    /// membrane, which carries no compression (it wrinkles) and no bending.
+    bool bending = false;
 };
 
 /// The Biot strain and stress of one element in its current plane: components along two unit
@@ -60,8 +70,9 @@ struct MembraneElementTensors {
 class Membrane {
   public:
     using Triangle = std::array<std::uint32_t, 3>;
-    /// Bits of `fixed`: a fixed component of a node keeps the velocity it is given.
-    static constexpr std::uint8_t fix_x = 1, fix_y = 2, fix_z = 4, fix_all = 7;
+    /// Bits of `fixed`: a fixed component of a node keeps the velocity it is given; a fixed
+    /// rotation keeps its angular velocity (zero unless set), fix_all clamps the node.
+    static constexpr std::uint8_t fix_x = 1, fix_y = 2, fix_z = 4, fix_rotation = 8, fix_all = 15;
 
     /// The nodes in their reference (stress-free) places. Throws SetupError naming `name` for
     /// a material value out of range, a node index out of range or a degenerate triangle.
@@ -79,6 +90,10 @@ class Membrane {
     std::vector<Vec3> force;         ///< of the current evaluation [N]
     std::vector<std::uint8_t> fixed; ///< fix_* bits
     std::vector<double> contact_k;   ///< Σ contact stiffness at the node [N/m], for the step
+    // Rotations, used with material().bending only (identity and zero otherwise).
+    std::vector<math::Quat> orientation; ///< since the reference shape
+    std::vector<Vec3> angular_velocity;  ///< at the half step [rad/s]
+    std::vector<Vec3> torque;            ///< of the current evaluation [N m]
 
     const std::string& name() const { return name_; }
     const MembraneMaterial& material() const { return material_; }
@@ -88,9 +103,11 @@ class Membrane {
     double mass(std::size_t node) const { return mass_[node]; } ///< real, lumped [kg]
     /// The mass the node moves with: its real mass, or more after scale_inertia [kg].
     double inertia(std::size_t node) const { return inertia_[node]; }
+    /// The rotary inertia the node turns with, about any axis [kg m²].
+    double rotary_inertia(std::size_t node) const { return rotary_[node] * inertia_[node]; }
     double total_mass() const;
 
-    /// Zeroes `force` and `contact_k`.
+    /// Zeroes `force`, `torque` and `contact_k`.
     void clear_forces();
     /// Adds the elastic forces. Throws SimulationError naming the element, its nodes, `step`
     /// and the likely cause where an element has collapsed or stretched beyond reason.
@@ -122,9 +139,9 @@ class Membrane {
     /// keeps the real masses.
     void scale_inertia(double dt);
 
-    /// Σ A₀ t ½ σ:ε [J].
+    /// Σ A₀ t ½ σ:ε, and the bending energy ½ θᵀ K θ with `bending` [J].
     double strain_energy() const;
-    /// Σ ½ m v² of the half-step velocities, inertial masses [J].
+    /// Σ ½ m v² (and ½ I ω²) of the half-step velocities, inertial masses [J].
     double kinetic_energy() const;
     /// The works and damping since construction or reset_work.
     const MembraneWork& work() const { return work_; }
@@ -156,7 +173,20 @@ class Membrane {
         double area_ratio;    ///< J = det U
     };
     Deformation deform(std::size_t e) const;
+    /// The rotations (θx, θy) of element e's corners relative to its current frame (d's), about
+    /// its r1 and r2, and the corners' directors.
+    struct Bending {
+        std::array<double, 6> theta;
+        std::array<Vec3, 3> director;
+    };
+    Bending bending_rotations(std::size_t e, const Deformation& d) const;
+    /// Adds element e's bending forces and torques.
+    void add_bending(std::size_t e, const Deformation& d);
+    /// The DKT stiffness of every element, the rotary inertias, and their share of elastic_k_.
+    void set_bending();
     void check_element(std::size_t e, double area_ratio, std::uint64_t step) const;
+    /// The rotations' part of advance.
+    void advance_rotations(double dt);
     /// The dampers' coefficients from the inertial masses.
     void update_damping();
 
@@ -172,6 +202,14 @@ class Membrane {
     std::vector<double> inertia_;   ///< the masses the nodes move with [kg]
     std::vector<double> elastic_k_; ///< Σ_j ‖K_ij‖ over the node's elements [N/m]
     std::vector<double> damping_c_; ///< viscous coefficient [N s/m]
+    /// With bending: per element, the DKT stiffness of the six rotations (θx, θy corner by
+    /// corner; the deflections, zero in the element's frame, follow from its tilt), and its
+    /// reference normal.
+    std::vector<std::array<double, 36>> bending_k_;
+    std::vector<Vec3> normal0_;
+    /// The rotary inertia over the mass [m²]: the plate's t²/12, or more so that the rotations
+    /// never set the step (rotary inertia scaling).
+    std::vector<double> rotary_;
     // The loads of the current evaluation by kind, for their works in advance.
     std::vector<Vec3> pressure_force_, contact_force_;
     Vec3 gravity_;

@@ -42,6 +42,10 @@ struct SleeveSpec {
                  "the sleeve's density (its nodes' lumped masses)");
         k.number("damping", m.damping, Dimension::none, 0.0, 0.99, "[0, 0.99]",
                  "viscous damping, a fraction of critical for a node on its own elements");
+        k.boolean("bending", m.bending,
+                  "a shell: the plate's bending stiffness E t³ / (12 (1 − ν²)) with rotations "
+                  "at the nodes, clamped at the tied rings (Discrete Kirchhoff Triangles); "
+                  "false: a pure membrane");
         k.number("mesh_size", s.mesh_size, Dimension::length, 0.0, 10.0, "0 (auto) or (0, 10] m",
                  "target element edge; 0: the particles' mean diameter");
         k.choice("control", s.control,
