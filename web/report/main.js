@@ -74,7 +74,8 @@ function chart(id, title, xTitle, yTitle, series, options = {}) {
         pointRadius: s.line === false ? 4 : 0,
         pointHitRadius: 6,
         borderWidth: 1.5,
-        borderDash: s.dash ?? [],
+        // Past the palette's seven colours, the same colours come back dashed.
+        borderDash: s.dash ?? (k >= palette.length ? [6, 3] : []),
       })),
     },
     options: {

@@ -119,11 +119,16 @@ control::TriaxialStresses MembraneCell::stresses(const World& w) {
     return t;
 }
 
+control::TriaxialStresses MembraneCell::close_platens(World& w, double strain_rate, double h0) {
+    const control::TriaxialStresses t = stresses(w);
+    cell_.close_platens(w, strain_rate, h0);
+    return t;
+}
+
 control::TriaxialStresses MembraneCell::shear_drained(World& w, double strain_rate, double h0,
                                                       double confining) {
     if (!placed(w)) return cell_.shear_drained(w, strain_rate, h0, confining);
-    const control::TriaxialStresses t = stresses(w);
-    cell_.close_platens(w, strain_rate, h0);
+    const control::TriaxialStresses t = close_platens(w, strain_rate, h0);
     control_pressure(w, confining, t.lateral);
     return t;
 }
@@ -131,8 +136,7 @@ control::TriaxialStresses MembraneCell::shear_drained(World& w, double strain_ra
 control::TriaxialStresses MembraneCell::shear_undrained(World& w, double strain_rate, double h0,
                                                         double volume) {
     if (!placed(w)) return cell_.shear_undrained(w, strain_rate, h0, volume);
-    const control::TriaxialStresses t = stresses(w);
-    cell_.close_platens(w, strain_rate, h0);
+    const control::TriaxialStresses t = close_platens(w, strain_rate, h0);
     // Constant volume through the pressure: the volume the platens leave at the end of this
     // step, less the one to hold, is made up by the sleeve moving out by ΔV/A; against its
     // contacts (stiffness Σk on area A) that takes Δp = Σk ΔV / A², of which the servo

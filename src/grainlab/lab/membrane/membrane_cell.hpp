@@ -70,6 +70,8 @@ class MembraneCell : public control::TriaxialBoundary {
     double end_area(const engine::World& w) const;
     /// The platens' stresses over the sleeve's end area, once it is placed.
     void sync(const engine::World& w);
+    /// The stresses now; then the platens close at the strain rate for the next step.
+    control::TriaxialStresses close_platens(engine::World& w, double strain_rate, double h0);
     /// Sets the sleeve's pressure for the next step from the stress the particles put on it.
     void control_pressure(engine::World& w, double target, double lateral);
     const engine::Membrane& membrane(const engine::World& w) const;
