@@ -26,6 +26,11 @@ add_test(NAME report_shear_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_
          $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/report-shear-page)
 set_tests_properties(report_shear_page PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The command line's refusals (threads, run folder, a dry run's grain shapes).
+add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh
+         $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/cli-errors)
+set_tests_properties(cli_errors PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # Golden outputs: short example runs and the benchmark reproduce their recorded bytes.
 add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
          $<TARGET_FILE:grainlab> $<TARGET_FILE:grainlab-bench> ${CMAKE_BINARY_DIR}/golden)

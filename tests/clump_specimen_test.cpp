@@ -183,6 +183,7 @@ TEST(ClumpSpecimen, ThePlanCountsTheClumpsPebbles) {
 TEST(ClumpSpecimen, AClumpOnlySpecimenLoadsAndSizesItsTestWorldByThePebbles) {
     io::SpecimenData data = io::specimen_from(small_mixture(false), soil(), {});
     data.id.clear(), data.pos.clear(), data.radius.clear(); // every grain a clump
+    data.report.particles = data.clumps.size();
     ASSERT_FALSE(data.clumps.empty());
     const std::string dir =
         (std::filesystem::temp_directory_path() / "grainlab_clump_only_specimen").string();

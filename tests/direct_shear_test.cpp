@@ -244,6 +244,16 @@ TEST(DirectShear, BadSetUpsAreRejectedBeforeAnyStep) {
     DirectShearSpec t = spec(NormalControl::load);
     t.max_displacement = 0.01; // beyond the 8 mm baffles
     EXPECT_THROW(DirectShearTest(w, b, t), grainlab::SetupError);
+    t = spec(NormalControl::load);
+    t.measure_radius = 10.0; // a sphere far larger than the box: its porosity would be 1
+    try {
+        DirectShearTest(w, b, t);
+        ADD_FAILURE() << "a 10 m measurement sphere was accepted";
+    } catch (const grainlab::SetupError& e) {
+        EXPECT_NE(std::string(e.what()).find("measure_radius = 1e+04 mm exceeds half the box's"),
+                  std::string::npos)
+            << e.what();
+    }
     b.gap = 5e-3; // wider than the smallest sphere
     EXPECT_THROW(b.validate(3e-3), grainlab::SetupError);
 }

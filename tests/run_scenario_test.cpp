@@ -118,6 +118,13 @@ confining = ["100 kPa", "-5 kPa"]
 [specimen]
 prepare = "prep.toml"
 [test]
+confining = ["100 kPa", "200 kPa", "100.0001 kPa"]
+)"),
+        "test.confining[2]: = 100.0001 kPa is within 1 % of value [0] = 100 kPa");
+    has(error_of(R"(
+[specimen]
+prepare = "prep.toml"
+[test]
 confining = "100 mm"
 )"),
         "test.confining: unit \"mm\" is not accepted here; accepted: Pa, kPa, MPa, GPa");
@@ -151,6 +158,15 @@ prepare = "missing.toml"
 confining = "100 kPa"
 )"),
         "specimen.prepare: no such file");
+    // Numbers are decimal: no hexadecimal, a clear word for one beyond a double's range or a
+    // no-break space before the unit.
+    const std::string prep_and_test = "[specimen]\nprepare = \"prep.toml\"\n[test]\n";
+    has(error_of(prep_and_test + "confining = \"100 kPa\"\nfinal_strain = \"0x5 %\"\n"),
+        "test.final_strain: unit \"x5 %\" is not accepted here");
+    has(error_of(prep_and_test + "confining = \"1e400 kPa\"\n"),
+        "test.confining: \"1e400 kPa\" is beyond the range of a number");
+    has(error_of(prep_and_test + "confining = \"100\u00a0kPa\"\n"),
+        "a no-break space before the unit; write a plain space");
     has(error_of(std::string(base) + "[material]\nfriction = -1\n"),
         "material.friction: = -1 ; accepted range: [0, 10]");
     has(error_of(std::string(base) + "[output]\nsnapshot_every = \"20 %\"\n"),

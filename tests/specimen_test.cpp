@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <numbers>
 #include <omp.h>
 
@@ -121,6 +123,25 @@ TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadC
     w.prepare();
     EXPECT_NEAR(measure::porosity(w, back.container.region()).porosity, data.report.porosity,
                 1e-12);
+    // A specimen.toml that promises more particles than its files hold is refused.
+    std::string toml;
+    {
+        std::ifstream in(dir + "/specimen.toml");
+        toml.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string count = fmt::format("\nparticles = {}\n", data.id.size());
+    ASSERT_NE(toml.find(count), std::string::npos);
+    toml.replace(toml.find(count), count.size(), "\nparticles = 5000\n");
+    std::ofstream(dir + "/specimen.toml") << toml;
+    try {
+        io::load_specimen(dir);
+        ADD_FAILURE() << "a specimen of 5000 particles in the toml and fewer in its files loaded";
+    } catch (const grainlab::SetupError& e) {
+        EXPECT_NE(std::string(e.what()).find(fmt::format(
+                      "report.particles = 5000 but the specimen's files hold {}", data.id.size())),
+                  std::string::npos)
+            << e.what();
+    }
     std::filesystem::remove_all(dir);
 }
 

@@ -14,9 +14,14 @@
 #include <omp.h>
 
 namespace {
+/// --threads, from 1 to 1024 (more is a typing error, not a machine).
+void add_threads(CLI::App* cmd, int& threads) {
+    cmd->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
+}
+
 /// The options `run` and `resume` share.
 void add_run_options(CLI::App* cmd, grainlab::app::RunOptions& o) {
-    cmd->add_option("--threads", o.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    add_threads(cmd, o.threads);
     cmd->add_option("--checkpoint-every", o.checkpoint_minutes,
                     "minutes between checkpoints (one is also written on Ctrl-C)")
         ->check(CLI::Range(1, 100000));
@@ -33,7 +38,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 2000000));
     demo_cmd->add_option("--time", demo.settle_time, "simulated seconds")
         ->check(CLI::PositiveNumber);
-    demo_cmd->add_option("--threads", demo.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    add_threads(demo_cmd, demo.threads);
     demo_cmd->add_option("--seed", demo.seed, "random seed");
     grainlab::app::PrepareOptions prep;
     auto* prep_cmd =
@@ -41,7 +46,7 @@ int main(int argc, char** argv) {
     prep_cmd->add_option("scenario", prep.scenario, "scenario file (TOML)")
         ->required()
         ->check(CLI::ExistingFile);
-    prep_cmd->add_option("--threads", prep.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    add_threads(prep_cmd, prep.threads);
     prep_cmd->add_flag("--overwrite", prep.overwrite, "replace an existing specimen folder");
     prep_cmd->add_flag("--dry-run", prep.dry_run,
                        "check the scenario and print the expected size, generate nothing");
@@ -53,7 +58,10 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     run_cmd->add_option("--set", run.set, "override a key: --set test.confining=\"200 kPa\"");
     add_run_options(run_cmd, run);
-    run_cmd->add_option("--out", run.out, "run folder (default: the scenario's output.folder)");
+    run_cmd->add_option("--out", run.out, "run folder (default: the scenario's output.folder)")
+        ->check(CLI::Validator(
+            [](const std::string& v) { return v.empty() ? std::string("an empty path") : ""; },
+            "PATH"));
     run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing run folder");
     run_cmd->add_flag("--quick", run.quick,
                       "trying things out, not for results: particles 2 times larger (8 times "

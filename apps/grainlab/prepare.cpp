@@ -73,6 +73,10 @@ int run_prepare(const PrepareOptions& o) {
                    ? fmt::format(" (at most, with {:.0f} clumps' pebbles)", plan.expected_clumps)
                    : std::string(),
                plan.expected_bytes / 1048576.0);
+    // The grain shapes are read and filled with pebbles (seconds) before anything is generated,
+    // so that a dry run checks the STL files too.
+    const ClumpMix mix = io::build_clump_mix(
+        s.clumps, [](const std::string& m) { fmt::print("  {}\n", m), std::fflush(stdout); });
     if (o.dry_run) return 0;
 
     // 4. Generation.
@@ -83,8 +87,6 @@ int run_prepare(const PrepareOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     Progress progress{[](const std::string& m) { fmt::print("    {}\n", m), std::fflush(stdout); },
                       &stop_requested};
-    const ClumpMix mix = io::build_clump_mix(
-        s.clumps, [](const std::string& m) { fmt::print("  {}\n", m), std::fflush(stdout); });
     GeneratedSpecimen out;
     try {
         out = generate(g, c, s.material, s.prep, progress, mix);

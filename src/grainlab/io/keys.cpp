@@ -1,5 +1,8 @@
 #include "grainlab/io/keys.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace grainlab::io {
 
 namespace {
@@ -34,6 +37,14 @@ void KeyReader::stresses(const char* name, std::vector<double>& out, const char*
         for (std::size_t i = 0; i < a->size(); ++i) {
             const std::string k = fmt::format("{}[{}]", key, i);
             check(t_.quantity(*a->get(i), Dimension::stress, k), k);
+            // Each value is a test of its own, in a folder named by it, and a point of the
+            // failure envelope: two within 1 % share a folder and leave the fit ill-posed.
+            for (std::size_t j = 0; j < i; ++j)
+                if (std::fabs(out[i] - out[j]) < 0.01 * std::max(out[i], out[j]))
+                    t_.fail(k, fmt::format("= {:.9g} kPa is within 1 % of value [{}] = {:.9g} kPa; "
+                                           "each value is a test of its own: give distinct "
+                                           "stresses",
+                                           out[i] / 1e3, j, out[j] / 1e3));
         }
     } else {
         check(t_.quantity(t_.node(key), Dimension::stress, key), key);

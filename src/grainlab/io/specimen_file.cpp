@@ -334,6 +334,11 @@ SpecimenData load_specimen(const std::string& folder) {
         throw SetupError(fmt::format("{}: the specimen holds no particles (no rows in its "
                                      "particles and no clumps)",
                                      folder));
+    if (const std::size_t bodies = s.radius.size() + s.clumps.size(); bodies != s.report.particles)
+        throw SetupError(fmt::format(
+            "{}/specimen.toml: report.particles = {} but the specimen's files hold {} ({} "
+            "spheres, {} clumps): a file was changed or cut short; prepare it again",
+            folder, s.report.particles, bodies, s.radius.size(), s.clumps.size()));
     return s;
 }
 

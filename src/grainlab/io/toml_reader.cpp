@@ -3,6 +3,7 @@
 #include "grainlab/base/errors.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -217,15 +218,20 @@ double TomlReader::quantity(const toml::node& n, Dimension dim, const std::strin
     const auto* s = n.as_string();
     if (!s) fail(key, "must be a number or a quantity such as \"300 mm\"");
     const std::string text = s->get();
-    std::size_t used = 0;
+    // A decimal number only (from_chars: no hexadecimal, no locale), then the unit.
+    const char* begin = text.data() + std::min(text.size(), text.find_first_not_of(' '));
+    const char* end = text.data() + text.size();
+    if (begin != end && *begin == '+') ++begin;
     double value = 0.0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        fail(key, fmt::format("\"{}\" does not start with a number", text));
-    }
-    std::string unit = text.substr(used);
+    const auto [stop, ec] = std::from_chars(begin, end, value);
+    if (ec == std::errc::result_out_of_range)
+        fail(key, fmt::format("\"{}\" is beyond the range of a number (about 1e±308)", text));
+    if (ec != std::errc{}) fail(key, fmt::format("\"{}\" does not start with a number", text));
+    std::string unit(stop, end);
     unit.erase(0, unit.find_first_not_of(' '));
+    if (unit.rfind("\xc2\xa0", 0) == 0)
+        fail(key,
+             fmt::format("\"{}\": a no-break space before the unit; write a plain space", text));
     if (unit.empty()) return value;
     for (const Unit& u : units(dim))
         if (unit == u.name) return value * u.factor;

@@ -33,8 +33,14 @@ DirectShearTest::DirectShearTest(World& world, const ShearBox& box, const Direct
             1e3 * spec_.max_displacement, 1e3 * box.baffle));
     if (spec_.max_displacement >= box.length)
         throw SetupError("direct shear test: max_displacement must be below the box's length");
-    if (spec_.measure_radius <= 0.0)
-        spec_.measure_radius = 0.2 * std::min({box.length, box.width, box.height});
+    const double smallest = std::min({box.length, box.width, box.height});
+    if (spec_.measure_radius <= 0.0) spec_.measure_radius = 0.2 * smallest;
+    if (spec_.measure_radius > 0.5 * smallest)
+        throw SetupError(fmt::format(
+            "direct shear test: measure_radius = {:.4g} mm exceeds half the box's smallest side "
+            "({:.4g} mm); the sphere would reach beyond the specimen and count the space outside "
+            "as voids; accepted range: 0 (a fifth of that side) or (0, {:.4g} mm]",
+            1e3 * spec_.measure_radius, 1e3 * smallest, 0.5e3 * smallest));
 }
 
 measure::SphereRegion DirectShearTest::measurement_sphere() const {

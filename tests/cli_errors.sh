@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The command line refuses what it cannot do before any work: a thread count beyond reason, an
+# empty run folder, and (dry run) an STL grain shape that is not a closed surface.
+#   cli_errors.sh GRAINLAB WORK_DIR
+set -uo pipefail
+grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$work" && cd "$work" || exit 1
+failed=0
+# expect_error "what" "text the error must contain" command...
+expect_error() {
+  local what=$1 text=$2
+  shift 2
+  local out rc
+  out=$("$@" 2>&1)
+  rc=$?
+  if [ "$rc" -eq 0 ] || ! grep -qF -- "$text" <<< "$out"; then
+    echo "FAIL: $what (exit $rc), expected \"$text\" in:"
+    echo "$out" | tail -5
+    failed=1
+  fi
+}
+quick="$source/examples/quick/triaxial.toml"
+expect_error "--threads 100000" "--threads: Value 100000 not in range 1 to 1024" \
+  "$grainlab" run "$quick" --threads 100000
+expect_error "--out ''" "--out: an empty path" "$grainlab" run "$quick" --out ''
+expect_error "prepare --threads 0" "--threads: Value 0 not in range 1 to 1024" \
+  "$grainlab" prepare "$source/examples/quick/sand.toml" --threads 0
+
+# A dry run reads the grain shapes it names: an STL with no triangles is refused, naming it.
+sed -e 's|"\.\./stones/rounded\.stl"|"empty.stl"|' -e 's|"\.\./stones/|"'"$source"'/examples/stones/|' \
+  "$source/examples/slip-zone/soil-quick.toml" > soil.toml
+printf 'solid empty\nendsolid empty\n' > empty.stl
+expect_error "prepare --dry-run with an empty STL" "empty.stl" \
+  "$grainlab" prepare soil.toml --dry-run
+if ! "$grainlab" prepare "$source/examples/slip-zone/soil-quick.toml" --dry-run > dry.log 2>&1; then
+  echo "FAIL: the example's dry run"; tail -5 dry.log; failed=1
+fi
+grep -q "template 'rounded'" dry.log || { echo "FAIL: the dry run did not fill the templates"; failed=1; }
+[ "$failed" -eq 0 ] && echo "cli_errors: every refusal named its cause"
+exit "$failed"
