@@ -1,4 +1,4 @@
-add_executable(grainlab grainlab/main.cpp grainlab/demo.cpp grainlab/prepare.cpp grainlab/run.cpp grainlab/interrupt.cpp)
+add_executable(grainlab grainlab/main.cpp grainlab/demo.cpp grainlab/prepare.cpp grainlab/run.cpp grainlab/run_folder.cpp grainlab/interrupt.cpp)
 target_link_libraries(grainlab PRIVATE grainlab_engine grainlab_prep grainlab_lab grainlab_io grainlab_output grainlab_report grainlab_warnings CLI11::CLI11 fmt::fmt)
 
 add_executable(grainlab-bench grainlab-bench/main.cpp grainlab-bench/packings.cpp)

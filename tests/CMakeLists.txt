@@ -31,6 +31,11 @@ add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh
          $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/cli-errors)
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# --overwrite, folder locks and stale temporaries.
+add_test(NAME run_folder_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_safety.sh
+         $<TARGET_FILE:grainlab> ${CMAKE_BINARY_DIR}/run-folder-safety)
+set_tests_properties(run_folder_safety PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # Golden outputs: short example runs and the benchmark reproduce their recorded bytes.
 add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
          $<TARGET_FILE:grainlab> $<TARGET_FILE:grainlab-bench> ${CMAKE_BINARY_DIR}/golden)

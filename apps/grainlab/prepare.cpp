@@ -1,10 +1,12 @@
 #include "prepare.hpp"
 
+#include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/measure/porosity.hpp"
 #include "interrupt.hpp"
+#include "run_folder.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -73,6 +75,10 @@ int run_prepare(const PrepareOptions& o) {
                    ? fmt::format(" (at most, with {:.0f} clumps' pebbles)", plan.expected_clumps)
                    : std::string(),
                plan.expected_bytes / 1048576.0);
+    // The output is checked before anything is generated: a row of particles.csv takes about
+    // 110 bytes (twice that for the margin).
+    check_specimen_output(s.output, o.overwrite, 220.0 * plan.expected_particles + 1048576.0);
+    remove_stale_temporaries(std::filesystem::path(s.output).parent_path());
     // The grain shapes are read and filled with pebbles (seconds) before anything is generated,
     // so that a dry run checks the STL files too.
     const ClumpMix mix = io::build_clump_mix(

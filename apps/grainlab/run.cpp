@@ -2,9 +2,11 @@
 
 #include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/errors.hpp"
+#include "grainlab/base/folder_lock.hpp"
 #include "grainlab/lab/registry.hpp"
 #include "lab_run.hpp"
 #include "prepare.hpp"
+#include "run_folder.hpp"
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -51,6 +53,8 @@ int run_test(const RunOptions& o) {
             "{}: the run folder {} exists; give --overwrite to replace it, --out DIR, or "
             "continue an interrupted run with grainlab resume {}",
             o.scenario, s.output, s.output));
+    const std::vector<fs::path> inputs{o.scenario, s.specimen_folder, s.prepare_file.value_or("")};
+    check_replaceable(out, inputs);
 
     fmt::print("grainlab run {}\n", o.scenario);
     if (!fs::exists(fs::path(s.specimen_folder) / "specimen.toml")) {
@@ -68,8 +72,10 @@ int run_test(const RunOptions& o) {
                    "times fewer), loading {:g} times faster ({}), specimen {}, results in {}\n",
                    quick_coarsen, quick_coarsen * quick_coarsen * quick_coarsen, quick_speed_up,
                    s.loading(), s.specimen_folder, s.output);
+    check_replaceable(out, inputs); // again: the preparation took time
     if (fs::exists(out)) fs::remove_all(out);
     fs::create_directories(out);
+    const FolderLock lock(out); // until this process ends: no second run or resume writes here
     write_atomic((out / "scenario.toml").string(), lab::resolved_toml(s));
     return execute(s, o, out, false);
 }
@@ -81,6 +87,9 @@ int resume_test(const RunOptions& o) {
         throw SetupError(
             fmt::format("{}: not a run folder (no scenario.toml in it)", out.string()));
     const lab::RunScenario s = lab::read_run_scenario(scenario.string(), {});
+    const FolderLock lock(out);
+    if (const std::size_t n = remove_stale_temporaries(out); n > 0)
+        fmt::print("  removed {} temporary file(s) an interrupted process left\n", n);
     fmt::print("grainlab resume {}\n", out.string());
     return execute(s, o, out, true);
 }

@@ -1,5 +1,6 @@
 #include "grainlab/io/specimen_file.hpp"
 
+#include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
@@ -10,7 +11,6 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <numeric>
-#include <unistd.h>
 
 namespace grainlab::io {
 
@@ -24,12 +24,6 @@ std::string stats_toml(const char* name, const prep::GradingStats& g) {
                        name, g.d10, g.d30, g.d50, g.d60, g.cu(), g.cc());
 }
 
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error(fmt::format("{}: could not write", p.string()));
-}
 } // namespace
 
 SpecimenData specimen_from(const prep::GeneratedSpecimen& g, const prep::ParticleMaterial& m,
@@ -63,17 +57,9 @@ SpecimenData specimen_from(const prep::GeneratedSpecimen& g, const prep::Particl
     return s;
 }
 
-void save_specimen(const SpecimenData& s, const std::string& folder, bool overwrite) {
-    const fs::path dst(folder);
-    if (fs::exists(dst) && !overwrite)
-        throw SetupError(fmt::format("{}: exists; choose another [specimen] output or pass "
-                                     "--overwrite",
-                                     folder));
-    if (!dst.parent_path().empty()) fs::create_directories(dst.parent_path());
-    const fs::path tmp = dst.string() + fmt::format(".writing-{}", ::getpid());
-    fs::remove_all(tmp);
-    fs::create_directory(tmp);
-
+namespace {
+/// specimen.toml, particles.csv and (with clumps) clumps.csv and pebbles.csv into `tmp`.
+void write_specimen_files(const SpecimenData& s, const fs::path& tmp) {
     const auto& c = s.container;
     const auto& r = s.report;
     std::string t = fmt::format("format = \"{}\"\nparticles = \"particles.csv\"\n", format_tag);
@@ -103,14 +89,14 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
     t += "]\n\n[report.gradation]  # diameters in m\n";
     t += stats_toml("input", s.grading.input) + stats_toml("scaled", s.grading.scaled) +
          stats_toml("generated", s.grading.generated);
-    write_file(tmp / "specimen.toml", t);
+    write_atomic((tmp / "specimen.toml").string(), t);
 
     std::string csv = "id,x,y,z,radius,material\n";
     csv.reserve(s.id.size() * 80);
     for (std::size_t i = 0; i < s.id.size(); ++i)
         csv += fmt::format("{},{},{},{},{},{}\n", s.id[i], s.pos[i].x, s.pos[i].y, s.pos[i].z,
                            s.radius[i], s.material.name);
-    write_file(tmp / "particles.csv", csv);
+    write_atomic((tmp / "particles.csv").string(), csv);
     if (!s.clumps.empty()) {
         std::string cc = "clump,x,y,z,qw,qx,qy,qz,volume,i1,i2,i3\n";
         std::string pc = "clump,id,bx,by,bz,radius\n";
@@ -124,12 +110,32 @@ void save_specimen(const SpecimenData& s, const std::string& folder, bool overwr
                 pc += fmt::format("{},{},{},{},{},{}\n", k, c.ids[j], c.offset[j].x, c.offset[j].y,
                                   c.offset[j].z, c.radius[j]);
         }
-        write_file(tmp / "clumps.csv", cc);
-        write_file(tmp / "pebbles.csv", pc);
+        write_atomic((tmp / "clumps.csv").string(), cc);
+        write_atomic((tmp / "pebbles.csv").string(), pc);
     }
+}
+} // namespace
 
+void save_specimen(const SpecimenData& s, const std::string& folder, bool overwrite) {
+    const fs::path dst(folder);
+    if (fs::exists(dst) && !overwrite)
+        throw SetupError(fmt::format("{}: exists; choose another [specimen] output or pass "
+                                     "--overwrite",
+                                     folder));
+    if (!dst.parent_path().empty()) fs::create_directories(dst.parent_path());
+    const fs::path tmp = temporary_name(dst.string(), "writing");
+    fs::remove_all(tmp);
+    fs::create_directory(tmp);
+
+    try {
+        write_specimen_files(s, tmp);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove_all(tmp, ec); // nothing half-written left behind
+        throw;
+    }
     if (fs::exists(dst)) {
-        const fs::path old = dst.string() + fmt::format(".old-{}", ::getpid());
+        const fs::path old = temporary_name(dst.string(), "old");
         fs::rename(dst, old);
         fs::rename(tmp, dst);
         fs::remove_all(old);

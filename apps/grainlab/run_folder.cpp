@@ -1,0 +1,64 @@
+// What may be replaced and written (run_folder.hpp).
+
+#include "run_folder.hpp"
+
+#include "grainlab/base/errors.hpp"
+#include "grainlab/base/folder_lock.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace grainlab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+/// Whether `inner` is `outer` or lies below it (both made absolute, without . and ..).
+bool within(const fs::path& inner, const fs::path& outer) {
+    const fs::path a = fs::weakly_canonical(fs::absolute(inner)),
+                   b = fs::weakly_canonical(fs::absolute(outer));
+    auto ai = a.begin(), bi = b.begin();
+    for (; bi != b.end() && !bi->empty(); ++ai, ++bi)
+        if (ai == a.end() || *ai != *bi) return false;
+    return true;
+}
+} // namespace
+
+void check_replaceable(const fs::path& out, const std::vector<fs::path>& inputs) {
+    if (!fs::exists(out)) return;
+    const std::string name = out.string();
+    auto refuse = [&](const std::string& why) {
+        throw SetupError(fmt::format("--overwrite: refusing to replace {}: {}", name, why));
+    };
+    if (!fs::is_directory(out)) refuse("it is a file, not a run folder");
+    if (within(fs::current_path(), out)) refuse("it is the working folder or holds it");
+    for (const fs::path& in : inputs)
+        if (!in.empty() && within(in, out))
+            refuse(fmt::format("it holds {}, an input of this run", in.string()));
+    if (!fs::exists(out / "scenario.toml") || !fs::exists(out / "log.txt"))
+        refuse("it is not a grainlab run folder (no scenario.toml and log.txt in it); remove it "
+               "yourself or choose another --out");
+    if (FolderLock::held_elsewhere(out)) refuse("another grainlab process is writing it");
+}
+
+void check_specimen_output(const fs::path& output, bool overwrite, double bytes) {
+    if (fs::exists(output) && !overwrite)
+        throw SetupError(fmt::format("{}: exists; choose another [specimen] output or pass "
+                                     "--overwrite",
+                                     output.string()));
+    const fs::path parent = output.parent_path().empty() ? fs::path(".") : output.parent_path();
+    fs::create_directories(parent);
+    if (::access(parent.c_str(), W_OK) != 0)
+        throw SetupError(fmt::format("{}: the specimen cannot be written there: {}",
+                                     parent.string(), std::strerror(errno)));
+    const double free = static_cast<double>(fs::space(parent).available);
+    if (free < bytes)
+        throw SetupError(fmt::format("{}: {:.1f} MiB free on its disk, the specimen needs about "
+                                     "{:.1f} MiB",
+                                     parent.string(), free / 1048576.0, bytes / 1048576.0));
+}
+
+} // namespace grainlab::app

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# --overwrite replaces only a run folder grainlab wrote and nothing it must not (the working
+# folder, an input, a file, a folder of the user's); a folder one process writes is refused to
+# a second run and to a resume; a resume removes the temporaries a killed process left; a
+# dry run refuses an unwritable specimen output before generating anything.
+#   run_folder_safety.sh GRAINLAB WORK_DIR
+set -uo pipefail
+grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failed=0
+fail() { echo "FAIL: $*"; failed=1; }
+# refused "what" "text" command...: the command fails and says text.
+refused() {
+  local what=$1 text=$2 out
+  shift 2
+  if out=$("$@" 2>&1) || ! grep -qF -- "$text" <<< "$out"; then
+    fail "$what: expected a refusal saying \"$text\":"; echo "$out" | tail -3
+  fi
+}
+cp -r "$source/examples/quick" q
+short=(--threads 1 --no-report --set 'test.final_strain="0.3 %"')
+
+touch sentinel
+refused "--out . --overwrite" "it is the working folder or holds it" \
+  "$grainlab" run q/triaxial.toml --out . --overwrite "${short[@]}"
+[ -f sentinel ] && [ -f q/triaxial.toml ] || fail "--out . deleted files"
+refused "--out on the scenario's folder" "an input of this run" \
+  "$grainlab" run q/triaxial.toml --out q --overwrite "${short[@]}"
+[ -f q/triaxial.toml ] || fail "--out q deleted the scenario"
+refused "--out onto a file" "it is a file, not a run folder" \
+  "$grainlab" run q/triaxial.toml --out sentinel --overwrite "${short[@]}"
+[ -f sentinel ] || fail "--out sentinel replaced the file"
+mkdir mine && touch mine/notes.txt
+refused "--out onto a folder of the user's" "not a grainlab run folder" \
+  "$grainlab" run q/triaxial.toml --out mine --overwrite "${short[@]}"
+[ -f mine/notes.txt ] || fail "--out mine deleted the user's folder"
+
+# A run in progress: a second run onto it and a resume of it are refused.
+"$grainlab" run q/triaxial.toml --out busy --no-report --threads 1 \
+  --set 'test.final_strain="3 %"' > busy.log 2>&1 &
+pid=$!
+for _ in $(seq 1200); do [ -f busy/log.txt ] && break; sleep 0.1; done
+[ -f busy/log.txt ] || fail "the first run did not start"
+refused "--overwrite of a folder being written" "another grainlab process is writing it" \
+  "$grainlab" run q/triaxial.toml --out busy --overwrite "${short[@]}"
+refused "resume of a folder being written" "another grainlab process is writing it" \
+  "$grainlab" resume busy --threads 1 --no-report
+kill -INT "$pid"
+wait "$pid"
+[ -f busy/checkpoint/state.bin ] || fail "the interrupted run left no checkpoint"
+
+# A temporary of a process that no longer runs is removed by the resume.
+sleep 0.1 &
+dead=$!
+wait "$dead"
+touch "busy/checkpoint/state.bin.tmp-$dead" "busy/history.csv.tmp-$dead"
+"$grainlab" resume busy --threads 1 --no-report > resume.log 2>&1 || fail "the resume failed"
+grep -q "removed 2 temporary file(s)" resume.log || fail "the resume did not report the cleaning"
+[ -e "busy/checkpoint/state.bin.tmp-$dead" ] && fail "a stale temporary was left"
+[ -f busy/summary.json ] || fail "the resumed run did not finish"
+
+# An unwritable specimen output is refused before anything is generated (not as root, for
+# whom every folder is writable).
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir ro && chmod 555 ro
+  sed 's|^output = .*|output = "ro/sand"|' q/sand.toml > ro-sand.toml
+  refused "an unwritable specimen output" "the specimen cannot be written there" \
+    "$grainlab" prepare ro-sand.toml --dry-run
+  chmod 755 ro
+fi
+[ "$failed" -eq 0 ] && echo "run_folder_safety: every refusal held and nothing was lost"
+exit "$failed"
