@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # --overwrite replaces only a run folder grainlab wrote and nothing it must not (the working
 # folder, an input, a file, a folder of the user's); a folder one process writes is refused to
-# a second run and to a resume; a resume removes the temporaries a killed process left; a
-# dry run refuses an unwritable specimen output before generating anything.
+# a second run and to a resume; a resume refuses a corrupted checkpoint and removes the
+# temporaries a killed process left; a dry run refuses an unwritable specimen output before
+# generating anything.
 #   run_folder_safety.sh GRAINLAB WORK_DIR
 set -uo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -48,6 +49,16 @@ refused "resume of a folder being written" "another grainlab process is writing 
 kill -INT "$pid"
 wait "$pid"
 [ -f busy/checkpoint/state.bin ] || fail "the interrupted run left no checkpoint"
+
+# A checkpoint with one byte changed is refused before any of it is read.
+cp busy/checkpoint/state.bin good.bin
+size=$(stat -c %s good.bin)
+byte=$(od -An -tx1 -j $((size / 2)) -N1 good.bin | tr -d ' ')
+[ "$byte" = 5a ] && new='\xa5' || new='\x5a'
+printf "$new" | dd of=busy/checkpoint/state.bin bs=1 seek=$((size / 2)) conv=notrunc status=none
+refused "a corrupted checkpoint" "the checkpoint is corrupted" \
+  "$grainlab" resume busy --threads 1 --no-report
+cp good.bin busy/checkpoint/state.bin
 
 # A temporary of a process that no longer runs is removed by the resume.
 sleep 0.1 &

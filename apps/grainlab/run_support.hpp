@@ -8,11 +8,13 @@
 #include "grainlab/engine/world.hpp"
 #include "grainlab/lab/observer.hpp"
 #include "grainlab/lab/results.hpp"
+#include "grainlab/math/hash.hpp"
 #include "run.hpp"
 
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -20,6 +22,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grainlab::app {
@@ -51,9 +54,18 @@ struct Completed {
     std::vector<Outcome> outcome;
 };
 
-inline constexpr std::uint64_t checkpoint_magic = 0x32504b43524c47ull; // "GLRCKP2"
+inline constexpr std::uint64_t checkpoint_magic = 0x33504b43524c47ull; // "GLRCKP3"
 
-/// Writes dir/checkpoint/state.bin atomically: the tests done, the world, the running test.
+/// FNV-1a of a checkpoint's bytes: its last eight bytes, so that a corrupted file is refused
+/// before any of it is read.
+inline std::uint64_t checkpoint_checksum(std::string_view bytes) {
+    math::Fnv1a h;
+    h.add_bytes(bytes.data(), bytes.size());
+    return h.value();
+}
+
+/// Writes dir/checkpoint/state.bin atomically: the tests done, the world, the running test,
+/// and the checksum of all that.
 template <class Row, class Outcome, class Test>
 void write_checkpoint(const std::filesystem::path& dir, const Completed<Row, Outcome>& done,
                       const engine::World& world, const Test& test) {
@@ -65,6 +77,7 @@ void write_checkpoint(const std::filesystem::path& dir, const Completed<Row, Out
         lab::save_results(os, done.history[i], done.outcome[i]);
     world.save_state(os);
     test.save(os);
+    w.pod(checkpoint_checksum(os.view()));
     std::filesystem::create_directories(dir / "checkpoint");
     write_atomic((dir / "checkpoint" / "state.bin").string(), os.str());
 }
@@ -77,7 +90,18 @@ void read_checkpoint(const std::filesystem::path& out, std::size_t tests, std::i
     const std::filesystem::path ckpt = out / "checkpoint" / "state.bin";
     std::ifstream f(ckpt, std::ios::binary);
     if (!f) throw SetupError(fmt::format("{}: no checkpoint to resume from", ckpt.string()));
-    saved.str(std::string(std::istreambuf_iterator<char>(f), {}));
+    std::string bytes(std::istreambuf_iterator<char>(f), {});
+    std::uint64_t stored = 0;
+    if (bytes.size() >= 2 * sizeof stored)
+        std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+    if (bytes.size() < 2 * sizeof stored ||
+        stored != checkpoint_checksum({bytes.data(), bytes.size() - sizeof stored}))
+        throw SetupError(fmt::format("{}: the checkpoint is corrupted (its checksum does not match "
+                                     "its contents) or from an older grainlab; it cannot be "
+                                     "resumed: run the scenario again",
+                                     ckpt.string()));
+    bytes.resize(bytes.size() - sizeof stored);
+    saved.str(std::move(bytes));
     BinaryReader r(saved, ckpt.string());
     if (r.pod<std::uint64_t>() != checkpoint_magic) r.fail("not a run checkpoint");
     const auto n = r.pod<std::uint64_t>();
