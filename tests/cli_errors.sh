@@ -35,6 +35,7 @@ expect_error "prepare --dry-run with an empty STL" "empty.stl" \
 if ! "$grainlab" prepare "$source/examples/slip-zone/soil-quick.toml" --dry-run > dry.log 2>&1; then
   echo "FAIL: the example's dry run"; tail -5 dry.log; failed=1
 fi
-grep -q "template 'rounded'" dry.log || { echo "FAIL: the dry run did not fill the templates"; failed=1; }
+grep -q "template 'rounded': [0-9]* triangles, closed" dry.log ||
+  { echo "FAIL: the dry run did not check the templates"; failed=1; }
 [ "$failed" -eq 0 ] && echo "cli_errors: every refusal named its cause"
 exit "$failed"

@@ -79,11 +79,11 @@ int run_prepare(const PrepareOptions& o) {
     // 110 bytes (twice that for the margin).
     check_specimen_output(s.output, o.overwrite, 220.0 * plan.expected_particles + 1048576.0);
     remove_stale_temporaries(std::filesystem::path(s.output).parent_path());
-    // The grain shapes are read and filled with pebbles (seconds) before anything is generated,
-    // so that a dry run checks the STL files too.
-    const ClumpMix mix = io::build_clump_mix(
-        s.clumps, [](const std::string& m) { fmt::print("  {}\n", m), std::fflush(stdout); });
-    if (o.dry_run) return 0;
+    auto say = [](const std::string& m) { fmt::print("  {}\n", m), std::fflush(stdout); };
+    if (o.dry_run) {
+        io::check_clump_shapes(s.clumps, say); // read and checked, not filled
+        return 0;
+    }
 
     // 4. Generation.
     const std::atomic<bool>& stop_requested = catch_interrupts();
@@ -93,6 +93,7 @@ int run_prepare(const PrepareOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     Progress progress{[](const std::string& m) { fmt::print("    {}\n", m), std::fflush(stdout); },
                       &stop_requested};
+    const ClumpMix mix = io::build_clump_mix(s.clumps, say);
     GeneratedSpecimen out;
     try {
         out = generate(g, c, s.material, s.prep, progress, mix);

@@ -153,6 +153,17 @@ std::string clump_key_reference() {
     return r.text();
 }
 
+void check_clump_shapes(const ClumpScenario& s,
+                        const std::function<void(const std::string&)>& say) {
+    for (const TemplateSpec& ts : s.templates) {
+        if (ts.stl.empty()) continue; // a polyhedron is made closed
+        shapes::TriangleMesh m = shapes::read_stl(ts.stl, ts.unit);
+        shapes::validate_solid(m, ts.stl);
+        say(fmt::format("template '{}': {} triangles, closed and not intersecting itself", ts.name,
+                        m.triangle.size()));
+    }
+}
+
 prep::ClumpMix build_clump_mix(const ClumpScenario& s,
                                const std::function<void(const std::string&)>& say) {
     prep::ClumpMix mix;

@@ -39,5 +39,9 @@ std::string clump_key_reference();
 /// Builds the templates; `say` receives one line per template with its fidelity.
 prep::ClumpMix build_clump_mix(const ClumpScenario& s,
                                const std::function<void(const std::string&)>& say);
+/// What a dry run does instead: reads each template's STL and checks it (closed, not
+/// intersecting itself), without filling it with pebbles (which takes a time proportional to its
+/// triangles); `say` receives one line per template.
+void check_clump_shapes(const ClumpScenario& s, const std::function<void(const std::string&)>& say);
 
 } // namespace grainlab::io

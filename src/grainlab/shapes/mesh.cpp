@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <numeric>
 #include <sstream>
 #include <tuple>
 
@@ -214,10 +215,17 @@ void validate_solid(TriangleMesh& m, const std::string& what) {
             hi[k] = {std::max(hi[k].x, v.x), std::max(hi[k].y, v.y), std::max(hi[k].z, v.z)};
         }
     }
-    for (std::size_t a = 0; a < n; ++a)
-        for (std::size_t b = a + 1; b < n; ++b) {
-            if (lo[a].x > hi[b].x || lo[b].x > hi[a].x || lo[a].y > hi[b].y || lo[b].y > hi[a].y ||
-                lo[a].z > hi[b].z || lo[b].z > hi[a].z)
+    // Sweep along x over the triangles' boxes sorted by their lower x: each pair whose boxes
+    // overlap is met once, in n log n plus their number rather than n².
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
+        return lo[p].x < lo[q].x || (lo[p].x == lo[q].x && p < q);
+    });
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n && lo[order[j]].x <= hi[order[i]].x; ++j) {
+            const std::size_t a = std::min(order[i], order[j]), b = std::max(order[i], order[j]);
+            if (lo[a].y > hi[b].y || lo[b].y > hi[a].y || lo[a].z > hi[b].z || lo[b].z > hi[a].z)
                 continue;
             const auto &ta = m.triangle[a], &tb = m.triangle[b];
             bool shared = false;
