@@ -1,6 +1,7 @@
 // Every error of a run scenario names the file, the key and the accepted range, before any
 // computation; --set overrides are checked like the file.
 #include "grainlab/base/errors.hpp"
+#include "grainlab/io/specimen_file.hpp"
 #include "grainlab/lab/registry.hpp"
 
 #include <filesystem>
@@ -363,4 +364,62 @@ TEST(RunScenario, DirectShearErrorsNameTheKeyAndTheRange) {
         "test.normal_stress: is an empty list");
     has(error_of(std::string(shear) + "[output]\nsnapshot_every = \"150 %\"\n"),
         "output.snapshot_every");
+}
+
+namespace {
+/// A saved specimen of one sphere, for scenarios that name a specimen folder (the resolved
+/// scenario of a run does).
+std::string one_sphere_specimen() {
+    const std::string folder = test_dir() + "specimens/one";
+    io::SpecimenData d;
+    d.container = prep::Container::cylinder(0.05, 0.1);
+    d.material.name = "sand \"fine\"";
+    d.material.density = 2650.0;
+    d.material.particle_contact = engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
+    d.material.wall_contact = d.material.particle_contact;
+    d.id = {0}, d.pos = {{0.0, 0.0, 0.05}}, d.radius = {0.002};
+    d.report.particles = 1;
+    io::save_specimen(d, folder, true);
+    return folder;
+}
+
+/// The resolved scenario of `text` with `set`, read again from its own file: what a resume does.
+void expect_round_trip(const std::string& text, const std::vector<std::string>& set) {
+    SCOPED_TRACE(text + (set.empty() ? "" : " --set " + set.back()));
+    const lab::RunScenario first = lab::read_run_scenario(write(text), set);
+    const std::string resolved = lab::resolved_toml(first);
+    const std::string again = test_dir() + "resolved.toml";
+    std::ofstream(again) << resolved;
+    std::string back;
+    try {
+        back = lab::resolved_toml(lab::read_run_scenario(again, {}));
+    } catch (const SetupError& e) {
+        ADD_FAILURE() << "the resolved scenario does not read again: " << e.what() << "\n"
+                      << resolved;
+        return;
+    }
+    // The same keys and values; only the first comment lines (file, overrides) may differ.
+    auto keys = [](const std::string& t) { return t.substr(t.find("\n[")); };
+    EXPECT_EQ(keys(back), keys(resolved));
+}
+} // namespace
+
+TEST(RunScenario, TheResolvedScenarioReadsBackToItself) {
+    const std::string specimen = "[specimen]\nfolder = \"" + one_sphere_specimen() + "\"\n";
+    const std::string triaxial = specimen + "[test]\nconfining = \"100 kPa\"\n";
+    expect_round_trip(triaxial, {});
+    expect_round_trip(triaxial, {"test.final_strain=\"1 %\""}); // below the 2 % of snapshots
+    expect_round_trip(triaxial, {"test.final_strain=\"0.05 %\""});
+    expect_round_trip(triaxial,
+                      {"test.confining=[\"100 kPa\", \"200 kPa\"]", "test.boundary=\"membrane\"",
+                       "test.membrane.bending=true", "test.drainage=\"undrained\""});
+    expect_round_trip(triaxial, {"output.folder=\"runs/a\\n[evil] \\\"quoted\\\"\""});
+    expect_round_trip(triaxial + "[material]\nmodel = \"linearcbond\"\n"
+                                 "bond = { tensile = \"150 kPa\", shear = \"500 kPa\" }\n",
+                      {});
+    const std::string shear_test = specimen + "[test]\ntype = \"direct_shear\"\n"
+                                              "normal_stress = [\"50 kPa\", \"100 kPa\"]\n"
+                                              "max_displacement = \"0.2 mm\"\nbaffle = \"20 mm\"\n";
+    expect_round_trip(shear_test, {});
+    expect_round_trip(shear_test, {"test.control=\"volume\""});
 }

@@ -44,6 +44,7 @@
 #include "grainlab/measure/volumes.hpp"
 #include "grainlab/shapes/polyhedra.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <fmt/format.h>
 #include <initializer_list>
@@ -90,7 +91,9 @@ class KeyReader {
     void number(const char* name, double& v, Dimension d, double lo, double hi,
                 const std::string& range, const char*) {
         if (declare(name)) return;
-        v = t_.number(name, d, v, lo, hi, range.c_str());
+        // A default beyond a bound set by another key (snapshot_every beyond a short
+        // final_strain) is that bound, so that the resolved scenario, which writes it, reads again.
+        v = t_.number(name, d, std::min(v, hi), lo, hi, range.c_str());
     }
     template <class I>
     void integer(const char* name, I& v, std::int64_t lo, std::int64_t hi, const char*) {
@@ -143,7 +146,7 @@ class KeyReader {
     void computed(const char* name, double& v, Dimension d, double lo, double hi,
                   const std::string& range, const char*, const char*) {
         if (declare(name)) return;
-        v = t_.number(name, d, v, lo, hi, range.c_str());
+        v = t_.number(name, d, std::min(v, hi), lo, hi, range.c_str());
     }
     void rows(const char* name, std::vector<std::vector<double>>& v,
               const std::vector<Dimension>& dims, const char*) {

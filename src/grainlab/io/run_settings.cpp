@@ -72,7 +72,7 @@ std::string default_output(const std::string& path) {
 
 std::string run_settings_toml(const RunSettings& s) {
     std::string overrides;
-    for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", o);
+    for (const auto& o : s.overrides) overrides += fmt::format("\n#   --set {}", escaped(o));
     return fmt::format(
         "# The resolved scenario of this run: {}{}{}\n\n[specimen]\nfolder = {}\n\n"
         "[material]  # {}\n{}{}\n[material.wall]\n{}",

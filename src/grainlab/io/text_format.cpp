@@ -8,13 +8,28 @@
 
 namespace grainlab::io {
 
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+std::string escaped(const std::string& s) {
+    std::string out;
+    for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\')
+            out += '\\', out += c;
+        else if (c == '\n')
+            out += "\\n";
+        else if (c == '\t')
+            out += "\\t";
+        else if (c == '\r')
+            out += "\\r";
+        else if (u < 0x20 || u == 0x7f)
+            out += fmt::format("\\u{:04X}", u);
+        else
+            out += c;
     }
-    return out + "\"";
+    return out;
+}
+
+std::string quoted(const std::string& s) {
+    return "\"" + escaped(s) + "\"";
 }
 
 std::string json_number_line(const char* indent, const char* key, double value, bool last) {

@@ -7,7 +7,10 @@
 
 namespace grainlab::io {
 
-/// A double-quoted string with `"` and `\` escaped (valid in TOML and JSON).
+/// `s` with `"`, `\` and control characters escaped as TOML and JSON basic strings write them
+/// (\n, \t, \r, \u00XX): one line, whatever it holds.
+std::string escaped(const std::string& s);
+/// escaped(s) in double quotes: a string valid in TOML and JSON.
 std::string quoted(const std::string& s);
 
 /// One line of a JSON object, `indent"key": value,` (no comma when `last`); a value that is
