@@ -29,7 +29,10 @@ std::string escaped(const std::string& s) {
 }
 
 std::string quoted(const std::string& s) {
-    return "\"" + escaped(s) + "\"";
+    std::string out = "\"";
+    out += escaped(s);
+    out += '"';
+    return out;
 }
 
 std::string json_number_line(const char* indent, const char* key, double value, bool last) {
