@@ -19,6 +19,8 @@ int lock(const std::filesystem::path& folder) {
     const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) return -1;
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return fd;
+    // A file system without locks (some network mounts): the folder is used unlocked.
+    if (errno == ENOLCK || errno == EOPNOTSUPP) return fd;
     const int error = errno;
     ::close(fd);
     errno = error;

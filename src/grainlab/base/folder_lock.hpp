@@ -1,6 +1,7 @@
 #pragma once
 // A folder held by one process at a time: an advisory lock (flock) on the folder itself, which
-// the system drops when the process ends however it ends, so no lock file is left behind.
+// the system drops when the process ends however it ends, so no lock file is left behind. On a
+// file system without locks (some network mounts) the folder is used unlocked.
 
 #include <filesystem>
 
