@@ -1,5 +1,5 @@
 // Contact bonds and parallel bonds against their analytic strengths and stiffnesses
-// (physics.md §4, §5). The spheres are made so heavy that contact forces do not change their
+// (docs/contact-models.md). The spheres are made so heavy that contact forces do not change their
 // prescribed motion: the bond then sees an exactly known displacement history.
 
 #include "grainlab/base/errors.hpp"
@@ -88,7 +88,7 @@ TEST(ContactBond, BreaksInShearAtItsShearStrengthWithoutSlippingFirst) {
     EXPECT_NEAR(fs / shear, 1.0, 1e-3);
     EXPECT_FALSE(w.cracks().front().tensile);
     EXPECT_EQ(w.bonds().front().state, BondState::failed_shear);
-    // Unbonded, the next evaluation clips the shear force to μFn (physics.md §4).
+    // Unbonded, the next evaluation clips the shear force to μFn (docs/contact-models.md).
     w.step();
     const auto& p = w.particles();
     const double fn = kn * (2 * r - grainlab::math::norm(p.pos[1] - p.pos[0]));
@@ -199,7 +199,7 @@ TEST(ParallelBond, ResistsTwistingWithKsJAndBreaksAtTheCohesion) {
 }
 
 TEST(ParallelBond, CompressionRaisesTheShearStrength) {
-    // Mohr–Coulomb: τ̄c = c̄ − σn tan φ̄ with σn = −F̄n/Ā < 0 in compression (physics.md §5.4).
+    // Mohr–Coulomb: τ̄c = c̄ − σn tan φ̄ with σn = −F̄n/Ā < 0 in compression (docs/contact-models.md).
     const ParallelBondParams pb = parallel_bond_params();
     const double area = std::numbers::pi * r * r, inertia = 0.25 * area * r * r;
     const ParallelBondProps props{pb.kn * area,

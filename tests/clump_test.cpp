@@ -1,4 +1,4 @@
-// Rigid clumps (physics.md §8): mass properties of the union against exact values, torque-free
+// Rigid clumps (docs/clumps.md): mass properties of the union against exact values, torque-free
 // rotation of an asymmetric body, a clump resting on a plane, contact exclusion, determinism.
 
 #include "grainlab/base/errors.hpp"
@@ -52,7 +52,7 @@ ContactModel stiff_linear(double kn) {
 TEST(ClumpMass, TwoOverlappingSpheresMatchTheExactUnion) {
     const double r = 0.01, d = 0.012; // overlapping by 8 mm
     const Exact e = two_spheres(r, d);
-    // The lens formula as a check of the exact values themselves (physics.md §11.4).
+    // The lens formula as a check of the exact values themselves (docs/triaxial.md).
     const double lens = pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0;
     ASSERT_NEAR(e.volume, 2 * 4.0 / 3.0 * pi * r * r * r - lens, 1e-12 * e.volume);
 
@@ -231,8 +231,8 @@ TEST(ClumpMotion, SameBitsOnOneAndTwoThreads) {
 
 TEST(ClumpMotion, SettlingClumpsAndSpheresBalanceTheirEnergy) {
     // Clumps and spheres fall into a box with friction, dashpots and local damping: gravity's
-    // work equals what is held plus what was dissipated (physics.md §13), the clumps' rotation
-    // included.
+    // work equals what is held plus what was dissipated (docs/contact-models.md), the clumps'
+    // rotation included.
     const double r = 0.002, side = 0.02;
     World w = damped_box(r, side);
     const ClumpGeometry g = clump_geometry({{-0.8 * r, 0, 0}, {0.8 * r, 0, 0}}, {r, 0.8 * r});

@@ -1,4 +1,4 @@
-// The linear contact law against analytic solutions (physics.md §2.3, §3).
+// The linear contact law against analytic solutions (docs/contact-models.md).
 
 #include "helpers.hpp"
 
@@ -139,7 +139,7 @@ TEST(LinearContact, UndampedImpactIsElastic) {
 }
 
 TEST(LinearContact, DeformabilityMethodGivesStiffnessFromModulus) {
-    // physics.md §3.2: kn = π min(R)² E* / (R1 + R2); against a wall kn = π R E*.
+    // docs/contact-models.md: kn = π min(R)² E* / (R1 + R2); against a wall kn = π R E*.
     LinearParams p = LinearParams::from_modulus(1e8, 2.0, 0.5);
     const LinearConstants ball = resolve(p, 0.002, 0.003, 1.0, 1.0);
     EXPECT_DOUBLE_EQ(ball.kn, std::numbers::pi * 0.002 * 0.002 * 1e8 / 0.005);
@@ -173,7 +173,7 @@ double least_normal_force(DashpotMode mode) {
 
 TEST(LinearContact, NoTensionDashpotNeverPullsThePiecesTogether) {
     // PFC dp_mode 1 limits the dashpot so that the total normal force stays compressive; in
-    // mode 0 the dashpot pulls as the spheres separate (physics.md §2.2).
+    // mode 0 the dashpot pulls as the spheres separate (docs/contact-models.md).
     EXPECT_LT(least_normal_force(DashpotMode::full), -1e-3);
     EXPECT_GE(least_normal_force(DashpotMode::no_tension), -1e-12); // zero up to round-off
 }

@@ -1,7 +1,7 @@
-// The energy balance (physics.md §13): work in = change of what is held + what is dissipated.
-// The works and dissipations are integrated as the leapfrog step applies each force (centred in
-// time), so the balance closes up to the time-integration error of the contacts' first and last
-// steps, which falls with the step.
+// The energy balance (docs/contact-models.md): work in = change of what is held + what is
+// dissipated. The works and dissipations are integrated as the leapfrog step applies each force
+// (centred in time), so the balance closes up to the time-integration error of the contacts' first
+// and last steps, which falls with the step.
 
 #include "grainlab/math/random.hpp"
 #include "helpers.hpp"

@@ -221,7 +221,7 @@ TEST(Detection, HierarchicalGridFindsEveryPairOnceForSizeRatio40) {
 
 TEST(Timestep, AutomaticStepFollowsTheStiffestDegreeOfFreedom) {
     // One sphere resting on a plane: K_z = kn; rotation about x, y: ks R² against I = 0.4 m R²,
-    // so Δt = 0.8 · √2 · √(min(m/kn, 0.4 m/ks)) (physics.md §1.2).
+    // so Δt = 0.8 · √2 · √(min(m/kn, 0.4 m/ks)) (docs/contact-models.md).
     const double r = 0.002, kn = 1e5, ks = 1e5 / 1.5;
     World w = make_world(LinearParams::from_stiffness(kn, ks, 0.5), 0.001);
     w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));

@@ -1,4 +1,4 @@
-// Gradations and their scaling (physics.md §14.1, §14.3; seeds 000 and 004).
+// Gradations and their scaling (docs/specimens.md; seeds 000 and 004).
 #include "grainlab/base/errors.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/prep/packing_limits.hpp"

@@ -1,4 +1,4 @@
-// Facet walls (physics.md §9.1): a two-facet incline against the analytic plane, continuity
+// Facet walls (docs/direct-shear.md): a two-facet incline against the analytic plane, continuity
 // across a shared edge, one contact per place on faces, edges and vertices, the broad phase,
 // a shaken closed box, moments, and checkpoints.
 

@@ -1,5 +1,5 @@
 // The rolling-resistance and Hertz–Mindlin models against analytic solutions
-// (physics.md §6.1, §7).
+// (docs/contact-models.md).
 
 #include "helpers.hpp"
 

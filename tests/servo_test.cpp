@@ -1,4 +1,4 @@
-// The wall servo (control/servo.hpp, physics.md §9.2) on a plant with a known answer: a wall
+// The wall servo (control/servo.hpp, docs/triaxial.md) on a plant with a known answer: a wall
 // pressing a specimen 50 times softer than the wall's own contacts, while the specimen creeps
 // away from the wall at a constant speed (a specimen that keeps compacting).
 #include "grainlab/control/servo.hpp"

@@ -1,5 +1,5 @@
 // Clump templates: STL import and its checks, sphere filling and its fidelity, polyhedral grains
-// and their shape statistics (physics.md §8, seeds 002 and 003).
+// and their shape statistics (docs/clumps.md, seeds 002 and 003).
 
 #include "grainlab/base/errors.hpp"
 #include "grainlab/math/triangle.hpp"
@@ -305,7 +305,7 @@ TEST(SphereFill, ShippedStonesMakeTemplates) {
 
 TEST(Triangle, ClosestPointAndRegionInAllSevenRegions) {
     // The triangle (0,0,0), (1,0,0), (0,1,0); points 0.5 above the plane project into each of
-    // the face, three edge and three vertex regions (physics.md §9.1).
+    // the face, three edge and three vertex regions (docs/direct-shear.md).
     using math::TriangleRegion;
     const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
     struct Case {

@@ -80,7 +80,8 @@ TEST(Specimen, StiffGrainsCompressedWithSofterContactsEndAtTheTestStiffnessAndTa
     EXPECT_NEAR(out.report.porosity, 0.44, 0.005);
     EXPECT_TRUE(out.report.equilibrium);
     EXPECT_LE(out.report.wall_stress_error, s.equilibrium.stress_tolerance);
-    // The step is that of the test's stiffness again: √(m/k) with k = π r E*/2 (physics.md §3.2)
+    // The step is that of the test's stiffness again: √(m/k) with k = π r E*/2
+    // (docs/contact-models.md)
     const auto& p = out.world.particles();
     const double r = 2e-3, m = 2650 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     EXPECT_LT(out.world.timestep(), std::sqrt(m / (std::numbers::pi * r * 30e9 / 2.0)));

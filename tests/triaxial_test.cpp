@@ -141,7 +141,7 @@ TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
     EXPECT_LT(z, 1.25 * consolidated->coordination);
     EXPECT_NEAR(s1 / consolidated->sigma1, 1.0, 0.15);
     EXPECT_NEAR(s3 / consolidated->sigma3, 1.0, 0.15);
-    // physics.md §13: the walls' work is held or dissipated, to within 1 %.
+    // docs/contact-models.md: the walls' work is held or dissipated, to within 1 %.
     const engine::EnergyBudget& e = d.last.energy;
     EXPECT_GT(e.slip, 0.3 * e.work_in()); // friction takes a large share of a dense shear
     EXPECT_LT(std::fabs(e.imbalance()), 0.01 * e.work_in());

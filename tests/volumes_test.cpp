@@ -1,4 +1,4 @@
-// Exact sphere–region volumes (physics.md §11.4) against closed forms.
+// Exact sphere–region volumes (docs/triaxial.md) against closed forms.
 #include "grainlab/measure/volumes.hpp"
 
 #include <cmath>
@@ -39,7 +39,7 @@ double reference_inside_cylinder(double rc, double s) {
 } // namespace
 
 TEST(Volumes, LensMatchesPhysicsReference) {
-    // physics.md §11.4: R1 = 1, R2 = 0.7, d = 1.2 → 0.28634 (two-cap form = closed form).
+    // docs/triaxial.md: R1 = 1, R2 = 0.7, d = 1.2 → 0.28634 (two-cap form = closed form).
     EXPECT_NEAR(lens_volume(1.0, 0.7, 1.2), 0.28634, 5e-6);
     const double r1 = 1.0, r2 = 0.7, d = 1.2;
     const double closed =

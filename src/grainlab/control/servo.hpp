@@ -1,5 +1,5 @@
 #pragma once
-// Servo-controlled walls (physics.md §9.2, PFC's `wall servo`): the wall's speed along its
+// Servo-controlled walls (docs/triaxial.md, PFC's `wall servo`): the wall's speed along its
 // normal is proportional to its stress error, v = G (σ_meas − σ_target), with the gain
 // G = α A / (K Δt) from the summed contact stiffness K on the wall, so that one step changes the
 // wall force by α times the error (α < 1: monotone approach without overshoot).

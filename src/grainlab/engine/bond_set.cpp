@@ -1,4 +1,4 @@
-// Installing bonds on the contact lists (physics.md §4, §5.2) and gathering the cracks of their
+// Installing bonds on the contact lists (docs/contact-models.md) and gathering the cracks of their
 // failures.
 
 #include "grainlab/engine/bond_set.hpp"
@@ -14,7 +14,7 @@ namespace grainlab::engine {
 
 namespace {
 /// A bond of model `m` between pieces of radii r1, r2 (r2 = 0: a wall), free of force, with its
-/// strengths and stiffnesses resolved (physics.md §4, §5.2).
+/// strengths and stiffnesses resolved (docs/contact-models.md).
 Bond make_bond(const ContactModel& m, double r1, double r2) {
     Bond bond;
     const double r_min = r2 > 0.0 && r2 < r1 ? r2 : r1;
@@ -81,7 +81,7 @@ std::size_t BondSet::install(const Scene& s, PairContacts& pc, WallContacts& wc,
             ++made;
         }
     }
-    // Particle–wall contacts (physics.md §4, §5.2: ball–wall R̄ = λ̄R1, L = R1, A = πR1²).
+    // Particle–wall contacts (docs/contact-models.md: ball–wall R̄ = λ̄R1, L = R1, A = πR1²).
     for (std::uint32_t i = 0; i < particles.size(); ++i) {
         for (std::uint32_t k = wc.row_start[i]; k < wc.row_start[i + 1]; ++k) {
             const Wall& w = s.walls[wc.wall[k]];

@@ -18,7 +18,7 @@ class BondSet {
     /// Bonds every listed pair of particles (and every particle–wall contact) of materials `a`
     /// and `b` (either order; an empty name matches every material) whose model is a bond model
     /// and whose surfaces are at most `gap` apart (0 ≤ gap ≤ the skin, else SetupError), free of
-    /// force (physics.md §4, §5.2). Returns how many were made.
+    /// force (docs/contact-models.md). Returns how many were made.
     std::size_t install(const Scene& s, PairContacts& pairs, WallContacts& walls,
                         const std::string& a, const std::string& b, double gap);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Bonds between particle pairs (physics.md §4–5) and the cracks their failures leave.
+// Bonds between particle pairs (docs/contact-models.md) and the cracks their failures leave.
 //
 // A bond is installed on a touching (or nearly touching) pair whose model is a bond model; its
 // strengths and stiffnesses are resolved then and kept with it. The pair list refers to it by
@@ -58,7 +58,8 @@ struct Bond {
     }
 };
 
-/// One bond failure (physics.md §4, Potyondy & Cundall 2004): a crack on the contact plane.
+/// One bond failure (docs/contact-models.md, Potyondy & Cundall 2004): a crack on the contact
+/// plane.
 struct Crack {
     double time = 0.0;
     std::uint64_t step = 0;

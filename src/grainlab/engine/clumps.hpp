@@ -1,5 +1,5 @@
 #pragma once
-// Rigid clumps (multi-sphere bodies, physics.md §8) in structure-of-arrays storage.
+// Rigid clumps (multi-sphere bodies, docs/clumps.md) in structure-of-arrays storage.
 //
 // A clump's pebbles are ordinary entries of the ParticleStore: they take part in contact
 // detection and force evaluation like spheres (ParticleStore::body says which clump holds

@@ -144,7 +144,7 @@ void ContactNetwork::build_pairs(const Scene& s, const BondSet& bonds, bool roll
             const std::size_t begin = buf.size();
             const Vec3 xi = particles.pos[i];
             const double ri = particles.radius[i] + skin;
-            // Pebbles of one clump never touch each other (physics.md §8.3).
+            // Pebbles of one clump never touch each other (docs/clumps.md).
             const std::uint32_t own = particles.body.empty() ? no_clump : particles.body[i];
             grid_.for_each_candidate(static_cast<std::uint32_t>(i), xi, particles.radius[i],
                                      [&](std::uint32_t j) {

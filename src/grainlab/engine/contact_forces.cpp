@@ -1,6 +1,6 @@
 // Contact forces: particle pairs (in parallel by row), their sum per particle in a fixed order,
-// particle–wall contacts, wall totals. Formulas: physics.md §3 (linear model) and §3.4 (contact
-// point, relative motion, rotation of the shear spring into the current contact plane).
+// particle–wall contacts, wall totals. Formulas: docs/contact-models.md (the linear model, the
+// contact point, relative motion, rotation of the shear spring into the current contact plane).
 
 #include "grainlab/engine/contact_laws.hpp"
 #include "grainlab/engine/contact_network.hpp"
@@ -14,7 +14,7 @@
 namespace grainlab::engine {
 
 namespace {
-/// Geometry and relative motion of batch lane k (physics.md §3.4).
+/// Geometry and relative motion of batch lane k (docs/contact-models.md).
 struct LaneGeometry {
     Vec3 n;              ///< unit normal from piece 1 to piece 2
     double inv_dist;     ///< 1/|d|
@@ -91,8 +91,8 @@ void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
         Vec3 m1 = -arm_i * n_x_f, m2 = -arm_j * n_x_f;
         const double fn_elastic = c.kn * overlap;
         if constexpr (Rolling) {
-            // physics.md §6.1, branch-free: R̄ = R1R2/(R1 + R2), k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n;
-            // lanes without rolling resistance have μ_r = 0 and k_r = 0: their moment stays 0.
+            // docs/contact-models.md, branch-free: R̄ = R1R2/(R1 + R2), k_r = k_s R̄², |M_r| ≤ μ_r R̄
+            // F_n; lanes without rolling resistance have μ_r = 0 and k_r = 0: their moment stays 0.
             const double mu_r = bp->roll_mu[k];
             const double rbar = bp->ri[k] * bp->rj[k] / (bp->ri[k] + bp->rj[k]);
             const double kr = mu_r > 0.0 ? c.ks * rbar * rbar : 0.0;
@@ -169,7 +169,7 @@ void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
 
 template <bool Energy>
 void ContactNetwork::evaluate_parallel_bonds(PairBatch& b, double dt) {
-    // physics.md §5.3–5.4 for every lane, branch-free: lanes without a parallel bond carry zero
+    // docs/contact-models.md for every lane, branch-free: lanes without a parallel bond carry zero
     // stiffness, unit geometry and infinite strengths, and add nothing.
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;

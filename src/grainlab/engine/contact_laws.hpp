@@ -1,6 +1,6 @@
 #pragma once
 // The parts of a contact law evaluated beside the linear force (contact_model.hpp): the rolling
-// resistance moment (physics.md §6.1) and the bonds (§4, §5). Branch-free (selects only) and
+// resistance moment and the bonds (docs/contact-models.md). Branch-free (selects only) and
 // inlined, so that the batch loops over contacts vectorise; the particle–wall contacts call the
 // same functions one at a time.
 
@@ -12,8 +12,8 @@ namespace grainlab::engine {
 
 using math::Vec3;
 
-/// Carries the stored shear force into the current contact plane (physics.md §3.4): rotates it
-/// by the rotation vector `tilt` (n_prev × n, the turn of the normal over the step) plus the
+/// Carries the stored shear force into the current contact plane (docs/contact-models.md): rotates
+/// it by the rotation vector `tilt` (n_prev × n, the turn of the normal over the step) plus the
 /// pair's twist about n, ½Δt(ω1+ω2)·n, as YADE's ScGeom::rotate does — but with the orthogonal
 /// Cayley transform, so the magnitude is kept exactly — then drops the round-off normal part.
 inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n, double twist) {
@@ -21,10 +21,10 @@ inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n
     return r - math::dot(r, n) * n;
 }
 
-/// PFC rrlinear (physics.md §6.1): M_r ← M_r − k_r Δθ_b, |M_r| ≤ `limit` = μ_r R̄ F_n. `mr` is the
-/// stored moment on piece 2, already carried into the current contact plane, `bend` the bending
-/// part of the relative rotation increment, `rate` that of the relative angular velocity; updated
-/// in place. With a damper c_r > 0, Ai et al. (2011)'s type C adds the viscous moment
+/// PFC rrlinear (docs/contact-models.md): M_r ← M_r − k_r Δθ_b, |M_r| ≤ `limit` = μ_r R̄ F_n. `mr`
+/// is the stored moment on piece 2, already carried into the current contact plane, `bend` the
+/// bending part of the relative rotation increment, `rate` that of the relative angular velocity;
+/// updated in place. With a damper c_r > 0, Ai et al. (2011)'s type C adds the viscous moment
 /// `damper` = −c_r ω_b while the spring holds (none at full mobilisation, §6.2). Returns the
 /// moment that acts on piece 2 (spring and damper) and, in `slipped`, the energy the rolling slip
 /// dissipated (≥ 0): the mean moment's work over the slip part of the rotation, as for friction.

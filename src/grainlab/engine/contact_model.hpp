@@ -1,5 +1,6 @@
 #pragma once
-// The contact models the assignment table can hold (physics.md §3–7), as one plain value type:
+// The contact models the assignment table can hold (docs/contact-models.md), as one plain value
+// type:
 //   linear          PFC `linear`: springs, Coulomb friction, dashpots (linear_model.hpp);
 //   rolling_linear  PFC `rrlinear`: linear plus a rolling-resistance moment (§6.1);
 //   hertz_mindlin   Hertz normal and incremental Mindlin shear stiffness with restitution

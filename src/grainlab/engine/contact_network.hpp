@@ -1,5 +1,5 @@
 #pragma once
-// A World's contacts: detection and forces (physics.md §3–§6, §9).
+// A World's contacts: detection and forces (docs/contact-models.md).
 //
 // Detection keeps the Verlet lists of particle pairs and particle–wall contacts (contacts.hpp)
 // and rebuilds them from a grid when the skin is used up, carrying every contact's history.
@@ -100,7 +100,7 @@ class ContactNetwork {
                             std::vector<WallHit>& hits, std::vector<Crack>& cracks);
     /// Mesh candidates of particle j's row (slots k0…k1, hits their contacts): one contact
     /// per place (a candidate meeting another at the same point is dropped), and a contact that
-    /// moved onto a neighbouring facet takes over the history it left (physics.md §9.1).
+    /// moved onto a neighbouring facet takes over the history it left (docs/direct-shear.md).
     void settle_mesh_contacts(const ForcePass& pass, std::uint32_t k0, std::uint32_t k1,
                               WallHit* hits, double radius);
     /// Wall contact k of particle j has parted: clears it; returns an on-step dashpot's pull.

@@ -1,5 +1,5 @@
-// Particle–wall contacts (physics.md §3.4 with the wall as piece 1): per particle, the sum of
-// the pairs where it is piece 2 and its wall contacts, in a fixed order; then the walls' totals.
+// Particle–wall contacts (docs/contact-models.md with the wall as piece 1): per particle, the sum
+// of the pairs where it is piece 2 and its wall contacts, in a fixed order; then the walls' totals.
 
 #include "grainlab/engine/contact_laws.hpp"
 #include "grainlab/engine/contact_network.hpp"

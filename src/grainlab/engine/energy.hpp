@@ -1,5 +1,6 @@
 #pragma once
-// Energy accounting as PFC does it (physics.md §13), switched on by World::start_energy_tracking.
+// Energy accounting as PFC does it (docs/contact-models.md), switched on by
+// World::start_energy_tracking.
 //
 // Work done on the particles (by moving walls, by gravity and applied loads) must equal what they
 // hold (kinetic energy, strain energy in contacts, bonds and rolling springs) plus what has been

@@ -1,5 +1,5 @@
 #pragma once
-// PFC's linear contact model (physics.md §3): springs kn, ks (given directly or from an
+// PFC's linear contact model (docs/contact-models.md): springs kn, ks (given directly or from an
 // effective modulus by the deformability method, §3.2), Coulomb friction, optional normal and
 // shear dashpots (§2.2), incremental shear force. A plain value type: the force law below is
 // inlined into the contact loops, never called through a pointer.
@@ -19,11 +19,11 @@ enum class StiffnessMethod {
     deformability ///< kn = A E*/L, ks = kn/kratio (PFC `contact method deformability`)
 };
 
-/// PFC dp_mode 0–3 (physics.md §2.2): whether the normal dashpot may pull the pieces together
-/// (no_tension, both) and whether the shear dashpot gives way to friction (slip_cut, both): it is
-/// removed while the contact slides, and no step's total tangential force exceeds the Coulomb
-/// limit (PFC's mode 2 removes it while sliding only, so a sticking step may exceed the limit).
-/// With full and no_tension the shear dashpot acts on top of the limit, as in PFC.
+/// PFC dp_mode 0–3 (docs/contact-models.md): whether the normal dashpot may pull the pieces
+/// together (no_tension, both) and whether the shear dashpot gives way to friction (slip_cut,
+/// both): it is removed while the contact slides, and no step's total tangential force exceeds the
+/// Coulomb limit (PFC's mode 2 removes it while sliding only, so a sticking step may exceed the
+/// limit). With full and no_tension the shear dashpot acts on top of the limit, as in PFC.
 enum class DashpotMode { full, no_tension, slip_cut, both };
 /// The modes' names in scenarios, in the enum's order (PFC's dp_mode 0–3).
 inline constexpr const char* dashpot_mode_names[] = {"full", "no_tension", "slip_cut", "both"};
@@ -75,7 +75,7 @@ struct LinearConstants {
     double friction;
     double no_tension;  ///< 1: the normal force never pulls (no_tension, both), 0: it may
     double limit_total; ///< 1: SlipLimit::elastic_plus_viscous, 0: elastic
-    double bonded;      ///< 1: an intact contact bond: tension carried, no slip (physics.md §4)
+    double bonded; ///< 1: an intact contact bond: tension carried, no slip (docs/contact-models.md)
     /// 1: the shear dashpot gives way to friction (slip_cut, both; Hertz), 0: it never does
     double shear_capped = 0.0;
 };
@@ -98,7 +98,8 @@ inline LinearConstants resolve(const LinearParams& p, double r1, double r2, doub
                       0.0,
                       slip_cut ? 1.0 : 0.0};
     if (p.stiffness == StiffnessMethod::deformability) {
-        // physics.md §3.2: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L = R1.
+        // docs/contact-models.md: ball–ball A = π min(R)², L = R1 + R2; ball–wall A = π R1², L =
+        // R1.
         const double r = r2 > 0.0 && r2 < r1 ? r2 : r1; // (not std::fmin: a libm call)
         const double len = r1 + r2;
         c.kn = std::numbers::pi * r * r * p.emod / len;
@@ -113,7 +114,7 @@ inline LinearConstants resolve(const LinearParams& p, double r1, double r2, doub
 }
 
 /// Stiffness that sets the stability limit of a damped spring: k/(√(1+β²) − β)²
-/// (physics.md §1.2, PFC updateEffectiveStiffness).
+/// (docs/contact-models.md, PFC updateEffectiveStiffness).
 inline double effective_stiffness(double k, double c, double m_c) {
     if (c <= 0.0 || k <= 0.0) return k;
     const double beta = c / (2.0 * std::sqrt(m_c * k));
@@ -137,8 +138,8 @@ struct LinearForce {
     double fn;  ///< normal component, elastic + viscous, compression positive [N]
 };
 
-/// The energy of one evaluation of a contact (physics.md §13). The forces are paired with the
-/// displacement between this evaluation and the last, as the leapfrog step applies each force
+/// The energy of one evaluation of a contact (docs/contact-models.md). The forces are paired with
+/// the displacement between this evaluation and the last, as the leapfrog step applies each force
 /// over the half steps on both sides of it, so the works add up to the particles' kinetic
 /// energy change exactly.
 struct ContactDissipation {
@@ -149,10 +150,10 @@ struct ContactDissipation {
     double stored = 0.0;  ///< in/out: the springs' work less slip, their strain energy [J]
 };
 
-/// Force–displacement law, physics.md §3.3. `fs` is the shear spring force on piece 2, already
-/// rotated into the current contact plane; it is updated in place. Branch-free (selects only), so
-/// that a loop over a batch of contacts vectorises. A bonded contact (c.bonded, §4) may have a
-/// negative overlap: its normal spring then pulls, and its shear spring never slips. With
+/// Force–displacement law, docs/contact-models.md. `fs` is the shear spring force on piece 2,
+/// already rotated into the current contact plane; it is updated in place. Branch-free (selects
+/// only), so that a loop over a batch of contacts vectorises. A bonded contact (c.bonded, §4) may
+/// have a negative overlap: its normal spring then pulls, and its shear spring never slips. With
 /// c.shear_capped, a sliding contact's tangential force is the spring's, exactly μ times the
 /// limiting normal force, and no step's exceeds it. With `Energy`, also writes what the increment
 /// dissipated into `*diss`.

@@ -90,7 +90,7 @@ void FacetMesh::place() {
     for (std::uint32_t f = 0; f < facet_.size(); ++f) {
         const auto& t = facet_[f];
         const Vec3 &a = vertex_[t[0]], &b = vertex_[t[1]], &c = vertex_[t[2]];
-        const Vec3 n = math::cross(b - a, c - b); // physics.md §9.1: E1 × E2
+        const Vec3 n = math::cross(b - a, c - b); // docs/direct-shear.md: E1 × E2
         const double twice = math::norm(n);
         normal_[f] = n * (1.0 / twice);
         area_ += 0.5 * twice;

@@ -1,5 +1,5 @@
 #pragma once
-// A wall made of triangular facets (physics.md §9.1): an STL surface or a mesh built in code,
+// A wall made of triangular facets (docs/direct-shear.md): an STL surface or a mesh built in code,
 // moving rigidly by translation. Every facet is active on both sides, as PFC's facets.
 //
 // Contacts. A particle may touch a mesh at several places (inside a box corner, in a groove),

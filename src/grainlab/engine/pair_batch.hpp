@@ -48,7 +48,7 @@ struct PairBatch {
     alignas(64) double bond_tensile[capacity], bond_shear[capacity], broke[capacity];
     alignas(64) double parallel[capacity]; ///< 1: an intact parallel bond
 
-    // With parallel bonds (physics.md §5): the bond's state (in, then out), stiffnesses
+    // With parallel bonds (docs/contact-models.md): the bond's state (in, then out), stiffnesses
     // k̄nĀ, k̄sĀ, k̄nĪ, k̄sJ̄, geometry and strengths; neutral values for lanes without one.
     // `pb_failed`: 0 holds, 1 failed in tension, 2 in shear.
     std::size_t parallel_count = 0;

@@ -5,7 +5,7 @@
 // arrays for memory locality, and later issues will split them across MPI ranks (with ghosts) and
 // attach pebbles to clump bodies. Code outside the engine addresses particles by ID.
 //
-// Two masses are kept (physics.md §1.3): `mass` is the real mass (gravity, reported energies);
+// Two masses are kept (docs/triaxial.md): `mass` is the real mass (gravity, reported energies);
 // `inv_mass` and `inv_inertia` are the inverse *inertial* mass and moment of inertia, which density
 // scaling may enlarge for quasi-static runs.
 

@@ -1,5 +1,5 @@
-// Critical time step from masses and contact stiffnesses (physics.md §1.2) and density scaling
-// (§1.3): per body, the diagonal of the translational and rotational contact stiffness,
+// Critical time step from masses and contact stiffnesses (docs/contact-models.md) and density
+// scaling (§1.3): per body, the diagonal of the translational and rotational contact stiffness,
 //   K_jj = Σ_c [(kn − ks) n_j² + ks],   K^rot_jj = Σ_c ks R² (1 − n_j²),
 // with dashpots raising kn, ks to their effective values; Δt_cr = √2 · min √(m/K) over bodies
 // and degrees of freedom (YADE GlobalStiffnessTimeStepper). Hertz contacts count with their
@@ -34,7 +34,7 @@ struct Stiffness {
 double reference_overlap(double r1, double r2) {
     return hertz_reference_overlap * (r2 > 0.0 ? r1 * r2 / (r1 + r2) : r1);
 }
-/// Rolling stiffness k_r = k_s R̄² of a rrlinear contact (physics.md §6.1), else 0.
+/// Rolling stiffness k_r = k_s R̄² of a rrlinear contact (docs/contact-models.md), else 0.
 double rolling_stiffness(const ContactModel& m, double ks, double r1, double r2) {
     if (m.kind != ModelKind::rolling_linear) return 0.0;
     const double rbar = r2 > 0.0 ? r1 * r2 / (r1 + r2) : r1;
@@ -214,7 +214,7 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
 double TimeStepper::clump_timestep(const Scene& scene, bool scale, double f) {
     const ParticleStore& particles = scene.particles;
     ClumpStore& clumps = scene.clumps;
-    // A clump's translational stiffness is the sum of its pebbles' (physics.md §8.3). About
+    // A clump's translational stiffness is the sum of its pebbles' (docs/clumps.md). About
     // its principal axis j, a pebble at distance ρ from the axis turns the clump through its
     // contacts' normal springs at lever ≤ ρ and their shear springs at lever ≤ ρ + r:
     // K_j = Σ_k [Σkn ρ² + Σks (ρ + r)²] + the moment springs (for a sphere, ρ = 0: ks r²).

@@ -1,5 +1,5 @@
 #pragma once
-// The time step (physics.md §1.2, §1.3): the critical step from the bodies' masses and the
+// The time step (docs/contact-models.md): the critical step from the bodies' masses and the
 // stiffness of their contacts, the step the mode sets from it (fixed, automatic or density-scaled),
 // and, for density scaling, the inertial masses that make the chosen step stable.
 

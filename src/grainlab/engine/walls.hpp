@@ -1,6 +1,6 @@
 #pragma once
 // Rigid walls: kinematic bodies whose velocity is prescribed (by the user or, later, a servo)
-// and which are never accelerated by forces (physics.md §9). Each reports, after every force
+// and which are never accelerated by forces (docs/direct-shear.md). Each reports, after every force
 // evaluation, the total force the particles exert on it and the average normal stress.
 
 #include "grainlab/engine/materials.hpp"

@@ -30,7 +30,7 @@ double rotational_energy(const Quat& q, const Vec3& w, const Vec3& moments) {
     return 0.5 * (moments.x * wb.x * wb.x + moments.y * wb.y * wb.y + moments.z * wb.z * wb.z);
 }
 
-/// PFC local damping, physics.md §2.1, with the on-step velocity estimate v + ½aΔt (YADE's
+/// PFC local damping, docs/contact-models.md, with the on-step velocity estimate v + ½aΔt (YADE's
 /// cundallDamp2nd) deciding the sign, component by component.
 Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
     const Vec3 v_est = v + (0.5 * dt * inv_m) * f;
@@ -511,7 +511,7 @@ void World::integrate(double dt) {
         }
         vel[i] += (dt * p_.inv_mass[i]) * f;
         angvel[i] += (dt * p_.inv_inertia[i]) * m;
-        if (tally) { // physics.md §13: works over the step, with the mean of v⁻ and v⁺
+        if (tally) { // docs/contact-models.md: works over the step, with the mean of v⁻ and v⁺
             const Vec3 dx = (0.5 * dt) * (v_before + vel[i]);
             const Vec3 dtheta = (0.5 * dt) * (w_before + angvel[i]);
             Vec3 body_force = p_.mass[i] * g;

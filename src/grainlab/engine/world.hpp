@@ -1,5 +1,5 @@
 #pragma once
-// The World: particles, walls, materials and contacts, and one time step (physics.md §15).
+// The World: particles, walls, materials and contacts, and one time step (docs/architecture.md).
 //
 // Typical use:
 //   World w(settings);
@@ -10,7 +10,7 @@
 //   w.prepare();            // validates everything, builds contacts, first forces, time step
 //   w.run(1000);
 //
-// One step (leapfrog form of velocity Verlet, physics.md §1.1):
+// One step (leapfrog form of velocity Verlet, docs/architecture.md):
 //   1. velocities and positions from the forces of the last evaluation, gravity, applied loads
 //      and local damping;  2. walls advance with their velocities;  3. the contact list is rebuilt
 //   if some particle moved more than half the skin (or a wall plus a particle used up the skin);
@@ -83,7 +83,7 @@ class World {
     /// Adds a sphere at rest with the next free ID (or the one given); returns its ID.
     ParticleId add_sphere(const Vec3& pos, double radius, MaterialIndex material);
     ParticleId add_sphere(ParticleId id, const Vec3& pos, double radius, MaterialIndex material);
-    /// Adds a rigid clump at rest (physics.md §8): its pebbles become particles with the next
+    /// Adds a rigid clump at rest (docs/clumps.md): its pebbles become particles with the next
     /// free IDs, placed at `centroid` + R(q) g.centre[k]; its mass and inertia are ρ times the
     /// geometry's union volume and moments. Returns the clump's index. A pebble's material is
     /// the clump's.
@@ -144,8 +144,8 @@ class World {
     /// Bonds every pair of particles of materials `a` and `b` (either order; an empty name
     /// matches every material) whose model is a bond model and whose surfaces are at most `gap`
     /// apart (gap ≤ the skin; 0 bonds touching pairs only), as PFC's `contact method bond gap`.
-    /// The bonds start free of force (physics.md §5.2). Returns how many were made. Call on a
-    /// prepared world, at the end of preparation.
+    /// The bonds start free of force (docs/contact-models.md). Returns how many were made. Call on
+    /// a prepared world, at the end of preparation.
     std::size_t install_bonds(const std::string& a, const std::string& b, double gap);
     /// Every bond installed, intact or failed, in the order of installation.
     const std::vector<Bond>& bonds() const { return bonds_.list(); }
@@ -153,7 +153,7 @@ class World {
     /// Every bond failure so far, in the order they happened.
     const std::vector<Crack>& cracks() const { return bonds_.cracks(); }
 
-    /// Starts the energy accounting (energy.hpp, physics.md §13) from the current state, or
+    /// Starts the energy accounting (energy.hpp, docs/contact-models.md) from the current state, or
     /// restarts it. It costs a little per contact and per particle, so it is off by default.
     void start_energy_tracking();
     bool energy_tracked() const { return !p_.energy.empty(); }
@@ -236,7 +236,7 @@ class World {
     std::pair<Vec3, Vec3> clump_load(std::size_t c) const;
     /// Velocity and angular velocity of clump c at the step.
     std::pair<Vec3, Vec3> clump_on_step_velocity(std::size_t c) const;
-    /// Moves the clumps (physics.md §8.4) and puts their pebbles in place; returns the largest
+    /// Moves the clumps (docs/clumps.md) and puts their pebbles in place; returns the largest
     /// squared pebble displacement since the last build and squared speed, and the first clump
     /// whose centroid left the domain or whose motion is not finite (or none).
     struct ClumpStep {

@@ -1,4 +1,4 @@
-// Rigid clumps in the time step (physics.md §8.3–8.4): the pebbles' forces summed onto each
+// Rigid clumps in the time step (docs/clumps.md): the pebbles' forces summed onto each
 // body, translation by the same leapfrog as spheres, rotation by Fincham's leapfrog on the
 // global angular momentum with the torque taken into the principal (body) frame, and the
 // pebbles put back in place. Each clump is independent: the loop runs in parallel, and every
@@ -14,7 +14,7 @@ namespace {
 double sign(double x) {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
-/// PFC local damping of each component of `f`, against the sign of `v` (physics.md §2.1).
+/// PFC local damping of each component of `f`, against the sign of `v` (docs/contact-models.md).
 Vec3 damp(const Vec3& f, const Vec3& v, double alpha) {
     return {f.x - alpha * std::fabs(f.x) * sign(v.x), f.y - alpha * std::fabs(f.y) * sign(v.y),
             f.z - alpha * std::fabs(f.z) * sign(v.z)};
@@ -82,7 +82,7 @@ World::ClumpStep World::integrate_clumps(double dt) {
         // Translation: the leapfrog of spheres.
         c_.vel[c] += (dt * c_.inv_mass[c]) * f;
         c_.pos[c] += dt * c_.vel[c];
-        // Rotation: Fincham's leapfrog (physics.md §8.4).
+        // Rotation: Fincham's leapfrog (docs/clumps.md).
         Vec3& L = c_.angmom[c];
         const Vec3 w_n = body_angvel(R, L + (0.5 * dt) * t, inv_moments);
         const Quat q_half = math::normalized(math::advance(q, w_n, 0.5 * dt));
@@ -92,7 +92,8 @@ World::ClumpStep World::integrate_clumps(double dt) {
         c_.orientation[c] = q;
         const math::Rotation R_new = math::rotation_of(q);
         c_.angvel[c] = R_new(w_half);
-        if (tally) { // physics.md §13, as for spheres; the clump's works go to its first pebble
+        if (tally) { // docs/contact-models.md, as for spheres; the clump's works go to its first
+                     // pebble
             const Vec3 dx = (0.5 * dt) * (v_before + c_.vel[c]);
             const Vec3 dtheta = (0.5 * dt) * (w_before + c_.angvel[c]);
             EnergyTally& e = tally[c_.member[c_.member_start[c]]];

@@ -1,6 +1,6 @@
 #pragma once
 // The settings of a World: gravity, damping, the Verlet skin, the time step and the lever arm and
-// velocity the contact forces use (physics.md §1, §2).
+// velocity the contact forces use (docs/architecture.md).
 
 #include "grainlab/math/vec3.hpp"
 

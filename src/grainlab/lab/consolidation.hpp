@@ -1,5 +1,5 @@
 #pragma once
-// When a consolidation ends (physics.md §9.2): the stresses a test holds, averaged over a check
+// When a consolidation ends (docs/triaxial.md): the stresses a test holds, averaged over a check
 // interval, within a tolerance of their target, and the unbalanced-force ratio below a bound.
 
 #include <cstdint>

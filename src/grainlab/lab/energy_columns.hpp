@@ -1,5 +1,5 @@
 #pragma once
-// The energy budget's columns of a history (physics.md §13), in the order of columns.hpp.
+// The energy budget's columns of a history (docs/contact-models.md), in the order of columns.hpp.
 
 #include "grainlab/engine/energy.hpp"
 

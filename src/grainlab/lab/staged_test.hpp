@@ -19,7 +19,7 @@
 namespace grainlab::lab {
 
 /// d50 of the bodies (by mass, as a sieve analysis) and the grain density the inertial number
-/// sees: the inertial masses' under density scaling (physics.md §1.4).
+/// sees: the inertial masses' under density scaling (docs/triaxial.md).
 struct GrainScale {
     double d50 = 0.0, density = 0.0;
 };
@@ -48,7 +48,7 @@ class StagedTest {
     double d50() const { return grains_.d50; }
     double grain_density() const { return grains_.density; }
 
-    /// Inertial number I = γ̇ d50 √(ρ/p) (physics.md §1.4) of a shear rate at a stress.
+    /// Inertial number I = γ̇ d50 √(ρ/p) (docs/triaxial.md) of a shear rate at a stress.
     double inertial_number(double shear_rate, double p) const {
         return p > 0.0 ? std::fabs(shear_rate) * grains_.d50 * std::sqrt(grains_.density / p) : 0.0;
     }

@@ -12,7 +12,7 @@ struct TestSettings {
     double local_damping = 0.7;   ///< PFC local damping during the test
     double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (§1.4)
     /// Inertial masses raised so that the time step is √(this) times the automatic one
-    /// (density scaling, physics.md §1.3); 1: real masses.
+    /// (density scaling, docs/triaxial.md); 1: real masses.
     double density_scaling = 1.0;
     bool energy = true; ///< track the energy budget from the start of the test (§13)
     ConsolidationCriteria consolidation;

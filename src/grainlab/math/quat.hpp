@@ -58,7 +58,7 @@ constexpr Rotation rotation_of(const Quat& q) {
              1.0 - 2.0 * (xx + yy)}};
 }
 
-/// q + h q̇ with q̇ = ½ q ⊗ (0, ω_b), ω_b the angular velocity in the body frame (physics.md §8.4,
+/// q + h q̇ with q̇ = ½ q ⊗ (0, ω_b), ω_b the angular velocity in the body frame (docs/clumps.md,
 /// YADE's DotQ).
 constexpr Quat advance(const Quat& q, const Vec3& w_body, double h) {
     const double a = 0.5 * h;

@@ -1,6 +1,6 @@
 #pragma once
 // The point of a triangle closest to a given point, with the region it lies in (the face, one of
-// the three edges or one of the three vertices): physics.md §9.1's barycentric region test, in
+// the three edges or one of the three vertices): docs/direct-shear.md's barycentric region test, in
 // the form of Ericson, Real-Time Collision Detection (2005), §5.1.5.
 
 #include "grainlab/math/vec3.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Porosity of a region (physics.md §11.4, PFC's measurement logic): n = 1 − V_solid/V_region,
+// Porosity of a region (docs/triaxial.md, PFC's measurement logic): n = 1 − V_solid/V_region,
 // V_solid = Σ (part of each sphere inside the region) − Σ (overlap lenses of touching pairs
 // whose contact point lies in the region). Exact volumes (measure/volumes.hpp), no sampling.
 // A clump counts with the union of its pebbles: each pebble's part inside the region is
@@ -30,14 +30,14 @@ struct VoidRatioLimits {
 PorosityResult porosity(const engine::World& world, const Region& region,
                         std::optional<VoidRatioLimits> limits = std::nullopt);
 
-/// Mean number of contacts per body, Z = 2 N_c / N (physics.md §11.5). Bodies are spheres and
+/// Mean number of contacts per body, Z = 2 N_c / N (docs/triaxial.md). Bodies are spheres and
 /// clumps: N counts each clump once, and N_c counts touching pairs of bodies, so two clumps
 /// touching through several pebbles make one contact.
 double coordination_number(const engine::World& world);
 /// The same for the bodies whose centre (a clump's centroid) lies in `region`: the mean number
 /// of body contacts they have, with bodies inside or outside it (PFC's measurement sphere).
 double coordination_number(const engine::World& world, const Region& region);
-/// Mechanical coordination number without rattlers (Thornton 2000; physics.md §11.5):
+/// Mechanical coordination number without rattlers (Thornton 2000; docs/triaxial.md):
 /// Z_m = (2 N_c − N_1)/(N_b − N_0 − N_1), N_0 and N_1 the bodies with no and one body
 /// contact (wall contacts not counted).
 double mechanical_coordination_number(const engine::World& world);

@@ -141,7 +141,7 @@ double lens_volume(double r1, double r2, double d) {
     if (d >= r1 + r2) return 0.0;
     const double rmin = std::min(r1, r2);
     if (d <= std::fabs(r1 - r2)) return 4.0 / 3.0 * pi * rmin * rmin * rmin;
-    // physics.md §11.4, two-cap form.
+    // docs/triaxial.md, two-cap form.
     const double d1 = (d * d + r1 * r1 - r2 * r2) / (2.0 * d), d2 = d - d1;
     return cap_volume(r1, r1 - d1) + cap_volume(r2, r2 - d2);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Exact volumes of spheres cut by regions (physics.md §11.4): the porosity of a specimen or of a
+// Exact volumes of spheres cut by regions (docs/triaxial.md): the porosity of a specimen or of a
 // measurement region counts the part of each sphere inside it, minus the overlap lenses.
 //
 // Sphere–sphere and sphere–plane volumes are closed forms. A sphere cut by a cylinder or a box

@@ -175,7 +175,7 @@ control::TriaxialStresses Cell::shear_undrained(World& w, double strain_rate, do
     const double v = 0.5 * strain_rate * h0, dt = w.timestep();
     set_axial(w, -v, -v);
     // The lateral size the volume needs at the end of this step, reached in this step: the
-    // volume is held from the positions, so it does not drift (physics.md §12.1).
+    // volume is held from the positions, so it does not drift (docs/triaxial.md).
     const double h_next = c_.height - 2.0 * v * dt;
     if (c_.shape == ContainerShape::cylinder) {
         const double r_next = std::sqrt(volume / (pi * h_next));

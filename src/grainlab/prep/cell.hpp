@@ -1,5 +1,5 @@
 #pragma once
-// The walls of a container driven as a test cell: boundary stresses (physics.md §9.3) and the
+// The walls of a container driven as a test cell: boundary stresses (docs/triaxial.md) and the
 // wall motions of isotropic compression, axial strain control, a servo-held confining stress
 // (§9.2) and constant volume (§12.1). It lives beside Container because it knows that
 // container's walls ("bottom", "top", "lateral" or "x-" … "y+"); preparation and the lab tests

@@ -46,7 +46,7 @@ ClumpTemplate make_template(const std::string& name, shapes::TriangleMesh surfac
                             const shapes::FillSettings& fill, double fraction,
                             const std::string& where);
 
-/// The geometry scaled by s: V ∝ s³, I ∝ s⁵ (physics.md §8.1).
+/// The geometry scaled by s: V ∝ s³, I ∝ s⁵ (docs/clumps.md).
 shapes::ClumpGeometry scaled(const shapes::ClumpGeometry& g, double s);
 
 /// What a grain of equal-volume diameter d will be, drawn in sequence from `rng`: a shape from

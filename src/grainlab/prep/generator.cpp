@@ -215,7 +215,7 @@ class Preparation {
         return true;
     }
 
-    /// One servo update of every wall from the last forces (physics.md §9.2).
+    /// One servo update of every wall from the last forces (docs/triaxial.md).
     void control_walls() {
         const CellStresses s = cell_.servo_all(w_, spec_.stress);
         stress_sum_.resize(s.wall_count(), 0.0);
@@ -529,7 +529,7 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
         100 * spec.insert_radius_fraction, to_string(vessel.shape), vessel.volume(),
         deleted ? fmt::format("; {} spheres that overlapped a clump deleted", deleted)
                 : std::string()));
-    prep.set_friction(0.0); // frictionless growth (physics.md §14.2)
+    prep.set_friction(0.0); // frictionless growth (docs/specimens.md)
     prep.grow(1.0 / spec.insert_radius_fraction, "expansion");
     // Overlaps relax over a few thousand steps; the porosity is measured after that.
     const std::uint64_t relax = 20 * static_cast<std::uint64_t>(spec.equilibrium.check_interval);

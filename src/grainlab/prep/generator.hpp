@@ -1,5 +1,5 @@
 #pragma once
-// Specimen generation (physics.md §14): sizes drawn from the scaled gradation to fill the solid
+// Specimen generation (docs/specimens.md): sizes drawn from the scaled gradation to fill the solid
 // volume of the target porosity, random non-overlapping insertion at a fraction of their size,
 // then one of
 //   expansion — radii grow back to full size (and are corrected to the target porosity) while

@@ -1,5 +1,5 @@
 #pragma once
-// Grading curves (physics.md §14.1): size ranges with mass fractions and a distribution of sizes
+// Grading curves (docs/specimens.md): size ranges with mass fractions and a distribution of sizes
 // within each range. Sizes are diameters in metres; fractions are by mass (equal to volume
 // fractions for one grain density).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Scaling a laboratory grading to a DEM specimen (physics.md §14.3): removing or replacing the
+// Scaling a laboratory grading to a DEM specimen (docs/specimens.md): removing or replacing the
 // fines below a cut-off, the weighted-average method, a parallel shift, and the maximum-size rule.
 
 #include "grainlab/prep/gradation.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Volume, centroid and inertia of a union of overlapping spheres (physics.md §8.1), and the
+// Volume, centroid and inertia of a union of overlapping spheres (docs/clumps.md), and the
 // clump geometry in its principal frame (§8.2).
 //
 // Summing the pebbles' own volumes would count every lens of overlap twice. The union is
@@ -43,7 +43,7 @@ struct PlacedClump {
 };
 
 /// The clump of pebbles that do not overlap, exactly: m = Σ m_k, I = Σ [I_k + m_k (|d|² 𝟙 −
-/// d dᵀ)] (physics.md §8.1). Throws SetupError if two pebbles overlap.
+/// d dᵀ)] (docs/clumps.md). Throws SetupError if two pebbles overlap.
 PlacedClump disjoint_clump(const std::vector<Vec3>& centre, const std::vector<double>& radius);
 
 } // namespace grainlab::shapes

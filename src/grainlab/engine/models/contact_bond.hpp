@@ -1,5 +1,5 @@
 #pragma once
-// The contact bond of PFC linearcbond (physics.md §4): its strengths.
+// The contact bond of PFC linearcbond (docs/contact-models.md): its strengths.
 
 #include "grainlab/engine/linear_model.hpp"
 

@@ -58,7 +58,7 @@ double hertz_damping_ratio(double restitution) {
 void HertzParams::derive() {
     const double beta = damping_ratio >= 0.0 ? damping_ratio : hertz_damping_ratio(restitution);
     damping = 2.0 * std::sqrt(5.0 / 6.0) * beta;
-    // physics.md §7: 1/E* = Σ(1 − ν²)/E, 1/G* = Σ 2(2 − ν)(1 + ν)/E over the two pieces.
+    // docs/contact-models.md: 1/E* = Σ(1 − ν²)/E, 1/G* = Σ 2(2 − ν)(1 + ν)/E over the two pieces.
     auto e_part = [](double e, double nu) { return (1.0 - nu * nu) / e; };
     auto g_part = [](double e, double nu) { return 2.0 * (2.0 - nu) * (1.0 + nu) / e; };
     const double e1 = e_part(youngs_modulus, poisson), g1 = g_part(youngs_modulus, poisson);

@@ -1,5 +1,6 @@
 #pragma once
-// Hertz–Mindlin contacts (physics.md §7): parameters, restitution and the linear-law constants.
+// Hertz–Mindlin contacts (docs/contact-models.md): parameters, restitution and the linear-law
+// constants.
 
 #include "grainlab/engine/linear_model.hpp"
 
@@ -7,8 +8,8 @@
 
 namespace grainlab::engine {
 
-/// Hertz–Mindlin (physics.md §7). Each piece has its own elastic constants: the first are the
-/// particle's (of both particles unless `youngs_modulus_2` is given), the second the other
+/// Hertz–Mindlin (docs/contact-models.md). Each piece has its own elastic constants: the first are
+/// the particle's (of both particles unless `youngs_modulus_2` is given), the second the other
 /// particle's or the wall's; a wall without them is rigid. The damping is the Tsuji et al. (1992)
 /// dashpot γ = 2√(5/6)β√(S m*); `restitution` is the coefficient an impact then really has
 /// (β found from it, hertz_damping_ratio), or `damping_ratio` gives β directly.
@@ -36,7 +37,7 @@ double hertz_damping_ratio(double restitution);
 /// The restitution a Hertz impact with the Tsuji dashpot of ratio β really has.
 double hertz_restitution(double damping_ratio);
 
-/// Hertz–Mindlin constants at overlap δ (physics.md §7), cast into the linear law: secant
+/// Hertz–Mindlin constants at overlap δ (docs/contact-models.md), cast into the linear law: secant
 /// k_n = (4/3)E*√(R*δ) so that k_n δ = (4/3)E*√R* δ^{3/2}; k_t = 8G*√(R*δ); dashpots
 /// γ = −2√(5/6) β √(S m*) with β = ln e/√(ln²e + π²). r2 = 0 stands for a rigid wall.
 LinearConstants resolve_hertz(const HertzParams& h, double r1, double r2, double inv_m1,

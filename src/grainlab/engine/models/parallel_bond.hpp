@@ -1,5 +1,6 @@
 #pragma once
-// The parallel bond of PFC linearpbond (Potyondy & Cundall 2004; physics.md §5): its parameters.
+// The parallel bond of PFC linearpbond (Potyondy & Cundall 2004; docs/contact-models.md): its
+// parameters.
 
 #include "grainlab/engine/linear_model.hpp"
 

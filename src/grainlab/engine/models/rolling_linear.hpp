@@ -1,5 +1,5 @@
 #pragma once
-// PFC rrlinear: the rolling-resistance parameters of the linear model (physics.md §6).
+// PFC rrlinear: the rolling-resistance parameters of the linear model (docs/contact-models.md).
 
 #include "grainlab/engine/linear_model.hpp"
 
@@ -7,8 +7,9 @@
 
 namespace grainlab::engine {
 
-/// PFC rrlinear: k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n (physics.md §6.1), optionally with the viscous
-/// rolling damper of Ai et al. (2011)'s type C (§6.2), a fraction η_r of its critical value.
+/// PFC rrlinear: k_r = k_s R̄², |M_r| ≤ μ_r R̄ F_n (docs/contact-models.md), optionally with the
+/// viscous rolling damper of Ai et al. (2011)'s type C (§6.2), a fraction η_r of its critical
+/// value.
 struct RollingParams {
     double friction = 0.0; ///< rolling-resistance coefficient μ_r [-]
     double damping = 0.0;  ///< rolling damping ratio η_r [-], [0, 1]: 0 is PFC's rrlinear

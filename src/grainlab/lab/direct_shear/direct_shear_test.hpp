@@ -1,5 +1,5 @@
 #pragma once
-// The direct shear test (physics.md §9.2) in a shear box (shear_box.hpp). Stages:
+// The direct shear test (docs/direct-shear.md) in a shear box (shear_box.hpp). Stages:
 //   consolidation — the platen, servo-controlled, brings the normal stress to σ_n until the
 //                   stated criteria hold;
 //   shearing      — the lower box moves along +x at a constant speed (ramped up over the first

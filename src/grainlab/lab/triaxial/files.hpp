@@ -9,7 +9,7 @@
 
 namespace grainlab::lab {
 
-/// cracks.csv: one row per bond failure (physics.md §4), with the axial strain at its step
+/// cracks.csv: one row per bond failure (docs/contact-models.md), with the axial strain at its step
 /// interpolated from the history rows; a particle–wall bond's row names the wall.
 std::string cracks_csv(const std::vector<engine::Crack>& cracks,
                        const std::vector<HistoryRow>& rows, const std::vector<engine::Wall>& walls);

@@ -1,6 +1,6 @@
 #pragma once
 // What a laboratory reports from a triaxial test, computed from the shearing rows of its
-// history (physics.md §11.1–11.2; compression positive, stresses effective):
+// history (docs/triaxial.md; compression positive, stresses effective):
 //   peak q and the axial strain at it; residual q (mean over the last `residual_window` of
 //   axial strain); E50 = (q_peak/2)/ε50, ε50 the strain where q first reaches q_peak/2
 //   (interpolated); the initial tangent modulus, the least-squares slope of q(ε_a) through

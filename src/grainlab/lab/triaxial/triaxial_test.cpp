@@ -84,7 +84,7 @@ HistoryRow TriaxialTest::measure(const std::string& stage, const control::Triaxi
     const double h_ref = h0_ > 0.0 ? h0_ : h, v_ref = v0_ > 0.0 ? v0_ : v;
     r.axial_strain = (h_ref - h) / h_ref;
     r.volumetric_strain = (v_ref - v) / v_ref;
-    r.radial_strain = 0.5 * (r.volumetric_strain - r.axial_strain); // physics.md §11.2
+    r.radial_strain = 0.5 * (r.volumetric_strain - r.axial_strain); // docs/triaxial.md
     r.sigma1 = s.axial();
     r.sigma3 = s.lateral;
     r.q = r.sigma1 - r.sigma3;

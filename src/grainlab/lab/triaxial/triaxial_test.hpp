@@ -1,5 +1,5 @@
 #pragma once
-// The triaxial test (physics.md §9.2, §11, §12.1): a specimen between two rigid platens inside
+// The triaxial test (docs/triaxial.md): a specimen between two rigid platens inside
 // a cylindrical wall (or between six rigid walls of a box), stages
 //   consolidation — every wall servo-controlled to σ3 until the stated criteria hold;
 //   shearing       — the platens close at a constant axial strain rate, the lateral walls
