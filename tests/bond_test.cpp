@@ -71,7 +71,8 @@ TEST(ContactBond, BreaksInTensionAtItsTensileStrength) {
     EXPECT_NEAR(c.normal.x, 1.0, 1e-12);
     EXPECT_NEAR(c.size, r, 1e-15);
     EXPECT_EQ(w.bonds().front().state, BondState::failed_tension);
-    // §4: a tensile failure leaves no force; the pair is an open linear contact now.
+    // docs/contact-models.md: a tensile failure leaves no force; the pair is an open linear contact
+    // now.
     EXPECT_EQ(w.contact_force(1), Vec3{});
     w.step();
     EXPECT_EQ(w.contact_count(), 0u);

@@ -181,6 +181,30 @@ TEST(History, ShearForceSurvivesRebuildAndReSorting) {
     EXPECT_EQ(w.shear_force(7, 8), before);
 }
 
+TEST(Detection, HierarchicalGridKeepsItsCellsWithinMemory) {
+    // A size a billion times below the others would need 10^27 cells on its own level: it shares
+    // a coarser one, and the touching pair is still found.
+    const std::vector<Vec3> pos{{0, 0, 0}, {0.1, 0.1, 0.1}, {0.1, 0.1, 0.1009}};
+    const std::vector<double> rad{1e-3, 1e-3, 1e-12};
+    HierarchicalGrid g;
+    ASSERT_NO_THROW(g.build(pos, rad, 1e-4));
+    EXPECT_LE(static_cast<double>(g.cell_count()), 4.0 * 67108864.0);
+    bool found = false;
+    g.for_each_candidate(2, pos[2], rad[2], [&](std::uint32_t j) { found = found || j == 1; });
+    g.for_each_candidate(1, pos[1], rad[1], [&](std::uint32_t j) { found = found || j == 2; });
+    EXPECT_TRUE(found);
+    // A particle a kilometre from the rest: refused with a message, not a failed allocation.
+    const std::vector<Vec3> far{{0, 0, 0}, {1e3, 1e3, 1e3}};
+    const std::vector<double> two{1e-3, 1e-3};
+    try {
+        g.build(far, two, 1e-4);
+        ADD_FAILURE() << "a grid of 10^18 cells was built";
+    } catch (const grainlab::SimulationError& e) {
+        EXPECT_NE(std::string(e.what()).find("a particle has left the others"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(Detection, HierarchicalGridFindsEveryPairOnceForSizeRatio40) {
     grainlab::math::Random rng(9);
     std::vector<Vec3> pos;

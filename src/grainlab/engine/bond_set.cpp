@@ -18,7 +18,8 @@ namespace {
 Bond make_bond(const ContactModel& m, double r1, double r2) {
     Bond bond;
     const double r_min = r2 > 0.0 && r2 < r1 ? r2 : r1;
-    if (m.kind == ModelKind::contact_bond) { // §4: A = π r_min² (ball–wall π R1²)
+    if (m.kind ==
+        ModelKind::contact_bond) { // docs/contact-models.md: A = π r_min² (ball–wall π R1²)
         const ContactBondParams& cb = m.contact_bond;
         const double area =
             cb.unit == ContactBondParams::Unit::stress ? std::numbers::pi * r_min * r_min : 1.0;
@@ -27,7 +28,7 @@ Bond make_bond(const ContactModel& m, double r1, double r2) {
         bond.radius = r_min;
         return bond;
     }
-    const ParallelBondParams& pb = m.parallel_bond; // §5.2
+    const ParallelBondParams& pb = m.parallel_bond; // docs/contact-models.md
     bond.parallel = true;
     bond.radius = pb.radius_multiplier * r_min;
     bond.area = std::numbers::pi * bond.radius * bond.radius;

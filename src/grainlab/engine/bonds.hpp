@@ -33,7 +33,7 @@ struct Bond {
     // Contact bond: strengths as forces.
     double tensile_force = 0.0, shear_force = 0.0; ///< T_F, S_F [N]
 
-    // Parallel bond: geometry, stiffness and strength (§5.2, §5.4) ...
+    // Parallel bond: geometry, stiffness and strength (docs/contact-models.md) ...
     double radius = 0.0;        ///< R̄ (contact bond: r_min, the crack size) [m]
     double area = 0.0;          ///< Ā = πR̄² [m²]
     double inertia = 0.0;       ///< Ī = πR̄⁴/4 [m⁴]; J̄ = 2Ī
@@ -51,7 +51,8 @@ struct Bond {
         return {kn * area, ks * area,     kn * inertia, 2.0 * ks * inertia, area,        inertia,
                 radius,    moment_factor, tensile,      cohesion,           tan_friction};
     }
-    /// Strain energy of an intact parallel bond (§5.4), `n` the current contact normal.
+    /// Strain energy of an intact parallel bond (docs/contact-models.md), `n` the current contact
+    /// normal.
     double strain_energy(const Vec3& n) const {
         if (!parallel || state != BondState::intact) return 0.0;
         return parallel_bond_energy(force_n, force_s, moment, props(), n);

@@ -113,7 +113,8 @@ void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
             bp->mrx[k] = mr.x, bp->mry[k] = mr.y, bp->mrz[k] = mr.z;
             m1 -= moment, m2 += moment;
         }
-        if constexpr (Bonds) // §4; lanes without a contact bond have infinite strengths
+        if constexpr (Bonds) // docs/contact-models.md; lanes without a contact bond have infinite
+                             // strengths
             bp->broke[k] =
                 contact_bond_check(bp->bond_tensile[k], bp->bond_shear[k], fn_elastic, fs);
         bp->fsx[k] = fs.x, bp->fsy[k] = fs.y, bp->fsz[k] = fs.z;
@@ -197,7 +198,7 @@ void ContactNetwork::evaluate_parallel_bonds(PairBatch& b, double dt) {
         const double keep = failed == bond_holds ? 1.0 : 0.0;
         bp->pb_failed[k] = failed;
         if constexpr (Energy) bp->e_broken[k] = keep == 0.0 ? held : 0.0;
-        // §5.4: a failed bond loses its force, moment and stiffness.
+        // docs/contact-models.md: a failed bond loses its force, moment and stiffness.
         const Vec3 moment = keep * mom;
         const Vec3 fb = keep * (fn * n + fs);
         bp->pb_fn[k] = keep * fn;
@@ -231,7 +232,8 @@ void ContactNetwork::evaluate_bonds(const ForcePass& pass, PairBatch& b,
             // The failure code of the batch loop: a contact bond's in `broke`, a parallel
             // bond's in `pb_failed` (which already removed its force).
             const double check = bond.parallel ? b.pb_failed[k] : b.broke[k];
-            if (!bond.parallel && check == bond_fails_in_tension) { // §4: both forces vanish
+            if (!bond.parallel &&
+                check == bond_fails_in_tension) { // docs/contact-models.md: both forces vanish
                 if constexpr (Energy) { // the springs' work without this evaluation's force
                     const Vec3 elastic{b.elx[k], b.ely[k], b.elz[k]};
                     b.e_broken[k] += b.stored[k] + 0.5 * dt * math::dot(elastic, g.vrel);
@@ -426,7 +428,7 @@ LinearConstants ContactNetwork::model_lanes(const ForcePass& pass, PairBatch& ba
     }
     if (bond == no_bond) return c;
     const Bond& bd = bond_set[bond];
-    if (!bd.parallel) { // §4: tension carried, no slip
+    if (!bd.parallel) { // docs/contact-models.md: tension carried, no slip
         c.bonded = 1.0;
         c.no_tension = 0.0;
         batch.bond_tensile[k] = bd.tensile_force;
@@ -448,7 +450,7 @@ LinearConstants ContactNetwork::model_lanes(const ForcePass& pass, PairBatch& ba
     batch.pb_radius[k] = bd.radius, batch.pb_beta[k] = bd.moment_factor;
     batch.pb_tensile[k] = bd.tensile, batch.pb_cohesion[k] = bd.cohesion;
     batch.pb_tan_phi[k] = bd.tan_friction;
-    if (q.apart) { // §5: the linear part of a parallel bond needs contact
+    if (q.apart) { // docs/contact-models.md: the linear part of a parallel bond needs contact
         c.kn = c.ks = c.cn = c.cs = 0.0;
         c.bonded = 1.0; // no first-touch fraction of a negative overlap
         fs = {};

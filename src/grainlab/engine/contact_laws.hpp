@@ -25,9 +25,10 @@ inline Vec3 follow_contact_plane(const Vec3& fs, const Vec3& tilt, const Vec3& n
 /// is the stored moment on piece 2, already carried into the current contact plane, `bend` the
 /// bending part of the relative rotation increment, `rate` that of the relative angular velocity;
 /// updated in place. With a damper c_r > 0, Ai et al. (2011)'s type C adds the viscous moment
-/// `damper` = −c_r ω_b while the spring holds (none at full mobilisation, §6.2). Returns the
-/// moment that acts on piece 2 (spring and damper) and, in `slipped`, the energy the rolling slip
-/// dissipated (≥ 0): the mean moment's work over the slip part of the rotation, as for friction.
+/// `damper` = −c_r ω_b while the spring holds (none at full mobilisation, docs/contact-models.md).
+/// Returns the moment that acts on piece 2 (spring and damper) and, in `slipped`, the energy the
+/// rolling slip dissipated (≥ 0): the mean moment's work over the slip part of the rotation, as for
+/// friction.
 inline Vec3 rolling_resistance(Vec3& mr, double kr, double limit, const Vec3& bend, double cr,
                                const Vec3& rate, double& slipped, Vec3& damper) {
     const Vec3 before = mr;
@@ -53,8 +54,8 @@ inline double rolling_damper(double eta, double kr, double r1, double inv_m1, do
 /// Failure codes of a bond check: numbers, so that a batch of checks vectorises.
 inline constexpr double bond_holds = 0.0, bond_fails_in_tension = 1.0, bond_fails_in_shear = 2.0;
 
-/// Contact bond (§4): the linear spring's elastic normal force `fn` (compression positive) and
-/// shear force `fs` against the strengths T_F and S_F, tension first.
+/// Contact bond (docs/contact-models.md): the linear spring's elastic normal force `fn`
+/// (compression positive) and shear force `fs` against the strengths T_F and S_F, tension first.
 inline double contact_bond_check(double tensile_force, double shear_force, double fn,
                                  const Vec3& fs) {
     return -fn >= tensile_force                           ? bond_fails_in_tension
@@ -62,18 +63,19 @@ inline double contact_bond_check(double tensile_force, double shear_force, doubl
                                                           : bond_holds;
 }
 
-/// What a parallel bond is made of (§5.2): stiffnesses k̄nĀ, k̄sĀ, k̄nĪ, k̄sJ̄ (J̄ = 2Ī), area,
-/// moment of inertia, radius, moment-contribution factor and strengths.
+/// What a parallel bond is made of (docs/contact-models.md): stiffnesses k̄nĀ, k̄sĀ, k̄nĪ, k̄sJ̄ (J̄ =
+/// 2Ī), area, moment of inertia, radius, moment-contribution factor and strengths.
 struct ParallelBondProps {
     double kn_a, ks_a, kn_i, ks_j;
     double area, inertia, radius, beta;
     double tensile, cohesion, tan_phi;
 };
 
-/// Parallel bond (§5.3–5.4): increments the force F̄ = fn n + fs and the moment M̄ on piece 2
-/// (already carried into the current frame) by the relative displacement `du` of the contact
-/// point and the relative rotation `dtheta` (piece 2 relative to 1), `n` the current normal.
-/// Then compares the peripheral stresses with the strengths, tension first; returns the code.
+/// Parallel bond (docs/contact-models.md): increments the force F̄ = fn n + fs and the moment M̄ on
+/// piece 2 (already carried into the current frame) by the relative displacement `du` of the
+/// contact point and the relative rotation `dtheta` (piece 2 relative to 1), `n` the current
+/// normal. Then compares the peripheral stresses with the strengths, tension first; returns the
+/// code.
 inline double parallel_bond_update(double& fn, Vec3& fs, Vec3& moment, const ParallelBondProps& p,
                                    const Vec3& n, const Vec3& du, const Vec3& dtheta) {
     const double dn = math::dot(du, n), rot_t = math::dot(dtheta, n); // opening positive
@@ -98,7 +100,7 @@ inline double parallel_bond_update(double& fn, Vec3& fs, Vec3& moment, const Par
 }
 
 /// Strain energy of a parallel bond, ½[F̄n²/(k̄nĀ) + |F̄s|²/(k̄sĀ) + M̄t²/(k̄sJ̄) + |M̄b|²/(k̄nĪ)]
-/// (§5.4); a zero stiffness contributes nothing.
+/// (docs/contact-models.md); a zero stiffness contributes nothing.
 inline double parallel_bond_energy(double fn, const Vec3& fs, const Vec3& moment,
                                    const ParallelBondProps& p, const Vec3& n) {
     const double twist = math::dot(moment, n);

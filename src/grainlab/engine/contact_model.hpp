@@ -2,13 +2,16 @@
 // The contact models the assignment table can hold (docs/contact-models.md), as one plain value
 // type:
 //   linear          PFC `linear`: springs, Coulomb friction, dashpots (linear_model.hpp);
-//   rolling_linear  PFC `rrlinear`: linear plus a rolling-resistance moment (§6.1);
-//   hertz_mindlin   Hertz normal and incremental Mindlin shear stiffness with restitution
-//                   damping (§7);
+//   rolling_linear  PFC `rrlinear`: linear plus a rolling-resistance moment
+//   (docs/contact-models.md); hertz_mindlin   Hertz normal and incremental Mindlin shear stiffness
+//   with restitution
+//                   damping (docs/contact-models.md);
 //   contact_bond    PFC `linearcbond`: linear, and while bonded tension is carried and slip is
-//                   suppressed up to tensile and shear strengths given as forces (§4);
+//                   suppressed up to tensile and shear strengths given as forces
+//                   (docs/contact-models.md);
 //   parallel_bond   PFC `linearpbond`: linear in parallel with a cement patch that carries force
-//                   and moment up to Mohr–Coulomb strengths with a tension cut-off (§5).
+//                   and moment up to Mohr–Coulomb strengths with a tension cut-off
+//                   (docs/contact-models.md).
 // A bond model acts as its linear part until bonds are installed (World::install_bonds) and
 // again once the bond has broken.
 //

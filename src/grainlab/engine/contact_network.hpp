@@ -109,12 +109,12 @@ class ContactNetwork {
     /// Wall contact k of particle j touches (or is bonded): adds its load to f and t.
     void wall_contact(const ForcePass& pass, std::size_t j, std::uint32_t k, const WallHit& hit,
                       double overlap, Vec3& f, Vec3& t, std::vector<Crack>& cracks);
-    /// The bond of wall contact k (§4, §5); returns the stiffness it adds.
+    /// The bond of wall contact k (docs/contact-models.md); returns the stiffness it adds.
     double wall_bond(const ForcePass& pass, std::size_t j, std::uint32_t k, Bond& bond,
                      const WallHit& hit, const LinearConstants& c, double overlap, const Vec3& vrel,
                      Vec3& fs, LinearForce& lf, ContactDissipation& diss, Vec3& t,
                      std::vector<Crack>& cracks);
-    /// The rolling-resistance moment of wall contact k (§6.1).
+    /// The rolling-resistance moment of wall contact k (docs/contact-models.md).
     Vec3 wall_rolling_moment(const ForcePass& pass, std::size_t j, std::uint32_t k,
                              const ContactModel& model, const LinearConstants& c, double overlap,
                              const Vec3& nrm);

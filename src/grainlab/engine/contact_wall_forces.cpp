@@ -143,10 +143,10 @@ void ContactNetwork::wall_contact(const ForcePass& pass, std::size_t j, std::uin
     LinearConstants c = resolve(model, r, 0.0, particles.inv_mass[j], 0.0, overlap);
     const std::uint32_t wbond = pass.wall_bonds ? wc.bond[k] : no_bond;
     Bond* bond = wbond != no_bond ? &bond_set[wbond] : nullptr;
-    if (bond && !bond->parallel) { // §4: tension carried, no slip
+    if (bond && !bond->parallel) { // docs/contact-models.md: tension carried, no slip
         c.bonded = 1.0;
         c.no_tension = 0.0;
-    } else if (bond && overlap <= 0.0) { // §5: the linear part needs contact
+    } else if (bond && overlap <= 0.0) { // docs/contact-models.md: the linear part needs contact
         c.kn = c.ks = c.cn = c.cs = 0.0;
         c.bonded = 1.0;
         fs = {};
@@ -236,7 +236,7 @@ Vec3 ContactNetwork::wall_rolling_moment(const ForcePass& pass, std::size_t j, s
                                          const ContactModel& model, const LinearConstants& c,
                                          double overlap, const Vec3& nrm) {
     ParticleStore& particles = pass.scene->particles;
-    // §6.1, R̄ = R1 against a wall.
+    // docs/contact-models.md, R̄ = R1 against a wall.
     WallContacts& wc = wall_contacts_;
     const double dt = pass.dt, r = particles.radius[j];
     const Vec3 omega = particles.angvel[j];

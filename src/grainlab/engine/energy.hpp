@@ -14,15 +14,16 @@ namespace grainlab::engine {
 
 /// Cumulative works and dissipations of one particle [J].
 struct EnergyTally {
-    double boundary = 0.0;     ///< work of moving rigid walls on it, ½(F_old + F_new)·v_wall Δt
-    double membrane = 0.0;     ///< work of membranes on it, the same way
-    double body = 0.0;         ///< work of gravity and applied loads, F·½(v⁻ + v⁺)Δt
-    double damping = 0.0;      ///< dissipated by local damping, −F_d·½(v⁻ + v⁺)Δt
-    double slip = 0.0;         ///< dissipated by friction slip (PFC energy-slip, §3.3)
-    double dashpot = 0.0;      ///< dissipated by contact dashpots (§2.2)
-    double rolling_slip = 0.0; ///< dissipated by rolling-resistance slip (§6.1)
-    /// Strain energy held by bonds when they broke and by contacts when they ended (§13); for
-    /// a contact that ends unloaded, the time-integration error of its first and last steps.
+    double boundary = 0.0; ///< work of moving rigid walls on it, ½(F_old + F_new)·v_wall Δt
+    double membrane = 0.0; ///< work of membranes on it, the same way
+    double body = 0.0;     ///< work of gravity and applied loads, F·½(v⁻ + v⁺)Δt
+    double damping = 0.0;  ///< dissipated by local damping, −F_d·½(v⁻ + v⁺)Δt
+    double slip = 0.0;    ///< dissipated by friction slip (PFC energy-slip, docs/contact-models.md)
+    double dashpot = 0.0; ///< dissipated by contact dashpots (docs/contact-models.md)
+    double rolling_slip = 0.0; ///< dissipated by rolling-resistance slip (docs/contact-models.md)
+    /// Strain energy held by bonds when they broke and by contacts when they ended
+    /// (docs/contact-models.md); for a contact that ends unloaded, the time-integration error of
+    /// its first and last steps.
     double broken = 0.0;
 };
 

@@ -1,7 +1,10 @@
 #include "grainlab/engine/hierarchical_grid.hpp"
 
+#include "grainlab/base/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 
 namespace grainlab::engine {
@@ -24,9 +27,24 @@ void HierarchicalGrid::build(std::span<const Vec3> pos, std::span<const double> 
     skin_ = skin;
 
     // Levels from the coarsest (largest extent) down by halving while the cells still hold the
-    // smallest particles' extent.
+    // smallest particles' extent, and while a level's cells stay within what memory can hold: a
+    // size far below the others then shares a coarser level (correct, only slower), and a span
+    // far beyond the particles' size is refused instead of exhausting the memory.
+    const Vec3 span = hi - lo;
+    auto count = [&](double cell) {
+        return (std::floor(span.x / cell) + 1.0) * (std::floor(span.y / cell) + 1.0) *
+               (std::floor(span.z / cell) + 1.0);
+    };
+    const double max_cells = std::max(67108864.0, 128.0 * static_cast<double>(n));
     std::vector<double> cells{2.0 * rmax + skin};
-    while (cells.back() * 0.5 >= 2.0 * rmin + skin && cells.size() < 32)
+    if (!(count(cells[0]) <= max_cells))
+        throw SimulationError(fmt::format(
+            "contact detection: the particles span {:.3g} × {:.3g} × {:.3g} m, {:.3g} cells of "
+            "their largest extent ({:.3g} m), beyond the {:.3g} memory allows; a particle has "
+            "left the others, or the sizes are out of proportion to the domain",
+            span.x, span.y, span.z, count(cells[0]), cells[0], max_cells));
+    while (cells.back() * 0.5 >= 2.0 * rmin + skin && cells.size() < 32 &&
+           count(cells.back() * 0.5) <= max_cells)
         cells.push_back(cells.back() * 0.5);
     std::reverse(cells.begin(), cells.end());
     levels_.resize(cells.size());

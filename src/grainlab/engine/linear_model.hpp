@@ -1,8 +1,9 @@
 #pragma once
 // PFC's linear contact model (docs/contact-models.md): springs kn, ks (given directly or from an
-// effective modulus by the deformability method, §3.2), Coulomb friction, optional normal and
-// shear dashpots (§2.2), incremental shear force. A plain value type: the force law below is
-// inlined into the contact loops, never called through a pointer.
+// effective modulus by the deformability method, docs/contact-models.md), Coulomb friction,
+// optional normal and shear dashpots (docs/contact-models.md), incremental shear force. A plain
+// value type: the force law below is inlined into the contact loops, never called through a
+// pointer.
 
 #include "grainlab/math/vec3.hpp"
 
@@ -152,22 +153,22 @@ struct ContactDissipation {
 
 /// Force–displacement law, docs/contact-models.md. `fs` is the shear spring force on piece 2,
 /// already rotated into the current contact plane; it is updated in place. Branch-free (selects
-/// only), so that a loop over a batch of contacts vectorises. A bonded contact (c.bonded, §4) may
-/// have a negative overlap: its normal spring then pulls, and its shear spring never slips. With
-/// c.shear_capped, a sliding contact's tangential force is the spring's, exactly μ times the
-/// limiting normal force, and no step's exceeds it. With `Energy`, also writes what the increment
-/// dissipated into `*diss`.
-/// With `OnStep` the dashpots act with k.vrel_step and over the part of the step in contact:
-/// from the touch, δ/|v_n| before the step, to half a step after it; and when the pieces part
-/// within half a step, from half a step before it to δ/v_n after (the rest of a separation is
-/// added by the first evaluation apart, separation_dashpot). Second order in the step.
+/// only), so that a loop over a batch of contacts vectorises. A bonded contact (c.bonded,
+/// docs/contact-models.md) may have a negative overlap: its normal spring then pulls, and its shear
+/// spring never slips. With c.shear_capped, a sliding contact's tangential force is the spring's,
+/// exactly μ times the limiting normal force, and no step's exceeds it. With `Energy`, also writes
+/// what the increment dissipated into `*diss`. With `OnStep` the dashpots act with k.vrel_step and
+/// over the part of the step in contact: from the touch, δ/|v_n| before the step, to half a step
+/// after it; and when the pieces part within half a step, from half a step before it to δ/v_n after
+/// (the rest of a separation is added by the first evaluation apart, separation_dashpot). Second
+/// order in the step.
 template <bool Energy = false, bool OnStep = false>
 inline LinearForce linear_force(const LinearConstants& c, const ContactKinematics& k, Vec3& fs,
                                 ContactDissipation* diss = nullptr) {
     const double vn = math::dot(k.vrel, k.n);
     const Vec3 vs = k.vrel - vn * k.n;
-    // Only the part of the increment after first touch counts (§3.3 step 1): f = δ/(−Δδ_n)
-    // when the pieces approached by more than they now overlap.
+    // Only the part of the increment after first touch counts (docs/contact-models.md step 1): f =
+    // δ/(−Δδ_n) when the pieces approached by more than they now overlap.
     const double approach = -vn * k.dt;
     const bool new_contact = approach > k.overlap && c.bonded == 0.0;
     const double f = new_contact ? k.overlap / (new_contact ? approach : 1.0) : 1.0;

@@ -1,5 +1,6 @@
 // Critical time step from masses and contact stiffnesses (docs/contact-models.md) and density
-// scaling (§1.3): per body, the diagonal of the translational and rotational contact stiffness,
+// scaling (docs/triaxial.md): per body, the diagonal of the translational and rotational contact
+// stiffness,
 //   K_jj = Σ_c [(kn − ks) n_j² + ks],   K^rot_jj = Σ_c ks R² (1 − n_j²),
 // with dashpots raising kn, ks to their effective values; Δt_cr = √2 · min √(m/K) over bodies
 // and degrees of freedom (YADE GlobalStiffnessTimeStepper). Hertz contacts count with their

@@ -167,7 +167,8 @@ class Wall {
     double normal_force() const { return normal_force_; } ///< Σ compressive normal forces [N]
     double normal_stress() const { return normal_force_ / area(); } ///< [Pa]
     int contact_count() const { return contacts_; }
-    /// Σ normal stiffness of the touching contacts [N/m]: the K^c of a servo's gain (§9.2).
+    /// Σ normal stiffness of the touching contacts [N/m]: the K^c of a servo's gain
+    /// (docs/triaxial.md).
     double stiffness() const { return stiffness_; }
 
   private:

@@ -10,11 +10,12 @@ namespace grainlab::lab {
 struct TestSettings {
     int record_steps = 1000;      ///< one history row per this many steps while consolidating
     double local_damping = 0.7;   ///< PFC local damping during the test
-    double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (§1.4)
+    double inertial_limit = 1e-3; ///< quasi-static bound of the inertial number (docs/triaxial.md)
     /// Inertial masses raised so that the time step is √(this) times the automatic one
     /// (density scaling, docs/triaxial.md); 1: real masses.
     double density_scaling = 1.0;
-    bool energy = true; ///< track the energy budget from the start of the test (§13)
+    bool energy =
+        true; ///< track the energy budget from the start of the test (docs/contact-models.md)
     ConsolidationCriteria consolidation;
     /// max_speed 0: 0.002 of the smallest radius per step. A short integral time: shearing
     /// a stiff specimen changes its lateral load within a few hundred steps.

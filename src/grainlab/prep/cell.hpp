@@ -1,9 +1,9 @@
 #pragma once
 // The walls of a container driven as a test cell: boundary stresses (docs/triaxial.md) and the
 // wall motions of isotropic compression, axial strain control, a servo-held confining stress
-// (§9.2) and constant volume (§12.1). It lives beside Container because it knows that
-// container's walls ("bottom", "top", "lateral" or "x-" … "y+"); preparation and the lab tests
-// both drive their specimens through it.
+// (docs/triaxial.md) and constant volume (docs/triaxial.md). It lives beside Container because it
+// knows that container's walls ("bottom", "top", "lateral" or "x-" … "y+"); preparation and the lab
+// tests both drive their specimens through it.
 
 #include "grainlab/control/boundary.hpp"
 #include "grainlab/control/servo.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Volume, centroid and inertia of a union of overlapping spheres (docs/clumps.md), and the
-// clump geometry in its principal frame (§8.2).
+// clump geometry in its principal frame (docs/clumps.md).
 //
 // Summing the pebbles' own volumes would count every lens of overlap twice. The union is
 // integrated by an octree over its bounding cube: a cell inside some sphere counts whole, a cell

@@ -7,7 +7,8 @@
 
 namespace grainlab::engine {
 
-/// Strengths of a contact bond: forces, or stresses on A = π r_min² (ball–wall π R1²), §4.
+/// Strengths of a contact bond: forces, or stresses on A = π r_min² (ball–wall π R1²),
+/// docs/contact-models.md.
 struct ContactBondParams {
     enum class Unit { force, stress };
     double tensile = 0.0; ///< T_F [N] or σ_t [Pa]

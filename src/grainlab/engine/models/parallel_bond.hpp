@@ -8,7 +8,7 @@
 
 namespace grainlab::engine {
 
-/// Potyondy & Cundall (2004) parallel bond, §5.1–5.2.
+/// Potyondy & Cundall (2004) parallel bond, docs/contact-models.md.
 struct ParallelBondParams {
     double radius_multiplier = 1.0;                             ///< λ̄: R̄ = λ̄ min(R1, R2)
     StiffnessMethod stiffness = StiffnessMethod::deformability; ///< k̄n, k̄s direct or from Ē*
