@@ -117,9 +117,9 @@ void Membrane::set_bending() {
     const std::size_t n = pos.size();
     bending_k_.clear();
     normal0_.clear();
-    // A rotation's stiffness over its node's mass goes as D over the element's height squared,
-    // a deflection's as D over the height to the fourth: rotary inertias of m h² keep the
-    // rotations' frequencies with the deflections' (the plate's own m t²/12 is far smaller).
+    // For an element of height h a rotation's stiffness goes as D and a deflection's as D/h², so
+    // their frequencies go as √(D/I) and √(D/(m h²)): rotary inertias of m h² keep the two alike
+    // (the plate's own m t²/12 is far smaller).
     std::vector<double> h2(n, std::numeric_limits<double>::infinity());
     std::vector<std::array<double, 81>> full;
     for (const Triangle& tri : triangles_) {
