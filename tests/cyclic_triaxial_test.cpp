@@ -3,7 +3,8 @@
 // permanent strain of a dense drained specimen grows with the amplitude and ever more slowly,
 // a loose undrained specimen liquefies sooner at a larger cyclic stress ratio, and a run
 // resumed in the middle of a cycle, on another thread count, repeats the uninterrupted one bit
-// for bit.
+// for bit; under strain control an elastic assembly has one modulus at every amplitude and a
+// frictional one a modulus that falls and a damping ratio that rises with it.
 #include "grainlab/lab/cyclic_triaxial/summary.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "helpers.hpp"
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <memory>
 #include <omp.h>
 #include <sstream>
 
@@ -92,18 +94,34 @@ TEST(CyclicTriaxial, TheDeviatorFollowsTheSemiSineWithinItsTolerance) {
     EXPECT_TRUE(r.outcome.warnings.empty());
 }
 
-TEST(CyclicTriaxial, AnElasticAssemblyClosesItsLoopAndKeepsNoPermanentStrain) {
-    // No slip (friction 1e3), no damping, frictionless platens: every contact a pair of linear
-    // springs, so the deviator's work over a cycle comes back and the specimen returns to its
-    // start (O'Sullivan & Cui 2009: the loops of DEM specimens come from sliding).
+namespace {
+/// The dense specimen with no slip (friction 1e3): every contact a pair of linear springs.
+prep::GeneratedSpecimen elastic() {
     prep::GeneratedSpecimen sp = dense();
     sp.world.contact_models().assign("sand", "sand",
                                      engine::LinearParams::from_modulus(1e8, 1.5, 1e3));
     sp.world.contact_models_changed();
+    return sp;
+}
+
+/// Two sine cycles of the axial strain, drained, about the consolidated state.
+CyclicSpec strain_sine(double amplitude) {
+    CyclicSpec t = semi_sine(0.0, 2);
+    t.load.control = Control::strain;
+    t.load.waveform = Waveform::sine;
+    t.load.amplitude = amplitude;
+    return t;
+}
+} // namespace
+
+TEST(CyclicTriaxial, AnElasticAssemblyClosesItsLoopAndKeepsNoPermanentStrain) {
+    // No slip, no damping, frictionless platens: the deviator's work over a cycle comes back
+    // and the specimen returns to its start (O'Sullivan & Cui 2009: the loops of DEM specimens
+    // come from sliding).
     CyclicSpec t = semi_sine(50e3, 2);
     t.load.load_fraction = 1.0;
     t.local_damping = 0.0;
-    const Outcome r = cyclic(std::move(sp), t);
+    const Outcome r = cyclic(elastic(), t);
     ASSERT_EQ(r.cycles.size(), 2u);
     for (const CycleRow& c : r.cycles) {
         std::printf("cycle %llu: eps_p %.3e, eps_r %.3e, loop %.4g J/m3, D %.4f, tracking %.4f\n",
@@ -114,6 +132,68 @@ TEST(CyclicTriaxial, AnElasticAssemblyClosesItsLoopAndKeepsNoPermanentStrain) {
         EXPECT_LT(c.damping_ratio, c.cycle == 1 ? 0.01 : 0.002);
         EXPECT_LT(std::fabs(c.permanent_strain), 0.02 * c.resilient_strain);
     }
+}
+
+TEST(CyclicTriaxial, StrainControlOfAnElasticAssemblyGivesOneModulusAtEveryAmplitude) {
+    // Linear springs that never slip: the loop closes, as it does under stress control, and
+    // the secant modulus is the same at 0.005 % and at 0.02 % but for the contacts that open
+    // in the extension half of the larger cycle (a spring takes no tension): within 5 %, where
+    // sliding spheres lose 16 % (below). The axial strain is the programme's to round-off.
+    double modulus[2];
+    for (int k = 0; k < 2; ++k) {
+        CyclicSpec t = strain_sine(k == 0 ? 5e-5 : 2e-4);
+        t.local_damping = 0.0;
+        const Outcome r = cyclic(elastic(), t);
+        ASSERT_EQ(r.cycles.size(), 2u);
+        const CycleRow& c = r.cycles.back();
+        std::printf("ε_cyc %.3g: E_sec %.5g MPa, D %.5f, tracking %.2e, ε_v %.3e\n",
+                    t.load.amplitude, c.secant_modulus / 1e6, c.damping_ratio, c.tracking_error,
+                    c.permanent_volumetric_strain);
+        EXPECT_LT(c.tracking_error, 1e-9);
+        EXPECT_NEAR(c.strain_max - c.strain_min, 2 * t.load.amplitude, 1e-3 * t.load.amplitude);
+        EXPECT_LT(std::fabs(c.damping_ratio), 0.002);
+        modulus[k] = c.secant_modulus;
+    }
+    EXPECT_NEAR(modulus[1], modulus[0], 0.05 * modulus[0]);
+}
+
+TEST(CyclicTriaxial, UnderStrainControlTheModulusFallsAndTheDampingRisesWithTheAmplitude) {
+    // Frictional spheres: the larger the strain amplitude, the more contacts slide in each
+    // cycle, so the secant modulus falls and the damping ratio rises (the modulus reduction
+    // and damping curves of sands, Hardin & Drnevich 1972): from 0.005 % to 0.1 %, a tenth
+    // lower at least and twice the damping.
+    CycleRow last[2];
+    for (int k = 0; k < 2; ++k) {
+        const CyclicSpec t = strain_sine(k == 0 ? 5e-5 : 1e-3);
+        const Outcome r = cyclic(dense(), t);
+        ASSERT_EQ(r.cycles.size(), 2u);
+        last[k] = r.cycles.back();
+        std::printf("ε_cyc %.3g: E_sec %.5g MPa, D %.4f, ε_v %.3e\n", t.load.amplitude,
+                    last[k].secant_modulus / 1e6, last[k].damping_ratio,
+                    last[k].permanent_volumetric_strain);
+    }
+    EXPECT_LT(last[1].secant_modulus, 0.9 * last[0].secant_modulus);
+    EXPECT_GT(last[1].damping_ratio, 2 * last[0].damping_ratio);
+    // Drained cycles of a dense specimen at the larger amplitude: it contracts.
+    EXPECT_GT(last[1].permanent_volumetric_strain, 0.0);
+}
+
+TEST(CyclicResistance, APowerLawThroughItsPointsIsRecovered) {
+    // CSR = 0.3 N^−0.25 at N = 2, 8, 32: the fit gives a, b and r² = 1; through two points it
+    // gives no r²; points of one N give no curve.
+    std::vector<double> csr, n;
+    for (double x : {2.0, 8.0, 32.0}) n.push_back(x), csr.push_back(0.3 * std::pow(x, -0.25));
+    const ResistanceCurve c = resistance_curve(csr, n);
+    EXPECT_EQ(c.points, 3u);
+    EXPECT_NEAR(c.a, 0.3, 1e-12);
+    EXPECT_NEAR(c.b, 0.25, 1e-12);
+    EXPECT_NEAR(c.r2, 1.0, 1e-12);
+    EXPECT_NEAR(c.at(15), 0.3 * std::pow(15.0, -0.25), 1e-12);
+    const ResistanceCurve two = resistance_curve({csr[0], csr[2]}, {n[0], n[2]});
+    EXPECT_NEAR(two.b, 0.25, 1e-12);
+    EXPECT_TRUE(std::isnan(two.r2));
+    EXPECT_EQ(resistance_curve({0.1, 0.2}, {5.0, 5.0}).points, 0u);
+    EXPECT_EQ(resistance_curve({0.1}, {5.0}).a, 0.0);
 }
 
 TEST(CyclicTriaxial, DrainedPermanentStrainGrowsWithTheAmplitudeEverMoreSlowly) {
@@ -188,36 +268,24 @@ bool same_rows(const std::vector<CyclicRow>& a, const std::vector<CyclicRow>& b)
             return false;
     return true;
 }
-} // namespace
 
-TEST(CyclicTriaxial, ResumedInTheMiddleOfACycleOnTwoThreadsItRepeatsTheRunBitwise) {
-    // A small specimen, undrained, interrupted half-way through its second cycle as Ctrl-C
-    // does, restored into a fresh world and run on two threads; history rows of the first cycle
-    // only and of the last (full_cycles = 1), so the dropped rows of the cycle in between count.
-    const auto make = test::small_cylinder_sand;
-    CyclicSpec t;
-    t.confining = 150e3; // consolidation has work to do
-    t.drainage = Drainage::undrained;
-    t.load.waveform = Waveform::sine;
-    t.load.amplitude = 30e3, t.load.mean = 10e3;
-    t.cycles = 3, t.steps_per_cycle = 1000, t.rows_per_cycle = 10, t.full_cycles = 1;
-
-    auto whole = make();
-    CyclicTriaxialTest a(whole.world, whole.container, t);
-    a.run();
-    ASSERT_EQ(a.cycles().size(), 3u);
-
+/// A run of `t` on a fresh small specimen, interrupted as Ctrl-C does with a checkpoint
+/// `after` steps into cyclic loading, then restored into another fresh specimen and run to its
+/// end on `threads` threads.
+struct Resumed {
+    prep::GeneratedSpecimen specimen = test::small_cylinder_sand();
+    std::unique_ptr<CyclicTriaxialTest> test;
+    std::size_t cycles_when_stopped = 0;
+};
+std::unique_ptr<Resumed> interrupted_and_resumed(const CyclicSpec& t, std::uint64_t start,
+                                                 std::uint64_t after, int threads) {
     std::stringstream world_state, test_state;
     std::atomic<bool> stop{false};
-    auto first = make();
+    auto first = test::small_cylinder_sand();
     TestObserver<CyclicRow> obs;
     obs.stop = &stop;
-    // Half-way through the second cycle: a checkpoint, then the stop.
-    std::uint64_t start = 0;
-    for (const CyclicRow& r : a.history())
-        if (r.stage == "shear" && r.cycle == 0.0) start = r.step;
     obs.checkpoint_due = [&] {
-        if (first.world.step_count() != start + 1500) return false;
+        if (first.world.step_count() != start + after) return false;
         stop = true;
         return true;
     };
@@ -229,24 +297,61 @@ TEST(CyclicTriaxial, ResumedInTheMiddleOfACycleOnTwoThreadsItRepeatsTheRunBitwis
     CyclicTriaxialTest b(first.world, first.container, t, obs);
     running = &b;
     EXPECT_THROW(b.run(), TestInterrupted);
-    EXPECT_EQ(b.cycles().size(), 1u); // stopped inside the second cycle
 
-    auto second = make();
-    second.world.load_state(world_state, "world");
-    CyclicTriaxialTest c(second.world, second.container, t);
-    c.restore(test_state, "test");
-    omp_set_num_threads(2);
-    c.run();
+    auto r = std::make_unique<Resumed>();
+    r->cycles_when_stopped = b.cycles().size();
+    r->specimen.world.load_state(world_state, "world");
+    r->test = std::make_unique<CyclicTriaxialTest>(r->specimen.world, r->specimen.container, t);
+    r->test->restore(test_state, "test");
+    omp_set_num_threads(threads);
+    r->test->run();
     omp_set_num_threads(1);
-    EXPECT_TRUE(c.finished());
+    EXPECT_TRUE(r->test->finished());
+    return r;
+}
+
+/// The step at which cyclic loading began.
+std::uint64_t loading_start(const CyclicTriaxialTest& test) {
+    std::uint64_t start = 0;
+    for (const CyclicRow& r : test.history())
+        if (r.stage == "shear" && r.cycle == 0.0) start = r.step;
+    return start;
+}
+
+/// Undrained sine cycles about a mean on the small specimen, consolidated from its 100 kPa.
+CyclicSpec small_undrained_sine() {
+    CyclicSpec t;
+    t.confining = 150e3; // consolidation has work to do
+    t.drainage = Drainage::undrained;
+    t.load.waveform = Waveform::sine;
+    t.load.amplitude = 30e3, t.load.mean = 10e3;
+    t.cycles = 3, t.steps_per_cycle = 1000, t.rows_per_cycle = 10;
+    return t;
+}
+} // namespace
+
+TEST(CyclicTriaxial, ResumedInTheMiddleOfACycleOnTwoThreadsItRepeatsTheRunBitwise) {
+    // Undrained, interrupted half-way through its second cycle, resumed on two threads (the
+    // uninterrupted run is on one); history rows of the first cycle only and of the last
+    // (full_cycles = 1), so the dropped rows of the cycle in between count.
+    CyclicSpec t = small_undrained_sine();
+    t.full_cycles = 1;
+    auto whole = test::small_cylinder_sand();
+    CyclicTriaxialTest a(whole.world, whole.container, t);
+    a.run();
+    ASSERT_EQ(a.cycles().size(), 3u);
+
+    const auto r = interrupted_and_resumed(t, loading_start(a), 1500, 2);
+    EXPECT_EQ(r->cycles_when_stopped, 1u); // stopped inside the second cycle
+    const CyclicTriaxialTest& c = *r->test;
     EXPECT_TRUE(same_cycles(a.cycles(), c.cycles()));
     EXPECT_TRUE(same_rows(a.history(), c.history()));
-    EXPECT_EQ(whole.world.state_hash(), second.world.state_hash());
+    EXPECT_EQ(whole.world.state_hash(), r->specimen.world.state_hash());
     EXPECT_EQ(a.outcome().steps, c.outcome().steps);
     // The rows of the first and the last cycle are kept, the second's not.
     int kept[3] = {0, 0, 0};
-    for (const CyclicRow& r : a.history())
-        if (r.cycle > 0.0) ++kept[static_cast<int>(std::ceil(r.cycle)) - 1];
+    for (const CyclicRow& row : a.history())
+        if (row.cycle > 0.0) ++kept[static_cast<int>(std::ceil(row.cycle)) - 1];
     EXPECT_EQ(kept[0], 10);
     EXPECT_EQ(kept[1], 0);
     EXPECT_EQ(kept[2], 10);
@@ -255,51 +360,18 @@ TEST(CyclicTriaxial, ResumedInTheMiddleOfACycleOnTwoThreadsItRepeatsTheRunBitwis
 TEST(CyclicTriaxial, TheConvergenceCheckComesFirstResumesAndLeavesTheTestAsItWouldBe) {
     // The check's two cycles of 2 000 steps run first; interrupted inside them and resumed, the
     // test that follows is bit for bit the test run without a check.
-    const auto make = test::small_cylinder_sand;
-    CyclicSpec t;
-    t.confining = 150e3;
-    t.drainage = Drainage::undrained;
-    t.load.waveform = Waveform::sine;
-    t.load.amplitude = 30e3, t.load.mean = 10e3;
-    t.cycles = 3, t.steps_per_cycle = 1000, t.rows_per_cycle = 10;
-
-    auto plain = make();
+    CyclicSpec t = small_undrained_sine();
+    auto plain = test::small_cylinder_sand();
     CyclicTriaxialTest a(plain.world, plain.container, t);
     a.run();
-    std::uint64_t start = 0;
-    for (const CyclicRow& r : a.history())
-        if (r.stage == "shear" && r.cycle == 0.0) start = r.step;
 
     t.convergence_cycles = 2;
-    std::stringstream world_state, test_state;
-    std::atomic<bool> stop{false};
-    auto first = make();
-    TestObserver<CyclicRow> obs;
-    obs.stop = &stop;
-    obs.checkpoint_due = [&] { // inside the check's first cycle
-        if (first.world.step_count() != start + 1500) return false;
-        stop = true;
-        return true;
-    };
-    CyclicTriaxialTest* running = nullptr;
-    obs.checkpoint = [&] {
-        first.world.save_state(world_state);
-        running->save(test_state);
-    };
-    CyclicTriaxialTest b(first.world, first.container, t, obs);
-    running = &b;
-    EXPECT_THROW(b.run(), TestInterrupted);
-
-    auto second = make();
-    second.world.load_state(world_state, "world");
-    CyclicTriaxialTest c(second.world, second.container, t);
-    c.restore(test_state, "test");
-    c.run();
-    EXPECT_TRUE(c.finished());
+    const auto r = interrupted_and_resumed(t, loading_start(a), 1500, 1); // in the check
+    const CyclicTriaxialTest& c = *r->test;
     EXPECT_EQ(c.outcome().check_cycles, 2u);
     EXPECT_NE(c.outcome().check_strain, 0.0);
     EXPECT_TRUE(same_cycles(a.cycles(), c.cycles()));
     EXPECT_TRUE(same_rows(a.history(), c.history()));
-    EXPECT_EQ(plain.world.state_hash(), second.world.state_hash());
+    EXPECT_EQ(plain.world.state_hash(), r->specimen.world.state_hash());
     EXPECT_EQ(a.outcome().steps, c.outcome().steps);
 }

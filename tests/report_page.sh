@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The report end to end: a quick triaxial run at two confining pressures writes its snapshots and
 # report.html; `grainlab report` remakes it; headless Chromium checks the page
-# (web/test/report_page.mjs); then the same for a short test in a sleeve and for a few cycles of a
-# cyclic test.
+# (web/test/report_page.mjs); then the same for a short test in a sleeve, for a few cycles of a
+# cyclic test and for strain-controlled cycles at two amplitudes.
 #   report_page.sh GRAINLAB WORK_DIR
 set -euo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,3 +22,8 @@ node "$source/web/test/report_page.mjs" sleeve
 "$grainlab" run "$source/examples/quick/cyclic.toml" --out cyclic --overwrite \
   --set test.cycles=3 --set test.steps_per_cycle=2000 --set output.snapshot_every=1
 node "$source/web/test/report_page.mjs" cyclic
+# Strain-controlled cycles at two amplitudes: the secant modulus and the modulus reduction curve.
+"$grainlab" run "$source/examples/quick/cyclic-strain.toml" --out strain --overwrite \
+  --set 'test.strain_amplitude=["0.01 %", "0.1 %"]' --set test.cycles=2 \
+  --set test.steps_per_cycle=2000 --set output.snapshot_every=1
+node "$source/web/test/report_page.mjs" strain

@@ -65,6 +65,11 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
     }
     return "(no error)";
 }
+
+/// The error message `msg` holds `part`.
+void has(const std::string& msg, const std::string& part) {
+    EXPECT_NE(msg.find(part), std::string::npos) << msg;
+}
 } // namespace
 
 TEST(RunScenario, ValidFileIsReadWithUnitsAndTheSpecimensMaterial) {
@@ -94,9 +99,6 @@ TEST(RunScenario, SetOverridesAreAppliedAndChecked) {
 }
 
 TEST(RunScenario, ErrorsNameTheKeyAndTheRange) {
-    auto has = [](const std::string& msg, const std::string& part) {
-        EXPECT_NE(msg.find(part), std::string::npos) << msg;
-    };
     const std::string f = test_dir() + "run.toml";
     has(error_of(std::string(base) + "strain_rat = 1\n"),
         f + ": test.strain_rat: unknown key; did you mean 'strain_rate'?");
@@ -114,7 +116,7 @@ prepare = "prep.toml"
 [test]
 confining = ["100 kPa", "-5 kPa"]
 )"),
-        "test.confining[1]: = -5000 Pa; accepted: [1 Pa, 1 GPa]");
+        "test.confining[1]: = -5 kPa; accepted: [1 Pa, 1 GPa]");
     has(error_of(R"(
 [specimen]
 prepare = "prep.toml"
@@ -352,9 +354,6 @@ TEST(RunScenario, DirectShearKeysAreReadWithUnitsAndDefaults) {
 }
 
 TEST(RunScenario, DirectShearErrorsNameTheKeyAndTheRange) {
-    auto has = [](const std::string& msg, const std::string& part) {
-        EXPECT_NE(msg.find(part), std::string::npos) << msg;
-    };
     has(error_of(std::string(shear) + "confining = \"100 kPa\"\n"), "test.confining: unknown key");
     has(error_of(std::string(shear) + "control = \"wet\"\n"), "test.control");
     has(error_of(std::string(shear), {"test.max_displacement=\"30 mm\""}),
@@ -423,4 +422,39 @@ TEST(RunScenario, TheResolvedScenarioReadsBackToItself) {
                                               "max_displacement = \"0.2 mm\"\nbaffle = \"20 mm\"\n";
     expect_round_trip(shear_test, {});
     expect_round_trip(shear_test, {"test.control=\"volume\""});
+}
+
+TEST(RunScenario, CyclicAmplitudesAreOneTestEachInAFolderOfItsOwn) {
+    const std::string head = R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+type = "cyclic_triaxial"
+confining = ["50 kPa", "100 kPa"]
+)";
+    const lab::RunScenario s = lab::read_run_scenario(
+        write(head + "amplitude = [\"8 kPa\", \"16 kPa\", \"24 kPa\"]\n"), {});
+    const auto& c = s.as<lab::CyclicScenario>();
+    ASSERT_EQ(c.count(), 6u); // two confining pressures × three amplitudes
+    EXPECT_EQ(c.spec(4).confining, 100e3);
+    EXPECT_EQ(c.spec(4).load.amplitude, 16e3);
+    EXPECT_EQ(c.folder(4), "100kPa-q16kPa");
+    const lab::RunScenario strain = lab::read_run_scenario(
+        write(head + "control = \"strain\"\nstrain_amplitude = [\"0.01 %\", \"0.1 %\"]\n"), {});
+    const auto& e = strain.as<lab::CyclicScenario>();
+    ASSERT_EQ(e.count(), 4u);
+    EXPECT_EQ(e.spec(1).load.amplitude, 1e-3);
+    EXPECT_EQ(e.folder(1), "50kPa-ea0.1%");
+    // One amplitude: the folders are the confining pressures', as before.
+    const lab::RunScenario one = lab::read_run_scenario(write(head), {});
+    EXPECT_EQ(one.as<lab::CyclicScenario>().folder(1), "100kPa");
+
+    has(error_of(head + "amplitude = [\"8 kPa\", \"8.01 kPa\"]\n"),
+        "test.amplitude[1]: = 8.01 kPa is within 1 % of value [0] = 8 kPa");
+    has(error_of(head + "strain_amplitude = \"0.1 %\"\n"),
+        "test.strain_amplitude: is used with test.control = \"strain\" only");
+    has(error_of(head + "control = \"strain\"\namplitude = \"8 kPa\"\n"),
+        "test.amplitude: is used with test.control = \"stress\" only");
+    has(error_of(head + "control = \"strain\"\nstrain_amplitude = \"20 %\"\n"),
+        "test.strain_amplitude: = 20 %; accepted: [1e-5 %, 10 %]");
 }

@@ -1,9 +1,10 @@
 #pragma once
 // The one driver of every lab test (lab/lab_test.hpp): runs each test of a scenario (one per
-// confining pressure or normal stress) into the run folder, with its log and progress lines,
-// a checkpoint every few minutes and on Ctrl-C or SIGTERM (`grainlab resume` continues it bit
-// for bit), history.csv and summary.json written atomically, snapshots while shearing, the
-// combined summary with its Mohr–Coulomb lines, and the report.
+// confining pressure, normal stress or cyclic amplitude) into the run folder, with its log and
+// progress lines, a checkpoint every few minutes and on Ctrl-C or SIGTERM (`grainlab resume`
+// continues it bit for bit), history.csv and summary.json written atomically, snapshots while
+// shearing, the combined summary with the curves through the tests (Mohr–Coulomb lines, cyclic
+// resistance), and the report.
 
 #include "grainlab/base/atomic_file.hpp"
 #include "grainlab/lab/columns.hpp"
@@ -113,7 +114,7 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
             summaries.push_back(summarise(done.history[i], spec, done.outcome[i]));
             continue;
         }
-        const fs::path dir = several ? out / fmt::format("{:g}kPa", K::level(spec) / 1e3) : out;
+        const fs::path dir = several ? out / t.folder(i) : out;
         fs::create_directories(dir);
         engine::World world = K::world(setup, spec, specimen, s);
         world.prepare();
@@ -181,13 +182,15 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
         log.line(fmt::format("report: {} (open it in a browser; grainlab report {} remakes it)",
                              report::write_report(out).string(), out.string()));
     const char* shots = t.snapshot_every > 0 ? ", snapshots/" : "";
-    log.line(several ? fmt::format("results in {}/ (summary.json with the Mohr–Coulomb lines, "
-                                   "scenario.toml, log.txt, and a folder per {} with its "
-                                   "history.csv, summary.json{})",
-                                   out.string(), K::level_noun, shots)
-                     : fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, "
-                                   "log.txt{})",
-                                   out.string(), shots));
+    log.line(several
+                 ? fmt::format(
+                       "results in {}/ (summary.json of every test with the curves through them, "
+                       "scenario.toml, log.txt, and a folder per {} with its "
+                       "history.csv, summary.json{})",
+                       out.string(), K::level_noun, shots)
+                 : fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, "
+                               "log.txt{})",
+                               out.string(), shots));
     return 0;
 }
 

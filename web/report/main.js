@@ -111,26 +111,40 @@ function chart(id, title, xTitle, yTitle, series, options = {}) {
 const isShear = (tests) => tests.some((t) => t.summary.test === "direct_shear");
 const isCyclic = (tests) => tests.some((t) => t.summary.test === "cyclic_triaxial");
 
-/// The cyclic test's curves, one point per cycle (cycles.csv): the permanent strain against the
-/// number of cycles (linear and logarithmic, as the embankment-fill study plots it), the
-/// resilient modulus, the damping ratio, the tracking error and, undrained, the pore-pressure
-/// ratio; from the history, the q–ε_a loops of the cycles kept and the effective stress path.
+/// The cyclic test's curves, one point per cycle (cycles.csv): under stress control the
+/// permanent strain against the number of cycles (linear and logarithmic, as the
+/// embankment-fill study plots it) and the resilient modulus, under strain control the
+/// volumetric strain and the secant modulus; the damping ratio, the tracking error and,
+/// undrained, the pore-pressure ratio; from the history, the q–ε_a loops of the cycles kept and
+/// the effective stress path; across the tests, the cyclic resistance curve or the modulus and
+/// damping curves.
 function cyclicCharts(tests) {
   const sheared = tests.map(shearing);
   const per = (f) => tests.map((t, k) => ({ label: t.name, ...f(t.cycles, sheared[k]) }));
   const pct = (v) => v.map((x) => 100 * x);
   const kpa = (v) => v.map((x) => x / 1e3);
+  const mpa = (v) => v.map((x) => x / 1e6);
   const n = "cycles N";
-  chart("ep", "Permanent axial strain", n, "ε_p [%]",
-        per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "permanent_strain")) })));
-  chart("eplog", "Permanent axial strain (logarithmic cycles)", n, "ε_p [%]",
-        per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "permanent_strain")) })),
-        { x: { type: "logarithmic" } });
+  const strain = tests.every((t) => t.summary.control === "strain");
+  if (strain) {
+    chart("ev", "Volumetric strain at the end of each cycle (compression positive)", n, "ε_v [%]",
+          per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "permanent_volumetric_strain")) })));
+  } else {
+    chart("ep", "Permanent axial strain", n, "ε_p [%]",
+          per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "permanent_strain")) })));
+    chart("eplog", "Permanent axial strain (logarithmic cycles)", n, "ε_p [%]",
+          per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "permanent_strain")) })),
+          { x: { type: "logarithmic" } });
+  }
   chart("q", "Deviator stress: the loops of the cycles kept in the history",
         "axial strain ε_a [%]", "q [kPa]",
         per((c, h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "q")) })));
-  chart("mr", "Resilient modulus", n, "M_r [MPa]",
-        per((c) => ({ x: col(c, "cycle"), y: col(c, "resilient_modulus").map((x) => x / 1e6) })));
+  if (strain)
+    chart("esec", "Secant modulus (between the loop's tips)", n, "E_sec [MPa]",
+          per((c) => ({ x: col(c, "cycle"), y: mpa(col(c, "secant_modulus")) })));
+  else
+    chart("mr", "Resilient modulus", n, "M_r [MPa]",
+          per((c) => ({ x: col(c, "cycle"), y: mpa(col(c, "resilient_modulus")) })));
   chart("damping", "Damping ratio", n, "D",
         per((c) => ({ x: col(c, "cycle"), y: col(c, "damping_ratio") })));
   if (tests.some((t) => t.summary.drainage === "undrained")) {
@@ -139,16 +153,47 @@ function cyclicCharts(tests) {
     chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
           per((c, h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
   }
-  chart("track", "Tracking error of the deviator", n, "max |q − q_target| / range [%]",
+  chart("track", `Tracking error of the ${strain ? "axial strain" : "deviator"}`, n,
+        `max |${strain ? "ε_a − ε_target" : "q − q_target"}| / range [%]`,
         per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "tracking_error")) })));
+  // Across the tests: the cycles to liquefaction against the CSR with the fitted curve, and
+  // the secant modulus ratio and damping ratio against the strain amplitude.
+  const liquefied = tests.filter((t) => t.summary.liquefied);
+  const fit = data.summary.cyclic_resistance;
+  if (liquefied.length > 1) {
+    const ns = liquefied.map((t) => t.summary.ended_in_cycle);
+    const span = [Math.min(...ns), Math.max(...ns)];
+    chart("csrn", "Cyclic resistance: cycles to liquefaction", "cycles to liquefaction N", "CSR",
+          [{ label: "tests", line: false, x: ns, y: liquefied.map((t) => t.summary.cyclic_stress_ratio) },
+           ...(fit ? [{ label: `CSR = ${fit.a.toPrecision(3)} N^−${fit.b.toPrecision(3)}`,
+                        x: span, y: span.map((x) => fit.a * Math.pow(x, -fit.b)), dash: [6, 4] }]
+                   : [])],
+          { x: { type: "logarithmic" } });
+  }
+  const curve = data.summary.modulus_and_damping;
+  if (curve && curve.length > 1) {
+    const byConfining = [...new Set(curve.map((p) => p.confining_Pa))].map((c) =>
+      curve.filter((p) => p.confining_Pa === c));
+    const series = (key) => byConfining.map((ps) => ({
+      label: `σ3 = ${ps[0].confining_Pa / 1e3} kPa`,
+      x: ps.map((p) => 100 * p.strain_amplitude), y: ps.map((p) => p[key]) }));
+    chart("modulus", "Modulus reduction: secant modulus over the largest",
+          "axial strain amplitude ε_cyc [%]", "E_sec / E_sec,max", series("secant_modulus_ratio"),
+          { x: { type: "logarithmic" }, y: { min: 0 } });
+    chart("dampingcurve", "Damping ratio against the strain amplitude",
+          "axial strain amplitude ε_cyc [%]", "D", series("damping_ratio"),
+          { x: { type: "logarithmic" }, y: { min: 0 } });
+  }
 }
 
 const cyclicRows = [
   ["drainage", (s) => s.drainage],
   ["confining stress [kPa]", (s) => s.confining_Pa / 1e3],
+  ["control", (s) => s.control],
   ["waveform", (s) => s.waveform],
-  ["amplitude [kPa]", (s) => s.amplitude_Pa / 1e3],
-  ["cyclic stress ratio", (s) => s.cyclic_stress_ratio],
+  ["amplitude [kPa]", (s) => (s.control === "strain" ? "—" : s.amplitude_Pa / 1e3)],
+  ["cyclic stress ratio", (s) => (s.control === "strain" ? "—" : s.cyclic_stress_ratio)],
+  ["axial strain amplitude [%]", (s) => (s.control === "strain" ? 100 * s.strain_amplitude : "—")],
   ["cycles", (s) => s.cycles],
   ["steps per cycle", (s) => s.steps_per_cycle],
   ["time-scale factor", (s) => s.time_scale_factor],
@@ -156,6 +201,7 @@ const cyclicRows = [
   ["permanent axial strain [%]", (s) => 100 * s.permanent_strain],
   ["permanent volumetric strain [%]", (s) => 100 * s.permanent_volumetric_strain],
   ["resilient modulus, last cycle [MPa]", (s) => s.resilient_modulus_Pa / 1e6],
+  ["secant modulus, last cycle [MPa]", (s) => s.secant_modulus_Pa / 1e6],
   ["damping ratio, last cycle", (s) => s.damping_ratio],
   ["largest R_u", (s) => s.max_pore_pressure_ratio],
   ["ended by", (s) => s.ended_by || "—"],

@@ -2,7 +2,8 @@
 // and checks it: no console error, every chart holds the run's data points, the 3D view and the
 // slice show the particles, and a screenshot is not blank; with a sleeve, its bulging chart and
 // its surface in the 3D view are drawn; a cyclic test's per-cycle charts hold one point per
-// cycle and its permanent strain is drawn.
+// cycle and its permanent strain (strain control: its secant modulus) is drawn, and with
+// several strain amplitudes the modulus reduction curve.
 //
 //   node report_page.mjs RUN_FOLDER [SCREENSHOT.png]      (exit status 0: every check held)
 
@@ -75,13 +76,22 @@ try {
     // loops; the permanent strain's curve is drawn in its colour.
     const cycles = tests.map((t) => readFileSync(`${t}/cycles.csv`, "utf8").trim().split("\n")
       .length - 1);
-    for (const id of ["ep", "eplog", "mr", "damping", "track"])
+    const strain = JSON.parse(readFileSync(`${tests[0]}/summary.json`, "utf8")).control === "strain";
+    for (const id of strain ? ["ev", "esec", "damping", "track"]
+                            : ["ep", "eplog", "mr", "damping", "track"])
       check(`chart ${id}: ${state.charts[id]} points, want ${cycles}`,
             String(state.charts[id]) === String(cycles));
     check(`chart q: ${state.charts.q} points, want ${shearRows}`,
           String(state.charts.q) === String(shearRows));
-    const blue = await inkOf("#chart-ep", [0x1f, 0x77, 0xb4]);
-    check(`permanent strain chart: ${blue} pixels of its curve`, blue > 100);
+    const main = strain ? "esec" : "ep";
+    const blue = await inkOf(`#chart-${main}`, [0x1f, 0x77, 0xb4]);
+    check(`${main} chart: ${blue} pixels of its curve`, blue > 100);
+    if (strain && tests.length > 1) {
+      check(`modulus reduction chart: ${state.charts.modulus} points, want ${tests.length}`,
+            String(state.charts.modulus) === String([tests.length]));
+      const curve = await inkOf("#chart-modulus", [0x1f, 0x77, 0xb4]);
+      check(`modulus reduction chart: ${curve} pixels of its curve`, curve > 100);
+    }
   } else {
     for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "path"])
       check(`chart ${id}: ${state.charts[id]} points, want ${shearRows}`,
@@ -92,7 +102,7 @@ try {
   if (tests.length > 1 && shear) // peaks, their line, residuals, their line
     check(`Mohr–Coulomb lines: ${state.charts.envelope}`,
           String(state.charts.envelope) === String([tests.length, 2, tests.length, 2]));
-  else if (tests.length > 1) // a circle per test and the envelope
+  else if (tests.length > 1 && kind === "triaxial") // a circle per test and the envelope
     check(`Mohr circles: ${state.charts.mohr}`, state.charts.mohr?.length === tests.length + 1);
   const particles = Number(/NumberOfPoints="(\d+)"/.exec(
     readFileSync(`${tests[0]}/snapshots/particles_0000.vtu`, "latin1"))[1]);

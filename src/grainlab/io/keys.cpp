@@ -6,12 +6,18 @@
 namespace grainlab::io {
 
 namespace {
-constexpr const char* stress_range = "[1 Pa, 1 GPa]";
-
 std::string list_of(const std::vector<double>& v) {
     std::string out;
     for (double c : v) out += fmt::format("{}{}", out.empty() ? "" : ", ", c);
     return out;
+}
+
+/// A value as a user writes it: stresses in kPa, fractions in %, the rest in SI.
+std::string display(double v, Dimension d) {
+    if (d == Dimension::stress) return fmt::format("{:.9g} kPa", v / 1e3);
+    if (d == Dimension::fraction) return fmt::format("{:.9g} %", 100 * v);
+    const char* unit = si_name(d);
+    return *unit ? fmt::format("{:.9g} {}", v, unit) : fmt::format("{:.9g}", v);
 }
 
 /// "quantity (m; also cm, mm, …)" for the reference's value column.
@@ -22,32 +28,35 @@ std::string quantity_text(Dimension d) {
 }
 } // namespace
 
-void KeyReader::stresses(const char* name, std::vector<double>& out, const char*) {
+void KeyReader::levels(const char* name, std::vector<double>& out, Dimension d, double lo,
+                       double hi, const std::string& range, const char*) {
     if (declare(name)) return;
     const std::string key = name;
-    if (!t_.has(key)) t_.fail(key, fmt::format("is required; accepted: {}", stress_range));
+    if (!t_.has(key)) {
+        if (out.empty()) t_.fail(key, fmt::format("is required; accepted: {}", range));
+        return;
+    }
     out.clear();
     auto check = [&](double v, const std::string& k) {
-        if (!(v >= 1.0 && v <= 1e9))
-            t_.fail(k, fmt::format("= {:.6g} Pa; accepted: {}", v, stress_range));
+        if (!(v >= lo && v <= hi))
+            t_.fail(k, fmt::format("= {}; accepted: {}", display(v, d), range));
         out.push_back(v);
     };
     if (const auto* a = t_.node(key).as_array()) {
         if (a->empty()) t_.fail(key, "is an empty list");
         for (std::size_t i = 0; i < a->size(); ++i) {
             const std::string k = fmt::format("{}[{}]", key, i);
-            check(t_.quantity(*a->get(i), Dimension::stress, k), k);
-            // Each value is a test of its own, in a folder named by it, and a point of the
-            // failure envelope: two within 1 % share a folder and leave the fit ill-posed.
+            check(t_.quantity(*a->get(i), d, k), k);
+            // Each value is a test of its own, in a folder named by it, and a point of a curve
+            // through them: two within 1 % share a folder and leave the fit ill-posed.
             for (std::size_t j = 0; j < i; ++j)
                 if (std::fabs(out[i] - out[j]) < 0.01 * std::max(out[i], out[j]))
-                    t_.fail(k, fmt::format("= {:.9g} kPa is within 1 % of value [{}] = {:.9g} kPa; "
-                                           "each value is a test of its own: give distinct "
-                                           "stresses",
-                                           out[i] / 1e3, j, out[j] / 1e3));
+                    t_.fail(k, fmt::format("= {} is within 1 % of value [{}] = {}; each value is "
+                                           "a test of its own: give distinct values",
+                                           display(out[i], d), j, display(out[j], d)));
         }
     } else {
-        check(t_.quantity(t_.node(key), Dimension::stress, key), key);
+        check(t_.quantity(t_.node(key), d, key), key);
     }
 }
 
@@ -127,8 +136,11 @@ void KeyWriter::number(const char* name, double v, Dimension d, double, double, 
         *unit ? fmt::format("{} = {}  # {}\n", name, v, unit) : fmt::format("{} = {}\n", name, v);
 }
 
-void KeyWriter::stresses(const char* name, const std::vector<double>& v, const char*) {
-    keys_ += fmt::format("{} = [{}]  # Pa\n", name, list_of(v));
+void KeyWriter::levels(const char* name, const std::vector<double>& v, Dimension d, double, double,
+                       const std::string&, const char*) {
+    const char* unit = si_name(d);
+    keys_ += *unit ? fmt::format("{} = [{}]  # {}\n", name, list_of(v), unit)
+                   : fmt::format("{} = [{}]\n", name, list_of(v));
 }
 
 void KeyWriter::spheres(const char* name, const std::vector<measure::SphereRegion>& v,
@@ -207,8 +219,12 @@ void KeyReference::number(const char* name, double v, Dimension d, double, doubl
         doc);
 }
 
-void KeyReference::stresses(const char* name, const std::vector<double>&, const char* doc) {
-    row(name, "stress or list of stresses [Pa] (Pa, kPa, MPa, GPa)", "required", stress_range, doc);
+void KeyReference::levels(const char* name, const std::vector<double>& v, Dimension d, double,
+                          double, const std::string& range, const char* doc) {
+    std::string values;
+    for (double x : v) values += (values.empty() ? "" : ", ") + display(x, d);
+    row(name, quantity_text(d) + ", or a list of them", v.empty() ? "required" : values, range,
+        doc);
 }
 
 void KeyReference::spheres(const char* name, const std::vector<measure::SphereRegion>&,

@@ -9,8 +9,9 @@
 //   k.choice(name, field, {{"text", value}, …}, doc);
 //   k.text(name, field, doc)                        a string;
 //   k.text_choice(name, field, {"text", …}, doc)   a string among those given;
-//   k.stresses(name, field, doc)        one stress or a list of them, each in [1 Pa, 1 GPa]
-//                                       (required: the field's list starts empty);
+//   k.levels(name, field, dimension, lo, hi, range, doc)   one quantity or a list of distinct
+//                                       ones, each in [lo, hi] and a test of its own (required
+//                                       when the field's list starts empty);
 //   k.spheres(name, field, doc)         rows [x, y, z, radius] of lengths (optional);
 //   k.table(name, doc, [&](auto& sub) { keys(sub, s.part); })  a sub-table;
 //   k.required(name, field, dimension, lo, hi, range, doc)   a quantity without a default;
@@ -126,7 +127,8 @@ class KeyReader {
         if (declare(name)) return;
         v = t_.choice(name, options, v);
     }
-    void stresses(const char* name, std::vector<double>& v, const char*);
+    void levels(const char* name, std::vector<double>& v, Dimension d, double lo, double hi,
+                const std::string& range, const char*);
     void spheres(const char* name, std::vector<measure::SphereRegion>& v, const char*);
     template <class F>
     void table(const char* name, const char*, F&& keys) {
@@ -227,7 +229,8 @@ class KeyWriter {
                      const char*) {
         keys_ += fmt::format("{} = \"{}\"\n", name, v);
     }
-    void stresses(const char* name, const std::vector<double>& v, const char*);
+    void levels(const char* name, const std::vector<double>& v, Dimension d, double, double,
+                const std::string&, const char*);
     void spheres(const char* name, const std::vector<measure::SphereRegion>& v, const char*);
     template <class F>
     void table(const char* name, const char*, F&& keys) {
@@ -296,7 +299,8 @@ class KeyReference {
             texts += fmt::format("{}\"{}\"", texts.empty() ? "" : ", ", o);
         row(name, "one of " + texts, fmt::format("\"{}\"", v), "", doc);
     }
-    void stresses(const char* name, const std::vector<double>& v, const char* doc);
+    void levels(const char* name, const std::vector<double>& v, Dimension d, double, double,
+                const std::string& range, const char* doc);
     void spheres(const char* name, const std::vector<measure::SphereRegion>& v, const char* doc);
     template <class F>
     void table(const char* name, const char* doc, F&& keys) {
@@ -316,9 +320,10 @@ class KeyReference {
                  const char* doc);
     template <class F>
     void when(const char* condition, bool, F&& keys) {
-        condition_ = condition;
+        const std::string outer = condition_; // a when inside a when: both conditions
+        condition_ = outer.empty() ? std::string(condition) : outer + " and " + condition;
         keys(*this);
-        condition_.clear();
+        condition_ = outer;
     }
     void external(const char* name, const char* doc) { row(name, "table", "none", "", doc); }
     void values(const char* name, const std::vector<double>& v, std::size_t n, Dimension d,

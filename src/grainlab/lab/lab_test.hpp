@@ -6,15 +6,15 @@
 //   K::name                  the [test] type of a scenario file ("triaxial")
 //   K::level_noun            what the tests of one run differ in ("confining pressure")
 //   K::Scenario              its keys of a scenario file (io/keys.hpp): keys(), output_keys(),
-//                            count() tests, spec(i) of each, snapshot_every, and check(), the
-//                            checks between keys once all are read
+//                            count() tests, spec(i) and folder(i) of each (its sub-folder when
+//                            there are several), snapshot_every, and check(), the checks
+//                            between keys once all are read
 //   K::Spec, Row, Outcome,   one test: its settings (TestSettings and more), history row
 //   Summary, Test            (columns.hpp), outcome (results.hpp), summary, and the test, a
 //                            StagedTest built as Test(world, setup, spec, observer)
 //   K::Setup                 what a test is built around (its boundary), made once per run
 //   K::setup(run, scenario, specimen)   the Setup, checked before any work
 //   K::world(setup, spec, specimen, run)  the world of one test, its boundary's walls added
-//   K::level(spec)           the stress a test of the run is at [Pa] (its folder's name)
 //   K::title(spec), K::apparatus(setup), K::shearing(spec), K::shear_steps(spec, dt)
 //                            the words of the opening line of each test in the log
 //   K::snapshot_label(row, spec)  a snapshot's label (its %), none outside shearing
@@ -56,12 +56,12 @@ concept LabTestKind = requires(const typename K::Scenario& scenario, typename K:
     { K::level_noun } -> std::convertible_to<const char*>;
     { scenario.count() } -> std::convertible_to<std::size_t>;
     { scenario.spec(std::size_t{}) } -> std::same_as<typename K::Spec>;
+    { scenario.folder(std::size_t{}) } -> std::same_as<std::string>;
     { scenario.snapshot_every } -> std::convertible_to<double>;
     { K::setup(run, scenario, specimen) } -> std::same_as<typename K::Setup>;
     { K::world(setup, spec, specimen, run) } -> std::same_as<engine::World>;
     requires std::constructible_from<typename K::Test, engine::World&, const typename K::Setup&,
                                      const typename K::Spec&, TestObserver<typename K::Row>>;
-    { K::level(spec) } -> std::same_as<double>;
     { K::title(spec) } -> std::same_as<std::string>;
     { K::apparatus(setup) } -> std::same_as<std::string>;
     { K::shearing(spec) } -> std::same_as<std::string>;

@@ -16,9 +16,9 @@ std::string summary_json(const char* test, const std::string& fields,
                          const std::vector<std::string>& warnings, bool interrupted);
 
 /// `fields` of each test written with an indent of six spaces; `lines` named as their keys
-/// ("mohr_coulomb_peak").
+/// ("mohr_coulomb_peak"); `curves`, further `  "key": value,` lines of the kind's own.
 std::string combined_json(const char* test,
                           const std::vector<std::pair<const char*, MohrCoulomb>>& lines,
-                          const std::vector<std::string>& fields);
+                          const std::vector<std::string>& fields, const std::string& curves = "");
 
 } // namespace grainlab::lab

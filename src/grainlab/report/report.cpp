@@ -5,6 +5,7 @@
 #include "grainlab/output/vtk.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <fmt/chrono.h>
@@ -214,6 +215,21 @@ std::string test_json(const fs::path& dir, const std::string& name) {
                        snapshot_json(dir));
 }
 
+/// The numbers in a name, in order ("100kPa-q8kPa": 100, 8).
+std::vector<double> numbers_in(const std::string& name) {
+    std::vector<double> out;
+    for (const char* c = name.c_str(); *c;) {
+        if (std::isdigit(static_cast<unsigned char>(*c))) {
+            char* end = nullptr;
+            out.push_back(std::strtod(c, &end));
+            c = end;
+        } else {
+            ++c;
+        }
+    }
+    return out;
+}
+
 /// The folder's own name, also when given as "runs/x/" or ".".
 std::string folder_name(const fs::path& run) {
     fs::path p = fs::absolute(run).lexically_normal();
@@ -231,9 +247,10 @@ std::string report_html(const fs::path& run) {
         for (const auto& e : fs::directory_iterator(run))
             if (e.is_directory() && fs::exists(e.path() / "history.csv"))
                 tests.emplace_back(e.path(), e.path().filename().string());
-        // "100kPa" before "1000kPa" and after "50kPa": by the number.
+        // "100kPa" before "1000kPa" and after "50kPa", "100kPa-q8kPa" before "100kPa-q16kPa":
+        // by the numbers in the name, in turn.
         std::sort(tests.begin(), tests.end(), [](const auto& x, const auto& y) {
-            return std::strtod(x.second.c_str(), nullptr) < std::strtod(y.second.c_str(), nullptr);
+            return numbers_in(x.second) < numbers_in(y.second);
         });
     }
     if (tests.empty())

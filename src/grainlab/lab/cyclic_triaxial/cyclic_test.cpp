@@ -12,6 +12,10 @@ namespace grainlab::lab {
 
 using namespace engine;
 
+const char* to_string(Control c) {
+    return c == Control::stress ? "stress" : "strain";
+}
+
 const char* to_string(Waveform w) {
     return w == Waveform::semi_sine ? "semi-sine" : "sine";
 }
@@ -92,34 +96,30 @@ void CyclicTriaxialTest::start_cycles() {
     v0_ = boundary_.volume(w_);
     const LoadProgramme& l = spec_.load;
     const double period = static_cast<double>(steps_per_cycle()) * w_.timestep();
+    const bool stress = l.control == Control::stress;
+    const auto value = [&](double x) {
+        return stress ? fmt::format("{:.4g} kPa", x / 1e3) : fmt::format("{:.4g} %", 100 * x);
+    };
     say(fmt::format(
-        "{} cyclic loading: {} deviator {}, {} cycles of {} steps (a simulated period of "
-        "{:.3g} s: the laboratory's {:.3g} Hz cycle {:.3g} times faster), CSR {:.3g}",
-        to_string(spec_.drainage), to_string(l.waveform),
+        "{} cyclic loading: {} {} {}, {} cycles of {} steps (a simulated period of "
+        "{:.3g} s: the laboratory's {:.3g} Hz cycle {:.3g} times faster){}",
+        to_string(spec_.drainage), to_string(l.waveform), stress ? "deviator" : "axial strain",
         l.waveform == Waveform::semi_sine
-            ? fmt::format("from 0 to {:.4g} kPa over {:.3g} of each cycle", l.amplitude / 1e3,
+            ? fmt::format("from 0 to {} over {:.3g} of each cycle", value(l.amplitude),
                           l.load_fraction)
-            : fmt::format("{:.4g} ± {:.4g} kPa", l.mean / 1e3, l.amplitude / 1e3),
+            : fmt::format("{} ± {}", value(l.mean), value(l.amplitude)),
         cycle_count(), steps_per_cycle(), period, spec_.frequency, 1.0 / (spec_.frequency * period),
-        l.csr(spec_.confining)));
+        stress ? fmt::format(", CSR {:.3g}", l.csr(spec_.confining)) : std::string()));
     prev_ = row("shear", 0.0, 0.0);
     turn_ = {};
-    turn_.q = spec_.load.q(0.0, 0.0);
+    turn_.q = spec_.load.target(0.0, 0.0);
     record(prev_);
     begin_cycle(prev_.q, 0.0);
 }
 
-void CyclicTriaxialTest::advance_shear() {
-    if (k_ == 0) start_cycles();
-    const std::uint64_t steps = steps_per_cycle();
-    const std::uint64_t n = k_ / steps; // the cycle, from 0
-    const double phase = static_cast<double>(k_ % steps) / static_cast<double>(steps);
-    const double target = spec_.load.q(phase, static_cast<double>(n));
-    const bool drained = spec_.drainage == Drainage::drained;
-
+double CyclicTriaxialTest::deviator_rate(double q, double target, double next,
+                                         const control::TriaxialStresses& s) {
     // The platens: a servo on the deviator, its gain from their contacts' stiffness.
-    const control::TriaxialStresses s = boundary_.stresses(w_);
-    const double q = s.axial() - s.lateral;
     control::ServoSettings set = spec_.servo;
     set.max_speed = max_speed_ / w_.timestep();
     const double outward =
@@ -131,8 +131,6 @@ void CyclicTriaxialTest::advance_shear() {
     // a step's wall force is noisy, and over the few steps after a turn the noise would be
     // the secant. The servo corrects only what the specimen does differently; at a turn its
     // integral term, what the feed-forward missed on the way there, is dropped.
-    const double next =
-        spec_.load.q(phase + 1.0 / static_cast<double>(steps), static_cast<double>(n));
     const int direction = next > target ? 1 : next < target ? -1 : turn_.direction;
     const auto secant = [&] {
         const double dq = std::fabs(target - turn_.q);
@@ -147,20 +145,38 @@ void CyclicTriaxialTest::advance_shear() {
     const double learnt = turn_.modulus[direction > 0];
     const double modulus = learnt > 0.0 ? learnt : secant();
     const double feed = modulus > 0.0 ? (next - target) / (w_.timestep() * modulus) : 0.0;
-    const double rate = feed - 2.0 * outward / h0_; // both platens move
+    return feed - 2.0 * outward / h0_; // both platens move
+}
+
+void CyclicTriaxialTest::advance_shear() {
+    if (k_ == 0) start_cycles();
+    const std::uint64_t steps = steps_per_cycle();
+    const std::uint64_t n = k_ / steps; // the cycle, from 0
+    const double phase = static_cast<double>(k_ % steps) / static_cast<double>(steps);
+    const double target = spec_.load.target(phase, static_cast<double>(n));
+    const double next =
+        spec_.load.target(phase + 1.0 / static_cast<double>(steps), static_cast<double>(n));
+    const bool drained = spec_.drainage == Drainage::drained;
+    const bool stress = spec_.load.control == Control::stress;
+    const control::TriaxialStresses s = boundary_.stresses(w_);
+    const double q = s.axial() - s.lateral;
+    const double strain = axial_strain();
+    // Strain control moves the platens to the programme's next strain; stress control drives
+    // them by a servo on the deviator.
+    const double rate =
+        stress ? deviator_rate(q, target, next, s) : (next - strain) / w_.timestep();
     if (drained)
         boundary_.shear_drained(w_, rate, h0_, spec_.confining);
     else
         boundary_.shear_undrained(w_, rate, h0_, v0_);
 
     // The cycle's sums at the state this step starts from.
-    const double strain = axial_strain();
     sums_.area += 0.5 * (q + sums_.q_prev) * (strain - sums_.strain_prev);
     sums_.q_prev = q, sums_.strain_prev = strain;
     sums_.q_min = std::fmin(sums_.q_min, q), sums_.q_max = std::fmax(sums_.q_max, q);
     sums_.strain_min = std::fmin(sums_.strain_min, strain);
     sums_.strain_max = std::fmax(sums_.strain_max, strain);
-    sums_.tracking = std::fmax(sums_.tracking, std::fabs(q - target));
+    sums_.tracking = std::fmax(sums_.tracking, std::fabs((stress ? q : strain) - target));
     const double du = drained ? 0.0 : spec_.confining - s.lateral;
     sums_.du_max = std::fmax(sums_.du_max, du);
     sums_.sigma3_sum += s.lateral, ++sums_.sigma3_samples;
@@ -168,17 +184,19 @@ void CyclicTriaxialTest::advance_shear() {
 
     const std::uint64_t j = k_ % steps; // steps into the next cycle (0: this one is done)
     const double cycle = static_cast<double>(n) + (j == 0 ? 1.0 : static_cast<double>(j) / steps);
+    // Under strain control the strain is the programme's, not the specimen's answer.
     Liquefaction ended = Liquefaction::none;
     if (!drained && du >= spec_.liquefaction_ru * spec_.confining)
         ended = Liquefaction::pore_pressure_ratio;
-    else if (sums_.strain_max - sums_.strain_min >= spec_.liquefaction_strain)
+    else if (stress && sums_.strain_max - sums_.strain_min >= spec_.liquefaction_strain)
         ended = Liquefaction::strain;
     const std::uint64_t record_every =
         std::max<std::uint64_t>(1, steps / static_cast<std::uint64_t>(spec_.rows_per_cycle));
     if (j % record_every != 0 && j != 0 && ended == Liquefaction::none) return;
-    CyclicRow r =
-        row("shear", cycle,
-            spec_.load.q(static_cast<double>(j) / steps, static_cast<double>(j == 0 ? n + 1 : n)));
+    const double row_target =
+        spec_.load.target(static_cast<double>(j) / steps, static_cast<double>(j == 0 ? n + 1 : n));
+    CyclicRow r = row("shear", cycle, stress ? row_target : 0.0);
+    if (!stress) r.strain_target = row_target;
     // The row's shear rate |ε̇1 − ε̇3| from the previous row's strains.
     const double dt = r.time - prev_.time;
     const double shear =
@@ -215,6 +233,8 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
     c.resilient_strain = c.strain_max - c.permanent_strain;
     c.q_min = std::fmin(sums_.q_min, end.q), c.q_max = std::fmax(sums_.q_max, end.q);
     c.resilient_modulus = c.resilient_strain > 0 ? (c.q_max - c.q_min) / c.resilient_strain : 0.0;
+    c.secant_modulus =
+        c.strain_max > c.strain_min ? (c.q_max - c.q_min) / (c.strain_max - c.strain_min) : 0.0;
     c.loop_area =
         sums_.area + 0.5 * (end.q + sums_.q_prev) * (end.axial_strain - sums_.strain_prev);
     const double triangle =
@@ -264,7 +284,8 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
     o.max_pore_pressure_ratio = std::fmax(o.max_pore_pressure_ratio, c.pore_pressure_ratio_max);
     o.permanent_strain = c.permanent_strain;
     o.permanent_volumetric_strain = c.permanent_volumetric_strain;
-    o.resilient_modulus = c.resilient_modulus, o.damping_ratio = c.damping_ratio;
+    o.resilient_modulus = c.resilient_modulus, o.secant_modulus = c.secant_modulus;
+    o.damping_ratio = c.damping_ratio;
     for (std::size_t d = 0, at = 1; d < o.permanent_strain_at.size(); ++d, at *= 10)
         if (n == at) o.permanent_strain_at[d] = c.permanent_strain;
 
@@ -274,14 +295,19 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
         for (CyclicRow& r : pending_) record(std::move(r));
     pending_.clear();
     if (tick(last_tick_) || last)
-        say(fmt::format("cycle {} of {}: permanent axial strain {:.4f} %, resilient modulus "
-                        "{:.4g} MPa, damping ratio {:.3f}{}, tracking error {:.2f} %",
-                        n, cycle_count(), 100 * c.permanent_strain, c.resilient_modulus / 1e6,
-                        c.damping_ratio,
-                        spec_.drainage == Drainage::undrained
-                            ? fmt::format(", R_u {:.3f}", c.pore_pressure_ratio)
-                            : std::string(),
-                        100 * c.tracking_error));
+        say(fmt::format(
+            "cycle {} of {}: {}, damping ratio {:.3f}{}, tracking error {:.2f} %", n, cycle_count(),
+            spec_.load.control == Control::stress
+                ? fmt::format("permanent axial strain {:.4f} %, resilient modulus "
+                              "{:.4g} MPa",
+                              100 * c.permanent_strain, c.resilient_modulus / 1e6)
+                : fmt::format("secant modulus {:.4g} MPa, volumetric strain {:.4f} %",
+                              c.secant_modulus / 1e6, 100 * c.permanent_volumetric_strain),
+            c.damping_ratio,
+            spec_.drainage == Drainage::undrained
+                ? fmt::format(", R_u {:.3f}", c.pore_pressure_ratio)
+                : std::string(),
+            100 * c.tracking_error));
     cycles_.push_back(std::move(c));
     begin_cycle(cycles_.back().q_end, cycles_.back().permanent_strain);
     if (!last) return;
@@ -315,7 +341,7 @@ void CyclicTriaxialTest::check_done(const CycleRow& c) {
 }
 
 namespace {
-constexpr std::uint64_t test_magic = 0x32435943544c47ull; // "GLTCYC2"
+constexpr std::uint64_t test_magic = 0x33435943544c47ull; // "GLTCYC3"
 } // namespace
 
 void CyclicTriaxialTest::save(std::ostream& os) const {

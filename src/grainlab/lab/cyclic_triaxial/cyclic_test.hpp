@@ -35,7 +35,8 @@ struct CyclicSpec : TriaxialCellSpec {
     int keep_every = 100; ///< … then those of one cycle in this many, and of the last
     double liquefaction_ru = 0.95;     ///< undrained: R_u = Δu/σ′3c at which the test ends
     double liquefaction_strain = 0.05; ///< double-amplitude axial strain in a cycle that ends it
-    /// Each cycle: max |q − q_target| within this fraction of the target's range (a warning)
+    /// Each cycle: the largest distance from the programme's target (the deviator or the
+    /// axial strain) within this fraction of the target's range (a warning)
     double tracking_tolerance = 0.05;
     /// The convergence check of the time scaling: this many first cycles run first with twice
     /// the steps per cycle, from the same consolidated state; 0: none.
@@ -46,15 +47,19 @@ struct CyclicSpec : TriaxialCellSpec {
 
 /// One row of a cyclic test's history.csv: the triaxial row, its cycle and target deviator.
 struct CyclicRow : HistoryRow {
-    double cycle = 0.0;    ///< cycles since cyclic loading began (fractional inside a cycle)
-    double q_target = 0.0; ///< [Pa]
+    double cycle = 0.0;         ///< cycles since cyclic loading began (fractional inside a cycle)
+    double q_target = 0.0;      ///< stress control [Pa]
+    double strain_target = 0.0; ///< strain control
 
     template <class V, class Self>
     static void columns(V& v, Self& r) {
         HistoryRow::columns(v, r);
         v.real("cycle", "-", r.cycle, 9,
                "cycles since cyclic loading began (fractional within a cycle); 0 before");
-        v.real("q_target", "Pa", r.q_target, 9, "the deviator the load programme asks for");
+        v.real("q_target", "Pa", r.q_target, 9,
+               "stress control: the deviator the load programme asks for; strain control: 0");
+        v.real("axial_strain_target", "-", r.strain_target, 9,
+               "strain control: the axial strain the load programme asks for; stress control: 0");
     }
 };
 
@@ -64,7 +69,7 @@ struct CycleRow {
     double time = 0.0;
     double permanent_strain = 0.0, permanent_volumetric_strain = 0.0;
     double strain_min = 0.0, strain_max = 0.0, resilient_strain = 0.0;
-    double q_min = 0.0, q_max = 0.0, resilient_modulus = 0.0;
+    double q_min = 0.0, q_max = 0.0, resilient_modulus = 0.0, secant_modulus = 0.0;
     double loop_area = 0.0, damping_ratio = 0.0;
     double tracking_error = 0.0;
     double excess_pore_pressure_max = 0.0, pore_pressure_ratio = 0.0;
@@ -87,12 +92,15 @@ struct CycleRow {
         v.real("q_max", "Pa", r.q_max, 9, "largest deviator measured in the cycle");
         v.real("resilient_modulus", "Pa", r.resilient_modulus, 9,
                "M_r = (q_max − q_min)/ε_r (0 when ε_r ≤ 0)");
+        v.real("secant_modulus", "Pa", r.secant_modulus, 9,
+               "E_sec = (q_max − q_min)/(ε_max − ε_min), the slope between the loop's tips");
         v.real("loop_area", "J/m3", r.loop_area, 9,
                "A_L = ∮ q dε_a over the cycle: the work per unit volume the deviator did");
         v.real("damping_ratio", "-", r.damping_ratio, 6,
                "D = A_L/(4π A_T), A_T = ½ (Δq/2)(Δε_a/2) (ASTM D3999)");
         v.real("tracking_error", "-", r.tracking_error, 6,
-               "max |q − q_target| over the cycle / the target's range");
+               "max |q − q_target| (strain control: |ε_a − ε_target|) over the cycle / the "
+               "target's range");
         v.real("excess_pore_pressure_max", "Pa", r.excess_pore_pressure_max, 9,
                "undrained: the largest Δu in the cycle; drained: 0");
         v.real("pore_pressure_ratio", "-", r.pore_pressure_ratio, 6,
@@ -123,9 +131,9 @@ struct CyclicOutcome : TestOutcome {
     Liquefaction liquefaction = Liquefaction::none;
     double liquefaction_cycle = 0.0; ///< when it ended the test: cycles, fractional
     double max_pore_pressure_ratio = 0.0;
-    /// The last cycle's permanent strains, resilient modulus and damping ratio.
+    /// The last cycle's permanent strains, resilient and secant moduli and damping ratio.
     double permanent_strain = 0.0, permanent_volumetric_strain = 0.0;
-    double resilient_modulus = 0.0, damping_ratio = 0.0;
+    double resilient_modulus = 0.0, secant_modulus = 0.0, damping_ratio = 0.0;
     /// The permanent strain after 1, 10, 100, 1000 and 10000 cycles (0: not reached).
     std::array<double, 5> permanent_strain_at{};
     /// The convergence check: its cycles (0: none), and after them the permanent strain and
@@ -138,7 +146,8 @@ struct CyclicOutcome : TestOutcome {
         io.pod(o.worst_tracking_error), io.pod(o.cycles), io.pod(o.liquefaction);
         io.pod(o.liquefaction_cycle), io.pod(o.max_pore_pressure_ratio);
         io.pod(o.permanent_strain), io.pod(o.permanent_volumetric_strain);
-        io.pod(o.resilient_modulus), io.pod(o.damping_ratio), io.pod(o.permanent_strain_at);
+        io.pod(o.resilient_modulus), io.pod(o.secant_modulus), io.pod(o.damping_ratio);
+        io.pod(o.permanent_strain_at);
         io.pod(o.check_cycles), io.pod(o.check_strain), io.pod(o.check_ru);
         io.pod(o.test_strain), io.pod(o.test_ru);
     }
@@ -176,6 +185,9 @@ class CyclicTriaxialTest : public StagedTest<CyclicRow, CyclicOutcome> {
     /// The cycle `n` (from 1) is done (or ended early: `ended`) with `end` its last row.
     void cycle_done(std::uint64_t n, const CyclicRow& end, bool ended);
     void begin_cycle(double q, double strain);
+    /// Stress control: the axial strain rate that takes the deviator from `q` (its target
+    /// `target`) to the programme's `next`.
+    double deviator_rate(double q, double target, double next, const control::TriaxialStresses& s);
     double axial_strain();
     /// Steps per cycle and cycles of the current run: the check's or the test's.
     std::uint64_t steps_per_cycle() const;

@@ -3,6 +3,7 @@
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/lab/summary_json.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 namespace grainlab::lab {
@@ -17,11 +18,11 @@ std::string summary_fields(const CyclicSummary& s, const char* indent) {
     };
     auto b = [&](const char* k, bool v) { return fmt::format("{}\"{}\": {},\n", indent, k, v); };
     const auto& at = s.permanent_strain_at;
-    return t("drainage", s.drainage) + t("waveform", s.waveform) +
+    return t("drainage", s.drainage) + t("control", s.control) + t("waveform", s.waveform) +
            t("lateral_boundary", s.lateral_boundary) + b("consolidated", s.consolidated) +
            f("confining_Pa", s.confining) + f("amplitude_Pa", s.amplitude) +
            f("mean_deviator_Pa", s.mean) + f("cyclic_stress_ratio", s.csr) +
-           f("cycles", static_cast<double>(s.cycles)) +
+           f("strain_amplitude", s.strain_amplitude) + f("cycles", static_cast<double>(s.cycles)) +
            f("steps_per_cycle", static_cast<double>(s.steps_per_cycle)) +
            f("time_scale_factor", s.time_scale) +
            f("porosity_after_consolidation", s.porosity_consolidated) +
@@ -31,7 +32,8 @@ std::string summary_fields(const CyclicSummary& s, const char* indent) {
            f("permanent_strain_after_100", at[2]) + f("permanent_strain_after_1000", at[3]) +
            f("permanent_strain_after_10000", at[4]) +
            f("share_of_permanent_strain_in_first_1000", s.share_in_first_1000) +
-           f("resilient_modulus_Pa", s.resilient_modulus) + f("damping_ratio", s.damping_ratio) +
+           f("resilient_modulus_Pa", s.resilient_modulus) +
+           f("secant_modulus_Pa", s.secant_modulus) + f("damping_ratio", s.damping_ratio) +
            t("ended_by", s.ended_by) + f("ended_in_cycle", s.ended_in_cycle) +
            b("liquefied", s.liquefied) + f("max_pore_pressure_ratio", s.max_pore_pressure_ratio) +
            f("convergence_check_cycles", static_cast<double>(s.check_cycles)) +
@@ -51,7 +53,36 @@ std::string summary_json(const CyclicSummary& s, const std::vector<std::string>&
 std::string combined_json(const std::vector<CyclicSummary>& tests) {
     std::vector<std::string> fields;
     for (const auto& t : tests) fields.push_back(summary_fields(t, "      "));
-    return combined_json("cyclic_triaxial", {}, fields);
+    return combined_json("cyclic_triaxial", {}, fields, curves_json(tests));
+}
+
+std::string curves_json(const std::vector<CyclicSummary>& tests) {
+    std::vector<double> csr, cycles;
+    for (const CyclicSummary& t : tests)
+        if (t.liquefied) csr.push_back(t.csr), cycles.push_back(t.ended_in_cycle);
+    std::string out;
+    if (const ResistanceCurve c = resistance_curve(csr, cycles); c.a > 0)
+        out += fmt::format("  \"cyclic_resistance\": {{\"points\": {}, \"a\": {:.9g}, "
+                           "\"b\": {:.9g}, \"r2\": {}, \"csr_at_15_cycles\": {:.9g}}},\n",
+                           c.points, c.a, c.b,
+                           std::isfinite(c.r2) ? fmt::format("{:.9g}", c.r2) : "null", c.at(15));
+    // Strain control: each test's secant modulus over the largest at its confining pressure.
+    std::string points;
+    for (const CyclicSummary& t : tests) {
+        if (t.control != "strain") continue;
+        double largest = 0.0;
+        for (const CyclicSummary& u : tests)
+            if (u.control == "strain" && u.confining == t.confining)
+                largest = std::fmax(largest, u.secant_modulus);
+        points += fmt::format("{}    {{\"confining_Pa\": {:.9g}, \"strain_amplitude\": {:.9g}, "
+                              "\"secant_modulus_Pa\": {:.9g}, \"secant_modulus_ratio\": {:.9g}, "
+                              "\"damping_ratio\": {:.9g}}}",
+                              points.empty() ? "" : ",\n", t.confining, t.strain_amplitude,
+                              t.secant_modulus, largest > 0 ? t.secant_modulus / largest : 0.0,
+                              t.damping_ratio);
+    }
+    if (!points.empty()) out += "  \"modulus_and_damping\": [\n" + points + "\n  ],\n";
+    return out;
 }
 
 } // namespace grainlab::lab

@@ -13,7 +13,12 @@ namespace grainlab::lab {
 std::string summary_json(const CyclicSummary& s, const std::vector<std::string>& warnings,
                          bool interrupted);
 
-/// Several confining pressures: each test's summary.
+/// Several tests: each one's summary, after the curves through them (curves_json).
 std::string combined_json(const std::vector<CyclicSummary>& tests);
+
+/// The curves through several tests, as lines of the combined summary: the cyclic resistance
+/// curve of those that liquefied (two or more), and under strain control the secant modulus
+/// (over the largest at the same confining pressure) and damping ratio of each.
+std::string curves_json(const std::vector<CyclicSummary>& tests);
 
 } // namespace grainlab::lab

@@ -21,8 +21,12 @@ engine::World CyclicTriaxialKind::world(const Setup&, const Spec& spec,
 }
 
 std::string CyclicTriaxialKind::title(const Spec& spec) {
-    return fmt::format("cyclic triaxial test, {}, σ3 = {:.4g} kPa", to_string(spec.drainage),
-                       spec.confining / 1e3);
+    return fmt::format(
+        "cyclic triaxial test, {}, σ3 = {:.4g} kPa, {}", to_string(spec.drainage),
+        spec.confining / 1e3,
+        spec.load.control == Control::stress
+            ? fmt::format("CSR {:.3g}", spec.load.csr(spec.confining))
+            : fmt::format("axial strain amplitude {:.3g} %", 100 * spec.load.cyclic_amplitude()));
 }
 
 std::string CyclicTriaxialKind::shearing(const Spec& spec) {
@@ -35,29 +39,48 @@ std::optional<double> CyclicTriaxialKind::snapshot_label(const Row& row, const S
 }
 
 std::string CyclicTriaxialKind::result(const Summary& s, const Spec& spec) {
+    const bool stress = spec.load.control == Control::stress;
     return fmt::format(
-        "porosity after consolidation {:.4f}; {} cycles: permanent axial strain {:.4f} %, "
-        "volumetric {:.4f} %, resilient modulus {:.4g} MPa, damping ratio {:.3f}{}; deviator "
-        "within {:.2f} % of its programme's range",
-        s.porosity_consolidated, s.cycles, 100 * s.permanent_strain,
-        100 * s.permanent_volumetric_strain, s.resilient_modulus / 1e6, s.damping_ratio,
+        "porosity after consolidation {:.4f}; {} cycles: {}, damping ratio {:.3f}{}; {} within "
+        "{:.2f} % of its programme's range",
+        s.porosity_consolidated, s.cycles,
+        stress ? fmt::format("permanent axial strain {:.4f} %, volumetric {:.4f} %, resilient "
+                             "modulus {:.4g} MPa",
+                             100 * s.permanent_strain, 100 * s.permanent_volumetric_strain,
+                             s.resilient_modulus / 1e6)
+               : fmt::format("secant modulus {:.4g} MPa, permanent volumetric strain {:.4f} %",
+                             s.secant_modulus / 1e6, 100 * s.permanent_volumetric_strain),
+        s.damping_ratio,
         (spec.drainage == Drainage::undrained
              ? fmt::format(", largest R_u {:.3f}", s.max_pore_pressure_ratio)
              : std::string()) +
             (s.ended_by.empty()
                  ? std::string()
                  : fmt::format(", ended by the {} in cycle {:.3f}", s.ended_by, s.ended_in_cycle)),
-        100 * s.worst_tracking_error);
+        stress ? "deviator" : "axial strain", 100 * s.worst_tracking_error);
 }
 
 Combined CyclicTriaxialKind::combine(const std::vector<Summary>& tests) {
-    std::string line = "cycles by confining pressure:";
-    for (const Summary& s : tests)
-        line += fmt::format(" {:.4g} kPa (CSR {:.3g}): {};", s.confining / 1e3, s.csr,
-                            s.ended_by.empty() ? fmt::format("{}, all", s.cycles)
-                                               : fmt::format("{:.3f}, ended by the {}",
-                                                             s.ended_in_cycle, s.ended_by));
+    std::string line = "the tests:";
+    std::vector<double> csr, cycles;
+    for (const Summary& s : tests) {
+        line += s.control == "strain"
+                    ? fmt::format(" {:.4g} kPa, ε_cyc {:.3g} %: secant modulus {:.4g} MPa, damping "
+                                  "ratio {:.3f};",
+                                  s.confining / 1e3, 100 * s.strain_amplitude,
+                                  s.secant_modulus / 1e6, s.damping_ratio)
+                    : fmt::format(" {:.4g} kPa, CSR {:.3g}: {} cycles{};", s.confining / 1e3, s.csr,
+                                  s.ended_by.empty() ? fmt::format("{}", s.cycles)
+                                                     : fmt::format("{:.3f}", s.ended_in_cycle),
+                                  s.ended_by.empty() ? "" : ", ended by the " + s.ended_by);
+        if (s.liquefied) csr.push_back(s.csr), cycles.push_back(s.ended_in_cycle);
+    }
     line.pop_back();
+    if (const ResistanceCurve c = resistance_curve(csr, cycles); c.a > 0)
+        line += fmt::format("; cyclic resistance through {} liquefied tests: CSR = {:.3g} N^−{:.3g}"
+                            " (CSR {:.3g} at 15 cycles){}",
+                            c.points, c.a, c.b, c.at(15),
+                            std::isfinite(c.r2) ? fmt::format(", r² {:.3f}", c.r2) : "");
     return {combined_json(tests), line};
 }
 

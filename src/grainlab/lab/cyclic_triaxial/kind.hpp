@@ -13,7 +13,7 @@ namespace grainlab::lab {
 
 struct CyclicTriaxialKind {
     static constexpr const char* name = "cyclic_triaxial";
-    static constexpr const char* level_noun = "confining pressure";
+    static constexpr const char* level_noun = "confining pressure and amplitude";
     using Scenario = CyclicScenario;
     using Spec = CyclicSpec;
     using Row = CyclicRow;
@@ -29,7 +29,6 @@ struct CyclicTriaxialKind {
                        const io::SpecimenData& specimen);
     static engine::World world(const Setup& setup, const Spec& spec,
                                const io::SpecimenData& specimen, const io::RunSettings& run);
-    static double level(const Spec& spec) { return spec.confining; }
     static std::string title(const Spec& spec);
     static std::string apparatus(const Setup&) { return {}; }
     static std::string shearing(const Spec& spec);

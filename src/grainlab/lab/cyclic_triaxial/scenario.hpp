@@ -10,9 +10,34 @@
 
 namespace grainlab::lab {
 
+/// One test per confining pressure and amplitude: a CSR–N curve (stress control) or modulus
+/// and damping curves (strain control) from one scenario.
 struct CyclicScenario : ConfiningTests<CyclicSpec> {
+    std::vector<double> amplitudes{25e3};        ///< stress control [Pa]
+    std::vector<double> strain_amplitudes{1e-4}; ///< strain control
     /// Cycles between snapshots (at the ends of cycles); 0: none.
     double snapshot_every = 0.0;
+
+    const std::vector<double>& amplitude_list() const {
+        return test.load.control == Control::stress ? amplitudes : strain_amplitudes;
+    }
+    std::size_t count() const { return confining.size() * amplitude_list().size(); }
+    /// Test i: the confining pressure i / (amplitudes), the amplitude i % (amplitudes).
+    CyclicSpec spec(std::size_t i) const {
+        const std::size_t n = amplitude_list().size();
+        CyclicSpec t = ConfiningTests::spec(i / n);
+        t.load.amplitude = amplitude_list().at(i % n);
+        return t;
+    }
+    /// "100kPa", and with several amplitudes "100kPa-q25kPa" or "100kPa-ea0.01%".
+    std::string folder(std::size_t i) const {
+        const std::size_t n = amplitude_list().size();
+        std::string f = ConfiningTests::folder(i / n);
+        if (n == 1) return f;
+        const double a = amplitude_list().at(i % n);
+        return f + (test.load.control == Control::stress ? "-q" + stress_folder(a)
+                                                         : fmt::format("-ea{:g}%", 100 * a));
+    }
 
     template <class K, class Self>
     static void keys(K& k, Self& s) {
@@ -20,16 +45,30 @@ struct CyclicScenario : ConfiningTests<CyclicSpec> {
         auto& t = s.test;
         auto& l = t.load;
         cell_stress_keys(k, t, s.confining);
+        k.choice("control", l.control,
+                 io::Choices<Control>{{"stress", Control::stress}, {"strain", Control::strain}},
+                 "stress: the deviator follows the programme (a servo on the platens); strain: "
+                 "the axial strain does (the platens moved), for modulus and damping curves");
         k.choice(
             "waveform", l.waveform,
             io::Choices<Waveform>{{"semi_sine", Waveform::semi_sine}, {"sine", Waveform::sine}},
-            "semi_sine: q = (σ0/2)(1 − cos 2πt/t0) for t ≤ t0, then 0 to the cycle's end; "
-            "sine: q = q0 + q_cyc sin 2πt/T");
-        k.number("amplitude", l.amplitude, Dimension::stress, 1.0, 1e9, "[1 Pa, 1 GPa]",
-                 "semi_sine: the peak deviator σ0; sine: q_cyc");
-        k.when("test.waveform = \"sine\"", l.waveform == Waveform::sine, [&](auto& w) {
-            w.number("mean", l.mean, Dimension::stress, -1e9, 1e9, "[−1 GPa, 1 GPa]",
-                     "sine: the mean deviator q0, reached over the first cycle");
+            "semi_sine: x = (x0/2)(1 − cos 2πt/t0) for t ≤ t0, then 0 to the cycle's end; "
+            "sine: x = x_mean + x_cyc sin 2πt/T (x the deviator or the axial strain)");
+        const bool stress = l.control == Control::stress;
+        k.when("test.control = \"stress\"", stress, [&](auto& w) {
+            w.levels("amplitude", s.amplitudes, Dimension::stress, 1.0, 1e9, "[1 Pa, 1 GPa]",
+                     "semi_sine: the peak deviator σ0; sine: q_cyc. A list: one test each, and "
+                     "the CSR–N curve of those that liquefy");
+            w.when("test.waveform = \"sine\"", l.waveform == Waveform::sine, [&](auto& m) {
+                m.number("mean", l.mean, Dimension::stress, -1e9, 1e9, "[−1 GPa, 1 GPa]",
+                         "sine: the mean deviator q0, reached over the first cycle");
+            });
+        });
+        k.when("test.control = \"strain\"", !stress, [&](auto& w) {
+            w.levels("strain_amplitude", s.strain_amplitudes, Dimension::fraction, 1e-7, 0.1,
+                     "[1e-5 %, 10 %]",
+                     "semi_sine: the peak axial strain; sine: ε_cyc about the consolidated "
+                     "state. A list: one test each, and the modulus and damping curves");
         });
         k.when("test.waveform = \"semi_sine\"", l.waveform == Waveform::semi_sine, [&](auto& w) {
             w.number("load_fraction", l.load_fraction, Dimension::fraction, 1e-3, 1.0,
@@ -48,17 +87,23 @@ struct CyclicScenario : ConfiningTests<CyclicSpec> {
                   "then the rows of one cycle in this many, and of the last");
         k.number("liquefaction_ru", t.liquefaction_ru, Dimension::none, 0.01, 1.0, "[0.01, 1]",
                  "undrained: the pore-pressure ratio Δu/σ′3c that ends the test");
-        k.number("liquefaction_strain", t.liquefaction_strain, Dimension::fraction, 1e-4, 1.0,
-                 "[0.01 %, 100 %]", "the double-amplitude axial strain in a cycle that ends it");
+        k.when("test.control = \"stress\"", stress, [&](auto& w) {
+            w.number("liquefaction_strain", t.liquefaction_strain, Dimension::fraction, 1e-4, 1.0,
+                     "[0.01 %, 100 %]",
+                     "the double-amplitude axial strain in a cycle that ends the test");
+        });
         k.number("tracking_tolerance", t.tracking_tolerance, Dimension::fraction, 1e-4, 1.0,
                  "[0.01 %, 100 %]",
-                 "each cycle: max |q − q_target| within this of the target's range (a warning)");
-        k.integer("convergence_cycles", t.convergence_cycles, 0, 10'000'000,
-                  "0 (none) or this many first cycles run first with twice the steps per cycle, "
-                  "from the same consolidated state: the time scaling's check");
-        k.number("convergence_tolerance", t.convergence_tolerance, Dimension::fraction, 1e-4, 10.0,
-                 "[0.01 %, 1000 %]",
-                 "the check's permanent strain within this of the test's (a warning)");
+                 "each cycle: the largest distance of q (strain control: ε_a) from its target "
+                 "within this of the target's range (a warning)");
+        k.when("test.control = \"stress\"", stress, [&](auto& w) {
+            w.integer("convergence_cycles", t.convergence_cycles, 0, 10'000'000,
+                      "0 (none) or this many first cycles run first with twice the steps per "
+                      "cycle, from the same consolidated state: the time scaling's check");
+            w.number("convergence_tolerance", t.convergence_tolerance, Dimension::fraction, 1e-4,
+                     10.0, "[0.01 %, 1000 %]",
+                     "the check's permanent strain within this of the test's (a warning)");
+        });
         cell_boundary_keys(k, t);
     }
     template <class K, class Self>

@@ -18,10 +18,13 @@ CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec&
     }
     s.confining = spec.confining;
     s.drainage = to_string(spec.drainage);
+    s.control = to_string(spec.load.control);
     s.waveform = to_string(spec.load.waveform);
     s.lateral_boundary = to_string(spec.boundary);
-    s.amplitude = spec.load.amplitude;
-    s.mean = spec.load.waveform == Waveform::sine ? spec.load.mean : 0.0;
+    const bool stress = spec.load.control == Control::stress;
+    s.amplitude = stress ? spec.load.amplitude : 0.0;
+    s.strain_amplitude = stress ? 0.0 : spec.load.amplitude;
+    s.mean = stress && spec.load.waveform == Waveform::sine ? spec.load.mean : 0.0;
     s.csr = spec.load.csr(spec.confining);
     s.cycles = o.cycles;
     s.steps_per_cycle = static_cast<std::uint64_t>(spec.steps_per_cycle);
@@ -32,6 +35,7 @@ CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec&
     if (o.cycles >= 1000 && o.permanent_strain != 0.0)
         s.share_in_first_1000 = o.permanent_strain_at[3] / o.permanent_strain;
     s.resilient_modulus = o.resilient_modulus;
+    s.secant_modulus = o.secant_modulus;
     s.damping_ratio = o.damping_ratio;
     const bool ended = o.liquefaction != Liquefaction::none;
     s.ended_by = ended ? to_string(o.liquefaction) : "";
@@ -49,6 +53,26 @@ CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec&
     s.max_inertial_number = o.max_inertial_number;
     s.consolidated = o.consolidated;
     return s;
+}
+
+ResistanceCurve resistance_curve(const std::vector<double>& csr,
+                                 const std::vector<double>& cycles) {
+    ResistanceCurve c;
+    c.points = csr.size();
+    if (c.points < 2) return c;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t i = 0; i < c.points; ++i) {
+        const double x = std::log(cycles[i]), y = std::log(csr[i]);
+        sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
+    }
+    const double n = static_cast<double>(c.points);
+    const double vxx = sxx - sx * sx / n, vxy = sxy - sx * sy / n, vyy = syy - sy * sy / n;
+    if (!(vxx > 1e-12)) return ResistanceCurve{}; // every N the same: no slope
+    const double slope = vxy / vxx;
+    c.b = -slope;
+    c.a = std::exp((sy - slope * sx) / n);
+    c.r2 = c.points >= 3 && vyy > 0 ? vxy * vxy / (vxx * vyy) : std::nan("");
+    return c;
 }
 
 } // namespace grainlab::lab

@@ -8,6 +8,7 @@
 #include "grainlab/lab/cyclic_triaxial/cyclic_test.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,10 @@ namespace grainlab::lab {
 
 struct CyclicSummary {
     double confining = 0.0; ///< σ′3c [Pa]
-    std::string drainage, waveform, lateral_boundary;
-    double amplitude = 0.0, mean = 0.0, csr = 0.0; ///< [Pa, Pa, -]
+    std::string drainage, control, waveform, lateral_boundary;
+    /// Stress control: the amplitude and mean deviator and the CSR [Pa, Pa, -], else 0.
+    double amplitude = 0.0, mean = 0.0, csr = 0.0;
+    double strain_amplitude = 0.0; ///< strain control, else 0
     std::uint64_t cycles = 0, steps_per_cycle = 0;
     double time_scale = 0.0; ///< the laboratory's period over the simulated one
     double porosity_consolidated = 0.0;
@@ -24,7 +27,8 @@ struct CyclicSummary {
     std::array<double, 5> permanent_strain_at{}; ///< after 1, 10, … 10000 cycles (0: not reached)
     /// ε_p(1000)/ε_p(last), or 0 before 1000 cycles
     double share_in_first_1000 = 0.0;
-    double resilient_modulus = 0.0, damping_ratio = 0.0; ///< of the last cycle
+    /// Of the last cycle.
+    double resilient_modulus = 0.0, secant_modulus = 0.0, damping_ratio = 0.0;
     /// What ended the test before its last cycle ("": nothing), and when (cycles, fractional);
     /// liquefied: an undrained test so ended.
     std::string ended_by;
@@ -41,5 +45,16 @@ struct CyclicSummary {
 
 CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec& spec,
                         const CyclicOutcome& outcome);
+
+/// The cyclic resistance curve CSR = a N^(−b) through the tests that liquefied, (CSR, N) at
+/// N the cycle of liquefaction, fitted to ln CSR against ln N by least squares. Two points
+/// or more of distinct N; r² only from three on (NaN below).
+struct ResistanceCurve {
+    std::size_t points = 0;
+    double a = 0.0, b = 0.0, r2 = 0.0;
+    double at(double cycles) const { return a * std::pow(cycles, -b); }
+};
+/// `csr` and `cycles` of the liquefied tests; points < 2: no curve.
+ResistanceCurve resistance_curve(const std::vector<double>& csr, const std::vector<double>& cycles);
 
 } // namespace grainlab::lab

@@ -24,7 +24,6 @@ struct DirectShearKind {
                        const io::SpecimenData& specimen);
     static engine::World world(const Setup& box, const Spec& spec, const io::SpecimenData& specimen,
                                const io::RunSettings& run);
-    static double level(const Spec& spec) { return spec.normal_stress; }
     static std::string title(const Spec& spec);
     static std::string apparatus(const Setup& box);
     static std::string shearing(const Spec& spec);

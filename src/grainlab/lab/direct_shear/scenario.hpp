@@ -4,6 +4,7 @@
 
 #include "grainlab/io/keys.hpp"
 #include "grainlab/lab/direct_shear/direct_shear_test.hpp"
+#include "grainlab/lab/level_folder.hpp"
 
 #include <fmt/format.h>
 #include <vector>
@@ -24,12 +25,15 @@ struct DirectShearScenario {
         t.normal_stress = normal_stresses.at(i);
         return t;
     }
+    /// The sub-folder of test i when there are several.
+    std::string folder(std::size_t i) const { return stress_folder(normal_stresses.at(i)); }
 
     template <class K, class Self>
     static void keys(K& k, Self& s) {
         using io::Dimension;
         auto& t = s.test;
-        k.stresses("normal_stress", s.normal_stresses, "σ_n, one test per value");
+        k.levels("normal_stress", s.normal_stresses, io::Dimension::stress, 1.0, 1e9,
+                 "[1 Pa, 1 GPa]", "σ_n, one test per value");
         k.choice("control", t.control,
                  io::Choices<NormalControl>{{"load", NormalControl::load},
                                             {"stress", NormalControl::stress},

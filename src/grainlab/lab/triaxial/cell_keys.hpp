@@ -5,6 +5,7 @@
 // keys.
 
 #include "grainlab/io/keys.hpp"
+#include "grainlab/lab/level_folder.hpp"
 #include "grainlab/lab/triaxial/apparatus.hpp"
 
 #include <vector>
@@ -23,6 +24,8 @@ struct ConfiningTests {
         t.confining = confining.at(i);
         return t;
     }
+    /// The sub-folder of test i when there are several.
+    std::string folder(std::size_t i) const { return stress_folder(confining.at(i)); }
 };
 
 template <class K, class T, class C>
@@ -31,7 +34,8 @@ void cell_stress_keys(K& k, T& t, C& confining) {
         "drainage", t.drainage,
         io::Choices<Drainage>{{"drained", Drainage::drained}, {"undrained", Drainage::undrained}},
         "drained: σ3 held by the servo; undrained: constant volume, Δu = σ3,0 − σ3");
-    k.stresses("confining", confining, "σ3, one test per value");
+    k.levels("confining", confining, io::Dimension::stress, 1.0, 1e9, "[1 Pa, 1 GPa]",
+             "σ3, one test per value");
 }
 
 template <class K, class T>

@@ -26,7 +26,6 @@ struct TriaxialKind {
                        const io::SpecimenData& specimen);
     static engine::World world(const Setup& setup, const Spec& spec,
                                const io::SpecimenData& specimen, const io::RunSettings& run);
-    static double level(const Spec& spec) { return spec.confining; }
     static std::string title(const Spec& spec);
     static std::string apparatus(const Setup&) { return {}; }
     static std::string shearing(const Spec& spec);
