@@ -375,3 +375,49 @@ TEST(CyclicTriaxial, TheConvergenceCheckComesFirstResumesAndLeavesTheTestAsItWou
     EXPECT_EQ(plain.world.state_hash(), r->specimen.world.state_hash());
     EXPECT_EQ(a.outcome().steps, c.outcome().steps);
 }
+
+TEST(LoadProgramme, ATableOfTheSemiSineIsTheSemiSineAndItsStartIsReachedOverTheFirstCycle) {
+    // 41 points of the haversine from 0 to σ0: linear between them, within σ0 (π/40)²/4 of it.
+    LoadProgramme sine;
+    sine.amplitude = 50e3;
+    std::vector<std::vector<double>> rows;
+    for (int k = 0; k <= 40; ++k) rows.push_back({0.05 * k, sine.target(k / 40.0, 1.0)});
+    LoadProgramme table;
+    table.set_table(rows);
+    EXPECT_EQ(table.cyclic_amplitude(), sine.cyclic_amplitude());
+    const double bound = 50e3 * std::pow(std::numbers::pi / 40, 2) / 4;
+    for (int j = 0; j <= 1000; ++j)
+        EXPECT_NEAR(table.target(j / 1000.0, 1.0), sine.target(j / 1000.0, 1.0), bound);
+    // A table that starts at 20 kPa starts the first cycle at 0 and is itself from the second.
+    for (auto& r : rows) r[1] += 20e3;
+    table.set_table(rows);
+    EXPECT_EQ(table.target(0.0, 0.0), 0.0);
+    EXPECT_NEAR(table.target(0.5, 0.0), 50e3 + 10e3, 1e-9);
+    EXPECT_NEAR(table.target(0.5, 1.0), 70e3, 1e-9);
+    EXPECT_NEAR(table.target(1.0, 0.0), 20e3, 1e-9);
+}
+
+TEST(CyclicTriaxial, TheDeviatorFollowsAUsersTable) {
+    // A two-level cycle given as a table (a loading to 40 kPa, a partial unloading to 20 kPa, a
+    // reloading to 40 kPa and the unloading to 0, each a haversine of 11 points): the servo
+    // tracks it within its tolerance.
+    std::vector<std::vector<double>> rows;
+    const double levels[] = {0.0, 40e3, 20e3, 40e3, 0.0};
+    for (int leg = 0; leg < 4; ++leg)
+        for (int k = leg == 0 ? 0 : 1; k <= 10; ++k) {
+            const double f = 0.5 * (1 - std::cos(std::numbers::pi * k / 10));
+            rows.push_back(
+                {0.25 * leg + 0.025 * k, levels[leg] + f * (levels[leg + 1] - levels[leg])});
+        }
+    CyclicSpec t = semi_sine(0.0, 2);
+    t.load.set_table(rows);
+    const Outcome r = cyclic(dense(), t);
+    ASSERT_EQ(r.cycles.size(), 2u);
+    for (const CycleRow& c : r.cycles) {
+        std::printf("cycle %llu: q %.4g..%.4g kPa, tracking %.4f\n",
+                    static_cast<unsigned long long>(c.cycle), c.q_min / 1e3, c.q_max / 1e3,
+                    c.tracking_error);
+        EXPECT_LT(c.tracking_error, t.tracking_tolerance);
+        EXPECT_NEAR(c.q_max, 40e3, 0.05 * 40e3);
+    }
+}

@@ -422,6 +422,15 @@ TEST(RunScenario, TheResolvedScenarioReadsBackToItself) {
                                               "max_displacement = \"0.2 mm\"\nbaffle = \"20 mm\"\n";
     expect_round_trip(shear_test, {});
     expect_round_trip(shear_test, {"test.control=\"volume\""});
+    const std::string cyclic = specimen + "[test]\ntype = \"cyclic_triaxial\"\n"
+                                          "confining = \"28 kPa\"\n";
+    expect_round_trip(cyclic, {});
+    expect_round_trip(cyclic, {"test.amplitude=[\"8 kPa\", \"16 kPa\"]", "test.waveform=\"sine\"",
+                               "test.mean=\"4 kPa\"", "test.drainage=\"undrained\""});
+    expect_round_trip(cyclic, {"test.control=\"strain\"", "test.strain_amplitude=[\"0.01 %\"]"});
+    expect_round_trip(cyclic, {"test.waveform=\"table\"",
+                               "test.table=[[\"0 s\", \"0 kPa\"], [\"0.2 s\", \"9 kPa\"], "
+                               "[\"0.5 s\", \"0 kPa\"]]"});
 }
 
 TEST(RunScenario, CyclicAmplitudesAreOneTestEachInAFolderOfItsOwn) {
@@ -452,9 +461,46 @@ confining = ["50 kPa", "100 kPa"]
     has(error_of(head + "amplitude = [\"8 kPa\", \"8.01 kPa\"]\n"),
         "test.amplitude[1]: = 8.01 kPa is within 1 % of value [0] = 8 kPa");
     has(error_of(head + "strain_amplitude = \"0.1 %\"\n"),
-        "test.strain_amplitude: is used with test.control = \"strain\" only");
+        "test.strain_amplitude: is used with test.control = \"strain\" and test.waveform is not "
+        "\"table\" only");
     has(error_of(head + "control = \"strain\"\namplitude = \"8 kPa\"\n"),
-        "test.amplitude: is used with test.control = \"stress\" only");
+        "test.amplitude: is used with test.control = \"stress\" and test.waveform is not "
+        "\"table\" only");
     has(error_of(head + "control = \"strain\"\nstrain_amplitude = \"20 %\"\n"),
         "test.strain_amplitude: = 20 %; accepted: [1e-5 %, 10 %]");
+}
+
+TEST(RunScenario, ACyclicTableIsOneLaboratoryCycleThatEndsWhereItBegins) {
+    const std::string head = R"(
+[specimen]
+prepare = "prep.toml"
+[test]
+type = "cyclic_triaxial"
+confining = "100 kPa"
+waveform = "table"
+)";
+    const lab::RunScenario s = lab::read_run_scenario(
+        write(head + "table = [[\"0 s\", \"0 kPa\"], [\"500 ms\", \"30 kPa\"], "
+                     "[\"2 s\", \"0 kPa\"]]\n"),
+        {});
+    const auto& c = s.as<lab::CyclicScenario>();
+    ASSERT_EQ(c.count(), 1u);
+    const lab::CyclicSpec t = c.spec(0);
+    EXPECT_EQ(t.frequency, 0.5); // the table's period, 2 s
+    EXPECT_EQ(t.load.cyclic_amplitude(), 15e3);
+    EXPECT_EQ(t.load.phases, (std::vector<double>{0.0, 0.25, 1.0}));
+    has(error_of(head + "table = [[\"0 s\", \"0 kPa\"], [\"1 s\", \"30 kPa\"]]\n"),
+        "test.table: ends at 30000, not where it begins (0)");
+    has(error_of(head + "table = [[\"0.1 s\", \"0 kPa\"], [\"1 s\", \"0 kPa\"]]\n"),
+        "test.table: starts at 0.1 s; the first row is the cycle's start, time 0");
+    has(error_of(head + "table = [[\"0 s\", \"0 kPa\"], [\"1 s\", \"5 kPa\"], [\"1 s\", "
+                        "\"0 kPa\"]]\n"),
+        "test.table: row 2 at 1 s does not follow row 1 at 1 s: times must increase");
+    has(error_of(head + "table = [[\"0 s\", \"0 kPa\"], [\"1 mm\", \"0 kPa\"]]\n"),
+        "unit \"mm\" is not accepted here; accepted: s, ms, min, h");
+    has(error_of(head), "test.table: is required with test.waveform = \"table\"");
+    has(error_of(head + "amplitude = \"8 kPa\"\ntable = [[0, 0], [1, 5], [2, 0]]\n"),
+        "test.amplitude: is used with test.control = \"stress\" and test.waveform is not");
+    has(error_of(head + "frequency = \"1 Hz\"\ntable = [[0, 0], [1, 5], [2, 0]]\n"),
+        "test.frequency: is used with test.waveform is not \"table\" only");
 }

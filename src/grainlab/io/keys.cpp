@@ -143,6 +143,16 @@ void KeyWriter::levels(const char* name, const std::vector<double>& v, Dimension
                    : fmt::format("{} = [{}]\n", name, list_of(v));
 }
 
+void KeyWriter::rows(const char* name, const std::vector<std::vector<double>>& v,
+                     const std::vector<Dimension>& dims, const char*) {
+    if (v.empty()) return;
+    std::string rows, units;
+    for (const auto& r : v) rows += fmt::format("{}[{}]", rows.empty() ? "" : ", ", list_of(r));
+    for (Dimension d : dims)
+        units += fmt::format("{}{}", units.empty() ? "" : ", ", *si_name(d) ? si_name(d) : "-");
+    keys_ += fmt::format("{} = [{}]  # [{}]\n", name, rows, units);
+}
+
 void KeyWriter::spheres(const char* name, const std::vector<measure::SphereRegion>& v,
                         const char*) {
     if (v.empty()) return;

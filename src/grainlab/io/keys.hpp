@@ -232,6 +232,8 @@ class KeyWriter {
     void levels(const char* name, const std::vector<double>& v, Dimension d, double, double,
                 const std::string&, const char*);
     void spheres(const char* name, const std::vector<measure::SphereRegion>& v, const char*);
+    void rows(const char* name, const std::vector<std::vector<double>>& v,
+              const std::vector<Dimension>& dims, const char*);
     template <class F>
     void table(const char* name, const char*, F&& keys) {
         KeyWriter sub(prefix_ + "." + name);

@@ -29,7 +29,7 @@ const std::vector<Unit>& units(Dimension d) {
         fraction{{"%", 1e-2}}, rate{{"1/s", 1}, {"/s", 1}, {"%/s", 1e-2}, {"%/min", 1e-2 / 60}},
         force{{"N", 1}, {"kN", 1e3}, {"MN", 1e6}},
         speed{{"m/s", 1}, {"mm/s", 1e-3}, {"mm/min", 1e-3 / 60}, {"cm/s", 1e-2}},
-        frequency{{"Hz", 1}, {"kHz", 1e3}};
+        frequency{{"Hz", 1}, {"kHz", 1e3}}, time{{"s", 1}, {"ms", 1e-3}, {"min", 60}, {"h", 3600}};
     switch (d) {
     case Dimension::length:
         return length;
@@ -49,6 +49,8 @@ const std::vector<Unit>& units(Dimension d) {
         return speed;
     case Dimension::frequency:
         return frequency;
+    case Dimension::time:
+        return time;
     case Dimension::none:
         return none;
     }
@@ -91,6 +93,8 @@ const char* si_name(Dimension d) {
         return "m/s";
     case Dimension::frequency:
         return "Hz";
+    case Dimension::time:
+        return "s";
     case Dimension::none:
         return "";
     }

@@ -24,7 +24,8 @@ enum class Dimension {
     rate,
     force,
     speed,
-    frequency
+    frequency,
+    time
 };
 /// The SI unit of values of that dimension ("" for plain numbers and fractions).
 const char* si_name(Dimension d);

@@ -17,7 +17,14 @@ const char* to_string(Control c) {
 }
 
 const char* to_string(Waveform w) {
-    return w == Waveform::semi_sine ? "semi-sine" : "sine";
+    switch (w) {
+    case Waveform::semi_sine:
+        return "semi-sine";
+    case Waveform::sine:
+        return "sine";
+    default:
+        return "table";
+    }
 }
 
 const char* to_string(Liquefaction l) {
@@ -104,10 +111,13 @@ void CyclicTriaxialTest::start_cycles() {
         "{} cyclic loading: {} {} {}, {} cycles of {} steps (a simulated period of "
         "{:.3g} s: the laboratory's {:.3g} Hz cycle {:.3g} times faster){}",
         to_string(spec_.drainage), to_string(l.waveform), stress ? "deviator" : "axial strain",
-        l.waveform == Waveform::semi_sine
-            ? fmt::format("from 0 to {} over {:.3g} of each cycle", value(l.amplitude),
-                          l.load_fraction)
-            : fmt::format("{} ± {}", value(l.mean), value(l.amplitude)),
+        l.waveform == Waveform::semi_sine ? fmt::format("from 0 to {} over {:.3g} of each cycle",
+                                                        value(l.amplitude), l.load_fraction)
+        : l.waveform == Waveform::sine
+            ? fmt::format("{} ± {}", value(l.mean), value(l.amplitude))
+            : fmt::format("of {} points spanning {} to {}", l.values.size(),
+                          value(*std::min_element(l.values.begin(), l.values.end())),
+                          value(*std::max_element(l.values.begin(), l.values.end()))),
         cycle_count(), steps_per_cycle(), period, spec_.frequency, 1.0 / (spec_.frequency * period),
         stress ? fmt::format(", CSR {:.3g}", l.csr(spec_.confining)) : std::string()));
     prev_ = row("shear", 0.0, 0.0);

@@ -6,15 +6,19 @@
 //              the intermittent semi-sine of the embankment-fill study, 2020, its eq. 3;
 //              f0 = 1 is the continuous haversine from 0 to x0);
 //   sine       x = x_mean + x_cyc sin 2πφ (two-way about x_mean, reached over the first
-//              cycle; strain control: about the consolidated state).
+//              cycle; strain control: about the consolidated state);
+//   table      x linear between the points (φ_k, x_k) of a user's cycle, from φ = 0 to 1 and
+//              back where it began (x_0), x_0 reached over the first cycle.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace grainlab::lab {
 
 enum class Control { stress, strain };
-enum class Waveform { semi_sine, sine };
+enum class Waveform { semi_sine, sine, table };
 
 struct LoadProgramme {
     Control control = Control::stress;
@@ -24,15 +28,37 @@ struct LoadProgramme {
     double amplitude = 25e3;
     double mean = 0.0;          ///< sine: x_mean (stress control only) [Pa]
     double load_fraction = 1.0; ///< semi_sine: t0/T, (0, 1]
+    /// table: the phases φ_k (0 first, 1 last, increasing) and the targets x_k there.
+    std::vector<double> phases, values;
 
+    /// A table of (time, target) rows over one laboratory cycle, from time 0 to its period:
+    /// the phases are the times over the last one, and `amplitude` half the targets' range.
+    void set_table(const std::vector<std::vector<double>>& rows) {
+        waveform = Waveform::table;
+        phases.clear(), values.clear();
+        for (const auto& r : rows) phases.push_back(r[0] / rows.back()[0]), values.push_back(r[1]);
+        const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+        amplitude = 0.5 * (*hi - *lo);
+    }
     /// The target (deviator [Pa] or axial strain) at phase `phase` of cycle `cycle` (from 0).
     double target(double phase, double cycle) const {
         constexpr double two_pi = 2.0 * std::numbers::pi;
-        if (waveform == Waveform::semi_sine)
+        const double ramp = std::fmin(1.0, cycle + phase); // 0 to 1 over the first cycle
+        switch (waveform) {
+        case Waveform::semi_sine:
             return phase <= load_fraction
                        ? 0.5 * amplitude * (1.0 - std::cos(two_pi * phase / load_fraction))
                        : 0.0;
-        return mean * std::fmin(1.0, cycle + phase) + amplitude * std::sin(two_pi * phase);
+        case Waveform::sine:
+            return mean * ramp + amplitude * std::sin(two_pi * phase);
+        case Waveform::table: {
+            const std::size_t k = static_cast<std::size_t>(
+                std::upper_bound(phases.begin() + 1, phases.end() - 1, phase) - phases.begin());
+            const double f = (phase - phases[k - 1]) / (phases[k] - phases[k - 1]);
+            return values[k - 1] + f * (values[k] - values[k - 1]) - (1.0 - ramp) * values[0];
+        }
+        }
+        return 0.0;
     }
     /// The cyclic amplitude, half the target's range (q_cyc or ε_cyc).
     double cyclic_amplitude() const {
