@@ -179,8 +179,9 @@ TEST(CyclicTriaxial, UnderStrainControlTheModulusFallsAndTheDampingRisesWithTheA
 }
 
 TEST(CyclicResistance, APowerLawThroughItsPointsIsRecovered) {
-    // CSR = 0.3 N^−0.25 at N = 2, 8, 32: the fit gives a, b and r² = 1; through two points it
-    // gives no r²; points of one N give no curve.
+    // CSR = 0.3 N^−0.25 at N = 2, 8, 32: the fit gives a, b and r² = 1, and CSR at 15 cycles;
+    // through two points it gives no r², and none at 15 cycles outside them; points of one N
+    // give no curve.
     std::vector<double> csr, n;
     for (double x : {2.0, 8.0, 32.0}) n.push_back(x), csr.push_back(0.3 * std::pow(x, -0.25));
     const ResistanceCurve c = resistance_curve(csr, n);
@@ -188,10 +189,11 @@ TEST(CyclicResistance, APowerLawThroughItsPointsIsRecovered) {
     EXPECT_NEAR(c.a, 0.3, 1e-12);
     EXPECT_NEAR(c.b, 0.25, 1e-12);
     EXPECT_NEAR(c.r2, 1.0, 1e-12);
-    EXPECT_NEAR(c.at(15), 0.3 * std::pow(15.0, -0.25), 1e-12);
+    EXPECT_NEAR(c.at_15(), 0.3 * std::pow(15.0, -0.25), 1e-12);
     const ResistanceCurve two = resistance_curve({csr[0], csr[2]}, {n[0], n[2]});
     EXPECT_NEAR(two.b, 0.25, 1e-12);
     EXPECT_TRUE(std::isnan(two.r2));
+    EXPECT_TRUE(std::isnan(resistance_curve({csr[0], csr[1]}, {n[0], n[1]}).at_15())); // N 2–8
     EXPECT_EQ(resistance_curve({0.1, 0.2}, {5.0, 5.0}).points, 0u);
     EXPECT_EQ(resistance_curve({0.1}, {5.0}).a, 0.0);
 }

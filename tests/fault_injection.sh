@@ -3,7 +3,7 @@
 # at the first write into each of its temporaries, at the rename of a prepared specimen and at a
 # checkpoint's write and rename (tests/fault_shim.cpp injects them). After each:
 #  - every finished file there is whole: byte for byte the uninterrupted run's, or for a .pvd
-#    collection an earlier whole version;
+#    collection or history.csv (rewritten while the run goes on) an earlier whole version;
 #  - a rerun, or `grainlab resume` where a checkpoint exists, gives the uninterrupted run's
 #    history, summary and snapshots byte for byte and leaves no temporary behind;
 #  - a checkpoint killed while written, or whose disk is full, leaves the one before it, from
@@ -54,6 +54,12 @@ check_whole() {
         { echo "$what: $f is not whole"; exit 1; }
     elif ! cmp -s "$out/$f" "reference/$f"; then
       [ "$f" = ./scenario.toml ] && continue # it names its run folder
+      # history.csv is rewritten every 10 s while the run goes on: a slow run (a sanitized
+      # build) may leave such an earlier whole version, its rows the first of the final one.
+      if [ "$f" = ./history.csv ] && [ "$(tail -c 1 "$out/$f" | od -An -c | tr -d ' ')" = '\n' ] &&
+        head -c "$(stat -c %s "$out/$f")" "reference/$f" | cmp -s - "$out/$f"; then
+        continue
+      fi
       echo "$what: $f differs from the uninterrupted run's"; exit 1
     fi
   done

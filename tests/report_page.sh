@@ -18,9 +18,12 @@ node "$source/web/test/report_page.mjs" run
 "$grainlab" run "$source/examples/quick/triaxial-membrane.toml" --out sleeve --overwrite \
   --set 'test.final_strain="1.5 %"' --set 'output.snapshot_every="0.5 %"'
 node "$source/web/test/report_page.mjs" sleeve
-# Three short cycles with a snapshot at the end of each: the per-cycle charts.
+# Three short cycles with a snapshot at the end of the second (chosen) and of the last: the
+# per-cycle charts; the snapshots are at cycles 0 (the reference), 2 and 3.
 "$grainlab" run "$source/examples/quick/cyclic.toml" --out cyclic --overwrite \
-  --set test.cycles=3 --set test.steps_per_cycle=2000 --set output.snapshot_every=1
+  --set test.cycles=3 --set test.steps_per_cycle=2000 --set 'output.snapshot_cycles=[2]'
+shots=$(grep -o 'timestep="[0-9.]*"' cyclic/snapshots/particles.pvd | tr '\n' ' ')
+[ "$shots" = 'timestep="0" timestep="2" timestep="3" ' ] || { echo "snapshots at: $shots"; exit 1; }
 node "$source/web/test/report_page.mjs" cyclic
 # Strain-controlled cycles at two amplitudes: the secant modulus and the modulus reduction curve.
 "$grainlab" run "$source/examples/quick/cyclic-strain.toml" --out strain --overwrite \

@@ -427,7 +427,8 @@ TEST(RunScenario, TheResolvedScenarioReadsBackToItself) {
     expect_round_trip(cyclic, {});
     expect_round_trip(cyclic, {"test.amplitude=[\"8 kPa\", \"16 kPa\"]", "test.waveform=\"sine\"",
                                "test.mean=\"4 kPa\"", "test.drainage=\"undrained\""});
-    expect_round_trip(cyclic, {"test.control=\"strain\"", "test.strain_amplitude=[\"0.01 %\"]"});
+    expect_round_trip(cyclic, {"test.control=\"strain\"", "test.strain_amplitude=[\"0.01 %\"]",
+                               "output.snapshot_cycles=[1, 10]"});
     expect_round_trip(cyclic, {"test.waveform=\"table\"",
                                "test.table=[[\"0 s\", \"0 kPa\"], [\"0.2 s\", \"9 kPa\"], "
                                "[\"0.5 s\", \"0 kPa\"]]"});
@@ -468,6 +469,18 @@ confining = ["50 kPa", "100 kPa"]
         "\"table\" only");
     has(error_of(head + "control = \"strain\"\nstrain_amplitude = \"20 %\"\n"),
         "test.strain_amplitude: = 20 %; accepted: [1e-5 %, 10 %]");
+
+    // Snapshots at chosen cycles: an increasing list of cycle numbers.
+    const lab::RunScenario shots =
+        lab::read_run_scenario(write(head + "[output]\nsnapshot_cycles = [1, 10, 1000]\n"), {});
+    EXPECT_EQ(shots.as<lab::CyclicScenario>().snapshot_cycles,
+              (std::vector<std::int64_t>{1, 10, 1000}));
+    has(error_of(head + "[output]\nsnapshot_cycles = [10, 10]\n"),
+        "output.snapshot_cycles[1]: = 10 does not exceed the value before it, 10");
+    has(error_of(head + "[output]\nsnapshot_cycles = [0]\n"),
+        "output.snapshot_cycles[0]: = 0; accepted range: [1, 10000000]");
+    has(error_of(head + "[output]\nsnapshot_cycles = [1.5]\n"),
+        "output.snapshot_cycles[0]: must be an integer");
 }
 
 TEST(RunScenario, ACyclicTableIsOneLaboratoryCycleThatEndsWhereItBegins) {

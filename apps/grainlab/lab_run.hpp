@@ -17,7 +17,9 @@
 #include "run.hpp"
 #include "run_support.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <optional>
@@ -30,9 +32,10 @@ namespace grainlab::app {
 /// rotations). Keeps the time spent writing them.
 class ShearSnapshots {
   public:
-    /// `every`: the labels between snapshots (0: none).
-    ShearSnapshots(const std::filesystem::path& dir, double every) : every_(every) {
-        if (every > 0) series_.emplace(dir / "snapshots");
+    /// `every`: the labels between snapshots (0: none); `at`: labels that get one too.
+    ShearSnapshots(const std::filesystem::path& dir, double every, std::vector<double> at)
+        : every_(every), at_(std::move(at)) {
+        if (every > 0 || !at_.empty()) series_.emplace(dir / "snapshots");
     }
     /// After a row with that label (none: not shearing).
     void row(engine::World& world, std::optional<double> label) {
@@ -40,7 +43,8 @@ class ShearSnapshots {
         if (series_->count() == 0) {
             world.start_rotation_tracking();
             series_->set_reference(world);
-        } else if (*label < series_->last_label() + every_ * (1 - 1e-9)) {
+        } else if (!chosen(*label) &&
+                   (every_ <= 0 || *label < series_->last_label() + every_ * (1 - 1e-9))) {
             return;
         }
         write(world, *label);
@@ -59,12 +63,17 @@ class ShearSnapshots {
     }
 
   private:
+    bool chosen(double label) const {
+        return std::any_of(at_.begin(), at_.end(),
+                           [&](double a) { return std::fabs(label - a) <= 1e-9 * a; });
+    }
     void write(const engine::World& world, double label) {
         const auto t = std::chrono::steady_clock::now();
         series_->write(world, label);
         seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     }
     double every_;
+    std::vector<double> at_;
     std::optional<output::SnapshotSeries> series_;
     double seconds_ = 0.0;
 };
@@ -77,6 +86,15 @@ double snapshot_spacing(const typename K::Scenario& t) {
         return K::snapshot_spacing(t);
     else
         return 100 * t.snapshot_every;
+}
+
+/// The labels chosen for a snapshot of their own: the kind's, or none.
+template <lab::LabTestKind K>
+std::vector<double> snapshot_labels(const typename K::Scenario& t) {
+    if constexpr (requires { K::snapshot_labels(t); })
+        return K::snapshot_labels(t);
+    else
+        return {};
 }
 
 /// Runs every test of the scenario `s` (its test's keys `t`) into the run folder `out`, from
@@ -131,7 +149,7 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
             world.timestep(), K::shearing(spec), steps,
             static_cast<double>(world.particles().size()) * steps / (3e6 * o.threads), o.threads));
 
-        ShearSnapshots snapshots(dir, snapshot_spacing<K>(t));
+        ShearSnapshots snapshots(dir, snapshot_spacing<K>(t), snapshot_labels<K>(t));
         const typename K::Test* running = nullptr;
         auto last_write = Clock::now();
         const auto t0 = Clock::now();
@@ -181,7 +199,8 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
     if (s.report && !o.no_report)
         log.line(fmt::format("report: {} (open it in a browser; grainlab report {} remakes it)",
                              report::write_report(out).string(), out.string()));
-    const char* shots = t.snapshot_every > 0 ? ", snapshots/" : "";
+    const char* shots =
+        t.snapshot_every > 0 || !snapshot_labels<K>(t).empty() ? ", snapshots/" : "";
     log.line(several
                  ? fmt::format(
                        "results in {}/ (summary.json of every test with the curves through them, "

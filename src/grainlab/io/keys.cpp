@@ -60,6 +60,27 @@ void KeyReader::levels(const char* name, std::vector<double>& out, Dimension d, 
     }
 }
 
+void KeyReader::integers(const char* name, std::vector<std::int64_t>& out, std::int64_t lo,
+                         std::int64_t hi, const char*) {
+    if (declare(name)) return;
+    if (!t_.has(name)) return;
+    const toml::array* a = t_.node(name).as_array();
+    if (!a) t_.fail(name, fmt::format("must be a list of integers in [{}, {}]", lo, hi));
+    out.clear();
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const std::string k = fmt::format("{}[{}]", name, i);
+        const auto v = a->get(i)->value<std::int64_t>();
+        if (!v || !a->get(i)->is_integer()) t_.fail(k, "must be an integer");
+        if (*v < lo || *v > hi)
+            t_.fail(k, fmt::format("= {}; accepted range: [{}, {}]", *v, lo, hi));
+        if (!out.empty() && *v <= out.back())
+            t_.fail(k, fmt::format("= {} does not exceed the value before it, {}: the list must "
+                                   "increase",
+                                   *v, out.back()));
+        out.push_back(*v);
+    }
+}
+
 void KeyReader::spheres(const char* name, std::vector<measure::SphereRegion>& out, const char*) {
     if (declare(name)) return;
     if (!t_.has(name)) return;
@@ -141,6 +162,14 @@ void KeyWriter::levels(const char* name, const std::vector<double>& v, Dimension
     const char* unit = si_name(d);
     keys_ += *unit ? fmt::format("{} = [{}]  # {}\n", name, list_of(v), unit)
                    : fmt::format("{} = [{}]\n", name, list_of(v));
+}
+
+void KeyWriter::integers(const char* name, const std::vector<std::int64_t>& v, std::int64_t,
+                         std::int64_t, const char*) {
+    if (v.empty()) return;
+    std::string list;
+    for (std::int64_t x : v) list += fmt::format("{}{}", list.empty() ? "" : ", ", x);
+    keys_ += fmt::format("{} = [{}]\n", name, list);
 }
 
 void KeyWriter::rows(const char* name, const std::vector<std::vector<double>>& v,

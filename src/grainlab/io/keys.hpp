@@ -5,6 +5,7 @@
 //   k.number(name, field, dimension, lo, hi, range, doc)  a quantity in [lo, hi], units per
 //                                                         the dimension (toml_reader.hpp);
 //   k.integer(name, field, lo, hi, doc);
+//   k.integers(name, field, lo, hi, doc)   an increasing list of integers in [lo, hi] (optional);
 //   k.boolean(name, field, doc);
 //   k.choice(name, field, {{"text", value}, …}, doc);
 //   k.text(name, field, doc)                        a string;
@@ -101,6 +102,8 @@ class KeyReader {
         if (declare(name)) return;
         v = static_cast<I>(t_.integer(name, static_cast<std::int64_t>(v), lo, hi));
     }
+    void integers(const char* name, std::vector<std::int64_t>& v, std::int64_t lo, std::int64_t hi,
+                  const char*);
     void boolean(const char* name, bool& v, const char*) {
         if (declare(name)) return;
         v = t_.boolean(name, v);
@@ -214,6 +217,8 @@ class KeyWriter {
     void integer(const char* name, I v, std::int64_t, std::int64_t, const char*) {
         keys_ += fmt::format("{} = {}\n", name, v);
     }
+    void integers(const char* name, const std::vector<std::int64_t>& v, std::int64_t, std::int64_t,
+                  const char*);
     void boolean(const char* name, bool v, const char*) {
         keys_ += fmt::format("{} = {}\n", name, v);
     }
@@ -278,6 +283,10 @@ class KeyReference {
     template <class I>
     void integer(const char* name, I v, std::int64_t lo, std::int64_t hi, const char* doc) {
         row(name, "integer", fmt::format("{}", v), fmt::format("[{}, {}]", lo, hi), doc);
+    }
+    void integers(const char* name, const std::vector<std::int64_t>&, std::int64_t lo,
+                  std::int64_t hi, const char* doc) {
+        row(name, "list of integers, increasing", "none", fmt::format("[{}, {}]", lo, hi), doc);
     }
     void boolean(const char* name, bool v, const char* doc) {
         row(name, "true or false", fmt::format("{}", v), "", doc);

@@ -9,6 +9,10 @@
 namespace grainlab::lab {
 
 namespace {
+std::string json_or_null(double v) {
+    return std::isfinite(v) ? fmt::format("{:.9g}", v) : "null";
+}
+
 std::string summary_fields(const CyclicSummary& s, const char* indent) {
     auto f = [&](const char* k, double v, bool last = false) {
         return io::json_number_line(indent, k, v, last);
@@ -63,9 +67,10 @@ std::string curves_json(const std::vector<CyclicSummary>& tests) {
     std::string out;
     if (const ResistanceCurve c = resistance_curve(csr, cycles); c.a > 0)
         out += fmt::format("  \"cyclic_resistance\": {{\"points\": {}, \"a\": {:.9g}, "
-                           "\"b\": {:.9g}, \"r2\": {}, \"csr_at_15_cycles\": {:.9g}}},\n",
-                           c.points, c.a, c.b,
-                           std::isfinite(c.r2) ? fmt::format("{:.9g}", c.r2) : "null", c.at(15));
+                           "\"b\": {:.9g}, \"r2\": {}, \"cycles_min\": {:.9g}, "
+                           "\"cycles_max\": {:.9g}, \"csr_at_15_cycles\": {}}},\n",
+                           c.points, c.a, c.b, json_or_null(c.r2), c.n_min, c.n_max,
+                           json_or_null(c.at_15()));
     // Strain control: each test's secant modulus over the largest at its confining pressure.
     std::string points;
     for (const CyclicSummary& t : tests) {

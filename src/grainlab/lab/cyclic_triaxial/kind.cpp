@@ -77,10 +77,13 @@ Combined CyclicTriaxialKind::combine(const std::vector<Summary>& tests) {
     }
     line.pop_back();
     if (const ResistanceCurve c = resistance_curve(csr, cycles); c.a > 0)
-        line += fmt::format("; cyclic resistance through {} liquefied tests: CSR = {:.3g} N^−{:.3g}"
-                            " (CSR {:.3g} at 15 cycles){}",
-                            c.points, c.a, c.b, c.at(15),
-                            std::isfinite(c.r2) ? fmt::format(", r² {:.3f}", c.r2) : "");
+        line += fmt::format(
+            "; cyclic resistance through {} liquefied tests: CSR = {:.3g} N^−{:.3g} over N = "
+            "{:.3g}–{:.3g}{}{}",
+            c.points, c.a, c.b, c.n_min, c.n_max,
+            std::isfinite(c.at_15()) ? fmt::format(", CSR {:.3g} at 15 cycles", c.at_15())
+                                     : std::string(", 15 cycles outside them"),
+            std::isfinite(c.r2) ? fmt::format(", r² {:.3f}", c.r2) : "");
     return {combined_json(tests), line};
 }
 

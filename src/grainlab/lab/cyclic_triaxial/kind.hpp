@@ -38,6 +38,9 @@ struct CyclicTriaxialKind {
     /// The cycle, at the ends of cycles.
     static std::optional<double> snapshot_label(const Row& row, const Spec& spec);
     static double snapshot_spacing(const Scenario& s) { return s.snapshot_every; }
+    static std::vector<double> snapshot_labels(const Scenario& s) {
+        return {s.snapshot_cycles.begin(), s.snapshot_cycles.end()};
+    }
     static std::string result(const Summary& s, const Spec& spec);
     static Combined combine(const std::vector<Summary>& tests);
     /// Cycles of fewer steps (not below 100).

@@ -19,6 +19,8 @@ struct CyclicScenario : ConfiningTests<CyclicSpec> {
     std::vector<std::vector<double>> table;
     /// Cycles between snapshots (at the ends of cycles); 0: none.
     double snapshot_every = 0.0;
+    /// Cycles at whose ends a snapshot is written too.
+    std::vector<std::int64_t> snapshot_cycles;
 
     bool tabled() const { return test.load.waveform == Waveform::table; }
     const std::vector<double>& amplitude_list() const {
@@ -136,6 +138,8 @@ struct CyclicScenario : ConfiningTests<CyclicSpec> {
     static void output_keys(K& k, Self& s) {
         k.number("snapshot_every", s.snapshot_every, io::Dimension::none, 0.0, 1e7,
                  "[0 (none), 1e7] cycles", "cycles between snapshots; 0: none");
+        k.integers("snapshot_cycles", s.snapshot_cycles, 1, 10'000'000,
+                   "cycles at whose ends a snapshot is written too, e.g. [1, 10, 100, 1000]");
     }
     /// Between keys, once all are read (`test` is the [test] table, for the error).
     void check(const io::TomlReader& test_table) const {

@@ -1,5 +1,6 @@
 #include "grainlab/lab/cyclic_triaxial/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grainlab::lab {
@@ -72,6 +73,8 @@ ResistanceCurve resistance_curve(const std::vector<double>& csr,
     c.b = -slope;
     c.a = std::exp((sy - slope * sx) / n);
     c.r2 = c.points >= 3 && vyy > 0 ? vxy * vxy / (vxx * vyy) : std::nan("");
+    c.n_min = *std::min_element(cycles.begin(), cycles.end());
+    c.n_max = *std::max_element(cycles.begin(), cycles.end());
     return c;
 }
 

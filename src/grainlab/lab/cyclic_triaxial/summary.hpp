@@ -52,7 +52,11 @@ CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec&
 struct ResistanceCurve {
     std::size_t points = 0;
     double a = 0.0, b = 0.0, r2 = 0.0;
+    double n_min = 0.0, n_max = 0.0; ///< the tests' range of N
     double at(double cycles) const { return a * std::pow(cycles, -b); }
+    /// The cyclic resistance ratio at 15 cycles, where the tests span them; NaN elsewhere (a
+    /// power law is not to be extrapolated).
+    double at_15() const { return n_min <= 15 && 15 <= n_max ? at(15) : std::nan(""); }
 };
 /// `csr` and `cycles` of the liquefied tests; points < 2: no curve.
 ResistanceCurve resistance_curve(const std::vector<double>& csr, const std::vector<double>& cycles);
