@@ -423,3 +423,18 @@ TEST(CyclicTriaxial, TheDeviatorFollowsAUsersTable) {
         EXPECT_NEAR(c.q_max, 40e3, 0.05 * 40e3);
     }
 }
+
+TEST(CyclicTriaxial, ACycleTooFastForQuasiStaticLoadingIsWarnedOf) {
+    // 0.5 % of axial strain each way in 200 steps: an inertial number far above 1e-3.
+    CyclicSpec t = strain_sine(5e-3);
+    t.cycles = 1, t.steps_per_cycle = 200, t.rows_per_cycle = 10;
+    auto sp = test::small_cylinder_sand();
+    CyclicTriaxialTest test(sp.world, sp.container, t);
+    test.run();
+    ASSERT_EQ(test.cycles().size(), 1u);
+    EXPECT_GT(test.cycles()[0].inertial_number, t.inertial_limit);
+    bool warned = false;
+    for (const std::string& w : test.outcome().warnings)
+        warned = warned || w.find("cycle 1 has an inertial number") != std::string::npos;
+    EXPECT_TRUE(warned);
+}

@@ -331,9 +331,19 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
     shearing_done(spec_.drainage == Drainage::drained, "confining stress", o.worst_confining_error,
                   spec_.confining_tolerance);
     if (o.worst_tracking_error > spec_.tracking_tolerance)
-        warn(fmt::format("the deviator strayed from its programme by up to {:.2f} % of its range "
+        warn(fmt::format("the {} strayed from its programme by up to {:.2f} % of its range "
                          "(tolerance {:.2g} %): lengthen test.steps_per_cycle",
+                         spec_.load.control == Control::stress ? "deviator" : "axial strain",
                          100 * o.worst_tracking_error, 100 * spec_.tracking_tolerance));
+    const auto fastest =
+        std::max_element(cycles_.begin(), cycles_.end(), [](const CycleRow& a, const CycleRow& b) {
+            return a.inertial_number < b.inertial_number;
+        });
+    if (fastest != cycles_.end() && fastest->inertial_number > spec_.inertial_limit)
+        warn(fmt::format("cycle {} has an inertial number of {:.1e}, above the quasi-static bound "
+                         "{:.0e}: the time scaling is not harmless; give test.steps_per_cycle "
+                         "more steps",
+                         fastest->cycle, fastest->inertial_number, spec_.inertial_limit));
 }
 
 void CyclicTriaxialTest::check_done(const CycleRow& c) {
