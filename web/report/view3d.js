@@ -79,11 +79,14 @@ export function particleView(box, s, legend) {
   };
   scene.add(spheres);
 
-  // Force chains, strongest first.
+  // Force chains, strongest first, their thickness in proportion to the force over the mean
+  // contact force (capped): scaled by the largest instead, every other chain is a hairline.
   const c = s.chains;
-  const fmax = c.count ? Math.abs(c.force[0]) : 1;
   const chains = new THREE.InstancedMesh(new THREE.CylinderGeometry(1, 1, 1, 6, 1, true),
                                          new THREE.MeshLambertMaterial(), Math.max(c.count, 1));
+  // three.js bounds an instanced mesh once, at its first render, when no chain is shown yet:
+  // culled by that empty bound, the chains would never be drawn.
+  chains.frustumCulled = false;
   const m = new THREE.Matrix4(), q = new THREE.Quaternion(), one = new THREE.Vector3();
   const colour = new THREE.Color();
   const up = new THREE.Vector3(0, 1, 0), a = new THREE.Vector3(), b = new THREE.Vector3();
@@ -92,7 +95,7 @@ export function particleView(box, s, legend) {
     b.set(p[3 * c.b[k]], p[3 * c.b[k] + 1], p[3 * c.b[k] + 2]);
     const dir = b.clone().sub(a);
     const len = dir.length();
-    const thick = rmean * Math.max(0.05, 0.5 * Math.abs(c.force[k]) / fmax);
+    const thick = rmean * Math.min(0.6, Math.max(0.05, 0.12 * Math.abs(c.force[k]) / c.mean));
     q.setFromUnitVectors(up, dir.normalize());
     m.compose(a.add(b).multiplyScalar(0.5), q, one.set(thick, len, thick));
     chains.setMatrixAt(k, m);

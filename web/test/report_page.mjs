@@ -109,6 +109,27 @@ try {
   check(`3D view: ${state.particles} particles, want ${particles}`, state.particles === particles);
   check(`force chains: ${state.shown} of ${state.chains} shown`,
         state.chains > 0 && state.shown > 0 && state.shown <= state.chains);
+  // The chains are drawn: with the particles hidden, the 3D canvas holds their red (compression)
+  // pixels; with none shown, it holds none.
+  const redIn = async () => {
+    const p = PNG.sync.read(await page.locator("#view3d canvas").screenshot());
+    let n = 0;
+    for (let i = 0; i < p.data.length; i += 4)
+      if (p.data[i] > 110 && p.data[i + 1] < 90 && p.data[i + 2] < 90) ++n;
+    return n / (p.width * p.height);
+  };
+  await page.evaluate(() => {
+    const v = window.grainlab.views.view3d;
+    v.setColouring("hidden");
+    v.setChainThreshold(1);
+  });
+  const chainInk = await redIn();
+  await page.evaluate(() => window.grainlab.views.view3d.setChainThreshold(1e9));
+  const noChainInk = await redIn();
+  check(`force chains drawn: ${(100 * chainInk).toFixed(2)} % of the 3D view red, ` +
+        `${(100 * noChainInk).toFixed(2)} % with none shown`, chainInk > 0.005 && noChainInk === 0);
+  await page.evaluate(() => // back to what the page's controls say
+    document.getElementById("chain-threshold").dispatchEvent(new Event("input")));
   check(`slice: ${state.cut} particles cut`, state.cut > 0 && state.cut < particles);
   check(`summary table: ${state.table} rows`, state.table > 10);
 
