@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The command line refuses what it cannot do before any work: a thread count beyond reason, an
-# empty run folder, and (dry run) an STL grain shape that is not a closed surface.
+# empty run folder, a file given to the wrong subcommand, and (dry run) an STL grain shape that
+# is not a closed surface; --version and run --help answer.
 #   cli_errors.sh GRAINLAB WORK_DIR
 set -uo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -25,6 +26,17 @@ expect_error "--threads 100000" "--threads: Value 100000 not in range 1 to 1024"
 expect_error "--out ''" "--out: an empty path" "$grainlab" run "$quick" --out ''
 expect_error "prepare --threads 0" "--threads: Value 0 not in range 1 to 1024" \
   "$grainlab" prepare "$source/examples/quick/sand.toml" --threads 0
+
+# The wrong subcommand for a file says which one it is for; --version and run --help say what
+# grainlab is and which tests it runs.
+expect_error "run of a specimen scenario" "a specimen scenario ([container], [gradation]), not a run scenario: make the specimen with grainlab prepare" \
+  "$grainlab" run "$source/examples/quick/sand.toml"
+expect_error "prepare of a run scenario" "a run scenario ([test]), not a specimen scenario: run it with grainlab run" \
+  "$grainlab" prepare "$quick"
+"$grainlab" --version | grep -qx "grainlab [0-9]*\.[0-9]*\.[0-9]*" ||
+  { echo "FAIL: --version"; failed=1; }
+"$grainlab" run --help | grep -q "triaxial, direct_shear, cyclic_triaxial" ||
+  { echo "FAIL: run --help does not name every test type"; failed=1; }
 
 # A dry run reads the grain shapes it names: an STL with no triangles is refused, naming it.
 sed -e 's|"\.\./stones/rounded\.stl"|"empty.stl"|' -e 's|"\.\./stones/|"'"$source"'/examples/stones/|' \

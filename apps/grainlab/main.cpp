@@ -32,6 +32,7 @@ void add_run_options(CLI::App* cmd, grainlab::app::RunOptions& o) {
 int main(int argc, char** argv) {
     CLI::App app{"grainlab: discrete element virtual geotechnical laboratory"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "grainlab " GRAINLAB_VERSION);
     grainlab::app::DemoOptions demo;
     auto* demo_cmd = app.add_subcommand("demo", "settle spheres into a cylinder under gravity");
     demo_cmd->add_option("--particles", demo.particles, "number of spheres")
@@ -51,8 +52,11 @@ int main(int argc, char** argv) {
     prep_cmd->add_flag("--dry-run", prep.dry_run,
                        "check the scenario and print the expected size, generate nothing");
     grainlab::app::RunOptions run;
-    auto* run_cmd =
-        app.add_subcommand("run", "run the test of a scenario file (triaxial, direct shear)");
+    std::string types;
+    for (const std::string& t : grainlab::lab::test_types())
+        types += (types.empty() ? "" : ", ") + t;
+    auto* run_cmd = app.add_subcommand(
+        "run", fmt::format("run the test of a scenario file (test.type: {})", types));
     run_cmd->add_option("scenario", run.scenario, "scenario file (TOML)")
         ->required()
         ->check(CLI::ExistingFile);

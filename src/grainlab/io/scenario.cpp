@@ -282,6 +282,10 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
         k.external("clumps", clumps_doc);
     };
     const TomlReader t(path);
+    if (t.has("test"))
+        throw SetupError(fmt::format("{}: a run scenario ([test]), not a specimen scenario: run "
+                                     "it with grainlab run {} (it prepares its specimen first)",
+                                     path, path));
     KeyReader::read(t, declare);
     PrepareScenario& s = in.scenario;
     if (s.material.name == "wall")

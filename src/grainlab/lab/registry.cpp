@@ -16,10 +16,6 @@ template <LabTestKind... K>
 std::vector<std::string> names(KindList<K...>*) {
     return {K::name...};
 }
-const std::vector<std::string>& test_types() {
-    static const std::vector<std::string> n = names(static_cast<LabTests*>(nullptr));
-    return n;
-}
 
 /// The scenario of the kind named `type`, default-constructed.
 template <LabTestKind... K>
@@ -38,9 +34,20 @@ void output_keys(K& k, R& run, S& test) {
 }
 } // namespace
 
+const std::vector<std::string>& test_types() {
+    static const std::vector<std::string> n = names(static_cast<LabTests*>(nullptr));
+    return n;
+}
+
 RunScenario read_run_scenario(const std::string& path, const std::vector<std::string>& overrides) {
     if (!fs::exists(path)) throw SetupError(fmt::format("{}: no such file", path));
     const io::TomlReader root(path, overrides);
+    if (!root.has("test") && (root.has("container") || root.has("gradation")))
+        throw SetupError(fmt::format(
+            "{}: a specimen scenario ([container], [gradation]), not a run scenario: make the "
+            "specimen with grainlab prepare {}, or run a test on it from a scenario whose "
+            "[specimen] prepare names this file",
+            path, path));
     root.only({"specimen", "material", "test", "output"});
     RunScenario s;
     static_cast<io::RunSettings&>(s) = io::read_run_settings(root, path, overrides);

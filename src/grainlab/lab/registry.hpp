@@ -56,6 +56,9 @@ struct RunScenario : io::RunSettings {
     std::string loading() const;
 };
 
+/// The [test] types a run scenario may name ("triaxial", …), in the registry's order.
+const std::vector<std::string>& test_types();
+
 /// Reads and checks the scenario with its --set overrides, before any computation.
 RunScenario read_run_scenario(const std::string& path, const std::vector<std::string>& overrides);
 
