@@ -8,7 +8,8 @@
 //              the bond state;
 //   walls:     every wall as a surface, with its normal stress and force; a membrane's nodes
 //              and elements with their displacement, strain and stress;
-//   cracks:    every bond failure so far, as points.
+//   cracks:    every bond failure so far, as points; from the first snapshot with one (none for
+//              an unbonded run).
 // The pvd "timestep" of a snapshot is the label its writer gives (the triaxial test gives the
 // axial strain in percent). A series reopened on a folder that has one continues it (resume).
 
