@@ -108,6 +108,28 @@ TEST(Snapshot, OwnReaderReadsBackEveryArrayBitForBit) {
     fs::remove_all(dir);
 }
 
+TEST(Snapshot, CracksHaveFilesFromTheFirstSnapshotWithOne) {
+    // Before any bond fails there is no cracks file (a grid of no points, which meshio cannot
+    // read); the series starts at the first snapshot with a crack and its .pvd lists only it.
+    World w = bonded_lattice();
+    const fs::path dir = temp_dir("grainlab-snapshot-cracks");
+    out::SnapshotSeries series(dir);
+    series.set_reference(w);
+    series.write(w, 0.0);
+    ASSERT_TRUE(w.cracks().empty());
+    EXPECT_FALSE(fs::exists(dir / "cracks_0000.vtu"));
+    EXPECT_TRUE(fs::exists(dir / "particles_0000.vtu"));
+    w.run(800);
+    ASSERT_FALSE(w.cracks().empty());
+    series.write(w, 1.0);
+    EXPECT_TRUE(fs::exists(dir / "cracks_0001.vtu"));
+    const auto cracks = out::read_pvd(slurp(dir / "cracks.pvd"), "cracks.pvd");
+    ASSERT_EQ(cracks.size(), 1u);
+    EXPECT_EQ(cracks[0].file, "cracks_0001.vtu");
+    EXPECT_EQ(out::read_pvd(slurp(dir / "particles.pvd"), "particles.pvd").size(), 2u);
+    fs::remove_all(dir);
+}
+
 TEST(Snapshot, AMembraneWallCarriesItsDisplacementsStrainsAndStresses) {
     // A square membrane stretched by 1 % along x and rotated a quarter turn about z, beside a
     // rigid floor: its points carry their displacement from the reference, its cells the
