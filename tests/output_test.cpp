@@ -130,6 +130,29 @@ TEST(Snapshot, CracksHaveFilesFromTheFirstSnapshotWithOne) {
     fs::remove_all(dir);
 }
 
+TEST(Snapshot, AContactAtTheCoulombLimitIsFlaggedAsSliding) {
+    // Two spheres pressed together (overlap 1 % of r), one sliding past the other at 1 m/s: the
+    // tangential spring reaches μ F_n = 2.5 N in 25 steps, long before the spheres part, and the
+    // contact slides; with no tangential motion it sticks. No gravity.
+    for (const double speed : {1.0, 0.0}) {
+        World w = make_world(ContactModel(LinearParams::from_stiffness(1e5, 5e4, 0.5)), 0.5 * r);
+        w.settings().timestep.mode = TimestepMode::fixed;
+        w.settings().timestep.fixed = 1e-6; // 50 steps: the spring grows by 0.1 N a step
+        w.add_sphere({0, 0, 0}, r, 0);
+        w.add_sphere({0, 0, 1.99 * r}, r, 0);
+        w.prepare();
+        w.particles().vel[1] = {speed, 0, 0};
+        w.particles().vel[0] = {-speed, 0, 0};
+        w.run(50);
+        const out::VtkGrid g = out::contact_grid(w);
+        ASSERT_EQ(g.types.size(), 1u);
+        const auto sliding = g.cell_array("sliding", "contacts").values<std::uint8_t>();
+        EXPECT_EQ(sliding[0], speed > 0 ? 1 : 0) << "speed " << speed;
+        const auto overlap = g.cell_array("overlap", "contacts").values<float>();
+        EXPECT_GT(overlap[0], 0.0f);
+    }
+}
+
 TEST(Snapshot, AMembraneWallCarriesItsDisplacementsStrainsAndStresses) {
     // A square membrane stretched by 1 % along x and rotated a quarter turn about z, beside a
     // rigid floor: its points carry their displacement from the reference, its cells the

@@ -55,6 +55,23 @@ shear = np.linalg.norm(cd["force"] - cd["normal_force"] * n, axis=1)
 close("shear force", cd["shear_force"].ravel(), shear, 1e-4, 1e-6)
 check("coordination counts both pieces",
       int(np.sum(d["coordination"])) == 2 * len(lines))
+# The contact geometry from the pieces alone: the unit normal along the centre line, the overlap
+# R1 + R2 − |x2 − x1|, the contact point in the middle of the overlap.
+radius = d["radius"].ravel()  # the contacts' points are the particles', in the same order
+dist = np.linalg.norm(c.points[lines[:, 1]] - c.points[lines[:, 0]], axis=1)
+overlap = radius[lines[:, 0]] + radius[lines[:, 1]] - dist
+close("contact normal", cd["normal"], n, **f32)
+close("overlap", cd["overlap"].ravel(), overlap, 1e-5, 1e-12)
+close("contact point", cd["contact_point"],
+      c.points[lines[:, 0]] + (radius[lines[:, 0]] - 0.5 * overlap)[:, None] * n, 0, 1e-12)
+# Sliding: unbonded, compressed and at the Coulomb limit (friction 0.5), within the forces'
+# Float32 round-off.
+mu, fn, fs = 0.5, cd["normal_force"].ravel(), cd["shear_force"].ravel()
+slides = cd["sliding"].ravel() == 1
+free = (cd["bond"].ravel() != 3) & (fn > 0)
+check("sliding only where unbonded and compressed", not np.any(slides & ~free))
+check("sliding at the Coulomb limit", np.all(fs[slides] >= (1 - 1e-4) * mu * fn[slides]))
+check("not sliding below it", np.all(fs[free & ~slides] <= (1 + 1e-4) * mu * fn[free & ~slides]))
 
 # Walls: the cells of each wall carry its normal stress.
 w = meshio.read(f"{folder}/walls_{index}.vtu")
@@ -74,5 +91,5 @@ close("crack modes", k.point_data["tensile"].ravel(),
 for f in failures:
     print("FAILED:", f)
 print(f"read_snapshot: {len(failures)} failure(s); {len(m.points)} particles, {len(lines)} "
-      f"contacts, {len(k.points)} cracks")
+      f"contacts ({int(np.sum(slides))} sliding), {len(k.points)} cracks")
 sys.exit(1 if failures else 0)

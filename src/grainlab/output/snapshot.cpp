@@ -182,22 +182,33 @@ VtkGrid contact_grid(const engine::World& w) {
     g.points.reserve(3 * p.size());
     for (std::size_t i = 0; i < p.size(); ++i) push(g.points, p.pos[i]);
     const auto reports = w.contact_reports();
-    std::vector<float> normal, shear, force;
-    std::vector<std::uint8_t> bond;
+    std::vector<float> normal, shear, force, direction, overlap;
+    std::vector<double> point;
+    std::vector<std::uint8_t> bond, sliding;
     for (const auto& c : reports) {
         g.add_cell(CellType::line, {c.i, c.j});
-        Vec3 n = p.pos[c.j] - p.pos[c.i];
-        n *= 1.0 / math::norm(n);
-        const double fn = math::dot(c.force, n); // pushes piece 2 away: compression
+        const double fn = c.normal_force(); // pushes piece 2 away: compression
+        const double fs = math::norm(c.shear_force());
         normal.push_back(static_cast<float>(fn));
-        shear.push_back(static_cast<float>(math::norm(c.force - fn * n)));
+        shear.push_back(static_cast<float>(fs));
         push(force, c.force);
+        push(direction, c.normal);
+        overlap.push_back(static_cast<float>(c.overlap));
+        push(point, c.point);
         bond.push_back(static_cast<std::uint8_t>(c.bond));
+        // At the Coulomb limit (to a part in 10⁶, the limit's round-off), not held by a bond.
+        const double mu = w.contact_models().model(p.material[c.i], p.material[c.j]).friction();
+        sliding.push_back(c.bond != engine::BondState::intact && fn > 0 &&
+                          fs >= (1 - 1e-6) * mu * fn);
     }
     g.cell_data.push_back(make_array("normal_force", normal));
     g.cell_data.push_back(make_array("shear_force", shear));
     g.cell_data.push_back(make_array("force", force, 3));
     g.cell_data.push_back(make_array("bond", bond));
+    g.cell_data.push_back(make_array("normal", direction, 3));
+    g.cell_data.push_back(make_array("overlap", overlap));
+    g.cell_data.push_back(make_array("contact_point", point, 3));
+    g.cell_data.push_back(make_array("sliding", sliding));
     return g;
 }
 
