@@ -473,7 +473,7 @@ function snapshotViews(tests) {
     const t = withSnapshot[Number(pick.value) || 0];
     const s = decode(t.snapshot);
     // The snapshot's label: % of the axial strain, % of the largest shear displacement, or cycles.
-    const when = isShear(data.tests) ? `${s.label.toFixed(1)} % of the largest displacement`
+    const when = isShear(data.tests) ? `shear displacement ${s.label.toFixed(2)} mm`
       : isCyclic(data.tests) ? `after ${s.label} cycles` : `axial strain ${s.label.toFixed(2)} %`;
     api.views.slice = sliceView(sliceCanvas, s, when);
     if (view) view.dispose();

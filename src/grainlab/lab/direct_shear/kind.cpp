@@ -59,9 +59,9 @@ double DirectShearKind::shear_steps(const Spec& spec, double dt) {
     return spec.max_displacement / spec.speed / dt;
 }
 
-std::optional<double> DirectShearKind::snapshot_label(const Row& row, const Spec& spec) {
+std::optional<double> DirectShearKind::snapshot_label(const Row& row, const Spec&) {
     if (row.stage != "shear") return std::nullopt;
-    return 100 * row.displacement / spec.max_displacement;
+    return 1e3 * row.displacement; // the shear displacement in mm, the .pvd's time
 }
 
 std::string DirectShearKind::result(const Summary& s, const Spec&) {

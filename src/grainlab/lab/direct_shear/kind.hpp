@@ -29,7 +29,11 @@ struct DirectShearKind {
     static std::string shearing(const Spec& spec);
     static double shear_steps(const Spec& spec, double dt);
     /// The shear displacement in % of the maximum.
+    /// The shear displacement in mm.
     static std::optional<double> snapshot_label(const Row& row, const Spec& spec);
+    static double snapshot_spacing(const Scenario& s) {
+        return 1e3 * s.snapshot_every * s.test.max_displacement;
+    }
     static std::string result(const Summary& s, const Spec& spec);
     static Combined combine(const std::vector<Summary>& tests);
     static void speed_up(Scenario& s, double factor) { s.test.speed *= factor; }
