@@ -265,8 +265,12 @@ function charts(tests) {
   const kpa = (v) => v.map((x) => x / 1e3);
   chart("q", "Deviator stress", "axial strain ε_a [%]", "q [kPa]",
         per((h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "q")) })));
+  // Undrained: the volume is held, so ε_v is zero (the rows hold its round-off, 1e-16).
   chart("ev", "Volumetric strain (compression positive)", "axial strain ε_a [%]", "ε_v [%]",
-        per((h) => ({ x: pct(col(h, "axial_strain")), y: pct(col(h, "volumetric_strain")) })));
+        tests.map((t, k) => ({ label: t.name, x: pct(col(sheared[k], "axial_strain")),
+                               y: t.summary.drainage === "undrained"
+                                 ? col(sheared[k], "axial_strain").map(() => 0)
+                                 : pct(col(sheared[k], "volumetric_strain")) })));
   chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
         per((h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
   if (tests.some((t) => t.summary.drainage === "undrained"))
@@ -382,6 +386,12 @@ const shearRows = [
   ["max inertial number", (s) => s.max_inertial_number],
 ];
 
+const drainedOnly = (s, v) => (s.drainage === "drained" ? v : "— (undrained)");
+
+/// " (R² = …)" of a line fitted through the tests' points, none through two (it is 1).
+const r2Text = (mc, points) => (points > 2 ? ` (R² = ${mc.r2.toFixed(4)})`
+                                          : " (through two points: no R²)");
+
 function summaryTable(tests) {
   const rows = isShear(tests) ? shearRows : isCyclic(tests) ? cyclicRows : [
     ["drainage", (s) => s.drainage],
@@ -394,10 +404,12 @@ function summaryTable(tests) {
     ["initial tangent modulus [MPa]", (s) => s.initial_tangent_modulus_Pa / 1e6],
     ["peak friction angle (c = 0) [°]", (s) => s.peak_friction_angle_deg],
     ["residual friction angle (c = 0) [°]", (s) => s.residual_friction_angle_deg],
-    ["max dilatancy angle [°]", (s) => s.max_dilatancy_angle_deg],
-    ["final volumetric strain [%]", (s) => 100 * s.final_volumetric_strain],
-    ["final Δu [kPa]", (s) => s.final_excess_pore_pressure_Pa / 1e3],
-    ["worst σ3 error [%]", (s) => 100 * s.worst_confining_error],
+    // Drained tests change volume at a held σ3; undrained ones hold the volume and build Δu.
+    ["max dilatancy angle [°]", (s) => drainedOnly(s, s.max_dilatancy_angle_deg)],
+    ["final volumetric strain [%]", (s) => drainedOnly(s, 100 * s.final_volumetric_strain)],
+    ["final Δu [kPa]", (s) => (s.drainage === "undrained"
+                               ? s.final_excess_pore_pressure_Pa / 1e3 : "— (drained)")],
+    ["worst σ3 error [%]", (s) => drainedOnly(s, 100 * s.worst_confining_error)],
     ["max inertial number", (s) => s.max_inertial_number],
     ["lateral boundary", (s) => s.lateral_boundary],
     ...(tests.some((t) => t.summary.lateral_boundary === "membrane") ? [
@@ -420,12 +432,12 @@ function summaryTable(tests) {
                               ["residuals", data.summary.mohr_coulomb_residual]])
       box.append(el("p", {}, `Mohr–Coulomb line τ = c + σ_n tan φ of the ${name}: φ = ` +
                              `${mc.friction_angle_deg.toFixed(2)}°, c = ` +
-                             `${(mc.cohesion_Pa / 1e3).toFixed(2)} kPa (R² = ${mc.r2.toFixed(4)})`));
+                             `${(mc.cohesion_Pa / 1e3).toFixed(2)} kPa${r2Text(mc, tests.length)}`));
   } else if (data.summary.mohr_coulomb_peak) {
     const mc = data.summary.mohr_coulomb_peak;
     box.append(el("p", {}, `Mohr–Coulomb envelope of the peaks: φ′ = ` +
                            `${mc.friction_angle_deg.toFixed(2)}°, c′ = ` +
-                           `${(mc.cohesion_Pa / 1e3).toFixed(2)} kPa (R² = ${mc.r2.toFixed(4)})`));
+                           `${(mc.cohesion_Pa / 1e3).toFixed(2)} kPa${r2Text(mc, tests.length)}`));
   }
   for (const w of warnings) box.append(el("p", { class: "warning" }, `warning: ${w}`));
 }

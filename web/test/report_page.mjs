@@ -104,6 +104,16 @@ try {
           String(state.charts.envelope) === String([tests.length, 2, tests.length, 2]));
   else if (tests.length > 1 && kind === "triaxial") // a circle per test and the envelope
     check(`Mohr circles: ${state.charts.mohr}`, state.charts.mohr?.length === tests.length + 1);
+  if (kind === "triaxial") {
+    // What the summary says depends on the drainage, and a line through two points has no R².
+    const text = await page.evaluate(() => document.getElementById("summary-box").innerText);
+    const drained = JSON.parse(readFileSync(`${tests[0]}/summary.json`, "utf8")).drainage ===
+      "drained";
+    check(`summary: Δu of a drained test not shown as a number`,
+          !drained || /final Δu \[kPa\]\s+— \(drained\)/.test(text));
+    if (tests.length === 2)
+      check(`summary: no R² through two points`, text.includes("through two points: no R²"));
+  }
   const particles = Number(/NumberOfPoints="(\d+)"/.exec(
     readFileSync(`${tests[0]}/snapshots/particles_0000.vtu`, "latin1"))[1]);
   check(`3D view: ${state.particles} particles, want ${particles}`, state.particles === particles);
