@@ -273,6 +273,32 @@ function charts(tests) {
                                  : pct(col(sheared[k], "volumetric_strain")) })));
   chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
         per((h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
+  // The stress ratio η = q/p′ and the mobilised friction angle sin φ_mob = (σ′1 − σ′3)/(σ′1 + σ′3).
+  chart("eta", "Stress ratio", "axial strain ε_a [%]", "η = q / p′",
+        per((h) => ({ x: pct(col(h, "axial_strain")),
+                      y: col(h, "q").map((q, i) => q / col(h, "p_eff")[i]) })));
+  chart("phimob", "Mobilised friction angle", "axial strain ε_a [%]", "φ_mob [°]",
+        per((h) => ({ x: pct(col(h, "axial_strain")),
+                      y: col(h, "sigma1").map((s1, i) => {
+                        const s3 = col(h, "sigma3")[i];
+                        return (180 / Math.PI) * Math.asin((s1 - s3) / (s1 + s3));
+                      }) })));
+  // Stress–dilatancy (drained): η against D = −dε_v/dε_s between rows, ε_s = ε_a − ε_v/3
+  // (dilation positive), as Rowe's and Cam clay's flow rules plot it.
+  const drained = tests.map((t, k) => [t, sheared[k]]).filter(([t]) => t.summary.drainage === "drained");
+  if (drained.length)
+    chart("dilatancy", "Stress–dilatancy", "dilatancy D = −dε_v / dε_s", "η = q / p′",
+          drained.map(([t, h]) => {
+            const ea = col(h, "axial_strain"), ev = col(h, "volumetric_strain");
+            const x = [], y = [];
+            for (let i = 1; i < ea.length; ++i) {
+              const des = (ea[i] - ea[i - 1]) - (ev[i] - ev[i - 1]) / 3;
+              if (!(Math.abs(des) > 0)) continue;
+              x.push(-(ev[i] - ev[i - 1]) / des);
+              y.push(col(h, "q")[i] / col(h, "p_eff")[i]);
+            }
+            return { label: t.name, x, y, line: false };
+          }));
   if (tests.some((t) => t.summary.drainage === "undrained"))
     chart("du", "Excess pore pressure", "axial strain ε_a [%]", "Δu [kPa]",
           per((h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "excess_pore_pressure")) })));
@@ -324,7 +350,7 @@ function charts(tests) {
           energy.filter((e) => col(first, e).some((v) => v !== 0))
                 .map((e) => ({ label: e.slice("energy_".length).replaceAll("_", " "),
                                x: pct(col(first, "axial_strain")), y: col(first, e) })));
-  if (tests.length > 1 && data.summary.mohr_coulomb_peak) mohr(tests);
+  mohr(tests);
 }
 
 /// With a sleeve: its node rings' radial displacement since the start of shearing against
@@ -346,9 +372,11 @@ function bulging(test, h) {
         })));
 }
 
-/// Mohr circles at the peak of each test, with the fitted envelope τ = c′ + σ′ tan φ′.
+/// Mohr circles at the peak of each test, with the fitted envelope τ = c′ + σ′ tan φ′ (one test:
+/// its line through the origin, c′ = 0).
 function mohr(tests) {
-  const mc = data.summary.mohr_coulomb_peak;
+  const mc = data.summary.mohr_coulomb_peak ??
+    { friction_angle_deg: tests[0].summary.peak_friction_angle_deg, cohesion_Pa: 0 };
   const series = tests.map((t) => {
     const s3 = t.summary.sigma3_at_peak_Pa / 1e3, s1 = t.summary.sigma1_at_peak_Pa / 1e3;
     const c = (s1 + s3) / 2, r = (s1 - s3) / 2, x = [], y = [];

@@ -93,7 +93,7 @@ try {
       check(`modulus reduction chart: ${curve} pixels of its curve`, curve > 100);
     }
   } else {
-    for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "path"])
+    for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "path", "eta", "phimob"])
       check(`chart ${id}: ${state.charts[id]} points, want ${shearRows}`,
             String(state.charts[id]) === String(shearRows));
     check(`chart cn: ${state.charts.cn} points, want ${shearRows} twice`,
@@ -102,7 +102,7 @@ try {
   if (tests.length > 1 && shear) // peaks, their line, residuals, their line
     check(`Mohr–Coulomb lines: ${state.charts.envelope}`,
           String(state.charts.envelope) === String([tests.length, 2, tests.length, 2]));
-  else if (tests.length > 1 && kind === "triaxial") // a circle per test and the envelope
+  else if (kind === "triaxial") // a circle per test and the envelope
     check(`Mohr circles: ${state.charts.mohr}`, state.charts.mohr?.length === tests.length + 1);
   if (kind === "triaxial") {
     // What the summary says depends on the drainage, and a line through two points has no R².
@@ -113,6 +113,13 @@ try {
           !drained || /final Δu \[kPa\]\s+— \(drained\)/.test(text));
     if (tests.length === 2)
       check(`summary: no R² through two points`, text.includes("through two points: no R²"));
+    // The mobilised friction angle and, drained, the stress–dilatancy points are drawn.
+    const phi = await inkOf("#chart-phimob", [0x1f, 0x77, 0xb4]);
+    check(`mobilised friction chart: ${phi} pixels of its curve`, phi > 100);
+    if (drained) {
+      const d = await inkOf("#chart-dilatancy", [0x1f, 0x77, 0xb4]);
+      check(`stress–dilatancy chart: ${d} pixels of its points`, d > 100);
+    }
   }
   const particles = Number(/NumberOfPoints="(\d+)"/.exec(
     readFileSync(`${tests[0]}/snapshots/particles_0000.vtu`, "latin1"))[1]);
