@@ -29,4 +29,27 @@ inline std::string duration_text(double seconds) {
                          : fmt::format("{:.0f} min", seconds / 60);
 }
 
+/// The time left of a run of steps, from the wall time and the steps since it was started in
+/// this process. By steps, not strain or displacement: over the platens' acceleration ramp those
+/// grow as the square of the steps, and an estimate from them would be many times too long.
+class StepClock {
+  public:
+    /// Starts the clock at step `step`, unless it runs already.
+    void start(std::uint64_t step) {
+        if (start_ms_ < 0) start_ms_ = now_ms(), start_step_ = step;
+    }
+    /// ", about … left" at step `step` of `total`; nothing before 100 steps or after the last.
+    std::string left(std::uint64_t step, double total) const {
+        const double done = static_cast<double>(step - start_step_);
+        const double to_go = total - static_cast<double>(step);
+        if (start_ms_ < 0 || !(done >= 100) || !(to_go > 0)) return {};
+        const double seconds = 1e-3 * static_cast<double>(now_ms() - start_ms_) * to_go / done;
+        return fmt::format(", about {} left", duration_text(seconds));
+    }
+
+  private:
+    std::int64_t start_ms_ = -1;
+    std::uint64_t start_step_ = 0;
+};
+
 } // namespace grainlab::lab

@@ -90,14 +90,18 @@ bool DirectShearTest::consolidation_done(const ShearRow& end) {
     return true;
 }
 
+double DirectShearTest::shear_steps() const {
+    return static_cast<double>(ramp_steps_) +
+           std::max(0.0, spec_.max_displacement - spec_.ramp_displacement) /
+               (spec_.speed * w_.timestep());
+}
+
 void DirectShearTest::start_shear() {
     box_.start_shear(w_);
     ramp_steps_ = std::max<std::uint64_t>(
         1, static_cast<std::uint64_t>(
                std::ceil(2.0 * spec_.ramp_displacement / (spec_.speed * w_.timestep()))));
-    const double steps = static_cast<double>(ramp_steps_) +
-                         std::max(0.0, spec_.max_displacement - spec_.ramp_displacement) /
-                             (spec_.speed * w_.timestep());
+    const double steps = shear_steps();
     const double i0 = 0.1 * spec_.speed * std::sqrt(grain_density() / spec_.normal_stress);
     say(fmt::format("shearing at {:.3g} mm/s to {:.3g} mm under {} (inertial number about "
                     "{:.1e}; quasi-static below {:.0e}); about {:.3g} steps",
@@ -118,11 +122,13 @@ void DirectShearTest::advance_shear() {
         ++samples_;
     }
     step();
+    clock_.start(k_);
     const double d = box_.displacement(w_);
     if (d + 1e-12 < next_record_ && d < spec_.max_displacement) {
         if (k_ % 256 == 0 && tick(last_tick_, 10000))
-            say(fmt::format("shear: {:.1f} %, displacement {:.3f} mm, step {}",
-                            100 * d / spec_.max_displacement, 1e3 * d, w_.step_count()));
+            say(fmt::format("shear: {:.1f} %, displacement {:.3f} mm, step {}{}",
+                            100 * d / spec_.max_displacement, 1e3 * d, w_.step_count(),
+                            clock_.left(k_, shear_steps())));
         return;
     }
     next_record_ += spec_.record_displacement;
@@ -137,10 +143,10 @@ void DirectShearTest::advance_shear() {
     outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
     if (tick(last_tick_))
         say(fmt::format("shear: {:.0f} %, displacement {:.2f} mm, τ {:.4g} kPa, σ_n {:.4g} kPa, "
-                        "δv {:+.3f} mm",
+                        "δv {:+.3f} mm{}",
                         100 * r.displacement / spec_.max_displacement, 1e3 * r.displacement,
-                        r.shear_stress / 1e3, r.normal_stress / 1e3,
-                        1e3 * r.vertical_displacement));
+                        r.shear_stress / 1e3, r.normal_stress / 1e3, 1e3 * r.vertical_displacement,
+                        clock_.left(k_, shear_steps())));
     const bool last = r.displacement >= spec_.max_displacement - 1e-12;
     record(std::move(r));
     if (!last) return;

@@ -132,6 +132,8 @@ class DirectShearTest : public StagedTest<ShearRow, ShearOutcome> {
     ShearRow measure_row(const std::string& stage) override;
     bool consolidation_done(const ShearRow& end) override;
     void start_shear();
+    /// The shearing's steps: the ramp's and those at the full speed after it.
+    double shear_steps() const;
 
     DirectShearSpec spec_;
     ShearBoxLoading box_;
@@ -139,6 +141,7 @@ class DirectShearTest : public StagedTest<ShearRow, ShearOutcome> {
     std::uint64_t samples_ = 0;
     double next_record_ = 0.0;
     std::uint64_t ramp_steps_ = 1;
+    StepClock clock_; ///< the shearing's, from its first step in this process
 };
 
 } // namespace grainlab::lab

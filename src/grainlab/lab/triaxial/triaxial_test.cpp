@@ -19,23 +19,20 @@ TriaxialTest::TriaxialTest(World& world, prep::Container container, const Triaxi
     : StagedTest(world, std::move(observer), spec, "triaxial test"), spec_(spec),
       cell_(world, container, spec), boundary_(cell_.boundary()), started_ms_(last_tick_) {}
 
+double TriaxialTest::shear_steps() const {
+    return static_cast<double>(ramp_steps_) +
+           std::max(0.0, spec_.final_strain - spec_.ramp_strain) /
+               (spec_.strain_rate * w_.timestep());
+}
+
 std::string TriaxialTest::shear_estimate() const {
-    const double steps =
-        static_cast<double>(ramp_steps_) +
-        std::max(0.0, spec_.final_strain - spec_.ramp_strain) / (spec_.strain_rate * w_.timestep());
+    const double steps = shear_steps();
     const double seconds = 1e-3 * static_cast<double>(now_ms() - started_ms_);
     const double taken = static_cast<double>(outcome_.steps - started_steps_);
     if (seconds < 1.0 || taken < 100) return fmt::format("; about {:.3g} steps", steps);
     const double left = steps * seconds / taken;
     return fmt::format("; about {:.3g} steps, {} at the {:.0f} steps/s of the consolidation", steps,
                        duration_text(left), taken / seconds);
-}
-
-std::string TriaxialTest::eta(double strain) const {
-    const double done = (strain - shear_clock_strain_) / (spec_.final_strain - shear_clock_strain_);
-    if (!(done > 1e-3) || done >= 1.0) return {};
-    const double left = 1e-3 * static_cast<double>(now_ms() - shear_clock_) * (1.0 - done) / done;
-    return fmt::format(", about {} left", duration_text(left));
 }
 
 HistoryRow TriaxialTest::measure(const std::string& stage) {
@@ -88,13 +85,13 @@ void TriaxialTest::advance_shear() {
     ++sigma3_samples_;
     step();
     const double strain = (h0_ - boundary_.height(w_)) / h0_;
-    if (shear_clock_ < 0) shear_clock_ = now_ms(), shear_clock_strain_ = strain;
+    clock_.start(k_);
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
         // Between history rows too (rows of a large specimen can be minutes apart).
         if (k_ % 256 == 0 && tick(last_tick_, 10000)) {
             say(fmt::format("shear: {:.1f} %, axial strain {:.3f} %, step {}{}",
                             100 * strain / spec_.final_strain, 100 * strain, w_.step_count(),
-                            eta(strain)));
+                            clock_.left(k_, shear_steps())));
         }
         return;
     }
@@ -124,7 +121,7 @@ void TriaxialTest::advance_shear() {
                         100 * r.volumetric_strain,
                         drained ? fmt::format(", σ3 error {:.2f} %", 100 * r.confining_error)
                                 : fmt::format(", Δu {:.4g} kPa", r.excess_pore_pressure / 1e3),
-                        eta(r.axial_strain)));
+                        clock_.left(k_, shear_steps())));
     prev_ = r;
     record(std::move(r));
     if (prev_.axial_strain < spec_.final_strain - 1e-12) return;

@@ -58,8 +58,9 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     bool consolidation_done(const HistoryRow& end) override;
     void start_shear();
     HistoryRow measure(const std::string& stage);
-    /// ", about … left" from the wall time and strain since shearing started in this process.
-    std::string eta(double strain) const;
+    /// The shearing's steps: the ramp's and those at the full rate after it.
+    double shear_steps() const;
+
     /// "; about N steps, T at the … steps/s of the consolidation" (its speed in this process).
     std::string shear_estimate() const;
 
@@ -74,8 +75,7 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     HistoryRow prev_;
     std::int64_t started_ms_ = 0;     ///< wall time [ms] when this process built or restored it
     std::uint64_t started_steps_ = 0; ///< outcome_.steps then
-    std::int64_t shear_clock_ = -1;   ///< wall time [ms] of the first shear step in this process
-    double shear_clock_strain_ = 0.0;
+    StepClock clock_;                 ///< the shearing's, from its first step in this process
 };
 
 } // namespace grainlab::lab
