@@ -1,4 +1,5 @@
 // The laboratory summary on synthetic curves whose answers are known in closed form.
+#include "grainlab/lab/plausibility.hpp"
 #include "grainlab/lab/triaxial/summary.hpp"
 
 #include <cmath>
@@ -42,6 +43,30 @@ TEST(Summary, PeakModuliFrictionAndDilatancyOfAKnownCurve) {
     EXPECT_NEAR(s.max_dilatancy_deg, std::asin(-slope / (2 - slope)) / deg, 1e-6);
 }
 
+TEST(Summary, AResidualNeedsTheTestToGoOnPastItsPeak) {
+    // Peak at 2 %: to 3 % the test has no residual (1 % past the peak, the window is 2 %); to
+    // 4 % it has one. A test that hardens to 15 % has one at its end (ASTM D7181).
+    auto h = curve(10e6);
+    const auto to = [&](double end) {
+        std::vector<HistoryRow> cut;
+        for (const HistoryRow& r : h)
+            if (r.axial_strain <= end + 1e-12) cut.push_back(r);
+        return summarise(cut, TriaxialSpec{}, TriaxialOutcome{});
+    };
+    EXPECT_TRUE(std::isnan(to(0.03).residual_q));
+    EXPECT_TRUE(std::isnan(to(0.03).friction_residual_deg));
+    EXPECT_NEAR(to(0.04).residual_q, 200e3, 1e-6);
+    std::vector<HistoryRow> hardening;
+    for (int k = 0; k <= 150; ++k) {
+        HistoryRow r = h[0];
+        r.axial_strain = 0.001 * k;
+        r.q = 1e6 * r.axial_strain; // its largest q at its end
+        r.sigma1 = r.sigma3 + r.q;
+        hardening.push_back(r);
+    }
+    EXPECT_NEAR(summarise(hardening, TriaxialSpec{}, TriaxialOutcome{}).residual_q, 140e3, 1e3);
+}
+
 TEST(Summary, MohrCoulombFitRecoversFrictionAndCohesion) {
     // Peak states on the envelope φ′ = 35°, c′ = 20 kPa: σ1 = σ3 tan²(45 + φ/2) + 2c tan(45 + φ/2)
     const double phi = 35 * deg, c = 20e3, kp = std::tan(std::numbers::pi / 4 + phi / 2);
@@ -56,4 +81,15 @@ TEST(Summary, MohrCoulombFitRecoversFrictionAndCohesion) {
     EXPECT_NEAR(mc.friction_deg, 35.0, 1e-9);
     EXPECT_NEAR(mc.cohesion, 20e3, 1e-6);
     EXPECT_NEAR(mc.r2, 1.0, 1e-12);
+}
+
+TEST(Plausibility, APeakFrictionAngleNoSoilShowsIsWarnedOf) {
+    // Sands and gravels peak between about 30° and 55° (Bolton 1986); outside [15°, 60°] a
+    // result says more of the micro-parameters than of a soil.
+    EXPECT_FALSE(grainlab::lab::implausible_peak_friction(35.0));
+    EXPECT_FALSE(grainlab::lab::implausible_peak_friction(55.0));
+    const auto high = grainlab::lab::implausible_peak_friction(72.8);
+    ASSERT_TRUE(high);
+    EXPECT_NE(high->find("72.8°"), std::string::npos);
+    EXPECT_TRUE(grainlab::lab::implausible_peak_friction(10.0));
 }

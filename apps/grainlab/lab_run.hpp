@@ -176,8 +176,11 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
             !line.empty())
             log.line(line);
         const typename K::Summary sum = summarise(test.history(), spec, test.outcome());
-        write_atomic((dir / "summary.json").string(),
-                     summary_json(sum, test.outcome().warnings, interrupted));
+        std::vector<std::string> warnings = test.outcome().warnings;
+        if constexpr (requires { K::implausible(sum); })
+            if (!interrupted) // a test cut short has no peak yet
+                for (std::string& w : K::implausible(sum)) warnings.push_back(std::move(w));
+        write_atomic((dir / "summary.json").string(), summary_json(sum, warnings, interrupted));
         if (interrupted) {
             log.line(fmt::format("interrupted at step {}: the history so far, its summary and a "
                                  "checkpoint are in {}/; continue with: grainlab resume {}",
@@ -185,7 +188,7 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
             return 130;
         }
         log.line("  result: " + K::result(sum, spec));
-        for (const auto& w : test.outcome().warnings) log.line("  warning: " + w);
+        for (const auto& w : warnings) log.line("  warning: " + w);
         summaries.push_back(sum);
         done.history.push_back(test.history());
         done.outcome.push_back(test.outcome());

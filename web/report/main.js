@@ -427,11 +427,13 @@ function summaryTable(tests) {
     ["porosity after consolidation", (s) => s.porosity_after_consolidation],
     ["peak q [kPa]", (s) => s.peak_q_Pa / 1e3],
     ["axial strain at peak [%]", (s) => 100 * s.axial_strain_at_peak],
-    ["residual q [kPa]", (s) => s.residual_q_Pa / 1e3],
+    ["residual q [kPa]", (s) => (s.residual_q_Pa == null ? "— (too short after its peak)"
+                                                          : s.residual_q_Pa / 1e3)],
     ["E50 [MPa]", (s) => s.E50_Pa / 1e6],
     ["initial tangent modulus [MPa]", (s) => s.initial_tangent_modulus_Pa / 1e6],
     ["peak friction angle (c = 0) [°]", (s) => s.peak_friction_angle_deg],
-    ["residual friction angle (c = 0) [°]", (s) => s.residual_friction_angle_deg],
+    ["residual friction angle (c = 0) [°]",
+     (s) => (s.residual_friction_angle_deg == null ? "—" : s.residual_friction_angle_deg)],
     // Drained tests change volume at a held σ3; undrained ones hold the volume and build Δu.
     ["max dilatancy angle [°]", (s) => drainedOnly(s, s.max_dilatancy_angle_deg)],
     ["final volumetric strain [%]", (s) => drainedOnly(s, 100 * s.final_volumetric_strain)],

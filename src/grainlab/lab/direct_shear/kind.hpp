@@ -6,6 +6,7 @@
 #include "grainlab/lab/direct_shear/scenario.hpp"
 #include "grainlab/lab/direct_shear/summary.hpp"
 #include "grainlab/lab/lab_test.hpp"
+#include "grainlab/lab/plausibility.hpp"
 
 namespace grainlab::lab {
 
@@ -35,6 +36,12 @@ struct DirectShearKind {
         return 1e3 * s.snapshot_every * s.test.max_displacement;
     }
     static std::string result(const Summary& s, const Spec& spec);
+    /// Warnings on results outside what a soil shows (plausibility.hpp).
+    static std::vector<std::string> implausible(const Summary& s) {
+        std::vector<std::string> out;
+        if (auto w = implausible_peak_friction(s.friction_peak_deg)) out.push_back(*w);
+        return out;
+    }
     static Combined combine(const std::vector<Summary>& tests);
     static void speed_up(Scenario& s, double factor) { s.test.speed *= factor; }
     static std::string loading(const Scenario& s);

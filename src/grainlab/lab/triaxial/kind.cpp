@@ -2,6 +2,7 @@
 
 #include "grainlab/base/atomic_file.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 namespace grainlab::lab {
@@ -39,10 +40,15 @@ std::optional<double> TriaxialKind::snapshot_label(const Row& row, const Spec&) 
 std::string TriaxialKind::result(const Summary& s, const Spec& spec) {
     return fmt::format(
         "porosity after consolidation {:.4f}; peak q {:.4g} kPa at {:.3g} % axial strain "
-        "(φ_peak {:.1f}°), residual q {:.4g} kPa (φ_res {:.1f}°), E50 {:.4g} MPa, max dilatancy "
-        "angle {:.1f}°{}; confining stress within {:.2f} % of its target",
+        "(φ_peak {:.1f}°), {}, E50 {:.4g} MPa, max dilatancy angle {:.1f}°{}; confining stress "
+        "within {:.2f} % of its target",
         s.porosity_consolidated, s.peak_q / 1e3, 100 * s.strain_at_peak, s.friction_peak_deg,
-        s.residual_q / 1e3, s.friction_residual_deg, s.e50 / 1e6, s.max_dilatancy_deg,
+        std::isfinite(s.residual_q)
+            ? fmt::format("residual q {:.4g} kPa (φ_res {:.1f}°)", s.residual_q / 1e3,
+                          s.friction_residual_deg)
+            : fmt::format("no residual (the test ends less than {:g} % of strain after its peak)",
+                          100 * SummaryWindows{}.residual_window),
+        s.e50 / 1e6, s.max_dilatancy_deg,
         spec.drainage == Drainage::undrained
             ? fmt::format(", final Δu {:.4g} kPa", s.final_excess_pore_pressure / 1e3)
             : std::string(),

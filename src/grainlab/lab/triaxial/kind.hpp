@@ -2,6 +2,7 @@
 // The triaxial test as the lab driver runs it (lab_test.hpp).
 
 #include "grainlab/lab/lab_test.hpp"
+#include "grainlab/lab/plausibility.hpp"
 #include "grainlab/lab/triaxial/files.hpp"
 #include "grainlab/lab/triaxial/scenario.hpp"
 #include "grainlab/lab/triaxial/summary.hpp"
@@ -32,6 +33,12 @@ struct TriaxialKind {
     static double shear_steps(const Spec& spec, double dt);
     static std::optional<double> snapshot_label(const Row& row, const Spec& spec);
     static std::string result(const Summary& s, const Spec& spec);
+    /// Warnings on results outside what a soil shows (plausibility.hpp).
+    static std::vector<std::string> implausible(const Summary& s) {
+        std::vector<std::string> out;
+        if (auto w = implausible_peak_friction(s.friction_peak_deg)) out.push_back(*w);
+        return out;
+    }
     static Combined combine(const std::vector<Summary>& tests);
     static void speed_up(Scenario& s, double factor) { s.test.strain_rate *= factor; }
     static std::string loading(const Scenario& s);

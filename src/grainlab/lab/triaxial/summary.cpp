@@ -52,8 +52,11 @@ TriaxialSummary summarise(const std::vector<HistoryRow>& history, const Triaxial
     for (const auto* r : rows)
         if (r->axial_strain >= end - win.residual_window)
             q_sum += r->q, s1_sum += r->sigma1, s3_sum += r->sigma3, ++n;
-    s.residual_q = q_sum / n;
-    s.friction_residual_deg = mobilised_friction_deg(s1_sum / n, s3_sum / n);
+    const bool residual =
+        end - s.strain_at_peak >= win.residual_window || end >= win.ultimate_strain * (1 - 1e-9);
+    s.residual_q = residual ? q_sum / n : std::nan("");
+    s.friction_residual_deg =
+        residual ? mobilised_friction_deg(s1_sum / n, s3_sum / n) : std::nan("");
 
     // E50: the first crossing of q_peak/2, interpolated between rows.
     const double half = 0.5 * s.peak_q;

@@ -2,12 +2,13 @@
 // What a laboratory reports from a triaxial test, computed from the shearing rows of its
 // history (docs/triaxial.md; compression positive, stresses effective):
 //   peak q and the axial strain at it; residual q (mean over the last `residual_window` of
-//   axial strain); E50 = (q_peak/2)/ε50, ε50 the strain where q first reaches q_peak/2
-//   (interpolated); the initial tangent modulus, the least-squares slope of q(ε_a) through
-//   the rows up to q_peak/4 (at least the first two); friction angles with c = 0,
-//   sin φ = (σ1 − σ3)/(σ1 + σ3); the largest dilatancy angle,
-//   sin ψ = −(dε_v/dε_a)/(2 − dε_v/dε_a) (Vermeer & de Borst 1984, triaxial), with dε_v/dε_a
-//   the slope over ±`dilatancy_window` of axial strain.
+//   axial strain) when the test has one: it ran that window past its peak, or to the 15 % at
+//   which a test without a peak ends (ASTM D7181), else NaN; E50 = (q_peak/2)/ε50, ε50 the strain
+//   where q first reaches q_peak/2 (interpolated); the initial tangent modulus, the least-squares
+//   slope of q(ε_a) through the rows up to q_peak/4 (at least the first two); friction angles with
+//   c = 0, sin φ = (σ1 − σ3)/(σ1 + σ3); the largest dilatancy angle, sin ψ = −(dε_v/dε_a)/(2 −
+//   dε_v/dε_a) (Vermeer & de Borst 1984, triaxial), with dε_v/dε_a the slope over
+//   ±`dilatancy_window` of axial strain.
 
 #include "grainlab/lab/mohr_coulomb.hpp"
 #include "grainlab/lab/triaxial/triaxial_test.hpp"
@@ -38,6 +39,7 @@ struct TriaxialSummary {
 
 struct SummaryWindows {
     double residual_window = 0.02;  ///< axial strain
+    double ultimate_strain = 0.15;  ///< a test this long has a residual, peak or not
     double dilatancy_window = 0.01; ///< axial strain, each side
 };
 
