@@ -243,7 +243,8 @@ class KeyWriter {
     void table(const char* name, const char*, F&& keys) {
         KeyWriter sub(prefix_ + "." + name);
         keys(sub);
-        tables_ += "\n" + sub.text();
+        tables_ += '\n';
+        tables_ += sub.text(); // not "\n" + …: g++ 12 warns falsely of an overlapping copy
     }
     void required(const char* name, double v, Dimension d, double lo, double hi,
                   const std::string& range, const char* doc) {
@@ -317,7 +318,8 @@ class KeyReference {
     void table(const char* name, const char* doc, F&& keys) {
         KeyReference sub(prefix_ + "." + name, fmt::format("`[{}.{}]`: {}", prefix_, name, doc));
         keys(sub);
-        tables_ += "\n" + sub.text();
+        tables_ += '\n';
+        tables_ += sub.text(); // not "\n" + …: g++ 12 warns falsely of an overlapping copy
     }
     void required(const char* name, double, Dimension d, double, double, const std::string& range,
                   const char* doc);
@@ -352,7 +354,8 @@ class KeyReference {
                          fmt::format("`[[{}.{}]]`, one table each: {}", prefix_, name, doc));
         T item = prototype;
         keys(sub, item, 0);
-        tables_ += "\n" + sub.text();
+        tables_ += '\n';
+        tables_ += sub.text(); // not "\n" + …: g++ 12 warns falsely of an overlapping copy
     }
 
   private:
