@@ -305,10 +305,10 @@ void SnapshotSeries::write(const engine::World& w, double label) {
     entries_.push_back({label, fmt::format("particles_{:04d}.vtu", k)});
     for (std::size_t s = 0; s < std::size(snapshot_kinds); ++s) {
         const std::string name = snapshot_kinds[s];
-        // No file for an empty series (cracks before the first, or of an unbonded run): a grid
-        // of no points is valid VTK, but readers such as meshio fail on it. Its .pvd lists the
-        // snapshots that have one.
-        if (grids[s].points.empty() && name == "cracks") continue;
+        // No file for an empty grid (cracks before the first, or of an unbonded run): a grid of
+        // no points is valid VTK, but readers such as meshio fail on it. Each .pvd lists the
+        // snapshots that have a file of its series.
+        if (grids[s].points.empty()) continue;
         write_atomic((dir_ / fmt::format("{}_{:04d}.vtu", name, k)).string(), vtu_text(grids[s]));
         std::vector<PvdEntry> series;
         for (std::size_t e = 0; e < entries_.size(); ++e) {
