@@ -45,13 +45,13 @@ function(grainlab_script_test name script seconds threads)
 endfunction()
 
 # The report page in headless Chromium (needs the grainlab program, node and chromium).
-grainlab_script_test(report_page report_page.sh 300 1 $<TARGET_FILE:grainlab>)
+grainlab_script_test(report_page report_page.sh 450 1 $<TARGET_FILE:grainlab>)
 # Ctrl-C while shearing, then resume: history, summary and every snapshot byte for byte.
 grainlab_script_test(resume_snapshots resume_snapshots.sh 300 1 $<TARGET_FILE:grainlab>)
 # The direct shear test end to end, with its report page in headless Chromium.
 grainlab_script_test(report_shear_page report_shear_page.sh 300 1 $<TARGET_FILE:grainlab>)
 # The command line's refusals (threads, run folder, a dry run's grain shapes).
-grainlab_script_test(cli_errors cli_errors.sh 120 1 $<TARGET_FILE:grainlab>)
+grainlab_script_test(cli_errors cli_errors.sh 300 1 $<TARGET_FILE:grainlab>)
 # --overwrite, folder locks and stale temporaries.
 grainlab_script_test(run_folder_safety run_folder_safety.sh 300 1 $<TARGET_FILE:grainlab>)
 # Golden outputs: short example runs and the benchmark reproduce their recorded bytes (about

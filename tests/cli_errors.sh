@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The command line refuses what it cannot do before any work: a thread count beyond reason, an
 # empty run folder, a file given to the wrong subcommand, and (dry run) an STL grain shape that
-# is not a closed surface; --version and run --help answer.
+# is not a closed surface; --version and run --help answer; run --dry-run checks examples;
+# prepare --set is applied and checked; --quiet leaves the progress to log.txt.
 #   cli_errors.sh GRAINLAB WORK_DIR
 set -uo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -49,5 +50,37 @@ if ! "$grainlab" prepare "$source/examples/slip-zone/soil-quick.toml" --dry-run 
 fi
 grep -q "template 'rounded': [0-9]* triangles, closed" dry.log ||
   { echo "FAIL: the dry run did not check the templates"; failed=1; }
+# run --dry-run checks a run scenario and its specimen's preparation and runs nothing (every
+# example is read by tests/examples_test.cpp): the quick and the embankment-fill examples pass,
+# the cyclic strain example lists its three amplitudes' tests, and no specimen file or run
+# folder is written.
+for f in "$source"/examples/quick/*.toml "$source"/examples/embankment-fill/*.toml; do
+  grep -q '^\[test\]' "$f" || continue
+  if ! "$grainlab" run "$f" --dry-run > run-dry.log 2>&1 || ! grep -q "nothing is run" run-dry.log; then
+    echo "FAIL: run --dry-run of $f"; tail -5 run-dry.log; failed=1
+  fi
+done
+"$grainlab" run "$source/examples/quick/cyclic-strain.toml" --dry-run | grep -q "test 3 of 3: cyclic" ||
+  { echo "FAIL: the dry run did not list the tests"; failed=1; }
+[ ! -e runs ] && [ -z "$(find specimens -type f 2>/dev/null)" ] ||
+  { echo "FAIL: a dry run wrote files"; failed=1; }
+# A stress given as a bare number is in Pa: 100 Pa is warned of, before any work.
+"$grainlab" run "$quick" --dry-run --set test.confining=100 |
+  grep -q "warning: test.confining = 100 Pa is below 1 kPa" ||
+  { echo "FAIL: a confining pressure of 100 Pa was not warned of"; failed=1; }
+expect_error "run --dry-run with a bad key" "test.confining" \
+  "$grainlab" run "$quick" --dry-run --set 'test.confining="-5 kPa"'
+# prepare --set overrides a key of the preparation scenario, and its value is checked.
+expect_error "prepare --set out of range" "preparation.porosity = 0.2" \
+  "$grainlab" prepare "$source/examples/quick/sand.toml" --dry-run --set preparation.porosity=0.2
+"$grainlab" prepare "$source/examples/quick/sand.toml" --dry-run --set preparation.porosity=0.43 \
+  | grep -q "porosity: target 0.430" || { echo "FAIL: prepare --set was not applied"; failed=1; }
+# --quiet: the terminal gets the result and where the files are, log.txt the progress too.
+"$grainlab" run "$quick" --quiet --out quiet --set 'test.final_strain="0.2 %"' \
+  --set 'test.record_every="0.05 %"' --set 'output.snapshot_every="0.1 %"' > quiet.log 2>&1 ||
+  { echo "FAIL: the quiet run"; failed=1; }
+grep -q "  result: " quiet.log && grep -q "^results in quiet/" quiet.log &&
+  ! grep -q "^  \[ *[0-9]* s\]" quiet.log && grep -q "^  \[ *[0-9]* s\]" quiet/log.txt ||
+  { echo "FAIL: --quiet printed progress or left out the result:"; cat quiet.log; failed=1; }
 [ "$failed" -eq 0 ] && echo "cli_errors: every refusal named its cause"
 exit "$failed"

@@ -198,6 +198,14 @@ TEST(CyclicResistance, APowerLawThroughItsPointsIsRecovered) {
     EXPECT_EQ(resistance_curve({0.1}, {5.0}).a, 0.0);
 }
 
+TEST(CyclicSummary, AStressRatiosFrictionAngleIsMohrCoulombsInCompressionAndExtension) {
+    // sin φ′ = 1/2 (φ′ = 30°): η = 6 sin φ′/(3 − sin φ′) = 1.2 in compression and
+    // −6 sin φ′/(3 + sin φ′) = −6/7 in extension.
+    EXPECT_NEAR(friction_deg_of_stress_ratio(1.2), 30.0, 1e-12);
+    EXPECT_NEAR(friction_deg_of_stress_ratio(-6.0 / 7.0), 30.0, 1e-12);
+    EXPECT_EQ(friction_deg_of_stress_ratio(0.0), 0.0);
+}
+
 TEST(CyclicTriaxial, DrainedPermanentStrainGrowsWithTheAmplitudeEverMoreSlowly) {
     std::vector<double> strains[2];
     for (int k = 0; k < 2; ++k) {
@@ -244,6 +252,21 @@ TEST(CyclicTriaxial, ALooseUndrainedSpecimenLiquefiesSoonerAtALargerStressRatio)
         EXPECT_EQ(r.outcome.liquefaction, Liquefaction::pore_pressure_ratio);
         EXPECT_GE(r.outcome.max_pore_pressure_ratio, t.liquefaction_ru);
         n[k] = r.outcome.liquefaction_cycle;
+        // The steepest stress ratios of every row with p′ ≥ σ′3c/10, one in compression and
+        // one in extension, of which no row kept is steeper.
+        const CyclicOutcome& o = r.outcome;
+        std::printf(
+            "steepest stress ratios: q/p' %.3f (phi %.1f deg) in compression, %.3f (phi %.1f deg) "
+            "in extension\n",
+            o.stress_ratio_max, friction_deg_of_stress_ratio(o.stress_ratio_max),
+            o.stress_ratio_min, friction_deg_of_stress_ratio(o.stress_ratio_min));
+        EXPECT_GT(o.stress_ratio_max, 0.0);
+        EXPECT_LT(o.stress_ratio_min, 0.0);
+        for (const CyclicRow& h : r.history)
+            if (h.stage == "shear" && h.p_eff >= 0.1 * t.confining) {
+                EXPECT_LE(h.q / h.p_eff, o.stress_ratio_max);
+                EXPECT_GE(h.q / h.p_eff, o.stress_ratio_min);
+            }
     }
     std::printf("liquefaction after %.3f cycles at CSR 0.08, %.3f at CSR 0.12\n", n[0], n[1]);
     EXPECT_GT(n[0], 2 * n[1]);

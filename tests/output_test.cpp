@@ -3,6 +3,7 @@
 // tests/read_snapshot.py, which compares every value with what this test writes as JSON.
 
 #include "grainlab/output/snapshot.hpp"
+#include "grainlab/shapes/union_properties.hpp"
 #include "helpers.hpp"
 
 #include <filesystem>
@@ -191,6 +192,44 @@ TEST(Snapshot, AMembraneWallCarriesItsDisplacementsStrainsAndStresses) {
         EXPECT_NEAR(s[1], 0.0, 1e-9 * sigma);
         EXPECT_EQ(s[3], s[1]); // symmetric
     }
+}
+
+TEST(Snapshot, APebbleCarriesItsClumpAndTheClumpsOrientation) {
+    // A three-pebble clump turned by 0.3 rad about (0.6, 0, 0.8), beside a free sphere: each
+    // pebble's clump_orientation q places it, x = x_clump + q p q*, p its centre in the body
+    // frame; the free sphere has clump −1 and the identity.
+    World w = make_world(ContactModel(LinearParams::from_stiffness(1e5, 5e4, 0.5)), 0.5 * r);
+    const auto g = grainlab::shapes::clump_geometry({{0, 0, 0}, {1.5 * r, 0, 0}, {0.3 * r, r, 0}},
+                                                    {r, 0.8 * r, 0.6 * r});
+    w.add_clump(g, {0, 0, 0}, grainlab::math::from_axis_angle({0.6, 0, 0.8}, 0.3), 0);
+    w.add_sphere({0, 0, 6 * r}, r, 0);
+    w.prepare();
+    const out::VtkGrid grid = out::particle_grid(w, {});
+    const auto clump = grid.point_array("clump", "grid").values<std::int32_t>();
+    const auto o = grid.point_array("clump_orientation", "grid").values<double>();
+    const auto& p = w.particles();
+    const auto& c = w.clumps();
+    ASSERT_EQ(clump.size(), 4u);
+    ASSERT_EQ(o.size(), 16u);
+    int pebbles = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const grainlab::math::Quat q{o[4 * i], o[4 * i + 1], o[4 * i + 2], o[4 * i + 3]};
+        if (!p.is_pebble(i)) {
+            EXPECT_EQ(clump[i], -1);
+            EXPECT_TRUE(q == grainlab::math::Quat{});
+            continue;
+        }
+        ++pebbles;
+        EXPECT_EQ(clump[i], static_cast<std::int32_t>(c.id[p.body[i]]));
+        const std::size_t b = p.body[i];
+        for (std::uint32_t m = c.member_start[b]; m < c.member_start[b + 1]; ++m)
+            if (c.member[m] == i) {
+                EXPECT_NEAR(grainlab::math::norm(c.pos[b] + grainlab::math::rotate(q, c.offset[m]) -
+                                                 p.pos[i]),
+                            0.0, 1e-12);
+            }
+    }
+    EXPECT_EQ(pebbles, 3);
 }
 
 TEST(Snapshot, IndependentReaderFindsTheEngineState) {

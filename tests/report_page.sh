@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The report end to end: a quick triaxial run at two confining pressures writes its snapshots and
-# report.html; `grainlab report` remakes it; headless Chromium checks the page
-# (web/test/report_page.mjs); then the same for a short test in a sleeve, for a few cycles of a
-# cyclic test and for strain-controlled cycles at two amplitudes.
+# report.html; `grainlab report` remakes it with a laboratory curve; headless Chromium checks the
+# page (web/test/report_page.mjs); then the same for a short test in a sleeve, for a few cycles of a
+# cyclic test, for strain-controlled cycles at two amplitudes and for undrained cycles to
+# liquefaction at two stress ratios.
 #   report_page.sh GRAINLAB WORK_DIR
 set -euo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,7 +13,9 @@ mkdir -p "$work" && cd "$work"
   --set 'output.snapshot_every="1 %"'
 test -s run/report.html
 rm run/report.html
-"$grainlab" report run
+# Remade with a laboratory curve to overlay (its units in the header).
+printf 'axial_strain [%%],q [kPa]\n0,0\n0.5,60\n1,90\n2,110\n3,115\n' > lab.csv
+"$grainlab" report run --lab lab.csv
 node "$source/web/test/report_page.mjs" run
 # A short test in a sleeve: its bulging chart and the sleeve in the 3D view.
 "$grainlab" run "$source/examples/quick/triaxial-membrane.toml" --out sleeve --overwrite \
@@ -30,3 +33,8 @@ node "$source/web/test/report_page.mjs" cyclic
   --set 'test.strain_amplitude=["0.01 %", "0.1 %"]' --set test.cycles=2 \
   --set test.steps_per_cycle=2000 --set output.snapshot_every=1
 node "$source/web/test/report_page.mjs" strain
+# Undrained cycles to liquefaction at two stress ratios: the effective stress paths with their
+# lines of their steepest stress ratios, and the CSR–N points with the curve fitted through them.
+"$grainlab" run "$source/examples/quick/cyclic-undrained.toml" --out undrained --overwrite \
+  --set output.snapshot_every=1
+node "$source/web/test/report_page.mjs" undrained

@@ -1,14 +1,19 @@
-// report.html from a run folder (docs/output.md): what it embeds, and its errors. The page
-// itself is checked in headless Chromium by the report_page test.
+// report.html from a run folder (docs/output.md): what it embeds, its errors, and the rose of
+// contact normals it draws. The page itself is checked in headless Chromium by the report_page
+// test.
 
 #include "grainlab/base/errors.hpp"
 #include "grainlab/report/report.hpp"
+#include "grainlab/report/rose.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <unistd.h>
+#include <vector>
 
 using namespace grainlab;
 namespace fs = std::filesystem;
@@ -52,7 +57,7 @@ TEST(Report, EmbedsTheRunsDataWithUnitsStrippedAndNoScriptBreak) {
     EXPECT_NE(data.find("\"q\": [0,null]"), std::string::npos) << data; // JSON has no NaN
     EXPECT_NE(data.find("\"stage\": [\"consolidation\",\"shear\"]"), std::string::npos);
     EXPECT_NE(data.find("\"peak_q_Pa\": 123"), std::string::npos);
-    EXPECT_NE(data.find("\"snapshot\": null"), std::string::npos); // none written
+    EXPECT_NE(data.find("\"snapshots\": []"), std::string::npos); // none written
     EXPECT_NE(data.find("\\u003c/script> in it"), std::string::npos);
     EXPECT_EQ(data.find("</"), std::string::npos);
     EXPECT_NE(html.find(report::page_script()), std::string::npos);
@@ -99,4 +104,41 @@ TEST(Report, ErrorsNameTheFolderAndTheFile) {
             << e.what();
     }
     fs::remove_all(d);
+}
+
+TEST(NormalRose, NormalsSpreadEvenlyGiveOneInEveryBand) {
+    // A Fibonacci lattice of 20 000 points on the sphere: every 5° band within the lattice's
+    // own unevenness (3 %) of 1.
+    const int n = 20000;
+    std::vector<float> normals, force(n, 1.0f);
+    const double turn = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < n; ++i) {
+        const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(1.0 - z * z);
+        normals.insert(normals.end(),
+                       {static_cast<float>(r * std::cos(turn * i)),
+                        static_cast<float>(r * std::sin(turn * i)), static_cast<float>(z)});
+    }
+    for (const double band : report::normal_rose(normals, force)) EXPECT_NEAR(band, 1.0, 0.05);
+}
+
+TEST(NormalRose, EachNormalWeighsItsInPlaneSquareInItsBandAndOpposites) {
+    // (1, 0, 0): 90° from the vertical, weight 1; (0, 0.8, −0.6): 180°, folded onto 0°, weight
+    // 0.36; (−sin 47.5°, 0, cos 47.5°) and its opposite: 132.5° (band 26), weight 1 each; a
+    // contact in tension counts for nothing.
+    const float s = static_cast<float>(std::sin(47.5 * std::numbers::pi / 180));
+    const float c = static_cast<float>(std::cos(47.5 * std::numbers::pi / 180));
+    const std::vector<float> normals{1, 0, 0, 0, 0.8f, -0.6f, -s, 0, c, s, 0, -c, 0, 0, 1};
+    const std::vector<float> force{1, 2, 3, 4, -5};
+    const auto rose = report::normal_rose(normals, force);
+    const double total = 1.0 + 0.36 + 2.0;
+    EXPECT_NEAR(rose[18], 36 * 1.0 / total, 1e-5);
+    EXPECT_NEAR(rose[0], 36 * 0.36 / total, 1e-5);
+    EXPECT_NEAR(rose[26], 36 * 2.0 / total, 1e-5);
+    double rest = 0.0;
+    for (std::size_t k = 0; k < rose.size(); ++k)
+        if (k != 0 && k != 18 && k != 26) rest += rose[k];
+    EXPECT_EQ(rest, 0.0);
+    // No contact in compression: an even rose.
+    for (const double band : report::normal_rose(normals, {-1, -1, -1, -1, -1}))
+        EXPECT_EQ(band, 1.0);
 }

@@ -296,6 +296,32 @@ table = [["6.9 %", "200 kPa", "400 kPa"], ["9.1 %", "90 kPa", "180 kPa"]]
               std::string::npos);
 }
 
+TEST(RunScenario, SpringsGivenDirectlyAreReadAndWrittenBack) {
+    // kn and ks in N/m instead of the deformability method, as PFC and YADE users give them.
+    const std::string text =
+        std::string(base) + "[material]\nkn = \"2 MN/m\"\nks = \"800 kN/m\"\nfriction = 0.4\n";
+    const lab::RunScenario s = lab::read_run_scenario(write(text), {});
+    const engine::LinearParams& l = s.material.particle_contact;
+    EXPECT_EQ(l.stiffness, engine::StiffnessMethod::direct);
+    EXPECT_DOUBLE_EQ(l.kn, 2e6);
+    EXPECT_DOUBLE_EQ(l.ks, 8e5);
+    EXPECT_DOUBLE_EQ(l.friction, 0.4);
+    // The resolved scenario keeps them, and not the method it replaced.
+    const std::string resolved = lab::resolved_toml(s);
+    const std::string material = resolved.substr(0, resolved.find("[material.wall]"));
+    has(material, "kn = 2000000");
+    has(material, "ks = 800000");
+    EXPECT_EQ(material.find("kratio"), std::string::npos) << material; // the walls keep theirs
+    // One method at a time, kn and ks together, in a unit of stiffness.
+    has(error_of(text, {"material.emod=\"1 GPa\""}), "material.emod");
+    has(error_of(std::string(base) + "[material]\nkn = \"2 MN/m\"\n"), "material.ks");
+    has(error_of(text, {"material.kn=\"2 MPa\""}), "accepted: N/m, kN/m, MN/m, GN/m");
+    // A parallel bond has no material.emod to follow: its own is required.
+    has(error_of(text + "model = \"linearpbond\"\nbond = { tensile = \"1 MPa\", cohesion = "
+                        "\"1 MPa\" }\n"),
+        "material.bond.emod");
+}
+
 TEST(RunScenario, ContactModelErrorsNameTheKey) {
     auto with = [](const std::string& material) {
         return error_of(std::string(base) + "[material]\n" + material);

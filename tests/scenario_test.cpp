@@ -1,5 +1,7 @@
-// Every scenario error names the file, the key and the accepted range, before any work.
+// Every scenario error names the file, the key and the accepted range, before any work; so do
+// the errors of a laboratory curve (grainlab report --lab).
 #include "grainlab/base/errors.hpp"
+#include "grainlab/io/lab_curve.hpp"
 #include "grainlab/io/scenario.hpp"
 
 #include <filesystem>
@@ -139,4 +141,36 @@ TEST(Scenario, ClumpKeysAreCheckedLikeEveryOther) {
         << e;
     e = error_of(clumps + axes);
     EXPECT_NE(e.find("clumps.template[0].stl: give either stl"), std::string::npos) << e;
+}
+
+TEST(LabCurve, IsReadInSIUnitsAndItsErrorsNameTheFileTheLineAndWhatIsAccepted) {
+    // A laboratory curve for grainlab report --lab: history columns with their units.
+    const std::vector<std::string> known{"axial_strain", "q", "volumetric_strain"};
+    const std::string path = write("axial_strain [%], q [kPa],volumetric_strain\n"
+                                   "0,0,0\n"
+                                   "1.5, 120.5,-0.002\n\n");
+    const io::LabCurve c = io::read_lab_curve(path, known);
+    ASSERT_EQ(c.columns, known);
+    EXPECT_EQ(c.values[0], (std::vector<double>{0.0, 0.015}));
+    EXPECT_EQ(c.values[1], (std::vector<double>{0.0, 120.5e3}));
+    EXPECT_EQ(c.values[2], (std::vector<double>{0.0, -0.002}));
+    const std::string json = io::lab_curves_json({c});
+    EXPECT_NE(json.find("\"q\": [0,120500]"), std::string::npos) << json;
+    auto error_of = [&](const std::string& text) {
+        try {
+            io::read_lab_curve(write(text), known);
+        } catch (const SetupError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    auto has = [](const std::string& msg, const char* part) {
+        EXPECT_NE(msg.find(part), std::string::npos) << msg;
+    };
+    has(error_of("axial_strain [%],deviator [kPa]\n0,0\n"),
+        "line 1: \"deviator\" is not a history");
+    has(error_of("axial_strain [%],q [psi]\n0,0\n"), "unit \"psi\" is not known");
+    has(error_of("axial_strain [%],q [kPa]\n0,0\n1\n"), "line 3: 1 cells, the header names 2");
+    has(error_of("axial_strain [%],q [kPa]\n0,zero\n"), "line 2: \"zero\" is not a number");
+    has(error_of("axial_strain [%],q [kPa]\n"), "no rows of numbers");
 }

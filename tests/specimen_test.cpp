@@ -1,4 +1,5 @@
-// Specimen preparation: gradation fidelity, porosity targets, dense vs loose (issue: specimens).
+// Specimen preparation: gradation fidelity, porosity targets, dense vs loose; saved specimens and
+// their grading curves.
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/measure/porosity.hpp"
@@ -101,7 +102,10 @@ TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadC
     omp_set_num_threads(1);
     EXPECT_EQ(one.world.state_hash(), two.world.state_hash());
 
-    const io::GradingColumns cols{narrow().stats(), narrow().stats(), narrow().stats()};
+    io::GradingColumns cols;
+    cols.input = cols.scaled = cols.generated = narrow().stats();
+    cols.input_curve = cols.scaled_curve = io::curve_of(narrow());
+    cols.generated_curve = io::curve_of_sizes(measure::body_diameters(one.world));
     const auto data = io::specimen_from(one, sand(0.5), cols);
     const std::string dir = ::testing::TempDir() + "grainlab-specimen-test";
     std::filesystem::remove_all(dir);
@@ -115,6 +119,8 @@ TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadC
         EXPECT_EQ(back.radius[i], data.radius[i]);
     }
     EXPECT_EQ(back.report.porosity, data.report.porosity);
+    EXPECT_EQ(back.grading.input_curve, cols.input_curve); // the grading curves, bit for bit
+    EXPECT_EQ(back.grading.generated_curve, cols.generated_curve);
     EXPECT_EQ(back.container.diameter, c.diameter);
     EXPECT_EQ(back.material.particle_contact.emod, 1e8);
     // The loaded specimen has the same porosity when measured again.
@@ -168,6 +174,25 @@ TEST(Specimen, SavedSpecimenLoadsBackBitwiseAndSeedGivesSameSpecimenOnAnyThreadC
             << e.what();
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST(Specimen, GradingCurvesPassTheirMassInOrder) {
+    // A gradation's curve: 0 at its finest size, 1 at its coarsest, rising; bodies of 1 and
+    // 2 mm weigh 1 : 8, so 1/9 of the mass passes 1 mm.
+    const io::GradingCurve c = io::curve_of(narrow());
+    ASSERT_GE(c.size(), 8u);
+    EXPECT_NEAR(c.front()[1], 0.0, 1e-12);
+    EXPECT_NEAR(c.back()[1], 1.0, 1e-12);
+    for (std::size_t k = 1; k < c.size(); ++k) {
+        EXPECT_GT(c[k][0], c[k - 1][0]);
+        EXPECT_GE(c[k][1], c[k - 1][1]);
+    }
+    const io::GradingCurve b = io::curve_of_sizes({2e-3, 1e-3});
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_EQ(b[0][0], 1e-3);
+    EXPECT_NEAR(b[0][1], 1.0 / 9.0, 1e-15);
+    EXPECT_EQ(b[1][1], 1.0);
+    EXPECT_EQ(io::grading_csv({}), ""); // a specimen saved without its curves
 }
 
 TEST(Specimen, ABoxWithoutItsSizeIsRefusedNamingTheKey) {

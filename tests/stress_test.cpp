@@ -49,6 +49,13 @@ TEST(AverageStress, CubicLatticeRegionHasTheCellStress) {
     EXPECT_NEAR(s.von_mises() / expected, 0.0, 1e-6);
     const Tensor3 f = grainlab::measure::fabric(w, box);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(f(i, i), 1.0 / 3.0, 1e-12);
+    EXPECT_NEAR(grainlab::measure::fabric_anisotropy(f), 0.0, 1e-11);
+    // Normals all along the axis, and all across it: a = 5 and −5/2.
+    Tensor3 along, across;
+    along.m[2][2] = 1.0;
+    across.m[0][0] = across.m[1][1] = 0.5;
+    EXPECT_NEAR(grainlab::measure::fabric_anisotropy(along), 5.0, 1e-12);
+    EXPECT_NEAR(grainlab::measure::fabric_anisotropy(across), -2.5, 1e-12);
     // The contact queries: every pair has its overlap, normal, point and force.
     const auto reports = w.contact_reports();
     ASSERT_EQ(reports.size(), 3u * 6 * 6 * 5);

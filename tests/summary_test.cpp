@@ -1,5 +1,7 @@
-// The laboratory summary on synthetic curves whose answers are known in closed form.
+// The laboratory summary on synthetic curves whose answers are known in closed form, and the
+// spacing of the progress lines.
 #include "grainlab/lab/plausibility.hpp"
+#include "grainlab/lab/progress.hpp"
 #include "grainlab/lab/triaxial/summary.hpp"
 
 #include <cmath>
@@ -92,4 +94,18 @@ TEST(Plausibility, APeakFrictionAngleNoSoilShowsIsWarnedOf) {
     ASSERT_TRUE(high);
     EXPECT_NE(high->find("72.8°"), std::string::npos);
     EXPECT_TRUE(grainlab::lab::implausible_peak_friction(10.0));
+}
+
+TEST(Progress, LinesComeEveryTwoSecondsAtFirstThenEveryThirtiethOfTheRun) {
+    EXPECT_EQ(progress_interval_ms(10'000, 2000), 2000);       // 10 s in
+    EXPECT_EQ(progress_interval_ms(3'600'000, 2000), 120'000); // an hour in: every 2 minutes
+    EXPECT_EQ(progress_interval_ms(60'000, 10'000), 10'000);   // a floor of its own
+}
+
+TEST(Plausibility, AStressBelowAKilopascalIsWarnedOf) {
+    // confining = 100 is 100 Pa: a unit forgotten, most likely.
+    const auto w = implausible_stress("test.confining", 100.0);
+    ASSERT_TRUE(w);
+    EXPECT_NE(w->find("test.confining = 100 Pa is below 1 kPa"), std::string::npos) << *w;
+    EXPECT_FALSE(implausible_stress("test.confining", 100e3));
 }

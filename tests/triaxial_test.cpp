@@ -141,6 +141,19 @@ TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
     EXPECT_LT(z, 1.25 * consolidated->coordination);
     EXPECT_NEAR(s1 / consolidated->sigma1, 1.0, 0.15);
     EXPECT_NEAR(s3 / consolidated->sigma3, 1.0, 0.15);
+    // The contact fabric: isotropic consolidation leaves the normals spread evenly (a near 0),
+    // and compression gathers them about the axis. The stress–force–fabric relation,
+    // σ_ij/p ≈ δ_ij + (2/5)(a_c + a_n + a_t)_ij (Ouadfel & Rothenburg 2001), is about the axis
+    // q/p′ ≈ (3/5)(a_c + a_n + a_t): with the contact (a_c), normal-force and shear-force
+    // anisotropies each positive in compression, a_c is at most (5/3) q/p′ at the peak.
+    const HistoryRow& peak =
+        *std::max_element(d.history.begin(), d.history.end(),
+                          [](const HistoryRow& a, const HistoryRow& b) { return a.q < b.q; });
+    std::printf("fabric anisotropy: %.3f consolidated, %.3f at the peak (q/p' %.3f)\n",
+                consolidated->fabric_anisotropy, peak.fabric_anisotropy, peak.q / peak.p_eff);
+    EXPECT_LT(std::fabs(consolidated->fabric_anisotropy), 0.15);
+    EXPECT_GT(peak.fabric_anisotropy, consolidated->fabric_anisotropy + 0.2);
+    EXPECT_LT(peak.fabric_anisotropy, 5.0 / 3.0 * peak.q / peak.p_eff);
     // docs/contact-models.md: the walls' work is held or dissipated, to within 1 %.
     const engine::EnergyBudget& e = d.last.energy;
     EXPECT_GT(e.slip, 0.3 * e.work_in()); // friction takes a large share of a dense shear

@@ -97,6 +97,15 @@ std::vector<double> snapshot_labels(const typename K::Scenario& t) {
         return {};
 }
 
+/// Warnings on a test's input no laboratory would use: the kind's, or none.
+template <lab::LabTestKind K>
+std::vector<std::string> implausible_input(const typename K::Spec& spec) {
+    if constexpr (requires { K::implausible_input(spec); })
+        return K::implausible_input(spec);
+    else
+        return {};
+}
+
 /// Runs every test of the scenario `s` (its test's keys `t`) into the run folder `out`, from
 /// the start or from the checkpoint found there. Returns the exit code (130: interrupted).
 template <lab::LabTestKind K>
@@ -105,10 +114,13 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
     namespace fs = std::filesystem;
     using Clock = std::chrono::steady_clock;
     io::SpecimenData specimen = io::load_specimen(s.specimen_folder);
+    // The specimen's grading curves beside the results, for the report.
+    const std::string grading = io::grading_csv(specimen.grading);
+    if (!grading.empty() && !resume) write_atomic((out / "grading.csv").string(), grading);
     specimen.material.particle_contact = s.material.particle_contact;
     specimen.material.wall_contact = s.material.wall_contact;
     const typename K::Setup setup = K::setup(s, t, specimen);
-    Log log(out / "log.txt", resume);
+    Log log(out / "log.txt", resume, o.quiet);
     const std::atomic<bool>& stop = catch_interrupts();
 
     Completed<typename K::Row, typename K::Outcome> done;
@@ -138,9 +150,9 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
         world.prepare();
         const bool restoring = i == restore_at;
         lab::set_up_test_world(world, s, spec, specimen, !restoring,
-                               [&log](const std::string& m) { log.line(m); });
+                               [&log](const std::string& m) { log.detail(m); });
         const double steps = K::shear_steps(spec, world.timestep());
-        log.line(fmt::format(
+        log.detail(fmt::format(
             "{}: {} particles of {} from {}{}{}; time step {:.3g} s; {} takes about {:.3g} steps "
             "(roughly {:.0f} s on {} thread(s) at 3 million particle-steps per second per "
             "thread), consolidation comes first",
@@ -149,6 +161,8 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
             world.timestep(), K::shearing(spec), steps,
             static_cast<double>(world.particles().size()) * steps / (3e6 * o.threads), o.threads));
 
+        const std::vector<std::string> input_warnings = implausible_input<K>(spec);
+        for (const auto& w : input_warnings) log.line("  warning: " + w);
         ShearSnapshots snapshots(dir, snapshot_spacing<K>(t), snapshot_labels<K>(t));
         const typename K::Test* running = nullptr;
         auto last_write = Clock::now();
@@ -174,9 +188,11 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
         if (const std::string line =
                 snapshots.summary(std::chrono::duration<double>(Clock::now() - t0).count());
             !line.empty())
-            log.line(line);
+            log.detail(line);
         const typename K::Summary sum = summarise(test.history(), spec, test.outcome());
-        std::vector<std::string> warnings = test.outcome().warnings;
+        std::vector<std::string> warnings = input_warnings;
+        warnings.insert(warnings.end(), test.outcome().warnings.begin(),
+                        test.outcome().warnings.end());
         if constexpr (requires { K::implausible(sum); })
             if (!interrupted) // a test cut short has no peak yet
                 for (std::string& w : K::implausible(sum)) warnings.push_back(std::move(w));
@@ -207,12 +223,12 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
     log.line(several
                  ? fmt::format(
                        "results in {}/ (summary.json of every test with the curves through them, "
-                       "scenario.toml, log.txt, and a folder per {} with its "
+                       "scenario.toml, log.txt{}, and a folder per {} with its "
                        "history.csv, summary.json{})",
-                       out.string(), K::level_noun, shots)
+                       out.string(), grading.empty() ? "" : ", grading.csv", K::level_noun, shots)
                  : fmt::format("results in {}/ (history.csv, summary.json, scenario.toml, "
-                               "log.txt{})",
-                               out.string(), shots));
+                               "log.txt{}{})",
+                               out.string(), grading.empty() ? "" : ", grading.csv", shots));
     return 0;
 }
 

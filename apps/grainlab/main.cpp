@@ -4,6 +4,7 @@
 
 #include "demo.hpp"
 #include "grainlab/base/errors.hpp"
+#include "grainlab/io/lab_curve.hpp"
 #include "grainlab/lab/registry.hpp"
 #include "grainlab/report/report.hpp"
 #include "prepare.hpp"
@@ -26,6 +27,9 @@ void add_run_options(CLI::App* cmd, grainlab::app::RunOptions& o) {
                     "minutes between checkpoints (one is also written on Ctrl-C)")
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--no-report", o.no_report, "do not write report.html at the end");
+    cmd->add_flag("--quiet", o.quiet,
+                  "print only the results, the warnings and where the files are; log.txt keeps "
+                  "the progress too");
 }
 } // namespace
 
@@ -47,6 +51,9 @@ int main(int argc, char** argv) {
     prep_cmd->add_option("scenario", prep.scenario, "scenario file (TOML)")
         ->required()
         ->check(CLI::ExistingFile);
+    prep_cmd->add_option("--set", prep.set,
+                         "override a key: --set preparation.porosity=0.42 (give the specimen its "
+                         "own specimen.output)");
     add_threads(prep_cmd, prep.threads);
     prep_cmd->add_flag("--overwrite", prep.overwrite, "replace an existing specimen folder");
     prep_cmd->add_flag("--dry-run", prep.dry_run,
@@ -70,6 +77,9 @@ int main(int argc, char** argv) {
     run_cmd->add_flag("--quick", run.quick,
                       "trying things out, not for results: particles 2 times larger (8 times "
                       "fewer), loading 4 times faster, specimen and run folder named *-quick");
+    run_cmd->add_flag("--dry-run", run.dry_run,
+                      "check the scenario and its specimen, print the tests it would run, run "
+                      "nothing");
     grainlab::app::RunOptions resume;
     auto* resume_cmd =
         app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
@@ -78,11 +88,18 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingDirectory);
     add_run_options(resume_cmd, resume);
     std::string report_folder;
+    std::vector<std::string> lab_files;
     auto* report_cmd =
         app.add_subcommand("report", "write report.html of a run folder (its charts and views)");
     report_cmd->add_option("folder", report_folder, "run folder")
         ->required()
         ->check(CLI::ExistingDirectory);
+    report_cmd
+        ->add_option(
+            "--lab", lab_files,
+            "a laboratory curve the charts overlay: a CSV whose header names history "
+            "columns with their units, \"axial_strain [%],q [kPa]\" (several may be given)")
+        ->check(CLI::ExistingFile);
     auto* keys_cmd = app.add_subcommand(
         "keys", "print the reference of every test's scenario keys (docs/scenario-keys.md)");
     auto* columns_cmd = app.add_subcommand(
@@ -110,7 +127,12 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (*report_cmd) {
-            fmt::print("report: {}\n", grainlab::report::write_report(report_folder).string());
+            std::vector<grainlab::io::LabCurve> lab;
+            for (const std::string& f : lab_files)
+                lab.push_back(grainlab::io::read_lab_curve(f, grainlab::lab::column_names()));
+            fmt::print("report: {}\n", grainlab::report::write_report(
+                                           report_folder, grainlab::io::lab_curves_json(lab))
+                                           .string());
             return 0;
         }
         if (*prep_cmd) {

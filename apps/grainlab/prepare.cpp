@@ -37,11 +37,12 @@ void print_stats_table(const GradingStats& in, const GradingStats& sc, const Gra
 } // namespace
 
 int run_prepare(const PrepareOptions& o) {
-    io::PrepareScenario s = io::read_prepare_scenario(o.scenario);
+    io::PrepareScenario s = io::read_prepare_scenario(o.scenario, o.set);
     s.coarsen = o.coarsen;
     s.output += o.output_suffix;
     const Container& c = s.container;
     fmt::print("grainlab prepare {}\n", o.scenario);
+    for (const std::string& set : o.set) fmt::print("  --set {}\n", set);
     fmt::print("  container: {} {}, volume {:.4g} m³\n", to_string(c.shape),
                c.shape == ContainerShape::cylinder
                    ? fmt::format("φ{:.4g} × {:.4g} mm", c.diameter * 1e3, c.height * 1e3)
@@ -111,8 +112,14 @@ int run_prepare(const PrepareOptions& o) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     // Sizes of bodies: a clump's is the diameter of the sphere of its volume.
-    const GradingStats gen = stats_of_sizes(measure::body_diameters(out.world));
-    const io::GradingColumns cols{s.gradation.stats(), g.stats(), gen};
+    const std::vector<double> sizes = measure::body_diameters(out.world);
+    io::GradingColumns cols;
+    cols.input = s.gradation.stats(), cols.scaled = g.stats(),
+    cols.generated = stats_of_sizes(sizes);
+    cols.input_curve = io::curve_of(s.gradation);
+    cols.scaled_curve = io::curve_of(g);
+    cols.generated_curve = io::curve_of_sizes(sizes);
+    const GradingStats& gen = cols.generated;
     const auto& r = out.report;
     fmt::print("\nspecimen\n");
     fmt::print("  particles            {}\n", r.particles);

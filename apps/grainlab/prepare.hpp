@@ -1,10 +1,12 @@
 #pragma once
 #include <string>
+#include <vector>
 
 namespace grainlab::app {
 
 struct PrepareOptions {
     std::string scenario;
+    std::vector<std::string> set; ///< key=value overrides (--set)
     int threads = 1;
     bool overwrite = false;
     bool dry_run = false;      ///< check and estimate only

@@ -45,6 +45,35 @@ lab::RunScenario read_scenario(const RunOptions& o) {
     if (!o.out.empty()) s.output = o.out;
     return s;
 }
+
+/// --dry-run: what the run would do, test by test, and its specimen, checked (a preparation's
+/// own dry run where the specimen does not exist yet); nothing is generated or run.
+int dry_run(const lab::RunScenario& s, const RunOptions& o) {
+    fmt::print("grainlab run {} --dry-run: the scenario is valid; nothing is run\n", o.scenario);
+    lab::visit_test(s, [&]<class Kind>(const typename Kind::Scenario& t) {
+        const std::size_t n = t.count();
+        for (std::size_t i = 0; i < n; ++i) {
+            const typename Kind::Spec spec = t.spec(i);
+            fmt::print("  test {} of {}: {}; {}, results in {}/\n", i + 1, n, Kind::title(spec),
+                       Kind::shearing(spec),
+                       (n > 1 ? fs::path(s.output) / t.folder(i) : fs::path(s.output)).string());
+            for (const std::string& w : implausible_input<Kind>(spec))
+                fmt::print("  warning: {}\n", w);
+        }
+        return 0;
+    });
+    if (fs::exists(fs::path(s.specimen_folder) / "specimen.toml")) {
+        fmt::print("  specimen {}: exists\n", s.specimen_folder);
+        return 0;
+    }
+    fmt::print("  the specimen {} does not exist yet: it would be prepared from {}\n",
+               s.specimen_folder, *s.prepare_file);
+    PrepareOptions po;
+    po.scenario = *s.prepare_file;
+    po.dry_run = true;
+    if (o.quick) po.coarsen = quick_coarsen, po.output_suffix = "-quick";
+    return run_prepare(po);
+}
 } // namespace
 
 int run_test(const RunOptions& o) {
@@ -57,6 +86,7 @@ int run_test(const RunOptions& o) {
             o.scenario, s.output, s.output));
     const std::vector<fs::path> inputs{o.scenario, s.specimen_folder, s.prepare_file.value_or("")};
     check_replaceable(out, inputs);
+    if (o.dry_run) return dry_run(s, o);
 
     fmt::print("grainlab run {}\n", o.scenario);
     // Runs of one study started side by side share the specimen the first of them prepares.

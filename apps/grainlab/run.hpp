@@ -13,6 +13,8 @@ struct RunOptions {
     bool quick = false;          ///< the --quick preset (run_test says what it changes)
     int checkpoint_minutes = 10; ///< between periodic checkpoints (and one on Ctrl-C/SIGTERM)
     bool no_report = false;      ///< skip report.html at the end (--no-report)
+    bool dry_run = false;        ///< check and print the plan, run nothing (--dry-run)
+    bool quiet = false;          ///< progress lines to log.txt only (--quiet)
 };
 
 /// `grainlab run scenario.toml`: checks the scenario, prepares the specimen if needed, runs the

@@ -27,24 +27,29 @@
 
 namespace grainlab::app {
 
-/// The log: every line to the terminal and to log.txt.
+/// The log: every line to log.txt and to the terminal, there without the progress and set-up
+/// lines (`detail`) when `quiet` (--quiet).
 class Log {
   public:
-    Log(const std::filesystem::path& file, bool append)
-        : f_(std::fopen(file.c_str(), append ? "a" : "w")) {}
+    Log(const std::filesystem::path& file, bool append, bool quiet)
+        : f_(std::fopen(file.c_str(), append ? "a" : "w")), quiet_(quiet) {}
     ~Log() {
         if (f_) std::fclose(f_);
     }
     Log(const Log&) = delete;
     Log& operator=(const Log&) = delete;
-    void line(const std::string& s) {
-        fmt::print("{}\n", s);
-        std::fflush(stdout);
-        if (f_) fmt::print(f_, "{}\n", s), std::fflush(f_);
-    }
+    /// A result, a warning or where the files are.
+    void line(const std::string& s) { write(s, true); }
+    /// Progress and set-up.
+    void detail(const std::string& s) { write(s, !quiet_); }
 
   private:
+    void write(const std::string& s, bool terminal) {
+        if (terminal) fmt::print("{}\n", s), std::fflush(stdout);
+        if (f_) fmt::print(f_, "{}\n", s), std::fflush(f_);
+    }
     std::FILE* f_;
+    bool quiet_;
 };
 
 /// The tests of a run already done, as a checkpoint holds them.
@@ -122,7 +127,7 @@ void connect_observer(lab::TestObserver<Row>& obs, Log& log, const RunOptions& o
     using Clock = std::chrono::steady_clock;
     obs.message = [&log, t0](const std::string& m) {
         const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-        log.line(fmt::format("  [{:6.0f} s] {}", el, m));
+        log.detail(fmt::format("  [{:6.0f} s] {}", el, m));
     };
     obs.stop = &stop;
     auto last = std::make_shared<Clock::time_point>(Clock::now());
@@ -142,8 +147,8 @@ bool restore_and_run(Test& test, engine::World& world, std::istream& saved,
     if (restoring) {
         world.load_state(saved, checkpoint);
         test.restore(saved, checkpoint);
-        log.line(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),
-                             world.time()));
+        log.detail(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),
+                               world.time()));
     }
     try {
         test.run();

@@ -10,8 +10,8 @@ function bytes(b64) {
 
 /// A snapshot as typed arrays: position (x, y, z per particle), radius, displacement (x, y, z),
 /// the force chains: their end particles a, b and their normal force (compression > 0),
-/// strongest first; and a sleeve's surface (null without): its points, triangles (three point
-/// indices each) and each point's displacement.
+/// strongest first; and the surfaces of a sleeve and of the rigid walls (platens, cylinder, box;
+/// null without).
 export function decode(s) {
   return {
     label: s.label,
@@ -26,12 +26,19 @@ export function decode(s) {
       b: new Uint32Array(bytes(s.chains.b)),
       force: new Float32Array(bytes(s.chains.force)),
     },
-    sleeve: s.sleeve && {
-      triangles: s.sleeve.triangles,
-      position: new Float32Array(bytes(s.sleeve.position)),
-      index: new Uint32Array(bytes(s.sleeve.index)),
-      displacement: new Float32Array(bytes(s.sleeve.displacement)),
-    },
+    sleeve: surface(s.sleeve),
+    walls: surface(s.walls),
+  };
+}
+
+/// A surface of triangles (null stays null): its points, three point indices per triangle and
+/// each point's displacement.
+function surface(f) {
+  return f && {
+    triangles: f.triangles,
+    position: new Float32Array(bytes(f.position)),
+    index: new Uint32Array(bytes(f.index)),
+    displacement: new Float32Array(bytes(f.displacement)),
   };
 }
 
@@ -50,7 +57,8 @@ export function cssColour([r, g, b]) {
   return `rgb(${Math.round(255 * r)}, ${Math.round(255 * g)}, ${Math.round(255 * b)})`;
 }
 
-/// Magnitudes of the displacement vectors and their largest value.
+/// The largest displacement (0 when nothing moved: the first snapshot, the reference) and each
+/// particle's over it (0 then).
 export function displacementMagnitudes(s) {
   const m = new Float32Array(s.count);
   let max = 0;
@@ -59,5 +67,5 @@ export function displacementMagnitudes(s) {
     m[i] = Math.hypot(x, y, z);
     max = Math.max(max, m[i]);
   }
-  return { magnitude: m, max: max || 1 };
+  return { max, fraction: (i) => (max > 0 ? m[i] / max : 0) };
 }

@@ -86,7 +86,15 @@ function chart(id, title, xTitle, yTitle, series, options = {}) {
       interaction: { mode: "nearest", intersect: false },
       plugins: {
         title: { display: true, text: title },
-        legend: { display: series.length > 1 },
+        // A dashed series' swatch is its dashed outline: a filled box would hide the dashes.
+        legend: {
+          display: series.length > 1,
+          labels: {
+            generateLabels: (c) => Chart.defaults.plugins.legend.labels.generateLabels(c)
+              .map((l) => (c.data.datasets[l.datasetIndex].borderDash.length
+                ? { ...l, fillStyle: "rgba(0, 0, 0, 0)", lineWidth: 2 } : l)),
+          },
+        },
         tooltip: {
           callbacks: {
             label: (c) => `${c.dataset.label}: ${xTitle} ${c.parsed.x.toPrecision(4)}, ` +
@@ -106,6 +114,23 @@ function chart(id, title, xTitle, yTitle, series, options = {}) {
     },
   });
   canvas.addEventListener("dblclick", () => api.charts[id].resetZoom());
+}
+
+/// The laboratory curves of `grainlab report DIR --lab FILE` that have both columns
+/// [x, y] (a columns() pair), drawn over chart `id` as black points joined by a thin line,
+/// scaled by xScale and yScale into the chart's units.
+function overlayLab(id, [x, y], xScale, yScale) {
+  const c = api.charts[id];
+  for (const lab of data.lab) {
+    const xs = lab.columns[x], ys = lab.columns[y];
+    if (!xs || !ys) continue;
+    c.data.datasets.push({
+      label: `lab: ${lab.name}`, data: xs.map((v, i) => ({ x: xScale * v, y: yScale * ys[i] })),
+      showLine: true, borderColor: "#000", backgroundColor: "#000", pointRadius: 3,
+      pointHitRadius: 6, borderWidth: 1, borderDash: [] });
+    c.options.plugins.legend.display = true;
+  }
+  c.update();
 }
 
 const isShear = (tests) => tests.some((t) => t.summary.test === "direct_shear");
@@ -135,6 +160,7 @@ function cyclicCharts(tests) {
     chart("eplog", "Permanent axial strain (logarithmic cycles)", n, "ε_p [%]",
           per((c) => ({ x: col(c, "cycle"), y: pct(col(c, "permanent_strain")) })),
           { x: { type: "logarithmic" } });
+    for (const id of ["ep", "eplog"]) overlayLab(id, columns("cycle", "permanent_strain"), 1, 100);
   }
   chart("q", "Deviator stress: the loops of the cycles kept in the history",
         "axial strain ε_a [%]", "q [kPa]",
@@ -150,8 +176,11 @@ function cyclicCharts(tests) {
   if (tests.some((t) => t.summary.drainage === "undrained")) {
     chart("ru", "Pore-pressure ratio at the end of each cycle", n, "R_u = Δu / σ′3c",
           per((c) => ({ x: col(c, "cycle"), y: col(c, "pore_pressure_ratio") })));
-    chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
-          per((c, h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
+    overlayLab("ru", columns("cycle", "pore_pressure_ratio"), 1, 1);
+    chart("path", "Effective stress path and its steepest stress ratios", "p′ [kPa]",
+          "q [kPa]",
+          [...per((c, h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })),
+           ...failureLines(tests, sheared)]);
   }
   chart("track", `Tracking error of the ${strain ? "axial strain" : "deviator"}`, n,
         `max |${strain ? "ε_a − ε_target" : "q − q_target"}| / range [%]`,
@@ -186,6 +215,25 @@ function cyclicCharts(tests) {
   }
 }
 
+/// The lines of each undrained test's steepest stress ratios, q = η p′ in compression and
+/// extension (summary.json; a failure line where the path reached the failure envelope), from
+/// p′ = 0 to the path's largest p′.
+function failureLines(tests, sheared) {
+  return tests.flatMap((t, k) => {
+    const s = t.summary;
+    // (A summary written before these were reported has none.)
+    if (s.drainage !== "undrained" || s.steepest_stress_ratio_compression == null) return [];
+    const pmax = Math.max(...col(sheared[k], "p_eff")) / 1e3;
+    const line = (eta, phi, side) => ({
+      label: `${t.name ? `${t.name} ` : ""}${side}: η = ${eta.toFixed(3)}, φ′ = ${phi.toFixed(1)}°`,
+      x: [0, pmax], y: [0, eta * pmax], colour: palette[k % palette.length], dash: [6, 4] });
+    return [line(s.steepest_stress_ratio_compression, s.steepest_friction_angle_compression_deg,
+                 "compression"),
+            line(s.steepest_stress_ratio_extension, s.steepest_friction_angle_extension_deg,
+                 "extension")];
+  });
+}
+
 const cyclicRows = [
   ["drainage", (s) => s.drainage],
   ["confining stress [kPa]", (s) => s.confining_Pa / 1e3],
@@ -208,6 +256,10 @@ const cyclicRows = [
   ["worst tracking error [%]", (s) => 100 * s.worst_tracking_error],
   ["worst σ3 error [%]", (s) => 100 * s.worst_confining_error],
   ["max inertial number", (s) => s.max_inertial_number],
+  ["steepest q/p′ reached: φ′ in compression / extension [°]",
+   (s) => (s.steepest_friction_angle_compression_deg == null ? "—"
+     : `${s.steepest_friction_angle_compression_deg.toFixed(1)} / ` +
+       `${s.steepest_friction_angle_extension_deg.toFixed(1)}`)],
 ];
 
 /// Li & Liu's curves: shear stress and dilatancy against the shear displacement, the contact
@@ -220,9 +272,11 @@ function shearCharts(tests) {
   const dh = "shear displacement δh [mm]";
   chart("tau", "Shear stress (on the overlap area)", dh, "τ [kPa]",
         per((h) => ({ x: mm(col(h, "shear_displacement")), y: kpa(col(h, "shear_stress")) })));
+  overlayLab("tau", columns("shear_displacement", "shear_stress"), 1e3, 1e-3);
   chart("dv", "Vertical displacement of the platen (dilation positive)", dh, "δv [mm]",
         per((h) => ({ x: mm(col(h, "shear_displacement")),
                       y: mm(col(h, "vertical_displacement")) })));
+  overlayLab("dv", columns("shear_displacement", "vertical_displacement"), 1e3, 1e3);
   chart("ratio", "Stress ratio", dh, "τ / σ_n",
         per((h) => ({ x: mm(col(h, "shear_displacement")), y: col(h, "stress_ratio") })));
   chart("sn", "Normal stress (on the overlap area)", dh, "σ_n [kPa]",
@@ -256,23 +310,97 @@ function shearCharts(tests) {
   }
 }
 
+/// Every chart of the run: its test type's, then the contact fabric's and the grading's.
 function charts(tests) {
-  if (isShear(tests)) return shearCharts(tests);
-  if (isCyclic(tests)) return cyclicCharts(tests);
+  if (isShear(tests)) shearCharts(tests);
+  else if (isCyclic(tests)) cyclicCharts(tests);
+  else triaxialCharts(tests);
+  fabricCharts(tests);
+  gradingChart();
+}
+
+/// The specimen's grading curves (the run's grading.csv, from its specimen): the input
+/// gradation, as scaled to the specimen, and as generated, the mass passing against the size.
+function gradingChart() {
+  const g = data.grading;
+  if (!g) return;
+  const curves = [["input", "target (input)"], ["scaled", "scaled to the specimen"],
+                  ["generated", "generated"]];
+  chart("grading", "Grading: mass passing against size", "size [mm]", "passing [%]",
+        curves.map(([name, label]) => {
+          const rows = g.curve.flatMap((c, i) => (c === name ? [i] : []));
+          return { label, x: rows.map((i) => 1e3 * g.size[i]), y: rows.map((i) => 100 * g.passing[i]) };
+        }), { x: { type: "logarithmic" }, y: { min: 0, max: 100 } });
+}
+
+/// The contact fabric: the anisotropy about the axis, a = (15/2)(φ_zz − 1/3), against the
+/// axial strain or the cycles (the triaxial tests' history), and the rose of the contact
+/// normals in the x–z plane at the first and the last snapshot (report.cpp, rose.hpp): each
+/// 5° band's density over that of normals spread evenly (the dashed circle).
+function fabricCharts(tests) {
+  // (A history written before the fabric was measured has no column of it.)
+  if (!isShear(tests) && tests.every((t) => "fabric_anisotropy" in t.history)) {
+    const cyclic = isCyclic(tests);
+    chart("fabric", "Contact fabric anisotropy about the axis", cyclic ? "cycles N"
+          : "axial strain ε_a [%]", "a = (15/2)(φ_zz − 1/3)",
+          tests.map((t) => {
+            const h = shearing(t);
+            return { label: t.name, x: cyclic ? col(h, "cycle")
+                                              : col(h, "axial_strain").map((e) => 100 * e),
+                     y: col(h, "fabric_anisotropy") };
+          }));
+  }
+  const test = tests.find((t) => t.roses);
+  if (!test) return;
+  // Band k holds the directions [5k°, 5k° + 5°) from the vertical and, a normal and its
+  // opposite being one direction, those 180° on: the curve goes round through both.
+  const bands = test.roses.initial.bands.length, width = 180 / bands;
+  const round = (r) => {
+    const x = [], y = [];
+    for (let k = 0; k <= 2 * bands; ++k) {
+      const a = ((k + 0.5) * width * Math.PI) / 180;
+      x.push(r[k % bands] * Math.sin(a)), y.push(r[k % bands] * Math.cos(a));
+    }
+    return { x, y };
+  };
+  const when = (label) => (isShear(tests) ? `δh = ${label.toFixed(2)} mm`
+    : isCyclic(tests) ? `cycle ${label}` : `ε_a = ${label.toFixed(2)} %`);
+  const m = 1.1 * Math.max(...test.roses.initial.bands, ...test.roses.final.bands);
+  chart("rose", `Contact normals in the x–z plane${test.name ? ` (${test.name})` : ""}`,
+        "x (density over the isotropic one)", "z",
+        // The last first: Chart.js draws the first dataset on top.
+        [{ label: `last snapshot, ${when(test.roses.final.label)}`,
+           ...round(test.roses.final.bands), colour: palette[1] },
+         { label: `first snapshot, ${when(test.roses.initial.label)}`,
+           ...round(test.roses.initial.bands), colour: palette[0] },
+         { label: "spread evenly", ...round(test.roses.initial.bands.map(() => 1)), colour: "#888",
+           dash: [4, 4] }],
+        { x: { min: -m, max: m }, y: { min: -m, max: m } });
+  // The same scale on both axes, so that a circle is drawn round.
+  const c = api.charts.rose, area = c.chartArea;
+  const stretch = (area.right - area.left) / (area.bottom - area.top);
+  c.options.scales.x.min = -m * stretch, c.options.scales.x.max = m * stretch;
+  c.update();
+}
+
+function triaxialCharts(tests) {
   const sheared = tests.map(shearing);
   const per = (f) => tests.map((t, k) => ({ label: t.name, ...f(sheared[k]) }));
   const pct = (v) => v.map((x) => 100 * x);
   const kpa = (v) => v.map((x) => x / 1e3);
   chart("q", "Deviator stress", "axial strain ε_a [%]", "q [kPa]",
         per((h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "q")) })));
+  overlayLab("q", columns("axial_strain", "q"), 100, 1e-3);
   // Undrained: the volume is held, so ε_v is zero (the rows hold its round-off, 1e-16).
   chart("ev", "Volumetric strain (compression positive)", "axial strain ε_a [%]", "ε_v [%]",
         tests.map((t, k) => ({ label: t.name, x: pct(col(sheared[k], "axial_strain")),
                                y: t.summary.drainage === "undrained"
                                  ? col(sheared[k], "axial_strain").map(() => 0)
                                  : pct(col(sheared[k], "volumetric_strain")) })));
+  overlayLab("ev", columns("axial_strain", "volumetric_strain"), 100, 100);
   chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
         per((h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
+  overlayLab("path", columns("p_eff", "q"), 1e-3, 1e-3);
   // The stress ratio η = q/p′ and the mobilised friction angle sin φ_mob = (σ′1 − σ′3)/(σ′1 + σ′3).
   chart("eta", "Stress ratio", "axial strain ε_a [%]", "η = q / p′",
         per((h) => ({ x: pct(col(h, "axial_strain")),
@@ -299,9 +427,11 @@ function charts(tests) {
             }
             return { label: t.name, x, y, line: false };
           }));
-  if (tests.some((t) => t.summary.drainage === "undrained"))
+  if (tests.some((t) => t.summary.drainage === "undrained")) {
     chart("du", "Excess pore pressure", "axial strain ε_a [%]", "Δu [kPa]",
           per((h) => ({ x: pct(col(h, "axial_strain")), y: kpa(col(h, "excess_pore_pressure")) })));
+    overlayLab("du", columns("axial_strain", "excess_pore_pressure"), 100, 1e-3);
+  }
   chart("cn", "Coordination number (solid: all, dashed: mechanical)", "axial strain ε_a [%]",
         "contacts per particle",
         tests.flatMap((t, k) => [
@@ -472,9 +602,9 @@ function summaryTable(tests) {
   for (const w of warnings) box.append(el("p", { class: "warning" }, `warning: ${w}`));
 }
 
-/// The slice and the 3D view of one test's last snapshot.
+/// The slice and the 3D view of one test's snapshot, chosen with a slider (the last at first).
 function snapshotViews(tests) {
-  const withSnapshot = tests.filter((t) => t.snapshot);
+  const withSnapshot = tests.filter((t) => t.snapshots.length > 0);
   const section = document.getElementById("snapshot");
   if (withSnapshot.length === 0) {
     section.append(el("p", {}, "This run wrote no snapshots (output.snapshot_every = 0)."));
@@ -482,6 +612,8 @@ function snapshotViews(tests) {
   }
   const pick = el("select", { id: "test-pick" },
                   ...withSnapshot.map((t, k) => el("option", { value: k }, t.name || "test")));
+  const time = el("input", { id: "snapshot-pick", type: "range", min: "0", step: "1" });
+  const timeLabel = el("span", { id: "snapshot-label" });
   const threshold = el("input", { id: "chain-threshold", type: "range", min: "1", max: "6",
                                   step: "0.1", value: "1.5" });
   const thresholdLabel = el("span", {});
@@ -492,10 +624,13 @@ function snapshotViews(tests) {
                         el("option", { value: "hidden" }, "hidden"));
   const sleeveShown = el("input", { id: "sleeve-shown", type: "checkbox", checked: "" });
   const sleeveControl = el("span", {}, "; sleeve ", sleeveShown);
+  const wallsShown = el("input", { id: "walls-shown", type: "checkbox", checked: "" });
+  const wallsControl = el("span", {}, "; walls ", wallsShown);
   const controls = el("div", { class: "controls" });
   if (withSnapshot.length > 1) controls.append("test ", pick, " ");
-  controls.append("particles ", colourPick, "; force chains above ", threshold,
-                  thresholdLabel, " × the mean normal force", sleeveControl);
+  controls.append("snapshot ", time, timeLabel, el("br"), "particles ", colourPick,
+                  "; force chains above ", threshold, thresholdLabel,
+                  " × the mean normal force", sleeveControl, wallsControl);
   const sliceCanvas = el("canvas", { id: "slice", width: "640", height: "640" });
   const viewBox = el("div", { id: "view3d" });
   const legend = el("div", { class: "legend" });
@@ -509,32 +644,46 @@ function snapshotViews(tests) {
                                  "3D view: drag to turn, wheel to zoom, right-drag to pan. Force " +
                                  "chains: thickness by normal force, red compression, blue " +
                                  "tension. A sleeve: its surface, see-through, and its " +
-                                 "elements."))));
+                                 "elements. The rigid walls: faint, with their edges."))));
   let view = null;
+  const test = () => withSnapshot[Number(pick.value) || 0];
   const show = () => {
-    const t = withSnapshot[Number(pick.value) || 0];
-    const s = decode(t.snapshot);
-    // The snapshot's label: % of the axial strain, % of the largest shear displacement, or cycles.
+    const shots = test().snapshots;
+    const s = decode(shots[Math.min(Number(time.value), shots.length - 1)]);
+    // The snapshot's label: % of the axial strain, the shear displacement in mm, or cycles.
     const when = isShear(data.tests) ? `shear displacement ${s.label.toFixed(2)} mm`
       : isCyclic(data.tests) ? `after ${s.label} cycles` : `axial strain ${s.label.toFixed(2)} %`;
+    timeLabel.textContent = ` ${when} (${Number(time.value) + 1} of ${shots.length})`;
     api.views.slice = sliceView(sliceCanvas, s, when);
     if (view) view.dispose();
     view = particleView(viewBox, s, legend);
     api.views.view3d = view;
     sleeveControl.hidden = !s.sleeve;
+    wallsControl.hidden = !s.walls;
     const update = () => {
       thresholdLabel.textContent = ` ${Number(threshold.value).toFixed(1)}`;
       view.setChainThreshold(Number(threshold.value));
       view.setColouring(colourPick.value);
       view.setSleeve(sleeveShown.checked);
+      view.setWalls(wallsShown.checked);
     };
     threshold.oninput = update;
     colourPick.onchange = update;
     sleeveShown.onchange = update;
+    wallsShown.onchange = update;
     update();
   };
-  pick.onchange = show;
-  show();
+  // Another test starts at its last snapshot.
+  const last = () => {
+    const n = test().snapshots.length;
+    time.max = String(n - 1);
+    time.value = String(n - 1);
+    time.disabled = n < 2;
+    show();
+  };
+  pick.onchange = last;
+  time.oninput = show;
+  last();
 }
 
 function page() {
@@ -550,7 +699,7 @@ function page() {
                    "to zoom, drag to pan, double-click to reset; hover for values.")),
     el("section", { id: "summary-box" }, el("h2", {}, "Summary")),
     el("section", {}, el("h2", {}, "Curves"), el("div", { id: "charts" })),
-    el("section", { id: "snapshot" }, el("h2", {}, "Specimen at the last snapshot")),
+    el("section", { id: "snapshot" }, el("h2", {}, "The specimen, snapshot by snapshot")),
     el("section", {}, el("h2", {}, "Resolved scenario"), el("pre", {}, data.scenario)));
   summaryTable(data.tests);
   charts(data.tests);

@@ -18,16 +18,26 @@ export function sliceView(canvas, s, when) {
   const scale = Math.min((w - 2 * margin) / (x1 - x0), (h - 2 * margin) / (z1 - z0));
   const X = (x) => margin + (x - x0) * scale + 0.5 * (w - 2 * margin - (x1 - x0) * scale);
   const Z = (z) => h - margin - (z - z0) * scale;
-  const { magnitude, max } = displacementMagnitudes(s);
-  const arrow = (0.1 * (x1 - x0)) / max; // the largest arrow: 10 % of the width
-
-  ctx.fillStyle = "#fff";
-  ctx.fillRect(0, 0, w, h);
+  const { max, fraction } = displacementMagnitudes(s);
   const cut = [];
   for (let i = 0; i < n; ++i) {
     const dy = p[3 * i + 1] - ymid;
     if (Math.abs(dy) < r[i]) cut.push([i, Math.sqrt(r[i] * r[i] - dy * dy)]);
   }
+  // The largest arrow is 10 % of the width, or shorter where an arrow would leave the canvas
+  // (the shear box's lower half moves its particles out across the edge): one scale for all.
+  let arrow = max > 0 ? (0.1 * (x1 - x0)) / max : 0;
+  for (const [i] of cut) {
+    const ax = X(p[3 * i]), az = Z(p[3 * i + 2]);
+    const ux = d[3 * i] * scale, uz = -d[3 * i + 2] * scale; // pixels per unit of `arrow`
+    if (ux > 0) arrow = Math.min(arrow, (w - 2 - ax) / ux);
+    if (ux < 0) arrow = Math.min(arrow, (2 - ax) / ux);
+    if (uz > 0) arrow = Math.min(arrow, (h - 2 - az) / uz);
+    if (uz < 0) arrow = Math.min(arrow, (2 - az) / uz);
+  }
+
+  ctx.fillStyle = "#fff";
+  ctx.fillRect(0, 0, w, h);
   ctx.fillStyle = "#d9d9d9";
   ctx.strokeStyle = "#999";
   ctx.lineWidth = 0.5;
@@ -43,7 +53,7 @@ export function sliceView(canvas, s, when) {
     const bx = ax + d[3 * i] * arrow * scale, bz = az - d[3 * i + 2] * arrow * scale;
     const len = Math.hypot(bx - ax, bz - az);
     if (len < 1) continue;
-    ctx.strokeStyle = cssColour(sequentialColour(magnitude[i] / max));
+    ctx.strokeStyle = cssColour(sequentialColour(fraction(i)));
     const ux = (bx - ax) / len, uz = (bz - az) / len, head = Math.min(5, 0.4 * len);
     ctx.beginPath();
     ctx.moveTo(ax, az);

@@ -1,13 +1,29 @@
 // The 3D view: every particle as a sphere impostor (a shaded point sprite of its radius)
 // coloured by its displacement since the start of shearing, and the force chains above a
 // threshold as instanced cylinders between the centres, as thick as their normal force (red
-// compression, blue tension), and a sleeve as a see-through surface with its element edges.
+// compression, blue tension), a sleeve as a see-through surface with its element edges, and the
+// rigid walls as faint faces with their edges.
 // One draw call per kind keeps it responsive for tens of thousands of particles; it renders on
 // demand.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { cssColour, displacementMagnitudes, sequentialColour } from "./data.js";
+
+/// A surface of triangles (data.js; null: an empty group) as see-through faces of the material
+/// `faces` and, in the colour `lineColour`, the lines `lines(geometry)` gives.
+function surface(f, faces, lineColour, lines) {
+  const group = new THREE.Group();
+  if (!f) return group;
+  const g = new THREE.BufferGeometry();
+  g.setAttribute("position", new THREE.BufferAttribute(f.position, 3));
+  g.setIndex(new THREE.BufferAttribute(f.index, 1));
+  g.computeVertexNormals();
+  Object.assign(faces, { transparent: true, side: THREE.DoubleSide, depthWrite: false });
+  group.add(new THREE.Mesh(g, faces));
+  group.add(new THREE.LineSegments(lines(g), new THREE.LineBasicMaterial({ color: lineColour })));
+  return group;
+}
 
 export function particleView(box, s, legend) {
   const width = box.clientWidth || 640, height = box.clientHeight || 640;
@@ -69,10 +85,10 @@ export function particleView(box, s, legend) {
     transparent: true,
   });
   const spheres = new THREE.Points(geometry, sphereMaterial);
-  const { magnitude, max } = displacementMagnitudes(s);
+  const { max, fraction } = displacementMagnitudes(s);
   const colourBy = (mode) => {
     for (let i = 0; i < n; ++i) {
-      const c = mode === "disp" ? sequentialColour(magnitude[i] / max) : [0.75, 0.75, 0.75];
+      const c = mode === "disp" ? sequentialColour(fraction(i)) : [0.75, 0.75, 0.75];
       tint[3 * i] = c[0], tint[3 * i + 1] = c[1], tint[3 * i + 2] = c[2];
     }
     geometry.attributes.tint.needsUpdate = true;
@@ -104,20 +120,13 @@ export function particleView(box, s, legend) {
   chains.count = 0;
   scene.add(chains);
 
-  // A sleeve: its surface see-through, light blue, with its element edges.
-  const sleeve = new THREE.Group();
-  if (s.sleeve) {
-    const g = new THREE.BufferGeometry();
-    g.setAttribute("position", new THREE.BufferAttribute(s.sleeve.position, 3));
-    g.setIndex(new THREE.BufferAttribute(s.sleeve.index, 1));
-    g.computeVertexNormals();
-    sleeve.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({
-      color: 0x6fa8dc, transparent: true, opacity: 0.35, side: THREE.DoubleSide,
-      depthWrite: false })));
-    sleeve.add(new THREE.LineSegments(new THREE.WireframeGeometry(g),
-                                      new THREE.LineBasicMaterial({ color: 0x2b5d8a })));
-  }
-  scene.add(sleeve);
+  // A sleeve: its surface see-through, light blue, with its element edges; the rigid walls
+  // (platens, the cylinder, the box's sides): faint grey faces and their edges.
+  const sleeve = surface(s.sleeve, new THREE.MeshLambertMaterial({ color: 0x6fa8dc, opacity: 0.35 }),
+                         0x2b5d8a, (g) => new THREE.WireframeGeometry(g));
+  const walls = surface(s.walls, new THREE.MeshBasicMaterial({ color: 0x999999, opacity: 0.12 }),
+                        0x555555, (g) => new THREE.EdgesGeometry(g));
+  scene.add(sleeve, walls);
 
   const camera = new THREE.PerspectiveCamera(35, width / height, size / 100, size * 20);
   camera.up.set(0, 0, 1);
@@ -145,8 +154,13 @@ export function particleView(box, s, legend) {
     particles: n,
     chainCount: c.count,
     sleeveTriangles: s.sleeve ? s.sleeve.triangles : 0,
+    wallTriangles: s.walls ? s.walls.triangles : 0,
     setSleeve(shown) {
       sleeve.visible = shown;
+      render();
+    },
+    setWalls(shown) {
+      walls.visible = shown;
       render();
     },
     shownChains: () => shownChains,

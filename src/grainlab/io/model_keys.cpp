@@ -166,8 +166,9 @@ struct ParallelBondKeys {
     static constexpr ModelKind kind = ModelKind::parallel_bond;
     using Params = engine::ParallelBondParams;
     static Params start(const engine::LinearParams& l) {
-        Params b;
-        b.emod = l.emod, b.kratio = l.kratio;
+        Params b; // the material's modulus, which springs given directly do not have
+        if (l.stiffness == engine::StiffnessMethod::deformability)
+            b.emod = l.emod, b.kratio = l.kratio;
         return b;
     }
     template <class K, class P>
@@ -175,6 +176,12 @@ struct ParallelBondKeys {
         k.table("bond", "parallel bonds (PFC's linearpbond)", [&](auto& b) {
             b.number("radius_multiplier", p.radius_multiplier, Dimension::none, 1e-3, 10.0,
                      "[0.001, 10]", "λ̄: the bond's radius is λ̄ min(R1, R2)");
+            // Springs given directly (kn, ks) leave no material.emod and kratio to default to.
+            if constexpr (std::decay_t<decltype(b)>::reading)
+                for (const char* key : {"emod", "kratio"})
+                    if (!b.collecting() && !b.toml().has(key) && !(p.emod > 0.0))
+                        b.toml().fail(key, "is required with the material's kn and ks (the "
+                                           "bond's stiffness has no material.emod to follow)");
             b.computed("emod", p.emod, Dimension::stress, 1.0, 1e13, "(0, 1e13] Pa",
                        "material.emod", "the bond's modulus Ē*: k̄n = Ē*/(R1 + R2)");
             b.computed("kratio", p.kratio, Dimension::none, 1e-3, 1e3, "[0.001, 1000]",

@@ -11,15 +11,41 @@
 
 namespace grainlab::io {
 
-/// The keys of the linear part of a contact model (keys.hpp), by PFC's deformability method
-/// (docs/contact-models.md).
+/// The keys of the linear part of a contact model (keys.hpp): its springs by PFC's
+/// deformability method (emod, kratio) or given directly (kn, ks: PFC's `property kn ks`, the
+/// stiffnesses YADE users know), friction and dashpots (docs/contact-models.md).
 template <class K, class P>
 void linear_contact_keys(K& k, P& p) {
     using engine::DashpotMode;
+    using engine::StiffnessMethod;
     const auto& names = engine::dashpot_mode_names;
-    k.number("emod", p.emod, Dimension::stress, 1.0, 1e13, "(0, 1e13] Pa",
-             "effective modulus E*: k_n = π r_min² E*/(R1 + R2) (a wall: R2 = 0)");
-    k.number("kratio", p.kratio, Dimension::none, 1e-3, 1e3, "[0.001, 1000]", "k_n/k_s");
+    // The table's own keys choose the method; without either, the default's (a run: the
+    // specimen's) holds.
+    if constexpr (std::decay_t<K>::reading)
+        if (!k.collecting()) {
+            const TomlReader& t = k.toml();
+            if (t.has("kn") && (t.has("emod") || t.has("kratio")))
+                t.fail(t.has("emod") ? "emod" : "kratio",
+                       "and kn are two ways to give the springs: give kn and ks, or emod and "
+                       "kratio");
+            if (t.has("kn") != t.has("ks") &&
+                (t.has("kn") || p.stiffness != StiffnessMethod::direct))
+                t.fail(t.has("kn") ? "ks" : "kn", "comes with the other: give kn and ks together");
+            if (t.has("kn")) p.stiffness = StiffnessMethod::direct;
+            if (t.has("emod") || t.has("kratio")) p.stiffness = StiffnessMethod::deformability;
+        }
+    const bool direct = p.stiffness == StiffnessMethod::direct;
+    k.when("kn and ks (the springs given directly)", direct, [&](auto& d) {
+        d.number("kn", p.kn, Dimension::stiffness, 1e-6, 1e15, "(0, 1e15] N/m",
+                 "normal stiffness k_n of every contact, instead of emod and kratio");
+        d.number("ks", p.ks, Dimension::stiffness, 0.0, 1e15, "[0, 1e15] N/m",
+                 "shear stiffness k_s of every contact");
+    });
+    k.when("no kn (PFC's deformability method)", !direct, [&](auto& d) {
+        d.number("emod", p.emod, Dimension::stress, 1.0, 1e13, "(0, 1e13] Pa",
+                 "effective modulus E*: k_n = π r_min² E*/(R1 + R2) (a wall: R2 = 0)");
+        d.number("kratio", p.kratio, Dimension::none, 1e-3, 1e3, "[0.001, 1000]", "k_n/k_s");
+    });
     k.number("friction", p.friction, Dimension::none, 0.0, 10.0, "[0, 10]",
              "friction coefficient μ");
     k.number("damp_normal", p.damp_normal, Dimension::none, 0.0, 1.0, "[0, 1]",

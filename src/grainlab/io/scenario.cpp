@@ -49,11 +49,14 @@ void preparation_keys(K& k, PrepareScenario& s) {
                          : std::string("[porosity, 0.9]"),
                  "porosity of the enlarged vessel the particles grow in");
         // Soft enough that the mean overlap is about σ/E* = 1/3000 of a diameter while
-        // compressing (the test's stiffness is restored afterwards; docs/specimens.md).
+        // compressing (the test's stiffness is restored afterwards; docs/specimens.md); springs
+        // given directly have no E* to compare with and are kept.
         if constexpr (reading)
-            p.stiffness_factor = std::fmin(1.0, 3000.0 * p.stress / m.particle_contact.emod);
+            p.stiffness_factor = m.particle_contact.stiffness == engine::StiffnessMethod::direct
+                                     ? 1.0
+                                     : std::fmin(1.0, 3000.0 * p.stress / m.particle_contact.emod);
         w.computed("stiffness_factor", p.stiffness_factor, Dimension::none, 1e-6, 1.0, "[1e-6, 1]",
-                   "min(1, 3000 stress/emod)",
+                   "min(1, 3000 stress/emod); 1 with kn given",
                    "contact stiffnesses while compressing, as a fraction of the test's");
     });
     k.boolean("check_reachable", s.check_reachable,
@@ -254,8 +257,7 @@ Gradation gradation_of(const GradationKeys& in, const TomlReader& t,
 engine::LinearParams read_contact(const TomlReader& t, const engine::LinearParams& defaults) {
     KeyReader k(t);
     engine::LinearParams p = defaults;
-    linear_contact_keys(k, p);
-    p.stiffness = engine::StiffnessMethod::deformability;
+    linear_contact_keys(k, p); // the method too: the springs directly or by deformability
     return p;
 }
 
@@ -272,7 +274,8 @@ PrepareKeys prepare_defaults(const std::string& path) {
     return in;
 }
 
-PrepareScenario read_prepare_scenario(const std::string& path) {
+PrepareScenario read_prepare_scenario(const std::string& path,
+                                      const std::vector<std::string>& overrides) {
     if (!std::filesystem::exists(path)) throw SetupError(fmt::format("{}: no such file", path));
     PrepareKeys in = prepare_defaults(path);
     auto declare = [&](auto& k) {
@@ -281,7 +284,7 @@ PrepareScenario read_prepare_scenario(const std::string& path) {
         });
         k.external("clumps", clumps_doc);
     };
-    const TomlReader t(path);
+    const TomlReader t(path, overrides);
     if (t.has("test"))
         throw SetupError(fmt::format("{}: a run scenario ([test]), not a specimen scenario: run "
                                      "it with grainlab run {} (it prepares its specimen first)",

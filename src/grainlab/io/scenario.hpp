@@ -39,7 +39,9 @@ struct PrepareScenario {
     double coarsen = 1.0;
 };
 
-PrepareScenario read_prepare_scenario(const std::string& path);
+/// Reads and checks a preparation scenario with its --set overrides ("dotted.key=value").
+PrepareScenario read_prepare_scenario(const std::string& path,
+                                      const std::vector<std::string>& overrides = {});
 /// The Markdown reference of a preparation scenario's keys (docs/scenario-keys.md).
 std::string prepare_key_reference();
 

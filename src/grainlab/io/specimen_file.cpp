@@ -26,7 +26,52 @@ std::string stats_toml(const char* name, const prep::GradingStats& g) {
                        name, g.d10, g.d30, g.d50, g.d60, g.cu(), g.cc());
 }
 
+std::string curve_toml(const char* name, const GradingCurve& c) {
+    std::string points;
+    for (const auto& [d, p] : c)
+        points += fmt::format("{}[{}, {}]", points.empty() ? "" : ", ", d, p);
+    return fmt::format("{} = [{}]\n", name, points);
+}
+
 } // namespace
+
+GradingCurve curve_of(const prep::Gradation& g) {
+    GradingCurve c;
+    for (const prep::SizeRange& r : g.ranges()) {
+        const int inside = r.d_hi > r.d_lo ? 7 : 1; // the lower edge and six sizes above it
+        for (int k = 0; k < inside; ++k) {
+            const double d = r.d_lo * std::pow(r.d_hi / r.d_lo, k / 7.0);
+            if (c.empty() || d > c.back()[0]) c.push_back({d, g.passing(d)});
+        }
+        if (r.d_hi > c.back()[0]) c.push_back({r.d_hi, g.passing(r.d_hi)});
+    }
+    return c;
+}
+
+GradingCurve curve_of_sizes(std::vector<double> diameters, std::size_t points) {
+    GradingCurve c;
+    if (diameters.empty()) return c;
+    std::sort(diameters.begin(), diameters.end());
+    std::vector<double> below(diameters.size() + 1, 0.0); // volume of the first k
+    for (std::size_t k = 0; k < diameters.size(); ++k)
+        below[k + 1] = below[k] + diameters[k] * diameters[k] * diameters[k];
+    const std::size_t n = diameters.size(), m = std::max<std::size_t>(2, std::min(points, n));
+    for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t k = j * (n - 1) / (m - 1); // the k-th size, and all below it, passing
+        c.push_back({diameters[k], below[k + 1] / below[n]});
+    }
+    return c;
+}
+
+std::string grading_csv(const GradingColumns& g) {
+    if (g.input_curve.empty()) return {};
+    std::string out = "curve,size [m],passing [-]\n";
+    for (const auto& [name, curve] :
+         {std::pair{"input", &g.input_curve}, std::pair{"scaled", &g.scaled_curve},
+          std::pair{"generated", &g.generated_curve}})
+        for (const auto& [d, p] : *curve) out += fmt::format("{},{},{}\n", name, d, p);
+    return out;
+}
 
 SpecimenData specimen_from(const prep::GeneratedSpecimen& g, const prep::ParticleMaterial& m,
                            const GradingColumns& grading) {
@@ -91,6 +136,10 @@ void write_specimen_files(const SpecimenData& s, const fs::path& tmp) {
     t += "]\n\n[report.gradation]  # diameters in m\n";
     t += stats_toml("input", s.grading.input) + stats_toml("scaled", s.grading.scaled) +
          stats_toml("generated", s.grading.generated);
+    if (!s.grading.input_curve.empty())
+        t += curve_toml("input_curve", s.grading.input_curve) +
+             curve_toml("scaled_curve", s.grading.scaled_curve) +
+             curve_toml("generated_curve", s.grading.generated_curve);
     write_atomic((tmp / "specimen.toml").string(), t);
 
     std::string csv = "id,x,y,z,radius,material\n";
@@ -190,8 +239,10 @@ prep::GradingStats read_stats(const TomlReader& t, const std::string& key) {
 
 engine::LinearParams read_params(const TomlReader& t) {
     auto v = [&](const char* k) { return t.number(k, Dimension::none, {}, 0, 1e15, ">= 0"); };
+    // The springs as the specimen was made: given directly, or by the deformability method.
     engine::LinearParams p =
-        engine::LinearParams::from_modulus(v("emod"), v("kratio"), v("friction"));
+        t.has("kn") ? engine::LinearParams::from_stiffness(v("kn"), v("ks"), v("friction"))
+                    : engine::LinearParams::from_modulus(v("emod"), v("kratio"), v("friction"));
     p.damp_normal = v("damp_normal");
     // Specimens saved before the shear dashpot was a key have none.
     p.damp_shear = t.number("damp_shear", Dimension::none, 0.0, 0, 1e15, ">= 0");
@@ -346,7 +397,15 @@ SpecimenData load_specimen(const std::string& folder) {
     const TomlReader rt = root.table("report");
     s.report = read_report(rt);
     const TomlReader gt = rt.table("gradation");
-    s.grading = {read_stats(gt, "input"), read_stats(gt, "scaled"), read_stats(gt, "generated")};
+    s.grading.input = read_stats(gt, "input");
+    s.grading.scaled = read_stats(gt, "scaled");
+    s.grading.generated = read_stats(gt, "generated");
+    for (const auto& [key, curve] : {std::pair{"input_curve", &s.grading.input_curve},
+                                     std::pair{"scaled_curve", &s.grading.scaled_curve},
+                                     std::pair{"generated_curve", &s.grading.generated_curve}})
+        if (gt.has(key))
+            for (const auto& row : gt.rows(key, {Dimension::length, Dimension::none}))
+                curve->push_back({row[0], row[1]});
     read_particles((dir / root.string("particles", "particles.csv")).string(), s);
     if (root.has("clumps")) read_clumps(dir, root, folder, s);
     if (s.radius.empty() && s.clumps.empty())

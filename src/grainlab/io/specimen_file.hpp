@@ -2,7 +2,8 @@
 // Saved specimens: a folder with specimen.toml (container, materials, preparation report) and
 // particles.csv (id, x, y, z, radius, material; SI units) of the free spheres; with clumps also
 // clumps.csv (clump, centroid, orientation quaternion, union volume, principal moments per unit
-// density) and pebbles.csv (clump, id, body-frame centre, radius). Numbers are written in their
+// density) and pebbles.csv (clump, id, body-frame centre, radius). specimen.toml also keeps the
+// grading curves (input, scaled, generated) and their statistics. Numbers are written in their
 // shortest exact form, so a specimen loads back bit for bit. The folder is written beside its final
 // place and renamed into it, so a reader never sees half a specimen.
 
@@ -11,14 +12,30 @@
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/prep/gradation.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace grainlab::io {
 
+/// A cumulative grading curve: [size m, mass fraction passing 0–1] points, fine to coarse.
+using GradingCurve = std::vector<std::array<double, 2>>;
+
 struct GradingColumns {
     prep::GradingStats input, scaled, generated;
+    /// The curves themselves (empty in a specimen saved before they were kept).
+    GradingCurve input_curve, scaled_curve, generated_curve;
 };
+
+/// The curve of a gradation: its passing at each range's edges and at six sizes inside each
+/// (evenly on a logarithmic scale).
+GradingCurve curve_of(const prep::Gradation& g);
+/// The curve of bodies of these diameters (a clump's: its equivalent sphere's), each weighing
+/// its volume, at most `points` points: the mass passing each chosen size.
+GradingCurve curve_of_sizes(std::vector<double> diameters, std::size_t points = 200);
+/// A run's grading.csv: "curve,size [m],passing [-]" with rows of the input, scaled and
+/// generated curves; empty when the specimen kept none.
+std::string grading_csv(const GradingColumns& g);
 
 struct SpecimenClump {
     engine::Vec3 pos;

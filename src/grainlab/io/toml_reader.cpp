@@ -29,7 +29,8 @@ const std::vector<Unit>& units(Dimension d) {
         fraction{{"%", 1e-2}}, rate{{"1/s", 1}, {"/s", 1}, {"%/s", 1e-2}, {"%/min", 1e-2 / 60}},
         force{{"N", 1}, {"kN", 1e3}, {"MN", 1e6}},
         speed{{"m/s", 1}, {"mm/s", 1e-3}, {"mm/min", 1e-3 / 60}, {"cm/s", 1e-2}},
-        frequency{{"Hz", 1}, {"kHz", 1e3}}, time{{"s", 1}, {"ms", 1e-3}, {"min", 60}, {"h", 3600}};
+        frequency{{"Hz", 1}, {"kHz", 1e3}}, time{{"s", 1}, {"ms", 1e-3}, {"min", 60}, {"h", 3600}},
+        stiffness{{"N/m", 1}, {"kN/m", 1e3}, {"MN/m", 1e6}, {"GN/m", 1e9}};
     switch (d) {
     case Dimension::length:
         return length;
@@ -51,6 +52,8 @@ const std::vector<Unit>& units(Dimension d) {
         return frequency;
     case Dimension::time:
         return time;
+    case Dimension::stiffness:
+        return stiffness;
     case Dimension::none:
         return none;
     }
@@ -95,6 +98,8 @@ const char* si_name(Dimension d) {
         return "Hz";
     case Dimension::time:
         return "s";
+    case Dimension::stiffness:
+        return "N/m";
     case Dimension::none:
         return "";
     }
@@ -105,6 +110,13 @@ std::string unit_names(Dimension d) {
     std::string out;
     for (const Unit& u : units(d)) out += (out.empty() ? "" : ", ") + std::string(u.name);
     return out;
+}
+
+std::optional<double> unit_factor(const std::string& unit) {
+    for (int d = 0; d <= static_cast<int>(Dimension::stiffness); ++d)
+        for (const Unit& u : units(static_cast<Dimension>(d)))
+            if (unit == u.name) return u.factor;
+    return std::nullopt;
 }
 
 namespace {

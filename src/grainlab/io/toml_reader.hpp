@@ -25,12 +25,16 @@ enum class Dimension {
     force,
     speed,
     frequency,
-    time
+    time,
+    stiffness
 };
 /// The SI unit of values of that dimension ("" for plain numbers and fractions).
 const char* si_name(Dimension d);
 /// The units a value of that dimension may be given in ("m, cm, mm, …"; "" for none).
 std::string unit_names(Dimension d);
+/// The SI factor of a unit of any dimension ("kPa": 1e3, "%": 0.01, "mm": 1e-3); none when no
+/// dimension has it.
+std::optional<double> unit_factor(const std::string& unit);
 
 class TomlReader {
   public:

@@ -23,6 +23,13 @@ inline bool tick(std::int64_t& last, std::int64_t interval_ms = 2000) {
     return true;
 }
 
+/// The interval between progress lines `elapsed_ms` into a run: `at_least_ms`, or a thirtieth
+/// of the time so far once that is longer (a line every 2 minutes an hour in), so that the log
+/// of a long run stays a few hundred lines.
+inline std::int64_t progress_interval_ms(std::int64_t elapsed_ms, std::int64_t at_least_ms) {
+    return elapsed_ms / 30 > at_least_ms ? elapsed_ms / 30 : at_least_ms;
+}
+
 /// "42 s" below two minutes, else "17 min".
 inline std::string duration_text(double seconds) {
     return seconds < 120 ? fmt::format("{:.0f} s", seconds)

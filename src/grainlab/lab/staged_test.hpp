@@ -60,7 +60,7 @@ class StagedTest {
     StagedTest(engine::World& world, TestObserver<Row> observer, const TestSettings& settings,
                const char* test)
         : w_(world), obs_(std::move(observer)), grains_(grain_scale(world, test)),
-          last_tick_(now_ms()) {
+          built_ms_(now_ms()), last_tick_(built_ms_) {
         w_.settings().local_damping = settings.local_damping;
         if (settings.energy) w_.start_energy_tracking();
     }
@@ -132,7 +132,7 @@ class StagedTest {
     /// worst relative error of the held stresses (named `what`) over the interval.
     bool consolidation_checked(const ConsolidationCriteria& cc, double error, const char* what) {
         const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
-        return consolidation_ends(cc, k_, error, ufr, w_.step_count(), what, tick(last_tick_),
+        return consolidation_ends(cc, k_, error, ufr, w_.step_count(), what, progress_due(),
                                   obs_.message, outcome_.consolidated, outcome_.warnings);
     }
     /// Warns when the inertial number `i0` of the shearing at `rate` (as text) is above the
@@ -172,9 +172,14 @@ class StagedTest {
     std::uint64_t k_ = 0; ///< steps taken in the current stage
     Outcome outcome_;
     std::vector<Row> history_;
-    std::int64_t last_tick_ = 0;
+    /// True when a progress line is due (progress_interval_ms, at least `at_least_ms` apart).
+    bool progress_due(std::int64_t at_least_ms = 2000) {
+        return tick(last_tick_, progress_interval_ms(now_ms() - built_ms_, at_least_ms));
+    }
 
   private:
+    std::int64_t built_ms_ = 0,
+                 last_tick_ = 0;    ///< wall times [ms]: this process's start, last line
     std::vector<double> held_sums_; ///< consolidation: each held stress summed over the interval
     std::uint64_t held_samples_ = 0;
 };

@@ -34,4 +34,12 @@ Tensor3 average_stress(const engine::World& world, const Region& region);
 Tensor3 fabric(const engine::World& world);
 Tensor3 fabric(const engine::World& world, const Region& region);
 
+/// The anisotropy of a fabric about the vertical axis, a = (15/2)(φ_zz − 1/3): the a of the
+/// axisymmetric density of normals E(θ) = [1 + a (3 cos²θ − 1)/2]/4π (θ from the axis), whose
+/// fabric tensor has φ_zz = 1/3 + 2a/15 (derived in docs/contact-models.md); 0 for an isotropic
+/// fabric, 5 for normals all along the axis, −5/2 for normals all across it.
+inline double fabric_anisotropy(const Tensor3& phi) {
+    return 7.5 * (phi(2, 2) - 1.0 / 3.0);
+}
+
 } // namespace grainlab::measure

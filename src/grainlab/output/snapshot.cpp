@@ -167,11 +167,21 @@ VtkGrid particle_grid(const engine::World& w,
     g.point_data.push_back(make_array("material", material));
     g.point_data.push_back(make_array("coordination", coordination));
     g.point_data.push_back(make_array("contact_force", force));
-    if (!p.body.empty()) { // with clumps: the clump of each pebble, −1 for a free sphere
+    if (!p.body.empty()) {
+        // With clumps: the clump of each pebble (−1 for a free sphere) and its orientation, the
+        // rotation from its body frame to the global one as a quaternion w, x, y, z (a free
+        // sphere's is 1, 0, 0, 0).
         std::vector<std::int32_t> body(n);
-        for (std::size_t i = 0; i < n; ++i)
-            body[i] = p.is_pebble(i) ? static_cast<std::int32_t>(w.clumps().id[p.body[i]]) : -1;
+        std::vector<double> orientation;
+        orientation.reserve(4 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool pebble = p.is_pebble(i);
+            body[i] = pebble ? static_cast<std::int32_t>(w.clumps().id[p.body[i]]) : -1;
+            const math::Quat q = pebble ? w.clumps().orientation[p.body[i]] : math::Quat{};
+            orientation.insert(orientation.end(), {q.w, q.x, q.y, q.z});
+        }
         g.point_data.push_back(make_array("clump", body));
+        g.point_data.push_back(make_array("clump_orientation", orientation, 4));
     }
     return g;
 }

@@ -2,10 +2,11 @@
 // Snapshots of a World for ParaView (docs/output.md): four VTK series in one folder, each with
 // its .pvd time series —
 //   particles: ID, radius, velocity, displacement since the reference, rotation (when tracked),
-//              angular velocity, material, coordination number, contact force magnitude;
+//              angular velocity, material, coordination number, contact force magnitude; with
+//              clumps, each pebble's clump and the clump's orientation;
 //   contacts:  touching or bonded pairs as segments between the centres, with the normal force
-//              (compression positive, tension negative), the shear force, the force vector and
-//              the bond state;
+//              (compression positive, tension negative), the shear force, the force vector, the
+//              bond state, the unit normal, the overlap, the contact point and whether it slides;
 //   walls:     every wall as a surface, with its normal stress and force; a membrane's nodes
 //              and elements with their displacement, strain and stress;
 //   cracks:    every bond failure so far, as points; from the first snapshot with one (none for

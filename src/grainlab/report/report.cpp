@@ -3,6 +3,7 @@
 #include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/output/vtk.hpp"
+#include "grainlab/report/rose.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -127,30 +128,37 @@ std::string wall_file(std::string particles) {
     return particles.replace(0, std::string("particles").size(), "walls");
 }
 
-/// A snapshot's membrane surfaces (null when it has none): the points of their elements, the
-/// triangles on them and each point's displacement from the stress-free shape [m].
-std::string sleeve_json(const fs::path& wf) {
-    if (!fs::exists(wf)) return "null";
-    const output::VtkGrid g = output::read_vtu(read_text(wf), wf.string());
-    if (std::none_of(g.cell_data.begin(), g.cell_data.end(),
-                     [](const output::VtkArray& a) { return a.name == "membrane"; }))
-        return "null"; // written before snapshots held membranes
-    const auto flag = g.cell_array("membrane", wf.string()).values<std::uint8_t>();
-    const auto disp = g.point_array("displacement", wf.string()).values<double>();
+/// The name of the contacts' file of a snapshot, from its particles' one.
+std::string contact_file(std::string particles) {
+    return particles.replace(0, std::string("particles").size(), "contacts");
+}
+
+/// The cells of a walls grid that are membrane elements (`membrane`) or rigid walls (not
+/// `membrane`), as triangles (a polygon split into a fan from its first point): their points,
+/// the triangles on them and each point's displacement from the stress-free shape (a sleeve's;
+/// zero for rigid walls) [m]; null when there are none.
+std::string surface_json(const output::VtkGrid& g, const std::vector<std::uint8_t>& flag,
+                         const std::vector<double>& disp, bool membrane) {
     std::vector<std::int64_t> index(g.point_count(), -1);
     std::vector<float> pos, u;
     std::vector<std::uint32_t> tri;
+    const auto point = [&](std::int64_t id) {
+        const auto v = static_cast<std::size_t>(id);
+        if (index[v] < 0) {
+            index[v] = static_cast<std::int64_t>(pos.size() / 3);
+            pos.insert(pos.end(), &g.points[3 * v], &g.points[3 * v] + 3);
+            u.insert(u.end(), &disp[3 * v], &disp[3 * v] + 3);
+        }
+        return static_cast<std::uint32_t>(index[v]);
+    };
+    const auto at = [&](std::int64_t k) { return g.connectivity[static_cast<std::size_t>(k)]; };
     for (std::size_t c = 0; c < g.cell_count(); ++c) {
-        if (!flag[c]) continue;
+        if ((flag[c] != 0) != membrane) continue;
         const std::int64_t begin = c ? g.offsets[c - 1] : 0;
-        for (std::int64_t k = begin; k < g.offsets[c]; ++k) {
-            const auto v = static_cast<std::size_t>(g.connectivity[static_cast<std::size_t>(k)]);
-            if (index[v] < 0) {
-                index[v] = static_cast<std::int64_t>(pos.size() / 3);
-                pos.insert(pos.end(), &g.points[3 * v], &g.points[3 * v] + 3);
-                u.insert(u.end(), &disp[3 * v], &disp[3 * v] + 3);
-            }
-            tri.push_back(static_cast<std::uint32_t>(index[v]));
+        for (std::int64_t k = begin + 1; k + 1 < g.offsets[c]; ++k) {
+            tri.push_back(point(at(begin)));
+            tri.push_back(point(at(k)));
+            tri.push_back(point(at(k + 1)));
         }
     }
     if (tri.empty()) return "null";
@@ -159,18 +167,28 @@ std::string sleeve_json(const fs::path& wf) {
                        tri.size() / 3, base64(pos), base64(tri), base64(u));
 }
 
-/// The last snapshot of a test folder (null when it has none): positions, radii and
-/// displacements of the particles, and the strong force network — the contacts whose normal
-/// force is at least the mean (Radjai et al. 1998), strongest first.
-std::string snapshot_json(const fs::path& dir) {
-    const fs::path pvd = dir / "snapshots" / "particles.pvd";
-    if (!fs::exists(pvd)) return "null";
-    const auto entries = output::read_pvd(read_text(pvd), pvd.string());
-    if (entries.empty()) return "null";
-    const fs::path pf = pvd.parent_path() / entries.back().file;
-    std::string cname = entries.back().file;
-    cname.replace(0, std::string("particles").size(), "contacts");
-    const fs::path cf = pvd.parent_path() / cname;
+/// A snapshot's `"sleeve": …, "walls": …`: its membrane's and its rigid walls' surfaces
+/// (surface_json); both null without a walls file, or in one written before snapshots flagged
+/// membranes.
+std::string surfaces_json(const fs::path& wf) {
+    const auto none = [] { return std::string("\"sleeve\": null, \"walls\": null"); };
+    if (!fs::exists(wf)) return none();
+    const output::VtkGrid g = output::read_vtu(read_text(wf), wf.string());
+    if (std::none_of(g.cell_data.begin(), g.cell_data.end(),
+                     [](const output::VtkArray& a) { return a.name == "membrane"; }))
+        return none();
+    const auto flag = g.cell_array("membrane", wf.string()).values<std::uint8_t>();
+    const auto disp = g.point_array("displacement", wf.string()).values<double>();
+    return fmt::format("\"sleeve\": {}, \"walls\": {}", surface_json(g, flag, disp, true),
+                       surface_json(g, flag, disp, false));
+}
+
+/// Snapshot `e` of a series in the folder `snapshots`: its label, the positions, radii and
+/// displacements of the particles, the strong force network — the contacts whose normal force
+/// is at least the mean (Radjai et al. 1998), strongest first — and the sleeve's and the rigid
+/// walls' surfaces.
+std::string snapshot_json(const fs::path& snapshots, const output::PvdEntry& e) {
+    const fs::path pf = snapshots / e.file, cf = snapshots / contact_file(e.file);
     const output::VtkGrid p = output::read_vtu(read_text(pf), pf.string());
     const output::VtkGrid c = output::read_vtu(read_text(cf), cf.string());
 
@@ -197,22 +215,74 @@ std::string snapshot_json(const fs::path& dir) {
     }
     return fmt::format("{{\"label\": {:.9g}, \"count\": {}, \"position\": {}, \"radius\": {}, "
                        "\"displacement\": {}, \"chains\": {{\"count\": {}, \"mean\": {:.9g}, "
-                       "\"a\": {}, \"b\": {}, \"force\": {}}}, \"sleeve\": {}}}",
-                       entries.back().time, p.point_count(), base64(pos), base64(r), base64(disp),
-                       strong.size(), mean, base64(a), base64(b), base64(force),
-                       sleeve_json(pvd.parent_path() / wall_file(entries.back().file)));
+                       "\"a\": {}, \"b\": {}, \"force\": {}}}, {}}}",
+                       e.time, p.point_count(), base64(pos), base64(r), base64(disp), strong.size(),
+                       mean, base64(a), base64(b), base64(force),
+                       surfaces_json(snapshots / wall_file(e.file)));
 }
 
-/// A test's folder: its summary, history, cycles (a cyclic test's cycles.csv; null without)
-/// and last snapshot.
+/// The page embeds at most this much of a test's snapshots, so that it stays a few MB.
+constexpr std::size_t embedded_snapshot_bytes = std::size_t{12} << 20;
+
+/// The snapshots of a test folder the page's slider steps through, first to last: every one
+/// while they fit in embedded_snapshot_bytes, else as many as fit (at least the last), evenly
+/// spaced from the first to the last. Empty without snapshots.
+std::string snapshots_json(const fs::path& dir) {
+    const fs::path pvd = dir / "snapshots" / "particles.pvd";
+    if (!fs::exists(pvd)) return "[]";
+    const auto entries = output::read_pvd(read_text(pvd), pvd.string());
+    if (entries.empty()) return "[]";
+    const std::string last = snapshot_json(pvd.parent_path(), entries.back());
+    const std::size_t all = entries.size();
+    const std::size_t n = std::clamp<std::size_t>(embedded_snapshot_bytes / last.size(), 1, all);
+    std::string out;
+    std::size_t previous = all; // none yet
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = n == 1 ? all - 1 : (j * (all - 1) + (n - 1) / 2) / (n - 1);
+        if (k == previous) continue;
+        previous = k;
+        out += (out.empty() ? "" : ", ") +
+               (k + 1 == all ? last : snapshot_json(pvd.parent_path(), entries[k]));
+    }
+    return "[" + out + "]";
+}
+
+/// The roses of contact normals (rose.hpp) at the first snapshot, the start of shearing
+/// ("initial"), and at the last ("final"), with their labels; null without two snapshots whose
+/// contacts have normals (files written before the snapshots held them).
+std::string roses_json(const fs::path& dir) {
+    const fs::path pvd = dir / "snapshots" / "particles.pvd";
+    if (!fs::exists(pvd)) return "null";
+    const auto entries = output::read_pvd(read_text(pvd), pvd.string());
+    if (entries.size() < 2) return "null";
+    std::string out = "{";
+    for (const output::PvdEntry* e : {&entries.front(), &entries.back()}) {
+        const fs::path cf = pvd.parent_path() / contact_file(e->file);
+        const output::VtkGrid c = output::read_vtu(read_text(cf), cf.string());
+        if (std::none_of(c.cell_data.begin(), c.cell_data.end(),
+                         [](const output::VtkArray& a) { return a.name == "normal"; }))
+            return "null";
+        const auto rose = normal_rose(c.cell_array("normal", cf.string()).values<float>(),
+                                      c.cell_array("normal_force", cf.string()).values<float>());
+        std::string bands;
+        for (const double r : rose) bands += fmt::format("{}{:.6g}", bands.empty() ? "" : ",", r);
+        out += fmt::format("{}\"{}\": {{\"label\": {:.9g}, \"bands\": [{}]}}",
+                           e == &entries.front() ? "" : ", ",
+                           e == &entries.front() ? "initial" : "final", e->time, bands);
+    }
+    return out + "}";
+}
+
+/// A test's folder: its summary, history, cycles (a cyclic test's cycles.csv; null without),
+/// snapshots and roses of contact normals.
 std::string test_json(const fs::path& dir, const std::string& name) {
     const fs::path cycles = dir / "cycles.csv";
     return fmt::format("{{\"name\": {}, \"summary\": {}, \"history\": {}, \"cycles\": {}, "
-                       "\"snapshot\": {}}}",
+                       "\"snapshots\": {}, \"roses\": {}}}",
                        json_string(name), read_text(dir / "summary.json"),
                        table_json(dir / "history.csv", "history", "stage", true),
                        fs::exists(cycles) ? table_json(cycles, "cycles", "cycle", false) : "null",
-                       snapshot_json(dir));
+                       snapshots_json(dir), roses_json(dir));
 }
 
 /// The numbers in a name, in order ("100kPa-q8kPa": 100, 8).
@@ -239,7 +309,7 @@ std::string folder_name(const fs::path& run) {
 
 } // namespace
 
-std::string report_html(const fs::path& run) {
+std::string report_html(const fs::path& run, const std::string& lab_json) {
     std::vector<std::pair<fs::path, std::string>> tests; // folder, name
     if (fs::exists(run / "history.csv")) {
         tests.emplace_back(run, "");
@@ -263,12 +333,16 @@ std::string report_html(const fs::path& run) {
         fs::exists(run / "summary.json") ? read_text(run / "summary.json") : "{}";
     const std::string data = fmt::format(
         "{{\"title\": {}, \"folder\": {}, \"generated\": {}, \"scenario\": {}, \"summary\": {}, "
-        "\"tests\": [{}]}}",
+        "\"tests\": [{}], \"grading\": {}, \"lab\": {}}}",
         json_string(folder_name(run)), json_string(run.string()),
         json_string(fmt::format("made by grainlab on {:%Y-%m-%d %H:%M} UTC",
                                 std::chrono::system_clock::now())),
         json_string(fs::exists(scenario) ? read_text(scenario) : std::string("(none)")), summary,
-        list);
+        list,
+        fs::exists(run / "grading.csv")
+            ? table_json(run / "grading.csv", "grading curves", "curve", true)
+            : std::string("null"),
+        lab_json);
     return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
            "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
            "<title>grainlab report</title>\n</head>\n<body>\n"
@@ -276,9 +350,9 @@ std::string report_html(const fs::path& run) {
            data + "</script>\n<script>\n" + page_script() + "\n</script>\n</body>\n</html>\n";
 }
 
-fs::path write_report(const fs::path& run) {
+fs::path write_report(const fs::path& run, const std::string& lab_json) {
     const fs::path out = run / "report.html";
-    write_atomic(out.string(), report_html(run));
+    write_atomic(out.string(), report_html(run, lab_json));
     return out;
 }
 

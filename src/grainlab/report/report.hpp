@@ -1,9 +1,10 @@
 #pragma once
 // report.html (docs/output.md): one self-contained page per run folder that opens offline — the
 // summary table, interactive charts of the history, Mohr circles for several confining
-// pressures, the mid-section slice with displacement vectors and a 3D view of the last
-// snapshot with force chains. The run's data is embedded as JSON beside the page script, which
-// is bundled from web/report at build time (chart.js, three.js) and compiled into grainlab.
+// pressures, the contact fabric, and a slider through the snapshots with the mid-section slice
+// (displacement vectors) and a 3D view (force chains, walls). The run's data is embedded as JSON
+// beside the page script, which is bundled from web/report at build time (chart.js, three.js) and
+// compiled into grainlab.
 
 #include <filesystem>
 #include <string>
@@ -15,9 +16,11 @@ const std::string& page_script();
 
 /// The page of a run folder: one test (history.csv in it) or several (sub-folders with one,
 /// and a combined summary.json). Throws SetupError naming the folder if it is neither.
-std::string report_html(const std::filesystem::path& run);
+/// `lab_json`: laboratory curves the charts overlay (io::lab_curves_json), "[]" for none.
+std::string report_html(const std::filesystem::path& run, const std::string& lab_json = "[]");
 
 /// Writes run/report.html atomically; returns its path.
-std::filesystem::path write_report(const std::filesystem::path& run);
+std::filesystem::path write_report(const std::filesystem::path& run,
+                                   const std::string& lab_json = "[]");
 
 } // namespace grainlab::report

@@ -160,6 +160,7 @@ double CyclicTriaxialTest::deviator_rate(double q, double target, double next,
 
 void CyclicTriaxialTest::advance_shear() {
     if (k_ == 0) start_cycles();
+    clock_.start(k_);
     const std::uint64_t steps = steps_per_cycle();
     const std::uint64_t n = k_ / steps; // the cycle, from 0
     const double phase = static_cast<double>(k_ % steps) / static_cast<double>(steps);
@@ -215,6 +216,10 @@ void CyclicTriaxialTest::advance_shear() {
     sums_.shear_path += shear;
     r.inertial_number = inertial_number(shear_rate, r.p_eff);
     outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
+    if (r.p_eff >= 0.1 * spec_.confining) {
+        outcome_.stress_ratio_max = std::fmax(outcome_.stress_ratio_max, r.q / r.p_eff);
+        outcome_.stress_ratio_min = std::fmin(outcome_.stress_ratio_min, r.q / r.p_eff);
+    }
     if (drained && sums_.sigma3_samples > 0) {
         r.confining_error =
             std::fabs(sums_.sigma3_sum / sums_.sigma3_samples - spec_.confining) / spec_.confining;
@@ -268,7 +273,7 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
     if (checking_) {
         pending_.clear();
         if (last) return check_done(c);
-        if (tick(last_tick_))
+        if (progress_due())
             say(fmt::format("convergence check: cycle {} of {}, permanent axial strain {:.4f} %", n,
                             cycle_count(), 100 * c.permanent_strain));
         return begin_cycle(c.q_end, c.permanent_strain);
@@ -304,20 +309,22 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
     if (keep)
         for (CyclicRow& r : pending_) record(std::move(r));
     pending_.clear();
-    if (tick(last_tick_) || last)
-        say(fmt::format(
-            "cycle {} of {}: {}, damping ratio {:.3f}{}, tracking error {:.2f} %", n, cycle_count(),
-            spec_.load.control == Control::stress
-                ? fmt::format("permanent axial strain {:.4f} %, resilient modulus "
-                              "{:.4g} MPa",
-                              100 * c.permanent_strain, c.resilient_modulus / 1e6)
-                : fmt::format("secant modulus {:.4g} MPa, volumetric strain {:.4f} %",
-                              c.secant_modulus / 1e6, 100 * c.permanent_volumetric_strain),
-            c.damping_ratio,
-            spec_.drainage == Drainage::undrained
-                ? fmt::format(", R_u {:.3f}", c.pore_pressure_ratio)
-                : std::string(),
-            100 * c.tracking_error));
+    if (progress_due() || last)
+        say(fmt::format("cycle {} of {}: {}, damping ratio {:.3f}{}, tracking error {:.2f} %{}", n,
+                        cycle_count(),
+                        spec_.load.control == Control::stress
+                            ? fmt::format("permanent axial strain {:.4f} %, resilient modulus "
+                                          "{:.4g} MPa",
+                                          100 * c.permanent_strain, c.resilient_modulus / 1e6)
+                            : fmt::format("secant modulus {:.4g} MPa, volumetric strain {:.4f} %",
+                                          c.secant_modulus / 1e6,
+                                          100 * c.permanent_volumetric_strain),
+                        c.damping_ratio,
+                        spec_.drainage == Drainage::undrained
+                            ? fmt::format(", R_u {:.3f}", c.pore_pressure_ratio)
+                            : std::string(),
+                        100 * c.tracking_error,
+                        clock_.left(k_, static_cast<double>(steps_per_cycle() * cycle_count()))));
     cycles_.push_back(std::move(c));
     begin_cycle(cycles_.back().q_end, cycles_.back().permanent_strain);
     if (!last) return;
@@ -354,6 +361,7 @@ void CyclicTriaxialTest::check_done(const CycleRow& c) {
     w_.load_state(world, "the convergence check's start");
     restore(test, "the convergence check's start"); // checking_ false, no start states
     checked_ = true;
+    clock_ = StepClock{}; // the test's steps are timed afresh
     outcome_.check_cycles = cycles, outcome_.check_strain = strain, outcome_.check_ru = ru;
     say(fmt::format("convergence check done: permanent axial strain {:.4f} % after {} cycles; "
                     "the test begins where the check began",
@@ -361,7 +369,7 @@ void CyclicTriaxialTest::check_done(const CycleRow& c) {
 }
 
 namespace {
-constexpr std::uint64_t test_magic = 0x33435943544c47ull; // "GLTCYC3"
+constexpr std::uint64_t test_magic = 0x34435943544c47ull; // "GLTCYC4"
 } // namespace
 
 void CyclicTriaxialTest::save(std::ostream& os) const {

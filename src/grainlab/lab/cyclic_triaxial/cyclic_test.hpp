@@ -140,6 +140,10 @@ struct CyclicOutcome : TestOutcome {
     /// R_u of the check (twice the steps per cycle) and of the test.
     std::uint64_t check_cycles = 0;
     double check_strain = 0.0, check_ru = 0.0, test_strain = 0.0, test_ru = 0.0;
+    /// The steepest stress ratios q/p′ of the rows in compression (≥ 0) and in extension
+    /// (≤ 0), of rows with p′ at least σ′3c/10 (near p′ = 0 the ratio is noise); a failure
+    /// line where the path reaches the failure envelope.
+    double stress_ratio_max = 0.0, stress_ratio_min = 0.0;
     template <class IO, class Self>
     static void fields(IO& io, Self& o) {
         io.pod(o.porosity_consolidated), io.pod(o.worst_confining_error);
@@ -150,6 +154,7 @@ struct CyclicOutcome : TestOutcome {
         io.pod(o.permanent_strain_at);
         io.pod(o.check_cycles), io.pod(o.check_strain), io.pod(o.check_ru);
         io.pod(o.test_strain), io.pod(o.test_ru);
+        io.pod(o.stress_ratio_max), io.pod(o.stress_ratio_min);
     }
 };
 
@@ -215,6 +220,7 @@ class CyclicTriaxialTest : public StagedTest<CyclicRow, CyclicOutcome> {
     bool checking_ = false, checked_ = false;
     std::vector<char> start_world_, start_test_;
     CycleSums sums_;
+    StepClock clock_;                ///< the time left, from the steps of this process
     CyclicRow prev_;                 ///< the last row measured while loading
     std::vector<CyclicRow> pending_; ///< the current cycle's rows, kept or not at its end
     std::vector<CycleRow> cycles_;

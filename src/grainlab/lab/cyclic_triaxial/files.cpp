@@ -45,7 +45,11 @@ std::string summary_fields(const CyclicSummary& s, const char* indent) {
            f("convergence_check_pore_pressure_ratio_change", s.check_ru_change) +
            f("worst_tracking_error", s.worst_tracking_error) +
            f("worst_confining_error", s.worst_confining_error) +
-           f("max_inertial_number", s.max_inertial_number, true);
+           f("max_inertial_number", s.max_inertial_number) +
+           f("steepest_stress_ratio_compression", s.stress_ratio_compression) +
+           f("steepest_stress_ratio_extension", s.stress_ratio_extension) +
+           f("steepest_friction_angle_compression_deg", s.friction_compression_deg) +
+           f("steepest_friction_angle_extension_deg", s.friction_extension_deg, true);
 }
 } // namespace
 

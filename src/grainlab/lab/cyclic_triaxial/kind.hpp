@@ -6,6 +6,7 @@
 #include "grainlab/lab/cyclic_triaxial/scenario.hpp"
 #include "grainlab/lab/cyclic_triaxial/summary.hpp"
 #include "grainlab/lab/lab_test.hpp"
+#include "grainlab/lab/plausibility.hpp"
 
 #include <filesystem>
 
@@ -42,6 +43,12 @@ struct CyclicTriaxialKind {
         return {s.snapshot_cycles.begin(), s.snapshot_cycles.end()};
     }
     static std::string result(const Summary& s, const Spec& spec);
+    /// A warning on a stress no laboratory applies (plausibility.hpp).
+    static std::vector<std::string> implausible_input(const Spec& spec) {
+        std::vector<std::string> out;
+        if (auto w = implausible_stress("test.confining", spec.confining)) out.push_back(*w);
+        return out;
+    }
     static Combined combine(const std::vector<Summary>& tests);
     /// Cycles of fewer steps (not below 100).
     static void speed_up(Scenario& s, double factor);

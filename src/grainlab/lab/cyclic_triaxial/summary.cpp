@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace grainlab::lab {
+
+double friction_deg_of_stress_ratio(double eta) {
+    const double sin_phi = std::clamp(3.0 * std::fabs(eta) / (6.0 + eta), 0.0, 1.0);
+    return std::asin(sin_phi) * 180.0 / std::numbers::pi;
+}
 
 CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec& spec,
                         const CyclicOutcome& o) {
@@ -52,6 +58,10 @@ CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec&
     s.worst_tracking_error = o.worst_tracking_error;
     s.worst_confining_error = o.worst_confining_error;
     s.max_inertial_number = o.max_inertial_number;
+    s.stress_ratio_compression = o.stress_ratio_max;
+    s.stress_ratio_extension = o.stress_ratio_min;
+    s.friction_compression_deg = friction_deg_of_stress_ratio(o.stress_ratio_max);
+    s.friction_extension_deg = friction_deg_of_stress_ratio(o.stress_ratio_min);
     s.consolidated = o.consolidated;
     return s;
 }

@@ -40,8 +40,16 @@ struct CyclicSummary {
     std::uint64_t check_cycles = 0;
     double check_strain_change = 0.0, check_ru_change = 0.0;
     double worst_tracking_error = 0.0, worst_confining_error = 0.0, max_inertial_number = 0.0;
+    /// The steepest q/p′ the effective stress path reached in compression and in extension
+    /// (CyclicOutcome::stress_ratio_max, _min) and their friction angles.
+    double stress_ratio_compression = 0.0, stress_ratio_extension = 0.0;
+    double friction_compression_deg = 0.0, friction_extension_deg = 0.0;
     bool consolidated = false;
 };
+
+/// The friction angle of a triaxial stress ratio η = q/p′, compression (η > 0) or extension
+/// (η < 0): sin φ′ = (σ1 − σ3)/(σ1 + σ3) = 3|η|/(6 + η) [°].
+double friction_deg_of_stress_ratio(double eta);
 
 CyclicSummary summarise(const std::vector<CyclicRow>& history, const CyclicSpec& spec,
                         const CyclicOutcome& outcome);

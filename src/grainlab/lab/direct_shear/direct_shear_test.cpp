@@ -125,7 +125,7 @@ void DirectShearTest::advance_shear() {
     clock_.start(k_);
     const double d = box_.displacement(w_);
     if (d + 1e-12 < next_record_ && d < spec_.max_displacement) {
-        if (k_ % 256 == 0 && tick(last_tick_, 10000))
+        if (k_ % 256 == 0 && progress_due(10000))
             say(fmt::format("shear: {:.1f} %, displacement {:.3f} mm, step {}{}",
                             100 * d / spec_.max_displacement, 1e3 * d, w_.step_count(),
                             clock_.left(k_, shear_steps())));
@@ -141,7 +141,7 @@ void DirectShearTest::advance_shear() {
     }
     stress_sum_ = 0.0, samples_ = 0;
     outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
-    if (tick(last_tick_))
+    if (progress_due())
         say(fmt::format("shear: {:.0f} %, displacement {:.2f} mm, τ {:.4g} kPa, σ_n {:.4g} kPa, "
                         "δv {:+.3f} mm{}",
                         100 * r.displacement / spec_.max_displacement, 1e3 * r.displacement,

@@ -36,6 +36,13 @@ struct DirectShearKind {
         return 1e3 * s.snapshot_every * s.test.max_displacement;
     }
     static std::string result(const Summary& s, const Spec& spec);
+    /// A warning on a stress no laboratory applies (plausibility.hpp).
+    static std::vector<std::string> implausible_input(const Spec& spec) {
+        std::vector<std::string> out;
+        if (auto w = implausible_stress("test.normal_stress", spec.normal_stress))
+            out.push_back(*w);
+        return out;
+    }
     /// Warnings on results outside what a soil shows (plausibility.hpp).
     static std::vector<std::string> implausible(const Summary& s) {
         std::vector<std::string> out;

@@ -91,6 +91,7 @@ HistoryRow TriaxialApparatus::measure(const World& w, const std::string& stage,
     const measure::Tensor3 love = measure::average_stress(w, v);
     r.sigma1_contacts = love(2, 2);
     r.sigma3_contacts = 0.5 * (love(0, 0) + love(1, 1));
+    r.fabric_anisotropy = measure::fabric_anisotropy(measure::fabric(w));
     r.p_eff = (r.sigma1 + 2.0 * r.sigma3) / 3.0;
     r.excess_pore_pressure =
         spec_.drainage == Drainage::undrained && h0 > 0.0 ? spec_.confining - r.sigma3 : 0.0;

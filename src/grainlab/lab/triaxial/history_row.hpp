@@ -33,6 +33,8 @@ struct HistoryRow {
     /// The same from the contacts: the specimen's Love–Weber tensor over its volume, σ_zz and
     /// the mean of σ_xx and σ_yy (measure/stress.hpp); equal to the walls' in equilibrium [Pa]
     double sigma1_contacts = 0.0, sigma3_contacts = 0.0;
+    /// The contact fabric's anisotropy about the axis, (15/2)(φ_zz − 1/3) (measure/stress.hpp)
+    double fabric_anisotropy = 0.0;
     double q = 0.0, p = 0.0; ///< p: total mean stress, p' + Δu [Pa]
     double p_eff = 0.0, excess_pore_pressure = 0.0;
     double porosity = 0.0, void_ratio = 0.0;
@@ -110,6 +112,9 @@ struct HistoryRow {
         v.real("sigma1_contacts", "Pa", r.sigma1_contacts, 9,
                "σ_zz of the contacts' Love–Weber stress over the specimen's volume");
         v.real("sigma3_contacts", "Pa", r.sigma3_contacts, 9, "(σ_xx + σ_yy)/2 of the same");
+        v.real("fabric_anisotropy", "-", r.fabric_anisotropy, 6,
+               "a = (15/2)(φ_zz − 1/3), φ the fabric tensor of the pairs in compression: 0 "
+               "isotropic, > 0 normals gathered about the axis");
         v.real("cell_pressure", "Pa", r.cell_pressure, 9,
                "membrane: the pressure on the sleeve's outside; rigid: 0");
         v.real("sleeve_hoop_stress", "Pa", r.sleeve_hoop_stress, 9,

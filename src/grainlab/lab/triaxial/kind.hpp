@@ -33,6 +33,12 @@ struct TriaxialKind {
     static double shear_steps(const Spec& spec, double dt);
     static std::optional<double> snapshot_label(const Row& row, const Spec& spec);
     static std::string result(const Summary& s, const Spec& spec);
+    /// A warning on a stress no laboratory applies (plausibility.hpp).
+    static std::vector<std::string> implausible_input(const Spec& spec) {
+        std::vector<std::string> out;
+        if (auto w = implausible_stress("test.confining", spec.confining)) out.push_back(*w);
+        return out;
+    }
     /// Warnings on results outside what a soil shows (plausibility.hpp).
     static std::vector<std::string> implausible(const Summary& s) {
         std::vector<std::string> out;

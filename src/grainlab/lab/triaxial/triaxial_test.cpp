@@ -17,7 +17,7 @@ using namespace engine;
 TriaxialTest::TriaxialTest(World& world, prep::Container container, const TriaxialSpec& spec,
                            TestObserver<HistoryRow> observer)
     : StagedTest(world, std::move(observer), spec, "triaxial test"), spec_(spec),
-      cell_(world, container, spec), boundary_(cell_.boundary()), started_ms_(last_tick_) {}
+      cell_(world, container, spec), boundary_(cell_.boundary()), started_ms_(now_ms()) {}
 
 double TriaxialTest::shear_steps() const {
     return static_cast<double>(ramp_steps_) +
@@ -88,7 +88,7 @@ void TriaxialTest::advance_shear() {
     clock_.start(k_);
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
         // Between history rows too (rows of a large specimen can be minutes apart).
-        if (k_ % 256 == 0 && tick(last_tick_, 10000)) {
+        if (k_ % 256 == 0 && progress_due(10000)) {
             say(fmt::format("shear: {:.1f} %, axial strain {:.3f} %, step {}{}",
                             100 * strain / spec_.final_strain, 100 * strain, w_.step_count(),
                             clock_.left(k_, shear_steps())));
@@ -114,7 +114,7 @@ void TriaxialTest::advance_shear() {
     outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
     sigma3_sum_ = 0.0;
     sigma3_samples_ = 0;
-    if (tick(last_tick_))
+    if (progress_due())
         say(fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric strain "
                         "{:.2f} %{}{}",
                         100 * r.axial_strain / spec_.final_strain, 100 * r.axial_strain, r.q / 1e3,
@@ -131,7 +131,7 @@ void TriaxialTest::advance_shear() {
 }
 
 namespace {
-constexpr std::uint64_t test_magic = 0x36584952544c47ull; // "GLTRIX6"
+constexpr std::uint64_t test_magic = 0x37584952544c47ull; // "GLTRIX7"
 } // namespace
 
 void TriaxialTest::save(std::ostream& os) const {
