@@ -114,13 +114,14 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
     namespace fs = std::filesystem;
     using Clock = std::chrono::steady_clock;
     io::SpecimenData specimen = io::load_specimen(s.specimen_folder);
-    // The specimen's grading curves beside the results, for the report.
-    const std::string grading = io::grading_csv(specimen.grading);
-    if (!grading.empty() && !resume) write_atomic((out / "grading.csv").string(), grading);
     specimen.material.particle_contact = s.material.particle_contact;
     specimen.material.wall_contact = s.material.wall_contact;
     const typename K::Setup setup = K::setup(s, t, specimen);
     Log log(out / "log.txt", resume, o.quiet);
+    // The specimen's grading curves beside the results, for the report (after log.txt: with it
+    // and scenario.toml the folder is a run folder that --overwrite may replace).
+    const std::string grading = io::grading_csv(specimen.grading);
+    if (!grading.empty() && !resume) write_atomic((out / "grading.csv").string(), grading);
     const std::atomic<bool>& stop = catch_interrupts();
 
     Completed<typename K::Row, typename K::Outcome> done;
