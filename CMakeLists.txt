@@ -17,6 +17,15 @@ find_package(ZLIB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+# Debian ships NLopt's C library and its C++ build under one package name: either will do
+# (nlopt.hpp wraps the C interface).
+find_package(NLopt REQUIRED)
+if(TARGET NLopt::nlopt_cxx)
+  set(GRAINLAB_NLOPT NLopt::nlopt_cxx)
+else()
+  set(GRAINLAB_NLOPT NLopt::nlopt)
+endif()
 
 add_library(grainlab_warnings INTERFACE)
 target_compile_options(grainlab_warnings INTERFACE -Wall -Wextra -Wpedantic

@@ -13,6 +13,8 @@ packages=(
   zlib1g-dev      # gzip-compressed packings (*.xyzr.gz) and compressed VTK snapshots
   libtomlplusplus-dev # scenario files (TOML) and saved specimens
   libeigen3-dev   # clump templates: principal axes of the inertia tensor (symmetric eigen-solver)
+  libnlopt-cxx-dev # calibration: the derivative-free optimiser (BOBYQA) of grainlab calibrate
+  nlohmann-json3-dev # calibration: reading the candidate runs' summary.json and its journal
   python3-meshio  # test: an independent reader of the VTK snapshots
   chromium        # test: the report page in a headless browser
   clang libclang-rt-14-dev libomp-dev # test: sanitizers and the readers' fuzzing (libFuzzer)

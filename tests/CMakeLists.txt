@@ -23,7 +23,7 @@ foreach(test_source ${GRAINLAB_TESTS})
     add_dependencies(sanitize-quick ${test_name})
   endif()
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE grainlab_engine grainlab_shapes grainlab_measure grainlab_prep grainlab_lab grainlab_io grainlab_output grainlab_report grainlab_warnings GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE grainlab_calibrate grainlab_engine grainlab_shapes grainlab_measure grainlab_prep grainlab_lab grainlab_io grainlab_output grainlab_report grainlab_warnings GTest::gtest_main)
   # One OpenMP thread per test (ctest runs tests side by side); tests that compare thread counts
   # set them explicitly.
   target_compile_definitions(${test_name} PRIVATE GRAINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -65,3 +65,7 @@ add_library(fault_shim MODULE fault_shim.cpp)
 target_compile_options(fault_shim PRIVATE $<$<BOOL:${GRAINLAB_FUZZ}>:-fno-sanitize=fuzzer-no-link>)
 grainlab_script_test(fault_injection fault_injection.sh 600 1 $<TARGET_FILE:grainlab>
                      $<TARGET_FILE:fault_shim>)
+# grainlab calibrate: a twin experiment recovers known parameters, an interrupted calibration
+# continues to the same answer, Morris's screening ranks what matters (about 5 minutes of two
+# cores).
+grainlab_script_test(calibration calibration.sh 1200 1 $<TARGET_FILE:grainlab>)

@@ -2,6 +2,7 @@
 // `grainlab run scenario.toml`, `grainlab resume DIR`, `grainlab report DIR`, `grainlab keys`,
 // `grainlab columns`.
 
+#include "calibrate.hpp"
 #include "demo.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/lab_curve.hpp"
@@ -100,6 +101,28 @@ int main(int argc, char** argv) {
             "a laboratory curve the charts overlay: a CSV whose header names history "
             "columns with their units, \"axial_strain [%],q [kPa]\" (several may be given)")
         ->check(CLI::ExistingFile);
+    grainlab::app::CalibrateOptions cal;
+    auto* cal_cmd = app.add_subcommand(
+        "calibrate", "find the micro-parameters that reproduce laboratory curves and results "
+                     "(docs/calibration.md)");
+    cal_cmd->add_option("calibration", cal.file, "calibration file (TOML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cal_cmd->add_flag("--sensitivity", cal.sensitivity,
+                      "rank the parameters by their effect on each target (Morris's elementary "
+                      "effects) instead of calibrating");
+    cal_cmd->add_option("--out", cal.out, "calibration folder (default: calibration.output)");
+    cal_cmd
+        ->add_option("--workers", cal.workers,
+                     "candidate runs at once (default: the cores / "
+                     "threads)")
+        ->check(CLI::Range(1, 1024));
+    cal_cmd->add_option("--threads", cal.threads, "OpenMP threads of each candidate run")
+        ->check(CLI::Range(1, 1024));
+    cal_cmd->add_flag("--overwrite", cal.overwrite,
+                      "begin again: discard the journal and the runs of an earlier calibration "
+                      "in the folder");
+    cal_cmd->add_flag("--quiet", cal.quiet, "no line per candidate run");
     auto* keys_cmd = app.add_subcommand(
         "keys", "print the reference of every test's scenario keys (docs/scenario-keys.md)");
     auto* columns_cmd = app.add_subcommand(
@@ -118,6 +141,7 @@ int main(int argc, char** argv) {
             omp_set_num_threads(run.threads);
             return grainlab::app::run_test(run);
         }
+        if (*cal_cmd) return grainlab::app::run_calibration(cal);
         if (*columns_cmd) {
             fmt::print("{}", grainlab::lab::column_reference());
             return 0;

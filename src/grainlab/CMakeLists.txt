@@ -59,3 +59,9 @@ target_link_libraries(grainlab_report PUBLIC grainlab_output PRIVATE grainlab_wa
 file(GLOB GRAINLAB_SHAPES_SOURCES CONFIGURE_DEPENDS shapes/*.cpp)
 add_library(grainlab_shapes STATIC ${GRAINLAB_SHAPES_SOURCES})
 target_link_libraries(grainlab_shapes PUBLIC grainlab_base PRIVATE Eigen3::Eigen grainlab_warnings)
+
+# Calibration: designs, targets and misfits, the journal, the optimiser (NLopt) and Morris's
+# sensitivity; the command line runs the candidates (apps/grainlab/calibrate.cpp).
+file(GLOB GRAINLAB_CALIBRATE_SOURCES CONFIGURE_DEPENDS calibrate/*.cpp)
+add_library(grainlab_calibrate STATIC ${GRAINLAB_CALIBRATE_SOURCES})
+target_link_libraries(grainlab_calibrate PUBLIC grainlab_lab grainlab_io PRIVATE ${GRAINLAB_NLOPT} nlohmann_json::nlohmann_json grainlab_warnings)
