@@ -1,4 +1,4 @@
-# Writes OUTPUT, a C++ source defining grainlab::report::page_script(), the text of INPUT (the
+# Writes OUTPUT, a C++ source defining grainlab::report::FUNCTION(), the text of INPUT (a
 # bundled report script) as raw string literals of under 64 kB each (the largest literal C++
 # guarantees), joined at run time.
 file(READ "${INPUT}" text)
@@ -15,7 +15,7 @@ string(LENGTH "${text}" length)
 set(chunk 60000)
 file(WRITE "${OUTPUT}" "// Generated from the bundled report script at build time; do not edit.\n"
                        "#include \"grainlab/report/report.hpp\"\n\n"
-                       "namespace grainlab::report {\n\nconst std::string& page_script() {\n"
+                       "namespace grainlab::report {\n\nconst std::string& ${FUNCTION}() {\n"
                        "    static const char* const pieces[] = {\n")
 set(at 0)
 while(at LESS length)

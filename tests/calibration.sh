@@ -4,10 +4,12 @@
 #     60 MPa, μ = 0.35) is the target (its q and ε_v curves, E50 and peak q); the calibration
 #     recovers E* and μ within 5 % in at most 40 runs and reports the loading rate, which a
 #     quasi-static test does not depend on, as not identifiable;
-#  2. a calibration stopped by SIGTERM and started again ends at the answer of one never stopped,
-#     and runs no point twice;
+#  2. a calibration stopped by SIGTERM in its search and started again ends at the answer of one
+#     never stopped, and runs no point twice;
 #  3. Morris's screening ranks friction first for the peak deviator and the modulus first for
-#     E50, the loading rate last for both.
+#     E50, the loading rate last for both;
+# and each calibration's report.html draws what it claims, in headless Chromium
+# (web/test/calibration_page.mjs).
 # Usage: calibration.sh GRAINLAB WORK_DIR
 set -euo pipefail
 grainlab=$1
@@ -100,6 +102,7 @@ print("twin: E* %.4g MPa, mu %.4g in %d runs (misfit %.3g, noise floor %.3g)" % 
     s["noise_floor_misfit"]))
 EOF
 test -f twin/"$(python3 -c 'import json; print(json.load(open("twin/summary.json"))["best_run"])')"/report.html
+node "$source_dir/web/test/calibration_page.mjs" twin
 
 # 2. Interrupted and continued: the same answer as a calibration never stopped.
 "$grainlab" run triaxial-small.toml --threads 1 --quiet --no-report --out truth-small \
@@ -110,7 +113,7 @@ cat > resume.toml <<'EOF'
 scenario = "triaxial-small.toml"
 output = "whole"
 runs = 12
-noise = "perturbation"
+noise = "none" # no floor: the search runs on to its budget, and is stopped within it
 [[parameter]]
 key = "material.friction"
 range = [0.2, 0.6]
@@ -120,9 +123,10 @@ EOF
 "$grainlab" calibrate resume.toml --workers 2 --quiet > whole.log
 "$grainlab" calibrate resume.toml --workers 2 --quiet --out stopped > stopped.log &
 pid=$!
-# Stop it once four runs are in its journal (its first line is the fingerprint).
-for _ in $(seq 600); do
-  [ -f stopped/journal.jsonl ] && [ "$(wc -l < stopped/journal.jsonl)" -ge 5 ] && break
+# Stop it in its search: once seven runs are in its journal (the design's four and three of the
+# search; its first line is the fingerprint).
+for _ in $(seq 900); do
+  [ -f stopped/journal.jsonl ] && [ "$(wc -l < stopped/journal.jsonl)" -ge 8 ] && break
   sleep 0.2
 done
 kill -TERM "$pid"
@@ -176,4 +180,5 @@ assert rank["peak_q_Pa"][-1] == rank["E50_Pa"][-1] == "test.strain_rate", rank
 assert s["runs_used"] == 16, s["runs_used"]
 print("sensitivity:", rank)
 EOF
+node "$source_dir/web/test/calibration_page.mjs" screen
 echo "calibration: all checks passed"

@@ -146,3 +146,55 @@ TEST(Damping, LocalDampingBringsASettlingPackingToRest) {
     const auto [peak0, last0] = settle(0.0, 80000);
     EXPECT_GT(last0, 0.1 * peak0); // without damping nothing dissipates
 }
+
+namespace {
+/// A frictionless cubic block of 4 × 4 × 4 spheres squeezed by 1 % of their radius between
+/// neighbours and against six fixed walls, moved randomly by 0.1 % of the radius, with normal
+/// dashpots of critical-damping ratio `zeta`, no local damping, on the automatic time step.
+/// Returns the largest kinetic-plus-strain energy over `steps` relative to the first, and the
+/// last kinetic energy relative to the largest.
+std::pair<double, double> squeezed_block(double zeta, int steps) {
+    const double r = 0.002, s = 2.0 * r * 0.99, side = 4.0 * s;
+    LinearParams p = LinearParams::from_stiffness(1e5, 1e5 / 1.5, 0.5);
+    p.damp_normal = zeta;
+    World w = make_world(p, 0.5 * r);
+    for (auto [at, n] : {std::pair{Vec3{0, 0, 0}, Vec3{1, 0, 0}},
+                         {Vec3{side, 0, 0}, Vec3{-1, 0, 0}},
+                         {Vec3{0, 0, 0}, Vec3{0, 1, 0}},
+                         {Vec3{0, side, 0}, Vec3{0, -1, 0}},
+                         {Vec3{0, 0, 0}, Vec3{0, 0, 1}},
+                         {Vec3{0, 0, side}, Vec3{0, 0, -1}}})
+        w.add_wall(Wall("wall" + std::to_string(w.walls().size()), PlaneWall{at, n}, 1));
+    grainlab::math::Random rng(11);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) {
+                const double dx = rng.uniform(-1e-3, 1e-3) * r, dy = rng.uniform(-1e-3, 1e-3) * r,
+                             dz = rng.uniform(-1e-3, 1e-3) * r;
+                w.add_sphere({(i + 0.5) * s + dx, (j + 0.5) * s + dy, (k + 0.5) * s + dz}, r, 0);
+            }
+    w.prepare();
+    const double e0 = w.kinetic_energy() + w.strain_energy();
+    double most = e0, most_kinetic = 0.0;
+    for (int n = 0; n < steps; ++n) {
+        w.step();
+        most = std::max(most, w.kinetic_energy() + w.strain_energy());
+        most_kinetic = std::max(most_kinetic, w.kinetic_energy());
+    }
+    return {most / e0, w.kinetic_energy() / most_kinetic};
+}
+} // namespace
+
+// A passive packing's energy can only fall: a time step beyond the stability limit of its
+// dashpots would make the mode that alternates every step grow instead. Each of the 64 spheres
+// has up to six contacts, whose dashpots act on it together: on the automatic step the energy
+// must not rise (beyond the leapfrog's measure of it, 1e-4 here) and the motion must die out for
+// critical-damping ratios up to 1 (contact-models.md, "Stability with dashpots"; the lab sand's
+// consolidation in tests/triaxial_test.cpp is the case that the limit taken per contact failed).
+TEST(Damping, DashpotsOfAnyRatioStayStableOnTheAutomaticStep) {
+    for (const double zeta : {0.1, 0.3, 0.6, 1.0}) {
+        const auto [most, last] = squeezed_block(zeta, 20000);
+        EXPECT_LE(most, 1.0 + 1e-4) << "ζ = " << zeta;
+        EXPECT_LT(last, 1e-3) << "ζ = " << zeta;
+    }
+}

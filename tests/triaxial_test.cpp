@@ -282,3 +282,31 @@ TEST(Triaxial, MeasurementSphereOutsideTheSpecimenIsRefused) {
             << e.what();
     }
 }
+
+// Normal dashpots of critical-damping ratio 0.5 between the grains: the automatic time step keeps
+// them stable, so the consolidation comes to equilibrium (an unbalanced-force ratio below 1e-3)
+// within a few thousand steps. With the stability limit taken per contact (as PFC's effective
+// stiffness does), the dashpots of a grain's several contacts together outran the step from a
+// ratio of about 0.3: the grains kept rattling (the ratio stayed near 2) for the 500 000 steps
+// allowed.
+TEST(Triaxial, StrongDashpotsLetTheConsolidationComeToRest) {
+    auto sp = test::small_cylinder_sand();
+    engine::LinearParams p = engine::LinearParams::from_modulus(1e8, 1.5, 0.5);
+    p.damp_normal = 0.5;
+    sp.world.contact_models().assign("sand", "sand", p);
+    sp.world.contact_models_changed();
+    TriaxialSpec t;
+    t.confining = 100e3;
+    t.strain_rate = 0.5;
+    t.final_strain = 0.002;
+    t.record_strain = 0.001;
+    TestObserver<HistoryRow> obs;
+    TriaxialTest test(sp.world, sp.container, t, obs);
+    test.run();
+    const HistoryRow* last = nullptr;
+    for (const HistoryRow& h : test.history())
+        if (h.stage == "consolidation") last = &h;
+    ASSERT_NE(last, nullptr);
+    EXPECT_LT(last->unbalanced_force_ratio, 1e-3);
+    EXPECT_LT(last->step - test.history().front().step, 20000u);
+}

@@ -1,5 +1,6 @@
 #include "calibrate.hpp"
 
+#include "calibration_report.hpp"
 #include "candidates.hpp"
 #include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/folder_lock.hpp"
@@ -41,10 +42,13 @@ std::string value_text(const calibrate::Parameter& p, double v) {
     return fmt::format("{:.4g}{}{}", v, p.unit.empty() ? "" : " ", p.unit);
 }
 
-/// The best successful evaluation on the calibration's specimen.
-const Evaluation* best_of(const Candidates& runs) {
+/// The best successful evaluation on the calibration's specimen among `done` (this calibration's
+/// own, in the order it asked for them: not the journal's, which may hold a sensitivity study's
+/// runs too and, continued, holds runs of later phases, so that a calibration continued takes
+/// the path of one never stopped).
+const Evaluation* best_of(const Candidates& runs, const std::vector<Evaluation>& done) {
     const Evaluation* best = nullptr;
-    for (const Evaluation& e : runs.journal().entries())
+    for (const Evaluation& e : done)
         if (e.ok && e.specimen == 0 && (!best || runs.objective(e) < runs.objective(*best)))
             best = &e;
     return best;
@@ -109,8 +113,9 @@ int sensitivity(const Calibration& c, Candidates& runs, const fs::path& out,
                        {"wall_time_s", wall},
                        {"targets", targets}};
     write_atomic((out / "sensitivity.json").string(), summary.dump(2) + "\n");
-    fmt::print("\nresults in {} ({} runs, {:.0f} s)\n", (out / "sensitivity.json").string(),
-               ev.size(), wall);
+    write_calibration_report(c, runs, out, summary, nullptr);
+    fmt::print("\nresults in {} and report.html ({} runs, {:.0f} s)\n",
+               (out / "sensitivity.json").string(), ev.size(), wall);
     return 0;
 }
 
@@ -136,7 +141,8 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
                : c.noise == Noise::perturbation
                    ? ", the centre and the centre moved by 1e-6 for the noise (one packing's chaos)"
                    : "");
-    const std::vector<Evaluation> first = runs.evaluate_all(requests);
+    std::vector<Evaluation> done = runs.evaluate_all(requests);
+    const std::vector<Evaluation> first = done;
     std::vector<double> noise(c.targets.size(), 0.0);
     double floor = 0.0;
     if (c.noise != Noise::none) {
@@ -149,7 +155,7 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
         fmt::print("  noise between the two runs at the centre: misfit {:.4g}\n", std::sqrt(floor));
     }
     // 2. The search from the design's best point, one run at a time on all the threads.
-    const Evaluation* best = best_of(runs);
+    const Evaluation* best = best_of(runs, first);
     if (!best)
         throw std::runtime_error(fmt::format("{}: every run of the design failed (their "
                                              "console: {}/runs/*.out)",
@@ -168,12 +174,13 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
         [&](const Point& u) {
             Point x = u;
             for (double& v : x) v = std::clamp(v, 0.0, 1.0);
-            return runs.objective(runs.evaluate(x, 0, "search", all_threads));
+            done.push_back(runs.evaluate(x, 0, "search", all_threads));
+            return runs.objective(done.back());
         },
         s);
     fmt::print("  search ended after {} runs: {}\n", found.evaluations, found.stopped);
     // 3. Probes along each parameter around the best point found.
-    best = best_of(runs);
+    best = best_of(runs, done);
     const Point u0 = best->u;
     const double j0 = runs.objective(*best);
     requests.clear();
@@ -186,7 +193,8 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
         }
     }
     const std::vector<Evaluation> probes = runs.evaluate_all(requests);
-    best = best_of(runs); // a probe may be better still
+    done.insert(done.end(), probes.begin(), probes.end());
+    best = best_of(runs, done); // a probe may be better still
     const double rise = floor > 0.0 ? floor : j0;
     const double best_j = runs.objective(*best);
     // 4. The results.
@@ -206,7 +214,7 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
             probed ? calibrate::half_width(j0, pa, pb, rise).value_or(HUGE_VAL) : HUGE_VAL;
         const bool identifiable = probed && calibrate::identifiable(j0, pa, pb, rise);
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        for (const Evaluation& e : runs.journal().entries())
+        for (const Evaluation& e : done)
             if (e.ok && e.specimen == 0 && runs.objective(e) <= best_j + rise)
                 lo = std::min(lo, p.value(e.u[i])), hi = std::max(hi, p.value(e.u[i]));
         const double v = p.value(best->u[i]);
@@ -260,8 +268,9 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
         {"runs_run_now", runs.ran()},
         {"wall_time_s", wall}};
     write_atomic((out / "summary.json").string(), summary.dump(2) + "\n");
-    fmt::print("\nresults in {} (summary.json; the best run's report: {}/report.html); {} runs, "
-               "{:.0f} s\n",
+    write_calibration_report(c, runs, out, summary, best);
+    fmt::print("\nresults in {} (summary.json, report.html; the best run's report: "
+               "{}/report.html); {} runs, {:.0f} s\n",
                out.string(), best_run.string(), runs.asked(), wall);
     return 0;
 }

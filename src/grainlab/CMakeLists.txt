@@ -29,31 +29,40 @@ file(GLOB GRAINLAB_OUTPUT_SOURCES CONFIGURE_DEPENDS output/*.cpp)
 add_library(grainlab_output STATIC ${GRAINLAB_OUTPUT_SOURCES})
 target_link_libraries(grainlab_output PUBLIC grainlab_engine PRIVATE ZLIB::ZLIB grainlab_warnings)
 
-# The report page's script: web/report bundled by esbuild (from web/node_modules, which the
-# set-up installs with npm ci), then compiled in as text.
+# The report pages' scripts: web/report bundled by esbuild (from web/node_modules, which the
+# set-up installs with npm ci), then compiled in as text, one function each: the run report's
+# (main.js, page_script()) and the calibration report's (calibration.js,
+# calibration_page_script()).
 set(GRAINLAB_ESBUILD ${PROJECT_SOURCE_DIR}/web/node_modules/.bin/esbuild)
 if(NOT EXISTS ${GRAINLAB_ESBUILD})
   message(FATAL_ERROR "web/node_modules is missing: run `make setup` (it runs npm ci in web/)")
 endif()
 file(GLOB GRAINLAB_PAGE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/report/*.js)
-set(GRAINLAB_PAGE_BUNDLE ${CMAKE_BINARY_DIR}/report/page.js)
-set(GRAINLAB_PAGE_SOURCE ${CMAKE_BINARY_DIR}/report/page_script.cpp)
-add_custom_command(
-  OUTPUT ${GRAINLAB_PAGE_BUNDLE}
-  COMMAND ${GRAINLAB_ESBUILD} ${PROJECT_SOURCE_DIR}/web/report/main.js --bundle --minify
-          --format=iife --target=es2020 --charset=ascii --log-level=warning
-          --outfile=${GRAINLAB_PAGE_BUNDLE}
-  DEPENDS ${GRAINLAB_PAGE_SOURCES} ${PROJECT_SOURCE_DIR}/web/package-lock.json
-  COMMENT "Bundling the report page (web/report) with esbuild")
-add_custom_command(
-  OUTPUT ${GRAINLAB_PAGE_SOURCE}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${GRAINLAB_PAGE_BUNDLE} -DOUTPUT=${GRAINLAB_PAGE_SOURCE}
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${GRAINLAB_PAGE_BUNDLE} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  COMMENT "Compiling the report page's script into grainlab")
+set(GRAINLAB_PAGE_CPP "")
+foreach(page main:page_script calibration:calibration_page_script)
+  string(REPLACE ":" ";" parts ${page})
+  list(GET parts 0 entry)
+  list(GET parts 1 function)
+  set(bundle ${CMAKE_BINARY_DIR}/report/${entry}.bundle.js)
+  set(source ${CMAKE_BINARY_DIR}/report/${function}.cpp)
+  add_custom_command(
+    OUTPUT ${bundle}
+    COMMAND ${GRAINLAB_ESBUILD} ${PROJECT_SOURCE_DIR}/web/report/${entry}.js --bundle --minify
+            --format=iife --target=es2020 --charset=ascii --log-level=warning
+            --outfile=${bundle}
+    DEPENDS ${GRAINLAB_PAGE_SOURCES} ${PROJECT_SOURCE_DIR}/web/package-lock.json
+    COMMENT "Bundling web/report/${entry}.js with esbuild")
+  add_custom_command(
+    OUTPUT ${source}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${bundle} -DOUTPUT=${source} -DFUNCTION=${function}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${bundle} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Compiling ${entry}.js into grainlab as ${function}()")
+  list(APPEND GRAINLAB_PAGE_CPP ${source})
+endforeach()
 
 file(GLOB GRAINLAB_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp)
-add_library(grainlab_report STATIC ${GRAINLAB_REPORT_SOURCES} ${GRAINLAB_PAGE_SOURCE})
+add_library(grainlab_report STATIC ${GRAINLAB_REPORT_SOURCES} ${GRAINLAB_PAGE_CPP})
 target_link_libraries(grainlab_report PUBLIC grainlab_output PRIVATE grainlab_warnings)
 
 file(GLOB GRAINLAB_SHAPES_SOURCES CONFIGURE_DEPENDS shapes/*.cpp)

@@ -3,38 +3,15 @@
 // slice with displacement vectors and the 3D view. Bundled by esbuild into one script at build
 // time; the page needs no server and no network.
 
-import {
-  Chart,
-  Legend,
-  LinearScale,
-  LogarithmicScale,
-  LineElement,
-  PointElement,
-  ScatterController,
-  Title,
-  Tooltip,
-} from "chart.js";
-import zoomPlugin from "chartjs-plugin-zoom";
+import { el, makeChart, palette } from "./chart.js";
 import { styles } from "./style.js";
 import { particleView } from "./view3d.js";
 import { sliceView } from "./slice.js";
 import { decode } from "./data.js";
 
-Chart.register(ScatterController, LineElement, PointElement, LinearScale, LogarithmicScale, Title,
-               Tooltip, Legend, zoomPlugin);
-
 const data = JSON.parse(document.getElementById("grainlab-data").textContent);
 const api = { charts: {}, ready: false, views: {} };
 window.grainlab = api;
-
-function el(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  for (const c of children) e.append(c);
-  return e;
-}
-
-const palette = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"];
 
 /// A column of a history ({column: values}), by the name its declaration gives it
 /// (docs/history-columns.md; a test checks every name this page asks for against the
@@ -58,63 +35,8 @@ function shearing(test) {
   return out;
 }
 
-/// One chart: series = [{label, x: [], y: []}], axes titled.
-function chart(id, title, xTitle, yTitle, series, options = {}) {
-  const canvas = el("canvas", { id: `chart-${id}` });
-  const box = el("figure", { class: "chart" }, canvas);
-  document.getElementById("charts").append(box);
-  api.charts[id] = new Chart(canvas, {
-    type: "scatter",
-    data: {
-      datasets: series.map((s, k) => ({
-        label: s.label,
-        data: s.x.map((x, i) => ({ x, y: s.y[i] })),
-        showLine: s.line !== false,
-        borderColor: s.colour ?? palette[k % palette.length],
-        backgroundColor: s.colour ?? palette[k % palette.length],
-        pointRadius: s.line === false ? 4 : 0,
-        pointHitRadius: 6,
-        borderWidth: 1.5,
-        // Past the palette's seven colours, the same colours come back dashed.
-        borderDash: s.dash ?? (k >= palette.length ? [6, 3] : []),
-      })),
-    },
-    options: {
-      animation: false,
-      responsive: true,
-      maintainAspectRatio: false,
-      interaction: { mode: "nearest", intersect: false },
-      plugins: {
-        title: { display: true, text: title },
-        // A dashed series' swatch is its dashed outline: a filled box would hide the dashes.
-        legend: {
-          display: series.length > 1,
-          labels: {
-            generateLabels: (c) => Chart.defaults.plugins.legend.labels.generateLabels(c)
-              .map((l) => (c.data.datasets[l.datasetIndex].borderDash.length
-                ? { ...l, fillStyle: "rgba(0, 0, 0, 0)", lineWidth: 2 } : l)),
-          },
-        },
-        tooltip: {
-          callbacks: {
-            label: (c) => `${c.dataset.label}: ${xTitle} ${c.parsed.x.toPrecision(4)}, ` +
-                          `${yTitle} ${c.parsed.y.toPrecision(4)}`,
-          },
-        },
-        zoom: {
-          zoom: { wheel: { enabled: true }, drag: { enabled: true, modifierKey: "shift" },
-                  mode: "xy" },
-          pan: { enabled: true, mode: "xy" },
-        },
-      },
-      scales: {
-        x: { type: "linear", title: { display: true, text: xTitle }, ...options.x },
-        y: { type: "linear", title: { display: true, text: yTitle }, ...options.y },
-      },
-    },
-  });
-  canvas.addEventListener("dblclick", () => api.charts[id].resetZoom());
-}
+/// One chart of this page (chart.js: makeChart on api.charts, in #charts).
+const chart = (...args) => makeChart(api, ...args);
 
 /// The laboratory curves of `grainlab report DIR --lab FILE` that have both columns
 /// [x, y] (a columns() pair), drawn over chart `id` as black points joined by a thin line,

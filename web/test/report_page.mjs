@@ -11,10 +11,8 @@
 //   node report_page.mjs RUN_FOLDER [SCREENSHOT.png]      (exit status 0: every check held)
 
 import { existsSync, readdirSync, readFileSync } from "node:fs";
-import { resolve } from "node:path";
-import { pathToFileURL } from "node:url";
-import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
+import { launch, openReport } from "./page.mjs";
 
 const [folder, shot = `${folder}/report-screenshot.png`] = process.argv.slice(2);
 const failures = [];
@@ -28,22 +26,9 @@ const tests = existsSync(`${folder}/history.csv`) ? [folder]
 const shearRows = tests.map((t) => readFileSync(`${t}/history.csv`, "utf8").trim().split("\n")
   .filter((l) => l.startsWith("shear,")).length);
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-  args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
-});
+const browser = await launch();
 try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 2400 } });
-  const errors = [];
-  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
-  page.on("pageerror", (e) => errors.push(String(e)));
-  page.on("request", (r) => { if (!r.url().startsWith("file:") && !r.url().startsWith("data:"))
-                                errors.push(`network request to ${r.url()}`); });
-  await page.goto(pathToFileURL(resolve(folder, "report.html")).href);
-  await page.waitForFunction(() => window.grainlab && window.grainlab.ready, null,
-                             { timeout: 60000 });
+  const { page, errors } = await openReport(browser, folder);
   const state = await page.evaluate(() => {
     const g = window.grainlab;
     // Each chart's datasets' points, the laboratory curves overlaid (grainlab report --lab)

@@ -1,6 +1,7 @@
 #include "grainlab/calibrate/journal.hpp"
 
 #include "grainlab/base/errors.hpp"
+#include "grainlab/calibrate/json_numbers.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -17,19 +18,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-json numbers(const std::vector<double>& v) {
-    json a = json::array();
-    for (const double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
-    return a;
-}
-
-std::vector<double> numbers_of(const json& a) {
-    std::vector<double> v;
-    for (const json& x : a)
-        v.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
-    return v;
-}
-
 /// Appends `line` and a newline and flushes them to the disk.
 void append_line(const fs::path& path, const std::string& line) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -66,12 +54,12 @@ Journal::Journal(const fs::path& path, const std::string& print, bool restart) :
                 continue;
             }
             Evaluation e;
-            e.u = numbers_of(j["u"]);
+            e.u = numbers_of_json(j["u"]);
             e.specimen = j.value("specimen", 0);
             e.role = j.value("role", "");
             e.run = j.value("run", 0);
             e.ok = j.value("ok", false);
-            for (const json& s : j["samples"]) e.samples.push_back(numbers_of(s));
+            for (const json& s : j["samples"]) e.samples.push_back(numbers_of_json(s));
             e.wall_s = j.value("wall_s", 0.0);
             entries_.push_back(std::move(e));
         }
@@ -83,11 +71,11 @@ Journal::Journal(const fs::path& path, const std::string& print, bool restart) :
 
 void Journal::append(const Evaluation& e) {
     json samples = json::array();
-    for (const auto& s : e.samples) samples.push_back(numbers(s));
+    for (const auto& s : e.samples) samples.push_back(json_numbers(s));
     append_line(path_, json{{"run", e.run},
                             {"role", e.role},
                             {"specimen", e.specimen},
-                            {"u", numbers(e.u)},
+                            {"u", json_numbers(e.u)},
                             {"ok", e.ok},
                             {"wall_s", e.wall_s},
                             {"samples", samples}}

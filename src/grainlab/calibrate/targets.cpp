@@ -129,6 +129,12 @@ double sample_result(const Target& t, const fs::path& dir) {
 }
 } // namespace
 
+std::vector<double> Target::abscissae() const {
+    std::vector<double> out;
+    for (const std::size_t i : compared_rows(*this)) out.push_back(curve->values[0][i]);
+    return out;
+}
+
 std::vector<double> Target::reference() const {
     if (!is_curve()) return value ? std::vector<double>{*value} : std::vector<double>{};
     std::vector<double> out;

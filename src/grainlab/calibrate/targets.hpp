@@ -28,6 +28,8 @@ struct Target {
     std::optional<double> value;
 
     bool is_curve() const { return curve.has_value(); }
+    /// A curve's abscissae compared (those within [x_lo, x_hi]).
+    std::vector<double> abscissae() const;
     /// The laboratory values compared, point after point, column after column (for a result: its
     /// value, or nothing).
     std::vector<double> reference() const;

@@ -114,11 +114,14 @@ inline LinearConstants resolve(const LinearParams& p, double r1, double r2, doub
     return c;
 }
 
-/// Stiffness that sets the stability limit of a damped spring: k/(√(1+β²) − β)²
-/// (docs/contact-models.md, PFC updateEffectiveStiffness).
-inline double effective_stiffness(double k, double c, double m_c) {
+/// Stiffness that sets the stability limit of a damped spring, k/s² with s = √(1+(gβ)²) − gβ:
+/// the critical step is (2/ω) s. `gain` g is 1 for a dashpot on the half-step velocity (PFC's
+/// updateEffectiveStiffness) and 2 for the on-step estimate v⁺ + ½(v⁺ − v⁻), which doubles the
+/// velocity of the mode that goes unstable, the one that alternates every step
+/// (docs/contact-models.md, "Stability with dashpots").
+inline double effective_stiffness(double k, double c, double m_c, double gain) {
     if (c <= 0.0 || k <= 0.0) return k;
-    const double beta = c / (2.0 * std::sqrt(m_c * k));
+    const double beta = gain * c / (2.0 * std::sqrt(m_c * k));
     const double s = std::sqrt(1.0 + beta * beta) - beta;
     return k / (s * s);
 }

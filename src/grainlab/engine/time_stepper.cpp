@@ -2,10 +2,10 @@
 // scaling (docs/triaxial.md): per body, the diagonal of the translational and rotational contact
 // stiffness,
 //   K_jj = Σ_c [(kn − ks) n_j² + ks],   K^rot_jj = Σ_c ks R² (1 − n_j²),
-// with dashpots raising kn, ks to their effective values; Δt_cr = √2 · min √(m/K) over bodies
-// and degrees of freedom (YADE GlobalStiffnessTimeStepper). Hertz contacts count with their
-// tangent stiffness; an intact parallel bond adds k̄nĀ, k̄sĀ and its bending and twisting
-// stiffnesses k̄nĪ, k̄sJ̄; a rolling-resistance contact adds k_r = k_s R̄².
+// with the dashpots' diagonals C alike raising each K to its effective value (damped() below);
+// Δt_cr = √2 · min √(m/K) over bodies and degrees of freedom (YADE GlobalStiffnessTimeStepper).
+// Hertz contacts count with their tangent stiffness; an intact parallel bond adds k̄nĀ, k̄sĀ and its
+// bending and twisting stiffnesses k̄nĪ, k̄sJ̄; a rolling-resistance contact adds k_r = k_s R̄².
 
 #include "grainlab/engine/time_stepper.hpp"
 
@@ -18,17 +18,26 @@ namespace grainlab::engine {
 
 namespace {
 struct Stiffness {
-    Vec3 trans{}, rot{};
+    Vec3 trans{}, rot{};                             ///< the springs' diagonals
+    Vec3 trans_damp{}, rot_damp{};                   ///< the dashpots' diagonals, alike
     double kn_sum = 0.0, ks_sum = 0.0, moment = 0.0; ///< Σ kn, Σ ks, Σ k_rot (for clumps)
-    /// A contact of normal n with springs kn, ks at lever arm r, plus `k_rot` of moment springs.
-    void add(const Vec3& n, double kn, double ks, double r, double k_rot) {
-        kn_sum += kn, ks_sum += ks;
+    double cn_sum = 0.0, cs_sum = 0.0;               ///< Σ cn, Σ cs (for clumps)
+    /// A contact of normal n with springs kn, ks and dashpots cn, cs at lever arm r, plus
+    /// `k_rot` of moment springs.
+    void add(const Vec3& n, double kn, double ks, double cn, double cs, double r, double k_rot) {
+        kn_sum += kn, ks_sum += ks, cn_sum += cn, cs_sum += cs;
         moment += k_rot;
         const Vec3 n2{n.x * n.x, n.y * n.y, n.z * n.z};
-        trans += Vec3{(kn - ks) * n2.x + ks, (kn - ks) * n2.y + ks, (kn - ks) * n2.z + ks};
-        const double kr = ks * r * r;
+        auto diagonal = [&](double normal, double shear) {
+            return Vec3{(normal - shear) * n2.x + shear, (normal - shear) * n2.y + shear,
+                        (normal - shear) * n2.z + shear};
+        };
+        trans += diagonal(kn, ks);
+        trans_damp += diagonal(cn, cs);
+        const double kr = ks * r * r, cr = cs * r * r;
         rot +=
             Vec3{kr * (1.0 - n2.x) + k_rot, kr * (1.0 - n2.y) + k_rot, kr * (1.0 - n2.z) + k_rot};
+        rot_damp += Vec3{cr * (1.0 - n2.x), cr * (1.0 - n2.y), cr * (1.0 - n2.z)};
     }
 };
 /// Overlap at which a Hertz contact of radii r1, r2 (r2 = 0: wall) is judged without contact.
@@ -41,8 +50,27 @@ double rolling_stiffness(const ContactModel& m, double ks, double r1, double r2)
     const double rbar = r2 > 0.0 ? r1 * r2 / (r1 + r2) : r1;
     return ks * rbar * rbar;
 }
+/// The `gain` g of effective_stiffness and damped() for the dashpots' velocity: the on-step
+/// estimate v⁺ + ½(v⁺ − v⁻) doubles the velocity of the mode that alternates every step.
+double dashpot_gain(const Scene& scene) {
+    return scene.settings.dashpot_velocity == DashpotVelocity::on_step ? 2.0 : 1.0;
+}
 double max3(const Vec3& v) {
     return std::max({v.x, v.y, v.z});
+}
+/// A body's stiffness K along one degree of freedom raised to the value that sets its stability
+/// limit with the dashpots C acting on it (inertia m): the alternating mode is stable while
+/// 2m/Δt² ≥ K + 2gC/Δt (the row sums of the coupled springs and dashpots, each counted twice for
+/// the neighbours' rows), i.e. Δt ≤ √(2m/K)(√(1+γ²) − γ) with γ = gC/√(2mK): K/(√(1+γ²) − γ)².
+/// (Per contact, as PFC does, C would count √n times too little for n contacts.)
+double damped(double k, double c, double m, double gain) {
+    if (c <= 0.0 || k <= 0.0) return k;
+    const double gamma = gain * c / std::sqrt(2.0 * m * k);
+    const double s = std::sqrt(1.0 + gamma * gamma) - gamma;
+    return k / (s * s);
+}
+Vec3 damped(const Vec3& k, const Vec3& c, double m, double gain) {
+    return {damped(k.x, c.x, m, gain), damped(k.y, c.y, m, gain), damped(k.z, c.z, m, gain)};
 }
 /// The stiffness of body b's contacts, particle pairs and walls, at the lever arm of its radius;
 /// lowers `period2` to m_c/k_n of its shortest dashpot contact.
@@ -66,15 +94,14 @@ Stiffness contact_stiffness(const Scene& scene, const PairContacts& pc, const Wa
                     std::max(rsum - std::sqrt(dist2), reference_overlap(ri, rj)));
         if (c.cn > 0.0 || c.cs > 0.0)
             period2 = std::min(period2, mc / tangent_normal_stiffness(m, c));
-        double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
-        double ks = effective_stiffness(c.ks, c.cs, mc);
+        double kn = tangent_normal_stiffness(m, c), ks = c.ks;
         double k_rot = rolling_stiffness(m, c.ks, ri, rj);
         if (bi != no_bond && bonds[bi].parallel) {
             const Bond& bd = bonds[bi];
             kn += bd.kn * bd.area, ks += bd.ks * bd.area;
             k_rot += std::max(bd.kn * bd.inertia, 2.0 * bd.ks * bd.inertia);
         }
-        k.add(d * (1.0 / std::sqrt(dist2)), kn, ks, rb, k_rot);
+        k.add(d * (1.0 / std::sqrt(dist2)), kn, ks, c.cn, c.cs, rb, k_rot);
     };
     for (std::uint32_t p = pc.row_start[b]; p < pc.row_start[b + 1]; ++p)
         pair(static_cast<std::uint32_t>(b), pc.other[p], p);
@@ -97,14 +124,13 @@ Stiffness contact_stiffness(const Scene& scene, const PairContacts& pc, const Wa
                                           std::max(rb - hit.distance, reference_overlap(rb, 0.0)));
         if (c.cn > 0.0 || c.cs > 0.0)
             period2 = std::min(period2, mc / tangent_normal_stiffness(m, c));
-        double kn = effective_stiffness(tangent_normal_stiffness(m, c), c.cn, mc);
-        double ks = effective_stiffness(c.ks, c.cs, mc);
+        double kn = tangent_normal_stiffness(m, c), ks = c.ks;
         double k_rot = rolling_stiffness(m, c.ks, rb, 0.0);
         if (bond && bond->parallel) {
             kn += bond->kn * bond->area, ks += bond->ks * bond->area;
             k_rot += std::max(bond->kn * bond->inertia, 2.0 * bond->ks * bond->inertia);
         }
-        k.add(hit.normal, kn, ks, rb, k_rot);
+        k.add(hit.normal, kn, ks, c.cn, c.cs, rb, k_rot);
     }
     return k;
 }
@@ -112,6 +138,7 @@ Stiffness contact_stiffness(const Scene& scene, const PairContacts& pc, const Wa
 
 void TimeStepper::estimate_free_flight(const Scene& scene) {
     const ParticleStore& particles = scene.particles;
+    const double gain = dashpot_gain(scene);
     double dt2 = std::numeric_limits<double>::infinity();
     dashpot_period2_free_ = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < particles.size(); ++i) {
@@ -126,8 +153,8 @@ void TimeStepper::estimate_free_flight(const Scene& scene) {
             const ContactModel& prm = scene.table.model(mi, other);
             const double mc = r2 > 0.0 ? 0.5 * m : m;
             const LinearConstants c = resolve(prm, r, r2, 1.0 / mc, 0.0, reference_overlap(r, r2));
-            const double kn = effective_stiffness(tangent_normal_stiffness(prm, c), c.cn, mc);
-            const double ks = effective_stiffness(c.ks, c.cs, mc);
+            const double kn = effective_stiffness(tangent_normal_stiffness(prm, c), c.cn, mc, gain);
+            const double ks = effective_stiffness(c.ks, c.cs, mc, gain);
             dt2 = std::min(dt2, m / kn);
             if (c.cn > 0.0 || c.cs > 0.0)
                 dashpot_period2_free_ =
@@ -155,6 +182,7 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
     double period2_min = dashpot_period2_free_; // m_c/k_n of the shortest dashpot contact
     const bool clumps = scene.clumps.size() != 0;
     if (clumps) pebble_k_.resize(n);
+    const double gain = dashpot_gain(scene);
 
 #pragma omp parallel for schedule(static) if (n >= scene.settings.parallel_min_particles)          \
     reduction(min                                                                                  \
@@ -163,10 +191,12 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
         const Stiffness k = contact_stiffness(scene, pairs, wall_contacts, bonds, b, period2_min);
         const double rb = particles.radius[b];
         if (clumps && particles.is_pebble(b)) { // summed on its clump below
-            pebble_k_[b] = {k.trans, k.kn_sum, k.ks_sum, k.moment};
+            pebble_k_[b] = {k.trans,  k.trans_damp, k.kn_sum, k.ks_sum,
+                            k.moment, k.cn_sum,     k.cs_sum};
             continue;
         }
-        double kt = max3(k.trans), kr = max3(k.rot);
+        double kt = max3(damped(k.trans, k.trans_damp, 1.0 / particles.inv_mass[b], gain));
+        double kr = max3(damped(k.rot, k.rot_damp, 1.0 / particles.inv_inertia[b], gain));
         if (scale) {
             // At least one contact's worth of stiffness: a particle without contacts now may
             // meet one before the next estimate, and its inertial mass must already hold it.
@@ -214,6 +244,7 @@ void TimeStepper::update(const Scene& scene, const PairContacts& pairs,
 
 double TimeStepper::clump_timestep(const Scene& scene, bool scale, double f) {
     const ParticleStore& particles = scene.particles;
+    const double gain = dashpot_gain(scene);
     ClumpStore& clumps = scene.clumps;
     // A clump's translational stiffness is the sum of its pebbles' (docs/clumps.md). About
     // its principal axis j, a pebble at distance ρ from the axis turns the clump through its
@@ -221,13 +252,13 @@ double TimeStepper::clump_timestep(const Scene& scene, bool scale, double f) {
     // K_j = Σ_k [Σkn ρ² + Σks (ρ + r)²] + the moment springs (for a sphere, ρ = 0: ks r²).
     double dt2_min = std::numeric_limits<double>::infinity();
     for (std::size_t c = 0; c < clumps.size(); ++c) {
-        Vec3 trans{}, kr{};
+        Vec3 trans{}, trans_damp{}, kr{}, cr{};
         double r_max = 0.0;
         MaterialIndex mat = 0;
         for (std::uint32_t k = clumps.member_start[c]; k < clumps.member_start[c + 1]; ++k) {
             const std::uint32_t i = clumps.member[k];
             const PebbleStiffness& s = pebble_k_[i];
-            trans += s.trans;
+            trans += s.trans, trans_damp += s.trans_damp;
             const Vec3 p = clumps.offset[k];
             const double r = particles.radius[i];
             const Vec3 rho{std::sqrt(p.y * p.y + p.z * p.z), std::sqrt(p.z * p.z + p.x * p.x),
@@ -236,10 +267,17 @@ double TimeStepper::clump_timestep(const Scene& scene, bool scale, double f) {
                 return s.kn_sum * d * d + s.ks_sum * (d + r) * (d + r) + s.moment;
             };
             kr += Vec3{about(rho.x), about(rho.y), about(rho.z)};
+            auto about_damp = [&](double d) {
+                return s.cn_sum * d * d + s.cs_sum * (d + r) * (d + r);
+            };
+            cr += Vec3{about_damp(rho.x), about_damp(rho.y), about_damp(rho.z)};
             r_max = std::max(r_max, r);
             mat = particles.material[i];
         }
-        double kt = max3(trans);
+        double kt = max3(damped(trans, trans_damp, 1.0 / clumps.inv_mass[c], gain));
+        const Vec3 now = clumps.inertial_moments(c);
+        kr = {damped(kr.x, cr.x, now.x, gain), damped(kr.y, cr.y, now.y, gain),
+              damped(kr.z, cr.z, now.z, gain)};
         const Vec3 real = clumps.inertia[c];
         if (scale) {
             double k1 = 0.0; // one contact's worth, as for spheres

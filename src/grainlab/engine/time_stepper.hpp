@@ -41,8 +41,8 @@ class TimeStepper {
     /// Per pebble, from the last estimate: the translational stiffness diagonal, Σ kn, Σ ks and
     /// the moment springs' Σ k_rot.
     struct PebbleStiffness {
-        Vec3 trans;
-        double kn_sum = 0.0, ks_sum = 0.0, moment = 0.0;
+        Vec3 trans, trans_damp;
+        double kn_sum = 0.0, ks_sum = 0.0, moment = 0.0, cn_sum = 0.0, cs_sum = 0.0;
     };
     std::vector<PebbleStiffness> pebble_k_;
     double dt_ = 0.0, dt_last_ = 0.0, dt_critical_ = 0.0, dt_free_ = 0.0;

@@ -343,11 +343,18 @@ std::string report_html(const fs::path& run, const std::string& lab_json) {
             ? table_json(run / "grading.csv", "grading curves", "curve", true)
             : std::string("null"),
         lab_json);
+    return page_html("grainlab report", data, page_script());
+}
+
+std::string page_html(const std::string& title, const std::string& data_json,
+                      const std::string& script) {
     return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
            "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-           "<title>grainlab report</title>\n</head>\n<body>\n"
-           "<script id=\"grainlab-data\" type=\"application/json\">" +
-           data + "</script>\n<script>\n" + page_script() + "\n</script>\n</body>\n</html>\n";
+           "<title>" +
+           title +
+           "</title>\n</head>\n<body>\n<script id=\"grainlab-data\" "
+           "type=\"application/json\">" +
+           data_json + "</script>\n<script>\n" + script + "\n</script>\n</body>\n</html>\n";
 }
 
 fs::path write_report(const fs::path& run, const std::string& lab_json) {

@@ -13,6 +13,12 @@ namespace grainlab::report {
 
 /// The bundled page script (generated at build time from web/report).
 const std::string& page_script();
+/// The calibration report's script (web/report/calibration.js, bundled the same way).
+const std::string& calibration_page_script();
+
+/// A self-contained page: `data_json` in <script id="grainlab-data"> beside `script`.
+std::string page_html(const std::string& title, const std::string& data_json,
+                      const std::string& script);
 
 /// The page of a run folder: one test (history.csv in it) or several (sub-folders with one,
 /// and a combined summary.json). Throws SetupError naming the folder if it is neither.
