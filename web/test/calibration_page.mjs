@@ -7,8 +7,7 @@
 //   node calibration_page.mjs CALIBRATION_FOLDER      (exit status 0: every check held)
 
 import { existsSync, readFileSync } from "node:fs";
-import { PNG } from "pngjs";
-import { launch, openReport } from "./page.mjs";
+import { inkOf as inkIn, launch, openReport } from "./page.mjs";
 
 const [folder] = process.argv.slice(2);
 const failures = [];
@@ -28,18 +27,7 @@ try {
     Object.entries(window.grainlab.charts).map(([id, c]) => [id,
       c.data.datasets.map((d) => d.data.filter((p) => p !== null &&
         (typeof p === "number" ? Number.isFinite(p) : Number.isFinite(p.y))).length)])));
-  /// Pixels of a chart's plotting area within 24 of the colour rgb on every channel.
-  const inkOf = async (id, rgb) => {
-    const a = await page.evaluate((i) => window.grainlab.charts[i].chartArea, id);
-    const p = PNG.sync.read(await page.locator(`#chart-${id}`).screenshot());
-    let n = 0;
-    for (let y = Math.ceil(a.top); y < Math.min(p.height, a.bottom); ++y)
-      for (let x = Math.ceil(a.left); x < Math.min(p.width, a.right); ++x) {
-        const i = 4 * (y * p.width + x);
-        if (rgb.every((c, k) => Math.abs(p.data[i + k] - c) <= 24)) ++n;
-      }
-    return n;
-  };
+  const inkOf = (id, rgb) => inkIn(page, `#chart-${id}`, rgb);
   const blue = [0x1f, 0x77, 0xb4], black = [0, 0, 0];
   const sum = (a) => a.reduce((x, y) => x + y, 0);
   if (sensitivity) {

@@ -5,6 +5,7 @@
 import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 import { chromium } from "playwright-core";
+import { PNG } from "pngjs";
 
 export function launch() {
   return chromium.launch({
@@ -28,4 +29,23 @@ export async function openReport(browser, folder) {
   await page.waitForFunction(() => window.grainlab && window.grainlab.ready, null,
                              { timeout: 60000 });
   return { page, errors };
+}
+
+/// Pixels of an element's screenshot within 24 of the colour rgb on every channel; of a chart
+/// ("#chart-ID"), only those inside its plotting area (its legend's swatches have the same
+/// colours).
+export async function inkOf(page, selector, rgb) {
+  const id = selector.startsWith("#chart-") ? selector.slice("#chart-".length) : null;
+  const a = id ? await page.evaluate((i) => {
+    const { left, top, right, bottom } = window.grainlab.charts[i].chartArea;
+    return { left, top, right, bottom };
+  }, id) : { left: 0, top: 0, right: Infinity, bottom: Infinity };
+  const p = PNG.sync.read(await page.locator(selector).screenshot());
+  let n = 0;
+  for (let y = Math.ceil(a.top); y < Math.min(p.height, a.bottom); ++y)
+    for (let x = Math.ceil(a.left); x < Math.min(p.width, a.right); ++x) {
+      const i = 4 * (y * p.width + x);
+      if (rgb.every((c, k) => Math.abs(p.data[i + k] - c) <= 24)) ++n;
+    }
+  return n;
 }

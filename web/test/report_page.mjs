@@ -12,7 +12,7 @@
 
 import { existsSync, readdirSync, readFileSync } from "node:fs";
 import { PNG } from "pngjs";
-import { launch, openReport } from "./page.mjs";
+import { inkOf as inkIn, launch, openReport } from "./page.mjs";
 
 const [folder, shot = `${folder}/report-screenshot.png`] = process.argv.slice(2);
 const failures = [];
@@ -47,23 +47,7 @@ try {
              cut: g.views.slice?.cut, table: document.querySelectorAll("#summary tr").length };
   });
   check(`console errors: ${errors.join(" | ")}`, errors.length === 0);
-  /// Pixels of an element's screenshot within 24 of the colour rgb on every channel; of a
-  /// chart, only those inside its plotting area (its legend's swatches have the same colours).
-  const inkOf = async (selector, rgb) => {
-    const id = selector.startsWith("#chart-") ? selector.slice("#chart-".length) : null;
-    const a = id ? await page.evaluate((i) => {
-      const { left, top, right, bottom } = window.grainlab.charts[i].chartArea;
-      return { left, top, right, bottom };
-    }, id) : { left: 0, top: 0, right: Infinity, bottom: Infinity };
-    const p = PNG.sync.read(await page.locator(selector).screenshot());
-    let n = 0;
-    for (let y = Math.ceil(a.top); y < Math.min(p.height, a.bottom); ++y)
-      for (let x = Math.ceil(a.left); x < Math.min(p.width, a.right); ++x) {
-        const i = 4 * (y * p.width + x);
-        if (rgb.every((c, k) => Math.abs(p.data[i + k] - c) <= 24)) ++n;
-      }
-    return n;
-  };
+  const inkOf = (selector, rgb) => inkIn(page, selector, rgb);
   /// Shows or hides datasets of a chart by index.
   const showDatasets = (id, indices, shown) => page.evaluate(([i, ks, on]) => {
     const c = window.grainlab.charts[i];
