@@ -69,3 +69,5 @@ grainlab_script_test(fault_injection fault_injection.sh 600 1 $<TARGET_FILE:grai
 # continues to the same answer, Morris's screening ranks what matters (about 5 minutes of two
 # cores).
 grainlab_script_test(calibration calibration.sh 1200 1 $<TARGET_FILE:grainlab>)
+# The two longest start first, so that the others fill the cores beside them.
+set_tests_properties(calibration golden_outputs PROPERTIES COST 100000)

@@ -310,6 +310,11 @@ TEST(CalibrationFile, ErrorsNameTheFileTheKeyAndWhatIsAcceptedBeforeAnyRun) {
     has(error_of(with("scenario = \"triaxial.toml\"", "scenario = \"triaxial.toml\"\nruns = 5")),
         "give at least");
     has(error_of(with("[[target]]", "[[targets]]")), "targets");
+    has(error_of(with("scenario = \"triaxial.toml\"", "scenario = \"triaxial.toml\"\nset = \"x\"")),
+        "calibration.set: must be a list of overrides");
+    has(error_of(with("scenario = \"triaxial.toml\"",
+                      "scenario = \"triaxial.toml\"\nset = [\"test.confining=-5 kPa\"]")),
+        "test.confining");
     has(error_of(with("key = \"material.friction\"\nrange = [0.2, 0.8]",
                       "key = \"material.ks\"\nfollows = \"material.kn\"")),
         "\"material.kn\" is not a varied parameter's key");

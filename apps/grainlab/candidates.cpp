@@ -62,7 +62,7 @@ Candidates::Candidates(const calibrate::Calibration& c, const fs::path& folder, 
                         [&](const Evaluation& e) { return fmt::format("{:04}", e.run) == name; });
         if (!journaled) fs::remove_all(entry.path());
     }
-    const lab::RunScenario base = lab::read_run_scenario(c_.scenario, {});
+    const lab::RunScenario base = lab::read_run_scenario(c_.scenario, c_.set);
     base_specimen_ = base.specimen_folder;
     if (c_.preparation) {
         base_seed_ = io::read_prepare_scenario(*c_.preparation).prep.seed;
@@ -162,7 +162,9 @@ Evaluation Candidates::run(const Point& u, int specimen, const std::string& role
                                   "--quiet",
                                   "--threads",
                                   std::to_string(threads)};
-    std::vector<std::string> set = calibrate::settings(c_.parameters, c_.ties, u, Scenario::run);
+    std::vector<std::string> set = c_.set;
+    for (const std::string& s : calibrate::settings(c_.parameters, c_.ties, u, Scenario::run))
+        set.push_back(s);
     const auto start = std::chrono::steady_clock::now();
     if (own) set.push_back("specimen.folder=" + own_specimen(u, specimen, threads));
     for (const std::string& s : set) args.insert(args.end(), {"--set", s});

@@ -35,12 +35,13 @@ function fitCharts() {
     yNames.forEach((yName, c) => {
       const sy = shown(yName);
       const x = t.x.map((v) => sx.factor * v);
-      chart(`fit-${i}-${c}`, `${t.name}: ${yName}`, titled(xName), titled(yName), [
-        { label: "best run", x, y: t.best[c].map((v) => (v === null ? NaN : sy.factor * v)),
-          colour: palette[0] },
-        { label: "laboratory", x, y: t.lab[c].map((v) => sy.factor * v), colour: "#000",
-          line: false },
-      ]);
+      const lab = { label: "laboratory", x, y: t.lab[c].map((v) => sy.factor * v),
+                    colour: "#000", line: false };
+      // A sensitivity study has no best run: its curves' laboratory points alone.
+      const best = t.best[c] && { label: "best run", colour: palette[0], x,
+                                  y: t.best[c].map((v) => (v === null ? NaN : sy.factor * v)) };
+      chart(`fit-${i}-${c}`, `${t.name}: ${yName}`, titled(xName), titled(yName),
+            best ? [best, lab] : [lab]);
     });
   });
 }

@@ -52,12 +52,14 @@ void try_range(const Calibration& c, std::size_t i, const io::TomlReader& t) {
         for (const Tie& tie : c.ties)
             if (tie.follows == i) ties.push_back({tie.key, 0, tie.factor});
         const Scenario where = c.parameters[i].scenario;
-        const std::vector<std::string> set = settings(one, ties, {u}, where);
+        std::vector<std::string> set = settings(one, ties, {u}, where);
         try {
-            if (where == Scenario::run)
+            if (where == Scenario::run) {
+                set.insert(set.begin(), c.set.begin(), c.set.end());
                 lab::read_run_scenario(c.scenario, set);
-            else
+            } else {
                 io::read_prepare_scenario(*c.preparation, set);
+            }
         } catch (const SetupError& e) {
             t.fail("range",
                    fmt::format("at {}{}{}{}: {}", c.parameters[i].value(u),
@@ -198,13 +200,26 @@ Calibration read_calibration(const std::string& path, bool sensitivity) {
     const io::TomlReader root(path);
     root.only({"calibration", "parameter", "target", "sensitivity"});
     const io::TomlReader cal = root.table("calibration");
-    cal.only({"scenario", "output", "runs", "design", "seed", "workers", "threads", "noise"});
+    cal.only(
+        {"scenario", "set", "output", "runs", "design", "seed", "workers", "threads", "noise"});
     const fs::path scenario = fs::path(path).parent_path() / cal.string("scenario", std::nullopt);
     if (!fs::exists(scenario))
         cal.fail("scenario", fmt::format("no such file: {} (paths are relative to {})",
                                          scenario.string(), path));
     c.scenario = scenario.lexically_normal().string();
-    const lab::RunScenario base = lab::read_run_scenario(c.scenario, {});
+    if (cal.has("set")) {
+        const toml::array* a = cal.node("set").as_array();
+        if (!a)
+            cal.fail("set", "must be a list of overrides, e.g. [\"test.normal_stress=100 kPa\"]");
+        for (const toml::node& n : *a) {
+            const auto* text = n.as_string();
+            if (!text || text->get().find('=') == std::string::npos)
+                cal.fail("set",
+                         "each override is a string \"key=value\", as grainlab run --set takes");
+            c.set.push_back(text->get());
+        }
+    }
+    const lab::RunScenario base = lab::read_run_scenario(c.scenario, c.set);
     c.preparation = base.prepare_file;
     const std::string noise = cal.choice("noise", {"specimen", "perturbation", "none"},
                                          c.preparation ? "specimen" : "perturbation");

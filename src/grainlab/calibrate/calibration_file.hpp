@@ -17,6 +17,7 @@ namespace grainlab::calibrate {
 struct Calibration {
     std::string file;                       ///< the calibration file
     std::string scenario;                   ///< the base run scenario
+    std::vector<std::string> set;           ///< its overrides for every candidate ("key=value")
     std::optional<std::string> preparation; ///< its preparation scenario, where it has one
     std::string output;                     ///< the calibration's folder
     int runs = 40;                          ///< most candidate runs in all
