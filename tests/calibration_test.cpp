@@ -139,6 +139,35 @@ TEST(CalibrationSearch, BobyqaFindsTheBottomOfABowlAndStopsAtTheFloor) {
                  Stop);
 }
 
+TEST(CalibrationSearch, SeveralStartsFarApartReachTheDeeperOfTwoBasins) {
+    // Two bowls: a shallow one around (0.2, 0.7) (bottom 0.05) and the deep one around
+    // (0.8, 0.2) (bottom 0): a design whose best point lies in the shallow bowl sends one search
+    // there; the second start, the best point at least 0.25 away, reaches the deep one.
+    auto wells = [](const Point& x) {
+        const double a = (x[0] - 0.2) * (x[0] - 0.2) + (x[1] - 0.7) * (x[1] - 0.7);
+        const double b = (x[0] - 0.8) * (x[0] - 0.8) + (x[1] - 0.2) * (x[1] - 0.2);
+        return std::min(0.05 + 4.0 * a, 4.0 * b);
+    };
+    const std::vector<Point> design{{0.25, 0.65}, {0.3, 0.6}, {0.5, 0.5}, {0.6, 0.3}, {0.9, 0.9}};
+    std::vector<double> values;
+    for (const Point& p : design) values.push_back(wells(p));
+    values[2] = std::numeric_limits<double>::infinity(); // a failed run never starts a search
+    // (0.3, 0.6) is the second best but within 0.25 of the first: (0.6, 0.3) is the next start.
+    EXPECT_EQ(search_starts(design, values, 2, 0.25), (std::vector<std::size_t>{0, 3}));
+    EXPECT_EQ(search_starts(design, values, 1, 0.25), (std::vector<std::size_t>{0}));
+    EXPECT_EQ(search_starts(design, values, 9, 0.25), (std::vector<std::size_t>{0, 3, 4}));
+    Search s;
+    s.evaluations = 60;
+    s.start = design[0];
+    const SearchResult shallow = minimise(wells, s);
+    s.start = design[3];
+    const SearchResult deep = minimise(wells, s);
+    EXPECT_NEAR(shallow.objective, 0.05, 1e-6);
+    EXPECT_NEAR(deep.best[0], 0.8, 1e-3);
+    EXPECT_NEAR(deep.best[1], 0.2, 1e-3);
+    EXPECT_LT(deep.objective, 1e-6);
+}
+
 TEST(CalibrationUncertainty, TheParabolaThroughTheProbesGivesTheHalfWidth) {
     // J = 0.01 + 2 (δ − 0.01)²: curvature 4; J rises by 0.02 within ±√(2·0.02/4) = ±0.1 of the
     // lowest point, whatever the probes' offsets.
@@ -171,9 +200,6 @@ TEST(CalibrationParameters, RangesMapTheUnitIntervalLinearlyOrByTheLogarithm) {
         (std::vector<std::string>{"material.emod=20 MPa", "material.friction=0.80000000000000004",
                                   "material.ks=10 MPa"}));
     EXPECT_TRUE(settings({e, f}, ties, {0.0, 1.0}, Scenario::preparation).empty());
-    EXPECT_EQ(split_quantity(" 20 MPa"), (std::pair<double, std::string>{20.0, "MPa"}));
-    EXPECT_EQ(split_quantity("0.3"), (std::pair<double, std::string>{0.3, ""}));
-    EXPECT_FALSE(split_quantity("MPa"));
 }
 
 TEST(CalibrationTargets, CurvesAreSampledOnTheLastStageAndComparedByTheirRange) {
@@ -280,6 +306,10 @@ TEST(CalibrationFile, ErrorsNameTheFileTheKeyAndWhatIsAcceptedBeforeAnyRun) {
     const Calibration c = read_calibration((dir / "calibration.toml").string(), false);
     EXPECT_EQ(c.design, 4);       // 2k + 2
     EXPECT_EQ(c.fixed_runs(), 4); // the noise's two, two probes
+    // 40 − 4 − 4 = 32 runs for the searches, 8 (6k + 2) at least for each: as many as workers.
+    EXPECT_EQ(c.search_count(1), 1);
+    EXPECT_EQ(c.search_count(3), 3);
+    EXPECT_EQ(c.search_count(16), 4);
     EXPECT_EQ(c.noise, Calibration::Noise::specimen);
     EXPECT_EQ(c.targets[0].reference(), (std::vector<double>{50e3, 80e3}));
     auto with = [&](const std::string& from, const std::string& to) {
@@ -287,6 +317,22 @@ TEST(CalibrationFile, ErrorsNameTheFileTheKeyAndWhatIsAcceptedBeforeAnyRun) {
         s.replace(s.find(from), from.size(), to);
         return s;
     };
+    // The journal's fingerprint: a larger budget, a comment, more searches or another weight
+    // continue it; another range or another part of a curve does not.
+    auto fingerprint_of = [&](const std::string& text) {
+        write(dir / "calibration.toml", text);
+        return read_calibration((dir / "calibration.toml").string(), false).fingerprint;
+    };
+    EXPECT_EQ(fingerprint_of(good),
+              fingerprint_of(with("scenario = \"triaxial.toml\"",
+                                  "scenario = \"triaxial.toml\" # the lab's\nruns = 60\n"
+                                  "searches = 2\nworkers = 3")));
+    EXPECT_NE(fingerprint_of(good), fingerprint_of(with("[0.2, 0.8]", "[0.2, 0.7]")));
+    EXPECT_EQ(fingerprint_of(good),
+              fingerprint_of(with("curve = \"lab.csv\"", "curve = \"lab.csv\"\nweight = 2")));
+    EXPECT_NE(
+        fingerprint_of(good),
+        fingerprint_of(with("curve = \"lab.csv\"", "curve = \"lab.csv\"\nx_range = [0, 0.015]")));
     has(error_of(with("triaxial.toml", "none.toml")), "calibration.scenario: no such file");
     has(error_of(with("range = [0.2, 0.8]", "range = [0.8, 0.2]")),
         "range: the low end must be below the high end");

@@ -1,8 +1,10 @@
 // Every scenario error names the file, the key and the accepted range, before any work; so do
 // the errors of a laboratory curve (grainlab report --lab).
+#include "grainlab/base/csv_cells.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/lab_curve.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/io/toml_reader.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -141,6 +143,26 @@ TEST(Scenario, ClumpKeysAreCheckedLikeEveryOther) {
         << e;
     e = error_of(clumps + axes);
     EXPECT_NE(e.find("clumps.template[0].stl: give either stl"), std::string::npos) << e;
+}
+
+TEST(Quantity, TextSplitsIntoANumberAndATrimmedUnit) {
+    const io::QuantityText q = io::split_quantity(" +20 MPa ");
+    EXPECT_EQ(q.error, std::errc{});
+    EXPECT_EQ(q.value, 20.0);
+    EXPECT_EQ(q.unit, "MPa");
+    EXPECT_EQ(io::split_quantity("0.3").unit, "");
+    EXPECT_EQ(io::split_quantity("MPa").error, std::errc::invalid_argument);
+    EXPECT_EQ(io::split_quantity("inf kPa").error, std::errc::invalid_argument);
+    EXPECT_EQ(io::split_quantity("1e999 kPa").error, std::errc::result_out_of_range);
+}
+
+TEST(CsvCells, SplitAtCommasTrimmedWithTheHeadersNamesAndUnits) {
+    EXPECT_EQ(csv_cells(" a , b,c\r"), (std::vector<std::string>{"a", "b", "c"}));
+    EXPECT_EQ(csv_cells("a,"), (std::vector<std::string>{"a", ""}));
+    EXPECT_EQ(column_name("q [kPa]"), "q");
+    EXPECT_EQ(column_unit("q [kPa]"), "kPa");
+    EXPECT_EQ(column_name("porosity"), "porosity");
+    EXPECT_EQ(column_unit("porosity"), "");
 }
 
 TEST(LabCurve, IsReadInSIUnitsAndItsErrorsNameTheFileTheLineAndWhatIsAccepted) {

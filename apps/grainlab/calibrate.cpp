@@ -33,6 +33,9 @@ constexpr double probe_step = 0.05;
 constexpr double perturbation = 1e-6;
 /// The search's first trust-region radius, in units of each range.
 constexpr double first_step = 0.1;
+/// The least distance between two searches' starts, in units of each range (max-norm): their
+/// first trust regions do not overlap.
+constexpr double start_separation = 0.25;
 
 json number_or_null(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
@@ -154,33 +157,73 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
         if (!std::isfinite(floor)) floor = 0.0;
         fmt::print("  noise between the two runs at the centre: misfit {:.4g}\n", std::sqrt(floor));
     }
-    // 2. The search from the design's best point, one run at a time on all the threads.
-    const Evaluation* best = best_of(runs, first);
-    if (!best)
+    // 2. The searches: BOBYQA from the design's best points far apart, side by side, each with
+    // a fixed share of the threads and of the budget, so that each takes the same path however
+    // the others' runs are timed.
+    std::vector<Point> points;
+    std::vector<double> values;
+    for (const Evaluation& e : first)
+        if (e.specimen == 0)
+            points.push_back(e.u), values.push_back(e.ok ? runs.objective(e)
+                                                         : std::numeric_limits<double>::infinity());
+    const std::vector<std::size_t> starts = calibrate::search_starts(
+        points, values, static_cast<std::size_t>(c.search_count(runs.workers())), start_separation);
+    if (starts.empty())
         throw std::runtime_error(fmt::format("{}: every run of the design failed (their "
                                              "console: {}/runs/*.out)",
                                              c.file, out.string()));
-    const int all_threads = c.threads * runs.workers();
-    calibrate::Search s;
-    s.start = best->u;
-    s.initial_step = first_step;
-    s.evaluations = c.search_runs();
-    s.floor = floor;
-    fmt::print("  search: BOBYQA from the design's best (misfit {:.4g}), at most {} runs{}\n",
-               std::sqrt(runs.objective(*best)), s.evaluations,
+    const int n = static_cast<int>(starts.size());
+    const int threads = std::max(1, c.threads * runs.workers() / n);
+    std::string from;
+    for (const std::size_t i : starts)
+        from += fmt::format("{}{:.4g}", from.empty() ? "" : ", ", std::sqrt(values[i]));
+    fmt::print("  {}: BOBYQA from the design's best{} (misfit {}), at most {} runs each on {} "
+               "threads{}\n",
+               n == 1 ? "search" : fmt::format("{} searches side by side", n),
+               n == 1 ? ""
+                      : fmt::format(" points at least {} of each range apart", start_separation),
+               from, c.search_runs() / n, threads,
                floor > 0.0 ? fmt::format(", down to the noise floor {:.4g}", std::sqrt(floor))
                            : std::string());
-    const calibrate::SearchResult found = calibrate::minimise(
-        [&](const Point& u) {
-            Point x = u;
-            for (double& v : x) v = std::clamp(v, 0.0, 1.0);
-            done.push_back(runs.evaluate(x, 0, "search", all_threads));
-            return runs.objective(done.back());
-        },
-        s);
-    fmt::print("  search ended after {} runs: {}\n", found.evaluations, found.stopped);
+    std::vector<std::vector<Evaluation>> searched(starts.size());
+    std::vector<calibrate::SearchResult> found(starts.size());
+    std::vector<std::exception_ptr> failures(starts.size());
+    std::vector<std::thread> searches;
+    for (std::size_t i = 0; i < starts.size(); ++i)
+        searches.emplace_back([&, i] {
+            calibrate::Search s;
+            s.start = points[starts[i]];
+            s.initial_step = first_step;
+            s.evaluations = c.search_runs() / n;
+            s.floor = floor;
+            try {
+                found[i] = calibrate::minimise(
+                    [&](const Point& u) {
+                        Point x = u;
+                        for (double& v : x) v = std::clamp(v, 0.0, 1.0);
+                        searched[i].push_back(runs.evaluate(x, 0, "search", threads));
+                        return runs.objective(searched[i].back());
+                    },
+                    s);
+            } catch (...) {
+                failures[i] = std::current_exception();
+            }
+        });
+    for (std::thread& t : searches) t.join();
+    for (const std::exception_ptr& f : failures)
+        if (f) std::rethrow_exception(f);
+    std::string stopped;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+        done.insert(done.end(), searched[i].begin(), searched[i].end());
+        stopped += fmt::format("{}{}after {} runs, {}", stopped.empty() ? "" : "; ",
+                               n == 1 ? "" : fmt::format("search {} ", i + 1), found[i].evaluations,
+                               found[i].stopped);
+        fmt::print("  {} ended after {} runs (best misfit {:.4g}): {}\n",
+                   n == 1 ? "search" : fmt::format("search {}", i + 1), found[i].evaluations,
+                   std::sqrt(found[i].objective), found[i].stopped);
+    }
     // 3. Probes along each parameter around the best point found.
-    best = best_of(runs, done);
+    const Evaluation* best = best_of(runs, done);
     const Point u0 = best->u;
     const double j0 = runs.objective(*best);
     requests.clear();
@@ -252,7 +295,8 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const json summary{
         {"calibration", c.file},
-        {"method", "Latin hypercube, then NLopt BOBYQA"},
+        {"method", n == 1 ? "Latin hypercube, then NLopt BOBYQA"
+                          : "Latin hypercube, then NLopt BOBYQA from several starts"},
         {"best_run", fs::relative(best_run, out).string()},
         {"misfit", std::sqrt(best_j)},
         {"objective", best_j},
@@ -262,7 +306,8 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
                                                    : "none"},
         {"parameters", parameters},
         {"targets", targets},
-        {"search_stopped", found.stopped},
+        {"searches", n},
+        {"search_stopped", stopped},
         {"budget", c.runs},
         {"runs_used", runs.asked()},
         {"runs_run_now", runs.ran()},

@@ -142,7 +142,8 @@ function bestTable() {
                          (s.noise_floor_misfit === null ? "" : `, noise floor ` +
                           `${s.noise_floor_misfit.toPrecision(3)} (${s.noise})`) +
                          `; ${s.runs_used} of ${s.budget} runs, ${Math.round(s.wall_time_s)} s;` +
-                         ` the search ended: ${s.search_stopped}.`));
+                         ` ${s.searches > 1 ? `${s.searches} searches side by side` : "the search"} ended: ` +
+                         `${s.search_stopped}.`));
 }
 
 function page() {

@@ -6,6 +6,7 @@
 #include "grainlab/io/toml_reader.hpp"
 #include "grainlab/lab/registry.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -23,18 +24,39 @@ std::string text_of(const std::string& path) {
     return s.str();
 }
 
+/// The calibration file as far as a candidate's result depends on it: its tables without their
+/// comments and without the keys that only choose which points run and how (the budget, the
+/// design, the noise, the searches, workers and threads, the folder, the sensitivity study) or
+/// how their samples are scored (a target's weight and value), so that a calibration given a
+/// larger budget or other weights continues from its journal.
+std::string what_a_run_depends_on(const std::string& path) {
+    toml::table t = toml::parse_file(path);
+    if (toml::table* cal = t["calibration"].as_table())
+        for (const char* key :
+             {"runs", "design", "seed", "noise", "searches", "workers", "threads", "output"})
+            cal->erase(key);
+    t.erase("sensitivity");
+    if (toml::array* targets = t["target"].as_array())
+        for (toml::node& target : *targets)
+            if (toml::table* one = target.as_table()) one->erase("weight"), one->erase("value");
+    std::stringstream s;
+    s << t;
+    return s.str();
+}
+
 /// A range end or a value: a number, or a string "value unit".
 std::pair<double, std::string> quantity_of(const io::TomlReader& t, const toml::node& n,
                                            const std::string& key) {
     if (const auto v = n.value<double>()) return {*v, ""};
     const auto* s = n.as_string();
-    const auto q = s ? split_quantity(s->get()) : std::nullopt;
-    if (!q) t.fail(key, "must be a number or a quantity such as \"20 MPa\"");
-    if (!q->second.empty() && !io::unit_factor(q->second))
+    const io::QuantityText q = s ? io::split_quantity(s->get()) : io::QuantityText{};
+    if (!s || q.error != std::errc{})
+        t.fail(key, "must be a number or a quantity such as \"20 MPa\"");
+    if (!q.unit.empty() && !io::unit_factor(q.unit))
         t.fail(key, fmt::format("unit \"{}\" is not known (a scenario's units: %, mm, kPa, MPa, "
                                 "N/m, …)",
-                                q->second));
-    return *q;
+                                q.unit));
+    return {q.value, q.unit};
 }
 
 /// The value in SI of a number or a "value unit" string.
@@ -194,14 +216,20 @@ int Calibration::fixed_runs() const {
     return (noise != Noise::none ? 2 : 0) + 2 * static_cast<int>(parameters.size());
 }
 
+int Calibration::search_count(int workers) const {
+    if (searches > 0) return searches;
+    const int k = static_cast<int>(parameters.size());
+    return std::clamp(search_runs() / (6 * k + 2), 1, std::max(1, workers));
+}
+
 Calibration read_calibration(const std::string& path, bool sensitivity) {
     Calibration c;
     c.file = path;
     const io::TomlReader root(path);
     root.only({"calibration", "parameter", "target", "sensitivity"});
     const io::TomlReader cal = root.table("calibration");
-    cal.only(
-        {"scenario", "set", "output", "runs", "design", "seed", "workers", "threads", "noise"});
+    cal.only({"scenario", "set", "output", "runs", "design", "seed", "workers", "threads", "noise",
+              "searches"});
     const fs::path scenario = fs::path(path).parent_path() / cal.string("scenario", std::nullopt);
     if (!fs::exists(scenario))
         cal.fail("scenario", fmt::format("no such file: {} (paths are relative to {})",
@@ -240,19 +268,22 @@ Calibration read_calibration(const std::string& path, bool sensitivity) {
     c.seed = static_cast<std::uint64_t>(cal.integer("seed", 1, 0, 1LL << 62));
     c.threads = static_cast<int>(cal.integer("threads", 1, 1, 1024));
     c.workers = static_cast<int>(cal.integer("workers", 0, 0, 1024));
-    c.fingerprint = text_of(path) + text_of(c.scenario) +
+    c.searches = static_cast<int>(cal.integer("searches", 0, 0, 1024));
+    c.fingerprint = what_a_run_depends_on(path) + text_of(c.scenario) +
                     (c.preparation ? text_of(*c.preparation) : std::string());
     read_parameters(c, root);
     read_targets(c, root, sensitivity);
     const int k = static_cast<int>(c.parameters.size());
     c.design = static_cast<int>(cal.integer("design", 2 * k + 2, k + 1, 100000));
-    const int least = c.design + c.fixed_runs() + 2 * k + 1;
+    const int searches = std::max(1, c.searches);
+    const int least = c.design + c.fixed_runs() + searches * (2 * k + 1);
     c.runs = static_cast<int>(cal.integer("runs", std::max(40, least), 1, 100000));
     if (!sensitivity && c.runs < least)
-        cal.fail("runs", fmt::format("{} runs cannot hold the design ({}), the noise's runs "
-                                     "and probes ({}) and the search's first {} (2k + 1 for {} "
-                                     "parameters): give at least {}",
-                                     c.runs, c.design, c.fixed_runs(), 2 * k + 1, k, least));
+        cal.fail("runs",
+                 fmt::format("{} runs cannot hold the design ({}), the noise's runs "
+                             "and probes ({}) and the first {} runs of each of {} "
+                             "searches (2k + 1 for {} parameters): give at least {}",
+                             c.runs, c.design, c.fixed_runs(), 2 * k + 1, searches, k, least));
     const io::TomlReader sens = root.table("sensitivity");
     sens.only({"trajectories", "levels"});
     c.trajectories = static_cast<std::size_t>(sens.integer("trajectories", 4, 2, 1000));

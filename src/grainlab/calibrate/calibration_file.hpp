@@ -25,6 +25,7 @@ struct Calibration {
     std::uint64_t seed = 1;                 ///< of the design
     int workers = 0;                        ///< candidate runs at once (0: from the cores)
     int threads = 1;                        ///< OpenMP threads of each
+    int searches = 0;                       ///< side by side (0: from the workers and budget)
     /// How the noise floor is measured, from two runs at the design's centre: on a second
     /// specimen of another packing seed (`specimen`, where the scenario prepares its specimen),
     /// or on the same specimen with every parameter moved by 1e-6 of its range (`perturbation`:
@@ -42,8 +43,13 @@ struct Calibration {
     /// Runs the calibration needs besides the design and the search: the noise's two and two
     /// probes per parameter.
     int fixed_runs() const;
-    /// The search's budget: runs − design − fixed_runs().
+    /// The searches' budget: runs − design − fixed_runs().
     int search_runs() const { return runs - design - fixed_runs(); }
+    /// How many searches run side by side with `workers` at once: `searches` where given, else
+    /// as many as the workers as long as each gets 6k + 2 runs (its first model of 2k + 1 and
+    /// 4k + 1 steps: a search in the right basin needs about 5k to reach the noise floor), and
+    /// at least one.
+    int search_count(int workers) const;
 };
 
 /// Reads and checks `path`; `sensitivity`: for --sensitivity (results may omit their value).

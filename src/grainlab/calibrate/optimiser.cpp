@@ -1,8 +1,11 @@
 #include "grainlab/calibrate/optimiser.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <nlopt.hpp>
+#include <numeric>
 
 namespace grainlab::calibrate {
 
@@ -42,6 +45,29 @@ const char* reason(nlopt::result r) {
     }
 }
 } // namespace
+
+std::vector<std::size_t> search_starts(const std::vector<Point>& points,
+                                       const std::vector<double>& objective, std::size_t count,
+                                       double separation) {
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return objective[a] < objective[b]; });
+    const auto distance = [&](std::size_t a, std::size_t b) {
+        double d = 0.0;
+        for (std::size_t i = 0; i < points[a].size(); ++i)
+            d = std::max(d, std::abs(points[a][i] - points[b][i]));
+        return d;
+    };
+    std::vector<std::size_t> starts;
+    for (const std::size_t i : order) {
+        if (starts.size() == count || !std::isfinite(objective[i])) break;
+        if (std::all_of(starts.begin(), starts.end(),
+                        [&](std::size_t s) { return distance(i, s) >= separation; }))
+            starts.push_back(i);
+    }
+    return starts;
+}
 
 SearchResult minimise(const std::function<double(const Point&)>& f, const Search& s) {
     const std::size_t k = s.start.size();

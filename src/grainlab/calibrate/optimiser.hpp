@@ -8,8 +8,10 @@
 
 #include "grainlab/calibrate/design.hpp"
 
+#include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace grainlab::calibrate {
 
@@ -27,6 +29,14 @@ struct SearchResult {
     int evaluations = 0;
     std::string stopped; ///< why, in words
 };
+
+/// Where several searches start: the best of `points` (by `objective`, ascending; ties to the
+/// earlier), then the next best at least `separation` (max-norm, unit ranges) from every start
+/// chosen, up to `count` of them; their indices. Points far apart start in different basins where
+/// parameters trade off along a valley (friction against rolling friction).
+std::vector<std::size_t> search_starts(const std::vector<Point>& points,
+                                       const std::vector<double>& objective, std::size_t count,
+                                       double separation);
 
 /// Minimises `f` over [0, 1]^k from s.start. An exception `f` throws (an interrupt) stops the
 /// search and is rethrown.

@@ -1,6 +1,5 @@
 #include "grainlab/calibrate/parameters.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -14,19 +13,6 @@ double Parameter::value(double u) const {
 double Parameter::coordinate(double v) const {
     if (log) return std::log(v / lo) / std::log(hi / lo);
     return (v - lo) / (hi - lo);
-}
-
-std::optional<std::pair<double, std::string>> split_quantity(const std::string& text) {
-    const char* begin = text.data();
-    const char* end = begin + text.size();
-    while (begin != end && *begin == ' ') ++begin;
-    double v = 0.0;
-    const auto [stop, ec] = std::from_chars(begin, end, v);
-    if (ec != std::errc{} || !std::isfinite(v)) return std::nullopt;
-    std::string unit(stop, end);
-    const auto a = unit.find_first_not_of(' '), b = unit.find_last_not_of(' ');
-    unit = a == std::string::npos ? std::string() : unit.substr(a, b - a + 1);
-    return std::pair{v, unit};
 }
 
 namespace {

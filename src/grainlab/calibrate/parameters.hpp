@@ -33,10 +33,6 @@ struct Tie {
     double factor = 1.0;
 };
 
-/// "value unit" split into the number and the unit ("20 MPa" → {20, "MPa"}; "0.3" → {0.3, ""});
-/// none when it does not start with a number.
-std::optional<std::pair<double, std::string>> split_quantity(const std::string& text);
-
 /// The --set overrides of one candidate for `scenario`: "key=value unit" for every parameter and
 /// tie of that scenario at u. Values are written with 17 significant digits, so that a point
 /// read back from the journal sets the same bits.

@@ -1,5 +1,6 @@
 #include "grainlab/calibrate/targets.hpp"
 
+#include "grainlab/base/csv_cells.hpp"
 #include "grainlab/base/errors.hpp"
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 namespace grainlab::calibrate {
 
@@ -37,23 +37,15 @@ struct Table {
     }
 };
 
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-    return out;
-}
-
 std::optional<Table> read_table(const fs::path& path) {
     std::ifstream f(path);
     if (!f) return std::nullopt;
     Table t;
     std::string line;
     if (!std::getline(f, line)) return std::nullopt;
-    for (std::string head : split(line))
-        t.names.push_back(head.substr(0, std::min(head.find(" ["), head.size())));
+    for (const std::string& head : csv_cells(line)) t.names.push_back(column_name(head));
     while (std::getline(f, line))
-        if (!line.empty()) t.rows.push_back(split(line));
+        if (!line.empty()) t.rows.push_back(csv_cells(line));
     return t;
 }
 

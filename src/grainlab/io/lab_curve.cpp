@@ -1,5 +1,6 @@
 #include "grainlab/io/lab_curve.hpp"
 
+#include "grainlab/base/csv_cells.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/text_format.hpp"
 #include "grainlab/io/toml_reader.hpp"
@@ -9,24 +10,8 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
-#include <sstream>
 
 namespace grainlab::io {
-
-namespace {
-std::string trimmed(const std::string& s) {
-    const auto a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> cells(const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) out.push_back(trimmed(cell));
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
-}
-} // namespace
 
 LabCurve read_lab_curve(const std::string& path, const std::vector<std::string>& known) {
     std::ifstream f(path);
@@ -39,12 +24,8 @@ LabCurve read_lab_curve(const std::string& path, const std::vector<std::string>&
                                      "\"axial_strain [%],q [kPa]\"",
                                      path));
     std::vector<double> factor;
-    for (const std::string& head : cells(line)) {
-        const auto open = head.find('[');
-        const std::string name = trimmed(head.substr(0, open));
-        const std::string unit = open == std::string::npos
-                                     ? ""
-                                     : trimmed(head.substr(open + 1, head.find(']') - open - 1));
+    for (const std::string& head : csv_cells(line)) {
+        const std::string name = column_name(head), unit = column_unit(head);
         if (std::find(known.begin(), known.end(), name) == known.end())
             throw SetupError(fmt::format("{}: line 1: \"{}\" is not a history column "
                                          "(docs/history-columns.md; e.g. axial_strain, q, "
@@ -60,8 +41,8 @@ LabCurve read_lab_curve(const std::string& path, const std::vector<std::string>&
     }
     c.values.resize(c.columns.size());
     for (std::size_t number = 2; std::getline(f, line); ++number) {
-        if (trimmed(line).empty()) continue;
-        const std::vector<std::string> row = cells(line);
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        const std::vector<std::string> row = csv_cells(line);
         if (row.size() != c.columns.size())
             throw SetupError(fmt::format("{}: line {}: {} cells, the header names {} columns", path,
                                          number, row.size(), c.columns.size()));

@@ -119,6 +119,20 @@ std::optional<double> unit_factor(const std::string& unit) {
     return std::nullopt;
 }
 
+QuantityText split_quantity(const std::string& text) {
+    QuantityText q;
+    const char* begin = text.data() + std::min(text.size(), text.find_first_not_of(' '));
+    const char* end = text.data() + text.size();
+    if (begin != end && *begin == '+') ++begin;
+    const auto [stop, ec] = std::from_chars(begin, end, q.value);
+    q.error = ec == std::errc{} && !std::isfinite(q.value) ? std::errc::invalid_argument : ec;
+    if (q.error != std::errc{}) return q;
+    q.unit.assign(stop, end);
+    const auto a = q.unit.find_first_not_of(' '), b = q.unit.find_last_not_of(' ');
+    q.unit = a == std::string::npos ? std::string() : q.unit.substr(a, b - a + 1);
+    return q;
+}
+
 namespace {
 /// Deeper nesting than any scenario needs; the parser recurses per level, so a file nested
 /// thousands deep would overflow the stack before it could say what is wrong.
@@ -232,17 +246,10 @@ double TomlReader::quantity(const toml::node& n, Dimension dim, const std::strin
     const auto* s = n.as_string();
     if (!s) fail(key, "must be a number or a quantity such as \"300 mm\"");
     const std::string text = s->get();
-    // A decimal number only (from_chars: no hexadecimal, no locale), then the unit.
-    const char* begin = text.data() + std::min(text.size(), text.find_first_not_of(' '));
-    const char* end = text.data() + text.size();
-    if (begin != end && *begin == '+') ++begin;
-    double value = 0.0;
-    const auto [stop, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc::result_out_of_range)
+    const auto [value, unit, error] = split_quantity(text);
+    if (error == std::errc::result_out_of_range)
         fail(key, fmt::format("\"{}\" is beyond the range of a number (about 1e±308)", text));
-    if (ec != std::errc{}) fail(key, fmt::format("\"{}\" does not start with a number", text));
-    std::string unit(stop, end);
-    unit.erase(0, unit.find_first_not_of(' '));
+    if (error != std::errc{}) fail(key, fmt::format("\"{}\" does not start with a number", text));
     if (unit.rfind("\xc2\xa0", 0) == 0)
         fail(key,
              fmt::format("\"{}\": a no-break space before the unit; write a plain space", text));

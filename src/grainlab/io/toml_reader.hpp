@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <toml++/toml.h>
 #include <vector>
 
@@ -35,6 +36,17 @@ std::string unit_names(Dimension d);
 /// The SI factor of a unit of any dimension ("kPa": 1e3, "%": 0.01, "mm": 1e-3); none when no
 /// dimension has it.
 std::optional<double> unit_factor(const std::string& unit);
+
+/// The text of a quantity, "20 MPa", split into its number and unit: a decimal number (no
+/// hexadecimal, no locale; a leading '+' allowed), then the unit trimmed of spaces ("" for a
+/// plain number). `error`: invalid_argument where the text does not start with a finite number,
+/// result_out_of_range where the number is beyond a double's.
+struct QuantityText {
+    double value = 0.0;
+    std::string unit;
+    std::errc error{};
+};
+QuantityText split_quantity(const std::string& text);
 
 class TomlReader {
   public:

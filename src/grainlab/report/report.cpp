@@ -1,6 +1,7 @@
 #include "grainlab/report/report.hpp"
 
 #include "grainlab/base/atomic_file.hpp"
+#include "grainlab/base/csv_cells.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/output/vtk.hpp"
 #include "grainlab/report/rose.hpp"
@@ -91,8 +92,7 @@ std::string table_json(const fs::path& file, const char* what, const char* first
     std::string line;
     std::getline(in, line);
     std::vector<std::string> names;
-    for (std::stringstream h(line); std::getline(h, line, ',');)
-        names.push_back(line.substr(0, line.find(" [")));
+    for (const std::string& head : csv_cells(line)) names.push_back(column_name(head));
     if (names.empty() || names.front() != first)
         throw SetupError(fmt::format("{}: not a lab test's {} (its first column is not {})",
                                      file.string(), what, first));
@@ -100,18 +100,17 @@ std::string table_json(const fs::path& file, const char* what, const char* first
     std::size_t rows = 0;
     while (std::getline(in, line)) {
         if (line.empty()) continue;
-        std::stringstream row(line);
-        std::string cell;
+        const std::vector<std::string> cells = csv_cells(line);
+        if (cells.size() < names.size())
+            throw SetupError(fmt::format("{}: row {} has {} of {} columns", file.string(), rows + 2,
+                                         cells.size(), names.size()));
         for (std::size_t k = 0; k < names.size(); ++k) {
-            if (!std::getline(row, cell, ','))
-                throw SetupError(fmt::format("{}: row {} has {} of {} columns", file.string(),
-                                             rows + 2, k, names.size()));
             std::string& c = columns[k];
             if (rows) c += ',';
             if (k == 0 && text_first) {
-                c += json_string(cell);
+                c += json_string(cells[k]);
             } else {
-                const double v = std::strtod(cell.c_str(), nullptr);
+                const double v = std::strtod(cells[k].c_str(), nullptr);
                 c += std::isfinite(v) ? fmt::format("{:.9g}", v) : "null";
             }
         }
