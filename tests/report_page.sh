@@ -37,4 +37,16 @@ node "$source/web/test/report_page.mjs" strain
 # lines of their steepest stress ratios, and the CSR–N points with the curve fitted through them.
 "$grainlab" run "$source/examples/quick/cyclic-undrained.toml" --out undrained --overwrite \
   --set output.snapshot_every=1
+# Each liquefies inside a cycle: its last snapshot is its end state, labelled with that cycle.
+python3 - undrained <<'EOF'
+import json, pathlib, re, sys
+ended = 0
+for summary in sorted(pathlib.Path(sys.argv[1]).glob("*/summary.json")):
+    s = json.load(open(summary))
+    pvd = (summary.parent / "snapshots" / "particles.pvd").read_text()
+    last = float(re.findall(r'timestep="([^"]+)"', pvd)[-1])
+    assert s["ended_by"] and abs(last - s["ended_in_cycle"]) < 1e-9 and last % 1 != 0, (summary, last)
+    ended += 1
+assert ended == 2, ended
+EOF
 node "$source/web/test/report_page.mjs" undrained

@@ -97,6 +97,15 @@ std::vector<double> snapshot_labels(const typename K::Scenario& t) {
         return {};
 }
 
+/// The label of the snapshot at the test's end: the kind's end label, or its usual one.
+template <lab::LabTestKind K>
+std::optional<double> end_label(const typename K::Row& row, const typename K::Spec& spec) {
+    if constexpr (requires { K::end_label(row, spec); })
+        return K::end_label(row, spec);
+    else
+        return K::snapshot_label(row, spec);
+}
+
 /// Warnings on a test's input no laboratory would use: the kind's, or none.
 template <lab::LabTestKind K>
 std::vector<std::string> implausible_input(const typename K::Spec& spec) {
@@ -184,7 +193,7 @@ int run_tests(const lab::RunScenario& s, const typename K::Scenario& t, const Ru
         running = &test;
         const bool interrupted = restore_and_run(test, world, saved, ckpt.string(), restoring, log);
         if (!interrupted && !test.history().empty())
-            snapshots.end(world, K::snapshot_label(test.history().back(), spec));
+            snapshots.end(world, end_label<K>(test.history().back(), spec));
         flush();
         if (const std::string line =
                 snapshots.summary(std::chrono::duration<double>(Clock::now() - t0).count());

@@ -24,7 +24,9 @@
 // and, found by argument-dependent lookup, summarise(history, spec, outcome) and
 // summary_json(summary, warnings, interrupted). Optional: K::write_files(dir, test, world, run)
 // for files of its own beside history.csv and summary.json, and K::TableRow with K::table_file
-// for one of them that is a table of rows (columns.hpp), for the column reference.
+// for one of them that is a table of rows (columns.hpp), for the column reference;
+// K::end_label(row, spec) for the last snapshot of a test that may end between two labels (a
+// cyclic test that liquefies inside a cycle).
 
 #include "grainlab/engine/world.hpp"
 #include "grainlab/io/run_settings.hpp"

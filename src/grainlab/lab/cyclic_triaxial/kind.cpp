@@ -38,6 +38,11 @@ std::optional<double> CyclicTriaxialKind::snapshot_label(const Row& row, const S
     return row.cycle;
 }
 
+std::optional<double> CyclicTriaxialKind::end_label(const Row& row, const Spec&) {
+    if (row.stage != "shear") return std::nullopt;
+    return row.cycle;
+}
+
 std::string CyclicTriaxialKind::result(const Summary& s, const Spec& spec) {
     const bool stress = spec.load.control == Control::stress;
     return fmt::format(

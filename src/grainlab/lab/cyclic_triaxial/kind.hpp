@@ -38,6 +38,9 @@ struct CyclicTriaxialKind {
     }
     /// The cycle, at the ends of cycles.
     static std::optional<double> snapshot_label(const Row& row, const Spec& spec);
+    /// The cycle at the end, whole or not: a test a liquefaction criterion ends inside a cycle
+    /// gets a snapshot of its end state.
+    static std::optional<double> end_label(const Row& row, const Spec& spec);
     static double snapshot_spacing(const Scenario& s) { return s.snapshot_every; }
     static std::vector<double> snapshot_labels(const Scenario& s) {
         return {s.snapshot_cycles.begin(), s.snapshot_cycles.end()};
