@@ -2,7 +2,8 @@
 # The command line refuses what it cannot do before any work: a thread count beyond reason, an
 # empty run folder, a file given to the wrong subcommand, and (dry run) an STL grain shape that
 # is not a closed surface; --version and run --help answer; run --dry-run checks examples;
-# prepare --set is applied and checked; --quiet leaves the progress to log.txt.
+# prepare --set is applied and checked; --quiet leaves the progress to log.txt; on a terminal
+# the progress is one updating line.
 #   cli_errors.sh GRAINLAB WORK_DIR
 set -uo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -82,5 +83,22 @@ expect_error "prepare --set out of range" "preparation.porosity = 0.2" \
 grep -q "  result: " quiet.log && grep -q "^results in quiet/" quiet.log &&
   ! grep -q "^  \[ *[0-9]* s\]" quiet.log && grep -q "^  \[ *[0-9]* s\]" quiet/log.txt ||
   { echo "FAIL: --quiet printed progress or left out the result:"; cat quiet.log; failed=1; }
+# On a terminal (a pseudo-terminal of 60 columns here) each progress line replaces the last:
+# carriage return and erase-line before it, no line wider than the terminal (σ and ε are one
+# column each), the line after it on a line of its own; log.txt keeps every progress line whole.
+script -qec "stty cols 60; '$grainlab' run '$quick' --out tty --no-report --set 'test.final_strain=\"5 %\"'" \
+  typescript > /dev/null 2>&1 || { echo "FAIL: the run on a terminal"; failed=1; }
+python3 - typescript tty/log.txt <<'CHECK' || failed=1
+import re, sys
+screen = open(sys.argv[1], encoding="utf-8", newline="").read()
+log = open(sys.argv[2], encoding="utf-8").read()
+updates = re.findall(r"\r\x1b\[K([^\r\n]*)", screen)
+if not updates or not re.search(r"^  \[ *\d+ s\] shear: .*left$", log, re.M):
+    sys.exit(f"FAIL: no updating progress line on the terminal ({len(updates)}) or none in log.txt")
+if max(len(u) for u in updates) > 59:
+    sys.exit(f"FAIL: a progress line wider than the terminal: {max(updates, key=len)!r}")
+if not re.search(r"\r\x1b\[K[^\r\n]*\r\n  \d+ snapshots in ", screen):
+    sys.exit("FAIL: the line after the last progress line is not on a line of its own")
+CHECK
 [ "$failed" -eq 0 ] && echo "cli_errors: every refusal named its cause"
 exit "$failed"

@@ -37,8 +37,8 @@ TEST(Specimen, ExpansionMeetsAReachablePorosityTarget) {
     PrepSpec s;
     s.porosity = 0.40;
     s.seed = 3;
-    const auto out =
-        generate(narrow(), c, sand(0.5), s, {[](const std::string& m) { std::puts(m.c_str()); }});
+    const auto out = generate(narrow(), c, sand(0.5), s,
+                              {.message = [](const std::string& m) { std::puts(m.c_str()); }});
     EXPECT_NEAR(out.report.porosity, 0.40, 0.005);
     EXPECT_GT(out.report.particles, 1000u);
 }
@@ -53,14 +53,14 @@ TEST(Specimen, ServoCompressionDenseAndLooseDiffer) {
     s.porosity = 0.425;
     s.friction = 0.3;
     auto log = [](const std::string& m) { std::puts(m.c_str()); };
-    const auto dense = generate(narrow(), c, sand(0.5), s, {log});
+    const auto dense = generate(narrow(), c, sand(0.5), s, {.message = log});
     EXPECT_NEAR(dense.report.porosity, 0.425, 0.005);
     EXPECT_LE(dense.report.wall_stress_error, s.equilibrium.stress_tolerance);
     PrepSpec loose = s;
     loose.porosity = 0.42; // only sizes the particle count
     loose.porosity_is_target = false;
     loose.friction = 0.8;
-    const auto l = generate(narrow(), c, sand(0.5), loose, {log});
+    const auto l = generate(narrow(), c, sand(0.5), loose, {.message = log});
     std::printf("dense %.4f loose %.4f\n", dense.report.porosity, l.report.porosity);
     EXPECT_GT(l.report.porosity, dense.report.porosity + 0.03);
 }
@@ -77,7 +77,7 @@ TEST(Specimen, StiffGrainsCompressedWithSofterContactsEndAtTheTestStiffnessAndTa
     s.friction = 0.3;
     s.stiffness_factor = 0.01;
     const auto out = generate(narrow(), c, sand(0.5, 30e9), s,
-                              {[](const std::string& m) { std::puts(m.c_str()); }});
+                              {.message = [](const std::string& m) { std::puts(m.c_str()); }});
     EXPECT_NEAR(out.report.porosity, 0.44, 0.005);
     EXPECT_TRUE(out.report.equilibrium);
     EXPECT_LE(out.report.wall_stress_error, s.equilibrium.stress_tolerance);

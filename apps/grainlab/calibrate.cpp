@@ -178,11 +178,11 @@ int calibration(const Calibration& c, Candidates& runs, const fs::path& out,
     for (const std::size_t i : starts)
         from += fmt::format("{}{:.4g}", from.empty() ? "" : ", ", std::sqrt(values[i]));
     fmt::print("  {}: BOBYQA from the design's best{} (misfit {}), at most {} runs each on {} "
-               "threads{}\n",
+               "thread{}{}\n",
                n == 1 ? "search" : fmt::format("{} searches side by side", n),
                n == 1 ? ""
                       : fmt::format(" points at least {} of each range apart", start_separation),
-               from, c.search_runs() / n, threads,
+               from, c.search_runs() / n, threads, threads == 1 ? "" : "s",
                floor > 0.0 ? fmt::format(", down to the noise floor {:.4g}", std::sqrt(floor))
                            : std::string());
     std::vector<std::vector<Evaluation>> searched(starts.size());

@@ -10,6 +10,7 @@
 #include "grainlab/report/report.hpp"
 #include "prepare.hpp"
 #include "run.hpp"
+#include "terminal.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -164,9 +165,11 @@ int main(int argc, char** argv) {
             return grainlab::app::run_prepare(prep);
         }
     } catch (const grainlab::SetupError& e) {
+        grainlab::app::Terminal::out().end_progress();
         fmt::print(stderr, "grainlab: invalid set-up: {}\n", e.what());
         return 2;
     } catch (const std::exception& e) {
+        grainlab::app::Terminal::out().end_progress();
         fmt::print(stderr, "grainlab: error: {}\n", e.what());
         return 1;
     }

@@ -7,6 +7,7 @@
 #include "grainlab/measure/porosity.hpp"
 #include "interrupt.hpp"
 #include "run_folder.hpp"
+#include "terminal.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -96,18 +97,21 @@ int run_prepare(const PrepareOptions& o) {
                s.prep.seed, o.threads);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
-    Progress progress{[](const std::string& m) { fmt::print("    {}\n", m), std::fflush(stdout); },
+    Progress progress{[](const std::string& m) { Terminal::out().line("    " + m); },
+                      [](const std::string& m) { Terminal::out().progress("    " + m); },
                       &stop_requested};
     const ClumpMix mix = io::build_clump_mix(s.clumps, say);
     GeneratedSpecimen out;
     try {
         out = generate(g, c, s.material, s.prep, progress, mix);
     } catch (const Interrupted&) {
+        Terminal::out().end_progress();
         fmt::print(stderr, "grainlab: interrupted; no specimen was written ({} is unchanged)\n",
                    s.output);
         std::filesystem::remove_all(temporary_name(s.output, "writing"));
         return 130;
     }
+    Terminal::out().end_progress();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

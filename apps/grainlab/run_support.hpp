@@ -10,6 +10,7 @@
 #include "grainlab/lab/results.hpp"
 #include "grainlab/math/hash.hpp"
 #include "run.hpp"
+#include "terminal.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -28,7 +29,8 @@
 namespace grainlab::app {
 
 /// The log: every line to log.txt and to the terminal, there without the progress and set-up
-/// lines (`detail`) when `quiet` (--quiet).
+/// lines (`detail`, `progress`) when `quiet` (--quiet); on a terminal each progress line
+/// replaces the last (terminal.hpp).
 class Log {
   public:
     Log(const std::filesystem::path& file, bool append, bool quiet)
@@ -40,12 +42,17 @@ class Log {
     Log& operator=(const Log&) = delete;
     /// A result, a warning or where the files are.
     void line(const std::string& s) { write(s, true); }
-    /// Progress and set-up.
+    /// Set-up and milestones.
     void detail(const std::string& s) { write(s, !quiet_); }
+    /// A progress line.
+    void progress(const std::string& s) {
+        if (!quiet_) Terminal::out().progress(s);
+        write(s, false);
+    }
 
   private:
     void write(const std::string& s, bool terminal) {
-        if (terminal) fmt::print("{}\n", s), std::fflush(stdout);
+        if (terminal) Terminal::out().line(s);
         if (f_) fmt::print(f_, "{}\n", s), std::fflush(f_);
     }
     std::FILE* f_;
@@ -125,10 +132,12 @@ void connect_observer(lab::TestObserver<Row>& obs, Log& log, const RunOptions& o
                       const Completed<Row, Outcome>& done, const engine::World& world,
                       const Test* const& running, std::chrono::steady_clock::time_point t0) {
     using Clock = std::chrono::steady_clock;
-    obs.message = [&log, t0](const std::string& m) {
+    const auto stamped = [t0](const std::string& m) {
         const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-        log.detail(fmt::format("  [{:6.0f} s] {}", el, m));
+        return fmt::format("  [{:6.0f} s] {}", el, m);
     };
+    obs.message = [&log, stamped](const std::string& m) { log.detail(stamped(m)); };
+    obs.progress = [&log, stamped](const std::string& m) { log.progress(stamped(m)); };
     obs.stop = &stop;
     auto last = std::make_shared<Clock::time_point>(Clock::now());
     const auto every = std::chrono::minutes(o.checkpoint_minutes);

@@ -19,10 +19,12 @@ struct ConsolidationCriteria {
 /// One check of a consolidation: when both criteria hold, sets `consolidated` and returns
 /// true; when they do not and `steps` reached max_steps, adds a warning naming `what` (the
 /// stress checked) and returns true too (the consolidation ends, not hidden); otherwise false.
-/// Reports the check through `say` when `report` or when it ends.
+/// Reports the check through `say` when it ends, else through `progress` when that is set (a
+/// progress line is due).
 bool consolidation_ends(const ConsolidationCriteria& cc, std::uint64_t steps, double stress_error,
                         double unbalanced_force_ratio, std::uint64_t step, const char* what,
-                        bool report, const std::function<void(const std::string&)>& say,
-                        bool& consolidated, std::vector<std::string>& warnings);
+                        const std::function<void(const std::string&)>& progress,
+                        const std::function<void(const std::string&)>& say, bool& consolidated,
+                        std::vector<std::string>& warnings);
 
 } // namespace grainlab::lab

@@ -19,6 +19,8 @@ struct TestInterrupted : std::runtime_error {
 template <class Row>
 struct TestObserver {
     std::function<void(const std::string&)> message;
+    /// A line the next progress line replaces on a terminal; `message` when not set.
+    std::function<void(const std::string&)> progress;
     std::function<void(const Row&)> row;
     const std::atomic<bool>* stop = nullptr;
     std::function<bool()> checkpoint_due;

@@ -124,6 +124,13 @@ class StagedTest {
     void say(const std::string& s) const {
         if (obs_.message) obs_.message(s);
     }
+    /// A progress line (the run shows it as one updating line on a terminal).
+    void show_progress(const std::string& s) const {
+        if (obs_.progress)
+            obs_.progress(s);
+        else
+            say(s);
+    }
     void warn(std::string w) {
         outcome_.warnings.push_back(std::move(w));
         say("warning: " + outcome_.warnings.back());
@@ -132,8 +139,11 @@ class StagedTest {
     /// worst relative error of the held stresses (named `what`) over the interval.
     bool consolidation_checked(const ConsolidationCriteria& cc, double error, const char* what) {
         const double ufr = w_.contact_count() ? w_.unbalanced_force_ratio() : 1.0;
-        return consolidation_ends(cc, k_, error, ufr, w_.step_count(), what, progress_due(),
-                                  obs_.message, outcome_.consolidated, outcome_.warnings);
+        const std::function<void(const std::string&)> progress =
+            progress_due() ? [this](const std::string& s) { show_progress(s); }
+                           : std::function<void(const std::string&)>();
+        return consolidation_ends(cc, k_, error, ufr, w_.step_count(), what, progress, obs_.message,
+                                  outcome_.consolidated, outcome_.warnings);
     }
     /// Warns when the inertial number `i0` of the shearing at `rate` (as text) is above the
     /// quasi-static bound; `key` is the scenario key that sets the rate.

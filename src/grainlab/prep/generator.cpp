@@ -106,9 +106,9 @@ class Preparation {
             done *= f;
             for (int i = 0; i < every; ++i) step();
             if (tick())
-                say(fmt::format("{}: radii at {:.1f} % of the way, step {}, {} contacts", stage,
-                                100.0 * std::log(done) / std::log(total), w_.step_count(),
-                                w_.contact_count()));
+                show_progress(fmt::format("{}: radii at {:.1f} % of the way, step {}, {} contacts",
+                                          stage, 100.0 * std::log(done) / std::log(total),
+                                          w_.step_count(), w_.contact_count()));
         }
     }
 
@@ -127,13 +127,15 @@ class Preparation {
             close_stress_window();
             const double ufr = unbalanced_ratio();
             const bool done = ufr <= ratio && extra_done();
-            if (tick() || done)
-                say(fmt::format("{}: step {}, unbalanced-force ratio {:.2e} (criterion {:.1e}){}",
-                                stage, w_.step_count(), ufr, ratio,
-                                servo_ ? fmt::format(", wall stresses {:.4g} kPa (error {:.2f} %)",
-                                                     fmt::join(kpa(stress_means_), "/"),
-                                                     100.0 * stress_error_)
-                                       : std::string()));
+            if (tick() || done) {
+                const std::string line = fmt::format(
+                    "{}: step {}, unbalanced-force ratio {:.2e} (criterion {:.1e}){}", stage,
+                    w_.step_count(), ufr, ratio,
+                    servo_ ? fmt::format(", wall stresses {:.4g} kPa (error {:.2f} %)",
+                                         fmt::join(kpa(stress_means_), "/"), 100.0 * stress_error_)
+                           : std::string());
+                done ? say(line) : show_progress(line);
+            }
             if (done) return true;
         }
         if (quiet) return false;
@@ -185,8 +187,8 @@ class Preparation {
             set_contacts(friction_now_, next);
             for (int i = 0; i < every; ++i) step();
             if (tick())
-                say(fmt::format("restoring the test stiffness: {:.3g} of it, step {}",
-                                stiffness_now_, w_.step_count()));
+                show_progress(fmt::format("restoring the test stiffness: {:.3g} of it, step {}",
+                                          stiffness_now_, w_.step_count()));
         }
     }
 
@@ -198,6 +200,12 @@ class Preparation {
 
     void say(const std::string& s) const {
         if (progress_.message) progress_.message(s);
+    }
+    void show_progress(const std::string& s) const {
+        if (progress_.update)
+            progress_.update(s);
+        else
+            say(s);
     }
 
   private:
@@ -302,9 +310,10 @@ std::vector<ClumpGeometry> build_grains(const std::vector<GrainRecipe>& recipes,
         if (progress.stop && progress.stop->load(std::memory_order_relaxed))
             throw Interrupted("preparation interrupted");
         const auto now = std::chrono::steady_clock::now();
-        if (progress.message && (now - last > std::chrono::seconds(2) ||
-                                 end == static_cast<std::ptrdiff_t>(grains.size()))) {
-            progress.message(fmt::format("clumps: {} of {} grains built", end, grains.size()));
+        const bool all = end == static_cast<std::ptrdiff_t>(grains.size());
+        const auto& show = all || !progress.update ? progress.message : progress.update;
+        if (show && (now - last > std::chrono::seconds(2) || all)) {
+            show(fmt::format("clumps: {} of {} grains built", end, grains.size()));
             last = now;
         }
     }

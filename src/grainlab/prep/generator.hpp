@@ -88,6 +88,8 @@ struct PrepReport {
 /// Progress messages (one line each) and a flag that stops the run between steps.
 struct Progress {
     std::function<void(const std::string&)> message;
+    /// A line the next one replaces on a terminal; `message` when not set.
+    std::function<void(const std::string&)> update = {};
     const std::atomic<bool>* stop = nullptr;
 };
 

@@ -274,7 +274,8 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
         pending_.clear();
         if (last) return check_done(c);
         if (progress_due())
-            say(fmt::format("convergence check: cycle {} of {}, permanent axial strain {:.4f} %", n,
+            show_progress(
+                fmt::format("convergence check: cycle {} of {}, permanent axial strain {:.4f} %", n,
                             cycle_count(), 100 * c.permanent_strain));
         return begin_cycle(c.q_end, c.permanent_strain);
     }
@@ -309,22 +310,24 @@ void CyclicTriaxialTest::cycle_done(std::uint64_t n, const CyclicRow& end, bool 
     if (keep)
         for (CyclicRow& r : pending_) record(std::move(r));
     pending_.clear();
-    if (progress_due() || last)
-        say(fmt::format("cycle {} of {}: {}, damping ratio {:.3f}{}, tracking error {:.2f} %{}", n,
-                        cycle_count(),
-                        spec_.load.control == Control::stress
-                            ? fmt::format("permanent axial strain {:.4f} %, resilient modulus "
-                                          "{:.4g} MPa",
-                                          100 * c.permanent_strain, c.resilient_modulus / 1e6)
-                            : fmt::format("secant modulus {:.4g} MPa, volumetric strain {:.4f} %",
-                                          c.secant_modulus / 1e6,
-                                          100 * c.permanent_volumetric_strain),
-                        c.damping_ratio,
-                        spec_.drainage == Drainage::undrained
-                            ? fmt::format(", R_u {:.3f}", c.pore_pressure_ratio)
-                            : std::string(),
-                        100 * c.tracking_error,
-                        clock_.left(k_, static_cast<double>(steps_per_cycle() * cycle_count()))));
+    if (progress_due() || last) {
+        const std::string line = fmt::format(
+            "cycle {} of {}: {}, damping ratio {:.3f}{}, tracking error {:.2f} %{}", n,
+            cycle_count(),
+            spec_.load.control == Control::stress
+                ? fmt::format("permanent axial strain {:.4f} %, resilient modulus "
+                              "{:.4g} MPa",
+                              100 * c.permanent_strain, c.resilient_modulus / 1e6)
+                : fmt::format("secant modulus {:.4g} MPa, volumetric strain {:.4f} %",
+                              c.secant_modulus / 1e6, 100 * c.permanent_volumetric_strain),
+            c.damping_ratio,
+            spec_.drainage == Drainage::undrained
+                ? fmt::format(", R_u {:.3f}", c.pore_pressure_ratio)
+                : std::string(),
+            100 * c.tracking_error,
+            clock_.left(k_, static_cast<double>(steps_per_cycle() * cycle_count())));
+        last ? say(line) : show_progress(line);
+    }
     cycles_.push_back(std::move(c));
     begin_cycle(cycles_.back().q_end, cycles_.back().permanent_strain);
     if (!last) return;

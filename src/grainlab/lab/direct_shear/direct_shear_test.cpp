@@ -126,9 +126,9 @@ void DirectShearTest::advance_shear() {
     const double d = box_.displacement(w_);
     if (d + 1e-12 < next_record_ && d < spec_.max_displacement) {
         if (k_ % 256 == 0 && progress_due(10000))
-            say(fmt::format("shear: {:.1f} %, displacement {:.3f} mm, step {}{}",
-                            100 * d / spec_.max_displacement, 1e3 * d, w_.step_count(),
-                            clock_.left(k_, shear_steps())));
+            show_progress(fmt::format("shear: {:.1f} %, displacement {:.3f} mm, step {}{}",
+                                      100 * d / spec_.max_displacement, 1e3 * d, w_.step_count(),
+                                      clock_.left(k_, shear_steps())));
         return;
     }
     next_record_ += spec_.record_displacement;
@@ -142,7 +142,8 @@ void DirectShearTest::advance_shear() {
     stress_sum_ = 0.0, samples_ = 0;
     outcome_.max_inertial_number = std::fmax(outcome_.max_inertial_number, r.inertial_number);
     if (progress_due())
-        say(fmt::format("shear: {:.0f} %, displacement {:.2f} mm, τ {:.4g} kPa, σ_n {:.4g} kPa, "
+        show_progress(
+            fmt::format("shear: {:.0f} %, displacement {:.2f} mm, τ {:.4g} kPa, σ_n {:.4g} kPa, "
                         "δv {:+.3f} mm{}",
                         100 * r.displacement / spec_.max_displacement, 1e3 * r.displacement,
                         r.shear_stress / 1e3, r.normal_stress / 1e3, 1e3 * r.vertical_displacement,

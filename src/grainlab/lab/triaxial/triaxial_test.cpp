@@ -89,9 +89,9 @@ void TriaxialTest::advance_shear() {
     if (strain + 1e-12 < next_record_ && strain < spec_.final_strain) {
         // Between history rows too (rows of a large specimen can be minutes apart).
         if (k_ % 256 == 0 && progress_due(10000)) {
-            say(fmt::format("shear: {:.1f} %, axial strain {:.3f} %, step {}{}",
-                            100 * strain / spec_.final_strain, 100 * strain, w_.step_count(),
-                            clock_.left(k_, shear_steps())));
+            show_progress(fmt::format("shear: {:.1f} %, axial strain {:.3f} %, step {}{}",
+                                      100 * strain / spec_.final_strain, 100 * strain,
+                                      w_.step_count(), clock_.left(k_, shear_steps())));
         }
         return;
     }
@@ -115,7 +115,8 @@ void TriaxialTest::advance_shear() {
     sigma3_sum_ = 0.0;
     sigma3_samples_ = 0;
     if (progress_due())
-        say(fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric strain "
+        show_progress(
+            fmt::format("shear: {:.0f} %, axial strain {:.2f} %, q {:.4g} kPa, volumetric strain "
                         "{:.2f} %{}{}",
                         100 * r.axial_strain / spec_.final_strain, 100 * r.axial_strain, r.q / 1e3,
                         100 * r.volumetric_strain,
