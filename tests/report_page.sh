@@ -3,7 +3,7 @@
 # report.html; `grainlab report` remakes it with a laboratory curve; headless Chromium checks the
 # page (web/test/report_page.mjs); then the same for a short test in a sleeve, for a few cycles of a
 # cyclic test, for strain-controlled cycles at two amplitudes and for undrained cycles to
-# liquefaction at two stress ratios.
+# liquefaction at two stress ratios; a page comparing two runs side by side.
 #   report_page.sh GRAINLAB WORK_DIR
 set -euo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
@@ -50,3 +50,11 @@ for summary in sorted(pathlib.Path(sys.argv[1]).glob("*/summary.json")):
 assert ended == 2, ended
 EOF
 node "$source/web/test/report_page.mjs" undrained
+# Two runs side by side (three tests: the two confining pressures and the sleeve's), and the
+# refusal of a comparison across test types.
+"$grainlab" report run sleeve --out compare.html
+node "$source/web/test/comparison_page.mjs" compare.html run sleeve
+if "$grainlab" report run cyclic --out mixed.html 2> mixed.log ||
+  ! grep -q "cyclic: cyclic_triaxial tests, where run holds triaxial tests" mixed.log; then
+  echo "a comparison of a triaxial and a cyclic run was not refused:"; cat mixed.log; exit 1
+fi

@@ -89,13 +89,20 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::ExistingDirectory);
     add_run_options(resume_cmd, resume);
-    std::string report_folder;
+    std::vector<std::string> report_folders;
+    std::string comparison_page = "comparison.html";
     std::vector<std::string> lab_files;
-    auto* report_cmd =
-        app.add_subcommand("report", "write report.html of a run folder (its charts and views)");
-    report_cmd->add_option("folder", report_folder, "run folder")
+    auto* report_cmd = app.add_subcommand(
+        "report", "write report.html of a run folder (its charts and views), or a page that "
+                  "compares several run folders side by side");
+    report_cmd
+        ->add_option("folders", report_folders,
+                     "run folder; several: one page of them all (--out), one test type")
         ->required()
         ->check(CLI::ExistingDirectory);
+    report_cmd->add_option("--out", comparison_page,
+                           "the comparison page of several run folders (default: "
+                           "comparison.html here)");
     report_cmd
         ->add_option(
             "--lab", lab_files,
@@ -155,9 +162,19 @@ int main(int argc, char** argv) {
             std::vector<grainlab::io::LabCurve> lab;
             for (const std::string& f : lab_files)
                 lab.push_back(grainlab::io::read_lab_curve(f, grainlab::lab::column_names()));
-            fmt::print("report: {}\n", grainlab::report::write_report(
-                                           report_folder, grainlab::io::lab_curves_json(lab))
-                                           .string());
+            const std::string lab_json = grainlab::io::lab_curves_json(lab);
+            if (report_folders.size() == 1 && report_cmd->count("--out"))
+                throw grainlab::SetupError(
+                    "report --out: names the page comparing several run folders; a run's own "
+                    "page is its folder's report.html");
+            if (report_folders.size() == 1) {
+                fmt::print("report: {}\n",
+                           grainlab::report::write_report(report_folders[0], lab_json).string());
+                return 0;
+            }
+            grainlab::report::write_comparison({report_folders.begin(), report_folders.end()},
+                                               comparison_page, lab_json);
+            fmt::print("comparison of {} runs: {}\n", report_folders.size(), comparison_page);
             return 0;
         }
         if (*prep_cmd) {

@@ -10,6 +10,8 @@ import { sliceView } from "./slice.js";
 import { decode } from "./data.js";
 
 const data = JSON.parse(document.getElementById("grainlab-data").textContent);
+/// Several runs on one page (grainlab report A B …).
+const compared = data.compared.length > 1;
 const api = { charts: {}, ready: false, views: {} };
 window.grainlab = api;
 
@@ -243,16 +245,21 @@ function charts(tests) {
 
 /// The specimen's grading curves (the run's grading.csv, from its specimen): the input
 /// gradation, as scaled to the specimen, and as generated, the mass passing against the size.
+/// Runs compared: each run's generated curve and the first run's input.
 function gradingChart() {
-  const g = data.grading;
-  if (!g) return;
-  const curves = [["input", "target (input)"], ["scaled", "scaled to the specimen"],
-                  ["generated", "generated"]];
-  chart("grading", "Grading: mass passing against size", "size [mm]", "passing [%]",
-        curves.map(([name, label]) => {
-          const rows = g.curve.flatMap((c, i) => (c === name ? [i] : []));
-          return { label, x: rows.map((i) => 1e3 * g.size[i]), y: rows.map((i) => 100 * g.passing[i]) };
-        }), { x: { type: "logarithmic" }, y: { min: 0, max: 100 } });
+  const gs = data.gradings;
+  if (gs.length === 0) return;
+  const curve = (g, name, label) => {
+    const rows = g.curve.flatMap((c, i) => (c === name ? [i] : []));
+    return { label, x: rows.map((i) => 1e3 * g.size[i]), y: rows.map((i) => 100 * g.passing[i]) };
+  };
+  const series = gs.length === 1
+    ? [["input", "target (input)"], ["scaled", "scaled to the specimen"],
+       ["generated", "generated"]].map(([name, label]) => curve(gs[0].table, name, label))
+    : [curve(gs[0].table, "input", `${gs[0].run}: target (input)`),
+       ...gs.map((g) => curve(g.table, "generated", `${g.run}: generated`))];
+  chart("grading", "Grading: mass passing against size", "size [mm]", "passing [%]", series,
+        { x: { type: "logarithmic" }, y: { min: 0, max: 100 } });
 }
 
 /// The contact fabric: the anisotropy about the axis, a = (15/2)(φ_zz − 1/3), against the
@@ -425,7 +432,8 @@ function bulging(test, h) {
 }
 
 /// Mohr circles at the peak of each test, with the fitted envelope τ = c′ + σ′ tan φ′ (one test:
-/// its line through the origin, c′ = 0).
+/// its line through the origin, c′ = 0); runs compared: the circles alone (an envelope is fitted
+/// to one run's tests).
 function mohr(tests) {
   const mc = data.summary.mohr_coulomb_peak ??
     { friction_angle_deg: tests[0].summary.peak_friction_angle_deg, cohesion_Pa: 0 };
@@ -440,6 +448,10 @@ function mohr(tests) {
   });
   const smax = Math.max(...tests.map((t) => t.summary.sigma1_at_peak_Pa / 1e3));
   const tan = Math.tan((mc.friction_angle_deg * Math.PI) / 180), c = mc.cohesion_Pa / 1e3;
+  if (compared) {
+    chart("mohr", "Mohr circles at the peak", "σ′ [kPa]", "τ [kPa]", series, { y: { min: 0 } });
+    return;
+  }
   series.push({ label: `φ′ = ${mc.friction_angle_deg.toFixed(1)}°, c′ = ${c.toFixed(1)} kPa`,
                 x: [0, smax], y: [c, c + tan * smax], colour: "#000", dash: [6, 4] });
   chart("mohr", "Mohr circles at the peak and the fitted envelope", "σ′ [kPa]", "τ [kPa]",
@@ -611,18 +623,21 @@ function snapshotViews(tests) {
 function page() {
   const style = el("style", {}, styles);
   document.head.append(style);
-  document.title = `grainlab report: ${data.title}`;
+  document.title = `grainlab ${compared ? "comparison" : "report"}: ${data.title}`;
   const body = document.body;
+  const type = isShear(data.tests) ? "Direct shear" : isCyclic(data.tests) ? "Cyclic triaxial"
+    : "Triaxial";
   body.append(
-    el("header", {}, el("h1", {}, `${isShear(data.tests) ? "Direct shear"
-                                     : isCyclic(data.tests) ? "Cyclic triaxial" : "Triaxial"} test: ` +
-                                  data.title),
-       el("p", {}, `Run folder ${data.folder}; ${data.generated}. Charts: wheel or shift-drag ` +
-                   "to zoom, drag to pan, double-click to reset; hover for values.")),
+    el("header", {}, el("h1", {}, compared ? `${type} tests compared: ${data.title}`
+                                           : `${type} test: ${data.title}`),
+       el("p", {}, `Run folder${compared ? "s" : ""} ${data.folder}; ${data.generated}. ` +
+                   "Charts: wheel or shift-drag to zoom, drag to pan, double-click to reset; " +
+                   "hover for values.")),
     el("section", { id: "summary-box" }, el("h2", {}, "Summary")),
     el("section", {}, el("h2", {}, "Curves"), el("div", { id: "charts" })),
     el("section", { id: "snapshot" }, el("h2", {}, "The specimen, snapshot by snapshot")),
-    el("section", {}, el("h2", {}, "Resolved scenario"), el("pre", {}, data.scenario)));
+    el("section", {}, el("h2", {}, compared ? "Resolved scenarios" : "Resolved scenario"),
+       el("pre", {}, data.scenario)));
   summaryTable(data.tests);
   charts(data.tests);
   snapshotViews(data.tests);

@@ -18,14 +18,19 @@ export function launch() {
 
 /// folder/report.html in a new page of `browser`, once its script says it is ready; `errors`
 /// collects the console's errors, the page's exceptions and any request off this machine.
-export async function openReport(browser, folder) {
+export function openReport(browser, folder) {
+  return openPage(browser, `${folder}/report.html`);
+}
+
+/// The page `file` (a run's report, a comparison, a calibration's report), as openReport.
+export async function openPage(browser, file) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 2400 } });
   const errors = [];
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
   page.on("pageerror", (e) => errors.push(String(e)));
   page.on("request", (r) => { if (!r.url().startsWith("file:") && !r.url().startsWith("data:"))
                                 errors.push(`network request to ${r.url()}`); });
-  await page.goto(pathToFileURL(resolve(folder, "report.html")).href);
+  await page.goto(pathToFileURL(resolve(file)).href);
   await page.waitForFunction(() => window.grainlab && window.grainlab.ready, null,
                              { timeout: 60000 });
   return { page, errors };

@@ -306,9 +306,10 @@ std::string folder_name(const fs::path& run) {
     return p.filename().string();
 }
 
-} // namespace
-
-std::string report_html(const fs::path& run, const std::string& lab_json) {
+/// The tests of a run folder, each with its name: the folder itself (one test, name "") or its
+/// sub-folders with a history.csv, by the numbers in their names. Throws SetupError when there
+/// is none.
+std::vector<std::pair<fs::path, std::string>> tests_of(const fs::path& run) {
     std::vector<std::pair<fs::path, std::string>> tests; // folder, name
     if (fs::exists(run / "history.csv")) {
         tests.emplace_back(run, "");
@@ -325,24 +326,97 @@ std::string report_html(const fs::path& run, const std::string& lab_json) {
     if (tests.empty())
         throw SetupError(fmt::format(
             "{}: not a run folder (no history.csv in it or in a sub-folder)", run.string()));
-    std::string list;
-    for (const auto& [dir, name] : tests) list += (list.empty() ? "" : ", ") + test_json(dir, name);
+    return tests;
+}
+
+/// The test type a test's summary.json names ("test": "triaxial").
+std::string test_type(const fs::path& test) {
+    const std::string summary = read_text(test / "summary.json");
+    const std::string key = "\"test\": \"";
+    const std::size_t at = summary.find(key);
+    if (at == std::string::npos)
+        throw SetupError(fmt::format("{}: names no test type", (test / "summary.json").string()));
+    const std::size_t from = at + key.size();
+    return summary.substr(from, summary.find('"', from) - from);
+}
+
+/// A run's scenario as run, "(none)" without one.
+std::string scenario_text(const fs::path& run) {
     const fs::path scenario = run / "scenario.toml";
-    const std::string summary =
-        fs::exists(run / "summary.json") ? read_text(run / "summary.json") : "{}";
-    const std::string data = fmt::format(
+    return fs::exists(scenario) ? read_text(scenario) : std::string("(none)");
+}
+
+/// A run's grading curves (grading.csv) as {"run": name, "table": {…}}; empty without them.
+std::string grading_json(const fs::path& run, const std::string& name) {
+    const fs::path g = run / "grading.csv";
+    if (!fs::exists(g)) return "";
+    return fmt::format("{{\"run\": {}, \"table\": {}}}", json_string(name),
+                       table_json(g, "grading curves", "curve", true));
+}
+
+/// The page's data: `title`, the runs' folders, the scenario text, the combined summary, the
+/// tests' JSON, the grading curves' JSON, the names of the runs compared (none for one run)
+/// and the laboratory curves.
+std::string page_data(const std::string& title, const std::string& folders,
+                      const std::string& scenario, const std::string& summary,
+                      const std::string& tests, const std::string& gradings,
+                      const std::string& compared, const std::string& lab_json) {
+    return fmt::format(
         "{{\"title\": {}, \"folder\": {}, \"generated\": {}, \"scenario\": {}, \"summary\": {}, "
-        "\"tests\": [{}], \"grading\": {}, \"lab\": {}}}",
-        json_string(folder_name(run)), json_string(run.string()),
+        "\"tests\": [{}], \"gradings\": [{}], \"compared\": [{}], \"lab\": {}}}",
+        json_string(title), json_string(folders),
         json_string(fmt::format("made by grainlab on {:%Y-%m-%d %H:%M} UTC",
                                 std::chrono::system_clock::now())),
-        json_string(fs::exists(scenario) ? read_text(scenario) : std::string("(none)")), summary,
-        list,
-        fs::exists(run / "grading.csv")
-            ? table_json(run / "grading.csv", "grading curves", "curve", true)
-            : std::string("null"),
-        lab_json);
-    return page_html("grainlab report", data, page_script());
+        json_string(scenario), summary, tests, gradings, compared, lab_json);
+}
+
+} // namespace
+
+std::string report_html(const fs::path& run, const std::string& lab_json) {
+    std::string list;
+    for (const auto& [dir, name] : tests_of(run))
+        list += (list.empty() ? "" : ", ") + test_json(dir, name);
+    const std::string summary =
+        fs::exists(run / "summary.json") ? read_text(run / "summary.json") : "{}";
+    const std::string name = folder_name(run);
+    return page_html("grainlab report",
+                     page_data(name, run.string(), scenario_text(run), summary, list,
+                               grading_json(run, name), "", lab_json),
+                     page_script());
+}
+
+std::string comparison_html(const std::vector<fs::path>& runs, const std::string& lab_json) {
+    std::vector<std::string> names;
+    std::string type, first, list, scenarios, gradings, compared;
+    for (const fs::path& run : runs) {
+        // The folder as given, without a trailing separator: unique where the folders are.
+        std::string name = run.lexically_normal().string();
+        while (name.size() > 1 && name.back() == '/') name.pop_back();
+        if (std::find(names.begin(), names.end(), name) != names.end())
+            throw SetupError(fmt::format("{}: given twice to compare", run.string()));
+        names.push_back(name);
+        const auto tests = tests_of(run);
+        const std::string t = test_type(tests.front().first);
+        if (type.empty()) type = t, first = name;
+        if (t != type)
+            throw SetupError(fmt::format("{}: {} tests, where {} holds {} tests: a comparison "
+                                         "shows runs of one test type",
+                                         name, t, first, type));
+        for (const auto& [dir, test] : tests)
+            list += (list.empty() ? "" : ", ") +
+                    test_json(dir, test.empty() ? name : name + " " + test);
+        scenarios +=
+            fmt::format("{}# {}\n{}", scenarios.empty() ? "" : "\n", name, scenario_text(run));
+        const std::string g = grading_json(run, name);
+        if (!g.empty()) gradings += (gradings.empty() ? "" : ", ") + g;
+        compared += (compared.empty() ? "" : ", ") + json_string(name);
+    }
+    std::string folders;
+    for (const std::string& n : names) folders += (folders.empty() ? "" : ", ") + n;
+    return page_html(
+        "grainlab comparison",
+        page_data(folders, folders, scenarios, "{}", list, gradings, compared, lab_json),
+        page_script());
 }
 
 std::string page_html(const std::string& title, const std::string& data_json,
@@ -360,6 +434,11 @@ fs::path write_report(const fs::path& run, const std::string& lab_json) {
     const fs::path out = run / "report.html";
     write_atomic(out.string(), report_html(run, lab_json));
     return out;
+}
+
+void write_comparison(const std::vector<fs::path>& runs, const fs::path& out,
+                      const std::string& lab_json) {
+    write_atomic(out.string(), comparison_html(runs, lab_json));
 }
 
 } // namespace grainlab::report

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace grainlab::report {
 
@@ -28,5 +29,18 @@ std::string report_html(const std::filesystem::path& run, const std::string& lab
 /// Writes run/report.html atomically; returns its path.
 std::filesystem::path write_report(const std::filesystem::path& run,
                                    const std::string& lab_json = "[]");
+
+/// The page comparing run folders of one test type side by side (`grainlab report A B …`):
+/// the tests of every run, each named after its folder (and its test's sub-folder), in the
+/// charts, the summary table and the snapshot views of a run's page; every run's scenario and
+/// grading curves; no fit across the runs (their Mohr–Coulomb lines and cyclic curves are on
+/// each run's own page). Throws SetupError naming the folder that is not a run folder, is
+/// given twice or holds another test type.
+std::string comparison_html(const std::vector<std::filesystem::path>& runs,
+                            const std::string& lab_json = "[]");
+
+/// Writes the comparison page to `out` atomically.
+void write_comparison(const std::vector<std::filesystem::path>& runs,
+                      const std::filesystem::path& out, const std::string& lab_json = "[]");
 
 } // namespace grainlab::report
