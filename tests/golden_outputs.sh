@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Golden outputs: short runs of the example tests (triaxial drained, undrained and bonded on the
-# quick sand, the quick direct shear, the quick clump triaxial) and the engine benchmark on both
-# shared packings must reproduce, byte for byte, the SHA-256 of history.csv and summary.json and
-# the benchmark's state_hash recorded in tests/golden_outputs.txt. A change that alters a result
+# quick sand, the quick direct shear, the quick clump triaxial), the engine benchmark on both
+# shared packings and a benchmark packing made from nothing must reproduce, byte for byte, the
+# SHA-256 of history.csv and summary.json, of the packing, and the benchmark's state_hash
+# recorded in tests/golden_outputs.txt. A change that alters a result
 # on purpose records the new values (--record) and says in its message which changed and why.
 #   golden_outputs.sh GRAINLAB GRAINLAB_BENCH WORK_DIR [--record]
 set -euo pipefail
@@ -45,6 +46,14 @@ for packing in dense20k dense80k; do
     sed -n 's/.*"state_hash": "\([0-9a-f]*\)".*/\1/p')
   echo "bench/$packing $hash" >> "$got"
 done
+
+# The benchmark's packing made from nothing (grainlab-bench --make-packing, 2,000 spheres): the
+# same spheres on any machine and thread count, and the engine's state on it after 3000 steps.
+"$bench" --make-packing made2k.xyzr.gz --particles 2000 --seed 1 --threads 2 > /dev/null 2>&1
+echo "bench/made2k.xyzr $(zcat made2k.xyzr.gz | sha256sum | cut -d' ' -f1)" >> "$got"
+hash=$("$bench" --packing made2k.xyzr.gz --steps 3000 --threads 1 2> /dev/null |
+  sed -n 's/.*"state_hash": "\([0-9a-f]*\)".*/\1/p')
+echo "bench/made2k $hash" >> "$got"
 
 if [ "$record" = "--record" ]; then
   { sed -n '/^#/p' "$golden"; cat "$got"; } > "$golden.new" && mv "$golden.new" "$golden"

@@ -1,8 +1,9 @@
 // Every scenario error names the file, the key and the accepted range, before any work; so do
-// the errors of a laboratory curve (grainlab report --lab).
+// the errors of a laboratory curve (grainlab report --lab) and of a packing file.
 #include "grainlab/base/csv_cells.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/lab_curve.hpp"
+#include "grainlab/io/packing.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
@@ -195,4 +196,33 @@ TEST(LabCurve, IsReadInSIUnitsAndItsErrorsNameTheFileTheLineAndWhatIsAccepted) {
     has(error_of("axial_strain [%],q [kPa]\n0,0\n1\n"), "line 3: 1 cells, the header names 2");
     has(error_of("axial_strain [%],q [kPa]\n0,zero\n"), "line 2: \"zero\" is not a number");
     has(error_of("axial_strain [%],q [kPa]\n"), "no rows of numbers");
+}
+
+// A packing written (the benchmark's, grainlab-bench --make-packing) reads back as it was: 13
+// significant digits, its box, plain or gzip-compressed; a malformed line names file and line.
+TEST(PackingFile, WrittenAndReadBackWithItsBox) {
+    io::Packing p;
+    p.spheres = {{{0.1, 0.2, 0.3}, 2e-3}, {{1.0 / 3.0, 2.0 / 7.0, 0.123456789012345}, 2.5e-3}};
+    p.box = std::pair{math::Vec3{0, 0, 0}, math::Vec3{0.252, 0.252, 0.19355}};
+    for (const char* name : {"packing.xyzr", "packing.xyzr.gz"}) {
+        const std::string path = ::testing::TempDir() + "grainlab-" + name;
+        io::write_packing(path, p, "made by a test");
+        const io::Packing back = io::read_packing(path);
+        ASSERT_EQ(back.spheres.size(), 2u) << name;
+        for (std::size_t k = 0; k < 2; ++k) {
+            EXPECT_NEAR(back.spheres[k].radius, p.spheres[k].radius, 1e-12 * p.spheres[k].radius);
+            EXPECT_NEAR(back.spheres[k].centre.x, p.spheres[k].centre.x, 1e-12);
+            EXPECT_NEAR(back.spheres[k].centre.z, p.spheres[k].centre.z, 1e-12);
+        }
+        ASSERT_TRUE(back.box.has_value()) << name;
+        EXPECT_NEAR(back.box->second.z, 0.19355, 1e-12);
+    }
+    const std::string bad = write("# x y z r (m)\n0 0 0 0.001\n0 0 one 0.001\n");
+    try {
+        io::read_packing(bad);
+        FAIL() << "a malformed line was read";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(bad + ":3: expected four numbers"), std::string::npos)
+            << e.what();
+    }
 }

@@ -10,7 +10,11 @@
 //       cost of one contact-list rebuild per particle for a polydisperse packing.
 //   grainlab-bench --specimen FOLDER [--rebuilds K] [--threads T]
 //       the same in a saved (dense, consolidated) specimen.
+//   grainlab-bench --make-packing FILE.xyzr.gz --particles N [--seed S] [--threads T]
+//       makes the dense-packing problem's packing: N spheres settled under gravity in its own
+//       set-up (packings.hpp, settled_packing); the same N and S give the same file anywhere.
 
+#include "grainlab/io/packing.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "packings.hpp"
 
@@ -94,6 +98,20 @@ int time_rebuilds(engine::World& world, const std::string& what, int rebuilds, i
     return 0;
 }
 
+int make_packing(const std::string& path, std::size_t count, std::uint64_t seed) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const io::Packing packing = bench::settled_packing(count, seed, [&](const std::string& m) {
+        fmt::print(stderr, "grainlab-bench: [{:5.0f} s] {}\n", seconds_since(t0), m);
+    });
+    io::write_packing(
+        path, packing,
+        fmt::format("made by grainlab-bench --make-packing --particles {} --seed {}", count, seed));
+    fmt::print("{}: {} spheres settled in {:.0f} s, box {:.4g} × {:.4g} × {:.4g} m\n", path,
+               packing.spheres.size(), seconds_since(t0), packing.box->second.x,
+               packing.box->second.y, packing.box->second.z);
+    return 0;
+}
+
 int run_size_ratio(double ratio, std::size_t count, int rebuilds, int threads) {
     const io::Packing packing = bench::polydisperse_packing(count, ratio, 12345);
     engine::World world;
@@ -139,8 +157,14 @@ int main(int argc, char** argv) {
     app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
     app.add_option("--size-ratio", ratio, "measure detection for radii from r to ratio·r")
         ->check(CLI::Range(1.0, 1000.0));
-    app.add_option("--particles", particles, "spheres for --size-ratio")
+    app.add_option("--particles", particles, "spheres for --size-ratio and --make-packing")
         ->check(CLI::PositiveNumber);
+    std::string make;
+    app.add_option("--make-packing", make,
+                   "write the benchmark's packing of --particles spheres settled under gravity "
+                   "(x y z r per line; .gz compresses)");
+    std::uint64_t seed = 1;
+    app.add_option("--seed", seed, "random seed of --make-packing");
     app.add_option("--rebuilds", rebuilds, "timed rebuilds for --size-ratio")
         ->check(CLI::PositiveNumber);
     std::string specimen;
@@ -161,6 +185,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     omp_set_num_threads(threads);
     try {
+        if (!make.empty()) return make_packing(make, particles, seed);
         if (ratio > 0.0) return run_size_ratio(ratio, particles, rebuilds, threads);
         if (!specimen.empty()) return run_specimen(specimen, rebuilds, threads);
         if (packing.empty()) {

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fmt/format.h>
 #include <map>
 #include <memory>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
@@ -184,40 +186,24 @@ void setup_dense_packing(engine::World& world, const io::Packing& packing, const
     world.add_wall(Wall("y1", PlaneWall{{0, hi.y, 0}, {0, -1, 0}}, steel));
 }
 
-io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t seed) {
-    math::Random rng(seed);
-    const double rmin = 1.0;
-    // Equal volume per octave: number density n(r) ∝ r⁻⁴; sample by inverting its CDF.
-    std::vector<double> radii(count);
-    for (double& r : radii) {
-        if (ratio <= 1.0) {
-            r = rmin;
-            continue;
-        }
-        const double u = rng.uniform();
-        const double a = std::pow(rmin, -3.0), b = std::pow(ratio * rmin, -3.0);
-        r = std::pow(a - u * (a - b), -1.0 / 3.0);
-    }
-    std::sort(radii.begin(), radii.end(), std::greater<>());
-    // r⁻⁴ seldom draws near the top size (20,000 draws at a ratio of 40 reach 21): the largest
-    // sphere is set to it, so the packing spans the whole ratio.
-    if (!radii.empty()) radii.front() = ratio > 1.0 ? ratio * rmin : rmin;
-    double volume = 0.0;
-    for (double r : radii) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    const double side = std::max(std::cbrt(volume / 0.35), 4.0 * radii.front());
+namespace {
 
-    // Random sequential addition with a hashed grid of cell 2·rmin; a sphere is registered in
-    // every cell its bounding box covers, so one look-up of the new sphere's cells finds all.
-    const double cell = 2.0 * rmin;
+/// Random sequential addition of spheres of `radii` (largest first) into the box [0, hi]: each
+/// at the first of `attempts` uniform positions where it overlaps none placed before; a sphere
+/// that finds none is left out. A hashed grid of cell 2·r_min holds each sphere in every cell
+/// its bounding box covers, so one look-up of the new sphere's cells finds all it could touch.
+io::Packing random_addition(const std::vector<double>& radii, const Vec3& hi, math::Random& rng,
+                            int attempts) {
+    const double cell = 2.0 * *std::min_element(radii.begin(), radii.end());
     auto key = [&](int x, int y, int z) {
         return (static_cast<std::int64_t>(x) * 1000003 + y) * 1000003 + z;
     };
     std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
     io::Packing out;
     for (double r : radii) {
-        for (int attempt = 0; attempt < 200; ++attempt) {
-            const Vec3 c{rng.uniform(r, side - r), rng.uniform(r, side - r),
-                         rng.uniform(r, side - r)};
+        for (int attempt = 0; attempt < attempts; ++attempt) {
+            const Vec3 c{rng.uniform(r, hi.x - r), rng.uniform(r, hi.y - r),
+                         rng.uniform(r, hi.z - r)};
             const int x0 = static_cast<int>((c.x - r) / cell),
                       x1 = static_cast<int>((c.x + r) / cell);
             const int y0 = static_cast<int>((c.y - r) / cell),
@@ -248,7 +234,86 @@ io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t 
             break;
         }
     }
-    out.box = std::pair{Vec3{0, 0, 0}, Vec3{side, side, side}};
+    out.box = std::pair{Vec3{0, 0, 0}, hi};
+    return out;
+}
+
+} // namespace
+
+io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t seed) {
+    math::Random rng(seed);
+    const double rmin = 1.0;
+    // Equal volume per octave: number density n(r) ∝ r⁻⁴; sample by inverting its CDF.
+    std::vector<double> radii(count);
+    for (double& r : radii) {
+        if (ratio <= 1.0) {
+            r = rmin;
+            continue;
+        }
+        const double u = rng.uniform();
+        const double a = std::pow(rmin, -3.0), b = std::pow(ratio * rmin, -3.0);
+        r = std::pow(a - u * (a - b), -1.0 / 3.0);
+    }
+    std::sort(radii.begin(), radii.end(), std::greater<>());
+    // r⁻⁴ seldom draws near the top size (20,000 draws at a ratio of 40 reach 21): the largest
+    // sphere is set to it, so the packing spans the whole ratio.
+    if (!radii.empty()) radii.front() = ratio > 1.0 ? ratio * rmin : rmin;
+    double volume = 0.0;
+    for (double r : radii) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double side = std::max(std::cbrt(volume / 0.35), 4.0 * radii.front());
+    return random_addition(radii, {side, side, side}, rng, 200);
+}
+
+io::Packing settled_packing(std::size_t count, std::uint64_t seed,
+                            const std::function<void(const std::string&)>& progress) {
+    math::Random rng(seed);
+    std::vector<double> radii(count);
+    for (double& r : radii) r = rng.uniform(2e-3, 3e-3);
+    std::sort(radii.begin(), radii.end(), std::greater<>());
+    double volume = 0.0;
+    for (double r : radii) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    // The footprint of the 80,000 spheres' bed, scaled with the count at the same bed depth
+    // ratio; the spheres start at a solid fraction of 0.25, which random addition reaches
+    // without a miss, so the fall before contact is short.
+    const double side = 0.252 * std::cbrt(static_cast<double>(count) / 80000.0);
+    const double height = volume / (0.25 * side * side);
+    io::Packing start = random_addition(radii, {side, side, height}, rng, 10000);
+    if (start.spheres.size() != count)
+        throw std::runtime_error(
+            fmt::format("random addition placed {} of {} spheres", start.spheres.size(), count));
+
+    engine::World world;
+    setup_dense_packing(world, start);
+    world.prepare();
+    // Settled: the spheres' mean speed below 1 mm/s (a fall of 0.05 µm per step of 6 µs).
+    double mass = 0.0;
+    for (double m : world.particles().mass) mass += m;
+    constexpr std::uint64_t block = 2000, most = 400000;
+    double speed = 0.0;
+    for (std::uint64_t steps = 0;; steps += block) {
+        world.run(block);
+        speed = std::sqrt(2.0 * world.kinetic_energy_parts().translational / mass);
+        if (progress)
+            progress(fmt::format("settling: step {}, mean speed {:.3g} m/s, {} contacts",
+                                 steps + block, speed, world.contact_count()));
+        if (speed < 1e-3) break;
+        if (steps + block >= most)
+            throw std::runtime_error(fmt::format(
+                "the packing did not settle within {} steps (mean speed {:.3g} m/s)", most, speed));
+    }
+    // The spheres in the order they were added (by id), the box's top at the highest one.
+    const engine::ParticleStore& p = world.particles();
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+    io::Packing out;
+    double top = 0.0;
+    for (std::size_t k : order) {
+        out.spheres.push_back({p.pos[k], p.radius[k]});
+        top = std::max(top, p.pos[k].z + p.radius[k]);
+    }
+    out.box = std::pair{Vec3{0, 0, 0}, Vec3{side, side, top}};
     return out;
 }
 

@@ -5,6 +5,8 @@
 #include "grainlab/io/packing.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace grainlab::bench {
@@ -31,5 +33,14 @@ std::vector<std::vector<std::size_t>> group_into_clumps(const io::Packing& packi
 /// equal solid volume per octave of size, at a solid fraction of about 0.35 (random sequential
 /// addition, largest first). For measuring the cost of contact detection against size ratio.
 io::Packing polydisperse_packing(std::size_t count, double ratio, std::uint64_t seed);
+
+/// The benchmark's packing (docs/performance.md), made from nothing: `count` spheres of radii
+/// uniform in 2–3 mm added at random to a column of the bed's footprint (0.252 m square for
+/// 80,000, scaled with the cube root of the count), then settled under gravity in the
+/// benchmark's own set-up (setup_dense_packing) until their mean speed is below 1 mm/s. The
+/// box's top is the highest sphere's. The same count and seed give the same packing, bit for
+/// bit, on any machine and thread count. `progress` gets a line every 2,000 steps.
+io::Packing settled_packing(std::size_t count, std::uint64_t seed,
+                            const std::function<void(const std::string&)>& progress = {});
 
 } // namespace grainlab::bench

@@ -1,5 +1,6 @@
 #include "grainlab/io/packing.hpp"
 
+#include "grainlab/base/atomic_file.hpp"
 #include "grainlab/base/input_file.hpp"
 
 #include <cmath>
@@ -34,6 +35,23 @@ std::optional<std::pair<math::Vec3, math::Vec3>> parse_box(const std::string& co
         if (!(in >> x)) return std::nullopt;
     return std::pair{math::Vec3{v[0], v[2], v[4]}, math::Vec3{v[1], v[3], v[5]}};
 }
+
+/// `text` as a gzip stream (zlib's deflate with the gzip wrapper).
+std::string gzip(const std::string& text, const std::string& path) {
+    z_stream z{};
+    if (deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        throw std::runtime_error(fmt::format("{}: cannot start compressing", path));
+    std::string out(deflateBound(&z, text.size()), '\0');
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+    z.avail_in = static_cast<uInt>(text.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = static_cast<uInt>(out.size());
+    const int rc = deflate(&z, Z_FINISH);
+    out.resize(z.total_out);
+    deflateEnd(&z);
+    if (rc != Z_STREAM_END) throw std::runtime_error(fmt::format("{}: compression failed", path));
+    return out;
+}
 } // namespace
 
 Packing read_packing(const std::string& path) {
@@ -62,6 +80,21 @@ Packing read_packing(const std::string& path) {
     }
     if (out.spheres.empty()) throw std::runtime_error(fmt::format("{}: no spheres", path));
     return out;
+}
+
+void write_packing(const std::string& path, const Packing& packing, const std::string& origin) {
+    std::string text = "# x y z r (m)";
+    if (packing.box) {
+        const auto& [lo, hi] = *packing.box;
+        text += fmt::format("; box {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e}", lo.x, hi.x, lo.y,
+                            hi.y, lo.z, hi.z);
+    }
+    text += fmt::format("; N {}; {}\n", packing.spheres.size(), origin);
+    for (const Sphere& s : packing.spheres)
+        text += fmt::format("{:.12e} {:.12e} {:.12e} {:.12e}\n", s.centre.x, s.centre.y, s.centre.z,
+                            s.radius);
+    const bool gz = path.size() > 3 && path.ends_with(".gz");
+    write_atomic(path, gz ? gzip(text, path) : text);
 }
 
 } // namespace grainlab::io

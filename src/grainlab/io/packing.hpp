@@ -25,4 +25,9 @@ struct Packing {
 /// Reads a packing; throws std::runtime_error naming the file and line on malformed input.
 Packing read_packing(const std::string& path);
 
+/// Writes a packing atomically as read_packing reads it, gzip-compressed when `path` ends in
+/// ".gz": the first line `# x y z r (m); box …; N …; ` and `origin` (how it was made), then one
+/// sphere a line, 13 significant digits.
+void write_packing(const std::string& path, const Packing& packing, const std::string& origin);
+
 } // namespace grainlab::io
