@@ -7,7 +7,7 @@
 #   cli_errors.sh GRAINLAB WORK_DIR
 set -uo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
-mkdir -p "$work" && cd "$work" || exit 1
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1 # a rerun starts afresh
 failed=0
 # expect_error "what" "text the error must contain" command...
 expect_error() {

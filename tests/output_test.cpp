@@ -232,6 +232,18 @@ TEST(Snapshot, APebbleCarriesItsClumpAndTheClumpsOrientation) {
     EXPECT_EQ(pebbles, 3);
 }
 
+// walls.csv names each wall index of the walls grid with its name and shape, a name with a
+// comma or a quote quoted as CSV quotes it.
+TEST(Snapshot, WallNamesTableNamesEveryIndex) {
+    World w;
+    const auto m = w.contact_models().add_material("grain", 2650.0);
+    w.contact_models().assign("grain", "grain", LinearParams::from_stiffness(1e5, 6e4, 0.5));
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, m));
+    w.add_wall(Wall("side, \"east\"", CylinderWall{{0, 0, 0}, {0, 0, 1}, 0.05, 0.1}, m));
+    EXPECT_EQ(out::wall_names_csv(w),
+              "wall,name,shape\n0,floor,plane\n1,\"side, \"\"east\"\"\",cylinder\n");
+}
+
 TEST(Snapshot, IndependentReaderFindsTheEngineState) {
     World w = bonded_lattice();
     const fs::path dir = temp_dir("grainlab-snapshot-meshio");
@@ -279,6 +291,9 @@ TEST(Snapshot, IndependentReaderFindsTheEngineState) {
         const double s = w.walls()[k].normal_stress();
         json += fmt::format("{}{:.17g}", k ? ", " : "", std::isfinite(s) ? s : 0.0);
     }
+    json += "], \"wall_names\": [";
+    for (std::size_t k = 0; k < w.walls().size(); ++k)
+        json += fmt::format("{}\"{}\"", k ? ", " : "", w.walls()[k].name());
     json += fmt::format("], \"wall_cells\": [1, 1, 1, 48], \"intact_bonds\": {}}}\n",
                         w.intact_bond_count());
     std::ofstream(dir / "expected.json") << json;

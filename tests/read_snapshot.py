@@ -4,6 +4,7 @@ engine's state that tests/output_test.cpp wrote as expected.json beside it.
 
     read_snapshot.py DIR NNNN      (exit status 0: every check held)
 """
+import csv
 import json
 import sys
 
@@ -81,6 +82,11 @@ check("cells per wall", np.bincount(wall).tolist() == expected["wall_cells"])
 close("wall stress", [stress[wall == k][0] for k in range(len(expected["walls"]))],
       expected["walls"], 1e-15, 0)
 check("some wall is loaded", max(expected["walls"]) > 0)
+# walls.csv names each index of the walls' cells.
+with open(f"{folder}/walls.csv", newline="") as f:
+    rows = list(csv.DictReader(f))
+check(f"walls.csv: {rows}", [int(r["wall"]) for r in rows] == list(range(len(expected["walls"])))
+      and [r["name"] for r in rows] == expected["wall_names"])
 
 # Cracks: where and how each bond failed.
 k = meshio.read(f"{folder}/cracks_{index}.vtu")

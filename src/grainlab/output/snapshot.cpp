@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <numbers>
+#include <variant>
 
 namespace grainlab::output {
 
@@ -261,6 +262,28 @@ VtkGrid wall_grid(const engine::World& w) {
     return g;
 }
 
+std::string wall_names_csv(const engine::World& w) {
+    // In the order of the WallShape variant.
+    static constexpr const char* shapes[] = {"plane",    "disc",   "rectangle",
+                                             "cylinder", "facets", "membrane"};
+    static_assert(std::size(shapes) == std::variant_size_v<engine::WallShape>);
+    std::string out = "wall,name,shape\n";
+    for (std::size_t k = 0; k < w.walls().size(); ++k) {
+        const engine::Wall& wall = w.walls()[k];
+        std::string name = wall.name(); // quoted, as CSV does, when it holds a comma or a quote
+        if (name.find_first_of(",\"") != std::string::npos) {
+            std::string q = "\"";
+            for (const char c : name) {
+                if (c == '"') q += '"';
+                q += c;
+            }
+            name = q + '"';
+        }
+        out += fmt::format("{},{},{}\n", k, name, shapes[wall.shape().index()]);
+    }
+    return out;
+}
+
 VtkGrid crack_grid(const engine::World& w) {
     VtkGrid g;
     std::vector<double> time, size;
@@ -327,6 +350,8 @@ void SnapshotSeries::write(const engine::World& w, double label) {
         }
         write_atomic((dir_ / (name + ".pvd")).string(), pvd_text(series));
     }
+    // The walls do not change while a test shears: the last snapshot's names stand for all.
+    write_atomic((dir_ / "walls.csv").string(), wall_names_csv(w));
 }
 
 double SnapshotSeries::last_label() const {

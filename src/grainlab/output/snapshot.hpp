@@ -7,8 +7,9 @@
 //   contacts:  touching or bonded pairs as segments between the centres, with the normal force
 //              (compression positive, tension negative), the shear force, the force vector, the
 //              bond state, the unit normal, the overlap, the contact point and whether it slides;
-//   walls:     every wall as a surface, with its normal stress and force; a membrane's nodes
-//              and elements with their displacement, strain and stress;
+//   walls:     every wall as a surface, with its index, normal stress and force; a membrane's
+//              nodes and elements with their displacement, strain and stress; walls.csv beside
+//              them names each index (its wall's name and shape);
 //   cracks:    every bond failure so far, as points; from the first snapshot with one (none for
 //              an unbonded run).
 // The pvd "timestep" of a snapshot is the label its writer gives (the triaxial test gives the
@@ -29,6 +30,8 @@ VtkGrid particle_grid(const engine::World& w,
 VtkGrid contact_grid(const engine::World& w);
 VtkGrid wall_grid(const engine::World& w);
 VtkGrid crack_grid(const engine::World& w);
+/// walls.csv: `wall,name,shape` and a row per wall, its index the walls grid's `wall` cells.
+std::string wall_names_csv(const engine::World& w);
 
 class SnapshotSeries {
   public:
