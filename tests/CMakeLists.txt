@@ -13,7 +13,7 @@ file(GLOB GRAINLAB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cp
 # name, with the fuzz harnesses' short runs): the readers and the engine's state, a few
 # minutes; `make test-sanitize` runs the whole suite so.
 set(GRAINLAB_SANITIZE_QUICK checkpoint_test scenario_test errors_test mesh_wall_test
-    membrane_test clump_test bond_test shapes_test)
+    membrane_test particle_membrane_test clump_test bond_test shapes_test)
 add_custom_target(sanitize-quick)
 foreach(test_source ${GRAINLAB_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)

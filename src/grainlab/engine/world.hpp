@@ -148,8 +148,9 @@ class World {
     /// Bonds every pair of particles of materials `a` and `b` (either order; an empty name
     /// matches every material) whose model is a bond model and whose surfaces are at most `gap`
     /// apart (gap ≤ the skin; 0 bonds touching pairs only), as PFC's `contact method bond gap`.
-    /// The bonds start free of force (docs/contact-models.md). Returns how many were made. Call on
-    /// a prepared world, at the end of preparation.
+    /// A parallel bond starts free of force, a contact bond with its linear force (k_n times the
+    /// overlap: a tension across a gap; docs/contact-models.md). Returns how many were made. Call
+    /// on a prepared world, at the end of preparation.
     std::size_t install_bonds(const std::string& a, const std::string& b, double gap);
     /// Every bond installed, intact or failed, in the order of installation.
     const std::vector<Bond>& bonds() const { return bonds_.list(); }
