@@ -4,8 +4,8 @@
 #     60 MPa, μ = 0.35) is the target (its q and ε_v curves, E50 and peak q); the calibration
 #     recovers E* and μ within 5 % in at most 40 runs and reports the loading rate, which a
 #     quasi-static test does not depend on, as not identifiable;
-#  2. a calibration stopped by SIGTERM in its search and started again ends at the answer of one
-#     never stopped, and runs no point twice;
+#  2. a calibration of two searches side by side stopped by SIGTERM in them and started again
+#     ends at the answer of one never stopped, and runs no point twice;
 #  3. Morris's screening ranks friction first for the peak deviator and the modulus first for
 #     E50, the loading rate last for both;
 # and each calibration's report.html draws what it claims, in headless Chromium
@@ -112,8 +112,9 @@ cat > resume.toml <<'EOF'
 [calibration]
 scenario = "triaxial-small.toml"
 output = "whole"
-runs = 12
-noise = "none" # no floor: the search runs on to its budget, and is stopped within it
+runs = 16
+searches = 2   # side by side from two design points: each keeps its path when continued
+noise = "none" # no floor: the searches run on to their budget, and are stopped within it
 [[parameter]]
 key = "material.friction"
 range = [0.2, 0.6]
@@ -123,10 +124,10 @@ EOF
 "$grainlab" calibrate resume.toml --workers 2 --quiet > whole.log
 "$grainlab" calibrate resume.toml --workers 2 --quiet --out stopped > stopped.log &
 pid=$!
-# Stop it in its search: once seven runs are in its journal (the design's four and three of the
-# search; its first line is the fingerprint).
+# Stop it in its searches: once eight runs are in its journal (the design's four and four of the
+# searches; its first line is the fingerprint).
 for _ in $(seq 900); do
-  [ -f stopped/journal.jsonl ] && [ "$(wc -l < stopped/journal.jsonl)" -ge 8 ] && break
+  [ -f stopped/journal.jsonl ] && [ "$(wc -l < stopped/journal.jsonl)" -ge 9 ] && break
   sleep 0.2
 done
 kill -TERM "$pid"
@@ -139,7 +140,8 @@ grep -q "continuing:" continued.log
 python3 - <<'EOF'
 import json
 a, b = json.load(open("whole/summary.json")), json.load(open("stopped/summary.json"))
-for key in ("parameters", "misfit", "targets", "runs_used"):
+assert a["searches"] == 2, a["searches"]
+for key in ("parameters", "misfit", "targets", "runs_used", "search_stopped"):
     assert a[key] == b[key], "%s: %r uninterrupted, %r interrupted and continued" % (key, a[key], b[key])
 lines = [json.loads(l) for l in open("stopped/journal.jsonl")][1:]
 points = [(tuple(l["u"]), l["specimen"]) for l in lines]
