@@ -9,7 +9,7 @@ set -euo pipefail
 grainlab=$1 work=$2 source=$(cd "$(dirname "$0")/.." && pwd)
 mkdir -p "$work" && cd "$work"
 "$grainlab" run "$source/examples/quick/triaxial.toml" --out run --overwrite \
-  --set 'test.confining=["100 kPa", "200 kPa"]' --set 'test.final_strain="3 %"' \
+  --set 'test.confining=["100 kPa", "200 kPa"]' --set 'test.final_strain="6 %"' \
   --set 'output.snapshot_every="1 %"'
 test -s run/report.html
 rm run/report.html

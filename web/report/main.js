@@ -312,6 +312,21 @@ function fabricCharts(tests) {
   c.update();
 }
 
+/// The line q = M p′ through the tests' ultimate states (their residual: the mean over their
+/// last 2 % of strain), M the mean of their stress ratios 6 sin φ_res / (3 − sin φ_res): the
+/// critical-state line where the tests reached that state. None without a residual, or across
+/// runs compared (a line belongs to one run's tests).
+function ultimateLine(tests, sheared) {
+  const ultimate = tests.filter((t) => t.summary.residual_friction_angle_deg != null);
+  if (ultimate.length === 0 || compared) return [];
+  const ratio = (phi) => { const s = Math.sin((phi * Math.PI) / 180); return (6 * s) / (3 - s); };
+  const m = ultimate.reduce((sum, t) => sum + ratio(t.summary.residual_friction_angle_deg), 0) /
+    ultimate.length;
+  const pmax = Math.max(...sheared.map((h) => Math.max(...col(h, "p_eff")))) / 1e3;
+  return [{ label: `ultimate states: q = ${m.toFixed(3)} p′`,
+            x: [0, pmax], y: [0, m * pmax], colour: "#000", dash: [6, 4] }];
+}
+
 function triaxialCharts(tests) {
   const sheared = tests.map(shearing);
   const per = (f) => tests.map((t, k) => ({ label: t.name, ...f(sheared[k]) }));
@@ -327,8 +342,10 @@ function triaxialCharts(tests) {
                                  ? col(sheared[k], "axial_strain").map(() => 0)
                                  : pct(col(sheared[k], "volumetric_strain")) })));
   overlayLab("ev", columns("axial_strain", "volumetric_strain"), 100, 100);
-  chart("path", "Effective stress path", "p′ [kPa]", "q [kPa]",
-        per((h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })));
+  chart("path", "Effective stress path (dashed: through the ultimate states)", "p′ [kPa]",
+        "q [kPa]",
+        [...per((h) => ({ x: kpa(col(h, "p_eff")), y: kpa(col(h, "q")) })),
+         ...ultimateLine(tests, sheared)]);
   overlayLab("path", columns("p_eff", "q"), 1e-3, 1e-3);
   // The stress ratio η = q/p′ and the mobilised friction angle sin φ_mob = (σ′1 − σ′3)/(σ′1 + σ′3).
   chart("eta", "Stress ratio", "axial strain ε_a [%]", "η = q / p′",

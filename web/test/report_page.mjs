@@ -115,9 +115,21 @@ try {
       check(`modulus reduction chart: ${curve} pixels of its curve`, curve > 100);
     }
   } else {
-    for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "path", "eta", "phimob"])
+    for (const id of shear ? ["tau", "dv", "ratio", "sn", "n"] : ["q", "ev", "eta", "phimob"])
       check(`chart ${id}: ${state.charts[id]} points, want ${shearRows}`,
             String(state.charts[id]) === String(shearRows));
+    if (!shear) {
+      // The paths, and the line of the ultimate states (two points, black, dashed) when a test
+      // has a residual.
+      const ultimate = tests.some((t) =>
+        JSON.parse(readFileSync(`${t}/summary.json`, "utf8")).residual_friction_angle_deg != null);
+      check(`chart path: ${state.charts.path} points, want ${shearRows}${ultimate ? " and 2" : ""}`,
+            String(state.charts.path) === String([...shearRows, ...(ultimate ? [2] : [])]));
+      if (ultimate) {
+        const black = await inkOf("#chart-path", [0, 0, 0]);
+        check(`chart path: ${black} pixels of the ultimate states' line`, black > 50);
+      }
+    }
     check(`chart cn: ${state.charts.cn} points, want ${shearRows} twice`,
           String(state.charts.cn) === String(shearRows.flatMap((n) => [n, n])));
   }
