@@ -57,6 +57,11 @@ TEST(ParticleMembrane, RefusesALatticeThatCannotCloseOrLetsSoilThrough) {
         }
         return std::string("no error");
     };
+    EXPECT_NE(message([] { lab::cylinder_lattice(0.025, 0, 0.1, 0.02, "membrane.radius"); })
+                  .find("membrane.radius = 20 mm: the membrane spheres must be positive and "
+                        "smaller than half the radius of the cylinder their centres lie on "
+                        "(12.5 mm)"),
+              std::string::npos);
     // A ring of 25 mm holds 7 spheres of 10 mm radius.
     EXPECT_NE(message([] {
                   lab::cylinder_lattice(0.025, 0, 0.1, 0.01, "membrane.radius");

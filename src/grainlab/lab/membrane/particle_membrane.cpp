@@ -11,11 +11,13 @@ namespace grainlab::lab {
 
 using engine::Vec3;
 
+double MembraneLattice::half_turn_chord() const {
+    return 2.0 * axis_radius * std::sin(0.5 * std::numbers::pi / static_cast<double>(per_ring));
+}
+
 double MembraneLattice::diagonal() const {
-    // A diagonal neighbour is half a ring spacing round (a chord of π/n) and a pitch up.
-    const double half_chord =
-        2.0 * axis_radius * std::sin(0.5 * std::numbers::pi / static_cast<double>(per_ring));
-    return std::hypot(half_chord, pitch);
+    // A diagonal neighbour is half a ring spacing round and a pitch up.
+    return std::hypot(half_turn_chord(), pitch);
 }
 
 double MembraneLattice::largest_gap() const {
@@ -33,9 +35,10 @@ MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
                                  double sphere_radius, const char* key) {
     const double r = sphere_radius;
     if (!(r > 0.0) || !(axis_radius > 2.0 * r))
-        throw SetupError(fmt::format("{} = {:.4g} mm: the membrane spheres must be smaller than a "
-                                     "quarter of the specimen's diameter ({:.4g} mm)",
-                                     key, 1e3 * r, 1e3 * axis_radius));
+        throw SetupError(fmt::format("{} = {:.4g} mm: the membrane spheres must be positive and "
+                                     "smaller than half the radius of the cylinder their centres "
+                                     "lie on ({:.4g} mm)",
+                                     key, 1e3 * r, 0.5e3 * axis_radius));
     // As many as fit: the chord 2R sin(π/n) between neighbours at least 2r.
     const auto n =
         static_cast<std::size_t>(std::floor(std::numbers::pi / std::asin(r / axis_radius)));
@@ -54,9 +57,7 @@ MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
     l.axis_radius = axis_radius;
     l.spacing = 2.0 * axis_radius * std::sin(std::numbers::pi / static_cast<double>(n));
     l.sphere_radius = 0.5 * l.spacing;
-    const double half_chord =
-        2.0 * axis_radius * std::sin(0.5 * std::numbers::pi / static_cast<double>(n));
-    l.pitch = std::sqrt(l.spacing * l.spacing - half_chord * half_chord);
+    l.pitch = std::sqrt(l.spacing * l.spacing - l.half_turn_chord() * l.half_turn_chord());
     const double height = top - bottom;
     if (!(height >= l.pitch))
         throw SetupError(fmt::format("{} = {:.4g} mm: the membrane's height ({:.4g} mm between "
@@ -123,18 +124,17 @@ std::size_t ParticleMembrane::index(const engine::World& world, std::size_t k) {
 }
 
 void ParticleMembrane::apply_pressure(engine::World& world, double p) {
+    for (std::size_t k = 0; k < id_.size(); ++k) index(world, k); // at_ up to date
     std::fill(load_.begin(), load_.end(), Vec3{});
     const engine::ParticleStore& ps = world.particles();
     for (const auto& [a, b, c] : lattice_.triangles) {
-        const Vec3 xa = ps.pos[index(world, a)], xb = ps.pos[index(world, b)],
-                   xc = ps.pos[index(world, c)];
+        const Vec3 xa = ps.pos[at_[a]], xb = ps.pos[at_[b]], xc = ps.pos[at_[c]];
         // A n / 3 of the triangle where it is now: the load follows the membrane.
         const Vec3 share = math::cross(xb - xa, xc - xa) * (-p / 6.0);
         load_[a] += share, load_[b] += share, load_[c] += share;
     }
     engine::ParticleStore& out = world.particles();
-    for (std::size_t k = 0; k < id_.size(); ++k)
-        out.set_external_load(index(world, k), load_[k], Vec3{});
+    for (std::size_t k = 0; k < id_.size(); ++k) out.set_external_load(at_[k], load_[k], Vec3{});
 }
 
 } // namespace grainlab::lab

@@ -26,6 +26,8 @@ struct MembraneLattice {
     /// Corners by lattice index, counter-clockwise seen from outside (outward normals).
     std::vector<std::array<std::uint32_t, 3>> triangles;
 
+    /// The chord of half a ring spacing's turn, 2R sin(π/2n) [m].
+    double half_turn_chord() const;
     /// The distance between the centres of diagonal neighbours (in adjacent rings) [m].
     double diagonal() const;
     /// The largest gap between two neighbours' surfaces, ring or diagonal (0 up to round-off:
