@@ -87,6 +87,7 @@ void write_checkpoint(const std::filesystem::path& dir, const Completed<Row, Out
     w.pod(static_cast<std::uint64_t>(done.history.size()));
     for (std::size_t i = 0; i < done.history.size(); ++i)
         lab::save_results(os, done.history[i], done.outcome[i]);
+    test.save_layout(os);
     world.save_state(os);
     test.save(os);
     w.pod(checkpoint_checksum(os.view()));
@@ -154,6 +155,7 @@ template <class Test>
 bool restore_and_run(Test& test, engine::World& world, std::istream& saved,
                      const std::string& checkpoint, bool restoring, Log& log) {
     if (restoring) {
+        test.restore_layout(saved, checkpoint);
         world.load_state(saved, checkpoint);
         test.restore(saved, checkpoint);
         log.detail(fmt::format("  restored at step {} ({:.4g} s simulated)", world.step_count(),

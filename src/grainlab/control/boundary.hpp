@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cstddef>
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 namespace grainlab::control {
@@ -38,6 +40,12 @@ class Boundary {
     /// The servos' state, for checkpoints.
     virtual std::vector<double> servo_state() const = 0;
     virtual void set_servo_state(const std::vector<double>& s) = 0;
+    /// What the boundary added to the world after it was built (a membrane's spheres), for
+    /// checkpoints: written before the world's state, and rebuilt in a world built afresh
+    /// before that world loads its state. Nothing for a boundary that adds nothing.
+    virtual void save_layout(const engine::World& /*w*/, std::ostream& /*os*/) const {}
+    virtual void restore_layout(engine::World& /*w*/, std::istream& /*is*/,
+                                const std::string& /*what*/) {}
 };
 
 /// What a triaxial boundary measures over its current geometry, compression positive.

@@ -787,6 +787,24 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> World::touching_pairs() con
     return out;
 }
 
+World::ContactSum World::contacts_from(std::size_t i, MaterialIndex from) const {
+    const PairContacts& pc = contacts_.pairs();
+    ContactSum sum;
+    // Pairs i owns carry their load on the other piece; the transposed row, the loads on i.
+    for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p) {
+        if (pc.touching[p] != 1 || p_.material[pc.other[p]] != from) continue;
+        sum.force -= pc.on_other[pc.in_slot[p]].force;
+        ++sum.contacts;
+    }
+    for (std::uint32_t q = pc.in_start[i]; q < pc.in_start[i + 1]; ++q) {
+        const Vec3& f = pc.on_other[q].force;
+        if (p_.material[pc.in_owner[q]] != from || f == Vec3{}) continue;
+        sum.force += f;
+        ++sum.contacts;
+    }
+    return sum;
+}
+
 std::vector<ContactReport> World::contact_reports() const {
     std::vector<ContactReport> out;
     out.reserve(contacts_.active_pairs());
@@ -831,6 +849,7 @@ double World::unbalanced_force_ratio() const {
     for (std::size_t i = 0; i < p_.size(); ++i) {
         Vec3 f = p_.force[i] + p_.mass[i] * settings_.gravity;
         if (!p_.ext_force.empty()) f += p_.ext_force[i];
+        if (!p_.fixed.empty()) f -= held(p_.fixed[i], 0, f); // the fixation takes it
         if (!p_.is_pebble(i)) unbalanced += math::norm(f);
         for (std::uint32_t p = contacts_.pairs().row_start[i];
              p < contacts_.pairs().row_start[i + 1]; ++p) {

@@ -193,12 +193,21 @@ class World {
     double strain_energy() const;
     /// −Σ m g·x.
     double gravitational_energy() const;
-    /// Unbalanced-force ratio: mean |resultant force| / mean |contact force| (PFC's ratio).
+    /// Unbalanced-force ratio: mean |resultant force| / mean |contact force| (PFC's ratio); a
+    /// fixed velocity component's force is the fixation's, not unbalanced.
     double unbalanced_force_ratio() const;
     /// Shear spring force stored for the pair of IDs (a→b orientation); zero if not touching.
     Vec3 shear_force(ParticleId a, ParticleId b) const;
     /// Total contact force on particle `id` from the last force evaluation.
     Vec3 contact_force(ParticleId id) const { return p_.force[p_.index_of(id)]; }
+    /// The force on particle i (array index) from the touching particles of material `from` at
+    /// the last force evaluation, and how many touch it: what a boundary of particles (a
+    /// membrane) measures of the soil. Allocates nothing, so it may run every step.
+    struct ContactSum {
+        Vec3 force{};
+        std::uint32_t contacts = 0;
+    };
+    ContactSum contacts_from(std::size_t i, MaterialIndex from) const;
 
     /// Array indices (i, j) of the touching particle pairs of the last force evaluation.
     std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;

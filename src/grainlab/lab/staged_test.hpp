@@ -43,6 +43,11 @@ class StagedTest {
         }
     }
     bool finished() const { return stage_ == Stage::done; }
+    /// What the test added to its world after it was built (its boundary's layout,
+    /// control::Boundary::save_layout), for checkpoints: written before the world's state and
+    /// rebuilt before a world built afresh loads it. Nothing by default.
+    virtual void save_layout(std::ostream& /*os*/) const {}
+    virtual void restore_layout(std::istream& /*is*/, const std::string& /*what*/) {}
     const Outcome& outcome() const { return outcome_; }
     const std::vector<Row>& history() const { return history_; }
     double d50() const { return grains_.d50; }

@@ -104,6 +104,16 @@ CellStresses Cell::hold_platens(World& w, double target) {
     return s;
 }
 
+CellStresses Cell::hold_platens_together(World& w, double target) {
+    const CellStresses s = wall_stresses(w);
+    const double k = 0.5 * (w.wall(walls_.top).stiffness() + w.wall(walls_.bottom).stiffness());
+    // Half each: the platens together close at the speed one would.
+    const double v =
+        0.5 * servos_[0].speed(s.axial(), target, end_area(), k, w.timestep(), settings(w));
+    set_axial(w, v, v);
+    return s;
+}
+
 void Cell::close_platens(World& w, double strain_rate, double h0) {
     const double v = 0.5 * strain_rate * h0;
     set_axial(w, -v, -v);

@@ -73,6 +73,10 @@ class Cell : public control::TriaxialBoundary {
     // For a boundary that replaces the lateral walls (a membrane) and keeps the platens:
     /// The platens servo-controlled to `target`; the stresses read to do so.
     CellStresses hold_platens(engine::World& w, double target);
+    /// The platens servo-controlled together to the mean axial stress `target`, closing or
+    /// opening half each (no rigid drift where something besides the platens, a membrane tied
+    /// to them, carries part of the soil's axial load); the stresses read to do so.
+    CellStresses hold_platens_together(engine::World& w, double target);
     /// The platens close at the speed of an engineering axial strain rate of the height h0,
     /// half each.
     void close_platens(engine::World& w, double strain_rate, double h0);

@@ -170,6 +170,10 @@ class CyclicTriaxialTest : public StagedTest<CyclicRow, CyclicOutcome> {
     /// into a test built the same way on the restored world.
     void save(std::ostream& os) const;
     void restore(std::istream& is, const std::string& what);
+    void save_layout(std::ostream& os) const override { boundary_.save_layout(w_, os); }
+    void restore_layout(std::istream& is, const std::string& what) override {
+        boundary_.restore_layout(w_, is, what);
+    }
 
   private:
     /// What one cycle gathers step by step.

@@ -73,11 +73,12 @@ void MembraneCell::place(World& w) {
 
 void MembraneCell::control_pressure(World& w, double target, double lateral) {
     MembraneWall& m = *w.wall(sleeve_).membrane();
-    if (spec_.control == SleeveControl::pressure) {
+    if (spec_.pressure.control == MembraneControl::pressure) {
         m.pressure = target;
         return;
     }
-    m.pressure = std::clamp(m.pressure + spec_.servo_gain * (target - lateral), 0.0, 3.0 * target);
+    m.pressure =
+        std::clamp(m.pressure + spec_.pressure.servo_gain * (target - lateral), 0.0, 3.0 * target);
 }
 
 control::HeldStresses MembraneCell::hold(World& w, double target) {
@@ -148,7 +149,8 @@ control::TriaxialStresses MembraneCell::shear_undrained(World& w, double strain_
     const double area = w.wall(sleeve_).area();
     const double closing = strain_rate * h0 * end_area(w) * w.timestep();
     const double excess = volume - (closed_volume(m, bottom_, top_) - closing);
-    mw.pressure = std::max(0.0, mw.pressure - spec_.volume_gain * k * excess / (area * area));
+    mw.pressure =
+        std::max(0.0, mw.pressure - spec_.pressure.volume_gain * k * excess / (area * area));
     return t;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <numbers>
 
 namespace grainlab::lab {
@@ -31,15 +32,27 @@ double MembraneLattice::hole_radius() const {
     return a * d * d / (4.0 * area) - sphere_radius;
 }
 
-MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
-                                 double sphere_radius, const char* key) {
-    const double r = sphere_radius;
+namespace {
+/// sin(π/n) and the pitch per unit axis radius of a ring of n touching spheres whose diagonal
+/// neighbours touch too: 2 √(sin²(π/n) − sin²(π/2n)).
+double ring_sine(std::size_t n) {
+    return std::sin(std::numbers::pi / static_cast<double>(n));
+}
+double unit_pitch(std::size_t n) {
+    const double s = ring_sine(n), h = std::sin(0.5 * std::numbers::pi / static_cast<double>(n));
+    return 2.0 * std::sqrt(s * s - h * h);
+}
+
+void check_radius(double r, double axis_radius, const char* key) {
     if (!(r > 0.0) || !(axis_radius > 2.0 * r))
         throw SetupError(fmt::format("{} = {:.4g} mm: the membrane spheres must be positive and "
                                      "smaller than half the radius of the cylinder their centres "
                                      "lie on ({:.4g} mm)",
                                      key, 1e3 * r, 0.5e3 * axis_radius));
-    // As many as fit: the chord 2R sin(π/n) between neighbours at least 2r.
+}
+
+/// As many spheres of radius r as fit round the cylinder of `axis_radius`; at least 12.
+std::size_t ring_count(double r, double axis_radius, const char* key) {
     const auto n =
         static_cast<std::size_t>(std::floor(std::numbers::pi / std::asin(r / axis_radius)));
     if (n < 12)
@@ -49,21 +62,24 @@ MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
                                      "radius below {:.4g} mm)",
                                      key, 1e3 * r, 1e3 * axis_radius, n,
                                      1e3 * axis_radius * std::sin(std::numbers::pi / 12)));
-    // The spheres grow to touch along the ring (a contact bond across a gap would pull its
-    // pair together at once), and the rings are as far apart as makes the diagonal
-    // neighbours touch too: every bond starts at its rest length.
+    return n;
+}
+
+[[noreturn]] void too_low(double r, double height, const char* key) {
+    throw SetupError(fmt::format("{} = {:.4g} mm: the membrane's height ({:.4g} mm between "
+                                 "its end rings' centres) holds fewer than two rings",
+                                 key, 1e3 * r, 1e3 * height));
+}
+} // namespace
+
+MembraneLattice ring_lattice(std::size_t n, double axis_radius, double bottom, std::size_t rings) {
     MembraneLattice l;
     l.per_ring = n;
+    l.rings = rings;
     l.axis_radius = axis_radius;
-    l.spacing = 2.0 * axis_radius * std::sin(std::numbers::pi / static_cast<double>(n));
+    l.spacing = 2.0 * axis_radius * ring_sine(n);
     l.sphere_radius = 0.5 * l.spacing;
-    l.pitch = std::sqrt(l.spacing * l.spacing - l.half_turn_chord() * l.half_turn_chord());
-    const double height = top - bottom;
-    if (!(height >= l.pitch))
-        throw SetupError(fmt::format("{} = {:.4g} mm: the membrane's height ({:.4g} mm between "
-                                     "its end rings' centres) holds fewer than two rings",
-                                     key, 1e3 * r, 1e3 * height));
-    l.rings = static_cast<std::size_t>(std::floor(height / l.pitch * (1 + 1e-12))) + 1;
+    l.pitch = axis_radius * unit_pitch(n);
     const double dtheta = 2.0 * std::numbers::pi / static_cast<double>(n);
     for (std::size_t j = 0; j < l.rings; ++j)
         for (std::size_t i = 0; i < n; ++i) {
@@ -83,6 +99,45 @@ MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
         }
     }
     return l;
+}
+
+MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
+                                 double sphere_radius, const char* key) {
+    check_radius(sphere_radius, axis_radius, key);
+    // The spheres grow to touch along the ring (a contact bond across a gap would pull its
+    // pair together at once), and the rings are as far apart as makes the diagonal
+    // neighbours touch too: every bond starts at its rest length.
+    const std::size_t n = ring_count(sphere_radius, axis_radius, key);
+    const double height = top - bottom, pitch = axis_radius * unit_pitch(n);
+    if (!(height >= pitch)) too_low(sphere_radius, height, key);
+    const auto rings = static_cast<std::size_t>(std::floor(height / pitch * (1 + 1e-12))) + 1;
+    return ring_lattice(n, axis_radius, bottom, rings);
+}
+
+MembraneLattice fitted_lattice(double soil_radius, double bottom, double top, double sphere_radius,
+                               const char* key) {
+    check_radius(sphere_radius, soil_radius + sphere_radius, key);
+    // For n spheres a ring, r = R sin(π/n) and the pitch is R p(n): the rings fill the height
+    // H = 2r + (m − 1) p exactly for R = H / (2 sin(π/n) + (m − 1) p(n)); the most rings m
+    // that keep the inner surface R − r outside the soil give the smallest gap. Of the ring
+    // sizes whose r is within 10 % of the one asked for, the smallest gap wins.
+    const std::size_t n0 = ring_count(sphere_radius, soil_radius + sphere_radius, key);
+    const double height = top - bottom;
+    MembraneLattice best;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t n = std::max<std::size_t>(12, n0 * 4 / 5); n <= n0 * 5 / 4 + 1; ++n) {
+        const double s = ring_sine(n), p = unit_pitch(n);
+        const double least = soil_radius / (1.0 - s); // the axis radius that touches the soil
+        const double steps = std::floor((height / least - 2.0 * s) / p);
+        if (steps < 1.0) continue;
+        const double axis = height / (2.0 * s + steps * p);
+        const double r = axis * s, gap = axis - r - soil_radius;
+        if (std::fabs(r / sphere_radius - 1.0) > 0.1 || !(gap >= 0.0) || gap >= best_gap) continue;
+        best_gap = gap;
+        best = ring_lattice(n, axis, bottom + r, static_cast<std::size_t>(steps) + 1);
+    }
+    if (best.centre.empty()) too_low(sphere_radius, height - 2.0 * sphere_radius, key);
+    return best;
 }
 
 void check_membrane_holds(const MembraneLattice& lattice, double smallest_radius, const char* key) {
@@ -108,10 +163,18 @@ double bond_normal_stiffness(double young_thickness, double shear_ratio) {
 }
 
 ParticleMembrane::ParticleMembrane(engine::World& world, const MembraneLattice& lattice,
-                                   engine::MaterialIndex material)
+                                   engine::MaterialIndex material,
+                                   const std::vector<engine::ParticleId>& ids)
     : lattice_(lattice), load_(lattice.centre.size()) {
-    for (const Vec3& c : lattice.centre)
-        id_.push_back(world.add_sphere(c, lattice.sphere_radius, material));
+    if (!ids.empty() && ids.size() != lattice.centre.size())
+        throw SetupError(fmt::format("a saved particle membrane has {} sphere IDs for its {} "
+                                     "lattice sites",
+                                     ids.size(), lattice.centre.size()));
+    for (std::size_t k = 0; k < lattice.centre.size(); ++k) {
+        const Vec3& c = lattice.centre[k];
+        id_.push_back(ids.empty() ? world.add_sphere(c, lattice.sphere_radius, material)
+                                  : world.add_sphere(ids[k], c, lattice.sphere_radius, material));
+    }
     at_.assign(id_.size(), 0);
 }
 
@@ -135,6 +198,58 @@ void ParticleMembrane::apply_pressure(engine::World& world, double p) {
     }
     engine::ParticleStore& out = world.particles();
     for (std::size_t k = 0; k < id_.size(); ++k) out.set_external_load(at_[k], load_[k], Vec3{});
+}
+
+namespace {
+/// x moved towards the z axis by d.
+Vec3 inward(const Vec3& x, double d) {
+    const double rho = std::hypot(x.x, x.y);
+    const double f = (rho - d) / rho;
+    return {x.x * f, x.y * f, x.z};
+}
+} // namespace
+
+double ParticleMembrane::ring_area(const engine::World& world, std::size_t j) {
+    const engine::ParticleStore& p = world.particles();
+    const std::size_t n = lattice_.per_ring;
+    double twice = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 a = inward(p.pos[index(world, j * n + i)], lattice_.sphere_radius);
+        const Vec3 b = inward(p.pos[index(world, j * n + (i + 1) % n)], lattice_.sphere_radius);
+        twice += a.x * b.y - a.y * b.x;
+    }
+    return 0.5 * twice;
+}
+
+double ParticleMembrane::enclosed_volume(const engine::World& world, double bottom, double top) {
+    for (std::size_t k = 0; k < id_.size(); ++k) index(world, k); // at_ up to date
+    const engine::ParticleStore& p = world.particles();
+    const double r = lattice_.sphere_radius;
+    const auto x = [&](std::uint32_t k) { return inward(p.pos[at_[k]], r); };
+    // Divergence theorem: V = Σ x_a · (x_b × x_c) / 6 over the outward-facing triangles, the
+    // caps as fans about their ring's centroid (the top facing up, the bottom down).
+    double six = 0.0;
+    for (const auto& [a, b, c] : lattice_.triangles)
+        six += math::dot(x(a), math::cross(x(b), x(c)));
+    const std::size_t n = lattice_.per_ring, last = lattice_.rings - 1;
+    const auto cap = [&](std::size_t j) {
+        Vec3 centroid{};
+        for (std::size_t i = 0; i < n; ++i) centroid += x(static_cast<std::uint32_t>(j * n + i));
+        centroid = centroid * (1.0 / static_cast<double>(n));
+        double sum = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            sum += math::dot(centroid,
+                             math::cross(x(static_cast<std::uint32_t>(j * n + i)),
+                                         x(static_cast<std::uint32_t>(j * n + (i + 1) % n))));
+        return sum;
+    };
+    six += cap(last) - cap(0);
+    double z_bottom = 0.0, z_top = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        z_bottom += p.pos[at_[i]].z, z_top += p.pos[at_[last * n + i]].z;
+    z_bottom /= static_cast<double>(n), z_top /= static_cast<double>(n);
+    return six / 6.0 + ring_area(world, 0) * (z_bottom - bottom) +
+           ring_area(world, last) * (top - z_top);
 }
 
 } // namespace grainlab::lab

@@ -48,6 +48,20 @@ struct MembraneLattice {
 MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
                                  double sphere_radius, const char* key);
 
+/// The lattice of `rings` rings of n touching spheres on the cylinder of `axis_radius`, the
+/// first ring's centres at z = `bottom`, the rings as far apart as makes diagonal neighbours
+/// touch.
+MembraneLattice ring_lattice(std::size_t n, double axis_radius, double bottom, std::size_t rings);
+
+/// The lattice of spheres of about `sphere_radius` (within 10 %) between two platens at z =
+/// `bottom` and `top` around a specimen of radius `soil_radius`: the end rings touch the
+/// platens, every neighbour touches, and the spheres' inner surface lies as little outside the
+/// specimen as the choice of sphere size allows (the axis radius and the ring size are chosen
+/// so that the rings fill the height exactly). Throws SetupError, naming `key`, as
+/// cylinder_lattice.
+MembraneLattice fitted_lattice(double soil_radius, double bottom, double top, double sphere_radius,
+                               const char* key);
+
 /// Throws SetupError, naming `key`, when a soil particle of `smallest_radius` could pass
 /// between the membrane spheres (through a lattice hole).
 void check_membrane_holds(const MembraneLattice& lattice, double smallest_radius, const char* key);
@@ -68,9 +82,11 @@ double bond_normal_stiffness(double young_thickness, double shear_ratio);
 /// The membrane's spheres in a World, and the follower load of the cell pressure on them.
 class ParticleMembrane {
   public:
-    /// Adds the lattice's spheres to `world` as `material`.
+    /// Adds the lattice's spheres to `world` as `material`, with the next free IDs or, to
+    /// rebuild a saved membrane, with `ids`.
     ParticleMembrane(engine::World& world, const MembraneLattice& lattice,
-                     engine::MaterialIndex material);
+                     engine::MaterialIndex material,
+                     const std::vector<engine::ParticleId>& ids = {});
 
     /// Sets each membrane sphere's external force to its share of the pressure difference `p`
     /// (outside less inside, Pa; a cell pressure is positive and pushes inward) over the
@@ -81,6 +97,14 @@ class ParticleMembrane {
     const std::vector<engine::ParticleId>& ids() const { return id_; }
     /// The array index of lattice sphere k now (the World reorders its particles).
     std::size_t index(const engine::World& world, std::size_t k);
+
+    /// The volume inside the spheres' inner surface between the platens at z = `bottom` and
+    /// `top`: the closed surface of the lattice triangles and the end rings' caps, every centre
+    /// moved inward (towards the axis) by the sphere radius, and the bands of the inner
+    /// surface's end rings out to the platens (the end rings' centres lie a radius from them).
+    double enclosed_volume(const engine::World& world, double bottom, double top);
+    /// The area inside the inner surface of ring j (its centres moved inward by the radius).
+    double ring_area(const engine::World& world, std::size_t j);
 
   private:
     MembraneLattice lattice_;

@@ -9,21 +9,41 @@
 
 namespace grainlab::lab {
 
-/// How the sleeve's pressure is set while it holds the specimen: the cell pressure itself, as
-/// in a lab cell, or servo-adjusted so that the particles' normal stress on the sleeve is the
-/// target (the rule of a PFC–FLAC sleeve held within 1 %).
-enum class SleeveControl { pressure, servo };
+/// How a flexible boundary's pressure is set while it holds the specimen: the cell pressure
+/// itself, as in a lab cell, or servo-adjusted so that the soil's normal stress on it is the
+/// target (the rule of a PFC–FLAC sleeve held within 1 %, and of the embankment-fill study's
+/// particle membrane). Shared by the sleeve and the membrane of bonded spheres.
+enum class MembraneControl { pressure, servo };
+
+struct PressureControl {
+    MembraneControl control = MembraneControl::servo;
+    /// The fraction of the stress error the pressure servo corrects per step.
+    double servo_gain = 0.01;
+    /// Undrained: the fraction of the volume error the pressure servo corrects per step.
+    double volume_gain = 5e-4;
+
+    template <class K, class Self>
+    static void keys(K& k, Self& s) {
+        using io::Dimension;
+        k.choice("control", s.control,
+                 io::Choices<MembraneControl>{{"servo", MembraneControl::servo},
+                                              {"pressure", MembraneControl::pressure}},
+                 "servo: the pressure adjusted so that the soil's stress on the membrane is σ3; "
+                 "pressure: the pressure is σ3, as in a lab cell");
+        k.number("servo_gain", s.servo_gain, Dimension::none, 1e-5, 0.5, "[1e-5, 0.5]",
+                 "the fraction of the stress error the pressure servo corrects per step");
+        k.number("volume_gain", s.volume_gain, Dimension::none, 1e-4, 1.0, "[1e-4, 1]",
+                 "undrained: the fraction of the volume error the pressure servo corrects per "
+                 "step (the pressure for it from the membrane's contact stiffness)");
+    }
+};
 
 struct SleeveSpec {
     /// A latex-like sleeve: E 1.4 MPa, ν 0.49, 0.5 mm thick, 930 kg/m³; damping 0.5 so that
     /// its light nodes come to rest with the specimen (docs/membrane.md).
     engine::MembraneMaterial material{1.4e6, 0.49, 0.5e-3, 930.0, 0.5};
     double mesh_size = 0.0; ///< target element edge [m]; 0: the particles' mean diameter
-    SleeveControl control = SleeveControl::servo;
-    /// The fraction of the stress error the pressure servo corrects per step.
-    double servo_gain = 0.01;
-    /// Undrained: the fraction of the volume error the pressure servo corrects per step.
-    double volume_gain = 5e-4;
+    PressureControl pressure;
     /// The nodes' inertial masses raised so that the sleeve never sets the time step
     /// (engine::Membrane::scale_inertia); false: real masses.
     bool scaled_inertia = true;
@@ -48,16 +68,7 @@ struct SleeveSpec {
                   "false: a pure membrane");
         k.number("mesh_size", s.mesh_size, Dimension::length, 0.0, 10.0, "0 (auto) or (0, 10] m",
                  "target element edge; 0: the particles' mean diameter");
-        k.choice("control", s.control,
-                 io::Choices<SleeveControl>{{"servo", SleeveControl::servo},
-                                            {"pressure", SleeveControl::pressure}},
-                 "servo: the pressure adjusted so that the particles' stress on the sleeve is "
-                 "σ3; pressure: the pressure is σ3, as in a lab cell");
-        k.number("servo_gain", s.servo_gain, Dimension::none, 1e-5, 0.5, "[1e-5, 0.5]",
-                 "the fraction of the stress error the pressure servo corrects per step");
-        k.number("volume_gain", s.volume_gain, Dimension::none, 1e-4, 1.0, "[1e-4, 1]",
-                 "undrained: the fraction of the volume error the pressure servo corrects per "
-                 "step (the pressure for it from the sleeve's contact stiffness)");
+        PressureControl::keys(k, s.pressure);
         k.boolean("scaled_inertia", s.scaled_inertia,
                   "the nodes' inertial masses raised so that the sleeve never sets the time "
                   "step (quasi-static tests); false: its real masses");

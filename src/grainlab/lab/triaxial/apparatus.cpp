@@ -16,14 +16,21 @@ namespace grainlab::lab {
 using namespace engine;
 
 void check_apparatus(const TriaxialCellSpec& spec, const io::SpecimenData& specimen) {
-    if (spec.boundary != LateralBoundary::membrane) return;
+    if (spec.boundary == LateralBoundary::rigid) return;
+    const char* name = to_string(spec.boundary);
     if (specimen.container.shape != prep::ContainerShape::cylinder)
-        throw SetupError("test.boundary = \"membrane\" needs a cylindrical specimen; this one "
-                         "was made in a box");
+        throw SetupError(fmt::format("test.boundary = \"{}\" needs a cylindrical specimen; this "
+                                     "one was made in a box",
+                                     name));
     if (spec.density_scaling != 1.0)
-        throw SetupError("test.density_scaling must be 1 with test.boundary = \"membrane\" (the "
-                         "sleeve's nodes keep their real masses, and a scaled step would not be "
-                         "stable for them)");
+        throw SetupError(fmt::format("test.density_scaling must be 1 with test.boundary = \"{}\" "
+                                     "(the membrane keeps its own masses, and a scaled step "
+                                     "would not be stable for it)",
+                                     name));
+    if (spec.boundary == LateralBoundary::particle_membrane &&
+        spec.particle_membrane.bond_stiffness().first <= 0.0)
+        throw SetupError("test.particle_membrane.kn must be positive, or 0 with young and "
+                         "thickness giving it");
 }
 
 World apparatus_world(const TriaxialCellSpec& spec, const io::SpecimenData& specimen,
@@ -31,6 +38,8 @@ World apparatus_world(const TriaxialCellSpec& spec, const io::SpecimenData& spec
     World w = io::make_world(specimen, test_world_settings(specimen, spec.local_damping),
                              &run.particle_model);
     if (spec.boundary == LateralBoundary::membrane) add_sleeve(w, specimen.container, spec.sleeve);
+    if (spec.boundary == LateralBoundary::particle_membrane)
+        add_membrane_material(w, specimen.container, spec.particle_membrane);
     return w;
 }
 
@@ -49,6 +58,11 @@ TriaxialApparatus::TriaxialApparatus(World& world, const prep::Container& contai
         auto sleeve = std::make_unique<MembraneCell>(c_, world, spec.servo, max_step, spec.sleeve);
         sleeve_ = sleeve.get();
         boundary_ = std::move(sleeve);
+    } else if (spec.boundary == LateralBoundary::particle_membrane) {
+        auto cell = std::make_unique<ParticleMembraneCell>(c_, world, spec.servo, max_step,
+                                                           spec.particle_membrane, spec.confining);
+        spheres_cell_ = cell.get();
+        boundary_ = std::move(cell);
     } else {
         boundary_ = std::make_unique<prep::Cell>(c_, world, spec.servo, max_step);
     }
@@ -88,18 +102,25 @@ HistoryRow TriaxialApparatus::measure(const World& w, const std::string& stage,
     r.sigma1 = s.axial();
     r.sigma3 = s.lateral;
     r.q = r.sigma1 - r.sigma3;
-    const measure::Tensor3 love = measure::average_stress(w, v);
+    // With a membrane of spheres, the soil's contacts are those inside the membrane (its
+    // bonds lie on the centres' cylinder, outside); the soil's contacts with it are inside.
+    const bool spheres = spheres_cell_ && spheres_cell_->placed();
+    const measure::Region soil = boundary_->region(w);
+    const measure::Tensor3 love =
+        spheres ? measure::average_stress(w, soil) : measure::average_stress(w, v);
     r.sigma1_contacts = love(2, 2);
     r.sigma3_contacts = 0.5 * (love(0, 0) + love(1, 1));
-    r.fabric_anisotropy = measure::fabric_anisotropy(measure::fabric(w));
+    r.fabric_anisotropy =
+        measure::fabric_anisotropy(spheres ? measure::fabric(w, soil) : measure::fabric(w));
     r.p_eff = (r.sigma1 + 2.0 * r.sigma3) / 3.0;
     r.excess_pore_pressure =
         spec_.drainage == Drainage::undrained && h0 > 0.0 ? spec_.confining - r.sigma3 : 0.0;
     r.p = r.p_eff + r.excess_pore_pressure;
-    const auto n = measure::porosity(w, boundary_->region(w));
+    const auto n = measure::porosity(w, soil);
     r.porosity = n.porosity;
     r.void_ratio = n.void_ratio;
-    r.coordination = measure::coordination_number(w);
+    r.coordination =
+        spheres ? measure::coordination_number(w, soil) : measure::coordination_number(w);
     r.mechanical_coordination = measure::mechanical_coordination_number(w);
     const measure::ContactClasses cc = measure::contact_classes(w);
     r.contacts_ss = cc.sphere_sphere.contacts, r.fn_ss = cc.sphere_sphere.mean_normal;
@@ -128,6 +149,17 @@ HistoryRow TriaxialApparatus::measure(const World& w, const std::string& stage,
             r.rings.push_back({m.ring_height[j], m.radial_displacement[j]});
     } else if (sleeve_) { // the same columns in every row
         r.rings.assign(sleeve_->ring_count(w), {});
+    } else if (spheres_cell_) { // bands of the height, zero until it is placed
+        const ParticleMembraneMeasures m = spheres_cell_->measures(w);
+        if (spheres) {
+            r.cell_pressure = m.pressure;
+            r.q_load_cell = r.q + m.axial_force / m.end_area;
+            r.radial_displacement_max =
+                *std::max_element(m.radial_displacement.begin(), m.radial_displacement.end());
+            r.radial_displacement_mid = m.radial_displacement[m.radial_displacement.size() / 2];
+        }
+        for (std::size_t j = 0; j < m.band_height.size(); ++j)
+            r.rings.push_back({m.band_height[j], m.radial_displacement[j]});
     }
     for (const measure::SphereRegion& sphere : spheres_) {
         const measure::Tensor3 t = measure::average_stress(w, sphere);
@@ -140,6 +172,14 @@ HistoryRow TriaxialApparatus::measure(const World& w, const std::string& stage,
 
 bool TriaxialApparatus::consolidation_done(World& w,
                                            const std::function<void(const std::string&)>& say) {
+    if (spheres_cell_ && spheres_cell_->take_placement()) {
+        const ParticleMembrane& m = *spheres_cell_->membrane();
+        say(fmt::format("the particle membrane is placed on the specimen ({} spheres of {:.4g} mm "
+                        "in {} rings of {}, {:.4g} kPa): consolidation goes on through it",
+                        m.ids().size(), 1e3 * m.lattice().sphere_radius, m.lattice().rings,
+                        m.lattice().per_ring, spheres_cell_->measures(w).pressure / 1e3));
+        return false;
+    }
     if (!sleeve_ || !sleeve_->take_placement()) return true;
     say(fmt::format("the sleeve is placed on the specimen ({} nodes, {:.4g} kPa): consolidation "
                     "goes on through it",
@@ -152,7 +192,15 @@ const char* to_string(Drainage d) {
 }
 
 const char* to_string(LateralBoundary b) {
-    return b == LateralBoundary::rigid ? "rigid" : "membrane";
+    switch (b) {
+    case LateralBoundary::rigid:
+        return "rigid";
+    case LateralBoundary::membrane:
+        return "membrane";
+    case LateralBoundary::particle_membrane:
+        return "particle_membrane";
+    }
+    return "rigid";
 }
 
 } // namespace grainlab::lab

@@ -10,6 +10,7 @@
 #include "grainlab/io/run_settings.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "grainlab/lab/membrane/membrane_cell.hpp"
+#include "grainlab/lab/membrane/particle_membrane_cell.hpp"
 #include "grainlab/lab/test_settings.hpp"
 #include "grainlab/lab/triaxial/history_row.hpp"
 #include "grainlab/measure/volumes.hpp"
@@ -26,9 +27,10 @@ namespace grainlab::lab {
 enum class Drainage { drained, undrained };
 const char* to_string(Drainage d);
 
-/// The lateral boundary while shearing: the rigid cylinder (or box) of the consolidation, or
-/// a sleeve of finite elements placed on the consolidated specimen (lab/membrane/).
-enum class LateralBoundary { rigid, membrane };
+/// The lateral boundary while shearing: the rigid cylinder (or box) of the consolidation, a
+/// sleeve of finite elements or a membrane of bonded spheres placed on the consolidated
+/// specimen (lab/membrane/).
+enum class LateralBoundary { rigid, membrane, particle_membrane };
 const char* to_string(LateralBoundary b);
 
 /// What every triaxial test is set up with, however it loads axially.
@@ -43,7 +45,8 @@ struct TriaxialCellSpec : TestSettings {
     /// coordination and stress.
     std::vector<measure::SphereRegion> measure_spheres;
     LateralBoundary boundary = LateralBoundary::rigid;
-    SleeveSpec sleeve; ///< with boundary = membrane
+    SleeveSpec sleeve;                      ///< with boundary = membrane
+    ParticleMembraneSpec particle_membrane; ///< with boundary = particle_membrane
 };
 
 /// Refuses a set-up the apparatus cannot be built for (a sleeve around a box, or with scaled
@@ -81,8 +84,9 @@ class TriaxialApparatus {
     prep::Container c_;
     TriaxialCellSpec spec_;
     std::unique_ptr<control::TriaxialBoundary> boundary_;
-    MembraneCell* sleeve_ = nullptr;             ///< boundary_ when it is a sleeve
-    std::vector<measure::SphereRegion> spheres_; ///< the measurement spheres, placed
+    MembraneCell* sleeve_ = nullptr;               ///< boundary_ when it is a sleeve
+    ParticleMembraneCell* spheres_cell_ = nullptr; ///< boundary_ when it is bonded spheres
+    std::vector<measure::SphereRegion> spheres_;   ///< the measurement spheres, placed
 };
 
 } // namespace grainlab::lab

@@ -46,16 +46,25 @@ void cell_boundary_keys(K& k, T& t) {
              "drained shearing: σ3, averaged over each row, within this of its target");
     k.spheres("measure_spheres", t.measure_spheres,
               "measurement spheres, centres from the specimen's centre, each inside it");
-    k.choice("boundary", t.boundary,
-             io::Choices<LateralBoundary>{{"rigid", LateralBoundary::rigid},
-                                          {"membrane", LateralBoundary::membrane}},
-             "the lateral boundary while shearing: rigid, the cylinder of the "
-             "consolidation; membrane, a sleeve of finite elements placed on the "
-             "consolidated specimen ([test.membrane])");
+    k.choice(
+        "boundary", t.boundary,
+        io::Choices<LateralBoundary>{{"rigid", LateralBoundary::rigid},
+                                     {"membrane", LateralBoundary::membrane},
+                                     {"particle_membrane", LateralBoundary::particle_membrane}},
+        "the lateral boundary while shearing: rigid, the cylinder of the "
+        "consolidation; membrane, a sleeve of finite elements placed on the "
+        "consolidated specimen ([test.membrane]); particle_membrane, a membrane of "
+        "bonded spheres placed on it ([test.particle_membrane])");
     k.when("test.boundary = \"membrane\"", t.boundary == LateralBoundary::membrane, [&](auto& m) {
         m.table("membrane", "the sleeve (test.boundary = \"membrane\")",
                 [&](auto& sleeve) { SleeveSpec::keys(sleeve, t.sleeve); });
     });
+    k.when("test.boundary = \"particle_membrane\"",
+           t.boundary == LateralBoundary::particle_membrane, [&](auto& m) {
+               m.table("particle_membrane",
+                       "the membrane of bonded spheres (test.boundary = \"particle_membrane\")",
+                       [&](auto& p) { ParticleMembraneSpec::keys(p, t.particle_membrane); });
+           });
     test_settings_keys(k, t);
 }
 

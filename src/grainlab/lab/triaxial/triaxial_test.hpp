@@ -50,6 +50,12 @@ class TriaxialTest : public StagedTest<HistoryRow, TriaxialOutcome> {
     /// same way on the restored world.
     void save(std::ostream& os) const;
     void restore(std::istream& is, const std::string& what);
+    /// The lateral boundary and platens the test shears through.
+    const control::TriaxialBoundary& boundary() const { return boundary_; }
+    void save_layout(std::ostream& os) const override { boundary_.save_layout(w_, os); }
+    void restore_layout(std::istream& is, const std::string& what) override {
+        boundary_.restore_layout(w_, is, what);
+    }
 
   private:
     void advance_consolidation() override;
