@@ -242,6 +242,8 @@ TEST(Snapshot, WallNamesTableNamesEveryIndex) {
     w.add_wall(Wall("side, \"east\"", CylinderWall{{0, 0, 0}, {0, 0, 1}, 0.05, 0.1}, m));
     EXPECT_EQ(out::wall_names_csv(w),
               "wall,name,shape\n0,floor,plane\n1,\"side, \"\"east\"\"\",cylinder\n");
+    w.contact_models().add_material("membrane", 1000.0);
+    EXPECT_EQ(out::material_names_csv(w), "material,name\n0,grain\n1,membrane\n");
 }
 
 TEST(Snapshot, IndependentReaderFindsTheEngineState) {

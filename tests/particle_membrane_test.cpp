@@ -79,6 +79,38 @@ TEST(ParticleMembrane, RefusesALatticeThatCannotCloseOrLetsSoilThrough) {
               std::string::npos);
 }
 
+TEST(ParticleMembrane, FittedLatticeFillsTheHeightAndTouchesTheSoil) {
+    // Round a specimen of radius 25 mm between platens 102 mm apart, spheres of about 2 mm:
+    // the end rings' centres a radius from the platens, every neighbour touching, the inner
+    // surface outside the specimen by less than a tenth of the radius.
+    const lab::MembraneLattice l = lab::fitted_lattice(0.025, 0.004, 0.106, 0.002, "r");
+    const double r = l.sphere_radius;
+    EXPECT_NEAR(r / 0.002, 1.0, 0.1);
+    EXPECT_NEAR(l.centre.front().z, 0.004 + r, 1e-15);
+    EXPECT_NEAR(l.centre.back().z, 0.106 - r, 1e-14);
+    EXPECT_NEAR(l.largest_gap(), 0.0, 1e-15);
+    EXPECT_NEAR(l.spacing, 2 * r, 1e-15);
+    const double gap = l.axis_radius - r - 0.025;
+    EXPECT_GE(gap, 0.0);
+    EXPECT_LT(gap, 0.1 * r);
+}
+
+TEST(ParticleMembrane, EnclosedVolumeIsTheInnerSurfacesBetweenThePlatens) {
+    // The undeformed lattice: its inner surface (centres moved in by r) is a prism of the
+    // n-gon of radius R − r between the platens, πρ² H (n/2π) sin(2π/n), to the chords' and
+    // the staggered rings' effect (under 0.1 % here).
+    engine::World w;
+    const auto m = w.contact_models().add_material("membrane", 1000.0);
+    w.contact_models().assign("membrane", "membrane",
+                              engine::LinearParams::from_stiffness(1e4, 1e4, 0.0));
+    const lab::MembraneLattice l = lab::fitted_lattice(0.025, 0.0, 0.1, 0.002, "r");
+    lab::ParticleMembrane membrane(w, l, m);
+    const double rho = l.axis_radius - l.sphere_radius, n = static_cast<double>(l.per_ring);
+    const double polygon = 0.5 * n * rho * rho * std::sin(2 * std::numbers::pi / n);
+    EXPECT_NEAR(membrane.enclosed_volume(w, 0.0, 0.1) / (polygon * 0.1), 1.0, 1e-3);
+    EXPECT_NEAR(membrane.ring_area(w, 0) / polygon, 1.0, 1e-12);
+}
+
 TEST(ParticleMembrane, LatticeElasticityOfItsBonds) {
     // Central bonds alone: the triangular spring lattice's E·t = 2 kn / √3, ν = 1/3.
     EXPECT_NEAR(lab::lattice_elasticity(1e4, 0).young_thickness, 2e4 / std::sqrt(3.0), 1e-9);

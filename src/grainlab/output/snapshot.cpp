@@ -262,6 +262,19 @@ VtkGrid wall_grid(const engine::World& w) {
     return g;
 }
 
+namespace {
+/// A CSV field: quoted, as CSV does, when it holds a comma or a quote.
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"") == std::string::npos) return text;
+    std::string q = "\"";
+    for (const char c : text) {
+        if (c == '"') q += '"';
+        q += c;
+    }
+    return q + '"';
+}
+} // namespace
+
 std::string wall_names_csv(const engine::World& w) {
     // In the order of the WallShape variant.
     static constexpr const char* shapes[] = {"plane",    "disc",   "rectangle",
@@ -270,17 +283,17 @@ std::string wall_names_csv(const engine::World& w) {
     std::string out = "wall,name,shape\n";
     for (std::size_t k = 0; k < w.walls().size(); ++k) {
         const engine::Wall& wall = w.walls()[k];
-        std::string name = wall.name(); // quoted, as CSV does, when it holds a comma or a quote
-        if (name.find_first_of(",\"") != std::string::npos) {
-            std::string q = "\"";
-            for (const char c : name) {
-                if (c == '"') q += '"';
-                q += c;
-            }
-            name = q + '"';
-        }
-        out += fmt::format("{},{},{}\n", k, name, shapes[wall.shape().index()]);
+        out += fmt::format("{},{},{}\n", k, csv_field(wall.name()), shapes[wall.shape().index()]);
     }
+    return out;
+}
+
+std::string material_names_csv(const engine::World& w) {
+    std::string out = "material,name\n";
+    const engine::ContactModelTable& t = w.contact_models();
+    for (std::size_t m = 0; m < t.material_count(); ++m)
+        out += fmt::format("{},{}\n", m,
+                           csv_field(t.material(static_cast<engine::MaterialIndex>(m)).name));
     return out;
 }
 
@@ -350,8 +363,10 @@ void SnapshotSeries::write(const engine::World& w, double label) {
         }
         write_atomic((dir_ / (name + ".pvd")).string(), pvd_text(series));
     }
-    // The walls do not change while a test shears: the last snapshot's names stand for all.
+    // The walls and materials do not change while a test shears: the last snapshot's names
+    // stand for all.
     write_atomic((dir_ / "walls.csv").string(), wall_names_csv(w));
+    write_atomic((dir_ / "materials.csv").string(), material_names_csv(w));
 }
 
 double SnapshotSeries::last_label() const {

@@ -32,6 +32,9 @@ VtkGrid wall_grid(const engine::World& w);
 VtkGrid crack_grid(const engine::World& w);
 /// walls.csv: `wall,name,shape` and a row per wall, its index the walls grid's `wall` cells.
 std::string wall_names_csv(const engine::World& w);
+/// materials.csv: `material,name` and a row per material, its index the particles' `material`
+/// (a membrane of bonded spheres is the material named "membrane").
+std::string material_names_csv(const engine::World& w);
 
 class SnapshotSeries {
   public:
