@@ -113,12 +113,15 @@ TEST(ParticleMembraneTriaxial, HoldsSigma3AndTheSoilTo20PercentAndTheSpecimenBul
     for (const RingMeasure& r : end.rings) std::printf("%.3g ", 1e3 * r.radial_displacement);
     std::printf("mm\n");
     EXPECT_NEAR(end.sigma3, 100e3, 1e3);
-    // Barrelling: the middle band moves out at least twice as far as the bands at the
-    // tied ends, and the volume is the membrane's: ε_r = (ε_v − ε_a)/2 < 0.
+    // Barrelling: the tied end rings stay where they were placed, and mid-height moves out
+    // more than a quarter further than the bands next to the ends (a cylinder expanding
+    // evenly would give them the same); the volume is the membrane's: ε_r = (ε_v − ε_a)/2 < 0.
     const std::vector<RingMeasure>& u = end.rings;
     ASSERT_EQ(u.size(), ParticleMembraneCell::profile_bands);
+    EXPECT_NEAR(u.front().radial_displacement, 0.0, 1e-9);
+    EXPECT_NEAR(u.back().radial_displacement, 0.0, 1e-9);
     const double mid = u[u.size() / 2].radial_displacement;
-    EXPECT_GT(mid, 2.0 * std::max(u.front().radial_displacement, u.back().radial_displacement));
+    EXPECT_GT(mid, 1.25 * 0.5 * (u[1].radial_displacement + u[u.size() - 2].radial_displacement));
     EXPECT_LT(end.radial_strain, 0.0);
     // The membrane's hoop tension takes part of the pressure: it pushes on the soil with
     // σ3 − p, which a cylinder of E·t stretched by the mean radial strain gives within its

@@ -21,6 +21,10 @@ node "$source/web/test/report_page.mjs" run
 "$grainlab" run "$source/examples/quick/triaxial-membrane.toml" --out sleeve --overwrite \
   --set 'test.final_strain="1.5 %"' --set 'output.snapshot_every="0.5 %"'
 node "$source/web/test/report_page.mjs" sleeve
+# The same in a membrane of bonded spheres: its bulging chart.
+"$grainlab" run "$source/examples/quick/triaxial-particle-membrane.toml" --out spheres \
+  --overwrite --set 'test.final_strain="1.5 %"' --set 'output.snapshot_every="0.5 %"'
+node "$source/web/test/report_page.mjs" spheres
 # Three short cycles with a snapshot at the end of the second (chosen) and of the last: the
 # per-cycle charts; the snapshots are at cycles 0 (the reference), 2 and 3.
 "$grainlab" run "$source/examples/quick/cyclic.toml" --out cyclic --overwrite \

@@ -429,8 +429,9 @@ function triaxialCharts(tests) {
   mohr(tests);
 }
 
-/// With a sleeve: its node rings' radial displacement since the start of shearing against
-/// their height, at five axial strains through the shearing (the bulging profile).
+/// With a membrane: its rings' radial displacement since the start of shearing against their
+/// height (a sleeve's node rings, a particle membrane's spheres in bands of height), at five
+/// axial strains through the shearing (the bulging profile).
 function bulging(test, h) {
   const rings = [];
   for (let k = 1; h[`ring${k}_height`]; ++k) rings.push(k);
@@ -439,8 +440,8 @@ function bulging(test, h) {
   const picked = [...new Set([1, 2, 3, 4, 5].map((f) => Math.round(f * (rows - 1) / 5)))];
   const u = (k, i) => col(h, `ring${k}_radial_displacement`)[i] -
                       col(h, `ring${k}_radial_displacement`)[0];
-  chart("bulging", `Sleeve bulging since the start of shearing${test.name ? ` (${test.name})` : ""}`,
-        "radial displacement of a node ring [mm]", "height above the bottom platen [mm]",
+  chart("bulging", `Membrane bulging since the start of shearing${test.name ? ` (${test.name})` : ""}`,
+        "mean radial displacement of a ring [mm]", "height above the bottom platen [mm]",
         picked.map((i) => ({
           label: `ε_a = ${(100 * col(h, "axial_strain")[i]).toFixed(1)} %`,
           x: rings.map((k) => 1e3 * u(k, i)),

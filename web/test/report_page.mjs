@@ -281,9 +281,9 @@ try {
   let drawn = 0;
   for (let i = 0; i < v.data.length; i += 4) if (v.data[i + 1] < 200) ++drawn;
   check(`3D canvas: ${drawn} drawn pixels`, drawn > 0.05 * v.width * v.height);
-  // A sleeve: the bulging chart has a profile per picked strain, one point per node ring, and
-  // draws them; the 3D view draws the sleeve (its pixels go when it is hidden, particles and
-  // chains hidden too).
+  // A membrane: the bulging chart has a profile per picked strain, one point per ring (a
+  // sleeve's node rings, a particle membrane's bands of height), and draws them; with a sleeve
+  // the 3D view draws it (its pixels go when it is hidden, particles and chains hidden too).
   const walls = readFileSync(`${tests[0]}/snapshots/walls_0000.vtu`, "latin1");
   const rings = readFileSync(`${tests[0]}/history.csv`, "utf8").split("\n")[0].split(",")
     .filter((c) => /^ring\d+_height/.test(c)).length;
@@ -292,6 +292,9 @@ try {
           state.charts.bulging?.length >= 2 && state.charts.bulging.every((n) => n === rings));
     const blue = await inkOf("#chart-bulging", blueRgb);
     check(`bulging chart: ${blue} pixels of its first profile`, blue > 100);
+  }
+  const scenario = readFileSync(`${folder}/scenario.toml`, "utf8");
+  if (/^boundary = "membrane"/m.test(scenario)) {
     check(`3D view: ${state.sleeve} sleeve triangles`, state.sleeve > 0 && walls.includes('Name="membrane"'));
     await page.evaluate(() => {
       const v = window.grainlab.views.view3d;

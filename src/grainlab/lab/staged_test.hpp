@@ -82,8 +82,8 @@ class StagedTest {
     /// One step of consolidation through `boundary` to the stress `target`, every loading
     /// surface servo-held: a row every record_steps; every check_interval, the criteria on the
     /// worst held stress, averaged over the interval (its errors named `what`; the opening line
-    /// says `surfaces` are held). When they end it, the boundary stops, the last row is
-    /// recorded and shearing begins.
+    /// says `surfaces` are held). When they end it, the last row is measured, the boundary
+    /// stops and shearing begins.
     void consolidate(control::Boundary& boundary, double target, const TestSettings& s,
                      const char* what, const char* surfaces) {
         const ConsolidationCriteria& cc = s.consolidation;
@@ -108,8 +108,10 @@ class StagedTest {
         }
         held_samples_ = 0;
         if (!consolidation_checked(cc, worst, what)) return;
-        boundary.stop(w_);
+        // The row of the state the criteria held in: stopping may change the boundary (a
+        // membrane is placed where the rigid cylinder stood).
         Row end = measure_row("consolidation");
+        boundary.stop(w_);
         const bool shear = consolidation_done(end);
         record(std::move(end));
         if (shear) stage_ = Stage::shear;

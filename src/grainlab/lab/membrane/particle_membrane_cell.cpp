@@ -354,25 +354,25 @@ ParticleMembraneMeasures ParticleMembraneCell::measures(const World& w) {
         if (!p.ext_force.empty()) f += p.ext_force[k];
         m.axial_force += f.z; // what the tie holds it against: its push on the platen
     }
-    // The rings in bands of equal height between the platens, each band's mean radial
-    // displacement since placement (the lattice's axis radius).
+    // Each ring's mean radial displacement since placement (from the lattice's axis radius)
+    // and mean height, interpolated at the middles of bands of equal height between the
+    // platens: the same columns whatever the lattice (it is built only at placement).
     const prep::Container& c = cell_.container();
     cell_.height(w);
-    std::vector<double> z(profile_bands, 0.0);
-    std::vector<std::size_t> count(profile_bands, 0);
+    std::vector<double> u(l.rings, 0.0), z(l.rings, 0.0);
+    const double n = static_cast<double>(l.per_ring);
     for (std::size_t k = 0; k < membrane_->ids().size(); ++k) {
         const Vec3& x = p.pos[membrane_->index(w, k)];
-        const double s = std::clamp((x.z - c.bottom) / c.height, 0.0, 1.0 - 1e-12);
-        const auto b = static_cast<std::size_t>(s * static_cast<double>(profile_bands));
-        m.radial_displacement[b] += std::hypot(x.x, x.y) - l.axis_radius;
-        z[b] += x.z - c.bottom;
-        ++count[b];
+        u[k / l.per_ring] += (std::hypot(x.x, x.y) - l.axis_radius) / n;
+        z[k / l.per_ring] += (x.z - c.bottom) / n;
     }
+    std::size_t j = 0;
     for (std::size_t b = 0; b < profile_bands; ++b) {
-        const double n = static_cast<double>(count[b]);
-        m.radial_displacement[b] = count[b] ? m.radial_displacement[b] / n : 0.0;
-        m.band_height[b] =
-            count[b] ? z[b] / n : (static_cast<double>(b) + 0.5) * c.height / profile_bands;
+        const double at = (static_cast<double>(b) + 0.5) * c.height / profile_bands;
+        while (j + 2 < l.rings && z[j + 1] < at) ++j;
+        const double f = std::clamp((at - z[j]) / (z[j + 1] - z[j]), 0.0, 1.0);
+        m.band_height[b] = at;
+        m.radial_displacement[b] = u[j] + f * (u[j + 1] - u[j]);
     }
     return m;
 }

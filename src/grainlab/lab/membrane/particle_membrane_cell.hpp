@@ -82,8 +82,8 @@ struct ParticleMembraneMeasures {
     double pressure = 0.0;    ///< applied on its outside [Pa]
     double axial_force = 0.0; ///< its top ring's push on the top platen [N]
     double end_area = 0.0;    ///< inside its top ring [m²]
-    /// Mean radial displacement and mean height above the bottom platen of each height band
-    /// (profile_bands of them) since placement [m].
+    /// The mean radial displacement of the rings since placement, interpolated at the middle
+    /// heights above the bottom platen of profile_bands bands of equal height [m].
     std::vector<double> radial_displacement, band_height;
 };
 
