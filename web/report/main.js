@@ -524,9 +524,11 @@ function summaryTable(tests) {
     ["worst σ3 error [%]", (s) => drainedOnly(s, 100 * s.worst_confining_error)],
     ["max inertial number", (s) => s.max_inertial_number],
     ["lateral boundary", (s) => s.lateral_boundary],
-    ...(tests.some((t) => t.summary.lateral_boundary === "membrane") ? [
-      ["peak q with the sleeve's load (load cell) [kPa]", (s) => s.peak_q_load_cell_Pa / 1e3],
-      ["max radial displacement of the sleeve [mm]", (s) => 1e3 * s.max_radial_displacement_m],
+    ...(tests.some((t) => ["membrane", "particle_membrane"]
+      .includes(t.summary.lateral_boundary)) ? [
+      ["peak q with the membrane's axial load (load cell) [kPa]",
+       (s) => s.peak_q_load_cell_Pa / 1e3],
+      ["max radial displacement of the membrane [mm]", (s) => 1e3 * s.max_radial_displacement_m],
     ] : []),
   ];
   const fmt = (v) => (typeof v === "number" ? Number(v.toPrecision(4)).toString() : String(v));

@@ -17,8 +17,9 @@ struct SphereMeasure {
     double porosity = 0.0, coordination = 0.0, sigma_axial = 0.0, sigma_radial = 0.0;
 };
 
-/// A node ring of the sleeve at a row: its height above the bottom ring and its mean radial
-/// displacement since placement [m] (zero before placement).
+/// A ring of the membrane at a row (a sleeve's node ring; a particle membrane's band of
+/// height): its height and its mean radial displacement since placement [m] (zero before
+/// placement).
 struct RingMeasure {
     double height = 0.0, radial_displacement = 0.0;
 };
@@ -48,8 +49,8 @@ struct HistoryRow {
     /// sphere–clump and clump–clump (sand–sand, sand–gravel, gravel–gravel).
     std::uint64_t contacts_ss = 0, contacts_sc = 0, contacts_cc = 0;
     double fn_ss = 0.0, fn_sc = 0.0, fn_cc = 0.0; ///< [N]
-    /// With a sleeve (zero without): its pressure, mean stresses, the deviator a load cell
-    /// reads (the sleeve's axial push included) and its bulging.
+    /// With a membrane (zero without): its pressure, a sleeve's mean stresses, the deviator a
+    /// load cell reads (the membrane's axial push included) and its bulging.
     double cell_pressure = 0.0, sleeve_hoop_stress = 0.0, sleeve_axial_stress = 0.0;
     double q_load_cell = 0.0;
     double radial_displacement_max = 0.0, radial_displacement_mid = 0.0;
@@ -116,18 +117,21 @@ struct HistoryRow {
                "a = (15/2)(φ_zz − 1/3), φ the fabric tensor of the pairs in compression: 0 "
                "isotropic, > 0 normals gathered about the axis");
         v.real("cell_pressure", "Pa", r.cell_pressure, 9,
-               "membrane: the pressure on the sleeve's outside; rigid: 0");
+               "membrane or particle_membrane: the pressure on the membrane's outside; rigid: 0");
         v.real("sleeve_hoop_stress", "Pa", r.sleeve_hoop_stress, 9,
                "membrane: the sleeve's mean hoop stress σ_θθ (tension positive)");
         v.real("sleeve_axial_stress", "Pa", r.sleeve_axial_stress, 9,
                "membrane: the sleeve's mean axial stress σ_zz (tension positive)");
         v.real("q_load_cell", "Pa", r.q_load_cell, 9,
-               "membrane: q with the sleeve's axial push on the top platen, as a load cell "
-               "reads it (q is without: membrane-corrected)");
+               "membrane or particle_membrane: q with the membrane's axial push on the top "
+               "platen (a particle membrane: what holds its top ring), as a load cell reads it "
+               "(q is without: membrane-corrected)");
         v.real("radial_displacement_max", "m", r.radial_displacement_max, 9,
-               "membrane: the largest mean radial displacement of a node ring since placement");
+               "membrane or particle_membrane: the largest mean radial displacement of a ring "
+               "since placement");
         v.real("radial_displacement_mid", "m", r.radial_displacement_mid, 9,
-               "membrane: the mean radial displacement of the ring nearest mid-height");
+               "membrane or particle_membrane: the mean radial displacement of the ring nearest "
+               "mid-height");
         energy_columns(v, r.energy, {.bonds = true, .membrane = true});
         // The measurement spheres' columns, numbered from 1 as in the scenario's list.
         v.list("sphere", r.spheres, [](auto& c, auto& m) {
@@ -139,12 +143,15 @@ struct HistoryRow {
             c.real("sigma_radial", "Pa", m.sigma_radial, 9,
                    "Love–Weber (σ_xx + σ_yy)/2 of the contacts in sphere k");
         });
-        // The sleeve's bulging profile, its node rings numbered from 1 at the bottom platen.
+        // The bulging profile, numbered from 1 at the bottom platen: a sleeve's node rings, a
+        // particle membrane's rings interpolated at the middles of 20 bands of equal height.
         v.list("ring", r.rings, [](auto& c, auto& m) {
             c.real("height", "m", m.height, 6,
-                   "membrane: height of the sleeve's node ring k above its bottom ring");
+                   "membrane: height of the sleeve's node ring k above its bottom ring; "
+                   "particle_membrane: the middle height of band k above the bottom platen");
             c.real("radial_displacement", "m", m.radial_displacement, 6,
-                   "membrane: mean radial displacement of node ring k since placement");
+                   "membrane: mean radial displacement of node ring k since placement; "
+                   "particle_membrane: its spheres' rings' at the band's middle");
         });
     }
 };
