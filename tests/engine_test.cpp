@@ -175,6 +175,11 @@ TEST(History, ShearForceSurvivesRebuildAndReSorting) {
     EXPECT_EQ(w.shear_force(7, 8), before);
     w.rebuild_contacts(false);
     EXPECT_EQ(w.shear_force(7, 8), before);
+    // Spheres added to the running world (a membrane placed on a test) keep the others'
+    // history: the pair's shear force survives the preparation that lists the newcomers.
+    for (int i = 0; i < 5; ++i) w.add_sphere({0.1 + 0.01 * i, 0.1, 0.0}, 0.001, 0);
+    w.prepare();
+    EXPECT_EQ(w.shear_force(7, 8), before);
 }
 
 TEST(Detection, HierarchicalGridKeepsItsCellsWithinMemory) {

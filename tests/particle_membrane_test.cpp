@@ -79,20 +79,20 @@ TEST(ParticleMembrane, RefusesALatticeThatCannotCloseOrLetsSoilThrough) {
               std::string::npos);
 }
 
-TEST(ParticleMembrane, FittedLatticeFillsTheHeightAndTouchesTheSoil) {
-    // Round a specimen of radius 25 mm between platens 102 mm apart, spheres of about 2 mm:
-    // the end rings' centres a radius from the platens, every neighbour touching, the inner
-    // surface outside the specimen by less than a tenth of the radius.
+TEST(ParticleMembrane, FittedLatticeTouchesTheSoilAndFillsTheHeight) {
+    // Round a specimen of radius 25 mm between platens 102 mm apart, spheres of about 2 mm: the
+    // inner surface on the specimen, every neighbour touching, the end rings' centres a radius
+    // and at most a tenth of one more from their platens, the same at both ends.
     const lab::MembraneLattice l = lab::fitted_lattice(0.025, 0.004, 0.106, 0.002, "r");
     const double r = l.sphere_radius;
     EXPECT_NEAR(r / 0.002, 1.0, 0.1);
-    EXPECT_NEAR(l.centre.front().z, 0.004 + r, 1e-15);
-    EXPECT_NEAR(l.centre.back().z, 0.106 - r, 1e-14);
+    EXPECT_NEAR(l.axis_radius - r, 0.025, 1e-15);
     EXPECT_NEAR(l.largest_gap(), 0.0, 1e-15);
     EXPECT_NEAR(l.spacing, 2 * r, 1e-15);
-    const double gap = l.axis_radius - r - 0.025;
-    EXPECT_GE(gap, 0.0);
-    EXPECT_LT(gap, 0.1 * r);
+    const double bottom = l.centre.front().z - 0.004, top = 0.106 - l.centre.back().z;
+    EXPECT_NEAR(bottom, top, 1e-12);
+    EXPECT_GE(bottom, r);
+    EXPECT_LT(bottom - r, 0.1 * r);
 }
 
 TEST(ParticleMembrane, EnclosedVolumeIsTheInnerSurfacesBetweenThePlatens) {

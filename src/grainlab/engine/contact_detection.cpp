@@ -58,10 +58,18 @@ void ContactNetwork::rebuild(const Scene& s, const BondSet& bonds, bool reorder,
     const WorldSettings& settings = s.settings;
     std::swap(pairs_, old_pairs_);
     std::swap(wall_contacts_, old_wall_contacts_);
-    if (old_pairs_.row_start.size() != particles.size() + 1) { // particles were added: no history
+    const std::size_t listed = old_pairs_.row_start.empty() ? 0 : old_pairs_.row_start.size() - 1;
+    if (listed != 0 && listed < particles.size()) {
+        // Particles were appended (World::add_sphere adds at the end of the arrays: a membrane
+        // placed on a running test): their rows are empty, and every other row keeps its
+        // history and its bonds.
+        old_pairs_.row_start.resize(particles.size() + 1, old_pairs_.row_start.back());
+        old_wall_contacts_.row_start.resize(particles.size() + 1,
+                                            old_wall_contacts_.row_start.back());
+    } else if (listed != particles.size()) { // the first build, or particles removed
         if (!bonds.empty())
-            throw SetupError("particles were added or removed after bonds were installed; "
-                             "install the bonds once the specimen is complete");
+            throw SetupError("particles were removed after bonds were installed; install the "
+                             "bonds once the specimen is complete");
         old_pairs_ = {};
         old_pairs_.row_start.assign(particles.size() + 1, 0);
         old_wall_contacts_ = {};

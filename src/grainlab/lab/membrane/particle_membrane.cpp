@@ -117,24 +117,24 @@ MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
 MembraneLattice fitted_lattice(double soil_radius, double bottom, double top, double sphere_radius,
                                const char* key) {
     check_radius(sphere_radius, soil_radius + sphere_radius, key);
-    // For n spheres a ring, r = R sin(π/n) and the pitch is R p(n): the rings fill the height
-    // H = 2r + (m − 1) p exactly for R = H / (2 sin(π/n) + (m − 1) p(n)); the most rings m
-    // that keep the inner surface R − r outside the soil give the smallest gap. Of the ring
-    // sizes whose r is within 10 % of the one asked for, the smallest gap wins.
+    // For n spheres a ring, r = R sin(π/n) and the inner surface R − r touches the soil for
+    // R = R_s / (1 − sin(π/n)); the pitch is then R p(n), and as many rings fit as leave the
+    // height H ≥ 2r + (m − 1) p. Of the ring sizes whose r is within 10 % of the one asked
+    // for, the one that leaves the least height over wins; that remainder is split between the
+    // two ends.
     const std::size_t n0 = ring_count(sphere_radius, soil_radius + sphere_radius, key);
     const double height = top - bottom;
     MembraneLattice best;
-    double best_gap = std::numeric_limits<double>::infinity();
+    double best_left = std::numeric_limits<double>::infinity();
     for (std::size_t n = std::max<std::size_t>(12, n0 * 4 / 5); n <= n0 * 5 / 4 + 1; ++n) {
-        const double s = ring_sine(n), p = unit_pitch(n);
-        const double least = soil_radius / (1.0 - s); // the axis radius that touches the soil
-        const double steps = std::floor((height / least - 2.0 * s) / p);
-        if (steps < 1.0) continue;
-        const double axis = height / (2.0 * s + steps * p);
-        const double r = axis * s, gap = axis - r - soil_radius;
-        if (std::fabs(r / sphere_radius - 1.0) > 0.1 || !(gap >= 0.0) || gap >= best_gap) continue;
-        best_gap = gap;
-        best = ring_lattice(n, axis, bottom + r, static_cast<std::size_t>(steps) + 1);
+        const double s = ring_sine(n), axis = soil_radius / (1.0 - s);
+        const double r = axis * s, pitch = axis * unit_pitch(n);
+        if (std::fabs(r / sphere_radius - 1.0) > 0.1 || height - 2.0 * r < pitch) continue;
+        const double steps = std::floor((height - 2.0 * r) / pitch * (1 + 1e-12));
+        const double left = std::max(0.0, height - 2.0 * r - steps * pitch);
+        if (left >= best_left) continue;
+        best_left = left;
+        best = ring_lattice(n, axis, bottom + r + 0.5 * left, static_cast<std::size_t>(steps) + 1);
     }
     if (best.centre.empty()) too_low(sphere_radius, height - 2.0 * sphere_radius, key);
     return best;

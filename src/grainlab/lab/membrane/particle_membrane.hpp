@@ -53,12 +53,12 @@ MembraneLattice cylinder_lattice(double axis_radius, double bottom, double top,
 /// touch.
 MembraneLattice ring_lattice(std::size_t n, double axis_radius, double bottom, std::size_t rings);
 
-/// The lattice of spheres of about `sphere_radius` (within 10 %) between two platens at z =
-/// `bottom` and `top` around a specimen of radius `soil_radius`: the end rings touch the
-/// platens, every neighbour touches, and the spheres' inner surface lies as little outside the
-/// specimen as the choice of sphere size allows (the axis radius and the ring size are chosen
-/// so that the rings fill the height exactly). Throws SetupError, naming `key`, as
-/// cylinder_lattice.
+/// The lattice of spheres of about `sphere_radius` (within 10 %) round a specimen of radius
+/// `soil_radius` between two platens at z = `bottom` and `top`: the spheres' inner surface
+/// touches the specimen, every neighbour touches, and the ring size is chosen so that the rings
+/// fill the height as nearly as they can (the little left over split between the ends: each end
+/// ring's centre a radius and a little more from its platen). Throws SetupError, naming `key`,
+/// as cylinder_lattice.
 MembraneLattice fitted_lattice(double soil_radius, double bottom, double top, double sphere_radius,
                                const char* key);
 

@@ -127,16 +127,16 @@ void ParticleMembraneCell::bond(World& w) {
 
 void ParticleMembraneCell::tie_ends(World& w) {
     // Each end ring keeps its place on its platen: its spheres get the velocity that brings
-    // them, in the next step, to the lattice site a radius off the platen where that platen
-    // will be. (Matching the platens' velocities alone would let round-off and the order of
-    // the updates drift them into the platen, whose servo would then chase them.)
+    // them, in the next step, to their lattice site as far off the platen as they were placed,
+    // where that platen will be. (Matching the platens' velocities alone would let round-off and
+    // the order of the updates drift them into the platen, whose servo would then chase them.)
     const MembraneLattice& l = membrane_->lattice();
     const double dt = w.timestep();
     cell_.height(w); // the container follows the platens
     const prep::Container& c = cell_.container();
-    const double r = l.sphere_radius;
-    const double bottom = c.bottom + w.wall(cell_.walls().bottom).velocity().z * dt + r;
-    const double top = c.bottom + c.height + w.wall(cell_.walls().top).velocity().z * dt - r;
+    const double bottom = c.bottom + w.wall(cell_.walls().bottom).velocity().z * dt + end_offset_;
+    const double top =
+        c.bottom + c.height + w.wall(cell_.walls().top).velocity().z * dt - end_offset_;
     const ParticleStore& p = w.particles();
     for (std::size_t ring : {std::size_t{0}, l.rings - 1})
         for (std::size_t i = 0; i < l.per_ring; ++i) {
@@ -159,6 +159,7 @@ void ParticleMembraneCell::place(World& w) {
                                  hertz_reference_overlap * lattice.sphere_radius)
                              .kn;
     membrane_.emplace(w, lattice, material_);
+    end_offset_ = lattice.centre.front().z - c.bottom;
     set_masses(w, dt);
     cell_.move_lateral_out(w, 0.5 * c.diameter); // out of reach
     bond(w);                                     // prepares the world
@@ -201,7 +202,10 @@ void ParticleMembraneCell::control_pressure(double target, double lateral) {
         pressure_ = target;
         return;
     }
-    pressure_ = std::max(0.0, pressure_ + spec_.pressure.servo_gain * (target - lateral));
+    // Within [0, 3 σ3], as the sleeve's: a stiff membrane placed a little off the soil would
+    // otherwise be driven in by a pressure of its whole hoop stiffness, and crush what it meets.
+    pressure_ =
+        std::clamp(pressure_ + spec_.pressure.servo_gain * (target - lateral), 0.0, 3.0 * target);
 }
 
 control::HeldStresses ParticleMembraneCell::hold(World& w, double target) {
@@ -254,7 +258,7 @@ void ParticleMembraneCell::set_servo_state(const std::vector<double>& s) {
 }
 
 namespace {
-constexpr std::uint64_t layout_magic = 0x314d5052544c47ull; // "GLTRPM1"
+constexpr std::uint64_t layout_magic = 0x324d5052544c47ull; // "GLTRPM2"
 } // namespace
 
 void ParticleMembraneCell::save_layout(const World& w, std::ostream& os) const {
@@ -265,6 +269,7 @@ void ParticleMembraneCell::save_layout(const World& w, std::ostream& os) const {
     const MembraneLattice& l = membrane_->lattice();
     out.pod(static_cast<std::uint64_t>(l.per_ring)), out.pod(static_cast<std::uint64_t>(l.rings));
     out.pod(l.axis_radius), out.pod(l.centre.front().z), out.pod(contact_stiffness_);
+    out.pod(end_offset_);
     out.vec(membrane_->ids());
     // Where the spheres are: rebuilt there, they touch the fresh world's particles and walls
     // no more than the saved state does (the world's state then overwrites them).
@@ -281,7 +286,7 @@ void ParticleMembraneCell::restore_layout(World& w, std::istream& is, const std:
     if (r.pod<std::uint8_t>() == 0) return;
     const auto n = r.pod<std::uint64_t>(), rings = r.pod<std::uint64_t>();
     double axis = 0.0, bottom = 0.0;
-    r.pod(axis), r.pod(bottom), r.pod(contact_stiffness_);
+    r.pod(axis), r.pod(bottom), r.pod(contact_stiffness_), r.pod(end_offset_);
     std::vector<ParticleId> ids;
     std::vector<Vec3> at;
     r.vec(ids), r.vec(at);

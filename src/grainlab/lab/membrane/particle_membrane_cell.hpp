@@ -151,6 +151,7 @@ class ParticleMembraneCell : public control::TriaxialBoundary {
     std::optional<ParticleMembrane> membrane_;
     double pressure_ = 0.0;
     double contact_stiffness_ = 0.0; ///< of one membrane–soil contact [N/m]
+    double end_offset_ = 0.0;        ///< from each platen to its end ring's centres [m]
     bool placed_now_ = false;
 };
 
