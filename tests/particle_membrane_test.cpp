@@ -2,11 +2,13 @@
 // the specimen in equilateral triangles facing outward, it refuses a lattice that cannot close
 // or that lets soil through, and, free of soil, it stretches as the thin membrane whose E·t and
 // ν the lattice formula gives — inflated (hoop) and pulled along its axis: E·t within 2 %, ν
-// within 5 % (measured: 0.4 % and 0.2 %, 3 % and 1.7 %).
+// within 5 % (measured: 0.4 % and 0.2 %, 3 % and 1.7 %); inflated as a closed cylinder, its
+// hoop and axial strains within 5 % of the thin-walled cylinder's (measured 0.05 % and 2.3 %).
 #include "grainlab/base/errors.hpp"
 #include "grainlab/lab/membrane/particle_membrane.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -195,6 +197,42 @@ TEST(ParticleMembrane, InflatedTubeStretchesAsItsHoopStiffnessSays) {
     const double want = -p * r0 / (e.young_thickness + p * r0); // E t ε = p r0 (1 + ε)
     EXPECT_NEAR(hoop / want, 1.0, 0.02) << "hoop strain " << hoop << " want " << want;
     EXPECT_NEAR(axial / (-e.poisson * hoop), 1.0, 0.05) << "axial strain " << axial;
+}
+
+TEST(ParticleMembrane, ClosedCylinderInflatesAsTheThinWalledCylinder) {
+    // A closed cylinder under an inner pressure p: hoop tension p r and axial tension p r / 2
+    // (the end caps' load p π r², here on the top ring, the bottom ring held along the axis
+    // only), so E·t ε_θ = p r (1 − ν/2) and E·t ε_z = p r (1/2 − ν) at the current radius r.
+    Tube t;
+    const auto [r0, pitch0] = t.middle();
+    const lab::MembraneLattice& l = t.membrane.lattice();
+    const lab::MembraneElasticity e = lab::lattice_elasticity(Tube::kn, Tube::ks);
+    const double p = -0.01 * e.young_thickness / r0;
+    for (std::size_t i = 0; i < l.per_ring; ++i)
+        t.world.fix_velocity(t.membrane.ids()[i], {}, {false, false, true});
+    double radius = r0;
+    std::size_t step = 0;
+    t.settle([&] {
+        if (step++ % 100 == 0) radius = t.middle().first;
+        t.membrane.apply_pressure(t.world, p);
+        const double cap =
+            -p * std::numbers::pi * radius * radius / static_cast<double>(l.per_ring);
+        auto& ps = t.world.particles();
+        for (std::size_t i = 0; i < l.per_ring; ++i) {
+            const std::size_t top = t.membrane.index(t.world, (l.rings - 1) * l.per_ring + i);
+            ps.set_external_load(top, ps.ext_force[top] + Vec3{0, 0, cap}, {});
+        }
+    });
+    const auto [r, pitch] = t.middle();
+    const double hoop = (r - r0) / r0, axial = (pitch - pitch0) / pitch0;
+    const double a = -p * r0 * (1 - 0.5 * e.poisson) / e.young_thickness;
+    const double want_hoop = a / (1 - a); // ε = a (1 + ε)
+    const double want_axial = -p * r * (0.5 - e.poisson) / e.young_thickness;
+    std::printf("closed cylinder: hoop strain %.5g (want %.5g), axial %.5g (want %.5g)\n", hoop,
+                want_hoop, axial, want_axial);
+    EXPECT_NEAR(hoop / want_hoop, 1.0, 0.05) << "hoop strain " << hoop << " want " << want_hoop;
+    EXPECT_NEAR(axial / want_axial, 1.0, 0.05)
+        << "axial strain " << axial << " want " << want_axial;
 }
 
 TEST(ParticleMembrane, TubePulledAlongItsAxisStretchesAsItsStiffnessSays) {
