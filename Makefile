@@ -43,8 +43,12 @@ fuzz: setup
 	  bash fuzz/run_fuzzer.sh build/sanitize $$r build/sanitize/fuzz-long-$$r $(FUZZ_SECONDS) || exit 1; \
 	done
 
+# The engine benchmark of docs/performance.md on an 80,000-sphere packing, made first if missing
+# (about 8 minutes on 2 threads).
 bench: build
-	$(BUILD)/grainlab-bench --packing ../shared/bench/dense80k.xyzr.gz --steps 3000 --threads 1
+	test -f $(BUILD)/dense80k.xyzr.gz || $(BUILD)/grainlab-bench --make-packing \
+	  $(BUILD)/dense80k.xyzr.gz --particles 80000 --threads 2
+	$(BUILD)/grainlab-bench --packing $(BUILD)/dense80k.xyzr.gz --steps 3000 --threads 1
 
 format:
 	clang-format -i $$(git ls-files '*.hpp' '*.cpp')

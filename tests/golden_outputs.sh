@@ -34,9 +34,10 @@ run direct-shear slip-zone/shear-quick.toml --set 'test.normal_stress="100 kPa"'
   --set 'test.max_displacement="0.3 mm"' --set 'test.record_every="0.05 mm"'
 run triaxial-clumps sand-gravel/triaxial-quick.toml --set 'test.final_strain="1 %"'
 
-# The engine alone, as docs/performance.md runs it (the packings are outside the repository).
+# The engine alone, as docs/performance.md runs it, on the original benchmark packings where
+# GRAINLAB_PACKINGS names the folder that holds them (they are not part of the repository).
 for packing in dense20k dense80k; do
-  file="$source/../shared/bench/$packing.xyzr.gz"
+  file="${GRAINLAB_PACKINGS:-/nonexistent}/$packing.xyzr.gz"
   if [ ! -f "$file" ]; then
     echo "golden_outputs: $file is missing: its state_hash is not checked"
     grep "^bench/$packing " "$golden" >> "$got" || true
