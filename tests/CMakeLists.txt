@@ -58,6 +58,8 @@ grainlab_script_test(run_folder_safety run_folder_safety.sh 300 1 $<TARGET_FILE:
 # four minutes alone on 2 cores; the limit leaves room for a loaded machine).
 grainlab_script_test(golden_outputs golden_outputs.sh 1500 2 $<TARGET_FILE:grainlab>
                      $<TARGET_FILE:grainlab-bench>)
+# Several threads spin briefly at their barriers, then sleep, unless the user chose otherwise.
+grainlab_script_test(barrier_waits barrier_waits.sh 120 1 $<TARGET_FILE:grainlab-bench>)
 # kill -9 at every kind of atomic rename and write into a temporary of a run, and at its
 # checkpoint: no finished file is ever partial, a resume or rerun gives the same bytes, nothing
 # stale stays. The shim is loaded into grainlab (hence no sanitizer or fuzzer runtime of its own).

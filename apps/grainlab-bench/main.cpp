@@ -14,6 +14,7 @@
 //       makes the dense-packing problem's packing: N spheres settled under gravity in its own
 //       set-up (packings.hpp, settled_packing); the same N and S give the same file anywhere.
 
+#include "grainlab/base/barrier_waits.hpp"
 #include "grainlab/io/packing.hpp"
 #include "grainlab/io/specimen_file.hpp"
 #include "packings.hpp"
@@ -67,14 +68,16 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
         "\"dashpots\": \"{}\", \"particles\": {}, "
         "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
         "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
+        "\"barrier_waits\": \"{}\", "
         "\"kinetic_energy_J\": {:.6e}, \"rotational_energy_J\": {:.6e}, "
         "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
         path, model, bonds, energy, world.clumps().size(), world.clumps().member.size(),
         facet_grid > 0 ? 10 * facet_grid * facet_grid : 0,
         on_step_dashpots ? "on_step" : "half_step", world.particles().size(), steps, secs,
         n * static_cast<double>(steps) / secs, world.contact_count(), world.wall_contact_count(),
-        world.rebuild_count() - rebuilds0, threads, ke.translational, ke.rotational,
-        peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
+        world.rebuild_count() - rebuilds0, threads, barrier_waits(), ke.translational,
+        ke.rotational, peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n,
+        world.state_hash());
     return 0;
 }
 
@@ -183,6 +186,7 @@ int main(int argc, char** argv) {
                    "the five walls as facet meshes of N × N squares (2 N² facets each)")
         ->check(CLI::Range(1, 1024));
     CLI11_PARSE(app, argc, argv);
+    grainlab::restart_with_short_barrier_spins(argv, threads);
     omp_set_num_threads(threads);
     try {
         if (!make.empty()) return make_packing(make, particles, seed);

@@ -4,6 +4,7 @@
 
 #include "calibrate.hpp"
 #include "demo.hpp"
+#include "grainlab/base/barrier_waits.hpp"
 #include "grainlab/base/errors.hpp"
 #include "grainlab/io/lab_curve.hpp"
 #include "grainlab/lab/registry.hpp"
@@ -138,18 +139,24 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     try {
         if (*demo_cmd) {
+            grainlab::restart_with_short_barrier_spins(argv, demo.threads);
             omp_set_num_threads(demo.threads);
             return grainlab::app::run_demo(demo);
         }
         if (*resume_cmd) {
+            grainlab::restart_with_short_barrier_spins(argv, resume.threads);
             omp_set_num_threads(resume.threads);
             return grainlab::app::resume_test(resume);
         }
         if (*run_cmd) {
+            grainlab::restart_with_short_barrier_spins(argv, run.threads);
             omp_set_num_threads(run.threads);
             return grainlab::app::run_test(run);
         }
-        if (*cal_cmd) return grainlab::app::run_calibration(cal);
+        if (*cal_cmd) {
+            grainlab::prefer_short_barrier_spins(); // the candidate runs inherit it
+            return grainlab::app::run_calibration(cal);
+        }
         if (*columns_cmd) {
             fmt::print("{}", grainlab::lab::column_reference());
             return 0;
@@ -178,6 +185,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (*prep_cmd) {
+            grainlab::restart_with_short_barrier_spins(argv, prep.threads);
             omp_set_num_threads(prep.threads);
             return grainlab::app::run_prepare(prep);
         }
