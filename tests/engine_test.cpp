@@ -325,3 +325,58 @@ TEST(Loads, AppliedForceAndMomentAccelerateAFreeSphere) {
     // Leapfrog positions: x = a Δt² (1 + 2 + … + N) = a Δt² N(N+1)/2.
     EXPECT_NEAR(p.pos[0].x / (f.x / mass * dt * dt * 1000.0 * 1001.0 / 2.0), 1.0, 1e-12);
 }
+
+namespace {
+/// Two spheres on a frictionless floor under gravity, each released from 1.5 times its resting
+/// overlap: linear oscillators about the rest, of amplitude half the resting overlap, that never
+/// leave the floor. The first sphere is of the grains' material, the second of a third material.
+World two_oscillators(double r, double kn, std::vector<double> material_damping) {
+    World w = make_world(LinearParams::from_stiffness(kn, kn, 0.0), 0.5 * r);
+    auto& t = w.contact_models();
+    t.add_material("membrane", 2650.0);
+    for (const char* other : {"grain", "membrane", "wall"})
+        t.assign("membrane", other, LinearParams::from_stiffness(kn, kn, 0.0));
+    w.settings().gravity = {0, 0, -9.81};
+    w.settings().material_local_damping = std::move(material_damping);
+    w.settings().domain = Box{{-1, -1, -1}, {1, 1, 1}};
+    w.add_wall(Wall("floor", PlaneWall{{0, 0, 0}, {0, 0, 1}}, 1));
+    const double rest = sphere_mass(r, 2650.0) * 9.81 / kn;
+    w.add_sphere({0.0, 0, r - 1.5 * rest}, r, 0);
+    w.add_sphere({0.1, 0, r - 1.5 * rest}, r, 2);
+    return w;
+}
+} // namespace
+
+TEST(LocalDamping, EachMaterialLosesItsOwnShareOfTheAmplitudePerHalfCycle) {
+    // Local damping α scales the force by (1 − α) while it speeds the sphere up and by (1 + α)
+    // while it slows it down, so a linear oscillator's amplitude falls by √((1 − α)/(1 + α)) per
+    // half cycle (Cundall 1987; PFC's local damping): 0.5774 at α = 0.5, 1 undamped.
+    const double r = 0.005, kn = 1e4, alpha = 0.5;
+    World w = two_oscillators(r, kn, {-1.0, -1.0, alpha}); // the grains: local_damping, 0
+    const double mass = sphere_mass(r, 2650.0), rest = mass * 9.81 / kn;
+    const double period = 2.0 * std::numbers::pi * std::sqrt(mass / kn);
+    use_fixed_step(w, period / 2000.0);
+    w.prepare();
+    // Half a period later each sphere is at its highest: the amplitude above the rest.
+    double top[2] = {-1.0, -1.0};
+    for (int step = 0; step < 1500; ++step) {
+        w.run(1);
+        for (int i = 0; i < 2; ++i)
+            top[i] = std::max(top[i], w.particles().pos[w.particles().index_of(i)].z);
+    }
+    const double start = 0.5 * rest, equilibrium = r - rest;
+    EXPECT_NEAR((top[0] - equilibrium) / start, 1.0, 1e-3);
+    EXPECT_NEAR((top[1] - equilibrium) / start, std::sqrt((1.0 - alpha) / (1.0 + alpha)), 1e-3);
+}
+
+TEST(LocalDamping, MaterialEntriesOfTheWorldsDampingChangeNoBit) {
+    World none = two_oscillators(0.005, 1e4, {});
+    World all = two_oscillators(0.005, 1e4, {-1.0, -1.0, -1.0});
+    none.settings().local_damping = all.settings().local_damping = 0.3;
+    none.run(500), all.run(500);
+    EXPECT_EQ(none.state_hash(), all.state_hash());
+    World other = two_oscillators(0.005, 1e4, {-1.0, -1.0, 0.6});
+    other.settings().local_damping = 0.3;
+    other.run(500);
+    EXPECT_NE(other.state_hash(), none.state_hash());
+}

@@ -163,6 +163,9 @@ void World::validate() const {
     if (!(s.skin > 0.0) || !std::isfinite(s.skin)) throw bad("skin", s.skin, "> 0 m");
     if (!(s.local_damping >= 0.0 && s.local_damping < 1.0))
         throw bad("local_damping", s.local_damping, "[0, 1)");
+    for (const double alpha : s.material_local_damping)
+        if (!(alpha < 1.0))
+            throw bad("material_local_damping", alpha, "< 1 (negative: local_damping)");
     if (!math::is_finite(s.gravity)) throw SetupError("setting gravity is not finite");
     if (!(ts.safety > 0.0 && ts.safety <= 1.0)) throw bad("timestep.safety", ts.safety, "(0, 1]");
     if (!(ts.max_growth >= 1.0)) throw bad("timestep.max_growth", ts.max_growth, ">= 1");
@@ -480,7 +483,9 @@ void World::set_velocity_on_step(ParticleId id, const Vec3& v, const Vec3& w) {
 void World::integrate(double dt) {
     const std::size_t n = p_.size();
     const Vec3 g = settings_.gravity;
-    const double alpha = settings_.local_damping;
+    const double alpha_all = settings_.local_damping;
+    const std::vector<double>& alpha_of = settings_.material_local_damping;
+    const MaterialIndex* __restrict material = alpha_of.empty() ? nullptr : p_.material.data();
     const bool loads = !p_.ext_force.empty();
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     Vec3* __restrict rotation = p_.rotation.empty() ? nullptr : p_.rotation.data();
@@ -509,6 +514,9 @@ void World::integrate(double dt) {
             f += f_hold, m += m_hold;
         }
         const Vec3 f_undamped = f, m_undamped = m, v_before = vel[i], w_before = angvel[i];
+        double alpha = alpha_all;
+        if (material && material[i] < alpha_of.size() && alpha_of[material[i]] >= 0.0)
+            alpha = alpha_of[material[i]];
         if (alpha > 0.0) {
             f = local_damping(f, vel[i], p_.inv_mass[i], dt, alpha);
             m = local_damping(m, angvel[i], p_.inv_inertia[i], dt, alpha);

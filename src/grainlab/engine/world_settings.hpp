@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace grainlab::engine {
 
@@ -55,7 +56,11 @@ struct WorldSettings {
     Lever lever = Lever::contact_point;
     DashpotVelocity dashpot_velocity = DashpotVelocity::on_step;
     double local_damping = 0.0; ///< PFC local damping coefficient α, [0, 1)
-    double skin = 0.0;          ///< Verlet skin [m], > 0; half the smallest diameter is typical
+    /// Local damping of particular materials' spheres instead of local_damping, entry m for
+    /// material m (PFC's per-ball `damp`: a membrane damped harder than the soil it holds); a
+    /// negative entry, or none, is local_damping. Clumps take local_damping.
+    std::vector<double> material_local_damping;
+    double skin = 0.0; ///< Verlet skin [m], > 0; half the smallest diameter is typical
     TimestepSettings timestep;
     /// A particle outside this box is a blow-up. Default: the bounding box of the particles at
     /// prepare(), grown by its own size on each side.

@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x41544b4843474c47ull; // "GLGCHKTA"
+constexpr std::uint64_t magic = 0x42544b4843474c47ull; // "GLGCHKTB"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -100,7 +100,7 @@ void World::lists_and_counters(IO& io, Self& w) {
     io.pod(step.dt_free_), io.pod(step.max_speed_), io.pod(w.growth_since_build_), io.pod(w.step_),
         io.pod(w.rebuilds_);
     io.pod(w.next_id_), io.pod(w.contacts_.active_pairs_), io.pod(w.contacts_.active_walls_);
-    io.pod(w.settings_.local_damping);
+    io.pod(w.settings_.local_damping), io.vec(w.settings_.material_local_damping);
 }
 
 namespace {

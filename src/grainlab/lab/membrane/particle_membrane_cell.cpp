@@ -52,6 +52,11 @@ void add_membrane_material(World& world, const prep::Container& c,
     const std::string wall_name = t.material(wall).name;
     // The density is set per sphere when the membrane is placed.
     t.add_material(membrane_material, t.material(soil).density);
+    if (spec.local_damping) {
+        std::vector<double>& damping = world.settings().material_local_damping;
+        damping.assign(t.material_count(), -1.0); // the others: the test's
+        damping[t.material_index(membrane_material)] = *spec.local_damping;
+    }
     const auto [kn, ks] = spec.bond_stiffness();
     if (!(kn > 0.0))
         throw SetupError("test.particle_membrane.kn must be positive (or 0 with young and "

@@ -32,6 +32,8 @@ struct ParticleMembraneSpec {
     double friction = 0.0; ///< Coulomb friction between the membrane's spheres and the soil
     /// Of the spheres [kg/m³]; 0: as light as keeps the time step the soil's.
     double density = 0.0;
+    /// Local damping of the spheres (PFC's per-ball `damp`); none: the test's local_damping.
+    std::optional<double> local_damping;
     PressureControl pressure;
 
     /// k_n and k_s of the bonds [N/m].
@@ -63,6 +65,9 @@ struct ParticleMembraneSpec {
                  "friction between the membrane's spheres and the soil");
         k.number("density", s.density, Dimension::density, 0.0, 1e9, "0 (auto) or (0, 1e9]",
                  "the spheres' density; 0: as light as keeps the soil's time step");
+        k.optional("local_damping", s.local_damping, Dimension::none, 0.0, 0.99, "[0, 0.99]",
+                   "local damping of the spheres alone, as PFC's per-ball damp (a soft membrane "
+                   "damped harder than the soil it holds); none: the test's local_damping");
         PressureControl::keys(k, s.pressure);
     }
 };
