@@ -5,6 +5,7 @@
 #include "grainlab/measure/porosity.hpp"
 #include "grainlab/prep/generator.hpp"
 #include "grainlab/prep/scaling.hpp"
+#include "helpers.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -209,4 +210,25 @@ TEST(Specimen, ABoxWithoutItsSizeIsRefusedNamingTheKey) {
             << e.what();
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST(Specimen, ABoxSpecimenIsHandedOverWhereItsWallsAreBuiltAgain) {
+    // The side walls follow their own servos and the packing drifts off the axis; a specimen
+    // file keeps the box's size only, and its walls are built about the axis, so the packing
+    // must be handed over centred, with its walls at ±size/2 exactly as they stood.
+    auto sp = grainlab::test::servo_box_sand({0.03, 0.03, 0.03}, 3);
+    const Vec3 size = sp.container.size;
+    auto x = [&](const char* wall) {
+        return std::get<engine::PlaneWall>(sp.world.wall(wall).shape()).point;
+    };
+    EXPECT_NEAR(x("x-").x, -0.5 * size.x, 1e-15);
+    EXPECT_NEAR(x("x+").x, 0.5 * size.x, 1e-15);
+    EXPECT_NEAR(x("y-").y, -0.5 * size.y, 1e-15);
+    EXPECT_NEAR(x("y+").y, 0.5 * size.y, 1e-15);
+    // They still carry the servo's 100 kPa on their faces: the contacts moved with them.
+    const double face_x = size.y * size.z, face_y = size.x * size.z;
+    EXPECT_NEAR(-sp.world.wall("x-").force().x / face_x / 100e3, 1.0, 0.02);
+    EXPECT_NEAR(sp.world.wall("x+").force().x / face_x / 100e3, 1.0, 0.02);
+    EXPECT_NEAR(-sp.world.wall("y-").force().y / face_y / 100e3, 1.0, 0.02);
+    EXPECT_NEAR(sp.world.wall("y+").force().y / face_y / 100e3, 1.0, 0.02);
 }

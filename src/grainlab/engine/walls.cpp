@@ -196,4 +196,24 @@ void Wall::advance(double dt) {
     travel_since_build_ += dt * (math::norm(velocity_) + std::fabs(radial_velocity_));
 }
 
+void Wall::translate(const Vec3& d) {
+    std::visit(
+        [&](auto& s) {
+            using S = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<S, PlaneWall>)
+                s.point += d;
+            else if constexpr (std::is_same_v<S, MeshWall>)
+                s.offset += d;
+            else if constexpr (std::is_same_v<S, MembraneWall>)
+                throw SetupError(fmt::format("wall '{}' is a membrane: it cannot be translated "
+                                             "as a whole",
+                                             name_));
+            else if constexpr (std::is_same_v<S, CylinderWall>)
+                s.base += d;
+            else
+                s.centre += d;
+        },
+        shape_);
+}
+
 } // namespace grainlab::engine

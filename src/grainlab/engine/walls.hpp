@@ -110,6 +110,9 @@ class Wall {
     /// one set (else its stress is NaN).
     double area() const;
     void set_reference_area(double a) { reference_area_ = a; }
+    /// Moves the wall rigidly by d (with the particles it holds: World::translate); a membrane
+    /// throws SetupError.
+    void translate(const Vec3& d);
 
     /// Throws SetupError naming the wall and the offending dimension or direction.
     void validate() const;

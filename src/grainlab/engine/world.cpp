@@ -446,6 +446,15 @@ inline Vec3 held(std::uint8_t mask, int first, const Vec3& v) {
 }
 } // namespace
 
+void World::translate(const Vec3& d) {
+    for (Wall& w : walls_) w.translate(d); // first: a membrane refuses before anything moved
+    for (Vec3& x : p_.pos) x += d;
+    for (Vec3& x : p_.pos_at_build) x += d;
+    for (Vec3& x : c_.pos) x += d;
+    domain_.lo += d, domain_.hi += d;
+    if (settings_.domain) settings_.domain->lo += d, settings_.domain->hi += d;
+}
+
 void World::fix_velocity(ParticleId id, const Vec3& v, Axes axes) {
     fix_motion(id, 0, v, axes);
 }

@@ -98,6 +98,9 @@ class World {
                             MaterialIndex material, const std::vector<ParticleId>& ids);
     std::size_t add_wall(Wall wall);
 
+    /// Moves every particle, clump and wall rigidly by d: the same state elsewhere (the contacts
+    /// and their histories are kept). A membrane wall cannot be moved so (SetupError).
+    void translate(const Vec3& d);
     /// PFC's `ball fix`: holds the chosen components of a sphere's velocity at those of `v`
     /// (set now); the forces on them are taken by the fixation, whose work is booked as body
     /// work. A pebble moves with its clump and cannot be fixed (SetupError).

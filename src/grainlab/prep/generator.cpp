@@ -475,6 +475,18 @@ void hand_over_at_rest(World& w) {
         if (std::holds_alternative<CylinderWall>(wall.shape())) wall.set_radial_velocity(0.0);
     }
 }
+
+/// A box's side walls move each on its own servo, so the packing ends off the axis; it is moved
+/// back, walls and all, since a specimen file gives the box's size alone and its walls are built
+/// about the axis again (else one wall would start inside the packing and one off it).
+void centre_box(World& w, const Container& c) {
+    if (c.shape != ContainerShape::box) return;
+    const ContainerWalls walls = c.walls_in(w);
+    auto point = [&](std::size_t k) {
+        return std::get<PlaneWall>(w.wall(walls.lateral[k]).shape()).point;
+    };
+    w.translate({-0.5 * (point(0).x + point(1).x), -0.5 * (point(2).y + point(3).y), 0.0});
+}
 } // namespace
 
 GeneratedSpecimen generate(const Gradation& g, const Container& container,
@@ -548,6 +560,7 @@ GeneratedSpecimen generate(const Gradation& g, const Container& container,
                           : correct_porosity(prep, spec, material, relax);
 
     hand_over_at_rest(w);
+    centre_box(w, out.container);
 
     PrepReport& r = prep.report();
     const double n = prep.porosity();
