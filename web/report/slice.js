@@ -26,14 +26,16 @@ export function sliceView(canvas, s, when) {
   }
   // The largest arrow is 10 % of the width, or shorter where an arrow would leave the canvas
   // (the shear box's lower half moves its particles out across the edge): one scale for all.
+  // The tips stay `pad` pixels in: room for a head's wings (half its 5 pixels) and the line.
+  const pad = 6;
   let arrow = max > 0 ? (0.1 * (x1 - x0)) / max : 0;
   for (const [i] of cut) {
     const ax = X(p[3 * i]), az = Z(p[3 * i + 2]);
     const ux = d[3 * i] * scale, uz = -d[3 * i + 2] * scale; // pixels per unit of `arrow`
-    if (ux > 0) arrow = Math.min(arrow, (w - 2 - ax) / ux);
-    if (ux < 0) arrow = Math.min(arrow, (2 - ax) / ux);
-    if (uz > 0) arrow = Math.min(arrow, (h - 2 - az) / uz);
-    if (uz < 0) arrow = Math.min(arrow, (2 - az) / uz);
+    if (ux > 0) arrow = Math.min(arrow, (w - pad - ax) / ux);
+    if (ux < 0) arrow = Math.min(arrow, (pad - ax) / ux);
+    if (uz > 0) arrow = Math.min(arrow, (h - pad - az) / uz);
+    if (uz < 0) arrow = Math.min(arrow, (pad - az) / uz);
   }
 
   ctx.fillStyle = "#fff";
