@@ -225,7 +225,9 @@ TEST(Specimen, ABoxSpecimenIsHandedOverWhereItsWallsAreBuiltAgain) {
     EXPECT_NEAR(x("x+").x, 0.5 * size.x, 1e-15);
     EXPECT_NEAR(x("y-").y, -0.5 * size.y, 1e-15);
     EXPECT_NEAR(x("y+").y, 0.5 * size.y, 1e-15);
-    // They still carry the servo's 100 kPa on their faces: the contacts moved with them.
+    // A step later they still carry the servo's 100 kPa on their faces: the packing moved with
+    // them (a wall moved alone would gain or lose its overlaps).
+    sp.world.run(1);
     const double face_x = size.y * size.z, face_y = size.x * size.z;
     EXPECT_NEAR(-sp.world.wall("x-").force().x / face_x / 100e3, 1.0, 0.02);
     EXPECT_NEAR(sp.world.wall("x+").force().x / face_x / 100e3, 1.0, 0.02);
