@@ -48,9 +48,11 @@ endif()
 # reassociation or on the instruction set, so a -march=native build gives the same bits as a
 # generic one (checked with grainlab-bench's state_hash).
 string(APPEND CMAKE_CXX_FLAGS_RELEASE " -O3")
-# -fno-math-errno: sqrt need not set errno, so loops calling it can be vectorised (no result
-# changes).
-add_compile_options(-ffp-contract=off -fno-math-errno)
+# -fno-math-errno: sqrt need not set errno; -fno-trapping-math: no floating-point trap is ever
+# enabled, so a division or square root may be made where its result is then not chosen. Both let
+# the loops over contact batches, whose laws choose by selects, vectorise; neither changes a
+# result (the state hashes of tests/golden_outputs.sh are the same bits).
+add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 if(GRAINLAB_NATIVE)
   add_compile_options(-march=native)
 endif()

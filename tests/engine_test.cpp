@@ -182,6 +182,39 @@ TEST(History, ShearForceSurvivesRebuildAndReSorting) {
     EXPECT_EQ(w.shear_force(7, 8), before);
 }
 
+TEST(Detection, APairFromBeyondTheNearMarginTouchesAtTheStepItsGapCloses) {
+    // Two 1 mm spheres 0.80005 mm apart closing at 2 m/s, skin 1 mm: the pair is in the Verlet
+    // list but beyond the near margin (a twentieth of the skin), so the force pass does not read
+    // it at first. It must still touch at step 4001, the first whose gap 0.80005 mm − 2 m/s × n
+    // × 0.1 µs is negative, with no rebuild of the Verlet list, and rebound elastically.
+    World w = make_world(LinearParams::from_stiffness(1e5, 1e5, 0.5), 0.001);
+    use_fixed_step(w, 1e-7);
+    w.add_sphere(1, {0.0, 0.0, 0.0}, 0.001, 0);
+    w.add_sphere(2, {0.00280005, 0.0, 0.0}, 0.001, 0);
+    w.prepare();
+    auto& p = w.particles();
+    p.vel[p.index_of(1)] = {1.0, 0.0, 0.0};
+    p.vel[p.index_of(2)] = {-1.0, 0.0, 0.0};
+    ASSERT_EQ(w.candidate_pair_count(), 1u);
+    EXPECT_EQ(w.near_pair_count(), 0u);
+    const std::uint64_t rebuilds = w.rebuild_count();
+    const std::size_t draws = w.near_pair_draws();
+    std::uint64_t first_touch = 0;
+    while (first_touch == 0 && w.step_count() < 5000) {
+        w.step();
+        if (w.contact_count() != 0) first_touch = w.step_count();
+    }
+    EXPECT_EQ(first_touch, 4001u);
+    EXPECT_EQ(w.rebuild_count(), rebuilds);
+    EXPECT_GT(w.near_pair_draws(), draws + 10); // drawn again as the spheres moved
+    EXPECT_EQ(w.near_pair_count(), 1u);
+    // Half a period of the spring on the reduced mass is 23 µs: 400 steps see them apart again.
+    for (int k = 0; k < 400; ++k) w.step();
+    EXPECT_EQ(w.contact_count(), 0u);
+    EXPECT_NEAR(p.vel[p.index_of(1)].x, -1.0, 1e-3);
+    EXPECT_NEAR(p.vel[p.index_of(2)].x, 1.0, 1e-3);
+}
+
 TEST(Detection, HierarchicalGridKeepsItsCellsWithinMemory) {
     // A size a billion times below the others would need 10^27 cells on its own level: it shares
     // a coarser one, and the touching pair is still found.

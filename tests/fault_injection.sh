@@ -104,9 +104,10 @@ check_and_complete killed "killed while writing the last file"
 
 # Checkpoints: interrupted cleanly once (checkpoint 1), resumed, then killed while the second
 # checkpoint is written, killed as it is renamed, or stopped by a full disk: the first stays and
-# the run resumes from it.
+# the run resumes from it. The run is long enough to print a progress line (every 2 s) while it
+# shears, the sign that it is interrupted mid-way.
 long=("$source/examples/quick/triaxial.toml" --no-report --threads 1
-      --set 'test.final_strain="2 %"' --set 'output.snapshot_every=0')
+      --set 'test.final_strain="8 %"' --set 'output.snapshot_every=0')
 "$grainlab" run "${long[@]}" --out long-reference > long-reference.out
 interrupt() { # runs grainlab "$@" in the background and sends SIGTERM once it shears
   local log=$1

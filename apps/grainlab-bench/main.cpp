@@ -57,6 +57,7 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
                world.timestep(), world.critical_timestep(), threads);
     world.run(warmup);
     const auto rebuilds0 = world.rebuild_count();
+    const auto draws0 = world.near_pair_draws();
     const auto t0 = std::chrono::steady_clock::now();
     world.run(steps);
     const double secs = seconds_since(t0);
@@ -67,17 +68,17 @@ int run_dense(const std::string& path, std::uint64_t steps, std::uint64_t warmup
         "\"bonds\": {}, \"energy\": {}, \"clumps\": {}, \"pebbles\": {}, \"wall_facets\": {}, "
         "\"dashpots\": \"{}\", \"particles\": {}, "
         "\"steps\": {}, \"seconds\": {:.6f}, \"particle_steps_per_s\": {:.6e}, "
-        "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"threads\": {}, "
-        "\"barrier_waits\": \"{}\", "
+        "\"contacts\": {}, \"wall_contacts\": {}, \"rebuilds\": {}, \"near_pairs\": {}, "
+        "\"near_pair_draws\": {}, \"threads\": {}, \"barrier_waits\": \"{}\", "
         "\"kinetic_energy_J\": {:.6e}, \"rotational_energy_J\": {:.6e}, "
         "\"peak_rss_bytes\": {}, \"bytes_per_particle\": {:.0f}, \"state_hash\": \"{:016x}\"}}\n",
         path, model, bonds, energy, world.clumps().size(), world.clumps().member.size(),
         facet_grid > 0 ? 10 * facet_grid * facet_grid : 0,
         on_step_dashpots ? "on_step" : "half_step", world.particles().size(), steps, secs,
         n * static_cast<double>(steps) / secs, world.contact_count(), world.wall_contact_count(),
-        world.rebuild_count() - rebuilds0, threads, barrier_waits(), ke.translational,
-        ke.rotational, peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n,
-        world.state_hash());
+        world.rebuild_count() - rebuilds0, world.near_pair_count(),
+        world.near_pair_draws() - draws0, threads, barrier_waits(), ke.translational, ke.rotational,
+        peak_rss_bytes(), static_cast<double>(peak_rss_bytes()) / n, world.state_hash());
     return 0;
 }
 

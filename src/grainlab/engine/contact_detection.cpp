@@ -83,6 +83,70 @@ void ContactNetwork::rebuild(const Scene& s, const BondSet& bonds, bool reorder,
     build_pairs(s, bonds, rolling);
     build_wall_contacts(s);
     row_split_.clear(); // rebalanced by the next force evaluation
+    near_.valid = false;
+}
+
+bool ContactNetwork::near_pairs_stale(const Scene& s, double growth) const {
+    if (!near_.valid) return true;
+    const ParticleStore& particles = s.particles;
+    const std::size_t n = particles.size();
+    if (near_.pos_at_build.size() != n) return true;
+    const Vec3* __restrict pos = particles.pos.data();
+    const Vec3* __restrict then = near_.pos_at_build.data();
+    double moved2 = 0.0;
+#pragma omp parallel for schedule(static) if (n >= s.settings.parallel_min_particles)              \
+    reduction(max                                                                                  \
+              : moved2)
+    for (std::size_t i = 0; i < n; ++i) moved2 = std::max(moved2, math::norm2(pos[i] - then[i]));
+    // Two pieces closing by their moves and growths: a gap of more than the margin stays open.
+    return 2.0 * (std::sqrt(moved2) + (growth - near_.growth_at_build)) >= near_.margin;
+}
+
+void ContactNetwork::build_near_pairs(const Scene& s, double growth) {
+    ParticleStore& particles = s.particles;
+    const std::size_t n = particles.size();
+    const PairContacts& pc = pairs_;
+    const Vec3* __restrict pos = particles.pos.data();
+    const double* __restrict radius = particles.radius.data();
+    const bool bonds = !pc.bond.empty();
+    const double margin = near_margin_fraction * s.settings.skin;
+    auto near = [&](std::size_t i, std::uint32_t p) {
+        const std::uint32_t j = pc.other[p];
+        const double reach = radius[i] + radius[j] + margin;
+        return pc.touching[p] != 0 || (bonds && pc.bond[p] != no_bond) ||
+               math::norm2(pos[j] - pos[i]) < reach * reach;
+    };
+    row_len_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= s.settings.parallel_min_particles)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t count = 0;
+        for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p)
+            count += near(i, p) ? 1 : 0;
+        row_len_[i] = count;
+    }
+    near_.row_start.resize(n + 1);
+    near_.row_start[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) near_.row_start[i + 1] = near_.row_start[i] + row_len_[i];
+    near_.pair.resize(near_.row_start[n]);
+#pragma omp parallel for schedule(static) if (n >= s.settings.parallel_min_particles)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t q = near_.row_start[i];
+        for (std::uint32_t p = pc.row_start[i]; p < pc.row_start[i + 1]; ++p)
+            if (near(i, p)) near_.pair[q++] = p;
+    }
+    // Transposed, by counting: each particle's slots come in pair order, which is slot order.
+    near_.in_start.assign(n + 1, 0);
+    for (std::uint32_t p : near_.pair) ++near_.in_start[pc.other[p] + 1];
+    std::partial_sum(near_.in_start.begin(), near_.in_start.end(), near_.in_start.begin());
+    near_.in_slot.resize(near_.pair.size());
+    std::copy(near_.in_start.begin(), near_.in_start.end() - 1, row_len_.begin());
+    for (std::uint32_t p : near_.pair) near_.in_slot[row_len_[pc.other[p]]++] = pc.in_slot[p];
+    near_.pos_at_build = particles.pos;
+    near_.margin = margin;
+    near_.growth_at_build = growth;
+    near_.valid = true;
+    ++near_builds_;
+    row_split_.clear(); // the rows' work changed
 }
 
 void ContactNetwork::reorder_particles(const Scene& s) {

@@ -311,12 +311,12 @@ Vec3 ContactNetwork::separation_pull(const ForcePass& pass, std::size_t i, std::
 }
 
 void ContactNetwork::balance_rows(std::size_t n, int threads) {
-    // Work of a particle's rows: its pairs as piece 1 and as piece 2, its wall contacts, and a
-    // fixed share for the particle itself.
+    // Work of a particle's rows: its near pairs as piece 1, its pairs as piece 2, its wall
+    // contacts, and a fixed share for the particle itself.
     std::vector<std::size_t> work(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
-        work[i + 1] = work[i] + 4 + (pairs_.row_start[i + 1] - pairs_.row_start[i]) +
-                      (pairs_.in_start[i + 1] - pairs_.in_start[i]) +
+        work[i + 1] = work[i] + 4 + (near_.row_start[i + 1] - near_.row_start[i]) +
+                      (near_.in_start[i + 1] - near_.in_start[i]) +
                       2 * (wall_contacts_.row_start[i + 1] - wall_contacts_.row_start[i]);
     row_split_.assign(static_cast<std::size_t>(threads) + 1, n);
     row_split_[0] = 0;
@@ -362,6 +362,7 @@ ContactNetwork::Overlaps ContactNetwork::compute_forces(const Scene& s, BondSet&
     if (pass.on_step && particles.vel_step.size() != n)
         particles.vel_step = particles.vel, particles.angvel_step = particles.angvel;
 
+    if (near_pairs_stale(s, in.growth)) build_near_pairs(s, in.growth);
     const int threads = n >= s.settings.parallel_min_particles ? omp_get_max_threads() : 1;
     if (row_split_.size() != static_cast<std::size_t>(threads) + 1) balance_rows(n, threads);
     batches_.resize(static_cast<std::size_t>(threads));
@@ -473,7 +474,8 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
     Vec3* __restrict force = particles.force.data();
     Vec3* __restrict torque = particles.torque.data();
     PairContacts& pc = pairs_;
-    const std::uint32_t* __restrict row_start = pc.row_start.data();
+    const std::uint32_t* __restrict near_start = near_.row_start.data();
+    const std::uint32_t* __restrict near_pair = near_.pair.data();
     const std::uint32_t* __restrict other = pc.other.data();
     Vec3* __restrict shear = pc.shear.data();
     PairLoad* __restrict out = pc.on_other.data();
@@ -496,8 +498,8 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
         const MaterialIndex mi = mat[i];
         force[i] = {};
         torque[i] = {};
-        for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
-            const std::uint32_t j = other[p];
+        for (std::uint32_t q = near_start[i]; q < near_start[i + 1]; ++q) {
+            const std::uint32_t p = near_pair[q], j = other[p];
             const Vec3 d = pos[j] - xi;
             const double rj = radius[j];
             const double rsum = ri + rj;

@@ -8,6 +8,12 @@
 // pairs where it is piece 2, in a fixed order, and its wall contacts (contact_wall_forces.cpp);
 // then the walls' totals. Every sum has a fixed order: the results do not depend on the number
 // of threads.
+//
+// The pair pass reads a shorter list than the Verlet list: the near pairs, those that were
+// within a fraction of the skin of touching (or touching, or bonded) when it was last drawn
+// from the Verlet list. A pair left out cannot touch before some particle has moved half that
+// margin, and then the near list is drawn again; a pair left out would have done nothing, so
+// the results are the same bits as a pass over the whole list.
 
 #include "grainlab/engine/bond_set.hpp"
 #include "grainlab/engine/contacts.hpp"
@@ -39,6 +45,7 @@ class ContactNetwork {
         std::uint64_t step = 0;      ///< the step they belong to
         bool single_material = true; ///< every particle is of one material
         bool on_step = false;        ///< dashpots act with on-step velocities
+        double growth = 0.0;         ///< the largest radius increase since the last rebuild [m]
     };
     /// The first row of each list overlapping too deep (no_row: none).
     struct Overlaps {
@@ -47,16 +54,18 @@ class ContactNetwork {
     /// The contact forces of one step on the particles and walls; new cracks go to `bonds`.
     Overlaps compute_forces(const Scene& s, BondSet& bonds, const ForceInputs& in);
     /// The lists changed beyond a rebuild (bonds installed, a state loaded): the next force
-    /// evaluation shares the rows among the threads afresh.
-    void rebalance() { row_split_.clear(); }
+    /// evaluation draws the near pairs and shares the rows among the threads afresh.
+    void rebalance() { row_split_.clear(), near_.valid = false; }
 
     PairContacts& pairs() { return pairs_; }
     const PairContacts& pairs() const { return pairs_; }
     WallContacts& wall_contacts() { return wall_contacts_; }
     const WallContacts& wall_contacts() const { return wall_contacts_; }
     const HierarchicalGrid& grid() const { return grid_; }
-    std::size_t active_pairs() const { return active_pairs_; } ///< touching particle pairs
-    std::size_t active_walls() const { return active_walls_; } ///< touching particle–wall
+    std::size_t near_pairs() const { return near_.pair.size(); } ///< pairs the pass reads
+    std::size_t near_builds() const { return near_builds_; }     ///< near lists drawn so far
+    std::size_t active_pairs() const { return active_pairs_; }   ///< touching particle pairs
+    std::size_t active_walls() const { return active_walls_; }   ///< touching particle–wall
 
   private:
     void reorder_particles(const Scene& s);
@@ -64,6 +73,11 @@ class ContactNetwork {
     void build_wall_contacts(const Scene& s);
     /// Shares the rows among `threads` threads by their work (row_split_).
     void balance_rows(std::size_t n, int threads);
+    /// Whether a particle moved, or the radii grew, by half the near margin since the near
+    /// pairs were drawn (`growth`: since the last rebuild).
+    bool near_pairs_stale(const Scene& s, double growth) const;
+    /// Draws the near pairs from the Verlet list.
+    void build_near_pairs(const Scene& s, double growth);
 
     /// What one force evaluation reads, resolved once per step for its passes.
     struct ForcePass {
@@ -151,6 +165,24 @@ class ContactNetwork {
     std::vector<PairBatch> batches_;                     ///< one per thread
     std::vector<std::vector<WallHit>> thread_wall_hits_; ///< one row's wall contacts, per thread
     std::vector<std::size_t> row_split_; ///< first row of each thread's share; reset by rebuilds
+    /// The near margin as a fraction of the skin. On the dense benchmark packing (skin 2 mm,
+    /// radii 2–3 mm) a twentieth keeps 228,000 of the 465,000 listed pairs for 179,000 contacts
+    /// and is drawn again about once in a thousand steps; a tenth keeps 248,000, a fiftieth
+    /// 211,000 drawn every 250 steps (docs/performance.md).
+    static constexpr double near_margin_fraction = 0.05;
+    /// The pairs of the Verlet list the pair pass reads, in rows as the list (header comment).
+    struct NearPairs {
+        std::vector<std::uint32_t> row_start; ///< size N+1
+        std::vector<std::uint32_t> pair;      ///< index into pairs_, in row order
+        /// The transposed rows of the near pairs: the slots of PairContacts::on_other that the
+        /// sum of particle j reads (the others hold zeros), in slot order.
+        std::vector<std::uint32_t> in_start, in_slot;
+        std::vector<Vec3> pos_at_build; ///< the particles' centres when drawn
+        double margin = 0.0;            ///< surface gap within which a pair is near [m]
+        double growth_at_build = 0.0;   ///< ForceInputs::growth when drawn
+        bool valid = false;
+    } near_;
+    std::size_t near_builds_ = 0;
     std::size_t active_pairs_ = 0, active_walls_ = 0;
 
     friend class World; // its checkpoints hold the lists

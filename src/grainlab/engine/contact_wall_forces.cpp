@@ -32,14 +32,16 @@ ContactNetwork::PassCount ContactNetwork::particle_rows(const ForcePass& pass, s
     Vec3* __restrict force = particles.force.data();
     Vec3* __restrict torque = particles.torque.data();
     const PairLoad* __restrict out = pairs_.on_other.data();
-    const std::uint32_t* __restrict in_start = pairs_.in_start.data();
+    const std::uint32_t* __restrict in_start = near_.in_start.data();
+    const std::uint32_t* __restrict in_slot = near_.in_slot.data();
     const WallContacts& wc = wall_contacts_;
     PassCount count;
     for (std::size_t j = first; j < last; ++j) {
         Vec3 f = force[j], t = torque[j];
         for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
-            f += out[k].force;
-            t += out[k].moment;
+            const PairLoad& load = out[in_slot[k]];
+            f += load.force;
+            t += load.moment;
         }
         const std::uint32_t k0 = wc.row_start[j], k1 = wc.row_start[j + 1];
         hits.resize(k1 - k0); // within capacity after the first steps

@@ -353,9 +353,10 @@ void World::rebuild(bool reorder) {
 }
 
 void World::compute_forces(double dt) {
-    const ContactNetwork::Overlaps bad = contacts_.compute_forces(
-        scene(), bonds_,
-        {dt, time_ + dt, step_ + (dt > 0.0 ? 1 : 0), single_material_, step_dashpots_});
+    const ContactNetwork::Overlaps bad =
+        contacts_.compute_forces(scene(), bonds_,
+                                 {dt, time_ + dt, step_ + (dt > 0.0 ? 1 : 0), single_material_,
+                                  step_dashpots_, growth_since_build_});
     if (bad.pair != ContactNetwork::no_row) report_overlap(bad.pair, false);
     if (bad.wall != ContactNetwork::no_row) report_overlap(bad.wall, true);
     if (membranes_) load_membranes(step_ + (dt > 0.0 ? 1 : 0));

@@ -182,6 +182,10 @@ class World {
     std::size_t wall_contact_count() const { return contacts_.active_walls(); }
     std::size_t candidate_pair_count() const { return contacts_.pairs().size(); }
     std::uint64_t rebuild_count() const { return rebuilds_; }
+    /// Pairs the force pass reads: those near touching when last drawn (contact_network.hpp).
+    std::size_t near_pair_count() const { return contacts_.near_pairs(); }
+    /// How often the near pairs were drawn from the Verlet list (at every rebuild and between).
+    std::size_t near_pair_draws() const { return contacts_.near_builds(); }
     const HierarchicalGrid& grid() const { return contacts_.grid(); }
 
     /// Rebuilds the contact list now (tests use it to prove that history survives); `reorder`
