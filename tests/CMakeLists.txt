@@ -60,6 +60,11 @@ grainlab_script_test(golden_outputs golden_outputs.sh 1500 2 $<TARGET_FILE:grain
                      $<TARGET_FILE:grainlab-bench>)
 # Several threads spin briefly at their barriers, then sleep, unless the user chose otherwise.
 grainlab_script_test(barrier_waits barrier_waits.sh 120 1 $<TARGET_FILE:grainlab-bench>)
+# The force pass's batch loops compile to SIMD arithmetic (an optimised GCC or clang build; the
+# sanitizers' -O1 does not vectorise).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT GRAINLAB_SANITIZE)
+  grainlab_script_test(vectorised_kernels vectorised_kernels.sh 60 1 $<TARGET_FILE:grainlab-bench>)
+endif()
 # kill -9 at every kind of atomic rename and write into a temporary of a run, and at its
 # checkpoint: no finished file is ever partial, a resume or rerun gives the same bytes, nothing
 # stale stays. The shim is loaded into grainlab (hence no sanitizer or fuzzer runtime of its own).

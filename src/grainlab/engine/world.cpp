@@ -20,8 +20,10 @@ std::string fmt_vec(const Vec3& v) {
     return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z);
 }
 
-double sign(double x) {
-    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+/// 1, −1 or 0 (also for NaN), by arithmetic: the sign of a velocity is a coin toss for the
+/// branch predictor.
+inline double sign(double x) {
+    return static_cast<double>(x > 0.0) - static_cast<double>(x < 0.0);
 }
 
 /// ½ ωᵀ I ω for a body of principal moments I and orientation q (ω global).
@@ -32,7 +34,7 @@ double rotational_energy(const Quat& q, const Vec3& w, const Vec3& moments) {
 
 /// PFC local damping, docs/contact-models.md, with the on-step velocity estimate v + ½aΔt (YADE's
 /// cundallDamp2nd) deciding the sign, component by component.
-Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
+inline Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
     const Vec3 v_est = v + (0.5 * dt * inv_m) * f;
     return {f.x - alpha * std::fabs(f.x) * sign(v_est.x),
             f.y - alpha * std::fabs(f.y) * sign(v_est.y),
