@@ -402,6 +402,51 @@ TEST(LocalDamping, EachMaterialLosesItsOwnShareOfTheAmplitudePerHalfCycle) {
     EXPECT_NEAR((top[1] - equilibrium) / start, std::sqrt((1.0 - alpha) / (1.0 + alpha)), 1e-3);
 }
 
+namespace {
+/// The first oscillator of two_oscillators on a floor that rises at `lift`, the sphere rising
+/// with it, damped by α relative to the mean motion `mean`: its highest point above the floor in
+/// the third period, about its equilibrium, over the start's amplitude (half the resting
+/// overlap, below the equilibrium).
+double rising_oscillator_top(double lift, const MeanMotion& mean, double alpha) {
+    const double r = 0.005, kn = 1e4;
+    World w = two_oscillators(r, kn, {-1.0, -1.0, -1.0});
+    w.settings().local_damping = alpha;
+    w.wall("floor").set_velocity({0, 0, lift});
+    w.set_mean_motion(mean);
+    const double mass = sphere_mass(r, 2650.0), rest = mass * 9.81 / kn;
+    const double period = 2.0 * std::numbers::pi * std::sqrt(mass / kn), dt = period / 2000.0;
+    use_fixed_step(w, dt);
+    w.prepare();
+    for (ParticleId id : {0, 1}) w.set_velocity_on_step(id, {0, 0, lift});
+    double top = -1.0;
+    for (int step = 1; step <= 5500; ++step) {
+        w.run(1);
+        if (step > 4000)
+            top = std::max(top, w.particles().pos[w.particles().index_of(0)].z -
+                                    w.wall("floor").reference_point().z);
+    }
+    return (top - (r - rest)) / (0.5 * rest);
+}
+} // namespace
+
+TEST(LocalDamping, ActsOnTheVelocityRelativeToTheMeanMotion) {
+    // Galilean invariance: the oscillator of the test above, carried at a steady 5 cm/s (25
+    // times its own velocity amplitude) with a mean motion of that velocity, oscillates as the
+    // one at rest, which loses about √((1 − α)/(1 + α)) per half cycle: near its fifth power at
+    // the fifth highest point. Damping the absolute velocity instead, whose sign the carrying
+    // fixes, makes the contact a stiffer spring above the equilibrium than below and dissipates
+    // nothing: the oscillation keeps its first highest point, √((1 − α)/(1 + α)), and the
+    // damping brakes the carrying instead (the drag a boundary's imposed deformation met,
+    // docs/contact-models.md).
+    const double alpha = 0.5, lift = 0.05, ratio = std::sqrt((1.0 - alpha) / (1.0 + alpha));
+    const double at_rest = rising_oscillator_top(0.0, MeanMotion{}, alpha);
+    EXPECT_NEAR(at_rest / std::pow(ratio, 5), 1.0, 0.05);
+    MeanMotion carried;
+    carried.velocity = {0, 0, lift};
+    EXPECT_NEAR(rising_oscillator_top(lift, carried, alpha) / at_rest, 1.0, 2e-3);
+    EXPECT_NEAR(rising_oscillator_top(lift, MeanMotion{}, alpha) / ratio, 1.0, 0.05);
+}
+
 TEST(LocalDamping, MaterialEntriesOfTheWorldsDampingChangeNoBit) {
     World none = two_oscillators(0.005, 1e4, {});
     World all = two_oscillators(0.005, 1e4, {-1.0, -1.0, -1.0});

@@ -33,7 +33,7 @@ struct Result {
 /// A triaxial test of the specimen; `model`, if given, replaces the linear contacts between the
 /// spheres after preparation, and bonds every touching pair if it is a bond model.
 Result triaxial(bool dense, Drainage drainage, double final_strain,
-                const engine::ContactModel* model = nullptr) {
+                const engine::ContactModel* model = nullptr, double strain_rate = 0.5) {
     auto sp = specimen(dense);
     if (model) {
         sp.world.contact_models().assign("sand", "sand", *model);
@@ -43,7 +43,7 @@ Result triaxial(bool dense, Drainage drainage, double final_strain,
     TriaxialSpec t;
     t.confining = 100e3;
     t.drainage = drainage;
-    t.strain_rate = 0.5; // inertial number ~6e-4 (quasi-static below 1e-3)
+    t.strain_rate = strain_rate; // 0.5 /s: inertial number ~6e-4 (quasi-static below 1e-3)
     t.final_strain = final_strain;
     t.record_strain = 0.0025;
     // Three measurement spheres on the axis: the centre and a quarter height above and below.
@@ -84,6 +84,21 @@ Result triaxial(bool dense, Drainage drainage, double final_strain,
 // critical-state friction angles of about 18–25° and peak angles of dense packings of about
 // 25–40° (Thornton 2000, Géotechnique 50(1):43–53; Huang, Hanley, O'Sullivan & Kwok 2014,
 // Int. J. Numer. Anal. Meth. Geomech. 38(12):1276–1297).
+
+TEST(Triaxial, FastShearingLoadsThePlatensAsTheContactsDo) {
+    // Shearing ten times faster than quasi-static, the platens still carry the stress the
+    // contacts inside hold (Love–Weber) to within the specimen's inertia: local damping acts on
+    // the velocities relative to the cell's imposed deformation. Damping the absolute velocities
+    // braked that deformation itself, a drag whose share of the platens' stress grows with the
+    // strain rate (docs/contact-models.md).
+    const Result d = triaxial(true, Drainage::drained, 0.03, nullptr, 5.0);
+    double worst = 0.0;
+    for (const HistoryRow& h : d.history)
+        if (h.stage == "shear" && h.axial_strain > 0.005)
+            worst = std::max(worst, std::fabs(h.sigma1_contacts / h.sigma1 - 1.0));
+    std::printf("σ1 of the contacts against the platens' from 0.5 %% on: worst %.4f\n", worst);
+    EXPECT_LT(worst, 0.04); // 0.027; 0.076 with the absolute velocities damped
+}
 
 TEST(Triaxial, DenseDrainedHoldsConfiningContractsThenDilates) {
     const Result d = triaxial(true, Drainage::drained, 0.12);

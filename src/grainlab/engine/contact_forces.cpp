@@ -311,8 +311,8 @@ Vec3 ContactNetwork::separation_pull(const ForcePass& pass, std::size_t i, std::
 }
 
 void ContactNetwork::balance_rows(std::size_t n, int threads) {
-    // Work of a particle's rows: its near pairs as piece 1, its pairs as piece 2, its wall
-    // contacts, and a fixed share for the particle itself.
+    // Work of a particle's rows: its near pairs as piece 1 and as piece 2, its wall contacts,
+    // and a fixed share for the particle itself.
     std::vector<std::size_t> work(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         work[i + 1] = work[i] + 4 + (near_.row_start[i + 1] - near_.row_start[i]) +

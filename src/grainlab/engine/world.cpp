@@ -33,9 +33,10 @@ double rotational_energy(const Quat& q, const Vec3& w, const Vec3& moments) {
 }
 
 /// PFC local damping, docs/contact-models.md, with the on-step velocity estimate v + ½aΔt (YADE's
-/// cundallDamp2nd) deciding the sign, component by component.
-inline Vec3 local_damping(const Vec3& f, const Vec3& v, double inv_m, double dt, double alpha) {
-    const Vec3 v_est = v + (0.5 * dt * inv_m) * f;
+/// cundallDamp2nd) relative to the mean motion `v_mean` deciding the sign, component by component.
+inline Vec3 local_damping(const Vec3& f, const Vec3& v, const Vec3& v_mean, double inv_m, double dt,
+                          double alpha) {
+    const Vec3 v_est = v - v_mean + (0.5 * dt * inv_m) * f;
     return {f.x - alpha * std::fabs(f.x) * sign(v_est.x),
             f.y - alpha * std::fabs(f.y) * sign(v_est.y),
             f.z - alpha * std::fabs(f.z) * sign(v_est.z)};
@@ -456,6 +457,7 @@ void World::translate(const Vec3& d) {
     for (Vec3& x : c_.pos) x += d;
     domain_.lo += d, domain_.hi += d;
     if (settings_.domain) settings_.domain->lo += d, settings_.domain->hi += d;
+    mean_motion_.origin += d;
 }
 
 void World::fix_velocity(ParticleId id, const Vec3& v, Axes axes) {
@@ -502,6 +504,7 @@ void World::integrate(double dt) {
     EnergyTally* __restrict tally = p_.energy.empty() ? nullptr : p_.energy.data();
     Vec3* __restrict rotation = p_.rotation.empty() ? nullptr : p_.rotation.data();
     const Box dom = domain_;
+    const MeanMotion mean = mean_motion_;
     double max_disp2 = 0.0, max_v2 = 0.0;
     std::uint32_t bad = none;
     Vec3* __restrict pos = p_.pos.data();
@@ -530,8 +533,8 @@ void World::integrate(double dt) {
         if (material && material[i] < alpha_of.size() && alpha_of[material[i]] >= 0.0)
             alpha = alpha_of[material[i]];
         if (alpha > 0.0) {
-            f = local_damping(f, vel[i], p_.inv_mass[i], dt, alpha);
-            m = local_damping(m, angvel[i], p_.inv_inertia[i], dt, alpha);
+            f = local_damping(f, vel[i], mean.at(pos[i]), p_.inv_mass[i], dt, alpha);
+            m = local_damping(m, angvel[i], Vec3{}, p_.inv_inertia[i], dt, alpha);
         }
         vel[i] += (dt * p_.inv_mass[i]) * f;
         angvel[i] += (dt * p_.inv_inertia[i]) * m;

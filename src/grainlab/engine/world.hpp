@@ -115,6 +115,12 @@ class World {
     /// follows x(t) + v t + ½ g t² exactly. Prepares the world first if needed.
     void set_velocity_on_step(ParticleId id, const Vec3& v, const Vec3& w = {});
 
+    /// The imposed motion that local damping is relative to (world_settings.hpp): set each
+    /// step by a boundary that deforms its specimen (a triaxial cell while shearing), none
+    /// otherwise; kept in checkpoints.
+    void set_mean_motion(const MeanMotion& m) { mean_motion_ = m; }
+    const MeanMotion& mean_motion() const { return mean_motion_; }
+
     ParticleStore& particles() { return p_; }
     const ParticleStore& particles() const { return p_; }
     ClumpStore& clumps() { return c_; }
@@ -320,6 +326,7 @@ class World {
     double time_ = 0.0;
     double energy_initial_ = 0.0;     ///< energy held when tracking started
     double growth_since_build_ = 0.0; ///< largest radius increase since the contact-list build
+    MeanMotion mean_motion_;
     std::uint64_t step_ = 0, rebuilds_ = 0, next_id_ = 0;
 };
 

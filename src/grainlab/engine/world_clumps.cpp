@@ -14,7 +14,8 @@ namespace {
 double sign(double x) {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
-/// PFC local damping of each component of `f`, against the sign of `v` (docs/contact-models.md).
+/// PFC local damping of each component of `f`, against the sign of `v` (relative to the mean
+/// motion, docs/contact-models.md).
 Vec3 damp(const Vec3& f, const Vec3& v, double alpha) {
     return {f.x - alpha * std::fabs(f.x) * sign(v.x), f.y - alpha * std::fabs(f.y) * sign(v.y),
             f.z - alpha * std::fabs(f.z) * sign(v.z)};
@@ -75,7 +76,8 @@ World::ClumpStep World::integrate_clumps(double dt) {
         if (alpha > 0.0) {
             // Signs from on-step estimates, as for spheres (YADE damps an aspherical body's
             // torque in global components before the rotation step).
-            f = damp(f, v_before + (0.5 * dt * c_.inv_mass[c]) * f, alpha);
+            f = damp(f, v_before - mean_motion_.at(x_before) + (0.5 * dt * c_.inv_mass[c]) * f,
+                     alpha);
             const Vec3 w_est = R(body_angvel(R, c_.angmom[c] + (0.5 * dt) * t, inv_moments));
             t = damp(t, w_est, alpha);
         }

@@ -51,6 +51,20 @@ enum class Lever { contact_point, radius };
 /// v(t − Δt/2) for whole steps, as PFC and LIGGGHTS: first order (contact-models.md).
 enum class DashpotVelocity { on_step, half_step };
 
+/// The homogeneous motion a boundary imposes on its specimen, v̄(x) = velocity + rate ⊙ (x −
+/// origin), component by component: a deformation along the axes, as a triaxial cell's platens
+/// and lateral walls give. Local damping acts on a particle's velocity relative to it
+/// (docs/contact-models.md); none (rate and velocity 0) damps the velocity itself, as PFC.
+struct MeanMotion {
+    Vec3 origin{};   ///< [m]
+    Vec3 velocity{}; ///< of the material at the origin [m/s]
+    Vec3 rate{};     ///< ∂v̄x/∂x, ∂v̄y/∂y, ∂v̄z/∂z [1/s]
+    Vec3 at(const Vec3& x) const {
+        return {velocity.x + rate.x * (x.x - origin.x), velocity.y + rate.y * (x.y - origin.y),
+                velocity.z + rate.z * (x.z - origin.z)};
+    }
+};
+
 struct WorldSettings {
     Vec3 gravity{};
     Lever lever = Lever::contact_point;

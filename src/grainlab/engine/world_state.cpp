@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x42544b4843474c47ull; // "GLGCHKTB"
+constexpr std::uint64_t magic = 0x43544b4843474c47ull; // "GLGCHKTC"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {
@@ -101,6 +101,7 @@ void World::lists_and_counters(IO& io, Self& w) {
         io.pod(w.rebuilds_);
     io.pod(w.next_id_), io.pod(w.contacts_.active_pairs_), io.pod(w.contacts_.active_walls_);
     io.pod(w.settings_.local_damping), io.vec(w.settings_.material_local_damping);
+    io.pod(w.mean_motion_);
 }
 
 namespace {

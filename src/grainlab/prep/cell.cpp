@@ -81,6 +81,32 @@ void Cell::set_lateral(World& w, const LateralValues& outward) {
     w.wall(walls_.lateral[3]).set_velocity({0, outward[3], 0});
 }
 
+void Cell::publish_mean_motion(World& w) const {
+    // The walls' deformation of the material between them, about the specimen's centre: each
+    // pair of opposite faces stretches it uniformly (a cylinder's radius: x and y alike about
+    // its axis). A translation of the whole (both faces of a pair moving alike) is no
+    // deformation: it stays damped.
+    const double bottom = w.wall(walls_.bottom).reference_point().z;
+    const double top = w.wall(walls_.top).reference_point().z;
+    MeanMotion m;
+    m.origin.z = 0.5 * (bottom + top);
+    m.rate.z =
+        (w.wall(walls_.top).velocity().z - w.wall(walls_.bottom).velocity().z) / (top - bottom);
+    if (c_.shape == ContainerShape::cylinder) {
+        const Wall& side = w.wall(walls_.lateral[0]);
+        const auto& cylinder = std::get<CylinderWall>(side.shape());
+        m.origin.x = cylinder.base.x, m.origin.y = cylinder.base.y;
+        m.rate.x = m.rate.y = side.radial_velocity() / cylinder.radius;
+    } else {
+        auto face = [&](std::size_t k) -> const Wall& { return w.wall(walls_.lateral[k]); };
+        auto point = [&](std::size_t k) { return std::get<PlaneWall>(face(k).shape()).point; };
+        m.origin.x = 0.5 * (point(0).x + point(1).x), m.origin.y = 0.5 * (point(2).y + point(3).y);
+        m.rate.x = (face(1).velocity().x - face(0).velocity().x) / (point(1).x - point(0).x);
+        m.rate.y = (face(3).velocity().y - face(2).velocity().y) / (point(3).y - point(2).y);
+    }
+    w.set_mean_motion(m);
+}
+
 CellStresses Cell::servo_all(World& w, double target) {
     const CellStresses s = hold_platens(w, target);
     const control::ServoSettings set = settings(w);
@@ -94,6 +120,9 @@ CellStresses Cell::servo_all(World& w, double target) {
 }
 
 CellStresses Cell::hold_platens(World& w, double target) {
+    // Servo walls move by their stress errors, not by a deformation the material follows (a
+    // loose packing is swept, not strained): the absolute velocities are damped.
+    w.set_mean_motion({});
     const CellStresses s = wall_stresses(w);
     const control::ServoSettings set = settings(w);
     const double end = end_area();
@@ -105,6 +134,7 @@ CellStresses Cell::hold_platens(World& w, double target) {
 }
 
 CellStresses Cell::hold_platens_together(World& w, double target) {
+    w.set_mean_motion({}); // as hold_platens
     const CellStresses s = wall_stresses(w);
     const double k = 0.5 * (w.wall(walls_.top).stiffness() + w.wall(walls_.bottom).stiffness());
     // Half each: the platens together close at the speed one would.
@@ -115,6 +145,11 @@ CellStresses Cell::hold_platens_together(World& w, double target) {
 }
 
 void Cell::close_platens(World& w, double strain_rate, double h0) {
+    set_closing(w, strain_rate, h0);
+    publish_mean_motion(w);
+}
+
+void Cell::set_closing(World& w, double strain_rate, double h0) {
     const double v = 0.5 * strain_rate * h0;
     set_axial(w, -v, -v);
 }
@@ -170,7 +205,7 @@ double Cell::height(const World& w) {
 control::TriaxialStresses Cell::shear_drained(World& w, double strain_rate, double h0,
                                               double confining) {
     const CellStresses s = wall_stresses(w);
-    close_platens(w, strain_rate, h0);
+    set_closing(w, strain_rate, h0);
     const control::ServoSettings set = settings(w);
     const LateralValues areas = lateral_areas();
     LateralValues out = areas;
@@ -180,13 +215,14 @@ control::TriaxialStresses Cell::shear_drained(World& w, double strain_rate, doub
                                       w.timestep(), set);
     }
     set_lateral(w, out);
+    publish_mean_motion(w);
     return triaxial(s, w);
 }
 
 control::TriaxialStresses Cell::shear_drained_sides(World& w, double strain_rate, double h0,
                                                     double sigma_x, double sigma_y) {
     const CellStresses s = wall_stresses(w);
-    close_platens(w, strain_rate, h0);
+    set_closing(w, strain_rate, h0);
     const control::ServoSettings set = settings(w);
     const LateralValues areas = lateral_areas();
     LateralValues out = areas;
@@ -198,6 +234,7 @@ control::TriaxialStresses Cell::shear_drained_sides(World& w, double strain_rate
                                                            wall.stiffness(), w.timestep(), set);
     }
     set_lateral(w, out);
+    publish_mean_motion(w);
     return triaxial(s, w);
 }
 
@@ -205,24 +242,27 @@ control::TriaxialStresses Cell::shear_undrained(World& w, double strain_rate, do
                                                 double volume) {
     const CellStresses s = wall_stresses(w);
     const double v = 0.5 * strain_rate * h0, dt = w.timestep();
-    set_axial(w, -v, -v);
+    set_closing(w, strain_rate, h0);
     // The lateral size the volume needs at the end of this step, reached in this step: the
     // volume is held from the positions, so it does not drift (docs/triaxial.md).
     const double h_next = c_.height - 2.0 * v * dt;
     if (c_.shape == ContainerShape::cylinder) {
         const double r_next = std::sqrt(volume / (pi * h_next));
         set_lateral(w, values({(r_next - 0.5 * c_.diameter) / dt}));
+        publish_mean_motion(w);
         return triaxial(s, w);
     }
     const double f = std::sqrt(volume / (c_.size.x * c_.size.y * h_next)); // ε_x = ε_y
     const double vx = 0.5 * (f - 1.0) * c_.size.x / dt, vy = 0.5 * (f - 1.0) * c_.size.y / dt;
     set_lateral(w, values({vx, vx, vy, vy}));
+    publish_mean_motion(w);
     return triaxial(s, w);
 }
 
 void Cell::stop(World& w) {
     set_axial(w, 0.0, 0.0);
     set_lateral(w, lateral_count() == 1 ? values({0.0}) : values({0.0, 0.0, 0.0, 0.0}));
+    w.set_mean_motion({});
     for (auto& s : servos_) s.reset();
 }
 

@@ -82,7 +82,8 @@ class Cell : public control::TriaxialBoundary {
     /// to them, carries part of the soil's axial load); the stresses read to do so.
     CellStresses hold_platens_together(engine::World& w, double target);
     /// The platens close at the speed of an engineering axial strain rate of the height h0,
-    /// half each.
+    /// half each; local damping is then relative to the cell's deformation
+    /// (docs/contact-models.md).
     void close_platens(engine::World& w, double strain_rate, double h0);
     /// Moves the lateral walls outward by `distance` now (out of reach of the particles) and
     /// leaves every lateral wall at rest.
@@ -97,6 +98,11 @@ class Cell : public control::TriaxialBoundary {
   private:
     void set_axial(engine::World& w, double v_top, double v_bottom);
     void set_lateral(engine::World& w, const LateralValues& outward);
+    /// The platens closing as close_platens, without publishing the mean motion.
+    void set_closing(engine::World& w, double strain_rate, double h0);
+    /// While shearing: the walls' homogeneous deformation, which local damping is then relative
+    /// to (World::set_mean_motion; docs/contact-models.md).
+    void publish_mean_motion(engine::World& w) const;
     LateralValues lateral_areas() const;
     control::TriaxialStresses triaxial(const CellStresses& s, const engine::World& w) const;
     double end_area() const;

@@ -474,6 +474,7 @@ void hand_over_at_rest(World& w) {
         wall.set_velocity({});
         if (std::holds_alternative<CylinderWall>(wall.shape())) wall.set_radial_velocity(0.0);
     }
+    w.set_mean_motion({});
 }
 
 /// A box's side walls move each on its own servo, so the packing ends off the axis; it is moved

@@ -71,8 +71,12 @@ void shear(StageResult& s, const TriaxialStage& st, const std::vector<const Hist
 }
 
 void unload_reload(StageResult& s, const std::vector<const HistoryRow*>& rows) {
-    const HistoryRow* low = *std::min_element(
-        rows.begin(), rows.end(), [](const auto* a, const auto* b) { return a->q < b->q; });
+    // The turning point: where the unloading ends and the strain reverses (a loose specimen
+    // can go on losing q while it reloads, so the lowest q need not be there).
+    const HistoryRow* low =
+        *std::min_element(rows.begin(), rows.end(), [](const auto* a, const auto* b) {
+            return a->axial_strain < b->axial_strain;
+        });
     const HistoryRow &top = *rows.front(), &end = *rows.back();
     if (top.axial_strain > low->axial_strain)
         s.unload_reload_modulus = (top.q - low->q) / (top.axial_strain - low->axial_strain);

@@ -10,9 +10,10 @@
 //                   largest, σ3 the x walls' in a plane strain or true triaxial stage, and there
 //                   b = (σ2 − σ3)/(σ1 − σ3) at that row, σ2 the y walls'; drained, the largest
 //                   error of p′ from its path (p′0 + (q − q0)/(dq/dp′)) over p′0;
-//   unload_reload   E_ur, the secant through the loop's tips (its start and its lowest q), and
-//                   the reloading branch's secant from its lowest q to its end (lower where
-//                   the specimen strains plastically while the loop runs);
+//   unload_reload   E_ur, the secant through the loop's tips (its start and its turning
+//                   point, the least axial strain), and the reloading branch's secant from the
+//                   turning point to its end (lower where the specimen strains plastically while
+//                   the loop runs);
 //   hold            the axial and volumetric strains over it (creep).
 
 #include "grainlab/lab/triaxial/history_row.hpp"
