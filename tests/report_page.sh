@@ -54,7 +54,8 @@ for summary in sorted(pathlib.Path(sys.argv[1]).glob("*/summary.json")):
     s = json.load(open(summary))
     pvd = (summary.parent / "snapshots" / "particles.pvd").read_text()
     last = float(re.findall(r'timestep="([^"]+)"', pvd)[-1])
-    assert s["ended_by"] and abs(last - s["ended_in_cycle"]) < 1e-9 and last % 1 != 0, (summary, last)
+    # summary.json holds 9 significant digits
+    assert s["ended_by"] and abs(last - s["ended_in_cycle"]) < 1e-8 * last and last % 1 != 0, (summary, last)
     ended += 1
 assert ended == 2, ended
 EOF

@@ -98,8 +98,9 @@ try {
         await showDatasets("path", [2 * n + n, 2 * n + n + 1], false);
         const hidden = await inkOf("#chart-path", [0, 0, 0]);
         await showDatasets("path", [2 * n + n, 2 * n + n + 1], true);
+        // (the lines are clipped to the paths' q range: short segments near the origin)
         check(`critical-state lines: ${black} black pixels, ${hidden} with them hidden`,
-              black > 40 && hidden < black / 4);
+              black > 20 && hidden < black / 4);
       }
       await showDatasets("path", paths, false);
       const line = await inkOf("#chart-path", blueRgb);
