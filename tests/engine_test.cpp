@@ -404,9 +404,11 @@ TEST(LocalDamping, EachMaterialLosesItsOwnShareOfTheAmplitudePerHalfCycle) {
 
 namespace {
 /// The first oscillator of two_oscillators on a floor that rises at `lift`, the sphere rising
-/// with it, damped by α relative to the mean motion `mean`: its highest point above the floor in
-/// the third period, about its equilibrium, over the start's amplitude (half the resting
-/// overlap, below the equilibrium).
+/// with it, damped by α relative to the mean motion `mean`: its highest point above the floor
+/// between 2 and 3 undamped periods T0, about its equilibrium, over the start's amplitude (half
+/// the resting overlap, below the equilibrium). Local damping makes the quarter cycles towards
+/// the equilibrium last T0/(4√(1 − α)) and those away from it T0/(4√(1 + α)), so the third
+/// highest point comes at 2.79 T0 for α = 0.5.
 double rising_oscillator_top(double lift, const MeanMotion& mean, double alpha) {
     const double r = 0.005, kn = 1e4;
     World w = two_oscillators(r, kn, {-1.0, -1.0, -1.0});
@@ -419,7 +421,7 @@ double rising_oscillator_top(double lift, const MeanMotion& mean, double alpha) 
     w.prepare();
     for (ParticleId id : {0, 1}) w.set_velocity_on_step(id, {0, 0, lift});
     double top = -1.0;
-    for (int step = 1; step <= 5500; ++step) {
+    for (int step = 1; step <= 6000; ++step) {
         w.run(1);
         if (step > 4000)
             top = std::max(top, w.particles().pos[w.particles().index_of(0)].z -
@@ -432,19 +434,19 @@ double rising_oscillator_top(double lift, const MeanMotion& mean, double alpha) 
 TEST(LocalDamping, ActsOnTheVelocityRelativeToTheMeanMotion) {
     // Galilean invariance: the oscillator of the test above, carried at a steady 5 cm/s (25
     // times its own velocity amplitude) with a mean motion of that velocity, oscillates as the
-    // one at rest, which loses about √((1 − α)/(1 + α)) per half cycle: near its fifth power at
-    // the fifth highest point. Damping the absolute velocity instead, whose sign the carrying
+    // one at rest, which loses √((1 − α)/(1 + α)) per half cycle: its fifth power at the third
+    // highest point. Damping the absolute velocity instead, whose sign the carrying
     // fixes, makes the contact a stiffer spring above the equilibrium than below and dissipates
     // nothing: the oscillation keeps its first highest point, √((1 − α)/(1 + α)), and the
     // damping brakes the carrying instead (the drag a boundary's imposed deformation met,
     // docs/contact-models.md).
     const double alpha = 0.5, lift = 0.05, ratio = std::sqrt((1.0 - alpha) / (1.0 + alpha));
     const double at_rest = rising_oscillator_top(0.0, MeanMotion{}, alpha);
-    EXPECT_NEAR(at_rest / std::pow(ratio, 5), 1.0, 0.05);
+    EXPECT_NEAR(at_rest / std::pow(ratio, 5), 1.0, 1e-3);
     MeanMotion carried;
     carried.velocity = {0, 0, lift};
-    EXPECT_NEAR(rising_oscillator_top(lift, carried, alpha) / at_rest, 1.0, 2e-3);
-    EXPECT_NEAR(rising_oscillator_top(lift, MeanMotion{}, alpha) / ratio, 1.0, 0.05);
+    EXPECT_NEAR(rising_oscillator_top(lift, carried, alpha) / at_rest, 1.0, 1e-3);
+    EXPECT_NEAR(rising_oscillator_top(lift, MeanMotion{}, alpha) / ratio, 1.0, 1e-3);
 }
 
 TEST(LocalDamping, MaterialEntriesOfTheWorldsDampingChangeNoBit) {
