@@ -187,6 +187,31 @@ TEST(DirectShear, DenseUnderConstantLoadHoldsItPeaksAboveResidualAndDilates) {
     EXPECT_LT(specimen_ratio, 0.5 * wall_ratio);
 }
 
+TEST(DirectShear, FastShearingLosesNoForceBetweenTheHalvesToDamping) {
+    // The grains' x-momentum is bounded, so over the shearing the walls' x forces balance but
+    // for what local damping adds: the lower box's push against the upper box's hold. Each
+    // half carries its grains and damping acts on their velocity relative to their half's;
+    // damping their absolute velocity instead braked the lower half's grains, a drag the lower
+    // box's push had to overcome and the upper box never felt (docs/contact-models.md).
+    engine::World w = shear_world(dense_specimen());
+    DirectShearSpec t = spec(NormalControl::load);
+    t.speed = 0.25, t.max_displacement = 0.003; // five times the test above's rate
+    double push = 0.0, hold = 0.0;
+    const ShearBoxWalls walls = ShearBoxWalls::in(w);
+    TestObserver<ShearRow> o = printing();
+    o.row = [&](const ShearRow& r) {
+        if (r.stage != "shear" || r.displacement < 0.5e-3) return;
+        for (engine::WallHandle k : walls.lower) push += w.wall(k).force().x;
+        for (engine::WallHandle k : walls.upper) hold += w.wall(k).force().x;
+    };
+    DirectShearTest test(w, box_of(dense_specimen()), t, o);
+    test.run();
+    std::printf("over the rows from 0.5 mm: the lower box's push %.4g N, the upper box's hold "
+                "%.4g N\n",
+                push, hold);
+    EXPECT_NEAR(-hold / push, 1.0, 0.05);
+}
+
 TEST(DirectShear, ConstantVolumeKeepsThePlatenAndRaisesTheNormalStressOfADenseSpecimen) {
     engine::World w = shear_world(dense_specimen());
     const DirectShearSpec t = spec(NormalControl::volume);

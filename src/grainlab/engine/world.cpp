@@ -458,6 +458,7 @@ void World::translate(const Vec3& d) {
     domain_.lo += d, domain_.hi += d;
     if (settings_.domain) settings_.domain->lo += d, settings_.domain->hi += d;
     mean_motion_.origin += d;
+    mean_motion_.split += d.z;
 }
 
 void World::fix_velocity(ParticleId id, const Vec3& v, Axes axes) {

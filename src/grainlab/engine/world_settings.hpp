@@ -5,6 +5,7 @@
 #include "grainlab/math/vec3.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -51,17 +52,22 @@ enum class Lever { contact_point, radius };
 /// v(t − Δt/2) for whole steps, as PFC and LIGGGHTS: first order (contact-models.md).
 enum class DashpotVelocity { on_step, half_step };
 
-/// The homogeneous motion a boundary imposes on its specimen, v̄(x) = velocity + rate ⊙ (x −
-/// origin), component by component: a deformation along the axes, as a triaxial cell's platens
-/// and lateral walls give. Local damping acts on a particle's velocity relative to it
-/// (docs/contact-models.md); none (rate and velocity 0) damps the velocity itself, as PFC.
+/// The motion a boundary imposes on its specimen: homogeneous, v̄(x) = velocity + rate ⊙ (x −
+/// origin) component by component (a deformation along the axes, as a triaxial cell's platens
+/// and lateral walls give), or, below z = split, the rigid motion `below` (a shear box's lower
+/// half, carried past the fixed upper half). Local damping acts on a particle's velocity relative
+/// to it (docs/contact-models.md); none (the defaults) damps the velocity itself, as PFC.
 struct MeanMotion {
     Vec3 origin{};   ///< [m]
     Vec3 velocity{}; ///< of the material at the origin [m/s]
     Vec3 rate{};     ///< ∂v̄x/∂x, ∂v̄y/∂y, ∂v̄z/∂z [1/s]
+    double split = -std::numeric_limits<double>::infinity(); ///< z below which `below` holds [m]
+    Vec3 below{};                                            ///< [m/s]
     Vec3 at(const Vec3& x) const {
-        return {velocity.x + rate.x * (x.x - origin.x), velocity.y + rate.y * (x.y - origin.y),
-                velocity.z + rate.z * (x.z - origin.z)};
+        const Vec3 field{velocity.x + rate.x * (x.x - origin.x),
+                         velocity.y + rate.y * (x.y - origin.y),
+                         velocity.z + rate.z * (x.z - origin.z)};
+        return x.z < split ? below : field;
     }
 };
 

@@ -12,7 +12,7 @@
 namespace grainlab::engine {
 
 namespace {
-constexpr std::uint64_t magic = 0x43544b4843474c47ull; // "GLGCHKTC"
+constexpr std::uint64_t magic = 0x44544b4843474c47ull; // "GLGCHKTD"
 
 template <class IO, class Store>
 void particle_arrays(IO& io, Store& p) {

@@ -145,6 +145,7 @@ double ShearBoxLoading::platen_speed(const World& w, double target_force) {
 control::HeldStresses ShearBoxLoading::hold(World& w, double target) {
     Wall& top = w.wall(walls_.top);
     top.set_velocity({0, 0, platen_speed(w, target * (box_.length * box_.width))});
+    w.set_mean_motion({}); // a servo's platen sweeps its specimen (prep::Cell::hold_platens)
     control::HeldStresses h;
     h[h.n++] = top.normal_force() / area(w);
     return h;
@@ -153,6 +154,7 @@ control::HeldStresses ShearBoxLoading::hold(World& w, double target) {
 void ShearBoxLoading::stop(World& w) {
     for (WallHandle k : walls_.lower) w.wall(k).set_velocity({});
     w.wall(walls_.top).set_velocity({});
+    w.set_mean_motion({});
     servo_.reset();
 }
 
@@ -168,6 +170,11 @@ void ShearBoxLoading::start_shear(const World& w) {
 std::optional<double> ShearBoxLoading::shear(World& w, double speed, NormalControl control,
                                              double target) {
     for (WallHandle k : walls_.lower) w.wall(k).set_velocity({speed, 0, 0});
+    // Each half carries its grains: local damping acts on their velocity relative to their
+    // half's, not against the shearing (docs/contact-models.md).
+    MeanMotion carried;
+    carried.split = box_.shear_plane(), carried.below = {speed, 0, 0};
+    w.set_mean_motion(carried);
     if (control == NormalControl::volume) return std::nullopt;
     // The held quantity: the platen force over the area its target is set on.
     const double held_area = control == NormalControl::stress ? area(w) : box_.length * box_.width;
