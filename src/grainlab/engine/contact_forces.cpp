@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <numbers>
 #include <omp.h>
 #include <utility>
 
@@ -49,9 +50,16 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
     }
     return g;
 }
+
+/// The stiffnesses resolve() gives a particle pair of radii ri, rj (> 0) by the deformability
+/// method, E* = emod, kn/ks = kratio, by the same operations, for the batch loop.
+inline double deformability_kn(double emod, double ri, double rj) {
+    const double r = rj < ri ? rj : ri;
+    return std::numbers::pi * r * r * emod / (ri + rj);
+}
 } // namespace
 
-template <bool Energy, bool Rolling, bool Bonds, bool OnStep>
+template <bool Energy, bool Rolling, bool Bonds, bool OnStep, bool Plain>
 void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
                                     std::vector<Crack>& cracks) {
     ParticleStore& particles = pass.scene->particles;
@@ -59,6 +67,16 @@ void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
     const double dt = pass.dt;
     PairBatch* __restrict bp = &b;
     const std::size_t count = b.count;
+    // Plain: the constants every pair shares, as scalars the loop keeps in registers.
+    const LinearParams* uniform = Plain ? &pass.uniform->linear : nullptr;
+    const LinearConstants shared =
+        Plain ? resolve(*uniform, 1.0, 1.0, 1.0, 1.0) : LinearConstants{};
+    const double kn0 = shared.kn, ks0 = shared.ks, cn0 = shared.cn, cs0 = shared.cs;
+    const double friction0 = shared.friction, no_tension0 = shared.no_tension;
+    const double limit_total0 = shared.limit_total, shear_capped0 = shared.shear_capped;
+    const bool deformability = Plain && uniform->stiffness == StiffnessMethod::deformability;
+    const double emod = deformability ? uniform->emod : 0.0;
+    const double kratio = deformability ? uniform->kratio : 1.0;
 #pragma GCC ivdep // lanes are independent: lets the loop vectorise
     for (std::size_t k = 0; k < count; ++k) {
         const LaneGeometry g = lane_geometry<OnStep>(bp, k);
@@ -69,9 +87,20 @@ void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
         const Vec3 tilt = (dt * g.inv_dist) * math::cross(nrm, g.dv);
         const double twist = 0.5 * dt * math::dot(wi + wj, nrm);
         Vec3 fs = follow_contact_plane({bp->fsx[k], bp->fsy[k], bp->fsz[k]}, tilt, nrm, twist);
-        const LinearConstants c{bp->kn[k],          bp->ks[k],       bp->cn[k],
-                                bp->cs[k],          bp->friction[k], bp->no_tension[k],
-                                bp->limit_total[k], bp->bonded[k],   bp->shear_capped[k]};
+        const double kn_d = Plain ? deformability_kn(emod, bp->ri[k], bp->rj[k]) : 0.0;
+        const LinearConstants c =
+            Plain ? LinearConstants{emod > 0.0 ? kn_d : kn0,
+                                    emod > 0.0 ? kn_d / kratio : ks0,
+                                    cn0,
+                                    cs0,
+                                    friction0,
+                                    no_tension0,
+                                    limit_total0,
+                                    0.0,
+                                    shear_capped0}
+                  : LinearConstants{bp->kn[k],          bp->ks[k],       bp->cn[k],
+                                    bp->cs[k],          bp->friction[k], bp->no_tension[k],
+                                    bp->limit_total[k], bp->bonded[k],   bp->shear_capped[k]};
         ContactDissipation diss;
         if constexpr (Energy) {
             diss.dashpot_force = {bp->dfx[k], bp->dfy[k], bp->dfz[k]};
@@ -353,12 +382,20 @@ ContactNetwork::Overlaps ContactNetwork::compute_forces(const Scene& s, BondSet&
     // One instantiation per combination: each loop carries only what the world needs.
     static constexpr auto kernels = []<std::size_t... K>(std::index_sequence<K...>) {
         return std::array<ForcePass::Kernel, sizeof...(K)>{
-            &ContactNetwork::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0,
-                                            (K & 8) != 0>...};
+            &ContactNetwork::evaluate_batch<(K & 1) != 0, (K & 2) != 0, (K & 4) != 0, (K & 8) != 0,
+                                            false>...};
     }
     (std::make_index_sequence<16>{});
-    pass.kernel = kernels[(pass.tally ? 1 : 0) | (pass.rolling ? 2 : 0) | (bonded ? 4 : 0) |
-                          (pass.on_step ? 8 : 0)];
+    static constexpr std::array<ForcePass::Kernel, 4> plain_kernels{
+        &ContactNetwork::evaluate_batch<false, false, false, false, true>,
+        &ContactNetwork::evaluate_batch<true, false, false, false, true>,
+        &ContactNetwork::evaluate_batch<false, false, false, true, true>,
+        &ContactNetwork::evaluate_batch<true, false, false, true, true>};
+    pass.plain_lanes = pass.plain && !pass.rolling && pass.uniform->linear.damp_normal == 0.0 &&
+                       pass.uniform->linear.damp_shear == 0.0;
+    pass.kernel = pass.plain_lanes ? plain_kernels[(pass.tally ? 1 : 0) | (pass.on_step ? 2 : 0)]
+                                   : kernels[(pass.tally ? 1 : 0) | (pass.rolling ? 2 : 0) |
+                                             (bonded ? 4 : 0) | (pass.on_step ? 8 : 0)];
     if (pass.on_step && particles.vel_step.size() != n)
         particles.vel_step = particles.vel, particles.angvel_step = particles.angvel;
 
@@ -476,6 +513,8 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
     PairContacts& pc = pairs_;
     const std::uint32_t* __restrict near_start = near_.row_start.data();
     const std::uint32_t* __restrict near_pair = near_.pair.data();
+    const std::uint32_t near_end = near_start[std::max(first, last)]; // this thread's rows
+    constexpr std::uint32_t prefetch_distance = 16;                   // pairs ahead
     const std::uint32_t* __restrict other = pc.other.data();
     Vec3* __restrict shear = pc.shear.data();
     PairLoad* __restrict out = pc.on_other.data();
@@ -499,6 +538,12 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
         force[i] = {};
         torque[i] = {};
         for (std::uint32_t q = near_start[i]; q < near_start[i + 1]; ++q) {
+            { // the pair-indexed arrays are read sparsely (near pairs only): fetch ahead
+                const std::uint32_t ahead =
+                    near_pair[std::min(q + prefetch_distance, near_end - 1)];
+                __builtin_prefetch(&shear[ahead]);
+                __builtin_prefetch(&other[ahead]);
+            }
             const std::uint32_t p = near_pair[q], j = other[p];
             const Vec3 d = pos[j] - xi;
             const double rj = radius[j];
@@ -520,15 +565,19 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
             const double limit = rsum - 0.5 * (ri < rj ? ri : rj);
             if (dist2 < limit * limit)
                 count.bad = std::min(count.bad, static_cast<std::uint32_t>(i));
-            LinearConstants c;
             Vec3 fs = shear[p];
             const std::size_t k = batch.count++;
-            if (pass.plain)
-                c = resolve(pass.uniform->linear, ri, rj, inv_mi, inv_mass[j]);
-            else
-                c = model_lanes(pass, batch, k, p, bond,
-                                pass.uniform ? *pass.uniform : table.model(mi, mat[j]),
-                                {ri, rj, inv_mi, inv_mass[j], rsum, dist2, apart}, fs);
+            if (!pass.plain_lanes) {
+                const LinearConstants c =
+                    pass.plain ? resolve(pass.uniform->linear, ri, rj, inv_mi, inv_mass[j])
+                               : model_lanes(pass, batch, k, p, bond,
+                                             pass.uniform ? *pass.uniform : table.model(mi, mat[j]),
+                                             {ri, rj, inv_mi, inv_mass[j], rsum, dist2, apart}, fs);
+                batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
+                batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
+                batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
+                batch.shear_capped[k] = c.shear_capped;
+            }
             const Vec3 dv = vel[j] - vi, wj = angvel[j];
             batch.pair[k] = p, batch.owner[k] = static_cast<std::uint32_t>(i);
             batch.dx[k] = d.x, batch.dy[k] = d.y, batch.dz[k] = d.z, batch.dist2[k] = dist2;
@@ -536,10 +585,6 @@ ContactNetwork::PassCount ContactNetwork::pair_rows(const ForcePass& pass, std::
             batch.vx[k] = dv.x, batch.vy[k] = dv.y, batch.vz[k] = dv.z;
             batch.wix[k] = wi.x, batch.wiy[k] = wi.y, batch.wiz[k] = wi.z;
             batch.wjx[k] = wj.x, batch.wjy[k] = wj.y, batch.wjz[k] = wj.z;
-            batch.kn[k] = c.kn, batch.ks[k] = c.ks, batch.cn[k] = c.cn, batch.cs[k] = c.cs;
-            batch.friction[k] = c.friction, batch.no_tension[k] = c.no_tension;
-            batch.limit_total[k] = c.limit_total, batch.bonded[k] = c.bonded;
-            batch.shear_capped[k] = c.shear_capped;
             batch.fsx[k] = fs.x, batch.fsy[k] = fs.y, batch.fsz[k] = fs.z;
             if (tally) {
                 const ContactWork& cw = pc.work[p];

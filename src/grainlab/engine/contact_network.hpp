@@ -88,6 +88,10 @@ class ContactNetwork {
         std::uint64_t step = 0;
         const ContactModel* uniform = nullptr; ///< the one particle–particle model, if one
         bool plain = false; ///< `uniform` is linear and nothing is bonded: the linear law only
+        /// `plain`, without rolling lanes or critical-damping ratios: every constant but kn, ks
+        /// is the same for each pair, and those follow from the radii in the batch loop
+        /// (plain_lane_constants), so the pair loop gathers none of them.
+        bool plain_lanes = false;
         bool rolling = false, bonds = false, wall_bonds = false, meshes = false, on_step = false;
         EnergyTally* tally = nullptr; ///< energy tracking
         Kernel kernel = nullptr;      ///< evaluate_batch for these flags
@@ -148,9 +152,10 @@ class ContactNetwork {
     [[gnu::noinline]] Vec3 wall_separation_pull(const ForcePass& pass, std::size_t j, const Wall& w,
                                                 const WallHit& hit, std::uint32_t facet) const;
     /// One batch of touching pairs; the flags say whether the world tracks energy, has
-    /// rolling-resistance models, has bonds, has on-step dashpots (a function per combination,
-    /// chosen per batch).
-    template <bool Energy, bool Rolling, bool Bonds, bool OnStep>
+    /// rolling-resistance models, has bonds, has on-step dashpots, and whether the constants
+    /// come from ForcePass::plain_lanes instead of the batch's lanes (a function per
+    /// combination, chosen per batch).
+    template <bool Energy, bool Rolling, bool Bonds, bool OnStep, bool Plain>
     void evaluate_batch(const ForcePass& pass, PairBatch& batch, std::vector<Crack>& cracks);
     template <bool Energy>
     void evaluate_parallel_bonds(PairBatch& batch, double dt_increment);

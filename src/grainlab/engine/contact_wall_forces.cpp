@@ -35,10 +35,14 @@ ContactNetwork::PassCount ContactNetwork::particle_rows(const ForcePass& pass, s
     const std::uint32_t* __restrict in_start = near_.in_start.data();
     const std::uint32_t* __restrict in_slot = near_.in_slot.data();
     const WallContacts& wc = wall_contacts_;
+    // The loads are read sparsely (near pairs only) from the transposed rows: fetch ahead.
+    const std::uint32_t in_end = in_start[std::max(first, last)];
+    constexpr std::uint32_t prefetch_distance = 16; // loads ahead
     PassCount count;
     for (std::size_t j = first; j < last; ++j) {
         Vec3 f = force[j], t = torque[j];
         for (std::uint32_t k = in_start[j]; k < in_start[j + 1]; ++k) {
+            __builtin_prefetch(&out[in_slot[std::min(k + prefetch_distance, in_end - 1)]]);
             const PairLoad& load = out[in_slot[k]];
             f += load.force;
             t += load.moment;

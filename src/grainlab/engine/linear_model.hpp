@@ -204,7 +204,7 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     // spring slides, and where spring and dashpot together exceed the limit the sum is scaled
     // back onto it (the dashpot gives way, the spring keeps its value). Without a shear dashpot
     // the spring alone is the force, bit for bit.
-    const bool capped = c.shear_capped != 0.0 && c.cs > 0.0 && c.bonded == 0.0;
+    const bool capped = (c.shear_capped != 0.0) & (c.cs > 0.0) & (c.bonded == 0.0);
     Vec3 ft = fs - (capped && slip ? 0.0 : in_contact * c.cs) * vs_d;
     const double ft2 = math::norm2(ft);
     const bool cap = capped && ft2 > limit * limit;
