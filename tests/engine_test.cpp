@@ -13,11 +13,22 @@ using namespace grainlab::test;
 
 namespace {
 /// 600 polydisperse spheres poured into a cylinder: contacts form, break, lists are rebuilt and
-/// re-sorted. Returns the state hash after `steps`.
-World pouring_world() {
-    LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
-    lin.damp_normal = 0.1;
+/// re-sorted. Returns the state hash after `steps`. `lin`: the grains' model; `two_materials`:
+/// every other sphere is of a second grain material with the same model and density.
+World pouring_world(
+    LinearParams lin =
+        [] {
+            LinearParams p = LinearParams::from_modulus(1e7, 1.5, 0.5);
+            p.damp_normal = 0.1;
+            return p;
+        }(),
+    bool two_materials = false) {
     World w = make_world(lin, 0.001);
+    if (two_materials) {
+        auto& t = w.contact_models();
+        t.add_material("grain2", 2650.0);
+        for (const char* other : {"grain", "grain2", "wall"}) t.assign("grain2", other, lin);
+    }
     w.settings().gravity = {0, 0, -9.81};
     w.settings().local_damping = 0.2;
     w.settings().reorder_interval = 2;           // re-sort often, to exercise it
@@ -34,7 +45,7 @@ World pouring_world() {
                 // Drawn in a fixed order (the order of a call's arguments is the compiler's).
                 const Vec3 at{i * 0.0052 + rng.uniform(-1e-4, 1e-4),
                               j * 0.0052 + rng.uniform(-1e-4, 1e-4), 0.003 + k * 0.0052};
-                w.add_sphere(at, rng.uniform(0.001, 0.0025), 0);
+                w.add_sphere(at, rng.uniform(0.001, 0.0025), two_materials ? placed % 2 * 2 : 0);
                 ++placed;
             }
     return w;
@@ -56,6 +67,23 @@ TEST(Determinism, BitwiseIdenticalForOneAndTwoThreadsAndRepeatedRuns) {
     EXPECT_EQ(one, pour(2, 6000));
     EXPECT_EQ(one, pour(1, 6000));
     omp_set_num_threads(1);
+}
+
+TEST(Determinism, ThePlainLinearKernelGivesTheGeneralKernelsBits) {
+    // One linear model without critical-damping ratios: the batch loop takes the constants every
+    // pair shares as scalars and computes kn, ks from the radii lanes (ForcePass::plain_lanes).
+    // A second grain material of the same model sends the same pour through the general kernel,
+    // which resolves each pair's constants as it gathers it: the same bits.
+    omp_set_num_threads(1);
+    LinearParams lin = LinearParams::from_modulus(1e7, 1.5, 0.5);
+    lin.visc_normal = 0.05, lin.visc_shear = 0.02; // absolute dashpots are shared constants too
+    for (const LinearParams& model : {lin, LinearParams::from_stiffness(3e4, 2e4, 0.5)}) {
+        World plain = pouring_world(model), general = pouring_world(model, true);
+        plain.prepare(), general.prepare();
+        plain.run(12000), general.run(12000);
+        EXPECT_GT(plain.contact_count(), 20u);
+        EXPECT_EQ(plain.state_hash(), general.state_hash());
+    }
 }
 
 TEST(Checkpoint, RestoredWorldContinuesBitForBitOnAnyThreadCount) {
