@@ -51,8 +51,8 @@ inline LaneGeometry lane_geometry(const PairBatch* __restrict bp, std::size_t k)
     return g;
 }
 
-/// The stiffnesses resolve() gives a particle pair of radii ri, rj (> 0) by the deformability
-/// method, E* = emod, kn/ks = kratio, by the same operations, for the batch loop.
+/// The normal stiffness resolve() gives a particle pair of radii ri, rj (> 0) by the
+/// deformability method with E* = emod, by the same operations, for the batch loop.
 inline double deformability_kn(double emod, double ri, double rj) {
     const double r = rj < ri ? rj : ri;
     return std::numbers::pi * r * r * emod / (ri + rj);
@@ -74,6 +74,7 @@ void ContactNetwork::evaluate_batch(const ForcePass& pass, PairBatch& b,
     const double kn0 = shared.kn, ks0 = shared.ks, cn0 = shared.cn, cs0 = shared.cs;
     const double friction0 = shared.friction, no_tension0 = shared.no_tension;
     const double limit_total0 = shared.limit_total, shear_capped0 = shared.shear_capped;
+    // emod 0: the stiffnesses are given (kn0, ks0); otherwise they follow from the radii.
     const bool deformability = Plain && uniform->stiffness == StiffnessMethod::deformability;
     const double emod = deformability ? uniform->emod : 0.0;
     const double kratio = deformability ? uniform->kratio : 1.0;

@@ -90,7 +90,7 @@ class ContactNetwork {
         bool plain = false; ///< `uniform` is linear and nothing is bonded: the linear law only
         /// `plain`, without rolling lanes or critical-damping ratios: every constant but kn, ks
         /// is the same for each pair, and those follow from the radii in the batch loop
-        /// (plain_lane_constants), so the pair loop gathers none of them.
+        /// (evaluate_batch<…, Plain>), so the pair loop gathers none of them.
         bool plain_lanes = false;
         bool rolling = false, bonds = false, wall_bonds = false, meshes = false, on_step = false;
         EnergyTally* tally = nullptr; ///< energy tracking
