@@ -138,7 +138,7 @@ prepare = "prep.toml"
 confining = "100 kPa"
 final_strain = "70 %"
 )"),
-        "test.final_strain: = 0.7 ; accepted range: [0.01 %, 50 %]");
+        "test.final_strain: = 70 %; accepted range: [0.01 %, 50 %]");
     has(error_of(R"(
 [specimen]
 folder = "nowhere"
@@ -171,9 +171,9 @@ confining = "100 kPa"
     has(error_of(prep_and_test + "confining = \"100\u00a0kPa\"\n"),
         "a no-break space before the unit; write a plain space");
     has(error_of(std::string(base) + "[material]\nfriction = -1\n"),
-        "material.friction: = -1 ; accepted range: [0, 10]");
+        "material.friction: = -1; accepted range: [0, 10]");
     has(error_of(std::string(base) + "[output]\nsnapshot_every = \"20 %\"\n"),
-        "output.snapshot_every: = 0.2 ; accepted range: 0 (none) or (0, final_strain = 15 %]");
+        "output.snapshot_every: = 20 %; accepted range: 0 (none) or (0, final_strain = 15 %]");
     has(error_of(std::string(base) + "[output]\nreport = \"yes\"\n"), "output.report");
     has(error_of(std::string(base) + "[output]\nsnapshot_evry = 1\n"),
         "output.snapshot_evry: unknown key; did you mean 'snapshot_every'?");

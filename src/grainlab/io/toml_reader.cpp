@@ -270,8 +270,13 @@ double TomlReader::number(const std::string& key, Dimension dim, std::optional<d
         return *fallback;
     }
     const double v = quantity(*table_->get(key), dim, key);
-    if (!(v >= lo && v <= hi) || !std::isfinite(v))
-        fail(key, fmt::format("= {:.6g} {}; accepted range: {}", v, si_name(dim), range));
+    if (!(v >= lo && v <= hi) || !std::isfinite(v)) {
+        // In the unit the accepted range is written in: a fraction's range is in %.
+        const std::string given = dim == Dimension::fraction ? fmt::format("{:.6g} %", 100.0 * v)
+                                  : *si_name(dim) ? fmt::format("{:.6g} {}", v, si_name(dim))
+                                                  : fmt::format("{:.6g}", v);
+        fail(key, fmt::format("= {}; accepted range: {}", given, range));
+    }
     return v;
 }
 
