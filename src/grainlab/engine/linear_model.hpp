@@ -203,7 +203,9 @@ inline LinearForce linear_force(const LinearConstants& c, const ContactKinematic
     // Tangential force: the spring and the shear dashpot. Capped, the dashpot is cut while the
     // spring slides, and where spring and dashpot together exceed the limit the sum is scaled
     // back onto it (the dashpot gives way, the spring keeps its value). Without a shear dashpot
-    // the spring alone is the force, bit for bit.
+    // the spring alone is the force, bit for bit. `&`, not `&&`: in the plain kernel all three
+    // are the same for the whole batch, and GCC turns `&&` into a branch that stops the loop
+    // from vectorising (tests/vectorised_kernels.sh).
     const bool capped = (c.shear_capped != 0.0) & (c.cs > 0.0) & (c.bonded == 0.0);
     Vec3 ft = fs - (capped && slip ? 0.0 : in_contact * c.cs) * vs_d;
     const double ft2 = math::norm2(ft);
